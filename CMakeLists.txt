@@ -1,0 +1,111 @@
+cmake_minimum_required(VERSION 3.22)
+project(probebake VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the OpenImageIO plugin is a module that links the library
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# No -ffast-math, ever: HDR input holds NaN and Inf and the code must see them. No -march=native.
+add_compile_options(-Wall -Wextra)
+
+option(PROBEBAKE_BUILD_TESTS "Build the tests" ON)
+option(PROBEBAKE_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED COMPONENTS tbb)
+find_package(OpenEXR 3.1 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+# OpenImageIO through pkg-config: its CMake config needs openimageio-tools and names a missing
+# /usr/include/opencv4 (../shared/NOTES.md). OpenColorIO likewise: Debian's CMake config is broken.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
+
+# ---- lib/: math and algorithms, no files, no flags -------------------------------------------
+file(GLOB_RECURSE PROBEBAKE_LIB_SOURCES CONFIGURE_DEPENDS lib/*.cpp)
+add_library(probebake STATIC ${PROBEBAKE_LIB_SOURCES})
+add_library(probebake::probebake ALIAS probebake)
+target_include_directories(probebake PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
+target_link_libraries(probebake PUBLIC glm::glm PRIVATE TBB::tbb)
+target_compile_definitions(probebake PUBLIC GLM_FORCE_XYZW_ONLY)
+
+# ---- formats/: readers and writers -------------------------------------------------------------
+set(PROBEBAKE_OIIO_PLUGIN_NAME probebake_oiio)
+file(GLOB PROBEBAKE_FORMATS_SOURCES CONFIGURE_DEPENDS formats/*.cpp)
+list(FILTER PROBEBAKE_FORMATS_SOURCES EXCLUDE REGEX "oiio_plugin\\.cpp$")
+add_library(probebake_formats STATIC ${PROBEBAKE_FORMATS_SOURCES})
+add_library(probebake::formats ALIAS probebake_formats)
+target_include_directories(probebake_formats PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
+target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
+target_compile_definitions(probebake_formats PRIVATE
+  PROBEBAKE_VERSION="${PROJECT_VERSION}"
+  PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"
+  PROBEBAKE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/probebake")
+
+# OpenImageIO and OpenColorIO live in a module loaded on first use: linking them costs ~0.3 s and
+# 130 MB at every start (../shared/NOTES.md), which the EXR / KTX2 / DDS path must not pay.
+add_library(${PROBEBAKE_OIIO_PLUGIN_NAME} MODULE formats/oiio_plugin.cpp)
+target_link_libraries(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE probebake PkgConfig::OIIO PkgConfig::OCIO)
+target_include_directories(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(${PROBEBAKE_OIIO_PLUGIN_NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# ---- bake/: the command line -------------------------------------------------------------------
+file(GLOB PROBEBAKE_CLI_SOURCES CONFIGURE_DEPENDS bake/*.cpp)
+add_executable(probebake_cli ${PROBEBAKE_CLI_SOURCES})
+set_target_properties(probebake_cli PROPERTIES OUTPUT_NAME probebake RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(probebake_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(probebake_cli PRIVATE probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+target_compile_definitions(probebake_cli PRIVATE PROBEBAKE_VERSION="${PROJECT_VERSION}")
+add_dependencies(probebake_cli ${PROBEBAKE_OIIO_PLUGIN_NAME})
+
+# ---- man pages (scdoc) ---------------------------------------------------------------------------
+find_program(SCDOC scdoc)
+file(GLOB PROBEBAKE_MAN_SOURCES CONFIGURE_DEPENDS man/*.scd)
+set(PROBEBAKE_MAN_PAGES)
+if(SCDOC)
+  foreach(src ${PROBEBAKE_MAN_SOURCES})
+    get_filename_component(page ${src} NAME_WLE)
+    add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/man/${page}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
+      COMMAND sh -c "${SCDOC} < '${src}' > '${CMAKE_BINARY_DIR}/man/${page}'"
+      DEPENDS ${src} VERBATIM)
+    list(APPEND PROBEBAKE_MAN_PAGES ${CMAKE_BINARY_DIR}/man/${page})
+  endforeach()
+  add_custom_target(man ALL DEPENDS ${PROBEBAKE_MAN_PAGES})
+endif()
+
+# ---- install and package config ------------------------------------------------------------------
+install(TARGETS probebake probebake_formats EXPORT probebakeTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS probebake_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${PROBEBAKE_OIIO_PLUGIN_NAME} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/probebake)
+install(DIRECTORY lib/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY formats/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake/formats FILES_MATCHING PATTERN "*.h")
+if(PROBEBAKE_MAN_PAGES)
+  foreach(page ${PROBEBAKE_MAN_PAGES})
+    get_filename_component(name ${page} NAME)
+    string(REGEX REPLACE ".*\\.([0-9])$" "\\1" section ${name})
+    install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man${section})
+  endforeach()
+endif()
+install(EXPORT probebakeTargets NAMESPACE probebake:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/probebake)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/probebakeConfig.cmake.in ${CMAKE_BINARY_DIR}/probebakeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/probebake)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/probebakeConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/probebakeConfig.cmake ${CMAKE_BINARY_DIR}/probebakeConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/probebake)
+
+if(PROBEBAKE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

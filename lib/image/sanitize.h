@@ -1,0 +1,28 @@
+#pragma once
+// HDR input can hold NaN, ±Inf and negative values; none is a radiance. Count them, and replace
+// them before any filter spreads them over their neighbours.
+#include <cstdint>
+
+#include "image/image.h"
+
+namespace probebake {
+
+struct NonFiniteCounts {
+  uint64_t nan = 0, inf = 0, negative = 0;  // texels with at least one such RGB channel
+};
+
+NonFiniteCounts CountBadTexels(const Image& image);
+// Sets NaN, ±Inf and negative values to 0 (`--nan zero`): an infinite texel would otherwise
+// turn every footprint that touches it infinite.
+void ReplaceBadTexels(Image& image);
+
+// Rec. 709 luminance statistics over texels in the domain (all texels unless a mask is given).
+struct LuminanceStats {
+  double min = 0, max = 0, mean = 0;
+  uint64_t count = 0;
+};
+LuminanceStats MeasureLuminance(const Image& image, bool skipZeroAlpha);
+
+inline double Luminance(const float* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
+
+}  // namespace probebake

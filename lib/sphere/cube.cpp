@@ -1,0 +1,59 @@
+#include "sphere/cube.h"
+
+namespace probebake {
+
+CubeAddress DirectionToCube(const Vec3& d) {
+  const double ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+  CubeFace face;
+  double sc, tc, ma;
+  if (ax >= ay && ax >= az) {
+    ma = ax;
+    if (d.x >= 0) { face = CubeFace::PosX; sc = -d.z; tc = -d.y; }
+    else          { face = CubeFace::NegX; sc = d.z;  tc = -d.y; }
+  } else if (ay >= az) {
+    ma = ay;
+    if (d.y >= 0) { face = CubeFace::PosY; sc = d.x; tc = d.z; }
+    else          { face = CubeFace::NegY; sc = d.x; tc = -d.z; }
+  } else {
+    ma = az;
+    if (d.z >= 0) { face = CubeFace::PosZ; sc = d.x;  tc = -d.y; }
+    else          { face = CubeFace::NegZ; sc = -d.x; tc = -d.y; }
+  }
+  if (ma == 0.0) return {CubeFace::PosX, 0.5, 0.5};  // the zero vector: any answer, but a defined one
+  return {face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)};
+}
+
+Vec3 CubeToDirection(CubeFace face, double s, double t) {
+  const double sc = 2.0 * s - 1.0, tc = 2.0 * t - 1.0;
+  switch (face) {
+    case CubeFace::PosX: return {1.0, -tc, -sc};
+    case CubeFace::NegX: return {-1.0, -tc, sc};
+    case CubeFace::PosY: return {sc, 1.0, tc};
+    case CubeFace::NegY: return {sc, -1.0, -tc};
+    case CubeFace::PosZ: return {sc, -tc, 1.0};
+    case CubeFace::NegZ: return {-sc, -tc, -1.0};
+  }
+  return {1.0, 0.0, 0.0};
+}
+
+static double AreaElement(double x, double y) { return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0)); }
+
+double CubeTexelSolidAngle(int size, int i, int j) {
+  const double x0 = 2.0 * i / size - 1.0, x1 = 2.0 * (i + 1) / size - 1.0;
+  const double y0 = 2.0 * j / size - 1.0, y1 = 2.0 * (j + 1) / size - 1.0;
+  return AreaElement(x0, y0) - AreaElement(x0, y1) - AreaElement(x1, y0) + AreaElement(x1, y1);
+}
+
+double CubeJacobian(int size, double x, double y) {
+  const double sc = 2.0 * x / size - 1.0, tc = 2.0 * y / size - 1.0;
+  const double r2 = 1.0 + sc * sc + tc * tc;
+  const double texel = 2.0 / size;
+  return texel * texel / (r2 * std::sqrt(r2));
+}
+
+const char* CubeFaceName(CubeFace face) {
+  static const char* kNames[] = {"px", "nx", "py", "ny", "pz", "nz"};
+  return kNames[int(face)];
+}
+
+}  // namespace probebake

@@ -1,0 +1,44 @@
+#pragma once
+// Cube map faces, CONVENTIONS.md "Cube map" (the OpenGL / Vulkan / D3D / KTX2 "rd" rule).
+//
+//            +----+
+//            | +Y |
+//       +----+----+----+----+
+//       | −X | +Z | +X | −Z |      (the hcross atlas; faces as stored)
+//       +----+----+----+----+
+//            | −Y |
+//            +----+
+//
+// Face texel (s, t) in [0, 1]², s to the right, t downward; sc = 2s − 1, tc = 2t − 1:
+//   +X ( 1, −tc, −sc)   −X (−1, −tc,  sc)   +Y (sc,  1,  tc)
+//   −Y (sc, −1, −tc)    +Z (sc, −tc,  1)    −Z (−sc, −tc, −1)
+// The cube frame is the world frame: no mirroring.
+#include <cstdint>
+
+#include "core/math.h"
+
+namespace probebake {
+
+enum class CubeFace : uint8_t { PosX, NegX, PosY, NegY, PosZ, NegZ };
+inline constexpr int kCubeFaceCount = 6;
+
+struct CubeAddress {
+  CubeFace face;
+  double s, t;  // [0, 1] on the face
+};
+
+// Major-axis rule; ties go to x, then y, then z.
+CubeAddress DirectionToCube(const Vec3& d);
+// Not normalised: the point on the unit cube (s, t may lie outside [0, 1]: the face plane extended).
+Vec3 CubeToDirection(CubeFace face, double s, double t);
+
+// Exact texel solid angle from the corners (x0, y0)–(x1, y1) in [−1, 1]²:
+//   A(x, y) = atan2(x·y, sqrt(x² + y² + 1)),  dω = A(x0,y0) − A(x0,y1) − A(x1,y0) + A(x1,y1).
+double CubeTexelSolidAngle(int size, int i, int j);
+
+// dω per unit pixel area at pixel coordinates (x, y) of a face of `size`: (2/N)² / (1+sc²+tc²)^1.5.
+double CubeJacobian(int size, double x, double y);
+
+const char* CubeFaceName(CubeFace face);  // "px", "nx", "py", "ny", "pz", "nz"
+
+}  // namespace probebake

@@ -1,0 +1,60 @@
+#pragma once
+// An environment map in one of the sphere layouts, and the layout-generic operations every
+// algorithm uses: texel → direction, direction → texel, exact texel solid angle, point Jacobian.
+// Pixel coordinates are continuous: texel (i, j) covers [i, i+1) × [j, j+1), its centre is at
+// (i + 0.5, j + 0.5), row 0 is the top of the stored image.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "image/image.h"
+
+namespace probebake {
+
+enum class Layout : uint8_t { LatLong, MirrorBall, Angular, Octahedral, Cube };
+
+const char* LayoutName(Layout layout);                       // "latlong", "mirrorball", ...
+std::optional<Layout> ParseLayout(const std::string& name);  // accepts LayoutName's spellings
+bool IsDiscLayout(Layout layout);                            // mirror ball and angular map
+
+struct EnvMap {
+  Layout layout = Layout::LatLong;
+  std::vector<Image> faces;  // six (index order +X −X +Y −Y +Z −Z) for a cube, else one
+
+  int Width() const { return faces.empty() ? 0 : faces[0].Width(); }
+  int Height() const { return faces.empty() ? 0 : faces[0].Height(); }
+  int FaceCount() const { return int(faces.size()); }
+};
+
+// A point of a map in continuous pixel coordinates.
+struct TexelPoint {
+  int face = 0;
+  double x = 0, y = 0;
+};
+
+Vec3 TexelPointToDirection(Layout layout, int width, int height, const TexelPoint& p);  // normalised
+TexelPoint DirectionToTexelPoint(Layout layout, int width, int height, const Vec3& d);
+// Exact solid angle of texel (i, j) of `face`; over the whole map the texels sum to 4π.
+double TexelSolidAngle(Layout layout, int width, int height, int face, int i, int j);
+// dω per unit pixel area at p.
+double TexelJacobian(Layout layout, int width, int height, const TexelPoint& p);
+// False for disc texels whose centre lies outside the disc (not part of the map).
+bool TexelInDomain(Layout layout, int width, int height, int i, int j);
+
+// Allocates a map of the layout with every texel zero (alpha 1).
+EnvMap MakeEnvMap(Layout layout, int width, int height);
+
+// The exact solid angle of every texel of one map shape, computed once.
+class SolidAngleTable {
+ public:
+  SolidAngleTable(Layout layout, int width, int height);
+  double At(int face, int i, int j) const;
+
+ private:
+  Layout layout_;
+  int width_, height_;
+  std::vector<double> values_;  // per row for lat-long, per texel of one face otherwise
+};
+
+}  // namespace probebake

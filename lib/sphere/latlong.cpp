@@ -1,0 +1,28 @@
+#include "sphere/latlong.h"
+
+namespace probebake {
+
+Vec2 DirectionToLatLong(const Vec3& d) {
+  const double u = 0.5 + std::atan2(d.z, d.x) / kTwoPi;
+  const double v = std::acos(Clamp(d.y, -1.0, 1.0)) / kPi;
+  return {u, v};
+}
+
+Vec3 LatLongToDirection(const Vec2& uv) {
+  const double phi = kTwoPi * (uv.x - 0.5);
+  const double theta = kPi * uv.y;
+  const double s = std::sin(theta);
+  return {std::cos(phi) * s, std::cos(theta), std::sin(phi) * s};
+}
+
+double LatLongTexelSolidAngle(int width, int height, int row) {
+  const double theta0 = kPi * row / height;
+  const double theta1 = kPi * (row + 1) / height;
+  return (kTwoPi / width) * (std::cos(theta0) - std::cos(theta1));
+}
+
+double LatLongJacobian(int width, int height, double y) {
+  return (kTwoPi / width) * (kPi / height) * std::sin(kPi * y / height);
+}
+
+}  // namespace probebake

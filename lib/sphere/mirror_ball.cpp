@@ -1,0 +1,37 @@
+#include "sphere/mirror_ball.h"
+
+#include "sphere/disc.h"
+
+namespace probebake {
+
+Vec2 DirectionToMirrorBall(const Vec3& d) {
+  const double q = 2.0 * (1.0 + d.z);
+  if (q <= 1e-300) {
+    // −Z is the whole rim: pick the rim point in the direction of (x, y) when there is one.
+    const double l = std::hypot(d.x, d.y);
+    return l > 0.0 ? Vec2{d.x / l, d.y / l} : Vec2{1.0, 0.0};
+  }
+  const double s = 1.0 / std::sqrt(q);
+  return {d.x * s, d.y * s};
+}
+
+Vec3 MirrorBallToDirection(const Vec2& ab) {
+  const double r2 = std::min(1.0, glm::dot(ab, ab));
+  const double nz = std::sqrt(1.0 - r2);
+  return {2.0 * ab.x * nz, 2.0 * ab.y * nz, 2.0 * nz * nz - 1.0};
+}
+
+// F(r) = ∫₀ʳ 4ρ dρ = 2r², so G = 2 on the disc and 2/r² beyond it.
+static double MirrorBallPotential(double r2) { return r2 <= 1.0 ? 2.0 : 2.0 / r2; }
+
+double MirrorBallTexelSolidAngle(int width, int height, int i, int j) {
+  return DiscTexelSolidAngle(width, height, i, j, MirrorBallPotential);
+}
+
+double MirrorBallJacobian(int width, int height, double x, double y) {
+  const Vec2 ab = PixelToDisc(width, height, x, y);
+  if (glm::dot(ab, ab) > 1.0) return 0.0;
+  return 4.0 * (2.0 / width) * (2.0 / height);
+}
+
+}  // namespace probebake

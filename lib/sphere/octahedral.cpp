@@ -1,0 +1,85 @@
+#include "sphere/octahedral.h"
+
+#include <vector>
+
+namespace probebake {
+
+Vec2 DirectionToOctahedral(const Vec3& d) {
+  const double l1 = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+  Vec2 p{d.x / l1, d.y / l1};
+  if (d.z < 0.0) p = Vec2{(1.0 - std::abs(p.y)) * SignNotZero(p.x), (1.0 - std::abs(p.x)) * SignNotZero(p.y)};
+  return 0.5 * p + 0.5;
+}
+
+// Unnormalised point on the octahedron for p in [−1, 1]².
+static Vec3 OctahedronPoint(const Vec2& p) {
+  Vec3 v{p.x, p.y, 1.0 - std::abs(p.x) - std::abs(p.y)};
+  if (v.z < 0.0) {
+    const double x = v.x;
+    v.x = (1.0 - std::abs(v.y)) * SignNotZero(x);
+    v.y = (1.0 - std::abs(x)) * SignNotZero(v.y);
+  }
+  return v;
+}
+
+Vec3 OctahedralToDirection(const Vec2& uv) { return glm::normalize(OctahedronPoint(2.0 * uv - 1.0)); }
+
+namespace {
+
+using Polygon = std::vector<Vec2>;
+
+// Sutherland–Hodgman: keep the part of `poly` where n·p ≤ c.
+Polygon ClipHalfPlane(const Polygon& poly, const Vec2& n, double c) {
+  Polygon out;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const Vec2& a = poly[k];
+    const Vec2& b = poly[(k + 1) % poly.size()];
+    const double da = glm::dot(n, a) - c, db = glm::dot(n, b) - c;
+    if (da <= 0.0) out.push_back(a);
+    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) out.push_back(a + (da / (da - db)) * (b - a));
+  }
+  return out;
+}
+
+// Van Oosterom & Strackee (1983): tan(Ω/2) = a·(b×c) / (|a||b||c| + (a·b)|c| + (a·c)|b| + (b·c)|a|).
+double TriangleSolidAngle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
+  const double num = glm::dot(a, glm::cross(b, c));
+  const double den = la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb + glm::dot(b, c) * la;
+  return 2.0 * std::atan2(num, den);
+}
+
+}  // namespace
+
+double OctahedralTexelSolidAngle(int size, int i, int j) {
+  const double x0 = 2.0 * i / size - 1.0, x1 = 2.0 * (i + 1) / size - 1.0;
+  const double y0 = 2.0 * j / size - 1.0, y1 = 2.0 * (j + 1) / size - 1.0;
+  const Polygon texel = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  double total = 0.0;
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0}) {
+      // The quadrant sx·x ≥ 0, sy·y ≥ 0 ...
+      Polygon quad = ClipHalfPlane(ClipHalfPlane(texel, {-sx, 0.0}, 0.0), {0.0, -sy}, 0.0);
+      if (quad.size() < 3) continue;
+      // ... split by the diagonal sx·x + sy·y = 1 into the z ≥ 0 and z < 0 triangles.
+      for (double side : {1.0, -1.0}) {
+        const Polygon piece = ClipHalfPlane(quad, side * Vec2{sx, sy}, side);
+        if (piece.size() < 3) continue;
+        std::vector<Vec3> v;
+        for (const Vec2& p : piece) v.push_back(OctahedronPoint(p));
+        double omega = 0.0;
+        for (size_t k = 1; k + 1 < v.size(); ++k) omega += TriangleSolidAngle(v[0], v[k], v[k + 1]);
+        total += std::abs(omega);
+      }
+    }
+  return total;
+}
+
+double OctahedralJacobian(int size, double x, double y) {
+  const Vec3 v = OctahedronPoint({2.0 * x / size - 1.0, 2.0 * y / size - 1.0});
+  const double l = glm::length(v);
+  const double texel = 2.0 / size;
+  return texel * texel / (l * l * l);
+}
+
+}  // namespace probebake

@@ -1,0 +1,34 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# Unit tests of lib/ and formats/, one binary, each TEST registered on its own.
+file(GLOB_RECURSE PROBEBAKE_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/sphere/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/image/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/resample/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/formats/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+target_include_directories(probebake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(probebake_tests PRIVATE probebake_formats probebake GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json)
+# Where the tests find the binary, the shipped data, the shared data and the independent readers.
+get_filename_component(PROBEBAKE_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+target_compile_definitions(probebake_tests PRIVATE
+  PROBEBAKE_BINARY="$<TARGET_FILE:probebake_cli>"
+  PROBEBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PROBEBAKE_SHARED_DIR="${PROBEBAKE_SHARED_DIR}"
+  PROBEBAKE_TEXCHECK_NODE_MODULES="${CMAKE_BINARY_DIR}/texcheck/node_modules")
+add_dependencies(probebake_tests probebake_cli)
+gtest_discover_tests(probebake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# A tiny consumer of the installed package proves find_package(probebake CONFIG) works.
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+
+if(PROBEBAKE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,68 @@
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace probebake::testing {
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "probebake";
+  for (char& c : name)
+    if (c == '/') c = '_';
+  std::string pattern = (fs::temp_directory_path() / (name + ".XXXXXX")).string();
+  if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+  path_ = pattern;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+static std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CommandResult Run(const std::string& commandLine) {
+  TempDir dir;
+  const std::string out = (dir.Path() / "stdout").string(), err = (dir.Path() / "stderr").string();
+  const std::string full = "(" + commandLine + ") </dev/null >" + Quote(out) + " 2>" + Quote(err);
+  const int status = std::system(full.c_str());
+  CommandResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+CommandResult RunProbebake(const std::string& arguments) { return Run(Quote(PROBEBAKE_BINARY) + " " + arguments); }
+
+std::string SourcePath(const std::string& relative) { return (fs::path(PROBEBAKE_SOURCE_DIR) / relative).string(); }
+std::string SharedPath(const std::string& relative) { return (fs::path(PROBEBAKE_SHARED_DIR) / relative).string(); }
+bool SharedAvailable() { return fs::exists(SharedPath("CONVENTIONS.md")); }
+
+CommandResult RunTexcheck(const std::string& tool, const std::string& file, const std::string& args) {
+  const fs::path modules = PROBEBAKE_TEXCHECK_NODE_MODULES;
+  std::string env = "KTX_PARSE_PATH=" + Quote((modules / "ktx-parse/dist/index.mjs").string()) +
+                    " PARSE_DDS_PATH=" + Quote((modules / "parse-dds").string()) + " ";
+  return Run(env + "node " + Quote(SharedPath("tools/texcheck/" + tool)) + " " + Quote(file) + " " + args);
+}
+
+}  // namespace probebake::testing

@@ -1,0 +1,49 @@
+#pragma once
+// Helpers shared by the tests: a per-test temporary directory, running the built binary, and
+// the independent KTX2 / DDS readers in ../shared/tools/texcheck.
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+#include "core/math.h"
+
+namespace probebake::testing {
+
+// A fresh directory for the running test, removed when the object goes.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::filesystem::path& Path() const { return path_; }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string out, err;
+};
+// Runs a shell command line, capturing stdout and stderr.
+CommandResult Run(const std::string& commandLine);
+// Runs the built probebake binary with the given argument string.
+CommandResult RunProbebake(const std::string& arguments);
+
+std::string SourcePath(const std::string& relative);   // inside the project
+std::string SharedPath(const std::string& relative);   // inside ../shared
+bool SharedAvailable();
+
+// node ../shared/tools/texcheck/<tool> FILE ARGS; returns the result (exit 0 = valid).
+CommandResult RunTexcheck(const std::string& tool, const std::string& file, const std::string& args = "");
+
+std::string Quote(const std::string& s);
+
+}  // namespace probebake::testing
+
+namespace glm {
+inline std::ostream& operator<<(std::ostream& os, const dvec3& v) {
+  return os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+inline std::ostream& operator<<(std::ostream& os, const dvec2& v) { return os << "(" << v.x << ", " << v.y << ")"; }
+}  // namespace glm
