@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 # No -ffast-math, ever: HDR input holds NaN and Inf and the code must see them. No -march=native.
 add_compile_options(-Wall -Wextra)
+add_compile_definitions(PROBEBAKE_VERSION="${PROJECT_VERSION}")
 
 option(PROBEBAKE_BUILD_TESTS "Build the tests" ON)
 option(PROBEBAKE_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
@@ -47,14 +48,13 @@ target_include_directories(probebake_formats PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
 target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
 target_compile_definitions(probebake_formats PRIVATE
-  PROBEBAKE_VERSION="${PROJECT_VERSION}"
   PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"
   PROBEBAKE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/probebake")
 
 # OpenImageIO and OpenColorIO live in a module loaded on first use: linking them costs ~0.3 s and
 # 130 MB at every start (../shared/NOTES.md), which the EXR / KTX2 / DDS path must not pay.
 add_library(${PROBEBAKE_OIIO_PLUGIN_NAME} MODULE formats/oiio_plugin.cpp)
-target_link_libraries(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE probebake PkgConfig::OIIO PkgConfig::OCIO)
+target_link_libraries(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE probebake_formats probebake PkgConfig::OIIO PkgConfig::OCIO)
 target_include_directories(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(${PROBEBAKE_OIIO_PLUGIN_NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -64,7 +64,6 @@ add_executable(probebake_cli ${PROBEBAKE_CLI_SOURCES})
 set_target_properties(probebake_cli PROPERTIES OUTPUT_NAME probebake RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(probebake_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(probebake_cli PRIVATE probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
-target_compile_definitions(probebake_cli PRIVATE PROBEBAKE_VERSION="${PROJECT_VERSION}")
 add_dependencies(probebake_cli ${PROBEBAKE_OIIO_PLUGIN_NAME})
 
 # ---- man pages (scdoc) ---------------------------------------------------------------------------

@@ -1,0 +1,38 @@
+#pragma once
+// What every subcommand shares: how it is registered, the flags spelled the same everywhere,
+// and how messages reach the user. Results go to stdout; warnings and progress to stderr.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace probebake::cli {
+
+struct CommonFlags {
+  bool quiet = false;
+  bool verbose = false;
+  bool json = false;
+  int threads = 0;  // 0 = all cores
+};
+
+// A subcommand adds itself to the app and returns the action to run once parsing succeeded.
+using Action = std::function<int()>;
+struct Command {
+  CLI::App* app;
+  Action run;
+};
+
+Command RegisterConvert(CLI::App& app);
+Command RegisterInfo(CLI::App& app);
+
+// -q/--quiet, -v/--verbose, -j/--threads and, when `json` is set, --json.
+void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson);
+
+// Caps the worker threads for the life of the returned object (0 = all cores).
+std::shared_ptr<void> LimitThreads(int threads);
+
+// "probebake <command>: warning: <what>" on stderr, unless quiet.
+void Warn(const std::string& command, const std::string& what, const CommonFlags& flags);
+
+}  // namespace probebake::cli

@@ -1,0 +1,82 @@
+#include "formats/convert_file.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "formats/image_file.h"
+
+namespace probebake {
+
+void OutputDimensions(Layout layout, int size, int& width, int& height) {
+  width = layout == Layout::LatLong ? 2 * size : size;
+  height = size;
+}
+
+int DefaultOutputSize(const EnvMap& input, Layout output) {
+  const double texels = double(input.Width()) * input.Height() * input.FaceCount();
+  const double perUnit = output == Layout::Cube ? 6.0 : (output == Layout::LatLong ? 2.0 : 1.0);
+  const double size = std::sqrt(texels / perUnit);
+  return std::max(2, int(std::exp2(std::round(std::log2(size)))));
+}
+
+ConvertReport ConvertFile(const ConvertSpec& spec) {
+  ConvertReport report;
+  const auto outFormat = ImageFormatFromPath(spec.output);
+  if (!outFormat) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
+  if (*outFormat == ImageFormat::Jpeg || *outFormat == ImageFormat::Tiff) {
+    // Readable inputs, but not outputs anyone bakes to: say so rather than guess.
+    throw UsageError("cannot write '" + spec.output + "': outputs are .exr, .hdr, .png, .ktx2 or .dds");
+  }
+  report.outputStorage = spec.to ? *spec.to : (IsTextureFormat(*outFormat) ? EnvStorage::Cube : EnvStorage::LatLong);
+  if (IsTextureFormat(*outFormat) && IsAtlas(report.outputStorage))
+    throw UsageError("cannot write '" + spec.output + "': a KTX2 / DDS file holds a cube or one 2-D map, not an atlas");
+  if (!IsTextureFormat(*outFormat) && report.outputStorage == EnvStorage::Cube)
+    throw UsageError("cannot write '" + spec.output + "': --to cube needs .ktx2 or .dds (or use --to faces, hcross, vcross, hstrip, vstrip)");
+  if (spec.textureFormat && !IsTextureFormat(*outFormat))
+    throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
+  if (spec.exrPixelType && *outFormat != ImageFormat::Exr) throw UsageError("--format half|float applies to .exr outputs only");
+
+  report.input = ReadEnvMap(spec.input, spec.read);
+  report.warnings = report.input.warnings;
+  EnvMap& map = report.input.map;
+  for (size_t f = 0; f < map.faces.size(); ++f) {
+    const NonFiniteCounts c = CountBadTexels(map.faces[f]);
+    report.bad.nan += c.nan;
+    report.bad.inf += c.inf;
+    report.bad.negative += c.negative;
+  }
+  const std::string& inName = report.input.files.size() == 1 ? report.input.files[0] : spec.input;
+  if (report.bad.nan || report.bad.inf) {
+    const std::string counts = std::to_string(report.bad.nan) + " NaN and " + std::to_string(report.bad.inf) + " Inf texels";
+    if (spec.nan == NanPolicy::Fail) throw Error("'" + inName + "' has " + counts + " (--nan fail)");
+    report.warnings.push_back("'" + inName + "' has " + counts + "; set to 0 (--nan zero)");
+  }
+  if (report.bad.negative)
+    report.warnings.push_back("'" + inName + "' has " + std::to_string(report.bad.negative) +
+                              " texels with negative values; radiance cannot be negative, set to 0");
+  for (Image& face : map.faces) ReplaceBadTexels(face);
+  report.inputIntegral = IntegrateSphere(map);
+
+  const Layout outLayout = StorageLayout(report.outputStorage);
+  if (spec.size < 0) throw UsageError("--size must be positive");
+  const int size = spec.size > 0 ? spec.size : DefaultOutputSize(map, outLayout);
+  if (size < 2) throw UsageError("--size must be at least 2");
+  if (size > 32768) throw UsageError("--size " + std::to_string(size) + " is larger than 32768");
+  OutputDimensions(outLayout, size, report.outputWidth, report.outputHeight);
+  const EnvMap out = Resample(map, outLayout, report.outputWidth, report.outputHeight, spec.resample);
+  report.outputIntegral = IntegrateSphere(out);
+
+  EnvWriteOptions write;
+  write.storage = report.outputStorage;
+  if (spec.textureFormat) write.textureFormat = *spec.textureFormat;
+  if (spec.exrPixelType) write.exrPixelType = *spec.exrPixelType;
+  write.colorspace = spec.outputColorspace;
+  write.mipLevels = spec.mipLevels;
+  const std::string prefix = *outFormat == ImageFormat::Exr ? "probebake:" : "probebake.";
+  write.metadata[prefix + "layout"] = EnvStorageName(report.outputStorage);
+  write.metadata[prefix + "units"] = "radiance (nits)";
+  report.written = WriteEnvMap(spec.output, out, write);
+  return report;
+}
+
+}  // namespace probebake

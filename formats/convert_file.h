@@ -1,0 +1,47 @@
+#pragma once
+// `probebake convert`: read an environment map, check its texels, resample it into another
+// layout and size, and write it. The one function the command calls.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "formats/env_map_file.h"
+#include "resample/resample.h"
+
+namespace probebake {
+
+enum class NanPolicy : uint8_t { Zero, Fail };
+
+struct ConvertSpec {
+  std::string input, output;
+  EnvReadOptions read;
+  std::optional<EnvStorage> to;  // default: .ktx2/.dds → cube, otherwise lat-long
+  int size = 0;                  // 0 = keep the input's texel count (nearest power of two)
+  std::optional<PixelFormat> textureFormat;
+  std::optional<ExrPixelType> exrPixelType;
+  std::string outputColorspace;
+  int mipLevels = 1;
+  NanPolicy nan = NanPolicy::Zero;
+  ResampleOptions resample;
+};
+
+struct ConvertReport {
+  LoadedEnvMap input;             // the map as read (its texels as sanitised)
+  EnvStorage outputStorage = EnvStorage::LatLong;
+  int outputWidth = 0, outputHeight = 0;
+  NonFiniteCounts bad;            // in the input, before sanitising
+  ChannelIntegral inputIntegral, outputIntegral;
+  std::vector<std::string> written;
+  std::vector<std::string> warnings;
+};
+
+// The output size for a layout when the user gives none: the same texel count as the input,
+// rounded to the nearest power of two of the layout's size parameter (face edge; lat-long height).
+int DefaultOutputSize(const EnvMap& input, Layout output);
+// Width and height of a layout for a size parameter: a cube face or square map is N×N, a
+// lat-long N high and 2N wide.
+void OutputDimensions(Layout layout, int size, int& width, int& height);
+
+ConvertReport ConvertFile(const ConvertSpec& spec);
+
+}  // namespace probebake

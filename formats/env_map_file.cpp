@@ -1,0 +1,299 @@
+#include "formats/env_map_file.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "formats/atomic_file.h"
+#include "formats/dds.h"
+#include "formats/ktx2.h"
+#include "resample/resample.h"
+#include "sphere/cube.h"
+
+namespace probebake {
+namespace fs = std::filesystem;
+namespace {
+
+struct StorageName {
+  EnvStorage storage;
+  const char* name;
+};
+constexpr StorageName kStorageNames[] = {
+    {EnvStorage::LatLong, "latlong"}, {EnvStorage::MirrorBall, "mirrorball"}, {EnvStorage::Angular, "angular"},
+    {EnvStorage::Octahedral, "octahedral"}, {EnvStorage::Cube, "cube"},       {EnvStorage::HCross, "hcross"},
+    {EnvStorage::VCross, "vcross"},   {EnvStorage::HStrip, "hstrip"},         {EnvStorage::VStrip, "vstrip"},
+    {EnvStorage::Faces, "faces"},
+};
+
+std::optional<CubeAtlas> AtlasOf(EnvStorage s) {
+  switch (s) {
+    case EnvStorage::HCross: return CubeAtlas::HCross;
+    case EnvStorage::VCross: return CubeAtlas::VCross;
+    case EnvStorage::HStrip: return CubeAtlas::HStrip;
+    case EnvStorage::VStrip: return CubeAtlas::VStrip;
+    default: return std::nullopt;
+  }
+}
+
+EnvStorage StorageOfAtlas(CubeAtlas a) {
+  switch (a) {
+    case CubeAtlas::HCross: return EnvStorage::HCross;
+    case CubeAtlas::VCross: return EnvStorage::VCross;
+    case CubeAtlas::HStrip: return EnvStorage::HStrip;
+    case CubeAtlas::VStrip: return EnvStorage::VStrip;
+  }
+  return EnvStorage::HCross;
+}
+
+std::string SizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+// NAME_px.EXT -> NAME.EXT when `path` is one of the six face files.
+std::optional<std::string> FaceSetBase(const std::string& path) {
+  const fs::path p(path);
+  const std::string stem = p.stem().string();
+  for (int f = 0; f < 6; ++f) {
+    const std::string suffix = std::string("_") + CubeFaceName(CubeFace(f));
+    if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return (p.parent_path() / (stem.substr(0, stem.size() - suffix.size()) + p.extension().string())).string();
+  }
+  return std::nullopt;
+}
+
+void CheckMapSize(const std::string& path, int w, int h) {
+  if (w < 2 || h < 2)
+    throw Error("cannot read '" + path + "': a " + SizeText(w, h) + " image is too small to be an environment map");
+}
+
+LoadedEnvMap ReadFaceFiles(const std::string& basePath, const EnvReadOptions& options) {
+  LoadedEnvMap out;
+  out.storage = EnvStorage::Faces;
+  out.map.layout = Layout::Cube;
+  for (const std::string& file : FaceFileNames(basePath)) {
+    DecodedImage d = ReadImage(file, {options.colorspace});
+    if (d.image.Width() != d.image.Height())
+      throw Error("cannot read '" + file + "': cube face is " + SizeText(d.image.Width(), d.image.Height()) + ", not square");
+    if (!out.map.faces.empty() && d.image.Width() != out.map.Width())
+      throw Error("cannot read '" + file + "': face is " + SizeText(d.image.Width(), d.image.Height()) + " but " +
+                  out.files[0] + " is " + SizeText(out.map.Width(), out.map.Height()));
+    CheckMapSize(file, d.image.Width(), d.image.Height());
+    if (out.files.empty()) out.info = d.info;
+    out.files.push_back(file);
+    out.map.faces.push_back(std::move(d.image));
+  }
+  out.info.faces = 6;
+  return out;
+}
+
+}  // namespace
+
+const char* EnvStorageName(EnvStorage storage) {
+  for (const auto& s : kStorageNames)
+    if (s.storage == storage) return s.name;
+  return "?";
+}
+
+std::optional<EnvStorage> ParseEnvStorage(const std::string& name) {
+  for (const auto& s : kStorageNames)
+    if (name == s.name) return s.storage;
+  return std::nullopt;
+}
+
+std::string EnvStorageNames() {
+  std::string s;
+  for (const auto& n : kStorageNames) s += (s.empty() ? "" : ", ") + std::string(n.name);
+  return s;
+}
+
+Layout StorageLayout(EnvStorage storage) {
+  switch (storage) {
+    case EnvStorage::LatLong: return Layout::LatLong;
+    case EnvStorage::MirrorBall: return Layout::MirrorBall;
+    case EnvStorage::Angular: return Layout::Angular;
+    case EnvStorage::Octahedral: return Layout::Octahedral;
+    default: return Layout::Cube;
+  }
+}
+
+bool IsAtlas(EnvStorage storage) { return AtlasOf(storage).has_value(); }
+
+std::vector<std::string> FaceFileNames(const std::string& path) {
+  const fs::path p(path);
+  std::vector<std::string> names;
+  for (int f = 0; f < 6; ++f)
+    names.push_back((p.parent_path() / (p.stem().string() + "_" + CubeFaceName(CubeFace(f)) + p.extension().string())).string());
+  return names;
+}
+
+LoadedEnvMap ReadEnvMap(const std::string& path, const EnvReadOptions& options) {
+  const auto format = ImageFormatFromPath(path);
+  if (!format) throw Error("cannot read '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
+
+  // Six face files, named by one of them or by their common base name.
+  const bool exists = fs::exists(path);
+  if (options.from == EnvStorage::Faces || (!exists && fs::exists(FaceFileNames(path)[0]))) return ReadFaceFiles(path, options);
+  if (const auto base = FaceSetBase(path); base && exists && fs::exists(FaceFileNames(*base)[0]) &&
+                                           (!options.from || options.from == EnvStorage::Faces))
+    return ReadFaceFiles(*base, options);
+  if (!exists) throw Error("cannot read '" + path + "': no such file");
+
+  LoadedEnvMap out;
+  out.files = {path};
+  Image image;
+  if (IsTextureFormat(*format)) {
+    Texture tex = *format == ImageFormat::Ktx2 ? ReadKtx2(path) : ReadDds(path);
+    out.info.container = ImageFormatName(*format);
+    out.info.pixelType = Info(tex.format).name;
+    out.info.width = tex.width;
+    out.info.height = tex.height;
+    out.info.channels = 4;
+    out.info.levels = tex.LevelCount();
+    out.info.faces = tex.faceCount;
+    out.info.colorspace = tex.format == PixelFormat::Rgba8Srgb ? "sRGB" : "linear";
+    if (tex.faceCount == 6) {
+      if (options.from && *options.from != EnvStorage::Cube)
+        throw Error("cannot read '" + path + "': it is a cube texture, not " + EnvStorageName(*options.from));
+      CheckMapSize(path, tex.width, tex.height);
+      out.storage = EnvStorage::Cube;
+      out.map.layout = Layout::Cube;
+      out.map.faces = std::move(tex.levels[0]);
+      return out;
+    }
+    image = std::move(tex.levels[0][0]);
+  } else {
+    DecodedImage d = ReadImage(path, {options.colorspace});
+    out.info = d.info;
+    image = std::move(d.image);
+  }
+
+  const int w = image.Width(), h = image.Height();
+  CheckMapSize(path, w, h);
+  std::optional<EnvStorage> storage = options.from;
+  if (!storage) {
+    if (w == 2 * h) storage = EnvStorage::LatLong;
+    else if (const auto atlas = RecogniseCubeAtlas(w, h)) storage = StorageOfAtlas(*atlas);
+    else if (options.allowUnrecognised) {
+      out.recognised = false;
+      // A placeholder layout of the right shape; the caller reports the map as unrecognised.
+      out.map.layout = w == h ? Layout::Octahedral : Layout::LatLong;
+      out.map.faces = {std::move(image)};
+      return out;
+    } else if (w == h)
+      throw Error("cannot read '" + path + "': a square " + SizeText(w, h) +
+                  " image may be a mirror ball, an angular map or an octahedral map: say which with --from mirrorball|angular|octahedral");
+    else
+      throw Error("cannot read '" + path + "': cannot recognise the layout of a " + SizeText(w, h) +
+                  " image (lat-long is 2:1, crosses 4:3 or 3:4, strips 6:1 or 1:6): give --from");
+  }
+  out.storage = *storage;
+  if (*storage == EnvStorage::Cube || *storage == EnvStorage::Faces)
+    throw Error("cannot read '" + path + "': a 2-D image is not a cube texture; use --from hcross, vcross, hstrip or vstrip");
+  if (const auto atlas = AtlasOf(*storage)) {
+    int c, r;
+    CubeAtlasCells(*atlas, c, r);
+    if (w * r != h * c || w % c)
+      throw Error("cannot read '" + path + "': a " + SizeText(w, h) + " image is not a " + EnvStorageName(*storage) +
+                  " (needs " + std::to_string(c) + ":" + std::to_string(r) + " with square cells)");
+    const CubeFaces faces = UnpackCubeAtlas(image, *atlas);
+    out.map.layout = Layout::Cube;
+    out.map.faces.assign(faces.begin(), faces.end());
+    return out;
+  }
+  out.map.layout = StorageLayout(*storage);
+  if (out.map.layout == Layout::LatLong) {
+    if (w != 2 * h) out.warnings.push_back("'" + path + "' is " + SizeText(w, h) + ", not 2:1; reading it as lat-long anyway");
+  } else if (w != h) {
+    throw Error("cannot read '" + path + "': a " + std::string(EnvStorageName(*storage)) + " map must be square, this is " + SizeText(w, h));
+  }
+  out.map.faces = {std::move(image)};
+  return out;
+}
+
+namespace {
+
+// Rewrites messages about a temporary so that they name the file the user asked for.
+[[noreturn]] void RethrowNamingFinal(const Error& e, const AtomicFile& file) {
+  std::string what = e.what();
+  for (size_t at; (at = what.find(file.TempPath())) != std::string::npos;) what.replace(at, file.TempPath().size(), file.FinalPath());
+  throw Error(what);
+}
+
+Texture MakeTexture(const EnvMap& map, const EnvWriteOptions& options) {
+  Texture tex;
+  tex.format = options.textureFormat;
+  tex.width = map.Width();
+  tex.height = map.Height();
+  tex.faceCount = map.FaceCount();
+  tex.metadata = options.metadata;
+  tex.levels.push_back(map.faces);
+  // Mips by the same solid-angle footprint integral as any conversion (resample/resample.h).
+  int maxLevels = 1;
+  while ((std::max(tex.width, tex.height) >> maxLevels) >= 1) ++maxLevels;
+  const int levels = options.mipLevels == 0 ? maxLevels : std::min(options.mipLevels, maxLevels);
+  for (int l = 1; l < levels; ++l) {
+    const int w = std::max(1, tex.width >> l), h = std::max(1, tex.height >> l);
+    EnvMap previous;
+    previous.layout = map.layout;
+    previous.faces = tex.levels.back();
+    // A 1-texel-wide level of a non-square layout cannot be resampled as that layout: box it.
+    if (map.layout != Layout::LatLong && w != h) break;
+    tex.levels.push_back(Resample(previous, map.layout, w, h).faces);
+  }
+  return tex;
+}
+
+}  // namespace
+
+std::vector<std::string> WriteEnvMap(const std::string& path, const EnvMap& map, const EnvWriteOptions& options) {
+  const auto format = ImageFormatFromPath(path);
+  if (!format) throw Error("cannot write '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
+  ImageWriteOptions imageOptions;
+  imageOptions.exrPixelType = options.exrPixelType;
+  imageOptions.colorspace = options.colorspace;
+  imageOptions.metadata = options.metadata;
+
+  if (options.storage == EnvStorage::Faces) {
+    PROBEBAKE_CHECK(map.layout == Layout::Cube, "internal: faces output needs a cube map");
+    PROBEBAKE_CHECK(!IsTextureFormat(*format), "cannot write '" + path + "': faces are six image files; use .exr, .hdr or .png");
+    std::vector<AtomicFile> files;
+    const std::vector<std::string> names = FaceFileNames(path);
+    for (const std::string& name : names) files.emplace_back(name);
+    for (int f = 0; f < 6; ++f) {
+      try {
+        WriteImage(files[f].TempPath(), map.faces[f], imageOptions, format);
+      } catch (const Error& e) {
+        RethrowNamingFinal(e, files[f]);
+      }
+    }
+    for (auto& file : files) file.Commit();
+    return names;
+  }
+
+  AtomicFile file(path);
+  try {
+    if (IsTextureFormat(*format)) {
+      if (options.storage != EnvStorage::Cube && map.layout == Layout::Cube)
+        throw Error("cannot write '" + path + "': KTX2 / DDS hold a cube or one 2-D map, not a " +
+                    EnvStorageName(options.storage) + " atlas");
+      const Texture tex = MakeTexture(map, options);
+      if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
+      else WriteDds(file.TempPath(), tex);
+    } else {
+      if (options.storage == EnvStorage::Cube)
+        throw Error("cannot write '" + path + "': a cube texture needs .ktx2 or .dds; for one image use --to hcross, vcross, hstrip or vstrip, or --to faces");
+      if (const auto atlas = AtlasOf(options.storage)) {
+        CubeFaces faces;
+        for (int f = 0; f < 6; ++f) faces[f] = map.faces[f];
+        imageOptions.alpha = true;  // the empty cells
+        WriteImage(file.TempPath(), PackCubeAtlas(faces, *atlas), imageOptions, format);
+      } else {
+        imageOptions.alpha = IsDiscLayout(map.layout);  // alpha 0 outside the disc
+        WriteImage(file.TempPath(), map.faces[0], imageOptions, format);
+      }
+    }
+  } catch (const Error& e) {
+    RethrowNamingFinal(e, file);
+  }
+  file.Commit();
+  return {path};
+}
+
+}  // namespace probebake

@@ -1,0 +1,138 @@
+#include "formats/exr_file.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfRgbaFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
+
+#include <mutex>
+#include <thread>
+
+#include "core/error.h"
+#include "formats/file_bytes.h"
+
+namespace probebake {
+namespace {
+
+void UseAllCoresOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] { Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency()))); });
+}
+
+const char* CompressionName(Imf::Compression c) {
+  switch (c) {
+    case Imf::NO_COMPRESSION: return "none";
+    case Imf::RLE_COMPRESSION: return "rle";
+    case Imf::ZIPS_COMPRESSION: return "zips";
+    case Imf::ZIP_COMPRESSION: return "zip";
+    case Imf::PIZ_COMPRESSION: return "piz";
+    case Imf::PXR24_COMPRESSION: return "pxr24";
+    case Imf::B44_COMPRESSION: return "b44";
+    case Imf::B44A_COMPRESSION: return "b44a";
+    case Imf::DWAA_COMPRESSION: return "dwaa";
+    case Imf::DWAB_COMPRESSION: return "dwab";
+    default: return "unknown";
+  }
+}
+
+const char* PixelTypeName(Imf::PixelType t) {
+  switch (t) {
+    case Imf::HALF: return "half";
+    case Imf::FLOAT: return "float";
+    case Imf::UINT: return "uint32";
+    default: return "unknown";
+  }
+}
+
+}  // namespace
+
+DecodedImage ReadExr(const std::string& path) {
+  UseAllCoresOnce();
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i dw = header.dataWindow();
+    const int64_t w64 = int64_t(dw.max.x) - dw.min.x + 1, h64 = int64_t(dw.max.y) - dw.min.y + 1;
+    if (w64 <= 0 || h64 <= 0) throw Error("cannot read '" + path + "': empty data window");
+    CheckDecodedSize(path, uint64_t(w64), uint64_t(h64), 1);
+    const int w = int(w64), h = int(h64);
+
+    const Imf::ChannelList& channels = header.channels();
+    auto has = [&](const char* name) { return channels.findChannel(name) != nullptr; };
+    DecodedImage out;
+    out.info.container = "OpenEXR";
+    out.info.compression = CompressionName(header.compression());
+    out.info.colorspace = "linear";
+    out.info.width = w;
+    out.info.height = h;
+    for (auto it = channels.begin(); it != channels.end(); ++it) ++out.info.channels;
+
+    if (has("R") && has("G") && has("B")) {
+      out.info.pixelType = PixelTypeName(channels.findChannel("R")->type);
+      out.image = Image(w, h);
+      Imf::FrameBuffer fb;
+      const size_t xs = 4 * sizeof(float), ys = xs * size_t(w);
+      char* base = reinterpret_cast<char*>(out.image.Data());
+      const char* names[4] = {"R", "G", "B", "A"};
+      for (int c = 0; c < 4; ++c)
+        fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), dw, xs, ys, 1, 1, c == 3 ? 1.0 : 0.0));
+      file.setFrameBuffer(fb);
+      file.readPixels(dw.min.y, dw.max.y);
+      return out;
+    }
+    if (has("Y")) {
+      // Luminance (and luminance-chroma) images: let the RGBA interface reconstruct RGB.
+      out.info.pixelType = PixelTypeName(channels.findChannel("Y")->type);
+      Imf::RgbaInputFile rgbaFile(path.c_str());
+      std::vector<Imf::Rgba> pixels(size_t(w) * h);
+      rgbaFile.setFrameBuffer(pixels.data() - dw.min.x - size_t(dw.min.y) * w, 1, size_t(w));
+      rgbaFile.readPixels(dw.min.y, dw.max.y);
+      out.image = Image(w, h);
+      for (size_t i = 0; i < pixels.size(); ++i) {
+        float* t = out.image.Data() + 4 * i;
+        t[0] = pixels[i].r;
+        t[1] = pixels[i].g;
+        t[2] = pixels[i].b;
+        t[3] = pixels[i].a;
+      }
+      return out;
+    }
+    std::string list;
+    for (auto it = channels.begin(); it != channels.end(); ++it) list += (list.empty() ? "" : ", ") + std::string(it.name());
+    throw Error("cannot read '" + path + "': no R, G, B (or Y) channels; it has: " + (list.empty() ? "none" : list));
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error("cannot read '" + path + "': " + e.what());
+  }
+}
+
+void WriteExr(const std::string& path, const Image& image, const ImageWriteOptions& options) {
+  UseAllCoresOnce();
+  try {
+    const int w = image.Width(), h = image.Height();
+    Imf::Header header(w, h);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    const Imf::PixelType type = options.exrPixelType == ExrPixelType::Half ? Imf::HALF : Imf::FLOAT;
+    const int channelCount = options.alpha ? 4 : 3;
+    const char* names[4] = {"R", "G", "B", "A"};
+    for (int c = 0; c < channelCount; ++c) header.channels().insert(names[c], Imf::Channel(type));
+    for (const auto& [key, value] : options.metadata) header.insert(key, Imf::StringAttribute(value));
+    Imf::OutputFile file(path.c_str(), header);
+    Imf::FrameBuffer fb;
+    const size_t xs = 4 * sizeof(float), ys = xs * size_t(w);
+    char* base = const_cast<char*>(reinterpret_cast<const char*>(image.Data()));
+    for (int c = 0; c < channelCount; ++c) fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys));
+    file.setFrameBuffer(fb);
+    file.writePixels(h);
+  } catch (const std::exception& e) {
+    throw Error("cannot write '" + path + "': " + e.what());
+  }
+}
+
+}  // namespace probebake

@@ -1,0 +1,44 @@
+#pragma once
+// A GPU texture as KTX2 and DDS store it: a pixel format, one or six faces, a mip chain, and
+// string metadata. Level 0 is the largest; level k is max(1, size >> k) on a side.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+
+namespace probebake {
+
+enum class PixelFormat : uint8_t { Rgba16f, Rgba32f, B10g11r11, E5b9g9r9, Rgba8Srgb };
+
+struct PixelFormatInfo {
+  PixelFormat format;
+  const char* name;      // the CLI spelling: "rgba16f", ...
+  uint32_t vkFormat;     // Vulkan / KTX2
+  uint32_t dxgiFormat;   // DXGI / DDS DX10
+  uint32_t texelBytes;
+  uint32_t typeSize;     // KTX2 typeSize
+};
+
+const PixelFormatInfo& Info(PixelFormat format);
+std::optional<PixelFormat> ParsePixelFormat(const std::string& name);
+std::optional<PixelFormat> PixelFormatFromVk(uint32_t vkFormat);
+std::optional<PixelFormat> PixelFormatFromDxgi(uint32_t dxgiFormat);
+std::string PixelFormatNames();  // "rgba16f, rgba32f, ..." for messages
+
+struct Texture {
+  PixelFormat format = PixelFormat::Rgba16f;
+  int width = 0, height = 0;
+  int faceCount = 1;                      // 1 or 6
+  std::vector<std::vector<Image>> levels;  // [level][face]
+  std::map<std::string, std::string> metadata;
+
+  int LevelCount() const { return int(levels.size()); }
+};
+
+// Encodes `count` linear RGBA texels into the format's bytes, and back.
+void EncodeTexels(PixelFormat format, const float* rgba, size_t count, uint8_t* out);
+void DecodeTexels(PixelFormat format, const uint8_t* in, size_t count, float* rgba);
+
+}  // namespace probebake
