@@ -72,7 +72,9 @@ int RunConvert(const ConvertFlags& f) {
       std::cerr << "probebake convert: " << EnvStorageName(r.input.storage) << " " << r.input.map.Width() << "x"
                 << r.input.map.Height() << " -> " << EnvStorageName(r.outputStorage) << " " << r.outputWidth << "x"
                 << r.outputHeight << "; solid-angle integral drift R " << drift[0] << " G " << drift[1] << " B "
-                << drift[2] << "\n";
+                << drift[2] << "\n"
+                << "probebake convert: read " << r.readSeconds << " s, resample " << r.resampleSeconds << " s, write "
+                << r.writeSeconds << " s\n";
     }
   }
   return 0;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/large_buffer.h"
 
 namespace probebake {
 
@@ -22,12 +23,13 @@ class ByteWriter {
   }
   void Append(const ByteWriter& other) { Bytes(other.buf_.data(), other.buf_.size()); }
   void Grow(size_t n) { buf_.resize(buf_.size() + n); }
+  void Reserve(size_t n) { buf_.reserve(n); }
   size_t Size() const { return buf_.size(); }
   uint8_t* Data() { return buf_.data(); }
-  const std::vector<uint8_t>& Buffer() const { return buf_; }
+  const std::vector<uint8_t, LargeBufferAllocator<uint8_t>>& Buffer() const { return buf_; }
 
  private:
-  std::vector<uint8_t> buf_;
+  std::vector<uint8_t, LargeBufferAllocator<uint8_t>> buf_;
 };
 
 class ByteReader {

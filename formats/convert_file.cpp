@@ -1,5 +1,6 @@
 #include "formats/convert_file.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "core/error.h"
@@ -36,7 +37,12 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
     throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
   if (spec.exrPixelType && *outFormat != ImageFormat::Exr) throw UsageError("--format half|float applies to .exr outputs only");
 
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  const auto t0 = Clock::now();
   report.input = ReadEnvMap(spec.input, spec.read);
+  const auto t1 = Clock::now();
+  report.readSeconds = seconds(t0, t1);
   report.warnings = report.input.warnings;
   EnvMap& map = report.input.map;
   for (size_t f = 0; f < map.faces.size(); ++f) {
@@ -63,7 +69,10 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   if (size < 2) throw UsageError("--size must be at least 2");
   if (size > 32768) throw UsageError("--size " + std::to_string(size) + " is larger than 32768");
   OutputDimensions(outLayout, size, report.outputWidth, report.outputHeight);
+  const auto t2 = Clock::now();
   const EnvMap out = Resample(map, outLayout, report.outputWidth, report.outputHeight, spec.resample);
+  const auto t3 = Clock::now();
+  report.resampleSeconds = seconds(t2, t3);
   report.outputIntegral = IntegrateSphere(out);
 
   EnvWriteOptions write;
@@ -75,7 +84,9 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   const std::string prefix = *outFormat == ImageFormat::Exr ? "probebake:" : "probebake.";
   write.metadata[prefix + "layout"] = EnvStorageName(report.outputStorage);
   write.metadata[prefix + "units"] = "radiance (nits)";
+  const auto t4 = Clock::now();
   report.written = WriteEnvMap(spec.output, out, write);
+  report.writeSeconds = seconds(t4, Clock::now());
   return report;
 }
 

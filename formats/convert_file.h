@@ -33,6 +33,7 @@ struct ConvertReport {
   ChannelIntegral inputIntegral, outputIntegral;
   std::vector<std::string> written;
   std::vector<std::string> warnings;
+  double readSeconds = 0, resampleSeconds = 0, writeSeconds = 0;  // wall clock, for -v
 };
 
 // The output size for a layout when the user gives none: the same texel count as the input,

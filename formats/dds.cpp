@@ -31,6 +31,10 @@ void WriteDds(const std::string& path, const Texture& tex) {
   const uint32_t levels = uint32_t(tex.LevelCount());
   const bool cube = tex.faceCount == 6;
   ByteWriter out;
+  size_t payload = 0;
+  for (const auto& level : tex.levels)
+    for (const Image& face : level) payload += face.TexelCount() * info.texelBytes;
+  out.Reserve(payload + 4096 + 64 * tex.metadata.size());  // one allocation, not a doubling chain
   out.U32(kMagic);
   out.U32(124);  // dwSize
   out.U32(kDdsdCaps | kDdsdHeight | kDdsdWidth | kDdsdPitch | kDdsdPixelFormat | (levels > 1 ? kDdsdMipMapCount : 0));
@@ -65,7 +69,7 @@ void WriteDds(const std::string& path, const Texture& tex) {
       out.Grow(face.TexelCount() * info.texelBytes);
       EncodeTexels(tex.format, face.Data(), face.TexelCount(), out.Data() + start);
     }
-  WriteFileBytes(path, out.Buffer());
+  WriteFileBytes(path, out.Buffer().data(), out.Size());
 }
 
 bool LooksLikeDds(const std::string& path) {

@@ -124,10 +124,19 @@ void WriteExr(const std::string& path, const Image& image, const ImageWriteOptio
     for (int c = 0; c < channelCount; ++c) header.channels().insert(names[c], Imf::Channel(type));
     for (const auto& [key, value] : options.metadata) header.insert(key, Imf::StringAttribute(value));
     Imf::OutputFile file(path.c_str(), header);
+    // OpenEXR converts pixel types on input only: a half file needs a half frame buffer.
     Imf::FrameBuffer fb;
-    const size_t xs = 4 * sizeof(float), ys = xs * size_t(w);
-    char* base = const_cast<char*>(reinterpret_cast<const char*>(image.Data()));
-    for (int c = 0; c < channelCount; ++c) fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys));
+    std::vector<Imath::half> halves;
+    const float* data = image.Data();
+    if (type == Imf::HALF) {
+      halves.resize(image.TexelCount() * 4);
+      for (size_t i = 0; i < halves.size(); ++i) halves[i] = Imath::half(data[i]);
+    }
+    const size_t elem = type == Imf::HALF ? sizeof(Imath::half) : sizeof(float);
+    const size_t xs = 4 * elem, ys = xs * size_t(w);
+    char* base = type == Imf::HALF ? reinterpret_cast<char*>(halves.data())
+                                   : const_cast<char*>(reinterpret_cast<const char*>(data));
+    for (int c = 0; c < channelCount; ++c) fb.insert(names[c], Imf::Slice(type, base + c * elem, xs, ys));
     file.setFrameBuffer(fb);
     file.writePixels(h);
   } catch (const std::exception& e) {

@@ -22,10 +22,10 @@ std::vector<uint8_t> ReadFileBytes(const std::string& path) {
   return bytes;
 }
 
-void WriteFileBytes(const std::string& path, const std::vector<uint8_t>& bytes) {
+void WriteFileBytes(const std::string& path, const uint8_t* bytes, size_t size) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw Error("cannot write '" + path + "': " + std::strerror(errno));
-  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes), std::streamsize(size));
   out.flush();
   if (!out) throw Error("cannot write '" + path + "': write failed (disk full?)");
 }

@@ -88,6 +88,10 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
   const uint32_t levels = uint32_t(tex.LevelCount());
   PROBEBAKE_CHECK(levels >= 1, "KTX2 '" + path + "': no levels to write");
   ByteWriter out;
+  size_t payload = 0;
+  for (const auto& level : tex.levels)
+    for (const Image& face : level) payload += face.TexelCount() * info.texelBytes;
+  out.Reserve(payload + 4096 + 64 * tex.metadata.size());  // one allocation, not a doubling chain
   out.Bytes(kIdentifier, 12);
   out.U32(info.vkFormat);
   out.U32(info.typeSize);
@@ -151,7 +155,7 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
       EncodeTexels(tex.format, face.Data(), face.TexelCount(), out.Data() + start);
     }
   }
-  WriteFileBytes(path, out.Buffer());
+  WriteFileBytes(path, out.Buffer().data(), out.Size());
 }
 
 bool LooksLikeKtx2(const std::string& path) {

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/large_buffer.h"
+
 namespace probebake {
 
 struct Rgba {
@@ -34,7 +36,7 @@ class Image {
 
  private:
   int width_ = 0, height_ = 0;
-  std::vector<float> data_;
+  std::vector<float, LargeBufferAllocator<float>> data_;
 };
 
 }  // namespace probebake

@@ -4,25 +4,97 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <memory>
+#include <vector>
 
 #include "sphere/sampler.h"
 
 namespace probebake {
 
+namespace {
+
+// Level k+1 of a lat-long's horizontal pyramid: pairs of columns averaged. Texels of one row
+// have equal solid angles, so the mean conserves ∫ L dω exactly.
+EnvMap HalveLatLongWidth(const EnvMap& map) {
+  const int w = map.Width() / 2, h = map.Height();
+  EnvMap out = MakeEnvMap(Layout::LatLong, w, h);
+  const Image& in = map.faces[0];
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const float* a = in.Texel(2 * i, j);
+      const float* b = in.Texel(2 * i + 1, j);
+      float* t = out.faces[0].Texel(i, j);
+      for (int c = 0; c < 4; ++c) t[c] = 0.5f * (a[c] + b[c]);
+    }
+  return out;
+}
+
+}  // namespace
+
 EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, const ResampleOptions& options) {
   EnvMap out = MakeEnvMap(layout, width, height);
-  const EnvSampler sampler(source);
+  // A lat-long's texels near the poles are slivers: 1/sin θ times wider in angle across than
+  // down. An isotropic node grid fine enough for their height would take thousands of nodes per
+  // output texel there, so lat-long sources are also kept at halved widths, and each output texel
+  // reads the level whose texels are at most 2:1 at its latitude (never wider than its footprint).
+  std::vector<EnvMap> narrowLevels;
+  if (source.layout == Layout::LatLong)
+    for (const EnvMap* m = &source; m->Width() % 2 == 0 && m->Width() >= 4 && narrowLevels.size() < 16;
+         m = &narrowLevels.back())
+      narrowLevels.push_back(HalveLatLongWidth(*m));
+  std::vector<std::unique_ptr<EnvSampler>> samplers;
+  samplers.push_back(std::make_unique<EnvSampler>(source));
+  for (const EnvMap& m : narrowLevels) samplers.push_back(std::make_unique<EnvSampler>(m));
+  const int maxLevel = int(narrowLevels.size());
   const SolidAngleTable sourceOmega(source.layout, source.Width(), source.Height());
   const SolidAngleTable outOmega(layout, width, height);
   const int sw = source.Width(), sh = source.Height();
   const bool disc = IsDiscLayout(layout);
+
+  // Where a source texel point lies, and whether the map around it is smooth enough to be
+  // interpolated between an output texel's corners.
+  struct Corner {
+    TexelPoint source;
+    double jacobian;
+    uint8_t octant;  // signs of the direction, for octahedral sources
+  };
+  auto corner = [&](int face, double x, double y) {
+    Corner c;
+    const Vec3 d = TexelPointToDirection(layout, width, height, {face, x, y});
+    c.source = DirectionToTexelPoint(source.layout, sw, sh, d);
+    c.jacobian = TexelJacobian(layout, width, height, {face, x, y});
+    c.octant = uint8_t((d.x < 0) | ((d.y < 0) << 1) | ((d.z < 0) << 2));
+    return c;
+  };
+  // The four corners of an output texel can stand for its interior when the source map is one
+  // smooth piece across it: one cube face, one octahedral triangle, away from the lat-long seam
+  // and poles and the disc rim, and (for disc outputs) wholly inside the disc.
+  auto smooth = [&](const Corner* c[4]) {
+    double x0 = c[0]->source.x, x1 = x0, y0 = c[0]->source.y, y1 = y0;
+    for (int q = 0; q < 4; ++q) {
+      if (c[q]->jacobian <= 0.0 || c[q]->source.face != c[0]->source.face) return false;
+      x0 = std::min(x0, c[q]->source.x); x1 = std::max(x1, c[q]->source.x);
+      y0 = std::min(y0, c[q]->source.y); y1 = std::max(y1, c[q]->source.y);
+      if (source.layout == Layout::Octahedral && c[q]->octant != c[0]->octant) return false;
+      if (IsDiscLayout(source.layout)) {
+        const double a = 2.0 * c[q]->source.x / sw - 1.0, b = 2.0 * c[q]->source.y / sh - 1.0;
+        if (a * a + b * b > 0.95) return false;
+      }
+    }
+    if (x1 - x0 > 0.25 * sw || y1 - y0 > 0.25 * sh) return false;  // a seam between the corners
+    if (source.layout == Layout::LatLong && (y0 < 1.0 || y1 > sh - 1.0)) return false;  // a pole
+    return true;
+  };
 
   for (int face = 0; face < out.FaceCount(); ++face) {
     Image& image = out.faces[face];
     // Rows are independent and each texel's result depends only on its own inputs, so the output
     // is bit-identical for any thread count.
     tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
-      for (int j = rows.begin(); j < rows.end(); ++j)
+      std::vector<Corner> top(width + 1), bottom(width + 1);
+      for (int i = 0; i <= width; ++i) top[i] = corner(face, i, rows.begin());
+      for (int j = rows.begin(); j < rows.end(); ++j) {
+        for (int i = 0; i <= width; ++i) bottom[i] = corner(face, i, j + 1);
         for (int i = 0; i < width; ++i) {
           float* texel = image.Texel(i, j);
           const bool inside = TexelInDomain(layout, width, height, i, j);
@@ -38,15 +110,45 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           const Vec3 d = TexelPointToDirection(layout, width, height, centre);
           const TexelPoint sp = DirectionToTexelPoint(source.layout, sw, sh, d);
           const int si = std::clamp(int(sp.x), 0, sw - 1), sj = std::clamp(int(sp.y), 0, sh - 1);
-          const double ratio = inside ? outOmega.At(face, i, j) / std::max(sourceOmega.At(sp.face, si, sj), 1e-300) : 0.0;
-          int k = 1;
-          if (ratio > 1.0)
-            k = std::clamp(int(std::ceil(options.nodesPerInputTexel * std::sqrt(ratio))), 2, options.maxNodesPerAxis);
+          const double omegaOut = outOmega.At(face, i, j);
+          int level = 0;
+          if (source.layout == Layout::LatLong && inside) {
+            const double sinTheta = std::max(std::sqrt(std::max(0.0, 1.0 - d.y * d.y)), 1e-12);
+            const double aspect = double(sw) / (2.0 * sh * sinTheta);                    // texel width / height
+            const double columns = std::sqrt(omegaOut) / (sinTheta * kTwoPi / sw);     // footprint width
+            level = std::clamp(int(std::floor(std::log2(std::min(aspect, columns)))), 0, maxLevel);
+          }
+          const EnvSampler& sampler = *samplers[level];
+          const double omegaIn = sourceOmega.At(sp.face, si, sj) * double(1 << level);
+          const double ratio = inside ? omegaOut / std::max(omegaIn, 1e-300) : 0.0;
+          const int k = std::clamp(int(std::ceil(options.nodesPerInputTexel * std::sqrt(ratio))), 1, options.maxNodesPerAxis);
+          double sum[3] = {0, 0, 0}, weight = 0;
+          const Corner* c[4] = {&top[i], &top[i + 1], &bottom[i], &bottom[i + 1]};
           if (k == 1) {
-            const Rgba v = sampler.Bilinear(sp);
-            texel[0] = v.r; texel[1] = v.g; texel[2] = v.b;
+            const Rgba v = sampler.Bilinear(d);
+            sum[0] = v.r; sum[1] = v.g; sum[2] = v.b;
+            weight = 1.0;
+          } else if (!options.exactNodes && smooth(c)) {
+            // Fast path: node positions in the source and their weights interpolated bilinearly
+            // from the texel's corners; the map is smooth here, so the error is second order in
+            // the texel size (well under 1e-3 source texels at the sizes in use).
+            const double scale = 1.0 / double(1 << level);
+            for (int b = 0; b < k; ++b) {
+              const double fy = (b + 0.5) / k;
+              for (int a = 0; a < k; ++a) {
+                const double fx = (a + 0.5) / k;
+                const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+                const double w = w00 * c[0]->jacobian + w10 * c[1]->jacobian + w01 * c[2]->jacobian + w11 * c[3]->jacobian;
+                const TexelPoint node{c[0]->source.face,
+                                      scale * (w00 * c[0]->source.x + w10 * c[1]->source.x + w01 * c[2]->source.x + w11 * c[3]->source.x),
+                                      w00 * c[0]->source.y + w10 * c[1]->source.y + w01 * c[2]->source.y + w11 * c[3]->source.y};
+                const Rgba v = sampler.Bilinear(node);
+                sum[0] += w * v.r; sum[1] += w * v.g; sum[2] += w * v.b;
+                weight += w;
+              }
+            }
           } else {
-            double sum[3] = {0, 0, 0}, weight = 0;
+            // Reference path: every node mapped exactly, output pixel → direction → source.
             for (int b = 0; b < k; ++b)
               for (int a = 0; a < k; ++a) {
                 const TexelPoint node{face, i + (a + 0.5) / k, j + (b + 0.5) / k};
@@ -56,15 +158,17 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
                 sum[0] += w * v.r; sum[1] += w * v.g; sum[2] += w * v.b;
                 weight += w;
               }
-            if (weight <= 0.0) {
-              const Rgba v = sampler.Bilinear(sp);
-              texel[0] = v.r; texel[1] = v.g; texel[2] = v.b;
-            } else {
-              for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / weight);
-            }
           }
+          if (weight <= 0.0) {
+            const Rgba v = sampler.Bilinear(d);
+            sum[0] = v.r; sum[1] = v.g; sum[2] = v.b;
+            weight = 1.0;
+          }
+          for (int ch = 0; ch < 3; ++ch) texel[ch] = float(sum[ch] / weight);
           texel[3] = (disc && !inside) ? 0.0f : 1.0f;
         }
+        std::swap(top, bottom);
+      }
     });
   }
   return out;

@@ -20,6 +20,9 @@ struct ResampleOptions {
   // Nodes per input texel along each axis of the footprint; 2 keeps nodes half a texel apart.
   double nodesPerInputTexel = 2.0;
   int maxNodesPerAxis = 32;
+  // Map every node exactly instead of interpolating from texel corners: the slow reference that
+  // tests check the fast path against.
+  bool exactNodes = false;
 };
 
 EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, const ResampleOptions& options = {});

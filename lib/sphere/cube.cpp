@@ -36,12 +36,12 @@ Vec3 CubeToDirection(CubeFace face, double s, double t) {
   return {1.0, 0.0, 0.0};
 }
 
-static double AreaElement(double x, double y) { return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0)); }
+double CubeAreaElement(double x, double y) { return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0)); }
 
 double CubeTexelSolidAngle(int size, int i, int j) {
   const double x0 = 2.0 * i / size - 1.0, x1 = 2.0 * (i + 1) / size - 1.0;
   const double y0 = 2.0 * j / size - 1.0, y1 = 2.0 * (j + 1) / size - 1.0;
-  return AreaElement(x0, y0) - AreaElement(x0, y1) - AreaElement(x1, y0) + AreaElement(x1, y1);
+  return CubeAreaElement(x0, y0) - CubeAreaElement(x0, y1) - CubeAreaElement(x1, y0) + CubeAreaElement(x1, y1);
 }
 
 double CubeJacobian(int size, double x, double y) {

@@ -35,6 +35,7 @@ Vec3 CubeToDirection(CubeFace face, double s, double t);
 // Exact texel solid angle from the corners (x0, y0)–(x1, y1) in [−1, 1]²:
 //   A(x, y) = atan2(x·y, sqrt(x² + y² + 1)),  dω = A(x0,y0) − A(x0,y1) − A(x1,y0) + A(x1,y1).
 double CubeTexelSolidAngle(int size, int i, int j);
+double CubeAreaElement(double x, double y);  // A(x, y) above
 
 // dω per unit pixel area at pixel coordinates (x, y) of a face of `size`: (2/N)² / (1+sc²+tc²)^1.5.
 double CubeJacobian(int size, double x, double y);

@@ -112,6 +112,20 @@ SolidAngleTable::SolidAngleTable(Layout layout, int width, int height)
     return;
   }
   values_.resize(size_t(width) * height);
+  if (layout == Layout::Cube) {
+    // The cube formula is a difference of A(x, y) at the texel's corners: evaluate each corner once.
+    std::vector<double> corner(size_t(width + 1) * (height + 1));
+    for (int j = 0; j <= height; ++j)
+      for (int i = 0; i <= width; ++i) {
+        const double x = 2.0 * i / width - 1.0, y = 2.0 * j / height - 1.0;
+        corner[size_t(j) * (width + 1) + i] = CubeAreaElement(x, y);
+      }
+    auto a = [&](int i, int j) { return corner[size_t(j) * (width + 1) + i]; };
+    for (int j = 0; j < height; ++j)
+      for (int i = 0; i < width; ++i)
+        values_[size_t(j) * width + i] = a(i, j) - a(i, j + 1) - a(i + 1, j) + a(i + 1, j + 1);
+    return;
+  }
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) values_[size_t(j) * width + i] = TexelSolidAngle(layout, width, height, 0, i, j);
 }

@@ -1,10 +1,14 @@
 #include "sphere/latlong.h"
 
+#include "core/fast_atan.h"
+
 namespace probebake {
 
 Vec2 DirectionToLatLong(const Vec3& d) {
-  const double u = 0.5 + std::atan2(d.z, d.x) / kTwoPi;
-  const double v = std::acos(Clamp(d.y, -1.0, 1.0)) / kPi;
+  // acos(y) written as atan2(|xz|, y): the same angle for a unit d, better conditioned at the
+  // poles, and scale-free, so d need not be normalised. FastAtan2 is good to 3e-9 rad.
+  const double u = 0.5 + FastAtan2(d.z, d.x) / kTwoPi;
+  const double v = FastAtan2(std::sqrt(d.x * d.x + d.z * d.z), d.y) / kPi;
   return {u, v};
 }
 

@@ -7,7 +7,7 @@
 
 namespace probebake {
 
-Vec2 DirectionToLatLong(const Vec3& d);
+Vec2 DirectionToLatLong(const Vec3& d);  // d need not be normalised
 Vec3 LatLongToDirection(const Vec2& uv);
 
 // Exact solid angle of any texel of row j in a W×H map: (2π/W)(cos θ0 − cos θ1).

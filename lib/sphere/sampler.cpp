@@ -93,7 +93,11 @@ void EnvSampler::FillBorder(int face) {
   }
 }
 
-Rgba EnvSampler::Bilinear(const Vec3& d) const { return Bilinear(DirectionToTexelPoint(map_.layout, width_, height_, d)); }
+Rgba EnvSampler::Bilinear(const Vec3& d) const {
+  // Lat-long and cube lookups are scale-free; the disc and octahedral ones need a unit vector.
+  const bool scaleFree = map_.layout == Layout::LatLong || map_.layout == Layout::Cube;
+  return Bilinear(DirectionToTexelPoint(map_.layout, width_, height_, scaleFree ? d : glm::normalize(d)));
+}
 
 Rgba EnvSampler::Bilinear(const TexelPoint& p) const {
   const double px = std::clamp(p.x - 0.5, -1.0, double(width_));

@@ -22,6 +22,7 @@ class EnvSampler {
  public:
   explicit EnvSampler(const EnvMap& map);
 
+  // `d` need not be normalised.
   Rgba Bilinear(const Vec3& d) const;
   Rgba Bilinear(const TexelPoint& p) const;  // in the map's own pixel coordinates
   const EnvMap& Map() const { return map_; }
@@ -35,7 +36,7 @@ class EnvSampler {
 
   const EnvMap& map_;
   int width_, height_;
-  std::vector<std::vector<float>> padded_;
+  std::vector<std::vector<float, LargeBufferAllocator<float>>> padded_;
 };
 
 }  // namespace probebake

@@ -17,6 +17,11 @@ namespace {
 
 // Round trips lose only rounding: 1e-9 is far above double's error and far below a texel.
 constexpr double kRoundTripTolerance = 1e-9;
+// Lat-long uses FastAtan2 (core/fast_atan.h, good to 3e-9 rad).
+constexpr double kLatLongRoundTripTolerance = 1e-8;
+// The mirror ball squeezes the whole back hemisphere towards the rim: near −Z a texel position
+// error ε becomes an angle error ~ε / sqrt(1 + z), so its round trip is looser.
+constexpr double kMirrorBallRoundTripTolerance = 1e-6;
 
 Vec3 RandomDirection(std::mt19937_64& rng) {
   std::normal_distribution<double> n;
@@ -43,7 +48,10 @@ TEST_P(LayoutTest, DirectionToTexelToDirection) {
     ASSERT_GE(p.y, 0.0) << "dir " << d;
     ASSERT_LE(p.y, double(h)) << "dir " << d;
     const Vec3 back = TexelPointToDirection(layout, w, h, p);
-    ASSERT_NEAR(glm::length(back - d), 0.0, layout == Layout::MirrorBall ? 1e-6 : kRoundTripTolerance)
+    const double tolerance = layout == Layout::MirrorBall ? kMirrorBallRoundTripTolerance
+                             : layout == Layout::LatLong  ? kLatLongRoundTripTolerance
+                                                          : kRoundTripTolerance;
+    ASSERT_NEAR(glm::length(back - d), 0.0, tolerance)
         << "dir " << d << " -> (" << p.face << ", " << p.x << ", " << p.y << ") -> " << back;
   }
 }
