@@ -69,19 +69,21 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
   // The four corners of an output texel can stand for its interior when the source map is one
   // smooth piece across it: one cube face, one octahedral triangle, away from the lat-long seam
   // and poles and the disc rim, and (for disc outputs) wholly inside the disc.
-  auto smooth = [&](const Corner* c[4]) {
+  auto smooth = [&](const Corner* c[4], bool nearOutputRim) {
     double x0 = c[0]->source.x, x1 = x0, y0 = c[0]->source.y, y1 = y0;
     for (int q = 0; q < 4; ++q) {
       if (c[q]->jacobian <= 0.0 || c[q]->source.face != c[0]->source.face) return false;
       x0 = std::min(x0, c[q]->source.x); x1 = std::max(x1, c[q]->source.x);
       y0 = std::min(y0, c[q]->source.y); y1 = std::max(y1, c[q]->source.y);
-      if (source.layout == Layout::Octahedral && c[q]->octant != c[0]->octant) return false;
+      // The octahedral map is affine per octant only: a texel across an octant boundary has a kink.
+      if ((source.layout == Layout::Octahedral || layout == Layout::Octahedral) && c[q]->octant != c[0]->octant) return false;
       if (IsDiscLayout(source.layout)) {
         const double a = 2.0 * c[q]->source.x / sw - 1.0, b = 2.0 * c[q]->source.y / sh - 1.0;
         if (a * a + b * b > 0.95) return false;
       }
     }
     if (x1 - x0 > 0.25 * sw || y1 - y0 > 0.25 * sh) return false;  // a seam between the corners
+    if (nearOutputRim) return false;
     if (source.layout == Layout::LatLong && (y0 < 1.0 || y1 > sh - 1.0)) return false;  // a pole
     return true;
   };
@@ -122,48 +124,57 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           const double omegaIn = sourceOmega.At(sp.face, si, sj) * double(1 << level);
           const double ratio = inside ? omegaOut / std::max(omegaIn, 1e-300) : 0.0;
           const int k = std::clamp(int(std::ceil(options.nodesPerInputTexel * std::sqrt(ratio))), 1, options.maxNodesPerAxis);
-          double sum[3] = {0, 0, 0}, weight = 0;
           const Corner* c[4] = {&top[i], &top[i + 1], &bottom[i], &bottom[i + 1]};
-          if (k == 1) {
-            const Rgba v = sampler.Bilinear(d);
-            sum[0] = v.r; sum[1] = v.g; sum[2] = v.b;
-            weight = 1.0;
-          } else if (!options.exactNodes && smooth(c)) {
-            // Fast path: node positions in the source and their weights interpolated bilinearly
-            // from the texel's corners; the map is smooth here, so the error is second order in
-            // the texel size (well under 1e-3 source texels at the sizes in use).
-            const double scale = 1.0 / double(1 << level);
-            for (int b = 0; b < k; ++b) {
-              const double fy = (b + 0.5) / k;
-              for (int a = 0; a < k; ++a) {
-                const double fx = (a + 0.5) / k;
-                const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
-                const double w = w00 * c[0]->jacobian + w10 * c[1]->jacobian + w01 * c[2]->jacobian + w11 * c[3]->jacobian;
-                const TexelPoint node{c[0]->source.face,
-                                      scale * (w00 * c[0]->source.x + w10 * c[1]->source.x + w01 * c[2]->source.x + w11 * c[3]->source.x),
-                                      w00 * c[0]->source.y + w10 * c[1]->source.y + w01 * c[2]->source.y + w11 * c[3]->source.y};
-                const Rgba v = sampler.Bilinear(node);
-                sum[0] += w * v.r; sum[1] += w * v.g; sum[2] += w * v.b;
-                weight += w;
-              }
-            }
-          } else {
-            // Reference path: every node mapped exactly, output pixel → direction → source.
+          const bool fast = !options.exactNodes &&
+                            smooth(c, disc && glm::length(Vec2{2.0 * (i + 0.5) / width - 1.0, 2.0 * (j + 0.5) / height - 1.0}) > 0.95);
+          // The k×k product rule over the texel.
+          struct Quadrature {
+            double sum[3] = {0, 0, 0}, weight = 0;
+          };
+          auto integrate = [&](int k) {
+            Quadrature q;
             for (int b = 0; b < k; ++b)
               for (int a = 0; a < k; ++a) {
-                const TexelPoint node{face, i + (a + 0.5) / k, j + (b + 0.5) / k};
-                const double w = TexelJacobian(layout, width, height, node);
-                if (w <= 0.0) continue;  // a disc node beyond the rim
-                const Rgba v = sampler.Bilinear(TexelPointToDirection(layout, width, height, node));
-                sum[0] += w * v.r; sum[1] += w * v.g; sum[2] += w * v.b;
-                weight += w;
+                const double fx = (a + 0.5) / k, fy = (b + 0.5) / k;
+                double w;
+                Rgba v;
+                if (fast) {
+                  // Node positions in the source and their weights interpolated bilinearly from
+                  // the texel's corners: the map is one smooth piece here (see `smooth`).
+                  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+                  w = w00 * c[0]->jacobian + w10 * c[1]->jacobian + w01 * c[2]->jacobian + w11 * c[3]->jacobian;
+                  const TexelPoint node{c[0]->source.face,
+                                        (w00 * c[0]->source.x + w10 * c[1]->source.x + w01 * c[2]->source.x + w11 * c[3]->source.x) /
+                                            double(1 << level),
+                                        w00 * c[0]->source.y + w10 * c[1]->source.y + w01 * c[2]->source.y + w11 * c[3]->source.y};
+                  v = sampler.Bilinear(node);
+                } else {
+                  // Reference: every node mapped exactly, output pixel → direction → source.
+                  const TexelPoint node{face, i + fx, j + fy};
+                  w = TexelJacobian(layout, width, height, node);
+                  if (w <= 0.0) continue;  // a disc node beyond the rim
+                  v = sampler.Bilinear(TexelPointToDirection(layout, width, height, node));
+                }
+                q.sum[0] += w * v.r; q.sum[1] += w * v.g; q.sum[2] += w * v.b;
+                q.weight += w;
               }
-          }
-          if (weight <= 0.0) {
+            return q;
+          };
+          Quadrature q;
+          if (k == 1) {
             const Rgba v = sampler.Bilinear(d);
-            sum[0] = v.r; sum[1] = v.g; sum[2] = v.b;
-            weight = 1.0;
+            q.sum[0] = v.r; q.sum[1] = v.g; q.sum[2] = v.b;
+            q.weight = 1.0;
+          } else {
+            q = integrate(k);
           }
+          if (q.weight <= 0.0) {
+            const Rgba v = sampler.Bilinear(d);
+            q.sum[0] = v.r; q.sum[1] = v.g; q.sum[2] = v.b;
+            q.weight = 1.0;
+          }
+          const double* sum = q.sum;
+          const double weight = q.weight;
           for (int ch = 0; ch < 3; ++ch) texel[ch] = float(sum[ch] / weight);
           texel[3] = (disc && !inside) ? 0.0f : 1.0f;
         }

@@ -1,5 +1,7 @@
 #include "sphere/env_map.h"
 
+#include <tbb/parallel_for.h>
+
 #include "core/error.h"
 #include "sphere/angular.h"
 #include "sphere/cube.h"
@@ -112,22 +114,27 @@ SolidAngleTable::SolidAngleTable(Layout layout, int width, int height)
     return;
   }
   values_.resize(size_t(width) * height);
+  auto at = [&](int i, int j) -> double& { return values_[size_t(j) * width + i]; };
+  // Every square layout's texel solid angles are symmetric under i → W−1−i and j → H−1−j (the
+  // maps depend on |x| and |y| only), so one quadrant is computed and mirrored.
+  const int qw = (width + 1) / 2, qh = (height + 1) / 2;
   if (layout == Layout::Cube) {
     // The cube formula is a difference of A(x, y) at the texel's corners: evaluate each corner once.
-    std::vector<double> corner(size_t(width + 1) * (height + 1));
-    for (int j = 0; j <= height; ++j)
-      for (int i = 0; i <= width; ++i) {
-        const double x = 2.0 * i / width - 1.0, y = 2.0 * j / height - 1.0;
-        corner[size_t(j) * (width + 1) + i] = CubeAreaElement(x, y);
-      }
-    auto a = [&](int i, int j) { return corner[size_t(j) * (width + 1) + i]; };
-    for (int j = 0; j < height; ++j)
-      for (int i = 0; i < width; ++i)
-        values_[size_t(j) * width + i] = a(i, j) - a(i, j + 1) - a(i + 1, j) + a(i + 1, j + 1);
-    return;
+    std::vector<double> corner(size_t(qw + 1) * (qh + 1));
+    for (int j = 0; j <= qh; ++j)
+      for (int i = 0; i <= qw; ++i)
+        corner[size_t(j) * (qw + 1) + i] = CubeAreaElement(2.0 * i / width - 1.0, 2.0 * j / height - 1.0);
+    auto a = [&](int i, int j) { return corner[size_t(j) * (qw + 1) + i]; };
+    for (int j = 0; j < qh; ++j)
+      for (int i = 0; i < qw; ++i) at(i, j) = a(i, j) - a(i, j + 1) - a(i + 1, j) + a(i + 1, j + 1);
+  } else {
+    tbb::parallel_for(0, qh, [&](int j) {
+      for (int i = 0; i < qw; ++i) at(i, j) = TexelSolidAngle(layout, width, height, 0, i, j);
+    });
   }
   for (int j = 0; j < height; ++j)
-    for (int i = 0; i < width; ++i) values_[size_t(j) * width + i] = TexelSolidAngle(layout, width, height, 0, i, j);
+    for (int i = 0; i < width; ++i)
+      if (i >= qw || j >= qh) at(i, j) = at(std::min(i, width - 1 - i), std::min(j, height - 1 - j));
 }
 
 double SolidAngleTable::At(int face, int i, int j) const {

@@ -1,5 +1,7 @@
 #include "sphere/mirror_ball.h"
 
+#include <algorithm>
+
 #include "sphere/disc.h"
 
 namespace probebake {
@@ -25,6 +27,11 @@ Vec3 MirrorBallToDirection(const Vec2& ab) {
 static double MirrorBallPotential(double r2) { return r2 <= 1.0 ? 2.0 : 2.0 / r2; }
 
 double MirrorBallTexelSolidAngle(int width, int height, int i, int j) {
+  // A texel wholly inside the disc is exactly 4 × its area; only the rim needs the contour integral.
+  const double a0 = 2.0 * i / width - 1.0, a1 = 2.0 * (i + 1) / width - 1.0;
+  const double b0 = 1.0 - 2.0 * (j + 1) / height, b1 = 1.0 - 2.0 * j / height;
+  const double fa = std::max(a0 * a0, a1 * a1), fb = std::max(b0 * b0, b1 * b1);
+  if (fa + fb <= 1.0) return 4.0 * (a1 - a0) * (b1 - b0);
   return DiscTexelSolidAngle(width, height, i, j, MirrorBallPotential);
 }
 

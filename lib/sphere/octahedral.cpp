@@ -1,6 +1,6 @@
 #include "sphere/octahedral.h"
 
-#include <vector>
+#include <array>
 
 namespace probebake {
 
@@ -26,17 +26,22 @@ Vec3 OctahedralToDirection(const Vec2& uv) { return glm::normalize(OctahedronPoi
 
 namespace {
 
-using Polygon = std::vector<Vec2>;
+// A convex polygon; clipping a square by three half-planes leaves at most 7 vertices.
+struct Polygon {
+  std::array<Vec2, 8> v;
+  int n = 0;
+  void Push(const Vec2& p) { v[n++] = p; }
+};
 
 // Sutherland–Hodgman: keep the part of `poly` where n·p ≤ c.
 Polygon ClipHalfPlane(const Polygon& poly, const Vec2& n, double c) {
   Polygon out;
-  for (size_t k = 0; k < poly.size(); ++k) {
-    const Vec2& a = poly[k];
-    const Vec2& b = poly[(k + 1) % poly.size()];
+  for (int k = 0; k < poly.n; ++k) {
+    const Vec2& a = poly.v[k];
+    const Vec2& b = poly.v[(k + 1) % poly.n];
     const double da = glm::dot(n, a) - c, db = glm::dot(n, b) - c;
-    if (da <= 0.0) out.push_back(a);
-    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) out.push_back(a + (da / (da - db)) * (b - a));
+    if (da <= 0.0) out.Push(a);
+    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) out.Push(a + (da / (da - db)) * (b - a));
   }
   return out;
 }
@@ -54,21 +59,22 @@ double TriangleSolidAngle(const Vec3& a, const Vec3& b, const Vec3& c) {
 double OctahedralTexelSolidAngle(int size, int i, int j) {
   const double x0 = 2.0 * i / size - 1.0, x1 = 2.0 * (i + 1) / size - 1.0;
   const double y0 = 2.0 * j / size - 1.0, y1 = 2.0 * (j + 1) / size - 1.0;
-  const Polygon texel = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  Polygon texel;
+  for (const Vec2& p : {Vec2{x0, y0}, Vec2{x1, y0}, Vec2{x1, y1}, Vec2{x0, y1}}) texel.Push(p);
   double total = 0.0;
   for (double sx : {-1.0, 1.0})
     for (double sy : {-1.0, 1.0}) {
       // The quadrant sx·x ≥ 0, sy·y ≥ 0 ...
       Polygon quad = ClipHalfPlane(ClipHalfPlane(texel, {-sx, 0.0}, 0.0), {0.0, -sy}, 0.0);
-      if (quad.size() < 3) continue;
+      if (quad.n < 3) continue;
       // ... split by the diagonal sx·x + sy·y = 1 into the z ≥ 0 and z < 0 triangles.
       for (double side : {1.0, -1.0}) {
         const Polygon piece = ClipHalfPlane(quad, side * Vec2{sx, sy}, side);
-        if (piece.size() < 3) continue;
-        std::vector<Vec3> v;
-        for (const Vec2& p : piece) v.push_back(OctahedronPoint(p));
+        if (piece.n < 3) continue;
+        std::array<Vec3, 8> v;
+        for (int k = 0; k < piece.n; ++k) v[k] = OctahedronPoint(piece.v[k]);
         double omega = 0.0;
-        for (size_t k = 1; k + 1 < v.size(); ++k) omega += TriangleSolidAngle(v[0], v[k], v[k + 1]);
+        for (int k = 1; k + 1 < piece.n; ++k) omega += TriangleSolidAngle(v[0], v[k], v[k + 1]);
         total += std::abs(omega);
       }
     }
