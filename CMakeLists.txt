@@ -43,10 +43,11 @@ file(GLOB PROBEBAKE_FORMATS_SOURCES CONFIGURE_DEPENDS formats/*.cpp)
 list(FILTER PROBEBAKE_FORMATS_SOURCES EXCLUDE REGEX "oiio_plugin\\.cpp$")
 add_library(probebake_formats STATIC ${PROBEBAKE_FORMATS_SOURCES})
 add_library(probebake::formats ALIAS probebake_formats)
+set_target_properties(probebake_formats PROPERTIES EXPORT_NAME formats)
 target_include_directories(probebake_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
-target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
+target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore ${CMAKE_DL_LIBS})
 target_compile_definitions(probebake_formats PRIVATE
   PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"
   PROBEBAKE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/probebake")

@@ -19,6 +19,7 @@ struct InfoFlags {
 };
 
 int RunInfo(const InfoFlags& f) {
+  const auto threadLimit = LimitThreads(f.common.threads);
   EnvReadOptions options;
   options.allowUnrecognised = true;
   options.colorspace = f.colorspace;

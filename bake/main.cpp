@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
       }
       for (const auto& c : commands)
         if (c.app->get_name() == helpTopic) {
-          std::cout << c.app->help();
+          std::cout << c.app->help("probebake");
           return 0;
         }
       std::cerr << "probebake help: error: unknown command '" << helpTopic << "'\n";

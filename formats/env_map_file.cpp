@@ -193,6 +193,7 @@ LoadedEnvMap ReadEnvMap(const std::string& path, const EnvReadOptions& options) 
       throw Error("cannot read '" + path + "': a " + SizeText(w, h) + " image is not a " + EnvStorageName(*storage) +
                   " (needs " + std::to_string(c) + ":" + std::to_string(r) + " with square cells)");
     const CubeFaces faces = UnpackCubeAtlas(image, *atlas);
+    out.info.faces = 6;
     out.map.layout = Layout::Cube;
     out.map.faces.assign(faces.begin(), faces.end());
     return out;

@@ -9,6 +9,7 @@
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
+#include <OpenEXR/openexr.h>
 
 #include <mutex>
 #include <thread>
@@ -49,11 +50,29 @@ const char* PixelTypeName(Imf::PixelType t) {
   }
 }
 
+// The C++ reader allocates the chunk offset table from the header's data window before we can
+// look at it, so a hostile header is checked first with OpenEXR's C core, which parses only the
+// header. A file the core cannot open is left to the C++ reader and its message.
+void CheckDataWindowFitsInMemory(const std::string& path) {
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = [](exr_const_context_t, exr_result_t, const char*) {};  // no printing
+  exr_context_t context = nullptr;
+  if (exr_start_read(&context, path.c_str(), &init) != EXR_ERR_SUCCESS) return;
+  exr_attr_box2i_t box;
+  const bool ok = exr_get_data_window(context, 0, &box) == EXR_ERR_SUCCESS;
+  exr_finish(&context);
+  if (!ok) return;
+  const int64_t w = int64_t(box.max.x) - box.min.x + 1, h = int64_t(box.max.y) - box.min.y + 1;
+  if (w <= 0 || h <= 0) throw Error("cannot read '" + path + "': empty data window");
+  CheckDecodedSize(path, uint64_t(w), uint64_t(h), 1);
+}
+
 }  // namespace
 
 DecodedImage ReadExr(const std::string& path) {
   UseAllCoresOnce();
   try {
+    CheckDataWindowFitsInMemory(path);
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
     const Imath::Box2i dw = header.dataWindow();

@@ -55,6 +55,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
   // interpolated between an output texel's corners.
   struct Corner {
     TexelPoint source;
+    Vec3 direction;
     double jacobian;
     uint8_t octant;  // signs of the direction, for octahedral sources
   };
@@ -62,6 +63,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     Corner c;
     const Vec3 d = TexelPointToDirection(layout, width, height, {face, x, y});
     c.source = DirectionToTexelPoint(source.layout, sw, sh, d);
+    c.direction = d;
     c.jacobian = TexelJacobian(layout, width, height, {face, x, y});
     c.octant = uint8_t((d.x < 0) | ((d.y < 0) << 1) | ((d.z < 0) << 2));
     return c;
@@ -109,8 +111,21 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
             centre.x = 0.5 * (ab.x + 1.0) * width;
             centre.y = 0.5 * (1.0 - ab.y) * height;
           }
-          const Vec3 d = TexelPointToDirection(layout, width, height, centre);
-          const TexelPoint sp = DirectionToTexelPoint(source.layout, sw, sh, d);
+          const Corner* c[4] = {&top[i], &top[i + 1], &bottom[i], &bottom[i + 1]};
+          const bool fast = !options.exactNodes && inside &&
+                            smooth(c, disc && glm::length(Vec2{2.0 * (i + 0.5) / width - 1.0, 2.0 * (j + 0.5) / height - 1.0}) > 0.95);
+          // The texel centre's direction and source point: from the corners where the map is
+          // smooth (saves two trigonometric mappings per texel), exactly elsewhere.
+          Vec3 d;
+          TexelPoint sp;
+          if (fast) {
+            d = glm::normalize(c[0]->direction + c[1]->direction + c[2]->direction + c[3]->direction);
+            sp = {c[0]->source.face, 0.25 * (c[0]->source.x + c[1]->source.x + c[2]->source.x + c[3]->source.x),
+                  0.25 * (c[0]->source.y + c[1]->source.y + c[2]->source.y + c[3]->source.y)};
+          } else {
+            d = TexelPointToDirection(layout, width, height, centre);
+            sp = DirectionToTexelPoint(source.layout, sw, sh, d);
+          }
           const int si = std::clamp(int(sp.x), 0, sw - 1), sj = std::clamp(int(sp.y), 0, sh - 1);
           const double omegaOut = outOmega.At(face, i, j);
           int level = 0;
@@ -124,30 +139,31 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           const double omegaIn = sourceOmega.At(sp.face, si, sj) * double(1 << level);
           const double ratio = inside ? omegaOut / std::max(omegaIn, 1e-300) : 0.0;
           const int k = std::clamp(int(std::ceil(options.nodesPerInputTexel * std::sqrt(ratio))), 1, options.maxNodesPerAxis);
-          const Corner* c[4] = {&top[i], &top[i + 1], &bottom[i], &bottom[i + 1]};
-          const bool fast = !options.exactNodes &&
-                            smooth(c, disc && glm::length(Vec2{2.0 * (i + 0.5) / width - 1.0, 2.0 * (j + 0.5) / height - 1.0}) > 0.95);
           // The k×k product rule over the texel.
           struct Quadrature {
             double sum[3] = {0, 0, 0}, weight = 0;
           };
           auto integrate = [&](int k) {
             Quadrature q;
-            for (int b = 0; b < k; ++b)
+            const double scale = 1.0 / double(1 << level);
+            for (int b = 0; b < k; ++b) {
+              const double fy = (b + 0.5) / k;
+              // Fast path: node positions in the source and their weights interpolated bilinearly
+              // from the texel's corners (the map is one smooth piece here, see `smooth`): down
+              // the left and right edges once per row of nodes, then across.
+              const double lx = c[0]->source.x + fy * (c[2]->source.x - c[0]->source.x);
+              const double rx = c[1]->source.x + fy * (c[3]->source.x - c[1]->source.x);
+              const double ly = c[0]->source.y + fy * (c[2]->source.y - c[0]->source.y);
+              const double ry = c[1]->source.y + fy * (c[3]->source.y - c[1]->source.y);
+              const double lj = c[0]->jacobian + fy * (c[2]->jacobian - c[0]->jacobian);
+              const double rj = c[1]->jacobian + fy * (c[3]->jacobian - c[1]->jacobian);
               for (int a = 0; a < k; ++a) {
-                const double fx = (a + 0.5) / k, fy = (b + 0.5) / k;
+                const double fx = (a + 0.5) / k;
                 double w;
                 Rgba v;
                 if (fast) {
-                  // Node positions in the source and their weights interpolated bilinearly from
-                  // the texel's corners: the map is one smooth piece here (see `smooth`).
-                  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
-                  w = w00 * c[0]->jacobian + w10 * c[1]->jacobian + w01 * c[2]->jacobian + w11 * c[3]->jacobian;
-                  const TexelPoint node{c[0]->source.face,
-                                        (w00 * c[0]->source.x + w10 * c[1]->source.x + w01 * c[2]->source.x + w11 * c[3]->source.x) /
-                                            double(1 << level),
-                                        w00 * c[0]->source.y + w10 * c[1]->source.y + w01 * c[2]->source.y + w11 * c[3]->source.y};
-                  v = sampler.Bilinear(node);
+                  w = lj + fx * (rj - lj);
+                  v = sampler.Bilinear(TexelPoint{c[0]->source.face, scale * (lx + fx * (rx - lx)), ly + fx * (ry - ly)});
                 } else {
                   // Reference: every node mapped exactly, output pixel → direction → source.
                   const TexelPoint node{face, i + fx, j + fy};
@@ -158,11 +174,12 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
                 q.sum[0] += w * v.r; q.sum[1] += w * v.g; q.sum[2] += w * v.b;
                 q.weight += w;
               }
+            }
             return q;
           };
           Quadrature q;
           if (k == 1) {
-            const Rgba v = sampler.Bilinear(d);
+            const Rgba v = fast ? sampler.Bilinear(TexelPoint{sp.face, sp.x / double(1 << level), sp.y}) : sampler.Bilinear(d);
             q.sum[0] = v.r; q.sum[1] = v.g; q.sum[2] = v.b;
             q.weight = 1.0;
           } else {

@@ -137,8 +137,9 @@ TEST(Resample, BitIdenticalForAnyThreadCount) {
 // Energy drift is bounded by the 0.1%.
 struct RoundTrip {
   Layout via;
-  int size;             // of the intermediate
-  double maxRms;        // relative RMS, solid-angle weighted
+  int size;           // of the intermediate
+  double maxRms;      // relative RMS, solid-angle weighted, for the studio and courtyard maps
+  double maxRmsSun;   // for sunset.exr, whose 6500-nit one-texel sun dominates any RMS
 };
 
 std::vector<std::string> HdriFiles() {
@@ -150,7 +151,11 @@ std::vector<std::string> HdriFiles() {
 }
 
 TEST(ResampleAccuracy, RealHdriRoundTrips) {
-  const RoundTrip trips[] = {{Layout::Cube, 256, 0.0}, {Layout::MirrorBall, 1024, 0.0}, {Layout::Angular, 1024, 0.0}};
+  // Measured: cube 0.10 / 0.14 / 0.58, mirror ball 0.12 / 0.13 / 0.47, angular 0.09 / 0.13 / 0.57
+  // (courtyard / studio / sunset). Most of it is the blur of two footprint filters in a row; the
+  // same-size lat-long → lat-long step alone blurs courtyard by 0.058 (see the README).
+  const RoundTrip trips[] = {{Layout::Cube, 256, 0.16, 0.65}, {Layout::MirrorBall, 1024, 0.16, 0.55},
+                             {Layout::Angular, 1024, 0.16, 0.65}};
   for (const std::string& file : HdriFiles()) {
     LoadedEnvMap in = ReadEnvMap(file);
     for (Image& f : in.map.faces) ReplaceBadTexels(f);
@@ -165,6 +170,41 @@ TEST(ResampleAccuracy, RealHdriRoundTrips) {
       std::printf("[figure] %s latlong -> %s %d -> latlong: relative RMS %.4f, max energy drift %.2e\n",
                   std::filesystem::path(file).filename().c_str(), LayoutName(trip.via), trip.size, rms, drift);
       EXPECT_LT(drift, 1e-3) << file << " via " << LayoutName(trip.via);
+      const bool sun = file.find("sunset") != std::string::npos;
+      EXPECT_LT(rms, sun ? trip.maxRmsSun : trip.maxRms) << file << " via " << LayoutName(trip.via);
+    }
+  }
+}
+
+// Where single-tap resampling fails: a cube made with one bilinear tap per texel (what cmft and
+// the glTF IBL Sampler do) against the footprint integral with 8 nodes per input texel as the
+// reference. Ours must stay within 3% RMS of the reference and 4× closer than one tap, and keep
+// the energy within 0.1% where one tap loses more than 0.5% at 64².
+TEST(ResampleAccuracy, FootprintFilterAgainstOneTapAndReference) {
+  for (const std::string& file : HdriFiles()) {
+    LoadedEnvMap in = ReadEnvMap(file);
+    for (Image& f : in.map.faces) ReplaceBadTexels(f);
+    const ChannelIntegral e0 = IntegrateSphere(in.map);
+    for (int n : {64, 256}) {
+      ResampleOptions reference, oneTap;
+      reference.nodesPerInputTexel = 8.0;
+      oneTap.maxNodesPerAxis = 1;
+      const EnvMap ref = Resample(in.map, Layout::Cube, n, n, reference);
+      const EnvMap ours = Resample(in.map, Layout::Cube, n, n);
+      const EnvMap tap = Resample(in.map, Layout::Cube, n, n, oneTap);
+      const double rmsOurs = RelativeRms(ref, ours), rmsTap = RelativeRms(ref, tap);
+      double driftOurs = 0, driftTap = 0;
+      const ChannelIntegral eo = IntegrateSphere(ours), et = IntegrateSphere(tap);
+      for (int c = 0; c < 3; ++c) {
+        driftOurs = std::max(driftOurs, std::abs(eo.rgb[c] / e0.rgb[c] - 1));
+        driftTap = std::max(driftTap, std::abs(et.rgb[c] / e0.rgb[c] - 1));
+      }
+      std::printf("[figure] %s latlong -> cube %d: RMS vs reference %.4f (one tap %.4f), energy drift %.1e (one tap %.1e)\n",
+                  std::filesystem::path(file).filename().c_str(), n, rmsOurs, rmsTap, driftOurs, driftTap);
+      EXPECT_LT(rmsOurs, 0.03) << file << " " << n;
+      EXPECT_LT(4 * rmsOurs, rmsTap) << file << " " << n;
+      EXPECT_LT(driftOurs, 1e-3) << file << " " << n;
+      if (n == 64) EXPECT_GT(driftTap, 5e-3) << file;  // the failure the footprint filter exists for
     }
   }
 }

@@ -1,0 +1,76 @@
+probebake(1)
+
+# NAME
+
+probebake - bake light probes and environment maps for game engines
+
+# SYNOPSIS
+
+*probebake* _command_ [_options_] ...
+
+*probebake* *--help* | *--version*
+
+*probebake help* _command_
+
+# DESCRIPTION
+
+probebake converts HDR environment maps between the layouts engines use, and (in later
+releases) filters them into roughness mip chains, projects them to spherical harmonics and bakes
+light probes from glTF scenes.
+
+Every layout, the world frame (glTF: right-handed, +Y up, metres) and every formula probebake
+uses are fixed by its conventions: lat-long with +X at the image centre and +Z at u = 0.75; cube
+faces in the order +X, -X, +Y, -Y, +Z, -Z with the OpenGL/Vulkan/KTX2 "rd" face table; mirror ball
+and angular map seen from +Z; octahedral after Cigolle et al. 2014.
+
+# COMMANDS
+
+*convert*
+	Convert an environment map between layouts and formats. See *probebake-convert*(1).
+
+*info*
+	Describe an environment map or texture file. See *probebake-info*(1).
+
+*help* _command_
+	Print a command's options.
+
+# OPTIONS
+
+*-h, --help*
+	Print the commands and exit.
+
+*--version*
+	Print the version and exit.
+
+# CONVENTIONS SHARED BY ALL COMMANDS
+
+Results that a script reads go to stdout (plain text, or one JSON object per line with *--json*);
+warnings go to stderr. Every output is written to a temporary file beside it and renamed into
+place, so an interrupted or failed run never leaves a half-written file under the final name.
+The same inputs give bit-identical outputs for any *--threads*.
+
+# EXIT STATUS
+
+*0*
+	Success, and *--help*.
+
+*1*
+	Failure: unreadable input, bad data, an output that cannot be written. The message names the
+	file and the problem: *probebake* _command_*: error:* _what_*:* _why_.
+
+*2*
+	Usage error: an unknown option, a missing argument, a value out of range.
+
+# ENVIRONMENT
+
+*OCIO*
+	The OpenColorIO config used to decode 8/16-bit images and encode 8-bit outputs. Without it a
+	built-in config with the colour spaces *linear*, *sRGB* and *raw* serves.
+
+*PROBEBAKE_PLUGIN_DIR*
+	Where to look first for the OpenImageIO plugin (libprobebake_oiio.so) that reads and writes
+	everything but OpenEXR, KTX2 and DDS.
+
+# SEE ALSO
+
+*probebake-convert*(1), *probebake-info*(1)
