@@ -160,6 +160,10 @@ TEST(ResampleAccuracy, RealHdriRoundTrips) {
     LoadedEnvMap in = ReadEnvMap(file);
     for (Image& f : in.map.faces) ReplaceBadTexels(f);
     const ChannelIntegral e0 = IntegrateSphere(in.map);
+    // The blur floor: one footprint filter at the same size and layout.
+    const double floorRms = RelativeRms(in.map, Resample(in.map, Layout::LatLong, in.map.Width(), in.map.Height()));
+    std::printf("[figure] %s latlong -> latlong (same size): relative RMS %.4f\n", std::filesystem::path(file).filename().c_str(), floorRms);
+    EXPECT_LT(floorRms, file.find("sunset") != std::string::npos ? 0.4 : 0.1) << file;
     for (const RoundTrip& trip : trips) {
       const EnvMap mid = Resample(in.map, trip.via, trip.size, trip.size);
       const EnvMap back = Resample(mid, Layout::LatLong, in.map.Width(), in.map.Height());
