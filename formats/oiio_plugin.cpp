@@ -61,10 +61,6 @@ std::string ColorSpaceNames(const OCIO::ConstConfigRcPtr& config) {
   return s;
 }
 
-bool IsLinearName(const std::string& name) {
-  return name == "linear" || name == "scene_linear" || name == "Linear" || name == "raw";
-}
-
 // Converts RGB in place (alpha untouched) between two colour spaces of the active config.
 void ConvertColorSpace(Image& image, const std::string& from, const std::string& to) {
   if (from == to) return;
@@ -75,6 +71,17 @@ void ConvertColorSpace(Image& image, const std::string& from, const std::string&
   const OCIO::ConstCPUProcessorRcPtr cpu = config->getProcessor(from.c_str(), to.c_str())->getDefaultCPUProcessor();
   OCIO::PackedImageDesc desc(image.Data(), image.Width(), image.Height(), 4);
   cpu->apply(desc);
+}
+
+// The colour space of 8/16-bit images when the user names none: "sRGB", or under a user's $OCIO
+// config the first of the usual names for an sRGB texture space that it has.
+std::string DefaultTextureSpace() {
+  const OCIO::ConstConfigRcPtr config = Config();
+  for (const char* name : {"sRGB", "srgb_texture", "sRGB - Texture", "Utility - sRGB - Texture", "srgb_tx", "sRGB Encoded Rec.709 (sRGB)"})
+    if (config->getColorSpace(name)) return config->getColorSpace(name)->getName();
+  if (const OCIO::ConstColorSpaceRcPtr cs = config->getColorSpace("color_picking")) return cs->getName();
+  throw Error("the OCIO config ($OCIO) has no sRGB texture colour space; name the file's with --colorspace (it has: " +
+              ColorSpaceNames(config) + ")");
 }
 
 std::string SceneLinearName() {
@@ -110,8 +117,8 @@ std::string Read(const std::string& path, const ImageReadOptions& options, Decod
                          spec.format.basetype == OIIO::TypeDesc::DOUBLE;
     const std::string fileSpace = spec.get_string_attribute("oiio:ColorSpace");
     std::string from = options.colorspace;
-    if (from.empty()) from = (isFloat || fileSpace == "Linear" || fileSpace == "linear") ? SceneLinearName() : "sRGB";
-    if (!IsLinearName(from) || from != SceneLinearName()) ConvertColorSpace(out.image, from, SceneLinearName());
+    if (from.empty()) from = (isFloat || fileSpace == "Linear" || fileSpace == "linear") ? SceneLinearName() : DefaultTextureSpace();
+    ConvertColorSpace(out.image, from, SceneLinearName());
     out.info.container = input->format_name();
     out.info.pixelType = spec.format.c_str();
     out.info.compression = spec.get_string_attribute("compression");
@@ -134,7 +141,7 @@ std::string Write(const std::string& path, const Image& image, const ImageWriteO
     const bool alpha = options.alpha && format != "jpeg" && format != "hdr";
     const int nc = alpha ? 4 : 3;
     Image encoded = image;
-    if (eightBit) ConvertColorSpace(encoded, SceneLinearName(), options.colorspace.empty() ? "sRGB" : options.colorspace);
+    if (eightBit) ConvertColorSpace(encoded, SceneLinearName(), options.colorspace.empty() ? DefaultTextureSpace() : options.colorspace);
     std::vector<float> pixels(encoded.TexelCount() * nc);
     for (size_t t = 0; t < encoded.TexelCount(); ++t)
       for (int c = 0; c < nc; ++c) pixels[t * nc + c] = encoded.Data()[4 * t + c];

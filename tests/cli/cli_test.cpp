@@ -268,3 +268,56 @@ TEST(Cli, SameBytesForAnyThreadCount) {
 
 }  // namespace
 }  // namespace probebake
+
+namespace probebake {
+namespace {
+
+// 8/16-bit images go through OpenColorIO: the built-in config decodes sRGB, --colorspace
+// overrides it, an unknown name is refused with the list, and $OCIO replaces the config.
+TEST(CliColor, ColourSpacesThroughOpenColorIO) {
+  TempDir dir;
+  const std::string png = dir / "sky.png";
+  ASSERT_EQ(RunProbebake("convert " + Quote(kExample) + " --size 64 -o " + Quote(png) + " -q").exitCode, 0);
+  const auto mean = [](const std::string& json) { return std::stod(json.substr(json.find("\"mean\":") + 7)); };
+  const auto srgb = RunProbebake("info --json " + Quote(png));
+  const auto raw = RunProbebake("info --json --colorspace linear " + Quote(png));
+  ASSERT_EQ(srgb.exitCode, 0) << srgb.err;
+  ASSERT_EQ(raw.exitCode, 0) << raw.err;
+  // Decoding sRGB makes mid-tones darker: the linear mean of the decoded map is lower.
+  EXPECT_LT(mean(srgb.out), 0.8 * mean(raw.out)) << srgb.out << raw.out;
+  const auto bad = RunProbebake("info --colorspace nonsense " + Quote(png));
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("unknown colour space 'nonsense' (the OCIO config has: linear, sRGB"), std::string::npos) << bad.err;
+
+  // A user config with its own names, through $OCIO.
+  const std::string config = dir / "config.ocio";
+  std::ofstream(config) << "ocio_profile_version: 2\n"
+                           "roles:\n  default: lin\n  scene_linear: lin\n"
+                           "displays:\n  sRGB:\n    - !<View> {name: Raw, colorspace: lin}\n"
+                           "colorspaces:\n"
+                           "  - !<ColorSpace>\n    name: lin\n"
+                           "  - !<ColorSpace>\n    name: srgb_tx\n"
+                           "    to_scene_reference: !<ExponentWithLinearTransform> {gamma: 2.4, offset: 0.055}\n";
+  const auto user = testing::Run("OCIO=" + Quote(config) + " " + Quote(PROBEBAKE_BINARY) + " info --json " + Quote(png));
+  ASSERT_EQ(user.exitCode, 0) << user.err;
+  EXPECT_NE(user.out.find("\"colorspace\":\"srgb_tx\""), std::string::npos) << user.out;
+  EXPECT_NEAR(mean(user.out), mean(srgb.out), 1e-6 + 1e-4 * mean(srgb.out));
+}
+
+// TIFF (16-bit) and JPEG inputs, made by OpenImageIO's own oiiotool.
+TEST(CliColor, ReadsTiffAndJpeg) {
+  TempDir dir;
+  const std::string png = dir / "sky.png";
+  ASSERT_EQ(RunProbebake("convert " + Quote(kExample) + " --size 64 -o " + Quote(png) + " -q").exitCode, 0);
+  for (const char* ext : {"tif", "jpg"}) {
+    const std::string file = dir / (std::string("sky.") + ext);
+    const auto make = testing::Run("oiiotool " + Quote(png) + (std::string(ext) == "tif" ? " -d uint16" : "") + " -o " + Quote(file));
+    ASSERT_EQ(make.exitCode, 0) << make.err;
+    const auto r = RunProbebake("convert " + Quote(file) + " -o " + Quote(dir / (std::string("out_") + ext + ".ktx2")) + " --json");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("\"input_layout\":\"latlong\""), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace probebake
