@@ -11,41 +11,20 @@
 
 namespace probebake {
 
-namespace {
-
-// Level k+1 of a lat-long's horizontal pyramid: pairs of columns averaged. Texels of one row
-// have equal solid angles, so the mean conserves ∫ L dω exactly.
-EnvMap HalveLatLongWidth(const EnvMap& map) {
-  const int w = map.Width() / 2, h = map.Height();
-  EnvMap out = MakeEnvMap(Layout::LatLong, w, h);
-  const Image& in = map.faces[0];
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) {
-      const float* a = in.Texel(2 * i, j);
-      const float* b = in.Texel(2 * i + 1, j);
-      float* t = out.faces[0].Texel(i, j);
-      for (int c = 0; c < 4; ++c) t[c] = 0.5f * (a[c] + b[c]);
-    }
-  return out;
-}
-
-}  // namespace
 
 EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, const ResampleOptions& options) {
+  // A reduction by more than 64× in texel count is done in halving steps of the source's own
+  // layout first, so that the product rule below never needs more than ~20 nodes per axis.
+  // Each step is this same footprint integral, so the energy is conserved all the way down (each
+  // step adds its own small error, so smaller reductions are done in one step).
+  const double outTexels = double(width) * height * (layout == Layout::Cube ? 6 : 1);
+  auto texels = [](const EnvMap& m) { return double(m.Width()) * m.Height() * m.FaceCount(); };
+  if (options.prereduce && texels(source) > 64.0 * outTexels && source.Width() >= 8 && source.Height() >= 8)
+    return Resample(Resample(source, source.layout, source.Width() / 2, source.Height() / 2, options), layout, width, height,
+                    options);
+
   EnvMap out = MakeEnvMap(layout, width, height);
-  // A lat-long's texels near the poles are slivers: 1/sin θ times wider in angle across than
-  // down. An isotropic node grid fine enough for their height would take thousands of nodes per
-  // output texel there, so lat-long sources are also kept at halved widths, and each output texel
-  // reads the level whose texels are at most 2:1 at its latitude (never wider than its footprint).
-  std::vector<EnvMap> narrowLevels;
-  if (source.layout == Layout::LatLong)
-    for (const EnvMap* m = &source; m->Width() % 2 == 0 && m->Width() >= 4 && narrowLevels.size() < 16;
-         m = &narrowLevels.back())
-      narrowLevels.push_back(HalveLatLongWidth(*m));
-  std::vector<std::unique_ptr<EnvSampler>> samplers;
-  samplers.push_back(std::make_unique<EnvSampler>(source));
-  for (const EnvMap& m : narrowLevels) samplers.push_back(std::make_unique<EnvSampler>(m));
-  const int maxLevel = int(narrowLevels.size());
+  const EnvSampler sampler(source);
   const SolidAngleTable sourceOmega(source.layout, source.Width(), source.Height());
   const SolidAngleTable outOmega(layout, width, height);
   const int sw = source.Width(), sh = source.Height();
@@ -128,24 +107,17 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           }
           const int si = std::clamp(int(sp.x), 0, sw - 1), sj = std::clamp(int(sp.y), 0, sh - 1);
           const double omegaOut = outOmega.At(face, i, j);
-          int level = 0;
-          if (source.layout == Layout::LatLong && inside) {
-            const double sinTheta = std::max(std::sqrt(std::max(0.0, 1.0 - d.y * d.y)), 1e-12);
-            const double aspect = double(sw) / (2.0 * sh * sinTheta);                    // texel width / height
-            const double columns = std::sqrt(omegaOut) / (sinTheta * kTwoPi / sw);     // footprint width
-            level = std::clamp(int(std::floor(std::log2(std::min(aspect, columns)))), 0, maxLevel);
-          }
-          const EnvSampler& sampler = *samplers[level];
-          const double omegaIn = sourceOmega.At(sp.face, si, sj) * double(1 << level);
+          const double omegaIn = sourceOmega.At(sp.face, si, sj);
           const double ratio = inside ? omegaOut / std::max(omegaIn, 1e-300) : 0.0;
-          const int k = std::clamp(int(std::ceil(options.nodesPerInputTexel * std::sqrt(ratio))), 1, options.maxNodesPerAxis);
+          int k = int(std::ceil(options.nodesPerInputTexel * std::sqrt(ratio)));
+          if (ratio > options.minNodesAbove) k = std::max(k, options.minNodes);
+          k = std::clamp(k, 1, options.maxNodesPerAxis);
           // The k×k product rule over the texel.
           struct Quadrature {
             double sum[3] = {0, 0, 0}, weight = 0;
           };
           auto integrate = [&](int k) {
             Quadrature q;
-            const double scale = 1.0 / double(1 << level);
             for (int b = 0; b < k; ++b) {
               const double fy = (b + 0.5) / k;
               // Fast path: node positions in the source and their weights interpolated bilinearly
@@ -163,7 +135,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
                 Rgba v;
                 if (fast) {
                   w = lj + fx * (rj - lj);
-                  v = sampler.Bilinear(TexelPoint{c[0]->source.face, scale * (lx + fx * (rx - lx)), ly + fx * (ry - ly)});
+                  v = sampler.Bilinear(TexelPoint{c[0]->source.face, lx + fx * (rx - lx), ly + fx * (ry - ly)});
                 } else {
                   // Reference: every node mapped exactly, output pixel → direction → source.
                   const TexelPoint node{face, i + fx, j + fy};
@@ -179,7 +151,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           };
           Quadrature q;
           if (k == 1) {
-            const Rgba v = fast ? sampler.Bilinear(TexelPoint{sp.face, sp.x / double(1 << level), sp.y}) : sampler.Bilinear(d);
+            const Rgba v = fast ? sampler.Bilinear(sp) : sampler.Bilinear(d);
             q.sum[0] = v.r; q.sum[1] = v.g; q.sum[2] = v.b;
             q.weight = 1.0;
           } else {

@@ -193,6 +193,7 @@ TEST(ResampleAccuracy, FootprintFilterAgainstOneTapAndReference) {
       ResampleOptions reference, oneTap;
       reference.nodesPerInputTexel = 8.0;
       oneTap.maxNodesPerAxis = 1;
+      oneTap.prereduce = false;
       const EnvMap ref = Resample(in.map, Layout::Cube, n, n, reference);
       const EnvMap ours = Resample(in.map, Layout::Cube, n, n);
       const EnvMap tap = Resample(in.map, Layout::Cube, n, n, oneTap);
