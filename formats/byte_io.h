@@ -1,35 +1,47 @@
 #pragma once
 // Little-endian byte building and bounds-checked reading for the hand-written container formats.
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
-#include "core/large_buffer.h"
 
 namespace probebake {
 
+// Builds little-endian bytes in memory or, given a path, streams them to that file in 1 MiB
+// pieces, so that writing a texture never holds a second copy of it.
 class ByteWriter {
  public:
+  ByteWriter() = default;
+  explicit ByteWriter(const std::string& path);
+  ~ByteWriter();
+  ByteWriter(const ByteWriter&) = delete;
+  ByteWriter& operator=(const ByteWriter&) = delete;
+
   void Bytes(const void* p, size_t n) {
     const auto* b = static_cast<const uint8_t*>(p);
     buf_.insert(buf_.end(), b, b + n);
+    if (file_ && buf_.size() >= kFlushBytes) Flush();
   }
   void U32(uint32_t v) { Bytes(&v, 4); }  // x86-64 / AArch64 hosts are little-endian
   void U64(uint64_t v) { Bytes(&v, 8); }
   void PadTo(uint64_t alignment) {
-    while (buf_.size() % alignment) buf_.push_back(0);
+    while (Size() % alignment) buf_.push_back(0);
   }
-  void Append(const ByteWriter& other) { Bytes(other.buf_.data(), other.buf_.size()); }
-  void Grow(size_t n) { buf_.resize(buf_.size() + n); }
-  void Reserve(size_t n) { buf_.reserve(n); }
-  size_t Size() const { return buf_.size(); }
-  uint8_t* Data() { return buf_.data(); }
-  const std::vector<uint8_t, LargeBufferAllocator<uint8_t>>& Buffer() const { return buf_; }
+  void Append(const ByteWriter& inMemory) { Bytes(inMemory.buf_.data(), inMemory.buf_.size()); }
+  uint64_t Size() const { return flushed_ + buf_.size(); }  // bytes written so far
+  // Streams only: writes what is left and closes the file, throwing on any error.
+  void Finish();
 
  private:
-  std::vector<uint8_t, LargeBufferAllocator<uint8_t>> buf_;
+  static constexpr size_t kFlushBytes = size_t(1) << 20;
+  void Flush();
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  uint64_t flushed_ = 0;
+  std::vector<uint8_t> buf_;
 };
 
 class ByteReader {

@@ -30,11 +30,7 @@ void WriteDds(const std::string& path, const Texture& tex) {
   const PixelFormatInfo& info = Info(tex.format);
   const uint32_t levels = uint32_t(tex.LevelCount());
   const bool cube = tex.faceCount == 6;
-  ByteWriter out;
-  size_t payload = 0;
-  for (const auto& level : tex.levels)
-    for (const Image& face : level) payload += face.TexelCount() * info.texelBytes;
-  out.Reserve(payload + 4096 + 64 * tex.metadata.size());  // one allocation, not a doubling chain
+  ByteWriter out(path);
   out.U32(kMagic);
   out.U32(124);  // dwSize
   out.U32(kDdsdCaps | kDdsdHeight | kDdsdWidth | kDdsdPitch | kDdsdPixelFormat | (levels > 1 ? kDdsdMipMapCount : 0));
@@ -65,11 +61,9 @@ void WriteDds(const std::string& path, const Texture& tex) {
       const Image& face = tex.levels[l][f];
       PROBEBAKE_CHECK(face.Width() == LevelSize(tex.width, int(l)) && face.Height() == LevelSize(tex.height, int(l)),
                       "DDS '" + path + "': level " + std::to_string(l) + " has the wrong size");
-      const size_t start = out.Size();
-      out.Grow(face.TexelCount() * info.texelBytes);
-      EncodeTexels(tex.format, face.Data(), face.TexelCount(), out.Data() + start);
+      AppendEncoded(out, tex.format, face);
     }
-  WriteFileBytes(path, out.Buffer().data(), out.Size());
+  out.Finish();
 }
 
 bool LooksLikeDds(const std::string& path) {

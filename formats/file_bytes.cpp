@@ -22,14 +22,6 @@ std::vector<uint8_t> ReadFileBytes(const std::string& path) {
   return bytes;
 }
 
-void WriteFileBytes(const std::string& path, const uint8_t* bytes, size_t size) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error("cannot write '" + path + "': " + std::strerror(errno));
-  out.write(reinterpret_cast<const char*>(bytes), std::streamsize(size));
-  out.flush();
-  if (!out) throw Error("cannot write '" + path + "': write failed (disk full?)");
-}
-
 void CheckDecodedSize(const std::string& path, uint64_t width, uint64_t height, uint64_t images) {
   constexpr uint64_t kBytesPerTexel = 16;  // RGBA float
   const uint64_t pages = uint64_t(sysconf(_SC_PHYS_PAGES)), pageSize = uint64_t(sysconf(_SC_PAGE_SIZE));

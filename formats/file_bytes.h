@@ -8,7 +8,6 @@
 namespace probebake {
 
 std::vector<uint8_t> ReadFileBytes(const std::string& path);
-void WriteFileBytes(const std::string& path, const uint8_t* bytes, size_t size);
 
 // Throws "cannot read 'PATH': decoded image would need N GiB (W×H×faces×levels), more than the
 // M GiB this machine has" before anything is allocated.

@@ -87,11 +87,7 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
   const PixelFormatInfo& info = Info(tex.format);
   const uint32_t levels = uint32_t(tex.LevelCount());
   PROBEBAKE_CHECK(levels >= 1, "KTX2 '" + path + "': no levels to write");
-  ByteWriter out;
-  size_t payload = 0;
-  for (const auto& level : tex.levels)
-    for (const Image& face : level) payload += face.TexelCount() * info.texelBytes;
-  out.Reserve(payload + 4096 + 64 * tex.metadata.size());  // one allocation, not a doubling chain
+  ByteWriter out(path);
   out.Bytes(kIdentifier, 12);
   out.U32(info.vkFormat);
   out.U32(info.typeSize);
@@ -150,12 +146,10 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
     for (const Image& face : tex.levels[l]) {
       PROBEBAKE_CHECK(face.Width() == LevelSize(tex.width, l) && face.Height() == LevelSize(tex.height, l),
                       "KTX2 '" + path + "': level " + std::to_string(l) + " has the wrong size");
-      const size_t start = out.Size();
-      out.Grow(face.TexelCount() * info.texelBytes);
-      EncodeTexels(tex.format, face.Data(), face.TexelCount(), out.Data() + start);
+      AppendEncoded(out, tex.format, face);
     }
   }
-  WriteFileBytes(path, out.Buffer().data(), out.Size());
+  out.Finish();
 }
 
 bool LooksLikeKtx2(const std::string& path) {

@@ -1,5 +1,7 @@
 #include "formats/texture.h"
 
+#include "formats/byte_io.h"
+
 #include <Imath/half.h>
 
 #include <algorithm>
@@ -119,6 +121,14 @@ void EncodeTexels(PixelFormat format, const float* rgba, size_t count, uint8_t* 
         out[4 * t + 3] = ToByte(rgba[3]);  // alpha stays linear
         break;
     }
+  }
+}
+
+void AppendEncoded(ByteWriter& out, PixelFormat format, const Image& image) {
+  std::vector<uint8_t> row(size_t(image.Width()) * Info(format).texelBytes);
+  for (int y = 0; y < image.Height(); ++y) {
+    EncodeTexels(format, image.Texel(0, y), size_t(image.Width()), row.data());
+    out.Bytes(row.data(), row.size());
   }
 }
 

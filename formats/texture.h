@@ -41,4 +41,8 @@ struct Texture {
 void EncodeTexels(PixelFormat format, const float* rgba, size_t count, uint8_t* out);
 void DecodeTexels(PixelFormat format, const uint8_t* in, size_t count, float* rgba);
 
+class ByteWriter;
+// Encodes an image row by row onto `out`.
+void AppendEncoded(ByteWriter& out, PixelFormat format, const Image& image);
+
 }  // namespace probebake

@@ -16,7 +16,7 @@ template <class T>
 struct LargeBufferAllocator {
   using value_type = T;
   static constexpr size_t kHugePage = size_t(2) << 20;
-  static constexpr size_t kThreshold = size_t(1) << 20;
+  static constexpr size_t kThreshold = size_t(256) << 10;
 
   LargeBufferAllocator() = default;
   template <class U>

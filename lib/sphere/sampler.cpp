@@ -116,7 +116,9 @@ Rgba EnvSampler::Bilinear(const Vec3& d) const {
 Rgba EnvSampler::Bilinear(const TexelPoint& p) const {
   const double px = std::clamp(p.x - 0.5, -1.0, double(width_));
   const double py = std::clamp(p.y - 0.5, -1.0, double(height_));
-  int x0 = int(std::floor(px)), y0 = int(std::floor(py));
+  // floor by truncation of a non-negative number: px, py ≥ −1 here, and std::floor is a library
+  // call on the x86-64 baseline (no SSE4.1), which this per-node path cannot afford.
+  int x0 = int(px + 1.0) - 1, y0 = int(py + 1.0) - 1;
   x0 = std::min(x0, width_ - 1);
   y0 = std::min(y0, height_ - 1);
   const float fx = float(px - x0), fy = float(py - y0);

@@ -209,7 +209,9 @@ TEST(ResampleAccuracy, FootprintFilterAgainstOneTapAndReference) {
       EXPECT_LT(rmsOurs, 0.03) << file << " " << n;
       EXPECT_LT(4 * rmsOurs, rmsTap) << file << " " << n;
       EXPECT_LT(driftOurs, 1e-3) << file << " " << n;
-      if (n == 64) EXPECT_GT(driftTap, 5e-3) << file;  // the failure the footprint filter exists for
+      if (n == 64) {
+        EXPECT_GT(driftTap, 5e-3) << file;  // the failure the footprint filter exists for
+      }
     }
   }
 }
