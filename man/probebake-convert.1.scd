@@ -12,7 +12,8 @@ probebake convert - convert an environment map between layouts and formats
 
 Reads an environment map in any layout, resamples it into another layout and size, and writes it.
 Each output texel is the solid-angle-weighted mean of the input over the texel's footprint, found
-with a product rule of at least three nodes per input texel that reads the input bilinearly,
+with a product rule of 2.5 nodes per input texel along each axis (at least three per axis) that
+reads the input bilinearly,
 continuously across cube edges and corners, the lat-long seam and poles, the octahedral fold and
 the disc rim. The solid-angle integral of every channel changes by less than 0.1% (measured on
 real HDRIs, see the README).
