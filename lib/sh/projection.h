@@ -1,0 +1,30 @@
+#pragma once
+// Projection onto the SH basis: L_i = ∫ L(d) Y_i(d) dω.
+#include "sh/coeffs.h"
+#include "sphere/env_map.h"
+
+namespace probebake {
+
+// A map in any layout, each texel weighted by its exact solid angle (disc texels outside the disc
+// skipped), summed in double. Rows are summed in a fixed order, so the result is bit-identical for
+// any thread count.
+ShCoeffs ProjectEnvMap(const EnvMap& map, int coeffs);
+
+// Weighted direction samples (Monte Carlo, quasi-Monte Carlo): Σ w_k L_k Y_i(d_k). For N uniform
+// samples over the sphere the weight is 4π/N.
+class ShAccumulator {
+ public:
+  explicit ShAccumulator(int coeffs) { sum_.count = coeffs; }
+  void Add(const Vec3& unitDirection, const ShRgb& radiance, double weight) {
+    double y[kMaxShCoeffs];
+    EvalShBasis(unitDirection, sum_.count, y);
+    for (int i = 0; i < sum_.count; ++i)
+      for (int ch = 0; ch < 3; ++ch) sum_.c[i][ch] += weight * radiance[ch] * y[i];
+  }
+  const ShCoeffs& Sum() const { return sum_; }
+
+ private:
+  ShCoeffs sum_;
+};
+
+}  // namespace probebake
