@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "sh/quadrature.h"
+#include "sphere/disc.h"
 
 namespace probebake {
 namespace {
@@ -29,13 +30,24 @@ void ProjectRow(const EnvMap& map, const QuadratureWeights& omega, int face, int
   }
   const bool disc = IsDiscLayout(map.layout);
   for (int i = 0; i < w; ++i) {
-    if (disc && !TexelInDomain(map.layout, w, h, i, j)) continue;
+    const double wt = latlong ? 1.0 : omega.At(face, i, j);
+    if (wt == 0.0) continue;  // a disc texel wholly beyond the rim
     // Lat-long directions from per-column tables: (cos φ sin θ, cos θ, sin φ sin θ).
-    const Vec3 d = latlong ? Vec3{lonCosSin[i].x * sinTheta, cosTheta, lonCosSin[i].y * sinTheta}
-                           : TexelPointToDirection(map.layout, w, h, {face, i + 0.5, j + 0.5});
+    Vec3 d;
+    if (latlong) {
+      d = {lonCosSin[i].x * sinTheta, cosTheta, lonCosSin[i].y * sinTheta};
+    } else if (disc && !TexelInDomain(map.layout, w, h, i, j)) {
+      // A rim texel whose centre lies beyond the rim still covers part of the disc: its direction
+      // is that of the centre pulled just inside the rim.
+      Vec2 ab = PixelToDisc(w, h, i + 0.5, j + 0.5);
+      ab *= (1.0 - 0.5 / w) / glm::length(ab);
+      const Vec2 px = DiscToPixel(w, h, ab);
+      d = TexelPointToDirection(map.layout, w, h, {face, px.x, px.y});
+    } else {
+      d = TexelPointToDirection(map.layout, w, h, {face, i + 0.5, j + 0.5});
+    }
     EvalShBasis(d, N, y);
     const float* t = image.Texel(i, j);
-    const double wt = latlong ? 1.0 : omega.At(face, i, j);
     const double r = wt * t[0], g = wt * t[1], b = wt * t[2];
     for (int k = 0; k < N; ++k) {
       acc[k][0] += r * y[k];
