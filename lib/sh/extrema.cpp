@@ -31,8 +31,10 @@ const Grid& FibonacciGrid() {
 // Largest value of f on the sphere near `start`, by gradient ascent in the tangent plane with a
 // step that halves whenever it fails to improve.
 Vec3 Climb(const std::function<double(const Vec3&)>& f, Vec3 d) {
+  // From a grid point (spacing ~0.08 rad) a step of 1e-7 rad leaves the value within
+  // curvature × 1e-14 of the extremum; 200 steps are never reached in practice.
   double value = f(d), step = 0.05;
-  while (step > 1e-9) {
+  for (int it = 0; it < 200 && step > 1e-7; ++it) {
     // Numerical gradient in two tangent directions.
     const Vec3 helper = std::abs(d.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
     const Vec3 t1 = glm::normalize(glm::cross(d, helper)), t2 = glm::cross(d, t1);
