@@ -83,9 +83,12 @@ WindowedSh ApplyShWindow(const ShCoeffs& sh, ShWindow window) {
     double peak;
   };
   std::optional<Candidate> best;
+  // The extremum search finds the minimum to ~1e-7 of the peak (tests/sh/window_test.cpp checks
+  // it against 100,000 directions), so auto asks for a margin above that.
+  const double margin = 1e-5 * std::abs(out.before.peak);
   auto consider = [&](const Factors& f, const std::string& name) {
     const ShExtrema e = FindShExtrema(ScaleBands(sh, f.data()));
-    if (e.minimum < 0.0) return false;
+    if (e.minimum < margin) return false;
     if (!best || e.peak > best->peak) best = Candidate{f, name, e.peak};
     return true;
   };

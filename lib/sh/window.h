@@ -10,6 +10,7 @@
 //            width W free, Filament's sinc⁴ with its cutoff, and the heat kernel e^(−t l(l+1))) is
 //            bisected for its least smoothing that reaches ≥ 0, and the fixed hann and lanczos
 //            windows compete too; a reconstruction that is already non-negative is left alone.
+//            "Non-negative" means at least 1e-5 of the peak, a margin over the extremum search's error.
 // The reconstruction that must be non-negative is that of the coefficients given: radiance, or
 // irradiance if the caller passes irradiance coefficients.
 #include <optional>
