@@ -45,22 +45,8 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   report.readSeconds = seconds(t0, t1);
   report.warnings = report.input.warnings;
   EnvMap& map = report.input.map;
-  for (size_t f = 0; f < map.faces.size(); ++f) {
-    const NonFiniteCounts c = CountBadTexels(map.faces[f]);
-    report.bad.nan += c.nan;
-    report.bad.inf += c.inf;
-    report.bad.negative += c.negative;
-  }
   const std::string& inName = report.input.files.size() == 1 ? report.input.files[0] : spec.input;
-  if (report.bad.nan || report.bad.inf) {
-    const std::string counts = std::to_string(report.bad.nan) + " NaN and " + std::to_string(report.bad.inf) + " Inf texels";
-    if (spec.nan == NanPolicy::Fail) throw Error("'" + inName + "' has " + counts + " (--nan fail)");
-    report.warnings.push_back("'" + inName + "' has " + counts + "; set to 0 (--nan zero)");
-  }
-  if (report.bad.negative)
-    report.warnings.push_back("'" + inName + "' has " + std::to_string(report.bad.negative) +
-                              " texels with negative values; radiance cannot be negative, set to 0");
-  for (Image& face : map.faces) ReplaceBadTexels(face);
+  report.bad = SanitizeTexels(map.faces, inName, spec.nan, report.warnings);
   report.inputIntegral = IntegrateSphere(map);
 
   const Layout outLayout = StorageLayout(report.outputStorage);

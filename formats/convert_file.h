@@ -6,11 +6,10 @@
 #include <vector>
 
 #include "formats/env_map_file.h"
+#include "image/sanitize.h"
 #include "resample/resample.h"
 
 namespace probebake {
-
-enum class NanPolicy : uint8_t { Zero, Fail };
 
 struct ConvertSpec {
   std::string input, output;

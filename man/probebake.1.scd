@@ -14,8 +14,8 @@ probebake - bake light probes and environment maps for game engines
 
 # DESCRIPTION
 
-probebake converts HDR environment maps between the layouts engines use, and (in later
-releases) filters them into roughness mip chains, projects them to spherical harmonics and bakes
+probebake converts HDR environment maps between the layouts engines use and projects them to
+spherical harmonics, and (in later releases) filters them into roughness mip chains and bakes
 light probes from glTF scenes.
 
 Every layout, the world frame (glTF: right-handed, +Y up, metres) and every formula probebake
@@ -30,6 +30,9 @@ and angular map seen from +Z; octahedral after Cigolle et al. 2014.
 
 *info*
 	Describe an environment map or texture file. See *probebake-info*(1).
+
+*sh*
+	Project environment maps to spherical harmonics, many files per run. See *probebake-sh*(1).
 
 *help* _command_
 	Print a command's options.
@@ -73,4 +76,4 @@ The same inputs give bit-identical outputs for any *--threads*.
 
 # SEE ALSO
 
-*probebake-convert*(1), *probebake-info*(1)
+*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1)

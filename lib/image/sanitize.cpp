@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/error.h"
+
 namespace probebake {
 
 NonFiniteCounts CountBadTexels(const Image& image) {
@@ -28,6 +30,27 @@ void ReplaceBadTexels(Image& image) {
     for (int c = 0; c < 3; ++c) {
       if (!std::isfinite(p[c]) || p[c] < 0.0f) p[c] = 0.0f;
     }
+}
+
+NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& name, NanPolicy policy,
+                               std::vector<std::string>& warnings) {
+  NonFiniteCounts bad;
+  for (const Image& image : images) {
+    const NonFiniteCounts c = CountBadTexels(image);
+    bad.nan += c.nan;
+    bad.inf += c.inf;
+    bad.negative += c.negative;
+  }
+  if (bad.nan || bad.inf) {
+    const std::string counts = std::to_string(bad.nan) + " NaN and " + std::to_string(bad.inf) + " Inf texels";
+    if (policy == NanPolicy::Fail) throw Error("'" + name + "' has " + counts + " (--nan fail)");
+    warnings.push_back("'" + name + "' has " + counts + "; set to 0 (--nan zero)");
+  }
+  if (bad.negative)
+    warnings.push_back("'" + name + "' has " + std::to_string(bad.negative) +
+                       " texels with negative values; radiance cannot be negative, set to 0");
+  for (Image& image : images) ReplaceBadTexels(image);
+  return bad;
 }
 
 LuminanceStats MeasureLuminance(const Image& image, bool skipZeroAlpha) {

@@ -2,6 +2,8 @@
 // HDR input can hold NaN, ±Inf and negative values; none is a radiance. Count them, and replace
 // them before any filter spreads them over their neighbours.
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "image/image.h"
 
@@ -15,6 +17,14 @@ NonFiniteCounts CountBadTexels(const Image& image);
 // Sets NaN, ±Inf and negative values to 0 (`--nan zero`): an infinite texel would otherwise
 // turn every footprint that touches it infinite.
 void ReplaceBadTexels(Image& image);
+
+// What to do with NaN and Inf texels (`--nan`): set them to 0 with a warning, or refuse the file.
+enum class NanPolicy : uint8_t { Zero, Fail };
+
+// Counts the bad texels of every image of a map, refuses NaN/Inf under NanPolicy::Fail (naming
+// `name`), adds a warning for each kind found, and replaces them all with 0.
+NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& name, NanPolicy policy,
+                               std::vector<std::string>& warnings);
 
 // Rec. 709 luminance statistics over texels in the domain (all texels unless a mask is given).
 struct LuminanceStats {
