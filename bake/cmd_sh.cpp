@@ -88,7 +88,11 @@ std::string FormatText(const ShFileResult& r, const ShSpec& spec) {
   s << r.file << ": " << spec.coeffs << " coefficients, convention " << ShConventionName(spec.convention)
     << (spec.irradiance ? ", irradiance" : "") << ", window " << ShWindowName(spec.window);
   if (spec.window == ShWindow::Auto) s << " (" << r.window.chosen << ")";
-  if (spec.window != ShWindow::None) s << ", peak kept " << 100.0 * r.window.peakKept << "%";
+  if (spec.window != ShWindow::None) {
+    char kept[32];
+    std::snprintf(kept, sizeof kept, "%.1f%%", 100.0 * r.window.peakKept);
+    s << ", peak kept " << kept;
+  }
   s << ", minimum " << r.window.after.minimum << "\n";
   for (int i = 0; i < spec.coeffs; ++i) {
     const int l = ShBandOf(i), m = i - l * (l + 1);

@@ -1,34 +1,50 @@
 #include "sh/quadrature.h"
-#include "sphere/cube.h"
+
+#include <algorithm>
 
 namespace probebake {
 namespace {
 
-// Fejér's first rule on [−1, 1] with nodes cos(π(j + ½)/n): w_j = (2/n)(1 − 2 Σ_k cos(2kθ_j)/(4k² − 1)).
-std::vector<double> FejerWeights(int n) {
-  std::vector<double> w(n);
-  for (int j = 0; j < n; ++j) {
-    const double theta = kPi * (j + 0.5) / n, c2 = std::cos(2 * theta);
-    double prev = 1.0, cur = c2, sum = 0.0;  // cos(2kθ) by the Chebyshev recurrence
-    for (int k = 1; k <= n / 2; ++k) {
-      sum += cur / (4.0 * k * k - 1.0);
-      const double next = 2.0 * c2 * cur - prev;
-      prev = cur;
-      cur = next;
-    }
-    w[j] = 2.0 / n * (1.0 - 2.0 * sum);
+std::vector<double> LatLongRowWeights(const SolidAngleTable& omega, int width, int height) {
+  const double h = kPi / height, dphi = kTwoPi / width;
+  std::vector<double> w(height);
+  for (int j = 0; j < height; ++j) w[j] = omega.At(0, 0, j) * (1.0 + h * h / 24.0);
+  // −(h²/24) Δφ F(pole) per column at each pole, spread over the K rows nearest it.
+  const int k = std::max(1, std::min(16, height / 4));
+  double cap = 0.0;
+  for (int j = 0; j < k; ++j) cap += omega.At(0, 0, j);
+  const double poleTerm = h * h / 24.0 * dphi;
+  for (int j = 0; j < k; ++j) {
+    const double share = omega.At(0, 0, j) / cap;
+    w[j] -= poleTerm * share;
+    w[height - 1 - j] -= poleTerm * share;  // the map is symmetric about the equator
   }
   return w;
 }
 
-// The midpoint rule's Euler–Maclaurin end correction, ∫ ≈ h Σ g_k + (h²/24)(g'(b) − g'(a)) with
-// g' from one-sided differences: weights 1 + 1/24 on the end texels, 1 − 1/24 next to them. On a
-// cube face g = f·J is smooth up to the edge but its derivative does not vanish there.
-double EndCorrection(int k, int n) {
-  if (n < 4) return 1.0;
-  if (k == 0 || k == n - 1) return 1.0 + 1.0 / 24.0;
-  if (k == 1 || k == n - 2) return 1.0 - 1.0 / 24.0;
-  return 1.0;
+std::vector<double> CubeFaceWeights(const SolidAngleTable& omega, int n) {
+  const double h = 2.0 / n;
+  auto laplacianJ = [](double s, double t) {
+    const double q = 1.0 + s * s + t * t;
+    return -6.0 * std::pow(q, -2.5) + 15.0 * (s * s + t * t) * std::pow(q, -3.5);
+  };
+  // Outward normal derivative of J on the edge s = ±1 (or t = ±1) at the other coordinate u:
+  // −3 (2 + u²)^(−5/2), the same on all four edges.
+  auto edgeNormalJ = [](double u) { return -3.0 * std::pow(2.0 + u * u, -2.5); };
+  std::vector<double> w(size_t(n) * n);
+  double sum = 0.0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double s = (i + 0.5) * h - 1.0, t = (j + 0.5) * h - 1.0;
+      double v = omega.At(0, i, j) - std::pow(h, 4) / 24.0 * laplacianJ(s, t);
+      const double edge = std::pow(h, 3) / 24.0;
+      if (i == 0 || i == n - 1) v += edge * edgeNormalJ(t);
+      if (j == 0 || j == n - 1) v += edge * edgeNormalJ(s);
+      w[size_t(j) * n + i] = v;
+      sum += v;
+    }
+  for (double& v : w) v *= kFourPi / (6.0 * sum);  // the corrections sum to O(h⁴); exactly 4π
+  return w;
 }
 
 }  // namespace
@@ -37,19 +53,10 @@ QuadratureWeights::QuadratureWeights(Layout layout, int width, int height)
     : kind_(Kind::SolidAngle), width_(width), omega_(layout, width, height) {
   if (layout == Layout::LatLong) {
     kind_ = Kind::PerRow;
-    values_ = FejerWeights(height);
-    for (double& v : values_) v *= kTwoPi / width;
+    values_ = LatLongRowWeights(omega_, width, height);
   } else if (layout == Layout::Cube) {
     kind_ = Kind::PerFaceTexel;
-    values_.resize(size_t(width) * height);
-    double sum = 0.0;
-    for (int j = 0; j < height; ++j)
-      for (int i = 0; i < width; ++i) {
-        const double v = CubeJacobian(width, i + 0.5, j + 0.5) * EndCorrection(i, width) * EndCorrection(j, height);
-        values_[size_t(j) * width + i] = v;
-        sum += v;
-      }
-    for (double& v : values_) v *= kFourPi / (6.0 * sum);
+    values_ = CubeFaceWeights(omega_, width);
   }
 }
 

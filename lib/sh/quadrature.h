@@ -1,21 +1,27 @@
 #pragma once
 // The weight of each texel when a map is integrated against smooth functions (SH projection).
 //
-// A texel's exact solid angle Ω_T is the right weight for a texel that holds the mean of the map
-// over its footprint, but a map is also a set of point samples of a smooth function, and then the
-// midpoint rule Σ f(c_T) Ω_T is off by O(h²): 2–4e-6 relative for 16 coefficients from a 256² cube
-// or a 1024×512 lat-long, measured. So for the two layouts with a regular grid the weights are a
-// quadrature rule exact for smooth maps (to rounding for band-limited ones, tests/sh), which sums
-// to 4π like the solid angles and differs from each texel's solid angle by O(h²) (the test prints
-// the largest difference):
-//   - lat-long: each row's weight is Fejér's first rule in cos θ (its nodes are exactly the row
-//     centres θ_j = π(j + ½)/H), exact for polynomials in cos θ of degree < H, and the columns are
-//     the periodic midpoint rule, exact for every band below W/2.
-//   - cube: the midpoint rule on each face in pixel coordinates, h²·J(centre), with the
-//     Euler–Maclaurin end correction on the two outermost texels of each row and column
-//     (×(1 ± 1/24)), renormalised to sum to 4π.
-//   - disc and octahedral layouts: the exact solid angle (their texel grids do not follow the
-//     sphere's coordinates, and no cheap exact rule is known to us).
+// A texel's exact solid angle Ω_T is the right weight when the texel holds the mean of the map
+// over its footprint: a one-texel sun then projects with exactly its energy. But a map is also a
+// set of point samples of a smooth function, and for those the midpoint rule Σ f(c_T) Ω_T is off
+// by O(h²): 2–4e-6 relative for 16 coefficients from a 256² cube or a 1024×512 lat-long. The
+// weights here are the exact solid angles plus the second-order (Euler–Maclaurin) correction of
+// that error, which is itself a weight per texel because the error depends only on f times known
+// functions of the layout's geometry. The correction is small and smooth, so the weights stay
+// within 5e-4 of the solid angles (tests/sh/projection_test.cpp prints the figure), sum to 4π,
+// and integrate smooth maps to O(h⁴):
+//   - lat-long, h = π/H: the rule over θ errs by −(h²/24)(∫ F sin θ dθ − F(0) − F(π)) for the
+//     row integrals F (the columns' midpoint rule is exact for the azimuth), so every row is scaled
+//     by 1 + h²/24 and the pole terms are taken from the K = min(16, H/4) rows nearest each pole,
+//     in proportion to their solid angles (a change of 1/(12K²) ≤ 3.3e-4 there).
+//   - cube, per face in face coordinates (s, t), h = 2/N, J = (1 + s² + t²)^(−3/2): the error is
+//     (h²/24)(∫ f ΔJ − ∮ f ∂J/∂n − ∮ J ∂f/∂n), so each texel gets −(h⁴/24) ΔJ(centre) and each
+//     texel on a face edge + (h³/24) ∂J/∂n at its edge midpoint. The ∮ J ∂f/∂n terms of two
+//     adjacent faces cancel only at the middle of their edge (elsewhere the faces' coordinate lines
+//     meet at an angle), so an O(h²) remainder is left along the edges: 5e-7 relative for a random
+//     16-coefficient map from a 256² cube, 2.4e-6 for Y_10 = xyz alone (1.9e-6 and 9.1e-6 with
+//     the solid angles alone).
+//   - disc and octahedral layouts: the exact solid angle (no cheap correction is known to us).
 #include <vector>
 
 #include "sphere/env_map.h"

@@ -7,6 +7,7 @@
 #include <tbb/global_control.h>
 
 #include "sh/projection.h"
+#include "sh/quadrature.h"
 #include "sh_test_support.h"
 
 namespace probebake {
@@ -27,6 +28,27 @@ struct Shape {
   int w, h;
 };
 const Shape kShapes[] = {{Layout::Cube, 256, 256}, {Layout::LatLong, 1024, 512}};
+const Shape kAllShapes[] = {{Layout::Cube, 256, 256},      {Layout::LatLong, 1024, 512}, {Layout::MirrorBall, 512, 512},
+                            {Layout::Angular, 512, 512},   {Layout::Octahedral, 512, 512}};
+
+TEST(ShProjection, QuadratureWeightsSumTo4PiAndStayCloseToTheSolidAngles) {
+  for (const Shape& s : kAllShapes) {
+    const QuadratureWeights q(s.layout, s.w, s.h);
+    const SolidAngleTable omega(s.layout, s.w, s.h);
+    double sum = 0, worst = 0;
+    const int faces = s.layout == Layout::Cube ? 6 : 1;
+    for (int f = 0; f < faces; ++f)
+      for (int j = 0; j < s.h; ++j)
+        for (int i = 0; i < s.w; ++i) {
+          sum += q.At(f, i, j);
+          if (omega.At(f, i, j) > 0) worst = std::max(worst, std::abs(q.At(f, i, j) / omega.At(f, i, j) - 1));
+        }
+    std::printf("[figure] quadrature weights of %s %dx%d: largest relative difference from the texel solid angle %.2e\n",
+                LayoutName(s.layout), s.w, s.h, worst);
+    EXPECT_NEAR(sum, kFourPi, 1e-10) << LayoutName(s.layout);
+    EXPECT_LT(worst, 1e-3) << LayoutName(s.layout);  // cube corners: two edge terms
+  }
+}
 
 TEST(ShProjection, BandLimitedMapGivesItsCoefficients) {
   std::mt19937 rng(3);
@@ -49,8 +71,6 @@ ShCoeffs Zero(int count) {
   return z;
 }
 
-const Shape kAllShapes[] = {{Layout::Cube, 256, 256},      {Layout::LatLong, 1024, 512}, {Layout::MirrorBall, 512, 512},
-                            {Layout::Angular, 512, 512},   {Layout::Octahedral, 512, 512}};
 
 TEST(ShProjection, ConstantGivesTwoRootPiTimesItself) {
   // L_0 = ∫ c Y_0 dω = 4π c / (2√π) = 2√π c; every other coefficient vanishes. Every layout: the
@@ -69,6 +89,7 @@ TEST(ShProjection, ConstantGivesTwoRootPiTimesItself) {
 }
 
 TEST(ShProjection, EachBasisFunctionGivesItsOwnCoefficient) {
+  double worst[2] = {0, 0};
   for (const Shape& s : kShapes)
     for (int i = 0; i < 16; ++i) {
       const EnvMap map = testing::MapOf(s.layout, s.w, s.h, [i](const Vec3& d) {
@@ -78,8 +99,13 @@ TEST(ShProjection, EachBasisFunctionGivesItsOwnCoefficient) {
       });
       ShCoeffs want = Zero(16);
       want.c[i] = {1, -1, 2};
-      EXPECT_LT(MaxRelativeError(ProjectEnvMap(map, 16), want), 1e-6) << LayoutName(s.layout) << " Y_" << i;
+      // The cube's correction (quadrature.h) leaves an O(h²) term along the face edges where the
+      // faces' coordinate lines meet at an angle: worst for Y_10 = xyz, which peaks at the corners.
+      const double e = MaxRelativeError(ProjectEnvMap(map, 16), want);
+      worst[s.layout == Layout::Cube] = std::max(worst[s.layout == Layout::Cube], e);
+      EXPECT_LT(e, s.layout == Layout::Cube ? 3e-6 : 1e-6) << LayoutName(s.layout) << " Y_" << i;
     }
+  std::printf("[figure] each basis function Y_0..Y_15 alone: worst max relative error latlong 1024x512 %.2e, cube 256x256 %.2e\n", worst[0], worst[1]);
 }
 
 TEST(ShProjection, LinearGradient) {
