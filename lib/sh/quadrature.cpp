@@ -9,8 +9,10 @@ std::vector<double> LatLongRowWeights(const SolidAngleTable& omega, int width, i
   const double h = kPi / height, dphi = kTwoPi / width;
   std::vector<double> w(height);
   for (int j = 0; j < height; ++j) w[j] = omega.At(0, 0, j) * (1.0 + h * h / 24.0);
-  // −(h²/24) Δφ F(pole) per column at each pole, spread over the K rows nearest it.
-  const int k = std::max(1, std::min(16, height / 4));
+  // −(h²/24) Δφ F(pole) per column at each pole, spread over the K rows within 0.1 rad of it (at
+  // most 16): the spread assumes F ≈ F(pole) there, good to (h²/24)(Kh)², and changes those
+  // rows' weights by 1/(12K²).
+  const int k = std::clamp(int(0.1 / h), 1, 16);
   double cap = 0.0;
   for (int j = 0; j < k; ++j) cap += omega.At(0, 0, j);
   const double poleTerm = h * h / 24.0 * dphi;

@@ -12,8 +12,9 @@
 // and integrate smooth maps to O(h⁴):
 //   - lat-long, h = π/H: the rule over θ errs by −(h²/24)(∫ F sin θ dθ − F(0) − F(π)) for the
 //     row integrals F (the columns' midpoint rule is exact for the azimuth), so every row is scaled
-//     by 1 + h²/24 and the pole terms are taken from the K = min(16, H/4) rows nearest each pole,
-//     in proportion to their solid angles (a change of 1/(12K²) ≤ 3.3e-4 there).
+//     by 1 + h²/24 and the pole terms are taken from the K rows within 0.1 rad of each pole (at
+//     most 16), in proportion to their solid angles (a change of 1/(12K²) there: 3.3e-4 for
+//     H ≥ 512, 2% for the two polar rows of a 64-high map).
 //   - cube, per face in face coordinates (s, t), h = 2/N, J = (1 + s² + t²)^(−3/2): the error is
 //     (h²/24)(∫ f ΔJ − ∮ f ∂J/∂n − ∮ J ∂f/∂n), so each texel gets −(h⁴/24) ΔJ(centre) and each
 //     texel on a face edge + (h³/24) ∂J/∂n at its edge midpoint. The ∮ J ∂f/∂n terms of two

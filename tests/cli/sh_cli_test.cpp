@@ -73,8 +73,9 @@ TEST(CliSh, ConstantMapGivesTwoRootPi) {
   const auto r = RunProbebake("sh " + Quote(file) + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = JsonLines(r.out).at(0);
-  EXPECT_NEAR(j["sh"][0][1].get<double>(), 2 * std::sqrt(kPi) * 0.5, 1e-9);
-  for (int i = 1; i < 9; ++i) EXPECT_NEAR(j["sh"][i][1].get<double>(), 0.0, 1e-9) << i;
+  // The weights sum to 4π exactly; the other coefficients carry the quadrature's O(h⁴) error.
+  EXPECT_NEAR(j["sh"][0][1].get<double>(), 2 * std::sqrt(kPi) * 0.5, 1e-12);
+  for (int i = 1; i < 9; ++i) EXPECT_NEAR(j["sh"][i][1].get<double>(), 0.0, 1e-5) << i;
 }
 
 TEST(CliSh, BatchWithABrokenFileReportsItAndGoesOn) {
