@@ -13,6 +13,8 @@
 #include <mutex>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "bake/command.h"
 #include "core/error.h"
 #include "formats/atomic_file.h"
@@ -178,6 +180,9 @@ int RunSh(const ShFlags& f) {
   size_t nextToPrint = 0;
   std::mutex printing;
   std::atomic<size_t> failed{0};
+  size_t done = 0;
+  // Progress for a person watching a long batch: only on a terminal, so scripts see clean stderr.
+  const bool progress = !f.common.quiet && files.size() > 1 && isatty(STDERR_FILENO);
   tbb::parallel_for(size_t(0), files.size(), [&](size_t k) {
     std::string text, errors;
     try {
@@ -192,7 +197,10 @@ int RunSh(const ShFlags& f) {
       ++failed;
     }
     std::lock_guard<std::mutex> lock(printing);
-    if (!errors.empty()) std::cerr << errors << std::flush;
+    if (progress) std::cerr << "\r\033[K";
+    if (!errors.empty()) std::cerr << errors;
+    if (progress) std::cerr << "probebake sh: " << ++done << " of " << files.size() << " files";
+    std::cerr << std::flush;
     ready[k] = std::move(text);
     while (nextToPrint < files.size() && ready[nextToPrint]) {
       out << *ready[nextToPrint];
@@ -201,6 +209,7 @@ int RunSh(const ShFlags& f) {
     }
     out.flush();
   });
+  if (progress) std::cerr << "\n";
   if (outFile) {
     outStream.close();
     if (!outStream) throw Error("cannot write '" + f.output + "' (disk full?)");

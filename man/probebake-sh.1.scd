@@ -21,7 +21,7 @@ exact texel solid angle elsewhere; the weights sum to 4 pi, and sums are kept in
 
 Many files are projected in one process, spread over the worker threads; results are printed in
 input order. A file that fails is reported on stderr and the others go on; the exit status is
-then 1.
+then 1. When stderr is a terminal, a batch shows how many files are done.
 
 # OPTIONS
 
