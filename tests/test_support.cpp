@@ -9,6 +9,8 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "formats/exr_file.h"
+
 namespace probebake::testing {
 namespace fs = std::filesystem;
 
@@ -63,6 +65,27 @@ CommandResult RunTexcheck(const std::string& tool, const std::string& file, cons
   std::string env = "KTX_PARSE_PATH=" + Quote((modules / "ktx-parse/dist/index.mjs").string()) +
                     " PARSE_DDS_PATH=" + Quote((modules / "parse-dds").string()) + " ";
   return Run(env + "node " + Quote(SharedPath("tools/texcheck/" + tool)) + " " + Quote(file) + " " + args);
+}
+
+void WriteConstantExr(const std::string& path, int w, int h, float value, bool half) {
+  Image im(w, h);
+  for (size_t t = 0; t < im.TexelCount(); ++t)
+    for (int c = 0; c < 3; ++c) im.Data()[4 * t + c] = value;
+  ImageWriteOptions o;
+  o.exrPixelType = half ? ExrPixelType::Half : ExrPixelType::Float;
+  WriteExr(path, im, o);
+}
+
+void WriteExrClaimingSize(const std::string& path, int w, int h) {
+  WriteConstantExr(path, 64, 32, 1.0f);
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(f)), {});
+  const std::string key = std::string("dataWindow\0box2i\0", 17);
+  const size_t at = bytes.find(key);
+  if (at == std::string::npos) throw std::runtime_error("no dataWindow in " + path);
+  const int32_t box[4] = {0, 0, w - 1, h - 1};
+  f.seekp(std::streamoff(at + key.size() + 4));
+  f.write(reinterpret_cast<const char*>(box), sizeof box);
 }
 
 }  // namespace probebake::testing

@@ -39,6 +39,12 @@ CommandResult RunTexcheck(const std::string& tool, const std::string& file, cons
 
 std::string Quote(const std::string& s);
 
+// A w×h EXR of one constant grey.
+void WriteConstantExr(const std::string& path, int w, int h, float value, bool half = false);
+// A valid small EXR whose dataWindow then claims w × h texels: the reader must refuse it before
+// allocating.
+void WriteExrClaimingSize(const std::string& path, int w, int h);
+
 }  // namespace probebake::testing
 
 namespace glm {

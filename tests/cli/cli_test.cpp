@@ -21,17 +21,9 @@ using testing::RunProbebake;
 using testing::RunTexcheck;
 using testing::SourcePath;
 using testing::TempDir;
+using testing::WriteConstantExr;
 
 const std::string kExample = SourcePath("examples/courtyard.exr");
-
-void WriteTestExr(const std::string& path, int w, int h, float value, ExrPixelType type = ExrPixelType::Float) {
-  Image im(w, h);
-  for (size_t t = 0; t < im.TexelCount(); ++t)
-    for (int c = 0; c < 3; ++c) im.Data()[4 * t + c] = value;
-  ImageWriteOptions o;
-  o.exrPixelType = type;
-  WriteExr(path, im, o);
-}
 
 // Nothing under the output name, and no temporary left beside it.
 void ExpectNoOutput(const TempDir& dir, const std::string& output) {
@@ -155,7 +147,7 @@ TEST(CliBadInput, UnreadableTruncatedAndUnknownFiles) {
   const std::string out = dir / "out.ktx2";
   ExpectFailure(dir, out, {"convert " + Quote(dir / "missing.exr") + " -o " + Quote(out), "missing.exr': no such file", 1});
   const std::string truncated = dir / "truncated.exr";
-  WriteTestExr(truncated, 64, 32, 1.0f);
+  WriteConstantExr(truncated, 64, 32, 1.0f);
   fs::resize_file(truncated, fs::file_size(truncated) / 2);
   ExpectFailure(dir, out, {"convert " + Quote(truncated) + " -o " + Quote(out), "truncated.exr'", 1});
   const std::string garbage = dir / "garbage.exr";
@@ -174,9 +166,9 @@ TEST(CliBadInput, LayoutsThatCannotBeRecognised) {
   TempDir dir;
   const std::string out = dir / "out.ktx2";
   const std::string square = dir / "square.exr", wide = dir / "wide.exr", tiny = dir / "tiny.exr";
-  WriteTestExr(square, 32, 32, 1.0f);
-  WriteTestExr(wide, 96, 32, 1.0f);
-  WriteTestExr(tiny, 1, 1, 1.0f);
+  WriteConstantExr(square, 32, 32, 1.0f);
+  WriteConstantExr(wide, 96, 32, 1.0f);
+  WriteConstantExr(tiny, 1, 1, 1.0f);
   ExpectFailure(dir, out, {"convert " + Quote(square) + " -o " + Quote(out), "--from mirrorball|angular|octahedral", 1});
   ExpectFailure(dir, out, {"convert " + Quote(wide) + " -o " + Quote(out), "wide.exr': cannot recognise the layout of a 96x32", 1});
   ExpectFailure(dir, out, {"convert " + Quote(tiny) + " -o " + Quote(out), "tiny.exr': a 1x1 image is too small", 1});
@@ -219,16 +211,7 @@ TEST(CliBadInput, ImageTooLargeForMemoryIsRefusedBeforeAllocating) {
   const std::string out = dir / "out.ktx2";
   // A valid EXR whose dataWindow then claims 200000 × 100000 texels (320 GB decoded).
   const std::string huge = dir / "huge.exr";
-  WriteTestExr(huge, 64, 32, 1.0f);
-  std::fstream f(huge, std::ios::in | std::ios::out | std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(f)), {});
-  const std::string key = std::string("dataWindow\0box2i\0", 17);
-  const size_t at = bytes.find(key);
-  ASSERT_NE(at, std::string::npos);
-  const int32_t box[4] = {0, 0, 199999, 99999};
-  f.seekp(std::streamoff(at + key.size() + 4));
-  f.write(reinterpret_cast<const char*>(box), sizeof box);
-  f.close();
+  testing::WriteExrClaimingSize(huge, 200000, 100000);
   ExpectFailure(dir, out, {"convert " + Quote(huge) + " -o " + Quote(out), "huge.exr': decoded image (200000x100000) would need", 1});
 }
 

@@ -23,6 +23,7 @@ namespace fs = std::filesystem;
 using testing::Quote;
 using testing::RunProbebake;
 using testing::TempDir;
+using testing::WriteConstantExr;
 
 const std::string kExample = testing::SourcePath("examples/courtyard.exr");
 
@@ -39,15 +40,6 @@ ShCoeffs LibraryProjection(const std::string& file, int coeffs) {
   LoadedEnvMap m = ReadEnvMap(file, {});
   for (Image& face : m.map.faces) ReplaceBadTexels(face);
   return ProjectEnvMap(m.map, coeffs);
-}
-
-void WriteConstantExr(const std::string& path, int w, int h, float value) {
-  Image im(w, h);
-  for (size_t t = 0; t < im.TexelCount(); ++t)
-    for (int c = 0; c < 3; ++c) im.Data()[4 * t + c] = value;
-  ImageWriteOptions o;
-  o.exrPixelType = ExrPixelType::Float;
-  WriteExr(path, im, o);
 }
 
 TEST(CliSh, OneFileAsJsonEqualsTheLibrary) {
@@ -165,7 +157,9 @@ TEST(CliSh, BadInput) {
     std::string args, expect;
     int exitCode;
   };
-  const std::string square = dir / "square.exr", tiny = dir / "tiny.exr", nan = dir / "nan.exr", unknown = dir / "sky.xyz";
+  const std::string square = dir / "square.exr", tiny = dir / "tiny.exr", nan = dir / "nan.exr", unknown = dir / "sky.xyz",
+                    huge = dir / "huge.exr";
+  testing::WriteExrClaimingSize(huge, 200000, 100000);
   WriteConstantExr(square, 32, 32, 1.0f);
   WriteConstantExr(tiny, 1, 1, 1.0f);
   Image im(64, 32);
@@ -176,6 +170,8 @@ TEST(CliSh, BadInput) {
   std::ofstream(unknown) << "x";
   const Case cases[] = {
       {"sh " + Quote(dir / "missing.exr"), "missing.exr': no such file", 1},
+      {"sh " + Quote(huge), "huge.exr': decoded image (200000x100000) would need", 1},
+      {"sh " + Quote(kExample) + " -o /proc/probebake-sh.txt", "cannot write '/proc/probebake-sh.txt'", 1},
       {"sh " + Quote(unknown), "sky.xyz': unknown extension", 1},
       {"sh " + Quote(square), "--from mirrorball|angular|octahedral", 1},
       {"sh " + Quote(tiny), "tiny.exr': a 1x1 image is too small", 1},
