@@ -22,6 +22,8 @@ find_package(TBB CONFIG REQUIRED COMPONENTS tbb)
 find_package(OpenEXR 3.1 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(embree 3.13 CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
 # OpenImageIO through pkg-config: its CMake config needs openimageio-tools and names a missing
 # /usr/include/opencv4 (../shared/NOTES.md). OpenColorIO likewise: Debian's CMake config is broken.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
@@ -34,7 +36,7 @@ add_library(probebake::probebake ALIAS probebake)
 target_include_directories(probebake PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
-target_link_libraries(probebake PUBLIC glm::glm PRIVATE TBB::tbb)
+target_link_libraries(probebake PUBLIC glm::glm PRIVATE TBB::tbb embree)
 target_compile_definitions(probebake PUBLIC GLM_FORCE_XYZW_ONLY)
 
 # ---- formats/: readers and writers -------------------------------------------------------------
@@ -47,7 +49,7 @@ set_target_properties(probebake_formats PROPERTIES EXPORT_NAME formats)
 target_include_directories(probebake_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
-target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore ${CMAKE_DL_LIBS})
+target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(probebake_formats PRIVATE
   PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"
   PROBEBAKE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/probebake")

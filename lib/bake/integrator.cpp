@@ -1,0 +1,113 @@
+#include "bake/integrator.h"
+
+#include <algorithm>
+
+namespace probebake {
+namespace {
+
+struct SurfacePoint {
+  Vec3 position, normal;  // the normal faces the incoming ray
+  Vec3 albedo, emission;
+  bool backFace;
+  bool absorbs;  // a single-sided back face
+};
+
+SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origin, const Vec3& dir) {
+  const Scene& scene = tracer.GetScene();
+  const Material& m = scene.materials[scene.triangleMaterial[hit.triangle]];
+  SurfacePoint s;
+  const Vec3 ng = tracer.GeometricNormal(hit.triangle);
+  s.backFace = glm::dot(ng, dir) > 0.0;
+  s.absorbs = s.backFace && !m.doubleSided;
+  s.normal = s.backFace ? -ng : ng;
+  s.position = origin + hit.t * dir;
+  s.albedo = m.baseColor;
+  s.emission = m.emissive;
+  if (m.baseColorTexture >= 0 || m.emissiveTexture >= 0) {
+    const Vec2 uv = tracer.HitUv(hit);
+    float t[4];
+    if (m.baseColorTexture >= 0) {
+      scene.textures[m.baseColorTexture].Sample(uv, t);
+      s.albedo *= Vec3(t[0], t[1], t[2]);
+    }
+    if (m.emissiveTexture >= 0) {
+      scene.textures[m.emissiveTexture].Sample(uv, t);
+      s.emission *= Vec3(t[0], t[1], t[2]);
+    }
+  }
+  s.albedo = glm::clamp(s.albedo, 0.0, 1.0);
+  return s;
+}
+
+double PowerHeuristic(double a, double b) { return a == 0.0 && b == 0.0 ? 1.0 : a * a / (a * a + b * b); }
+
+}  // namespace
+
+Vec3 CosineSampleHemisphere(const Vec3& n, double u1, double u2) {
+  const double r = std::sqrt(u1), phi = kTwoPi * u2;
+  const double x = r * std::cos(phi), y = r * std::sin(phi), z = std::sqrt(std::max(0.0, 1.0 - u1));
+  // Frisvad / Duff et al. 2017 orthonormal basis about n.
+  const double sign = std::copysign(1.0, n.z), a = -1.0 / (sign + n.z), b = n.x * n.y * a;
+  const Vec3 t{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x};
+  const Vec3 bt{b, sign + n.y * n.y * a, -n.y};
+  return glm::normalize(x * t + y * bt + z * n);
+}
+
+ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng) {
+  const RayTracer& tracer = *world.tracer;
+  const Environment& env = *world.environment;
+  ProbeRayResult r;
+  Vec3 beta{1, 1, 1}, o = origin, d = direction;
+  double bsdfPdf = 0.0;  // of the ray just cast; 0 for the probe's own ray (no MIS)
+  for (int depth = 0;; ++depth) {
+    const RayHit hit = tracer.Intersect(o, d, 0.0, INFINITY);
+    ++r.rays;
+    if (!hit.hit) {
+      if (depth == 0) r.escaped = true;
+      const double w = depth == 0 ? 1.0 : PowerHeuristic(bsdfPdf, env.Pdf(d));
+      r.radiance += beta * env.Radiance(d) * w;
+      break;
+    }
+    const SurfacePoint s = Shade(tracer, hit, o, d);
+    if (depth == 0) r.backFace = s.backFace;
+    if (s.absorbs) break;
+    r.radiance += beta * s.emission;
+    if (depth >= world.bounces) break;
+    const Vec3 p = s.position + world.epsilon * s.normal;
+    const Vec3 f = s.albedo / kPi;  // Lambertian BRDF
+    for (const BakeLight& light : world.lights) {
+      const LightArrival a = ArriveFrom(light, s.position);
+      const double c = glm::dot(s.normal, a.towardLight);
+      if (c <= 0.0 || (a.illuminance.x <= 0 && a.illuminance.y <= 0 && a.illuminance.z <= 0)) continue;
+      ++r.rays;
+      if (!tracer.Occluded(p, a.towardLight, 0.0, std::isinf(a.distance) ? INFINITY : a.distance * (1.0 - 1e-6)))
+        r.radiance += beta * f * a.illuminance * c;
+    }
+    const double e1 = rng.Uniform(), e2 = rng.Uniform();
+    if (!env.IsBlack()) {
+      if (const auto sample = env.Draw(e1, e2)) {
+        const double c = glm::dot(s.normal, sample->direction);
+        if (c > 0.0) {
+          ++r.rays;
+          if (!tracer.Occluded(p, sample->direction, 0.0, INFINITY)) {
+            const double w = PowerHeuristic(sample->pdf, c / kPi);
+            r.radiance += beta * f * env.Radiance(sample->direction) * (c / sample->pdf * w);
+          }
+        }
+      }
+    }
+    const double b1 = rng.Uniform(), b2 = rng.Uniform();
+    d = CosineSampleHemisphere(s.normal, b1, b2);
+    bsdfPdf = glm::dot(s.normal, d) / kPi;
+    beta *= s.albedo;  // f cos / pdf
+    o = p;
+    if (depth >= 1) {
+      const double q = std::min(0.95, std::max({beta.x, beta.y, beta.z}));
+      if (q <= 0.0 || rng.Uniform() >= q) break;
+      beta /= q;
+    }
+  }
+  return r;
+}
+
+}  // namespace probebake

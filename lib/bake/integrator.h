@@ -1,0 +1,41 @@
+#pragma once
+// The radiance arriving at a probe along one ray: a path tracer over Lambertian surfaces.
+//   - emission at every hit (emitters are found by the bounce rays, not sampled);
+//   - at each hit that may still reflect, the direct light of every punctual light (a shadow ray,
+//     the light's falloffs) and of the environment (one importance-sampled shadow ray, combined
+//     with the bounce ray's hit of the sky by the power heuristic);
+//   - a cosine-weighted diffuse bounce with the base colour, Russian roulette from the second.
+// `bounces` counts diffuse reflections between emitter and probe: 0 gives what the probe sees
+// directly, and a closed furnace of emission Le and albedo ρ gives Le(1 − ρ^(B+1)) / (1 − ρ).
+// A first hit on a back face (the geometric normal facing away, whatever doubleSided says) is
+// reported for the probe's validity; single-sided back faces absorb.
+#include <vector>
+
+#include "bake/environment.h"
+#include "bake/light_model.h"
+#include "core/random.h"
+#include "trace/ray_tracer.h"
+
+namespace probebake {
+
+struct BakeWorld {
+  const RayTracer* tracer = nullptr;
+  std::vector<BakeLight> lights;
+  const Environment* environment = nullptr;
+  int bounces = 2;
+  double epsilon = 1e-4;  // ray offset, scaled to the scene's size
+};
+
+struct ProbeRayResult {
+  Vec3 radiance{0, 0, 0};
+  bool backFace = false;
+  bool escaped = false;  // the first ray left the scene
+  uint32_t rays = 0;     // rays cast (intersections and shadow rays), for the rays/s figures
+};
+
+ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng);
+
+// A point on the hemisphere about n with density cos θ / π.
+Vec3 CosineSampleHemisphere(const Vec3& n, double u1, double u2);
+
+}  // namespace probebake

@@ -1,0 +1,54 @@
+#pragma once
+// Baking probe sets: for each probe, N rays in a spherical Fibonacci set turned by a random
+// rotation drawn from the probe's own stream (so every probe samples differently, and results are
+// bit-identical for any thread count), the radiance of each projected to SH with weight 4π/N,
+// plus the direct light of every punctual light the probe sees, as a delta in the light's
+// direction (punctual lights are invisible to rays). A probe whose rays hit back faces more often
+// than the threshold is inside geometry: with `relocate` it moves to the nearest point within half
+// a grid cell (a 5×5×5 lattice of candidates, tested by 64 rays each) that is valid; otherwise, or
+// when none is, it is invalid and takes the mean of its valid grid neighbours (the nearest valid
+// probe for a point list).
+#include <atomic>
+#include <functional>
+#include <vector>
+
+#include "bake/integrator.h"
+#include "bake/probe_set.h"
+#include "sh/coeffs.h"
+#include "sh/window.h"
+
+namespace probebake {
+
+struct ProbeBakeSettings {
+  int rays = 1024;
+  int coeffs = 9;
+  uint64_t seed = 1;
+  double backFaceThreshold = 0.25;
+  bool relocate = false;
+  ShWindow window = ShWindow::None;
+};
+
+struct BakedProbe {
+  Vec3 position, requested;
+  bool valid = true;
+  bool relocated = false;
+  bool filled = false;  // invalid, coefficients taken from neighbours
+  double backFaceFraction = 0;
+  double noise = 0;  // relative standard error of L_0's luminance, from 4 interleaved ray groups
+  ShCoeffs sh;
+};
+
+struct ProbeBakeResult {
+  std::vector<std::vector<BakedProbe>> sets;
+  uint64_t rays = 0;
+};
+
+// `onProbeDone` is called after each probe from the worker threads (for progress).
+ProbeBakeResult BakeProbes(const BakeWorld& world, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
+                           const std::function<void(uint64_t rays)>& onProbeDone = {});
+
+// The probe-ray directions of one probe: N points of a spherical Fibonacci set, turned by a
+// random rotation from `rng`.
+std::vector<Vec3> ProbeDirections(int n, Rng& rng);
+
+}  // namespace probebake

@@ -1,0 +1,44 @@
+#pragma once
+// Ray casting against a Scene with Embree 3: one device, one triangle geometry (the scene's
+// triangles flattened into world space), robust traversal (watertight, so back-face counts are
+// exact at shared edges), and an alpha-test filter for MASK and BLEND materials. Embree's errors
+// are turned into probebake::Error at the call that caused them.
+#include <cstdint>
+#include <memory>
+
+#include "scene/scene.h"
+
+namespace probebake {
+
+struct RayHit {
+  bool hit = false;
+  double t = 0;
+  uint32_t triangle = 0;
+  double u = 0, v = 0;  // barycentric: p = (1 − u − v) p0 + u p1 + v p2
+};
+
+class RayTracer {
+ public:
+  explicit RayTracer(const Scene& scene);
+  ~RayTracer();
+  RayTracer(const RayTracer&) = delete;
+  RayTracer& operator=(const RayTracer&) = delete;
+
+  RayHit Intersect(const Vec3& origin, const Vec3& direction, double tnear, double tfar) const;
+  bool Occluded(const Vec3& origin, const Vec3& direction, double tnear, double tfar) const;
+
+  const Scene& GetScene() const { return scene_; }
+  // Geometric normal (unit, counter-clockwise front face as glTF defines it) and UV at a hit.
+  Vec3 GeometricNormal(uint32_t triangle) const;
+  Vec2 HitUv(const RayHit& hit) const;
+  // The scene's base-colour alpha at a point of a triangle.
+  double Alpha(uint32_t triangle, double u, double v) const;
+
+  struct Embree;  // the device and scene handles, opaque here
+
+ private:
+  const Scene& scene_;
+  std::unique_ptr<Embree> embree_;
+};
+
+}  // namespace probebake

@@ -1,0 +1,250 @@
+// The probe integrator against analytic scenes; each closed form is in its test's comment.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cstdio>
+
+#include "bake/probe_bake.h"
+#include "scene_builders.h"
+#include "sh/projection.h"
+
+namespace probebake {
+namespace {
+
+using testing::AddBox;
+using testing::AddMaterial;
+using testing::AddQuad;
+
+const double kY0 = 0.5 / std::sqrt(kPi);
+
+struct World {
+  Scene scene;
+  Environment environment;
+  std::vector<BakeLight> lights;
+  int bounces = 2;
+
+  std::vector<BakedProbe> Bake(const std::vector<Vec3>& points, ProbeBakeSettings settings = {}) const {
+    const RayTracer tracer(scene);
+    BakeWorld w;
+    w.tracer = &tracer;
+    w.lights = lights;
+    w.environment = &environment;
+    w.bounces = bounces;
+    w.epsilon = 1e-5;
+    return BakeProbes(w, {ProbeSet::Points(points)}, settings).sets[0];
+  }
+};
+
+double Lum(const ShRgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+
+TEST(ProbeBake, FurnaceGivesTheGeometricSeriesOfBounces) {
+  // A closed box whose every surface emits Le and reflects albedo ρ: after B diffuse reflections
+  // the radiance everywhere is Le(1 + ρ + … + ρ^B) = Le(1 − ρ^(B+1))/(1 − ρ), the same in every
+  // direction, so L_0 = 2√π · that and every other coefficient is 0.
+  const double le = 2.0, rho = 0.6;
+  World w;
+  AddBox(w.scene, {-1, -1, -1}, {1, 1, 1}, AddMaterial(w.scene, {rho, rho, rho}, {le, le, le}), true);
+  for (int b : {0, 1, 3}) {
+    w.bounces = b;
+    ProbeBakeSettings s;
+    s.rays = 16384;  // Russian roulette from the second reflection is the only noise
+    const BakedProbe p = w.Bake({{0.1, -0.2, 0.3}}, s)[0];
+    const double want = 2 * std::sqrt(kPi) * le * (1 - std::pow(rho, b + 1)) / (1 - rho);
+    std::printf("[figure] furnace, %d bounces: L_0 %.5f, closed form %.5f\n", b, p.sh.c[0][0], want);
+    EXPECT_NEAR(p.sh.c[0][0], want, (b == 0 ? 1e-9 : 0.01) * want) << b;
+    for (int i = 1; i < 9; ++i) EXPECT_NEAR(p.sh.c[i][1], 0.0, 0.01 * want) << b << " " << i;
+    EXPECT_TRUE(p.valid);
+  }
+}
+
+TEST(ProbeBake, SkyOverABlackFloor) {
+  // Sky radiance Ls above, a black floor below: E(n) = (π/2) Ls (1 + n·up), which has bands 0 and
+  // 1 only, so the 9-coefficient irradiance gives it exactly: πLs facing up, 0 down, πLs/2 sideways.
+  const double ls = 1.5;
+  World w;
+  const int black = AddMaterial(w.scene, {0, 0, 0});
+  AddQuad(w.scene, {-1e4, 0, 1e4}, {1e4, 0, 1e4}, {1e4, 0, -1e4}, {-1e4, 0, -1e4}, black);
+  w.environment = Environment(Vec3{ls, ls, ls}, {0, 0, 0});
+  ProbeBakeSettings s;
+  s.rays = 4096;
+  const BakedProbe p = w.Bake({{0, 1, 0}}, s)[0];
+  const ShCoeffs e = RadianceToIrradiance(p.sh);
+  for (const Vec3& n : {Vec3{0, 1, 0}, Vec3{0, -1, 0}, Vec3{1, 0, 0}, glm::normalize(Vec3{1, 1, -1})}) {
+    const double want = 0.5 * kPi * ls * (1 + n.y);
+    EXPECT_NEAR(EvaluateSh(e, n)[0], want, 0.01 * kPi * ls) << n.x << " " << n.y << " " << n.z;
+  }
+}
+
+TEST(ProbeBake, PointLightOverADiffusePlane) {
+  // A point light of I cd at height H over an infinite plane of albedo ρ; the probe at the light
+  // (its direct light set to indirect). The plane's radiance is L(r) = (ρ/π) I H / (H² + r²)^(3/2)
+  // and the probe sees it over the lower hemisphere: ∫ L dω = 2ρ I H² ∫ r dr / (H² + r²)³ = ρI/(2H²),
+  // so L_0 = Y_0 ρ I / (2H²).
+  const double intensity = 50, h = 2, rho = 0.8;
+  World w;
+  AddQuad(w.scene, {-1e3, 0, 1e3}, {1e3, 0, 1e3}, {1e3, 0, -1e3}, {-1e3, 0, -1e3}, AddMaterial(w.scene, {rho, rho, rho}));
+  BakeLight l;
+  l.light.type = LightType::Point;
+  l.light.intensity = intensity;
+  l.light.position = {0, h, 0};
+  l.settings.contribution = LightContribution::Indirect;
+  w.lights.push_back(l);
+  w.bounces = 1;
+  ProbeBakeSettings s;
+  s.rays = 8192;
+  const BakedProbe p = w.Bake({{0, h, 0}}, s)[0];
+  const double want = kY0 * rho * intensity / (2 * h * h);
+  std::printf("[figure] point light over a plane: L_0 %.5f, closed form %.5f\n", p.sh.c[0][0], want);
+  EXPECT_NEAR(p.sh.c[0][0], want, 0.01 * want);
+}
+
+TEST(ProbeBake, DirectionalLightAndAnOccluder) {
+  // A directional light of E lux straight down onto a grey floor, and a roof over one probe. An
+  // unshadowed probe adds exactly E · Y_i(up) to what it gets with the light set to indirect; the
+  // shadowed one adds nothing (same seed: the same bits), and still sees the bounce.
+  const double e = 3.0;
+  World w;
+  AddQuad(w.scene, {-50, 0, 50}, {50, 0, 50}, {50, 0, -50}, {-50, 0, -50}, AddMaterial(w.scene, {0.5, 0.5, 0.5}));
+  AddQuad(w.scene, {-1, 2, -1}, {1, 2, -1}, {1, 2, 1}, {-1, 2, 1}, AddMaterial(w.scene, {0, 0, 0}, {0, 0, 0}, true));
+  BakeLight l;
+  l.light.type = LightType::Directional;
+  l.light.intensity = e;
+  l.light.direction = {0, -1, 0};
+  w.lights.push_back(l);
+  const std::vector<Vec3> points = {{0, 1, 0}, {10, 1, 0}};  // under the roof, in the open
+  ProbeBakeSettings s;
+  s.rays = 512;
+  const auto all = w.Bake(points, s);
+  w.lights[0].settings.contribution = LightContribution::Indirect;
+  const auto indirect = w.Bake(points, s);
+  double y[kMaxShCoeffs];
+  EvalShBasis({0, 1, 0}, 9, y);
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_EQ(all[0].sh.c[i][0], indirect[0].sh.c[i][0]) << i;
+    EXPECT_NEAR(all[1].sh.c[i][0] - indirect[1].sh.c[i][0], e * y[i], 1e-9) << i;
+  }
+  EXPECT_GT(all[0].sh.c[0][0], 0.0);  // the bounce from the lit floor around the roof
+}
+
+TEST(ProbeBake, SpotConeEdge) {
+  // A spot at the origin pointing down, inner 20°, outer 30°: glTF's angular attenuation
+  // saturate((cos θ − cos 30°)/(cos 20° − cos 30°))², times I/d². The probes see it as a delta.
+  World w;
+  AddQuad(w.scene, {-1, -100, 1}, {1, -100, 1}, {1, -100, -1}, {-1, -100, -1}, AddMaterial(w.scene, {0, 0, 0}));
+  BakeLight l;
+  l.light.type = LightType::Spot;
+  l.light.intensity = 100;
+  l.light.direction = {0, -1, 0};
+  l.light.innerConeAngle = 20 * kPi / 180;
+  l.light.outerConeAngle = 30 * kPi / 180;
+  w.lights.push_back(l);
+  std::vector<Vec3> points;
+  const double angles[] = {0, 15, 22, 25, 28, 31, 45};
+  for (double a : angles) points.push_back(4.0 * Vec3{std::sin(a * kPi / 180), -std::cos(a * kPi / 180), 0});
+  ProbeBakeSettings s;
+  s.rays = 16;
+  const auto probes = w.Bake(points, s);
+  for (size_t k = 0; k < points.size(); ++k) {
+    const double c = std::cos(angles[k] * kPi / 180), c20 = std::cos(20 * kPi / 180), c30 = std::cos(30 * kPi / 180);
+    const double t = std::clamp((c - c30) / (c20 - c30), 0.0, 1.0);
+    EXPECT_NEAR(probes[k].sh.c[0][0], kY0 * 100 / 16 * t * t, 1e-9) << angles[k];
+  }
+}
+
+TEST(ProbeBake, EmissiveQuad) {
+  // A square of side 2a emitting Le, seen face-on from distance d on its axis (black elsewhere):
+  // it covers Ω = 4 asin(a² / (a² + d²)), so L_0 = Y_0 Le Ω.
+  const double a = 0.5, d = 1.0, le = 10;
+  World w;
+  AddQuad(w.scene, {-a, -a, -d}, {a, -a, -d}, {a, a, -d}, {-a, a, -d}, AddMaterial(w.scene, {0, 0, 0}, {le, le, le}));
+  ProbeBakeSettings s;
+  s.rays = 16384;
+  const BakedProbe p = w.Bake({{0, 0, 0}}, s)[0];
+  const double want = kY0 * le * 4 * std::asin(a * a / (a * a + d * d));
+  std::printf("[figure] emissive quad: L_0 %.5f, closed form %.5f\n", p.sh.c[0][0], want);
+  EXPECT_NEAR(p.sh.c[0][0], want, 0.01 * want);
+}
+
+TEST(ProbeBake, AlphaMaskedQuadLetsLightThroughItsCutOut) {
+  // A black double-sided quad in front of an emitter, its texture opaque on the half u < 0.5 and
+  // cut out (alpha 0 < cutoff 0.5) on the other: the probe sees half the emitter's light.
+  const double le = 4;
+  auto bake = [&](bool masked) {
+    World w;
+    AddQuad(w.scene, {-1, -1, -2}, {1, -1, -2}, {1, 1, -2}, {-1, 1, -2}, AddMaterial(w.scene, {0, 0, 0}, {le, le, le}));
+    const int blocker = AddMaterial(w.scene, {0, 0, 0}, {0, 0, 0}, true);
+    if (masked) {
+      MaterialTexture t;
+      t.width = 8;
+      t.height = 1;
+      for (int x = 0; x < 8; ++x) t.rgba.insert(t.rgba.end(), {1, 1, 1, x < 4 ? 1.0f : 0.0f});
+      w.scene.textures.push_back(t);
+      w.scene.materials[blocker].baseColorTexture = 0;
+      w.scene.materials[blocker].alphaMode = AlphaMode::Mask;
+    }
+    AddQuad(w.scene, {-1.5, -1.5, -1}, {1.5, -1.5, -1}, {1.5, 1.5, -1}, {-1.5, 1.5, -1}, blocker);
+    ProbeBakeSettings s;
+    s.rays = 16384;
+    return w.Bake({{0, 0, 0}}, s)[0].sh.c[0][0];
+  };
+  World open;
+  AddQuad(open.scene, {-1, -1, -2}, {1, -1, -2}, {1, 1, -2}, {-1, 1, -2}, AddMaterial(open.scene, {0, 0, 0}, {le, le, le}));
+  ProbeBakeSettings s;
+  s.rays = 16384;
+  const double full = open.Bake({{0, 0, 0}}, s)[0].sh.c[0][0];
+  EXPECT_NEAR(bake(true), 0.5 * full, 0.02 * full);
+  EXPECT_NEAR(bake(false), 0.0, 1e-12);
+}
+
+TEST(ProbeBake, ProbeInsideABoxIsFlaggedRelocatedOrFilled) {
+  // Grid probes at x = 0, 1, 2; a closed box (faces out) of half-size 0.2 around x = 1, under an
+  // open sky. The middle probe sees only back faces: invalid. With relocation it moves within
+  // half a cell (0.5) outside the box; without, it takes the mean of its two neighbours.
+  World w;
+  AddBox(w.scene, {0.8, -0.2, -0.2}, {1.2, 0.2, 0.2}, AddMaterial(w.scene, {0.5, 0.5, 0.5}), false);
+  w.environment = Environment(Vec3{1, 1, 1}, {0, 0, 0});
+  const RayTracer tracer(w.scene);
+  BakeWorld bw;
+  bw.tracer = &tracer;
+  bw.environment = &w.environment;
+  const ProbeSet grid = ProbeSet::Grid({0, 0, 0}, {2, 0, 0}, {3, 1, 1});
+  ProbeBakeSettings s;
+  s.rays = 256;
+  const auto plain = BakeProbes(bw, {grid}, s).sets[0];
+  EXPECT_TRUE(plain[0].valid);
+  EXPECT_FALSE(plain[1].valid);
+  EXPECT_TRUE(plain[1].filled);
+  EXPECT_DOUBLE_EQ(plain[1].backFaceFraction, 1.0);
+  EXPECT_DOUBLE_EQ(plain[1].sh.c[0][0], 0.5 * (plain[0].sh.c[0][0] + plain[2].sh.c[0][0]));
+  s.relocate = true;
+  const auto moved = BakeProbes(bw, {grid}, s).sets[0];
+  EXPECT_TRUE(moved[1].valid);
+  EXPECT_TRUE(moved[1].relocated);
+  const Vec3 off = moved[1].position - Vec3{1, 0, 0};
+  EXPECT_LE(std::max({std::abs(off.x), std::abs(off.y), std::abs(off.z)}), 0.5 + 1e-12);
+  EXPECT_GT(std::max({std::abs(off.x), std::abs(off.y), std::abs(off.z)}), 0.2);
+  EXPECT_EQ(moved[0].sh.c[0][0], plain[0].sh.c[0][0]);
+}
+
+TEST(ProbeBake, IdenticalBitsForAnyThreadCount) {
+  World w;
+  AddBox(w.scene, {-2, 0, -2}, {2, 3, 2}, AddMaterial(w.scene, {0.7, 0.5, 0.3}), true);
+  AddQuad(w.scene, {-0.5, 2.99, -0.5}, {0.5, 2.99, -0.5}, {0.5, 2.99, 0.5}, {-0.5, 2.99, 0.5}, AddMaterial(w.scene, {0, 0, 0}, {20, 20, 20}));
+  std::vector<Vec3> points;
+  for (int k = 0; k < 12; ++k) points.push_back({-1.5 + 0.25 * k, 1.0, 0.3});
+  ProbeBakeSettings s;
+  s.rays = 128;
+  s.coeffs = 16;
+  const auto a = w.Bake(points, s);
+  std::vector<BakedProbe> b;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    b = w.Bake(points, s);
+  }
+  for (size_t k = 0; k < points.size(); ++k)
+    for (int i = 0; i < 16; ++i)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(a[k].sh.c[i][c], b[k].sh.c[i][c]);
+}
+
+}  // namespace
+}  // namespace probebake
