@@ -1,0 +1,180 @@
+// probebake probes SCENE -o NAME.json: bake light probes of a glTF scene with Embree.
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include "bake/command.h"
+#include "core/error.h"
+#include "formats/probe_job.h"
+
+namespace probebake::cli {
+namespace {
+
+struct ProbesFlags {
+  std::string scene, bake, output, points, grid, sky, skyColor, ambient, window, convention;
+  double spacing = 0, skyIntensity = 1, skyRotation = 0, backfaceThreshold = -1;
+  int rays = 0, bounces = -1, coeffs = 0;
+  long long seed = -1;
+  bool relocate = false;
+  CommonFlags common;
+};
+
+std::vector<double> Numbers(const std::string& text, const std::string& flag, size_t count) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(part, &used));
+      if (used != part.size() || !std::isfinite(v.back())) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      throw UsageError(flag + " " + text + ": '" + part + "' is not a number");
+    }
+  }
+  if (v.size() != count) throw UsageError(flag + " " + text + ": needs " + std::to_string(count) + " comma-separated numbers");
+  return v;
+}
+Vec3 Triple(const std::string& text, const std::string& flag) {
+  const auto v = Numbers(text, flag, 3);
+  return {v[0], v[1], v[2]};
+}
+
+// --grid MINX,MINY,MINZ:MAXX,MAXY,MAXZ[:NX,NY,NZ]; without counts, --spacing sets them.
+ProbeSet ParseGrid(const std::string& text, double spacing) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ':')) parts.push_back(part);
+  if (parts.size() != 2 && parts.size() != 3) throw UsageError("--grid " + text + ": give MIN:MAX:COUNTS, e.g. 0,0,0:4,3,5:5,4,6");
+  const Vec3 lo = Triple(parts[0], "--grid"), hi = Triple(parts[1], "--grid");
+  for (int a = 0; a < 3; ++a)
+    if (hi[a] < lo[a]) throw UsageError("--grid " + text + ": max is below min on axis " + std::string(1, "xyz"[a]));
+  if (parts.size() == 3) {
+    const auto c = Numbers(parts[2], "--grid", 3);
+    std::array<int, 3> counts;
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] < 1 || c[a] > (1 << 20) || c[a] != std::floor(c[a])) throw UsageError("--grid " + text + ": counts must be whole numbers from 1");
+      counts[a] = int(c[a]);
+    }
+    return ProbeSet::Grid(lo, hi, counts);
+  }
+  if (spacing <= 0) throw UsageError("--grid " + text + ": give counts (MIN:MAX:COUNTS) or --spacing");
+  return ProbeSet::GridWithSpacing(lo, hi, spacing);
+}
+
+int RunProbes(const ProbesFlags& f) {
+  const auto threadLimit = LimitThreads(f.common.threads);
+  ProbeJobSpec spec;
+  spec.scenePath = f.scene;
+  spec.outputPath = f.output;
+  BakeDescription& b = spec.bake;
+  if (!f.bake.empty()) b = ReadBakeDescription(f.bake);
+  // Flags add probe sets and override the description's settings.
+  if (!f.points.empty()) b.sets.push_back(ProbeSet::Points(ParsePointList(f.points)));
+  if (!f.grid.empty()) b.sets.push_back(ParseGrid(f.grid, f.spacing));
+  if (!f.sky.empty()) {
+    b.environmentMap = f.sky;
+    b.environmentIntensity = f.skyIntensity;
+    b.environmentRotation = f.skyRotation;
+  }
+  if (!f.skyColor.empty()) {
+    b.environmentMap.clear();
+    b.environmentColor = Triple(f.skyColor, "--sky-color");
+  }
+  if (!f.ambient.empty()) b.ambient = Triple(f.ambient, "--ambient");
+  if (f.rays) b.probe.rays = f.rays;
+  if (f.bounces >= 0) b.bounces = f.bounces;
+  if (f.coeffs) {
+    if (f.coeffs != 9 && f.coeffs != 16) throw UsageError("--coeffs " + std::to_string(f.coeffs) + ": must be 9 or 16");
+    b.probe.coeffs = f.coeffs;
+  }
+  if (!f.window.empty()) {
+    const auto w = ParseShWindow(f.window);
+    if (!w) throw UsageError("--window " + f.window + ": unknown (known: none, hann, lanczos, auto)");
+    b.probe.window = *w;
+  }
+  if (!f.convention.empty()) {
+    const auto c = ParseShConvention(f.convention);
+    if (!c) throw UsageError("--convention " + f.convention + ": unknown (known: " + ShConventionNames() + ")");
+    b.convention = *c;
+  }
+  if (f.seed >= 0) b.probe.seed = uint64_t(f.seed);
+  if (f.backfaceThreshold >= 0) b.probe.backFaceThreshold = f.backfaceThreshold;
+  if (f.relocate) b.probe.relocate = true;
+
+  // Progress for a person at a terminal: probes done, rays per second, time left.
+  const bool progress = !f.common.quiet && isatty(STDERR_FILENO);
+  std::mutex printing;
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start;
+  if (progress)
+    spec.progress = [&](size_t done, size_t total, uint64_t rays) {
+      std::lock_guard<std::mutex> lock(printing);
+      const auto now = std::chrono::steady_clock::now();
+      if (done != total && now - last < std::chrono::milliseconds(200)) return;
+      last = now;
+      const double s = std::chrono::duration<double>(now - start).count();
+      std::fprintf(stderr, "\r\033[Kprobebake probes: %zu of %zu probes, %.2f Mrays/s, %.0f s left", done, total, rays / std::max(s, 1e-9) / 1e6,
+                   s / done * (total - done));
+      std::fflush(stderr);
+    };
+  const ProbeJobReport r = RunProbeJob(spec);
+  if (progress) std::fprintf(stderr, "\n");
+  for (const std::string& w : r.warnings) Warn("probes", w, f.common);
+  if (r.invalid) Warn("probes", std::to_string(r.invalid) + " of " + std::to_string(r.probes) + " probes are inside geometry and were filled from their neighbours" +
+                                   (b.probe.relocate ? "" : " (--relocate moves them)"), f.common);
+  if (f.common.json) {
+    nlohmann::json j;
+    j["written"] = r.written;
+    j["probes"] = r.probes;
+    j["invalid"] = r.invalid;
+    j["relocated"] = r.relocated;
+    j["rays"] = r.rays;
+    j["seconds"] = r.seconds;
+    j["rays_per_second"] = r.rays / std::max(r.seconds, 1e-9);
+    std::cout << j.dump() << "\n";
+  } else if (!f.common.quiet) {
+    for (const std::string& file : r.written) std::cout << file << "\n";
+    if (f.common.verbose)
+      std::cerr << "probebake probes: " << r.probes << " probes (" << r.relocated << " relocated, " << r.invalid << " invalid), " << r.triangles
+                << " triangles, " << r.lights << " lights; " << r.rays << " rays in " << r.seconds << " s, " << r.rays / std::max(r.seconds, 1e-9) / 1e6
+                << " Mrays/s\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command RegisterProbes(CLI::App& app) {
+  auto f = std::make_shared<ProbesFlags>();
+  CLI::App* sub = app.add_subcommand("probes", "Bake light probes of a glTF scene to SH coefficients");
+  sub->add_option("scene", f->scene, "The glTF scene (.gltf or .glb)")->required();
+  sub->add_option("-o,--output", f->output, "The probe file NAME.json (NAME.bin is written beside it)")->required();
+  sub->add_option("--bake", f->bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
+  sub->add_option("--points", f->points, "Probes at explicit points: \"x,y,z;x,y,z\"");
+  sub->add_option("--grid", f->grid, "A probe grid MIN:MAX:COUNTS, e.g. 0,0,0:4,3,5:5,4,6 (or MIN:MAX with --spacing)");
+  sub->add_option("--spacing", f->spacing, "Largest distance between grid neighbours (with --grid MIN:MAX)");
+  sub->add_option("--sky", f->sky, "Environment map, any layout convert reads");
+  sub->add_option("--sky-intensity", f->skyIntensity, "Multiplies the environment map")->capture_default_str();
+  sub->add_option("--sky-rotation", f->skyRotation, "Turns the environment map about +Y, degrees")->capture_default_str();
+  sub->add_option("--sky-color", f->skyColor, "A constant environment r,g,b (nits) instead of a map");
+  sub->add_option("--ambient", f->ambient, "Ambient light r,g,b (nits from every direction, blocked by geometry)");
+  sub->add_option("--rays", f->rays, "Rays per probe (default 1024)");
+  sub->add_option("--bounces", f->bounces, "Diffuse reflections between emitter and probe (default 2)");
+  sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9 or 16 (default 9)");
+  sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");
+  sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");
+  sub->add_option("--seed", f->seed, "Seed of the ray directions and paths (default 1)");
+  sub->add_option("--backface-threshold", f->backfaceThreshold, "Back-face hit fraction above which a probe is inside geometry (default 0.25)");
+  sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");
+  AddCommonFlags(*sub, f->common, true);
+  return {sub, [f] { return RunProbes(*f); }};
+}
+
+}  // namespace probebake::cli

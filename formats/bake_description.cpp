@@ -1,0 +1,225 @@
+#include "formats/bake_description.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace probebake {
+namespace {
+
+using Json = nlohmann::json;
+
+class Reader {
+ public:
+  explicit Reader(const std::string& path) : path_(path) {}
+  [[noreturn]] void Fail(const std::string& where, const std::string& why) const {
+    throw Error("'" + path_ + "': " + where + ": " + why);
+  }
+  void OnlyKeys(const Json& j, const std::string& where, std::set<std::string> keys) const {
+    if (!j.is_object()) Fail(where, "must be an object");
+    for (const auto& [k, v] : j.items())
+      if (!keys.count(k)) {
+        std::string known;
+        for (const std::string& x : keys) known += (known.empty() ? "" : ", ") + x;
+        Fail(where, "unknown key '" + k + "' (known: " + known + ")");
+      }
+  }
+  double Number(const Json& j, const std::string& where) const {
+    if (!j.is_number()) Fail(where, "must be a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) Fail(where, "must be finite");
+    return v;
+  }
+  int Integer(const Json& j, const std::string& where, int lo, int hi) const {
+    if (!j.is_number_integer()) Fail(where, "must be an integer");
+    const long long v = j.get<long long>();
+    if (v < lo || v > hi) Fail(where, "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+    return int(v);
+  }
+  Vec3 Vector(const Json& j, const std::string& where) const {
+    if (!j.is_array() || j.size() != 3) Fail(where, "must be an array of 3 numbers");
+    return {Number(j[0], where), Number(j[1], where), Number(j[2], where)};
+  }
+  std::string String(const Json& j, const std::string& where) const {
+    if (!j.is_string()) Fail(where, "must be a string");
+    return j.get<std::string>();
+  }
+  std::string Path(const Json& j, const std::string& where) const {
+    const std::filesystem::path p = String(j, where);
+    return p.is_absolute() ? p.string() : (std::filesystem::path(path_).parent_path() / p).string();
+  }
+
+  ProbeSet Set(const Json& j, const std::string& where) const {
+    OnlyKeys(j, where, {"name", "grid", "points"});
+    ProbeSet s;
+    if (j.contains("grid") == j.contains("points")) Fail(where, "needs exactly one of 'grid' and 'points'");
+    if (j.contains("grid")) {
+      const Json& g = j["grid"];
+      const std::string gw = where + ".grid";
+      OnlyKeys(g, gw, {"min", "max", "counts", "spacing"});
+      if (!g.contains("min") || !g.contains("max")) Fail(gw, "needs 'min' and 'max'");
+      const Vec3 lo = Vector(g["min"], gw + ".min"), hi = Vector(g["max"], gw + ".max");
+      for (int a = 0; a < 3; ++a)
+        if (hi[a] < lo[a]) Fail(gw, "'max' is below 'min' on axis " + std::string(1, "xyz"[a]));
+      if (g.contains("counts") == g.contains("spacing")) Fail(gw, "needs exactly one of 'counts' and 'spacing'");
+      if (g.contains("counts")) {
+        const Json& c = g["counts"];
+        if (!c.is_array() || c.size() != 3) Fail(gw + ".counts", "must be an array of 3 integers");
+        s = ProbeSet::Grid(lo, hi, {Integer(c[0], gw + ".counts", 1, 1 << 20), Integer(c[1], gw + ".counts", 1, 1 << 20),
+                                    Integer(c[2], gw + ".counts", 1, 1 << 20)});
+      } else {
+        const double spacing = Number(g["spacing"], gw + ".spacing");
+        if (spacing <= 0) Fail(gw + ".spacing", "must be positive");
+        for (int a = 0; a < 3; ++a)
+          if ((hi[a] - lo[a]) / spacing > double(1 << 20)) Fail(gw + ".spacing", "gives more than 2^20 probes along an axis");
+        s = ProbeSet::GridWithSpacing(lo, hi, spacing);
+      }
+    } else {
+      const Json& p = j["points"];
+      if (!p.is_array() || p.empty()) Fail(where + ".points", "must be a non-empty array of [x, y, z]");
+      std::vector<Vec3> pts;
+      for (size_t k = 0; k < p.size(); ++k) pts.push_back(Vector(p[k], where + ".points[" + std::to_string(k) + "]"));
+      s = ProbeSet::Points(std::move(pts));
+    }
+    if (j.contains("name")) s.name = String(j["name"], where + ".name");
+    return s;
+  }
+
+  LightOverride Light(const Json& j, const std::string& where) const {
+    OnlyKeys(j, where, {"falloff", "spot_falloff", "cookie", "contribution"});
+    LightOverride o;
+    if (j.contains("falloff")) {
+      const std::string f = String(j["falloff"], where + ".falloff");
+      o.settings.falloff = ParseDistanceFalloff(f);
+      if (!o.settings.falloff) Fail(where + ".falloff", "'" + f + "' is not inverse-square, linear, none or range");
+    }
+    if (j.contains("spot_falloff")) {
+      const Json& sf = j["spot_falloff"];
+      if (sf.is_string() && sf.get<std::string>() == "gltf") {
+        o.settings.spotFalloff = SpotFalloff::Gltf;
+      } else if (sf.is_object()) {
+        OnlyKeys(sf, where + ".spot_falloff", {"cosine_power"});
+        if (!sf.contains("cosine_power")) Fail(where + ".spot_falloff", "needs 'cosine_power'");
+        o.settings.spotFalloff = SpotFalloff::CosinePower;
+        o.settings.cosinePower = Number(sf["cosine_power"], where + ".spot_falloff.cosine_power");
+        if (o.settings.cosinePower < 0) Fail(where + ".spot_falloff.cosine_power", "must not be negative");
+      } else {
+        Fail(where + ".spot_falloff", "must be \"gltf\" or {\"cosine_power\": p}");
+      }
+    }
+    if (j.contains("cookie")) o.cookiePath = Path(j["cookie"], where + ".cookie");
+    if (j.contains("contribution")) {
+      const std::string c = String(j["contribution"], where + ".contribution");
+      if (c == "all") o.settings.contribution = LightContribution::All;
+      else if (c == "indirect") o.settings.contribution = LightContribution::Indirect;
+      else Fail(where + ".contribution", "'" + c + "' is not all or indirect");
+    }
+    return o;
+  }
+
+  BakeDescription Read() const {
+    std::ifstream in(path_);
+    if (!in) throw Error("cannot read '" + path_ + "': " + (std::filesystem::exists(path_) ? std::string(std::strerror(errno)) : "no such file"));
+    Json j;
+    try {
+      j = Json::parse(in);
+    } catch (const Json::parse_error& e) {
+      throw Error("cannot read '" + path_ + "': not valid JSON (" + std::string(e.what()) + ")");
+    }
+    OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "window", "seed",
+                              "backface_threshold", "relocate", "convention"});
+    BakeDescription d;
+    if (j.contains("probes")) {
+      if (!j["probes"].is_array()) Fail("probes", "must be an array of probe sets");
+      for (size_t k = 0; k < j["probes"].size(); ++k) d.sets.push_back(Set(j["probes"][k], "probes[" + std::to_string(k) + "]"));
+    }
+    if (j.contains("environment")) {
+      const Json& e = j["environment"];
+      OnlyKeys(e, "environment", {"map", "intensity", "rotation", "color"});
+      if (e.contains("map") == e.contains("color")) Fail("environment", "needs exactly one of 'map' and 'color'");
+      if (e.contains("map")) d.environmentMap = Path(e["map"], "environment.map");
+      if (e.contains("color")) d.environmentColor = Vector(e["color"], "environment.color");
+      if (e.contains("intensity")) d.environmentIntensity = Number(e["intensity"], "environment.intensity");
+      if (e.contains("rotation")) d.environmentRotation = Number(e["rotation"], "environment.rotation");
+    }
+    if (j.contains("ambient")) d.ambient = Vector(j["ambient"], "ambient");
+    if (j.contains("lights")) {
+      if (!j["lights"].is_object()) Fail("lights", "must be an object of light names");
+      for (const auto& [name, v] : j["lights"].items()) d.lights[name] = Light(v, "lights." + name);
+    }
+    if (j.contains("rays")) d.probe.rays = Integer(j["rays"], "rays", 4, 1 << 24);
+    if (j.contains("bounces")) d.bounces = Integer(j["bounces"], "bounces", 0, 64);
+    if (j.contains("coeffs")) {
+      d.probe.coeffs = Integer(j["coeffs"], "coeffs", 9, 16);
+      if (d.probe.coeffs != 9 && d.probe.coeffs != 16) Fail("coeffs", "must be 9 or 16");
+    }
+    if (j.contains("window")) {
+      const auto w = ParseShWindow(String(j["window"], "window"));
+      if (!w) Fail("window", "must be none, hann, lanczos or auto");
+      d.probe.window = *w;
+    }
+    if (j.contains("seed")) {
+      if (!j["seed"].is_number_unsigned()) Fail("seed", "must be a non-negative integer");
+      d.probe.seed = j["seed"].get<uint64_t>();
+    }
+    if (j.contains("backface_threshold")) {
+      d.probe.backFaceThreshold = Number(j["backface_threshold"], "backface_threshold");
+      if (d.probe.backFaceThreshold < 0 || d.probe.backFaceThreshold > 1) Fail("backface_threshold", "must be between 0 and 1");
+    }
+    if (j.contains("relocate")) {
+      if (!j["relocate"].is_boolean()) Fail("relocate", "must be true or false");
+      d.probe.relocate = j["relocate"].get<bool>();
+    }
+    if (j.contains("convention")) {
+      const auto c = ParseShConvention(String(j["convention"], "convention"));
+      if (!c) Fail("convention", "must be one of " + ShConventionNames());
+      d.convention = *c;
+    }
+    return d;
+  }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+BakeDescription ReadBakeDescription(const std::string& path) { return Reader(path).Read(); }
+
+std::vector<Vec3> ParsePointList(const std::string& text) {
+  std::vector<Vec3> out;
+  std::stringstream in(text);
+  std::string point;
+  while (std::getline(in, point, ';')) {
+    if (point.find_first_not_of(" \t") == std::string::npos) continue;
+    std::stringstream ps(point);
+    std::string part;
+    Vec3 v;
+    int n = 0;
+    while (std::getline(ps, part, ',')) {
+      if (n == 3) throw UsageError("--points '" + point + "': a point has 3 coordinates");
+      try {
+        size_t used = 0;
+        v[n] = std::stod(part, &used);
+        if (part.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(part);
+      } catch (const std::exception&) {
+        throw UsageError("--points: '" + part + "' is not a number");
+      }
+      ++n;
+    }
+    if (n != 3) throw UsageError("--points '" + point + "': a point has 3 coordinates");
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError("--points needs at least one x,y,z");
+  return out;
+}
+
+}  // namespace probebake

@@ -1,0 +1,51 @@
+#pragma once
+// The bake description (JSON, man page probebake-bake(5)): what glTF lacks for a probe bake.
+//   {
+//     "probes": [ {"name": "hall", "grid": {"min": [x,y,z], "max": [x,y,z], "counts": [nx,ny,nz]}},
+//                 {"grid": {"min": [...], "max": [...], "spacing": 0.5}},
+//                 {"points": [[x,y,z], ...]} ],
+//     "environment": {"map": "sky.exr", "intensity": 1.0, "rotation": 0.0} | {"color": [r,g,b]},
+//     "ambient": [r,g,b],
+//     "lights": {"NAME or *": {"falloff": "inverse-square|linear|none|range",
+//                              "spot_falloff": "gltf" | {"cosine_power": p},
+//                              "cookie": "cookie.png", "contribution": "all|indirect"}},
+//     "rays": 1024, "bounces": 2, "coeffs": 9, "window": "none", "seed": 1,
+//     "backface_threshold": 0.25, "relocate": false, "convention": "raw"
+//   }
+// Relative paths are relative to the description's folder. Unknown keys are errors (a typo must
+// not silently bake with defaults).
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bake/light_model.h"
+#include "bake/probe_bake.h"
+#include "sh/convention.h"
+
+namespace probebake {
+
+struct LightOverride {
+  LightSettings settings;
+  std::string cookiePath;
+};
+
+struct BakeDescription {
+  std::vector<ProbeSet> sets;
+  std::string environmentMap;  // empty: a colour
+  double environmentIntensity = 1.0, environmentRotation = 0.0;
+  Vec3 environmentColor{0, 0, 0};
+  Vec3 ambient{0, 0, 0};
+  std::map<std::string, LightOverride> lights;  // by light name; "*" applies to the rest
+  ProbeBakeSettings probe;
+  int bounces = 2;
+  ShConvention convention = ShConvention::Raw;
+};
+
+// Reads a description; errors name the file and the key.
+BakeDescription ReadBakeDescription(const std::string& path);
+
+// "x,y,z;x,y,z" (the --points flag).
+std::vector<Vec3> ParsePointList(const std::string& text);
+
+}  // namespace probebake

@@ -1,0 +1,28 @@
+#pragma once
+// The probe file an engine loads (man page probebake-probes(5)): NAME.json, which describes the
+// probe sets and every probe, and NAME.bin, float32 little-endian, probe-major (sets in order,
+// each in CONVENTIONS.md grid order: i fastest, then j, then k), then coefficient, then RGB, the
+// coefficients in the chosen convention. Both are written to temporaries and renamed into place
+// only when both are complete. Nothing in them depends on time or threads: same inputs, same bytes.
+#include <string>
+#include <vector>
+
+#include "bake/probe_bake.h"
+#include "sh/convention.h"
+
+namespace probebake {
+
+struct ProbeFileContents {
+  std::vector<ProbeSet> sets;
+  const ProbeBakeResult* result = nullptr;
+  int coeffs = 9;
+  ShConvention convention = ShConvention::Raw;
+  std::string settingsJson = "{}";  // the bake's settings, a JSON object, recorded as they were
+};
+
+// NAME.json must end in .json; returns the paths written (json, bin).
+std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const ProbeFileContents& contents);
+
+inline constexpr int kProbeFileFormatVersion = 1;
+
+}  // namespace probebake

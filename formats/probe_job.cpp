@@ -1,0 +1,169 @@
+#include "formats/probe_job.h"
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.h"
+#include "formats/atomic_file.h"
+#include "formats/env_map_file.h"
+#include "formats/gltf_scene.h"
+#include "formats/image_file.h"
+#include "formats/probe_file.h"
+#include "image/sanitize.h"
+#include "trace/ray_tracer.h"
+
+namespace probebake {
+namespace {
+
+MaterialTexture ReadCookie(const std::string& path) {
+  DecodedImage d = ReadImage(path);
+  MaterialTexture t;
+  t.width = d.image.Width();
+  t.height = d.image.Height();
+  t.rgba.assign(d.image.Data(), d.image.Data() + d.image.TexelCount() * 4);
+  return t;
+}
+
+std::string SettingsJson(const BakeDescription& b, const std::string& scene) {
+  nlohmann::json j;
+  j["scene"] = scene;
+  j["rays"] = b.probe.rays;
+  j["bounces"] = b.bounces;
+  j["coeffs"] = b.probe.coeffs;
+  j["window"] = ShWindowName(b.probe.window);
+  j["seed"] = b.probe.seed;
+  j["backface_threshold"] = b.probe.backFaceThreshold;
+  j["relocate"] = b.probe.relocate;
+  if (!b.environmentMap.empty()) {
+    j["environment"] = {{"map", b.environmentMap}, {"intensity", b.environmentIntensity}, {"rotation", b.environmentRotation}};
+  } else {
+    j["environment"] = {{"color", {b.environmentColor.x, b.environmentColor.y, b.environmentColor.z}}};
+  }
+  j["ambient"] = {b.ambient.x, b.ambient.y, b.ambient.z};
+  return j.dump();
+}
+
+}  // namespace
+
+uint64_t ProbeBakeMemoryEstimate(uint64_t probes, int coeffs) {
+  // The baked probe records, the binary's coefficients and the JSON's per-probe lines.
+  return probes * (sizeof(BakedProbe) + uint64_t(coeffs) * 12 + 160);
+}
+
+ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
+  const BakeDescription& b = spec.bake;
+  if (b.sets.empty()) throw UsageError("no probes to bake: give --points, --grid, or a bake description with \"probes\"");
+  uint64_t probes = 0;
+  for (const ProbeSet& s : b.sets) probes += s.Count();
+  const uint64_t need = ProbeBakeMemoryEstimate(probes, b.probe.coeffs);
+  const uint64_t have = uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sysconf(_SC_PAGE_SIZE));
+  if (need > have / 2) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg, "%llu probes need about %.1f GB while baking, more than half of this machine's %.1f GB; bake fewer or coarser sets",
+                  (unsigned long long)probes, need / 1e9, have / 1e9);
+    throw Error(msg);
+  }
+  if (b.probe.rays < 4) throw UsageError("--rays must be at least 4");
+  if (std::filesystem::path(spec.outputPath).extension() != ".json")
+    throw UsageError("cannot write '" + spec.outputPath + "': the probe file's name must end in .json");
+  { const AtomicFile writable(spec.outputPath); }  // fail on a missing or read-only folder before baking
+
+  ProbeJobReport report;
+  LoadedScene loaded = LoadGltfScene(spec.scenePath);
+  report.warnings = loaded.warnings;
+  Scene& scene = loaded.scene;
+  report.triangles = scene.TriangleCount();
+  report.lights = scene.lights.size();
+
+  Vec3 lo, hi;
+  scene.Bounds(lo, hi);
+  for (size_t s = 0; s < b.sets.size(); ++s) {
+    const ProbeSet& set = b.sets[s];
+    bool inside = false;
+    for (size_t k = 0; k < set.Count() && !inside; ++k) {
+      const Vec3 q = set.Position(k);
+      inside = q.x >= lo.x && q.y >= lo.y && q.z >= lo.z && q.x <= hi.x && q.y <= hi.y && q.z <= hi.z;
+    }
+    if (!inside)
+      report.warnings.push_back("probe set " + std::to_string(s) + (set.name.empty() ? "" : " ('" + set.name + "')") +
+                                " lies outside the bounds of every surface of '" + spec.scenePath + "'");
+  }
+
+  Environment environment;
+  if (!b.environmentMap.empty()) {
+    LoadedEnvMap m = ReadEnvMap(b.environmentMap, {});
+    for (const std::string& w : m.warnings) report.warnings.push_back(w);
+    SanitizeTexels(m.map.faces, b.environmentMap, NanPolicy::Zero, report.warnings);
+    environment = Environment(std::move(m.map), b.environmentIntensity, b.environmentRotation, b.ambient);
+  } else {
+    environment = Environment(b.environmentColor, b.ambient);
+  }
+
+  std::vector<MaterialTexture> cookies;
+  std::vector<BakeLight> lights;
+  std::map<std::string, bool> used;
+  for (const auto& [name, o] : b.lights) used[name] = false;
+  cookies.reserve(scene.lights.size());  // BakeLight points into it
+  for (const Light& l : scene.lights) {
+    BakeLight bl;
+    bl.light = l;
+    auto it = b.lights.find(l.name);
+    if (it == b.lights.end()) it = b.lights.find("*");
+    if (it != b.lights.end()) {
+      used[it->first] = true;
+      bl.settings = it->second.settings;
+      if (!it->second.cookiePath.empty()) {
+        if (l.type != LightType::Spot) report.warnings.push_back("light '" + l.name + "' is not a spot: its cookie is ignored");
+        else {
+          cookies.push_back(ReadCookie(it->second.cookiePath));
+          bl.cookie = &cookies.back();
+        }
+      }
+    }
+    lights.push_back(bl);
+  }
+  for (const auto& [name, u] : used)
+    if (!u && name != "*") report.warnings.push_back("the bake description names light '" + name + "', which the scene does not have");
+
+  const RayTracer tracer(scene);
+  BakeWorld world;
+  world.tracer = &tracer;
+  world.lights = lights;
+  world.environment = &environment;
+  world.bounces = b.bounces;
+  world.epsilon = 1e-5 * std::max(1.0, glm::length(hi - lo));
+
+  std::atomic<size_t> done{0};
+  std::atomic<uint64_t> rays{0};
+  const auto t0 = std::chrono::steady_clock::now();
+  const ProbeBakeResult result = BakeProbes(world, b.sets, b.probe, [&](uint64_t cast) {
+    const size_t d = ++done;
+    const uint64_t r = rays += cast;
+    if (spec.progress) spec.progress(d, probes, r);
+  });
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.rays = result.rays;
+  for (const auto& set : result.sets)
+    for (const BakedProbe& p : set) {
+      ++report.probes;
+      report.invalid += !p.valid;
+      report.relocated += p.relocated;
+      report.filled += p.filled;
+    }
+
+  ProbeFileContents contents;
+  contents.sets = b.sets;
+  contents.result = &result;
+  contents.coeffs = b.probe.coeffs;
+  contents.convention = b.convention;
+  contents.settingsJson = SettingsJson(b, spec.scenePath);
+  report.written = WriteProbeFiles(spec.outputPath, contents);
+  return report;
+}
+
+}  // namespace probebake

@@ -1,0 +1,32 @@
+#pragma once
+// `probebake probes`: load the scene and what the bake needs beside it (environment map, spot
+// cookies), check the bake will fit, bake every probe set, and write the probe file.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "formats/bake_description.h"
+
+namespace probebake {
+
+struct ProbeJobSpec {
+  std::string scenePath, outputPath;
+  BakeDescription bake;
+  // Called from worker threads after each probe: probes done, total, rays cast so far.
+  std::function<void(size_t done, size_t total, uint64_t rays)> progress;
+};
+
+struct ProbeJobReport {
+  std::vector<std::string> written, warnings;
+  size_t probes = 0, invalid = 0, relocated = 0, filled = 0;
+  uint64_t rays = 0;
+  double seconds = 0;  // of the bake itself (not in the files: they do not depend on time)
+  size_t triangles = 0, lights = 0;
+};
+
+ProbeJobReport RunProbeJob(const ProbeJobSpec& spec);
+
+// Bytes a bake of `probes` probes needs while it runs, for the refusal before it starts.
+uint64_t ProbeBakeMemoryEstimate(uint64_t probes, int coeffs);
+
+}  // namespace probebake
