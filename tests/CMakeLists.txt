@@ -12,7 +12,9 @@ file(GLOB_RECURSE PROBEBAKE_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sh/sh_test_support.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bake/scene_builders.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bake/scene_builders.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bake/gltf_writer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bake/example_room.cpp)
 target_include_directories(probebake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(probebake_tests PRIVATE probebake_formats probebake GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json)
 # Where the tests find the binary, the shipped data, the shared data and the independent readers.

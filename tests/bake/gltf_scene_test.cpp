@@ -1,0 +1,120 @@
+// glTF scenes through tinygltf: what the loader keeps, and how it fails.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "formats/gltf_scene.h"
+#include "gltf_writer.h"
+#include "scene_builders.h"
+#include "test_support.h"
+
+namespace probebake {
+namespace {
+
+Scene TwoMaterialsAndASpot() {
+  Scene s;
+  const int red = testing::AddMaterial(s, {0.8, 0.1, 0.1});
+  const int lamp = testing::AddMaterial(s, {0, 0, 0}, {0, 0, 25}, true);
+  s.materials[red].name = "red";
+  s.materials[lamp].name = "lamp";
+  testing::AddQuad(s, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}, red);
+  testing::AddQuad(s, {-0.2, 2, -0.2}, {0.2, 2, -0.2}, {0.2, 2, 0.2}, {-0.2, 2, 0.2}, lamp);
+  Light l;
+  l.name = "spot";
+  l.type = LightType::Spot;
+  l.intensity = 40;
+  l.color = {1, 0.9, 0.8};
+  l.position = {0.5, 2.5, -0.25};
+  l.direction = glm::normalize(Vec3{0.2, -1, 0.1});
+  l.right = glm::normalize(glm::cross(l.direction, Vec3{0, 0, 1}));
+  l.innerConeAngle = 0.3;
+  l.outerConeAngle = 0.5;
+  l.range = 10;
+  s.lights.push_back(l);
+  return s;
+}
+
+TEST(GltfScene, RoundTripsWhatTheBakeNeeds) {
+  testing::TempDir dir;
+  const Scene want = TwoMaterialsAndASpot();
+  testing::WriteGltf(dir / "s.gltf", want);
+  const LoadedScene got = LoadGltfScene(dir / "s.gltf");
+  EXPECT_TRUE(got.warnings.empty()) << got.warnings[0];
+  ASSERT_EQ(got.scene.TriangleCount(), 4u);
+  ASSERT_GE(got.scene.materials.size(), 2u);
+  EXPECT_NEAR(got.scene.materials[0].baseColor.x, 0.8, 1e-9);
+  EXPECT_NEAR(got.scene.materials[1].emissive.z, 25.0, 1e-9);  // factor × KHR_materials_emissive_strength
+  EXPECT_TRUE(got.scene.materials[1].doubleSided);
+  ASSERT_EQ(got.scene.lights.size(), 1u);
+  const Light& l = got.scene.lights[0];
+  EXPECT_EQ(l.type, LightType::Spot);
+  EXPECT_NEAR(l.intensity, 40, 1e-12);
+  EXPECT_NEAR(l.range, 10, 1e-12);
+  EXPECT_NEAR(l.outerConeAngle, 0.5, 1e-12);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(l.position[c], want.lights[0].position[c], 1e-9);
+    EXPECT_NEAR(l.direction[c], want.lights[0].direction[c], 1e-9);
+    EXPECT_NEAR(l.right[c], want.lights[0].right[c], 1e-9);
+  }
+  // Triangles keep their winding (front faces up for the floor).
+  const Vec3 a = got.scene.positions[got.scene.indices[0]], b = got.scene.positions[got.scene.indices[1]],
+             c = got.scene.positions[got.scene.indices[2]];
+  EXPECT_GT(glm::cross(b - a, c - a).y, 0.0);
+}
+
+TEST(GltfScene, NodeTransformsAndMirroring) {
+  // A node with translation, rotation and a mirroring scale: positions move, and the winding is
+  // turned back so the front face still faces where the mirrored normal points.
+  testing::TempDir dir;
+  Scene s;
+  testing::AddQuad(s, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}, testing::AddMaterial(s, {1, 1, 1}));
+  std::string text = testing::GltfText(s);
+  const std::string key = "\"mesh\": 0";
+  const size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + key.size(), ", \"translation\": [0, 5, 0], \"scale\": [1, -1, 1]");
+  std::ofstream(dir / "m.gltf") << text;
+  const LoadedScene got = LoadGltfScene(dir / "m.gltf");
+  const auto& p = got.scene.positions;
+  const auto& ix = got.scene.indices;
+  EXPECT_NEAR(p[ix[0]].y, 5.0, 1e-9);
+  const Vec3 n = glm::cross(p[ix[1]] - p[ix[0]], p[ix[2]] - p[ix[0]]);
+  EXPECT_LT(n.y, 0.0);  // the mirrored floor faces down
+}
+
+TEST(GltfScene, BadScenesFailWithTheFileAndTheProblem) {
+  testing::TempDir dir;
+  auto expectError = [](const std::string& path, const std::string& what) {
+    try {
+      LoadGltfScene(path);
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  };
+  expectError(dir / "missing.gltf", "no such file");
+  std::ofstream(dir / "x.obj") << "v 0 0 0";
+  expectError(dir / "x.obj", "unknown extension");
+  std::ofstream(dir / "garbage.gltf") << "{ not json";
+  expectError(dir / "garbage.gltf", "cannot read");
+  // A buffer shorter than its views say.
+  std::string text = testing::GltfText(TwoMaterialsAndASpot());
+  const size_t b = text.find("base64,");
+  text.erase(b + 7, 40);
+  std::ofstream(dir / "short.gltf") << text;
+  expectError(dir / "short.gltf", "short.gltf");
+  // A buffer in a file that is not there.
+  std::string external = testing::GltfText(TwoMaterialsAndASpot());
+  const size_t u = external.find("data:application");
+  external.replace(u, external.find('"', u) - u, "nothere.bin");
+  std::ofstream(dir / "external.gltf") << external;
+  expectError(dir / "external.gltf", "external.gltf");
+  // No triangles.
+  std::ofstream(dir / "empty.gltf") << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0})";
+  expectError(dir / "empty.gltf", "the scene has no triangles");
+}
+
+}  // namespace
+}  // namespace probebake

@@ -1,0 +1,157 @@
+// `probebake probes` as a user runs it: a glTF scene in, NAME.json and NAME.bin out, checked
+// against closed forms; the same bytes for any -j; and every kind of bad scene and bad flag.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "bake/example_room.h"
+#include "bake/gltf_writer.h"
+#include "bake/scene_builders.h"
+#include "test_support.h"
+
+namespace probebake {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Quote;
+using testing::RunProbebake;
+using testing::TempDir;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+std::vector<float> ReadBin(const std::string& path) {
+  const std::string bytes = Slurp(path);
+  std::vector<float> v(bytes.size() / 4);
+  std::memcpy(v.data(), bytes.data(), v.size() * 4);
+  return v;
+}
+
+std::string FurnaceScene(const TempDir& dir) {
+  Scene s;
+  testing::AddBox(s, {-1, -1, -1}, {1, 1, 1}, testing::AddMaterial(s, {0.5, 0.5, 0.5}, {2, 2, 2}), true);
+  const std::string path = dir / "furnace.gltf";
+  testing::WriteGltf(path, s);
+  return path;
+}
+
+TEST(CliProbes, FurnaceThroughTheFiles) {
+  // Emission 2, albedo 0.5, one bounce: radiance 2 + 0.5·2 = 3 everywhere, L_0 = 2√π · 3.
+  TempDir dir;
+  const std::string scene = FurnaceScene(dir), out = dir / "furnace.json";
+  const auto r = RunProbebake("probes " + Quote(scene) + " --points \"0,0,0;0.5,0.2,-0.3\" --bounces 1 --rays 256 -o " + Quote(out) + " -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(Slurp(out));
+  EXPECT_EQ(j["format"], "probebake-probes");
+  EXPECT_EQ(j["format_version"], 1);
+  EXPECT_EQ(j["probe_count"], 2);
+  EXPECT_EQ(j["coeffs"], 9);
+  EXPECT_EQ(j["binary"]["file"], "furnace.bin");
+  EXPECT_EQ(j["sets"][0]["kind"], "points");
+  EXPECT_EQ(j["probes"]["valid"][0], true);
+  const std::vector<float> bin = ReadBin(dir / "furnace.bin");
+  ASSERT_EQ(bin.size(), 2u * 9 * 3);
+  for (int p = 0; p < 2; ++p) {
+    EXPECT_NEAR(bin[p * 27 + 0], 2 * std::sqrt(kPi) * 3, 1e-5);  // probe p, coefficient 0, red
+    // 256 Fibonacci directions integrate the other Y_i to ~1e-3 of L_0.
+    for (int i = 1; i < 9; ++i) EXPECT_NEAR(bin[p * 27 + i * 3 + 1], 0.0, 0.01) << i;
+  }
+}
+
+TEST(CliProbes, ExampleRoomBakeIsDeterministicAndFollowsTheDescription) {
+  TempDir dir;
+  const std::string room = testing::SourcePath("examples/room.gltf"), bake = testing::SourcePath("examples/room_bake.json");
+  const std::string args = "probes " + Quote(room) + " --bake " + Quote(bake) + " --rays 128 -q";
+  ASSERT_EQ(RunProbebake(args + " -j1 -o " + Quote(dir / "a.json")).exitCode, 0);
+  const auto r = RunProbebake(args + " -j2 -o " + Quote(dir / "b.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(Slurp(dir / "a.bin"), Slurp(dir / "b.bin"));
+  std::string a = Slurp(dir / "a.json"), b = Slurp(dir / "b.json");
+  // The files name their own binary: the only difference allowed.
+  for (std::string* s : {&a, &b}) {
+    const size_t at = s->find("\"file\": \"");
+    s->erase(at, s->find('"', at + 9) - at);
+  }
+  EXPECT_EQ(a, b);
+  const auto j = nlohmann::json::parse(Slurp(dir / "a.json"));
+  EXPECT_EQ(j["probe_count"], 5 * 4 * 6);
+  EXPECT_EQ(j["sets"][0]["counts"], nlohmann::json::array({5, 4, 6}));
+  EXPECT_EQ(j["settings"]["rays"], 128);  // the flag overrode the description
+  EXPECT_EQ(j["settings"]["relocate"], true);
+  // Probes inside the tall block (x ∈ [−1.2, −0.2], y < 1.6, z ∈ [−1.6, −0.6]) moved out.
+  size_t relocated = 0;
+  for (size_t k = 0; k < j["probes"]["relocated"].size(); ++k)
+    if (j["probes"]["relocated"][k].get<bool>()) {
+      ++relocated;
+      EXPECT_TRUE(j["probes"]["valid"][k].get<bool>());
+    }
+  EXPECT_GT(relocated, 0u);
+  // A different seed changes the bits.
+  ASSERT_EQ(RunProbebake(args + " --seed 2 -o " + Quote(dir / "c.json")).exitCode, 0);
+  EXPECT_NE(Slurp(dir / "a.bin"), Slurp(dir / "c.bin"));
+}
+
+TEST(CliProbes, ConventionPresetsAndSixteenCoefficients) {
+  TempDir dir;
+  const std::string scene = FurnaceScene(dir);
+  ASSERT_EQ(RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --bounces 0 --rays 64 --coeffs 16 --convention godot -q -o " +
+                         Quote(dir / "g.json")).exitCode, 0);
+  const std::vector<float> bin = ReadBin(dir / "g.bin");
+  ASSERT_EQ(bin.size(), 16u * 3);
+  EXPECT_NEAR(bin[0], 2 * std::sqrt(kPi) * 2 / kPi, 1e-5);  // godot stores L_i / π
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "g.json"))["convention"], "godot");
+}
+
+TEST(CliProbes, BadScenesAndFlags) {
+  TempDir dir;
+  const std::string scene = FurnaceScene(dir);
+  Scene empty;
+  testing::AddMaterial(empty, {1, 1, 1});
+  std::ofstream(dir / "empty.gltf") << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0})";
+  std::string broken = testing::GltfText(testing::ExampleRoom());
+  broken.erase(broken.find("base64,") + 7, 100);
+  std::ofstream(dir / "broken.gltf") << broken;
+  std::ofstream(dir / "typo.json") << R"({"probes": [{"points": [[0, 0, 0]]}], "rayz": 10})";
+  std::ofstream(dir / "badgrid.json") << R"({"probes": [{"grid": {"min": [0, 0, 0], "max": [1, 1, 1]}}]})";
+  struct Case {
+    std::string args, expect;
+    int exitCode;
+  };
+  const std::string out = dir / "p.json";
+  const Case cases[] = {
+      {"probes " + Quote(dir / "nope.gltf") + " --points 0,0,0 -o " + Quote(out), "nope.gltf': no such file", 1},
+      {"probes " + Quote(dir / "empty.gltf") + " --points 0,0,0 -o " + Quote(out), "empty.gltf': the scene has no triangles", 1},
+      {"probes " + Quote(dir / "broken.gltf") + " --points 0,0,0 -o " + Quote(out), "broken.gltf'", 1},
+      {"probes " + Quote(scene) + " -o " + Quote(out), "no probes to bake", 2},
+      {"probes " + Quote(scene) + " --points 0,0 -o " + Quote(out), "a point has 3 coordinates", 2},
+      {"probes " + Quote(scene) + " --grid 0,0,0:1,1,1 -o " + Quote(out), "give counts (MIN:MAX:COUNTS) or --spacing", 2},
+      {"probes " + Quote(scene) + " --points 0,0,0 -o " + Quote(dir / "p.txt"), "must end in .json", 2},
+      {"probes " + Quote(scene) + " --points 0,0,0 -o " + Quote(dir / "nodir/p.json"), "nodir/p.json': folder '", 1},
+      {"probes " + Quote(scene) + " --bake " + Quote(dir / "typo.json") + " -o " + Quote(out), "typo.json': top level: unknown key 'rayz'", 1},
+      {"probes " + Quote(scene) + " --bake " + Quote(dir / "badgrid.json") + " -o " + Quote(out), "needs exactly one of 'counts' and 'spacing'", 1},
+      {"probes " + Quote(scene) + " --grid 0,0,0:1,1,1:100000,100000,1000 -o " + Quote(out), "probes need about", 1},
+      {"probes " + Quote(scene) + " --points 0,0,0 --coeffs 4 -o " + Quote(out), "--coeffs 4: must be 9 or 16", 2},
+      {"probes " + Quote(scene) + " --points 0,0,0 --sky " + Quote(dir / "nosky.exr") + " -o " + Quote(out), "nosky.exr': no such file", 1},
+  };
+  for (const Case& c : cases) {
+    const auto r = RunProbebake(c.args);
+    EXPECT_EQ(r.exitCode, c.exitCode) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
+    EXPECT_NE(r.err.find("probebake probes: error:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(dir / "p.bin"));
+  }
+  // Probes outside every surface: a warning, and the bake goes on.
+  const auto far = RunProbebake("probes " + Quote(scene) + " --points 50,0,0 --rays 16 -o " + Quote(out));
+  EXPECT_EQ(far.exitCode, 0) << far.err;
+  EXPECT_NE(far.err.find("lies outside the bounds of every surface"), std::string::npos) << far.err;
+}
+
+}  // namespace
+}  // namespace probebake
