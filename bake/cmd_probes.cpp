@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <mutex>
@@ -16,8 +17,8 @@ namespace probebake::cli {
 namespace {
 
 struct ProbesFlags {
-  std::string scene, bake, output, points, grid, sky, skyColor, ambient, window, convention;
-  double spacing = 0, skyIntensity = 1, skyRotation = 0, backfaceThreshold = -1;
+  std::string scene, bake, output, preview, points, grid, sky, skyColor, ambient, window, convention;
+  double spacing = 0, skyIntensity = NAN, skyRotation = NAN, backfaceThreshold = -1;  // NaN, −1: not given
   int rays = 0, bounces = -1, coeffs = 0;
   long long seed = -1;
   bool relocate = false;
@@ -73,16 +74,15 @@ int RunProbes(const ProbesFlags& f) {
   ProbeJobSpec spec;
   spec.scenePath = f.scene;
   spec.outputPath = f.output;
+  spec.previewPath = f.preview;
   BakeDescription& b = spec.bake;
   if (!f.bake.empty()) b = ReadBakeDescription(f.bake);
   // Flags add probe sets and override the description's settings.
   if (!f.points.empty()) b.sets.push_back(ProbeSet::Points(ParsePointList(f.points)));
   if (!f.grid.empty()) b.sets.push_back(ParseGrid(f.grid, f.spacing));
-  if (!f.sky.empty()) {
-    b.environmentMap = f.sky;
-    b.environmentIntensity = f.skyIntensity;
-    b.environmentRotation = f.skyRotation;
-  }
+  if (!f.sky.empty()) b.environmentMap = f.sky;
+  if (!std::isnan(f.skyIntensity)) b.environmentIntensity = f.skyIntensity;
+  if (!std::isnan(f.skyRotation)) b.environmentRotation = f.skyRotation;
   if (!f.skyColor.empty()) {
     b.environmentMap.clear();
     b.environmentColor = Triple(f.skyColor, "--sky-color");
@@ -156,13 +156,14 @@ Command RegisterProbes(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("probes", "Bake light probes of a glTF scene to SH coefficients");
   sub->add_option("scene", f->scene, "The glTF scene (.gltf or .glb)")->required();
   sub->add_option("-o,--output", f->output, "The probe file NAME.json (NAME.bin is written beside it)")->required();
+  sub->add_option("--preview", f->preview, "Also write an image of the probes' irradiance (each grid's middle layer, seen from above)");
   sub->add_option("--bake", f->bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
   sub->add_option("--points", f->points, "Probes at explicit points: \"x,y,z;x,y,z\"");
   sub->add_option("--grid", f->grid, "A probe grid MIN:MAX:COUNTS, e.g. 0,0,0:4,3,5:5,4,6 (or MIN:MAX with --spacing)");
   sub->add_option("--spacing", f->spacing, "Largest distance between grid neighbours (with --grid MIN:MAX)");
   sub->add_option("--sky", f->sky, "Environment map, any layout convert reads");
-  sub->add_option("--sky-intensity", f->skyIntensity, "Multiplies the environment map")->capture_default_str();
-  sub->add_option("--sky-rotation", f->skyRotation, "Turns the environment map about +Y, degrees")->capture_default_str();
+  sub->add_option("--sky-intensity", f->skyIntensity, "Multiplies the environment map (default 1)");
+  sub->add_option("--sky-rotation", f->skyRotation, "Turns the environment map about +Y, degrees (default 0)");
   sub->add_option("--sky-color", f->skyColor, "A constant environment r,g,b (nits) instead of a map");
   sub->add_option("--ambient", f->ambient, "Ambient light r,g,b (nits from every direction, blocked by geometry)");
   sub->add_option("--rays", f->rays, "Rays per probe (default 1024)");

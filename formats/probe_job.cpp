@@ -14,6 +14,7 @@
 #include "formats/gltf_scene.h"
 #include "formats/image_file.h"
 #include "formats/probe_file.h"
+#include "formats/probe_preview.h"
 #include "image/sanitize.h"
 #include "trace/ray_tracer.h"
 
@@ -72,6 +73,11 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   if (std::filesystem::path(spec.outputPath).extension() != ".json")
     throw UsageError("cannot write '" + spec.outputPath + "': the probe file's name must end in .json");
   { const AtomicFile writable(spec.outputPath); }  // fail on a missing or read-only folder before baking
+  if (!spec.previewPath.empty()) {
+    if (!ImageFormatFromPath(spec.previewPath) || IsTextureFormat(*ImageFormatFromPath(spec.previewPath)))
+      throw UsageError("cannot write '" + spec.previewPath + "': the preview is an image (.exr .hdr .png .tif .jpg)");
+    const AtomicFile writable(spec.previewPath);
+  }
 
   ProbeJobReport report;
   LoadedScene loaded = LoadGltfScene(spec.scenePath);
@@ -163,6 +169,7 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   contents.convention = b.convention;
   contents.settingsJson = SettingsJson(b, spec.scenePath);
   report.written = WriteProbeFiles(spec.outputPath, contents);
+  if (!spec.previewPath.empty()) report.written.push_back(WriteProbePreview(spec.previewPath, b.sets, result));
   return report;
 }
 

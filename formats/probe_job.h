@@ -11,6 +11,7 @@ namespace probebake {
 
 struct ProbeJobSpec {
   std::string scenePath, outputPath;
+  std::string previewPath;  // empty: none
   BakeDescription bake;
   // Called from worker threads after each probe: probes done, total, rays cast so far.
   std::function<void(size_t done, size_t total, uint64_t rays)> progress;

@@ -14,9 +14,9 @@ probebake - bake light probes and environment maps for game engines
 
 # DESCRIPTION
 
-probebake converts HDR environment maps between the layouts engines use and projects them to
-spherical harmonics, and (in later releases) filters them into roughness mip chains and bakes
-light probes from glTF scenes.
+probebake converts HDR environment maps between the layouts engines use, projects them to
+spherical harmonics, and bakes light probes from glTF scenes; roughness mip chains come in a
+later release.
 
 Every layout, the world frame (glTF: right-handed, +Y up, metres) and every formula probebake
 uses are fixed by its conventions: lat-long with +X at the image centre and +Z at u = 0.75; cube
@@ -33,6 +33,10 @@ and angular map seen from +Z; octahedral after Cigolle et al. 2014.
 
 *sh*
 	Project environment maps to spherical harmonics, many files per run. See *probebake-sh*(1).
+
+*probes*
+	Bake light probes of a glTF scene to SH coefficients with Embree. See *probebake-probes*(1),
+	and *probebake-bake*(5) and *probebake-probes*(5) for its files.
 
 *help* _command_
 	Print a command's options.
@@ -76,4 +80,5 @@ The same inputs give bit-identical outputs for any *--threads*.
 
 # SEE ALSO
 
-*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1)
+*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1), *probebake-probes*(1), *probebake-bake*(5),
+*probebake-probes*(5)

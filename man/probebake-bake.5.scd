@@ -1,0 +1,85 @@
+probebake-bake(5)
+
+# NAME
+
+probebake-bake - the bake description of probebake probes
+
+# DESCRIPTION
+
+A JSON object that adds to a glTF scene what a probe bake needs and glTF lacks. Every key is
+optional; unknown keys are errors, so a typo never bakes with a default. Relative paths are
+relative to the description's folder. Flags of *probebake-probes*(1) override the values here
+and add probe sets.
+
+# KEYS
+
+*probes*: array
+	Probe sets, baked in order. Each is an object with an optional *name* and exactly one of:
+
+	*grid*: {*min*: [x,y,z], *max*: [x,y,z], *counts*: [nx,ny,nz]} or {..., *spacing*: d}: probe
+	(i, j, k) at min + (i, j, k)(max - min)/(n - 1) (a count of 1 puts it at the centre), stored i
+	fastest, then j, then k. With *spacing*, the counts keep neighbours at most d apart.
+
+	*points*: [[x,y,z], ...]: explicit positions.
+
+*environment*: object
+	Either {*map*: file, *intensity*: s (1), *rotation*: degrees about +Y (0)}, a map in any layout
+	*probebake-convert*(1) reads, radiance in nits times *intensity*; or {*color*: [r,g,b]}.
+	Default: black.
+
+*ambient*: [r,g,b]
+	A constant radiance from every direction, blocked by geometry (default black).
+
+*lights*: object
+	Settings per KHR_lights_punctual light, keyed by the light's name; *\** applies to the rest:
+
+	*falloff*: *inverse-square* (default; glTF's range window when the light has a range),
+	*linear* (1/d), *none*, or *range* (max(min(1 - (d/range)^4, 1), 0)/d^2).
+
+	*spot_falloff*: *"gltf"* (default: saturate(cos s + o)^2 between the outer and inner cone) or
+	{*cosine_power*: p}: cos^p inside the outer cone.
+
+	*cookie*: an image projected from a spot along its -Z, filling the outer cone, oriented by the
+	light node's +X (right) and +Y (up).
+
+	*contribution*: *all* (default: the probe sees the light and its bounces) or *indirect* (only
+	the bounces, for lights the engine draws at run time).
+
+*rays*: integer
+	Rays per probe (1024).
+
+*bounces*: integer
+	Diffuse reflections between emitter and probe (2).
+
+*coeffs*: 9 or 16
+	SH coefficients (9).
+
+*window*: string
+	*none*, *hann*, *lanczos* or *auto* (none).
+
+*seed*: integer
+	Seed of the directions and paths (1).
+
+*backface_threshold*: number
+	Back-face hit fraction above which a probe is inside geometry (0.25, as DDGI and Unity use).
+
+*relocate*: boolean
+	Move probes inside geometry within half a cell (false).
+
+*convention*: string
+	The SH preset stored: *raw*, *three*, *filament*, *unity*, *godot*, *babylon*, *ext-ibl* (raw).
+
+# EXAMPLE
+
+```
+{
+  "probes": [{"name": "room", "grid": {"min": [-1.7, 0.3, -2.2], "max": [1.7, 2.7, 2.2], "counts": [5, 4, 6]}}],
+  "environment": {"map": "courtyard.exr", "intensity": 1.0},
+  "lights": {"spot": {"spot_falloff": {"cosine_power": 8}, "contribution": "all"}},
+  "rays": 1024, "bounces": 2, "relocate": true
+}
+```
+
+# SEE ALSO
+
+*probebake-probes*(1), *probebake-probes*(5)

@@ -1,0 +1,115 @@
+probebake-probes(1)
+
+# NAME
+
+probebake probes - bake light probes of a glTF scene to spherical harmonics
+
+# SYNOPSIS
+
+*probebake probes* _scene_ [*--bake* _file.json_] *-o* _name.json_ [_options_]
+
+# DESCRIPTION
+
+Loads a glTF 2.0 scene (.gltf or .glb): its triangles in world space, base colour and emission
+(with textures and KHR_materials_emissive_strength), alpha masks, double-sidedness and
+KHR_lights_punctual lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
+the flags below, which override it. Then, for every probe, casts rays with Embree in a spherical
+Fibonacci set turned by a random rotation of the probe's own, follows each into the scene (emission,
+direct light of every light and of the sky by shadow rays, the sky importance-sampled and combined
+with the bounce by multiple importance sampling, Lambertian bounces with Russian roulette), and
+projects the radiance to 9 or 16 SH coefficients. Point, spot and directional lights are invisible
+to rays: the direct light of each one a probe sees is added as a delta in its direction.
+
+A probe whose rays hit back faces more often than the threshold is inside geometry. With
+*--relocate* it moves to the nearest valid point within half a grid cell; otherwise, or when none
+is found, it is marked invalid and takes the mean of its valid neighbours.
+
+Writes _name.json_ and _name.bin_ (*probebake-probes*(5)). The files depend only on the inputs and
+the seed: the same bytes for any *--threads*. While baking, a terminal shows the probes done, the
+rays per second and the time left; Ctrl-C stops with no output left behind.
+
+# OPTIONS
+
+*-o, --output* _name.json_
+	The probe file; _name.bin_ is written beside it.
+
+*--preview* _image_
+	Also write a picture: each probe of each grid's middle layer (and of each point list) as a
+	small sphere seen from above, shaded by its irradiance.
+
+*--bake* _file.json_
+	The bake description: probe sets, environment, ambient, per-light settings, rays, bounces,
+	coefficients, window, seed (*probebake-bake*(5)).
+
+*--points* _"x,y,z;x,y,z"_
+	Adds a set of probes at these points (metres, glTF frame).
+
+*--grid* _MIN:MAX:COUNTS_
+	Adds a grid, e.g. *0,0,0:4,3,5:5,4,6*: probe (i, j, k) at min + (i, j, k)(max - min)/(n - 1).
+
+*--spacing* _d_
+	With *--grid* _MIN:MAX_: the counts that keep neighbours at most _d_ apart.
+
+*--sky* _map_
+	The environment map, in any layout *probebake-convert*(1) reads.
+
+*--sky-intensity* _s_
+	Multiplies the map (default 1).
+
+*--sky-rotation* _degrees_
+	Turns the map about +Y (default 0).
+
+*--sky-color* _r,g,b_
+	A constant environment radiance in nits instead of a map.
+
+*--ambient* _r,g,b_
+	Ambient light: a constant radiance from every direction, blocked by geometry.
+
+*--rays* _n_
+	Rays per probe (default 1024).
+
+*--bounces* _n_
+	Diffuse reflections between emitter and probe (default 2; 0 gives only what the probe sees).
+
+*--coeffs* _9|16_
+	SH coefficients per probe (default 9).
+
+*--window* _w_
+	Window against ringing: *none* (default), *hann*, *lanczos*, *auto* (see *probebake-sh*(1)).
+
+*--convention* _preset_
+	How the coefficients are stored: *raw* (default), *three*, *filament*, *unity*, *godot*,
+	*babylon*, *ext-ibl* (see *probebake-sh*(1)).
+
+*--seed* _n_
+	Seed of the ray directions and paths (default 1).
+
+*--backface-threshold* _f_
+	Fraction of back-face hits above which a probe is inside geometry (default 0.25).
+
+*--relocate*
+	Move probes inside geometry to a valid point within half a cell.
+
+*--json*
+	Print a JSON summary on stdout: files written, probe counts, rays, seconds, rays per second.
+
+*-j, --threads* _N_
+	Worker threads; 0 (default) uses every core.
+
+*-q, --quiet*
+	Print no warnings and no progress.
+
+*-v, --verbose*
+	Print the scene's size and the bake's speed.
+
+# EXAMPLES
+
+```
+probebake probes room.gltf --bake room_bake.json -o room_probes.json --preview room.png
+probebake probes room.gltf --points "0,1.2,0;1,1.2,0" --sky sky.exr -o probes.json
+probebake probes level.glb --grid -10,0,-10:10,4,10 --spacing 1 --relocate --convention unity -o level.json
+```
+
+# SEE ALSO
+
+*probebake*(1), *probebake-bake*(5), *probebake-probes*(5), *probebake-sh*(1)

@@ -1,0 +1,54 @@
+probebake-probes(5)
+
+# NAME
+
+probebake-probes - the probe file probebake probes writes
+
+# DESCRIPTION
+
+Two files: _NAME.json_ describes the bake and every probe; _NAME.bin_ holds the coefficients.
+Neither depends on time or thread count: the same inputs and seed give the same bytes.
+
+# NAME.bin
+
+float32, little-endian, no header. Probe-major: the probes of each set in order, each set in its
+own order (a grid: i fastest, then j, then k), then coefficient i = l(l+1) + m, then R, G, B. Its
+size is probe_count x coeffs x 3 x 4 bytes. The coefficients are in the file's *convention* (raw:
+the radiance projection L_i of probebake's conventions, radiance in nits).
+
+# NAME.json
+
+*format* ("probebake-probes"), *format_version* (1), *generator*
+	What wrote it.
+
+*coeffs*, *convention*, *basis*, *frame*, *units*
+	How to read the coefficients: 9 or 16, the preset, the SH basis (real, orthonormal, no
+	Condon-Shortley phase, polar axis +Z), the glTF frame (+Y up), metres and nits.
+
+*probe_count*
+	Probes in all sets.
+
+*sets*
+	Per set: *name*, *kind* (*grid* or *points*), *first* and *count* (its probes' range in the
+	binary), and for a grid *min*, *max*, *counts*, *spacing* and *order*, for a list *points*.
+	Between grid probes, interpolate the coefficients trilinearly.
+
+*probes*
+	Arrays with one entry per probe, in binary order: *position* (final: after relocation),
+	*valid* (false: inside geometry), *relocated*, *filled* (invalid, coefficients taken from
+	neighbours), *backface_fraction*, *noise* (the relative standard error of L_0's luminance,
+	from four interleaved groups of rays).
+
+*settings*
+	The bake's settings as used: scene, rays, bounces, coeffs, window, seed, backface_threshold,
+	relocate, environment, ambient.
+
+*rays_cast*
+	Rays traced in all.
+
+*binary*
+	*file* (NAME.bin), *type*, *endianness*, *layout*, *shape* ([probes, coeffs, 3]), *bytes*.
+
+# SEE ALSO
+
+*probebake-probes*(1), *probebake-bake*(5)
