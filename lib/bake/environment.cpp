@@ -3,81 +3,129 @@
 #include <algorithm>
 
 #include "image/sanitize.h"
+#include "resample/resample.h"
 
 namespace probebake {
 
 Environment::Environment(EnvMap map, double intensity, double yawDegrees, const Vec3& ambient)
     : map_(std::move(map)), intensity_(intensity), cosYaw_(std::cos(yawDegrees * kPi / 180.0)),
       sinYaw_(std::sin(yawDegrees * kPi / 180.0)), constant_(ambient) {
-  const int w = map_->Width(), h = map_->Height();
-  const SolidAngleTable omega(map_->layout, w, h);
+  const double texels = double(map_->Width()) * map_->Height() * map_->FaceCount();
+  sampling_ = texels > 32768.0 ? Resample(*map_, Layout::LatLong, 256, 128) : *map_;
+  const EnvMap& s = *sampling_;
+  const int w = s.Width(), h = s.Height();
+  const SolidAngleTable omega(s.layout, w, h);
   const double ambientY = 0.2126 * ambient.x + 0.7152 * ambient.y + 0.0722 * ambient.z;
-  probability_.resize(size_t(map_->FaceCount()) * w * h);
+  std::vector<double> probability(size_t(s.FaceCount()) * w * h);
   double total = 0.0;
-  for (int f = 0; f < map_->FaceCount(); ++f)
+  for (int f = 0; f < s.FaceCount(); ++f)
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
-        const double y = intensity_ * Luminance(map_->faces[f].Texel(i, j)) + ambientY;
+        const double y = intensity_ * Luminance(s.faces[f].Texel(i, j)) + ambientY;
         const double p = std::max(0.0, y) * omega.At(f, i, j);
-        probability_[(size_t(f) * h + j) * w + i] = p;
+        probability[(size_t(f) * h + j) * w + i] = p;
         total += p;
       }
   black_ = !(total > 0.0);
-  cdf_.resize(probability_.size());
-  double run = 0.0;
-  for (size_t k = 0; k < probability_.size(); ++k) {
-    probability_[k] = black_ ? 0.0 : probability_[k] / total;
-    run += probability_[k];
-    cdf_[k] = run;
+  for (double& p : probability) p = black_ ? 0.0 : p / total;
+  // Vose's construction of the alias table.
+  const size_t n = probability.size();
+  std::vector<double> scaled(n);
+  std::vector<uint32_t> small, large, alias(n);
+  std::vector<double> keep(n, 1.0);
+  for (size_t k = 0; k < n; ++k) {
+    alias[k] = uint32_t(k);
+    scaled[k] = probability[k] * double(n);
+    (scaled[k] < 1.0 ? small : large).push_back(uint32_t(k));
   }
-  if (!cdf_.empty()) cdf_.back() = 1.0;
+  while (!small.empty() && !large.empty()) {
+    const uint32_t sm = small.back(), lg = large.back();
+    small.pop_back();
+    keep[sm] = scaled[sm];
+    alias[sm] = lg;
+    scaled[lg] -= 1.0 - scaled[sm];
+    if (scaled[lg] < 1.0) {
+      large.pop_back();
+      small.push_back(lg);
+    }
+  }
+  if (s.layout == Layout::LatLong) {
+    for (int j = 0; j < h; ++j) rowSinCos_.push_back({std::sin(kPi * j / h), std::cos(kPi * j / h)});
+    for (int i = 0; i < w; ++i) columnSinCos_.push_back({std::sin(kTwoPi * (double(i) / w - 0.5)), std::cos(kTwoPi * (double(i) / w - 0.5))});
+  }
+  alias_.resize(n);
+  for (size_t k = 0; k < n; ++k) alias_[k] = {float(probability[k]), float(probability[alias[k]]), float(keep[k]), alias[k]};
 }
 
 Environment::Environment(const Vec3& color, const Vec3& ambient) : constant_(color + ambient) {
   black_ = !(constant_.x > 0 || constant_.y > 0 || constant_.z > 0);
 }
 
-size_t Environment::TexelIndex(const TexelPoint& p) const {
-  const int w = map_->Width(), h = map_->Height();
+size_t Environment::TexelIndex(const EnvMap& m, const TexelPoint& p) {
+  const int w = m.Width(), h = m.Height();
   const int i = std::clamp(int(p.x), 0, w - 1), j = std::clamp(int(p.y), 0, h - 1);
   return (size_t(p.face) * h + j) * w + i;
 }
 
 Vec3 Environment::Radiance(const Vec3& d) const {
   if (!map_) return constant_;
-  const Vec3 m = ToMap(d);
-  const TexelPoint p = DirectionToTexelPoint(map_->layout, map_->Width(), map_->Height(), m);
-  const size_t k = TexelIndex(p);
-  const float* t = map_->faces[p.face].Data() + (k - size_t(p.face) * map_->Width() * map_->Height()) * 4;
+  const TexelPoint p = DirectionToTexelPoint(map_->layout, map_->Width(), map_->Height(), ToMap(d));
+  const int i = std::clamp(int(p.x), 0, map_->Width() - 1), j = std::clamp(int(p.y), 0, map_->Height() - 1);
+  const float* t = map_->faces[p.face].Texel(i, j);
   return intensity_ * Vec3(t[0], t[1], t[2]) + constant_;
 }
 
-std::optional<Environment::Sample> Environment::Draw(double u1, double u2) const {
+std::optional<Environment::Sample> Environment::Draw(Rng& rng) const {
   if (black_) return std::nullopt;
+  const double u1 = rng.Uniform(), u2 = rng.Uniform();
   if (!map_) {  // uniform over the sphere
     const double z = 1.0 - 2.0 * u1, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = kTwoPi * u2;
     return Sample{{r * std::cos(phi), r * std::sin(phi), z}, 1.0 / kFourPi};
   }
-  const size_t k = size_t(std::upper_bound(cdf_.begin(), cdf_.end(), u1) - cdf_.begin());
-  if (k >= cdf_.size() || probability_[k] <= 0.0) return std::nullopt;
-  // The rest of u1 places the point across the texel; u2 down it.
-  const double below = k > 0 ? cdf_[k - 1] : 0.0;
-  const double ux = std::clamp((u1 - below) / probability_[k], 0.0, 1.0 - 1e-12);
-  const int w = map_->Width(), h = map_->Height();
+  const size_t n = alias_.size();
+  size_t k = std::min(n - 1, size_t(u1 * double(n)));
+  const AliasEntry& e = alias_[k];
+  double probability = e.probability;
+  if (rng.Uniform() >= e.keep) {
+    k = e.alias;
+    probability = e.aliasProbability;
+  }
+  if (probability <= 0.0) return std::nullopt;
+  const EnvMap& s = *sampling_;
+  const int w = s.Width(), h = s.Height();
   const int face = int(k / (size_t(w) * h)), rest = int(k % (size_t(w) * h));
-  const TexelPoint p{face, rest % w + ux, rest / w + u2};
-  const double jacobian = TexelJacobian(map_->layout, w, h, p);
+  const double u3 = rng.Uniform();
+  if (!rowSinCos_.empty()) {
+    // θ = θ_j + a, φ = φ_i + b with a, b under one texel: sin and cos by angle addition.
+    const int i = rest % w, j = rest / w;
+    const double a = kPi * u3 / h, b = kTwoPi * u2 / w;
+    auto sinCos = [](double x, double& sn, double& cs) {
+      const double x2 = x * x;
+      sn = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+      cs = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+    };
+    double sa, ca, sb, cb;
+    sinCos(a, sa, ca);
+    sinCos(b, sb, cb);
+    const double sinTheta = rowSinCos_[j].x * ca + rowSinCos_[j].y * sa, cosTheta = rowSinCos_[j].y * ca - rowSinCos_[j].x * sa;
+    const double sinPhi = columnSinCos_[i].x * cb + columnSinCos_[i].y * sb, cosPhi = columnSinCos_[i].y * cb - columnSinCos_[i].x * sb;
+    const double jacobian = (kTwoPi / w) * (kPi / h) * sinTheta;  // LatLongJacobian
+    if (jacobian <= 0.0) return std::nullopt;
+    return Sample{FromMap({cosPhi * sinTheta, cosTheta, sinPhi * sinTheta}), probability / jacobian};
+  }
+  const TexelPoint p{face, rest % w + u2, rest / w + u3};
+  const double jacobian = TexelJacobian(s.layout, w, h, p);
   if (jacobian <= 0.0) return std::nullopt;  // beyond a disc map's rim
-  return Sample{FromMap(TexelPointToDirection(map_->layout, w, h, p)), probability_[k] / jacobian};
+  return Sample{FromMap(TexelPointToDirection(s.layout, w, h, p)), probability / jacobian};
 }
 
 double Environment::Pdf(const Vec3& d) const {
   if (black_) return 0.0;
   if (!map_) return 1.0 / kFourPi;
-  const Vec3 m = ToMap(d);
-  const TexelPoint p = DirectionToTexelPoint(map_->layout, map_->Width(), map_->Height(), m);
-  const double jacobian = TexelJacobian(map_->layout, map_->Width(), map_->Height(), p);
-  return jacobian > 0.0 ? probability_[TexelIndex(p)] / jacobian : 0.0;
+  const EnvMap& s = *sampling_;
+  const TexelPoint p = DirectionToTexelPoint(s.layout, s.Width(), s.Height(), ToMap(d));
+  const double jacobian = TexelJacobian(s.layout, s.Width(), s.Height(), p);
+  return jacobian > 0.0 ? alias_[TexelIndex(s, p)].probability / jacobian : 0.0;
 }
 
 }  // namespace probebake

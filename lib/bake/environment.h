@@ -2,11 +2,15 @@
 // What a ray that leaves the scene sees: an environment map in any layout (times an intensity,
 // turned by a yaw about +Y) or a constant colour, plus the bake's ambient light (a constant
 // colour from every direction, blocked by geometry like the sky). Importance-sampled in
-// proportion to luminance × texel solid angle: a texel by its CDF, then a point uniform in the
-// texel's pixel square, so pdf(d) = P(texel) / J(d) with J = dω/dA at d.
+// proportion to luminance × texel solid angle of a sampling copy of the map (the map itself up to
+// 32k texels, else its footprint reduction to a 256×128 lat-long, whose 512 KB table stays in
+// cache: a table of 3 MB left the bake waiting on its misses a quarter of the time): a texel by
+// Walker's alias table (O(1)), then a point uniform in the texel's pixel square, so pdf(d) = P(texel) / J(d) with
+// J = dω/dA of the sampling copy at d. Radiance is always read from the full map.
 #include <optional>
 #include <vector>
 
+#include "core/random.h"
 #include "sphere/env_map.h"
 
 namespace probebake {
@@ -26,21 +30,29 @@ class Environment {
     Vec3 direction;
     double pdf = 0;  // per steradian
   };
-  // From two uniform numbers; nullopt when the sample fell where the map has no texels.
-  std::optional<Sample> Draw(double u1, double u2) const;
+  // Nullopt when the sample fell where the map has no texels (beyond a disc map's rim).
+  std::optional<Sample> Draw(Rng& rng) const;
   double Pdf(const Vec3& unitDirection) const;
 
  private:
   Vec3 ToMap(const Vec3& d) const { return {cosYaw_ * d.x - sinYaw_ * d.z, d.y, sinYaw_ * d.x + cosYaw_ * d.z}; }
   Vec3 FromMap(const Vec3& d) const { return {cosYaw_ * d.x + sinYaw_ * d.z, d.y, -sinYaw_ * d.x + cosYaw_ * d.z}; }
-  size_t TexelIndex(const TexelPoint& p) const;
+  static size_t TexelIndex(const EnvMap& m, const TexelPoint& p);
 
-  std::optional<EnvMap> map_;
+  std::optional<EnvMap> map_, sampling_;
   double intensity_ = 1.0, cosYaw_ = 1.0, sinYaw_ = 0.0;
   Vec3 constant_{0, 0, 0};  // the colour (no map) or the ambient (with a map)
   bool black_ = true;
-  std::vector<double> cdf_;         // over every texel of every face, ending at 1
-  std::vector<double> probability_; // of each texel
+  struct AliasEntry {  // 16 bytes: one memory read per draw
+    float probability;       // of this texel
+    float aliasProbability;  // of its alias
+    float keep;              // take this texel when u < keep, else the alias
+    uint32_t alias;
+  };
+  std::vector<AliasEntry> alias_;  // per texel of the sampling copy
+  // For a lat-long sampling copy: sin and cos of each row's and column's first edge, so a point
+  // inside a texel needs only short Taylor series (its offset is under one texel, π/128).
+  std::vector<Vec2> rowSinCos_, columnSinCos_;
 };
 
 }  // namespace probebake

@@ -43,9 +43,16 @@ double PowerHeuristic(double a, double b) { return a == 0.0 && b == 0.0 ? 1.0 : 
 
 }  // namespace
 
-Vec3 CosineSampleHemisphere(const Vec3& n, double u1, double u2) {
-  const double r = std::sqrt(u1), phi = kTwoPi * u2;
-  const double x = r * std::cos(phi), y = r * std::sin(phi), z = std::sqrt(std::max(0.0, 1.0 - u1));
+Vec3 CosineSampleHemisphere(const Vec3& n, Rng& rng) {
+  // Malley's method: a point uniform in the unit disc (by rejection: no trigonometry, 4/π draws
+  // on average) lifted onto the hemisphere has density cos θ / π.
+  double x, y, r2;
+  do {
+    x = 2.0 * rng.Uniform() - 1.0;
+    y = 2.0 * rng.Uniform() - 1.0;
+    r2 = x * x + y * y;
+  } while (r2 >= 1.0);
+  const double z = std::sqrt(1.0 - r2);
   // Frisvad / Duff et al. 2017 orthonormal basis about n.
   const double sign = std::copysign(1.0, n.z), a = -1.0 / (sign + n.z), b = n.x * n.y * a;
   const Vec3 t{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x};
@@ -83,9 +90,8 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
       if (!tracer.Occluded(p, a.towardLight, 0.0, std::isinf(a.distance) ? INFINITY : a.distance * (1.0 - 1e-6)))
         r.radiance += beta * f * a.illuminance * c;
     }
-    const double e1 = rng.Uniform(), e2 = rng.Uniform();
     if (!env.IsBlack()) {
-      if (const auto sample = env.Draw(e1, e2)) {
+      if (const auto sample = env.Draw(rng)) {
         const double c = glm::dot(s.normal, sample->direction);
         if (c > 0.0) {
           ++r.rays;
@@ -96,8 +102,7 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
         }
       }
     }
-    const double b1 = rng.Uniform(), b2 = rng.Uniform();
-    d = CosineSampleHemisphere(s.normal, b1, b2);
+    d = CosineSampleHemisphere(s.normal, rng);
     bsdfPdf = glm::dot(s.normal, d) / kPi;
     beta *= s.albedo;  // f cos / pdf
     o = p;

@@ -35,7 +35,7 @@ struct ProbeRayResult {
 
 ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng);
 
-// A point on the hemisphere about n with density cos θ / π.
-Vec3 CosineSampleHemisphere(const Vec3& n, double u1, double u2);
+// A direction on the hemisphere about n with density cos θ / π.
+Vec3 CosineSampleHemisphere(const Vec3& n, Rng& rng);
 
 }  // namespace probebake

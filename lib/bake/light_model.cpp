@@ -26,6 +26,13 @@ std::optional<DistanceFalloff> ParseDistanceFalloff(const std::string& name) {
   return std::nullopt;
 }
 
+void BakeLight::Prepare() {
+  cosInner = std::cos(light.innerConeAngle);
+  cosOuter = std::cos(light.outerConeAngle);
+  tanOuter = std::tan(light.outerConeAngle);
+  prepared = true;
+}
+
 LightArrival ArriveFrom(const BakeLight& bl, const Vec3& x) {
   const Light& l = bl.light;
   LightArrival a;
@@ -44,7 +51,8 @@ LightArrival ArriveFrom(const BakeLight& bl, const Vec3& x) {
   Vec3 color = l.color;
   if (l.type == LightType::Spot) {
     const double cd = glm::dot(l.direction, -a.towardLight);  // cosine from the spot's axis
-    const double cosOuter = std::cos(l.outerConeAngle), cosInner = std::cos(l.innerConeAngle);
+    const double cosOuter = bl.prepared ? bl.cosOuter : std::cos(l.outerConeAngle);
+    const double cosInner = bl.prepared ? bl.cosInner : std::cos(l.innerConeAngle);
     if (bl.settings.spotFalloff == SpotFalloff::Gltf) {
       const double s = 1.0 / std::max(0.001, cosInner - cosOuter), o = -cosOuter * s;
       const double t = std::clamp(cd * s + o, 0.0, 1.0);
@@ -55,7 +63,7 @@ LightArrival ArriveFrom(const BakeLight& bl, const Vec3& x) {
     if (bl.cookie && scale > 0.0) {
       // The cookie spans the outer cone: its corners at ±tan(outer) in the light's own x and y.
       const Vec3 v = -a.towardLight;
-      const double z = glm::dot(v, l.direction), tanOuter = std::tan(l.outerConeAngle);
+      const double z = glm::dot(v, l.direction), tanOuter = bl.prepared ? bl.tanOuter : std::tan(l.outerConeAngle);
       const double cu = glm::dot(v, l.right) / (z * tanOuter), cv = glm::dot(v, l.up) / (z * tanOuter);
       if (std::abs(cu) > 1.0 || std::abs(cv) > 1.0) {
         scale = 0.0;

@@ -32,6 +32,11 @@ struct BakeLight {
   Light light;
   LightSettings settings;
   const MaterialTexture* cookie = nullptr;
+
+  // Caches the cone's cosines (ArriveFrom runs at every path vertex); BakeProbes calls it.
+  void Prepare();
+  bool prepared = false;
+  double cosInner = 1, cosOuter = 0, tanOuter = 1;
 };
 
 // The light arriving at x from one light: the direction towards it, the distance to it

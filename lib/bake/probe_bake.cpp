@@ -157,8 +157,10 @@ std::vector<Vec3> ProbeDirections(int n, Rng& rng) {
   return dirs;
 }
 
-ProbeBakeResult BakeProbes(const BakeWorld& world, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
+ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
                            const std::function<void(uint64_t)>& onProbeDone) {
+  BakeWorld world = given;
+  for (BakeLight& l : world.lights) l.Prepare();
   std::vector<ProbeTask> tasks;
   ProbeBakeResult result;
   for (size_t s = 0; s < sets.size(); ++s) {

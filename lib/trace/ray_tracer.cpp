@@ -74,6 +74,15 @@ RayTracer::RayTracer(const Scene& scene) : scene_(scene), embree_(std::make_uniq
   rtcReleaseGeometry(geom);
   rtcCommitScene(embree_->scene);
   embree_->Check("building the scene");
+  normals_.resize(scene.TriangleCount());
+  for (size_t t = 0; t < scene.TriangleCount(); ++t) {
+    const Vec3& a = scene.positions[scene.indices[3 * t]];
+    const Vec3& b = scene.positions[scene.indices[3 * t + 1]];
+    const Vec3& c = scene.positions[scene.indices[3 * t + 2]];
+    const Vec3 n = glm::cross(b - a, c - a);
+    const double len = glm::length(n);
+    normals_[t] = len > 0.0 ? n / len : Vec3{0, 1, 0};  // a degenerate triangle is never hit
+  }
 }
 
 RayTracer::~RayTracer() {
@@ -81,7 +90,10 @@ RayTracer::~RayTracer() {
   if (embree_->device) rtcReleaseDevice(embree_->device);
 }
 
+RTCScene RayTracer::NativeScene() const { return embree_->scene; }
+
 RayHit RayTracer::Intersect(const Vec3& o, const Vec3& d, double tnear, double tfar) const {
+  if (record_) record_->push_back({o, d, tfar, false});
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -106,6 +118,7 @@ RayHit RayTracer::Intersect(const Vec3& o, const Vec3& d, double tnear, double t
 }
 
 bool RayTracer::Occluded(const Vec3& o, const Vec3& d, double tnear, double tfar) const {
+  if (record_) record_->push_back({o, d, tfar, true});
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray;
@@ -118,13 +131,6 @@ bool RayTracer::Occluded(const Vec3& o, const Vec3& d, double tnear, double tfar
   ray.time = 0;
   rtcOccluded1(embree_->scene, &context, &ray);
   return ray.tfar < 0.0f;  // Embree sets tfar to −inf when something blocks the ray
-}
-
-Vec3 RayTracer::GeometricNormal(uint32_t t) const {
-  const Vec3& a = scene_.positions[scene_.indices[3 * t]];
-  const Vec3& b = scene_.positions[scene_.indices[3 * t + 1]];
-  const Vec3& c = scene_.positions[scene_.indices[3 * t + 2]];
-  return glm::normalize(glm::cross(b - a, c - a));
 }
 
 Vec2 RayTracer::HitUv(const RayHit& h) const {

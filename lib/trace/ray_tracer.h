@@ -6,9 +6,21 @@
 #include <cstdint>
 #include <memory>
 
+#include <vector>
+
 #include "scene/scene.h"
 
+// Embree's scene handle, as rtcore_scene.h declares it.
+typedef struct RTCSceneTy* RTCScene;
+
 namespace probebake {
+
+// A ray as the baker cast it, for replaying the same rays through bare Embree (the benchmark).
+struct RecordedRay {
+  Vec3 origin, direction;
+  double tfar;
+  bool occlusion;
+};
 
 struct RayHit {
   bool hit = false;
@@ -29,16 +41,22 @@ class RayTracer {
 
   const Scene& GetScene() const { return scene_; }
   // Geometric normal (unit, counter-clockwise front face as glTF defines it) and UV at a hit.
-  Vec3 GeometricNormal(uint32_t triangle) const;
+  const Vec3& GeometricNormal(uint32_t triangle) const { return normals_[triangle]; }
   Vec2 HitUv(const RayHit& hit) const;
   // The scene's base-colour alpha at a point of a triangle.
   double Alpha(uint32_t triangle, double u, double v) const;
 
   struct Embree;  // the device and scene handles, opaque here
 
+  // Benchmarks only: every ray cast from now on is appended to `rays` (single-threaded use).
+  void Record(std::vector<RecordedRay>* rays) { record_ = rays; }
+  RTCScene NativeScene() const;
+
  private:
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
+  std::vector<RecordedRay>* record_ = nullptr;
+  std::vector<Vec3> normals_;  // per triangle
 };
 
 }  // namespace probebake

@@ -1,0 +1,58 @@
+// The environment's importance sampling: each draw's pdf is what Pdf() says of its direction,
+// and radiance / pdf averages to the map's integral (an unbiased estimator).
+#include <gtest/gtest.h>
+
+#include "bake/environment.h"
+#include "formats/env_map_file.h"
+#include "image/sanitize.h"
+#include "resample/resample.h"
+#include "test_support.h"
+
+namespace probebake {
+namespace {
+
+TEST(Environment, DrawsMatchTheirPdfAndIntegrateTheMap) {
+  LoadedEnvMap m = ReadEnvMap(testing::SourcePath("examples/courtyard.exr"), {});
+  std::vector<std::string> warnings;
+  SanitizeTexels(m.map.faces, "courtyard", NanPolicy::Zero, warnings);
+  const ChannelIntegral exact = IntegrateSphere(m.map);
+  for (const double yaw : {0.0, 73.0}) {
+    const Environment env(m.map, 2.0, yaw, {0.1, 0.1, 0.1});
+    Rng rng(9);
+    for (int k = 0; k < 2000; ++k) {
+      const auto s = env.Draw(rng);
+      ASSERT_TRUE(s) << k;
+      EXPECT_NEAR(env.Pdf(s->direction), s->pdf, 1e-5 * s->pdf) << k;
+    }
+    const int n = 400000;
+    double sum[3] = {0, 0, 0};
+    int misses = 0;
+    for (int k = 0; k < n; ++k) {
+      const auto s = env.Draw(rng);
+      if (!s) {
+        ++misses;
+        continue;
+      }
+      const Vec3 l = env.Radiance(s->direction);
+      for (int c = 0; c < 3; ++c) sum[c] += l[c] / s->pdf / n;
+    }
+    EXPECT_EQ(misses, 0);
+    for (int c = 0; c < 3; ++c) {
+      const double want = 2.0 * exact.rgb[c] + kFourPi * 0.1;
+      EXPECT_NEAR(sum[c], want, 0.01 * want) << "yaw " << yaw << " channel " << c;
+    }
+  }
+}
+
+TEST(Environment, ConstantColourIsUniform) {
+  const Environment env(Vec3{1, 2, 3}, {0.5, 0.5, 0.5});
+  Rng rng(1);
+  const auto s = env.Draw(rng);
+  ASSERT_TRUE(s);
+  EXPECT_DOUBLE_EQ(s->pdf, 1 / kFourPi);
+  EXPECT_DOUBLE_EQ(env.Radiance(s->direction).z, 3.5);
+  EXPECT_TRUE(Environment().IsBlack());
+}
+
+}  // namespace
+}  // namespace probebake
