@@ -78,7 +78,15 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
     const SurfacePoint s = Shade(tracer, hit, o, d);
     if (depth == 0) r.backFace = s.backFace;
     if (s.absorbs) break;
-    r.radiance += beta * s.emission;
+    if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
+      double w = 1.0;
+      if (depth > 0 && world.emitters) {  // this emitter could also have been drawn at the last vertex
+        const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit.triangle), d));
+        const double lightPdf = cosLight > 0 ? world.emitters->PdfArea(hit.triangle) * hit.t * hit.t / cosLight : 0.0;
+        w = PowerHeuristic(bsdfPdf, lightPdf);
+      }
+      r.radiance += beta * s.emission * w;
+    }
     if (depth >= world.bounces) break;
     const Vec3 p = s.position + world.epsilon * s.normal;
     const Vec3 f = s.albedo / kPi;  // Lambertian BRDF
@@ -89,6 +97,34 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
       ++r.rays;
       if (!tracer.Occluded(p, a.towardLight, 0.0, std::isinf(a.distance) ? INFINITY : a.distance * (1.0 - 1e-6)))
         r.radiance += beta * f * a.illuminance * c;
+    }
+    if (world.emitters && !world.emitters->Empty()) {
+      const EmitterSampler::Sample e = world.emitters->Draw(rng);
+      Vec3 toLight = e.position - s.position;
+      const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
+      toLight /= dist;
+      const double c = glm::dot(s.normal, toLight);
+      const Material& lm = tracer.GetScene().materials[tracer.GetScene().triangleMaterial[e.triangle]];
+      const double cosLightSigned = -glm::dot(tracer.GeometricNormal(e.triangle), toLight);
+      const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
+      if (c > 0.0 && cosLight > 0.0 && dist > world.epsilon) {
+        ++r.rays;
+        if (!tracer.Occluded(p, toLight, 0.0, dist * (1.0 - 1e-4))) {
+          RayHit at;
+          at.triangle = e.triangle;
+          at.u = e.u;
+          at.v = e.v;
+          Vec3 emission = lm.emissive;
+          if (lm.emissiveTexture >= 0) {
+            float t[4];
+            tracer.GetScene().textures[lm.emissiveTexture].Sample(tracer.HitUv(at), t);
+            emission *= Vec3(t[0], t[1], t[2]);
+          }
+          const double lightPdf = e.pdfArea * dist2 / cosLight;
+          const double w = PowerHeuristic(lightPdf, c / kPi);
+          r.radiance += beta * f * emission * (c / lightPdf * w);
+        }
+      }
     }
     if (!env.IsBlack()) {
       if (const auto sample = env.Draw(rng)) {

@@ -1,9 +1,10 @@
 #pragma once
 // The radiance arriving at a probe along one ray: a path tracer over Lambertian surfaces.
-//   - emission at every hit (emitters are found by the bounce rays, not sampled);
+//   - emission at the probe ray's own hit;
 //   - at each hit that may still reflect, the direct light of every punctual light (a shadow ray,
-//     the light's falloffs) and of the environment (one importance-sampled shadow ray, combined
-//     with the bounce ray's hit of the sky by the power heuristic);
+//     the light's falloffs), of the emissive surfaces (a point drawn by emitted power,
+//     emitters.h) and of the environment (an importance-sampled shadow ray); the last two are
+//     combined with the bounce ray's hits of the same emitters and sky by the power heuristic;
 //   - a cosine-weighted diffuse bounce with the base colour, Russian roulette from the second.
 // `bounces` counts diffuse reflections between emitter and probe: 0 gives what the probe sees
 // directly, and a closed furnace of emission Le and albedo ρ gives Le(1 − ρ^(B+1)) / (1 − ρ).
@@ -11,6 +12,7 @@
 // reported for the probe's validity; single-sided back faces absorb.
 #include <vector>
 
+#include "bake/emitters.h"
 #include "bake/environment.h"
 #include "bake/light_model.h"
 #include "core/random.h"
@@ -22,6 +24,7 @@ struct BakeWorld {
   const RayTracer* tracer = nullptr;
   std::vector<BakeLight> lights;
   const Environment* environment = nullptr;
+  const EmitterSampler* emitters = nullptr;  // none: emitters are found by bounce rays only
   int bounces = 2;
   double epsilon = 1e-4;  // ray offset, scaled to the scene's size
 };

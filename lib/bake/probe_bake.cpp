@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <optional>
 #include <limits>
 
 #include "sh/projection.h"
@@ -161,6 +162,8 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
                            const std::function<void(uint64_t)>& onProbeDone) {
   BakeWorld world = given;
   for (BakeLight& l : world.lights) l.Prepare();
+  std::optional<EmitterSampler> emitters;
+  if (!world.emitters) world.emitters = &emitters.emplace(world.tracer->GetScene());
   std::vector<ProbeTask> tasks;
   ProbeBakeResult result;
   for (size_t s = 0; s < sets.size(); ++s) {

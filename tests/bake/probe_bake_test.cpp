@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "bake/probe_bake.h"
+#include "example_room.h"
 #include "scene_builders.h"
 #include "sh/projection.h"
 
@@ -244,6 +245,52 @@ TEST(ProbeBake, IdenticalBitsForAnyThreadCount) {
   for (size_t k = 0; k < points.size(); ++k)
     for (int i = 0; i < 16; ++i)
       for (int c = 0; c < 3; ++c) EXPECT_EQ(a[k].sh.c[i][c], b[k].sh.c[i][c]);
+}
+
+}  // namespace
+}  // namespace probebake
+
+namespace probebake {
+namespace {
+
+TEST(ProbeBake, ShErrorFallsAtLeastAsFastAsOneOverRootN) {
+  // The example room lit by a sky colour through its window, its lamp and its spot. Error of 9
+  // coefficients against a 65,536-ray reference, RMS over coefficients and channels relative to
+  // |L_0|, over four probes; it must fall at least as fast as 1/√N (a Fibonacci set's quasi-Monte
+  // Carlo directions do better for what the probe sees directly; the bounces are Monte Carlo).
+  const Scene room = testing::ExampleRoom();
+  const RayTracer tracer(room);
+  const Environment sky(Vec3{2.0, 2.5, 3.0}, {0, 0, 0});
+  BakeWorld w;
+  w.tracer = &tracer;
+  w.environment = &sky;
+  for (const Light& l : room.lights) w.lights.push_back({l, {}, nullptr});
+  const ProbeSet probes = ProbeSet::Points({{0, 1.5, 0}, {1.5, 1.0, -1.5}, {-1.5, 2.0, 1.8}, {0.8, 0.4, -0.5}});
+  ProbeBakeSettings s;
+  s.rays = 65536;
+  const auto reference = BakeProbes(w, {probes}, s).sets[0];
+  std::vector<std::pair<int, double>> errors;
+  for (int n : {64, 256, 1024, 4096}) {
+    s.rays = n;
+    double sum = 0;
+    const int seeds = 4;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      s.seed = uint64_t(seed) * 7919;
+      const auto got = BakeProbes(w, {probes}, s).sets[0];
+      for (size_t p = 0; p < got.size(); ++p) {
+        double e2 = 0;
+        for (int i = 0; i < 9; ++i)
+          for (int c = 0; c < 3; ++c) e2 += std::pow(got[p].sh.c[i][c] - reference[p].sh.c[i][c], 2);
+        sum += std::sqrt(e2 / 27) / std::abs(Lum(reference[p].sh.c[0]));
+      }
+    }
+    errors.push_back({n, sum / (seeds * probes.Count())});
+    std::printf("[figure] SH error vs rays: %5d rays per probe: relative RMS error %.4f\n", n, errors.back().second);
+  }
+  for (size_t k = 1; k < errors.size(); ++k) {
+    const double expected = errors[k - 1].second * std::sqrt(double(errors[k - 1].first) / errors[k].first);
+    EXPECT_LT(errors[k].second, 1.25 * expected) << errors[k].first << " rays";
+  }
 }
 
 }  // namespace

@@ -58,9 +58,9 @@ TEST(CliProbes, FurnaceThroughTheFiles) {
   const std::vector<float> bin = ReadBin(dir / "furnace.bin");
   ASSERT_EQ(bin.size(), 2u * 9 * 3);
   for (int p = 0; p < 2; ++p) {
-    EXPECT_NEAR(bin[p * 27 + 0], 2 * std::sqrt(kPi) * 3, 1e-5);  // probe p, coefficient 0, red
-    // 256 Fibonacci directions integrate the other Y_i to ~1e-3 of L_0.
-    for (int i = 1; i < 9; ++i) EXPECT_NEAR(bin[p * 27 + i * 3 + 1], 0.0, 0.01) << i;
+    // Probe p, coefficient 0, red; 256 rays of two estimators (bounce and emitter sampling) mixed.
+    EXPECT_NEAR(bin[p * 27 + 0], 2 * std::sqrt(kPi) * 3, 0.03 * 2 * std::sqrt(kPi) * 3);
+    for (int i = 1; i < 9; ++i) EXPECT_NEAR(bin[p * 27 + i * 3 + 1], 0.0, 0.03 * 2 * std::sqrt(kPi) * 3) << i;
   }
 }
 
