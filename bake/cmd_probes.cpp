@@ -21,7 +21,7 @@ struct ProbesFlags {
   double spacing = 0, skyIntensity = NAN, skyRotation = NAN, backfaceThreshold = -1;  // NaN, −1: not given
   int rays = 0, bounces = -1, coeffs = 0;
   long long seed = -1;
-  bool relocate = false;
+  bool relocate = false, ktx2 = false;
   CommonFlags common;
 };
 
@@ -75,6 +75,7 @@ int RunProbes(const ProbesFlags& f) {
   spec.scenePath = f.scene;
   spec.outputPath = f.output;
   spec.previewPath = f.preview;
+  spec.ktx2 = f.ktx2;
   BakeDescription& b = spec.bake;
   if (!f.bake.empty()) b = ReadBakeDescription(f.bake);
   // Flags add probe sets and override the description's settings.
@@ -173,6 +174,7 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");
   sub->add_option("--seed", f->seed, "Seed of the ray directions and paths (default 1)");
   sub->add_option("--backface-threshold", f->backfaceThreshold, "Back-face hit fraction above which a probe is inside geometry (default 0.25)");
+  sub->add_flag("--ktx2", f->ktx2, "Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient");
   sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");
   AddCommonFlags(*sub, f->common, true);
   return {sub, [f] { return RunProbes(*f); }};

@@ -87,13 +87,16 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
   const PixelFormatInfo& info = Info(tex.format);
   const uint32_t levels = uint32_t(tex.LevelCount());
   PROBEBAKE_CHECK(levels >= 1, "KTX2 '" + path + "': no levels to write");
+  PROBEBAKE_CHECK(tex.depth == 0 || (levels == 1 && tex.faceCount == 1 && int(tex.levels[0].size()) == tex.depth),
+                  "KTX2 '" + path + "': a 3D texture has one level of `depth` slices");
+  const int slices = tex.depth > 0 ? tex.depth : tex.faceCount;  // images per level
   ByteWriter out(path);
   out.Bytes(kIdentifier, 12);
   out.U32(info.vkFormat);
   out.U32(info.typeSize);
   out.U32(uint32_t(tex.width));
   out.U32(uint32_t(tex.height));
-  out.U32(0);  // pixelDepth: 2D or cube
+  out.U32(uint32_t(tex.depth));  // pixelDepth: 0 for 2D or cube
   out.U32(0);  // layerCount: not an array
   out.U32(uint32_t(tex.faceCount));
   out.U32(levels);
@@ -101,7 +104,7 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
 
   const std::vector<uint32_t> dfd = DataFormatDescriptor(tex.format);
   std::map<std::string, std::string> kv = tex.metadata;  // std::map: sorted by key bytes, as the spec wants
-  kv["KTXorientation"] = "rd";
+  kv["KTXorientation"] = tex.depth > 0 ? "rdi" : "rd";  // x right, y down (rows), z in (slices)
   kv["KTXwriter"] = std::string("probebake ") + PROBEBAKE_VERSION;
   ByteWriter kvd;
   for (const auto& [key, value] : kv) {
@@ -130,7 +133,7 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
   for (int l = int(levels) - 1; l >= 0; --l) {
     cursor = AlignUp(cursor, align);
     offset[l] = cursor;
-    length[l] = uint64_t(LevelSize(tex.width, l)) * LevelSize(tex.height, l) * tex.faceCount * info.texelBytes;
+    length[l] = uint64_t(LevelSize(tex.width, l)) * LevelSize(tex.height, l) * slices * info.texelBytes;
     cursor += length[l];
   }
   for (uint32_t l = 0; l < levels; ++l) {
@@ -142,7 +145,7 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
   out.Append(kvd);
   for (int l = int(levels) - 1; l >= 0; --l) {
     out.PadTo(align);
-    PROBEBAKE_CHECK(int(tex.levels[l].size()) == tex.faceCount, "KTX2 '" + path + "': level has wrong face count");
+    PROBEBAKE_CHECK(int(tex.levels[l].size()) == slices, "KTX2 '" + path + "': level has wrong face count");
     for (const Image& face : tex.levels[l]) {
       PROBEBAKE_CHECK(face.Width() == LevelSize(tex.width, l) && face.Height() == LevelSize(tex.height, l),
                       "KTX2 '" + path + "': level " + std::to_string(l) + " has the wrong size");

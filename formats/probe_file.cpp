@@ -77,6 +77,12 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
   j["probes"] = probes;
   j["settings"] = Json::parse(c.settingsJson);
   j["rays_cast"] = c.result->rays;
+  if (!c.textures.empty()) {
+    j["textures"] = Json::array();
+    for (const ProbeTextureFile& t : c.textures)
+      j["textures"].push_back({{"set", t.set}, {"coefficient", t.coefficient}, {"file", std::filesystem::path(t.path).filename().string()},
+                               {"format", "KTX2 3D RGBA16F, texel (i, j, k) = probe (i, j, k), RGB = the coefficient, A = 1"}});
+  }
   j["binary"] = {{"file", std::filesystem::path(binPath).filename().string()},
                  {"type", "float32"},
                  {"endianness", "little"},

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bake/probe_bake.h"
+#include "formats/probe_textures.h"
 #include "sh/convention.h"
 
 namespace probebake {
@@ -18,6 +19,7 @@ struct ProbeFileContents {
   int coeffs = 9;
   ShConvention convention = ShConvention::Raw;
   std::string settingsJson = "{}";  // the bake's settings, a JSON object, recorded as they were
+  std::vector<ProbeTextureFile> textures;  // --ktx2 files, listed in the JSON
 };
 
 // NAME.json must end in .json; returns the paths written (json, bin).

@@ -15,6 +15,7 @@
 #include "formats/image_file.h"
 #include "formats/probe_file.h"
 #include "formats/probe_preview.h"
+#include "formats/probe_textures.h"
 #include "image/sanitize.h"
 #include "trace/ray_tracer.h"
 
@@ -168,7 +169,12 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   contents.coeffs = b.probe.coeffs;
   contents.convention = b.convention;
   contents.settingsJson = SettingsJson(b, spec.scenePath);
+  if (spec.ktx2) {
+    contents.textures = ProbeTextureFiles(spec.outputPath, b.sets, b.probe.coeffs);
+    WriteProbeTextures(contents.textures, b.sets, result, b.convention);  // before the JSON that names them
+  }
   report.written = WriteProbeFiles(spec.outputPath, contents);
+  for (const ProbeTextureFile& t : contents.textures) report.written.push_back(t.path);
   if (!spec.previewPath.empty()) report.written.push_back(WriteProbePreview(spec.previewPath, b.sets, result));
   return report;
 }

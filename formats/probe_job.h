@@ -12,6 +12,7 @@ namespace probebake {
 struct ProbeJobSpec {
   std::string scenePath, outputPath;
   std::string previewPath;  // empty: none
+  bool ktx2 = false;        // also each grid as 3D KTX2 textures, one per coefficient
   BakeDescription bake;
   // Called from worker threads after each probe: probes done, total, rays cast so far.
   std::function<void(size_t done, size_t total, uint64_t rays)> progress;

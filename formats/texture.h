@@ -31,7 +31,8 @@ struct Texture {
   PixelFormat format = PixelFormat::Rgba16f;
   int width = 0, height = 0;
   int faceCount = 1;                      // 1 or 6
-  std::vector<std::vector<Image>> levels;  // [level][face]
+  int depth = 0;                          // 0: 2D or cube; > 0: a 3D texture (KTX2 only, one level)
+  std::vector<std::vector<Image>> levels;  // [level][face], or [0][z slice] for a 3D texture
   std::map<std::string, std::string> metadata;
 
   int LevelCount() const { return int(levels.size()); }

@@ -37,6 +37,10 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	Also write a picture: each probe of each grid's middle layer (and of each point list) as a
 	small sphere seen from above, shaded by its irradiance.
 
+*--ktx2*
+	Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient:
+	_name_\__set_\_sh_i_.ktx2, texel (i, j, k) = probe (i, j, k) (*probebake-probes*(5)).
+
 *--bake* _file.json_
 	The bake description: probe sets, environment, ambient, per-light settings, rays, bounces,
 	coefficients, window, seed (*probebake-bake*(5)).

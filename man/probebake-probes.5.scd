@@ -49,6 +49,16 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 *binary*
 	*file* (NAME.bin), *type*, *endianness*, *layout*, *shape* ([probes, coeffs, 3]), *bytes*.
 
+*textures* (with *--ktx2*)
+	Per file: *set*, *coefficient*, *file*, *format*.
+
+# NAME_SET_shI.ktx2 (with --ktx2)
+
+For each grid set (named by its *name*, else its index) and coefficient I: a 3D KTX2 texture,
+RGBA16F, nx x ny x nz texels, KTXorientation "rdi"; texel (i, j, k) holds probe (i, j, k)'s
+coefficient I as RGB (in the file's convention) and A = 1. A shader reads coefficient I at point p
+with one trilinear fetch at ((p - min)/(max - min)(n - 1) + 0.5)/n.
+
 # SEE ALSO
 
 *probebake-probes*(1), *probebake-bake*(5)

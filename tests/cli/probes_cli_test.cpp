@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -95,6 +97,53 @@ TEST(CliProbes, ExampleRoomBakeIsDeterministicAndFollowsTheDescription) {
   // A different seed changes the bits.
   ASSERT_EQ(RunProbebake(args + " --seed 2 -o " + Quote(dir / "c.json")).exitCode, 0);
   EXPECT_NE(Slurp(dir / "a.bin"), Slurp(dir / "c.bin"));
+}
+
+float HalfToFloat(uint16_t h) {
+  const uint32_t sign = (h >> 15) & 1, exp = (h >> 10) & 31, mant = h & 1023;
+  const float v = exp == 0 ? std::ldexp(float(mant), -24) : std::ldexp(float(mant | 1024), int(exp) - 25);
+  return sign ? -v : v;
+}
+
+TEST(CliProbes, Ktx2TexturesHoldTheGridCoefficients) {
+  TempDir dir;
+  const std::string out = dir / "room.json";
+  const auto r = RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --bake " +
+                              Quote(testing::SourcePath("examples/room_bake.json")) + " --rays 64 --ktx2 -q -o " + Quote(out));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(Slurp(out));
+  ASSERT_EQ(j["textures"].size(), 9u);
+  const std::vector<float> bin = ReadBin(dir / "room.bin");
+  for (int c : {0, 4, 8}) {
+    const std::string tex = dir / ("room_room_sh" + std::to_string(c) + ".ktx2");
+    EXPECT_EQ(j["textures"][c]["file"], fs::path(tex).filename().string());
+    const auto check = testing::RunTexcheck("ktx2_check.mjs", tex);
+    EXPECT_EQ(check.exitCode, 0) << check.out;
+    // Level 0's bytes (offset at byte 80 of the file): texel (i, j, k) is probe (i, j, k) of the 5×4×6 grid.
+    const std::string bytes = Slurp(tex);
+    uint64_t offset;
+    std::memcpy(&offset, bytes.data() + 80, 8);
+    for (const auto& [i, jj, k] : {std::array<int, 3>{0, 0, 0}, {4, 3, 5}, {2, 1, 3}}) {
+      const size_t probe = size_t(i) + 5 * (size_t(jj) + 4 * k);
+      const size_t texel = offset + 8 * probe;  // slices k, rows j, texels i: the same order
+      for (int ch = 0; ch < 3; ++ch) {
+        uint16_t h;
+        std::memcpy(&h, bytes.data() + texel + 2 * ch, 2);
+        const float want = bin[probe * 27 + c * 3 + ch];
+        EXPECT_NEAR(HalfToFloat(h), want, 1e-3 * std::abs(want) + 1e-4) << c << " " << probe << " " << ch;
+      }
+    }
+  }
+}
+
+TEST(CliProbes, CtrlCStopsWithNoOutput) {
+  // A bake of many seconds, interrupted after half a second: exit by SIGINT, no file left.
+  TempDir dir;
+  const std::string out = dir / "p.json";
+  const auto r = testing::Run("timeout -s INT 0.5 " + Quote(PROBEBAKE_BINARY) + " probes " + Quote(testing::SourcePath("examples/room.gltf")) +
+                              " --bake " + Quote(testing::SourcePath("examples/room_bake.json")) + " --rays 500000 -q -o " + Quote(out));
+  EXPECT_EQ(r.exitCode, 124) << r.err;  // timeout's status when it had to send the signal
+  EXPECT_TRUE(fs::is_empty(dir.Path())) << "left: " << fs::directory_iterator(dir.Path())->path();
 }
 
 TEST(CliProbes, ConventionPresetsAndSixteenCoefficients) {
