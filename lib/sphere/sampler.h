@@ -15,6 +15,7 @@
 //     an edge midpoint decode to the same direction); corners take the opposite corner.
 //   - disc layouts: texels beyond the rim (not part of the map) take the nearest texel inside it;
 //     these maps are copied, since texels inside the image change.
+#include <algorithm>
 #include <vector>
 
 #include "sphere/env_map.h"
@@ -53,5 +54,36 @@ class EnvSampler {
   std::vector<Image> ownedFaces_;
   std::vector<std::vector<float>> border_;
 };
+
+// Inline: the resampler calls it for every node (out of line it cost a fifth of a conversion).
+inline Rgba EnvSampler::Bilinear(const TexelPoint& p) const {
+  const double px = std::clamp(p.x - 0.5, -1.0, double(width_));
+  const double py = std::clamp(p.y - 0.5, -1.0, double(height_));
+  // floor by truncation of a non-negative number: px, py ≥ −1 here, and std::floor is a library
+  // call on the x86-64 baseline (no SSE4.1), which this per-node path cannot afford.
+  int x0 = int(px + 1.0) - 1, y0 = int(py + 1.0) - 1;
+  x0 = std::min(x0, width_ - 1);
+  y0 = std::min(y0, height_ - 1);
+  const float fx = float(px - x0), fy = float(py - y0);
+  const float *t00, *t10, *t01, *t11;
+  if (x0 >= 0 && y0 >= 0 && x0 + 1 < width_ && y0 + 1 < height_) {  // the common case: no border
+    t00 = texels_[p.face] + (size_t(y0) * width_ + x0) * 4;
+    t10 = t00 + 4;
+    t01 = t00 + size_t(width_) * 4;
+    t11 = t01 + 4;
+  } else {
+    t00 = Tap(p.face, x0, y0);
+    t10 = Tap(p.face, x0 + 1, y0);
+    t01 = Tap(p.face, x0, y0 + 1);
+    t11 = Tap(p.face, x0 + 1, y0 + 1);
+  }
+  float out[4];
+  for (int c = 0; c < 4; ++c) {
+    const float top = t00[c] + fx * (t10[c] - t00[c]);
+    const float bottom = t01[c] + fx * (t11[c] - t01[c]);
+    out[c] = top + fy * (bottom - top);
+  }
+  return {out[0], out[1], out[2], out[3]};
+}
 
 }  // namespace probebake
