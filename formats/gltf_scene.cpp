@@ -166,8 +166,12 @@ class Loader {
     const auto key = std::make_pair(source, srgb);
     if (const auto it = textureCache_.find(key); it != textureCache_.end()) return it->second;
     const tinygltf::Image& im = model_.images[source];
-    if (im.image.empty() || im.width <= 0 || im.height <= 0)
+    if (im.image.empty() || im.width <= 0 || im.height <= 0) {
+      const bool external = !im.uri.empty() && im.uri.rfind("data:", 0) != 0;
+      if (external && !std::filesystem::exists(std::filesystem::path(path_).parent_path() / im.uri))
+        Fail("image " + std::to_string(source) + " ('" + im.uri + "') does not exist");
       Fail("image " + std::to_string(source) + (im.uri.empty() ? "" : " ('" + im.uri + "')") + " could not be decoded");
+    }
     if (im.bits != 8 && im.bits != 16) Fail("image " + std::to_string(source) + " has " + std::to_string(im.bits) + "-bit channels");
     MaterialTexture t;
     t.width = im.width;

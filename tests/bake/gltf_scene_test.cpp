@@ -111,6 +111,15 @@ TEST(GltfScene, BadScenesFailWithTheFileAndTheProblem) {
   external.replace(u, external.find('"', u) - u, "nothere.bin");
   std::ofstream(dir / "external.gltf") << external;
   expectError(dir / "external.gltf", "external.gltf");
+  // A base-colour texture whose image file is not there.
+  std::string textured = testing::GltfText(TwoMaterialsAndASpot());
+  const size_t pbr = textured.find("\"pbrMetallicRoughness\": {");
+  textured.insert(pbr + 26, "\"baseColorTexture\": {\"index\": 0}, ");
+  textured.insert(textured.rfind('}'), ", \"images\": [{\"uri\": \"missing.png\"}], \"textures\": [{\"source\": 0}]");
+  std::ofstream(dir / "textured.gltf") << textured;
+  expectError(dir / "textured.gltf", "image 0 ('missing.png') does not exist");
+  std::ofstream(dir / "missing.png") << "not a png";
+  expectError(dir / "textured.gltf", "cannot decode image data for image[0]");  // tinygltf's own words
   // No triangles.
   std::ofstream(dir / "empty.gltf") << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0})";
   expectError(dir / "empty.gltf", "the scene has no triangles");

@@ -152,6 +152,36 @@ TEST(ProbeBake, SpotConeEdge) {
   }
 }
 
+TEST(ProbeBake, SpotCookieIsProjectedAlongTheLightsFrame) {
+  // A spot pointing down with its right (+X) axis along world +X, and a cookie black on its left
+  // half and white on its right: a probe 15° towards +X gets the full delta, one towards −X none,
+  // and a cookie of a colour tints the light by it.
+  World w;
+  AddQuad(w.scene, {-1, -100, 1}, {1, -100, 1}, {1, -100, -1}, {-1, -100, -1}, AddMaterial(w.scene, {0, 0, 0}));
+  MaterialTexture cookie;
+  cookie.width = 4;
+  cookie.height = 1;
+  for (int x = 0; x < 4; ++x) cookie.rgba.insert(cookie.rgba.end(), {x < 2 ? 0.0f : 1.0f, x < 2 ? 0.0f : 0.5f, x < 2 ? 0.0f : 0.25f, 1.0f});
+  BakeLight l;
+  l.light.type = LightType::Spot;
+  l.light.intensity = 100;
+  l.light.direction = {0, -1, 0};
+  l.light.right = {1, 0, 0};
+  l.light.up = {0, 0, -1};
+  l.light.innerConeAngle = 0.5;
+  l.light.outerConeAngle = 0.6;
+  l.cookie = &cookie;
+  w.lights.push_back(l);
+  const double a = 15 * kPi / 180;
+  ProbeBakeSettings s;
+  s.rays = 16;
+  const auto probes = w.Bake({4.0 * Vec3{std::sin(a), -std::cos(a), 0}, 4.0 * Vec3{-std::sin(a), -std::cos(a), 0}}, s);
+  EXPECT_NEAR(probes[0].sh.c[0][0], kY0 * 100 / 16, 1e-9);
+  EXPECT_NEAR(probes[0].sh.c[0][1], kY0 * 100 / 16 * 0.5, 1e-9);
+  EXPECT_NEAR(probes[0].sh.c[0][2], kY0 * 100 / 16 * 0.25, 1e-9);
+  EXPECT_NEAR(probes[1].sh.c[0][0], 0.0, 1e-12);
+}
+
 TEST(ProbeBake, EmissiveQuad) {
   // A square of side 2a emitting Le, seen face-on from distance d on its axis (black elsewhere):
   // it covers Ω = 4 asin(a² / (a² + d²)), so L_0 = Y_0 Le Ω.
