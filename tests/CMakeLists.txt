@@ -8,6 +8,7 @@ file(GLOB_RECURSE PROBEBAKE_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/resample/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sh/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/prefilter/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/formats/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp

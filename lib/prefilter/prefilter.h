@@ -1,0 +1,41 @@
+#pragma once
+// Roughness mip chains: level k of a cube holds the environment convolved with the lobe of
+// roughness r_k = k/(N − 1) (lobes.h). Level 0 is the mirror: the source resampled to the base
+// size by its footprint. Each texel of a rougher level sums M lobe samples (a Hammersley set) of a
+// pyramid of the base cube. With filtered importance sampling (Křivánek & Colbert 2008) each
+// sample reads the pyramid at the level whose texels cover the sample's share of the lobe,
+// lod = ½ log2(Ω_s / Ω_p) + 1 with Ω_s = 1/(M pdf) and Ω_p the base texel's mean solid angle,
+// so a small bright source is spread over the samples that see it instead of lighting a few of
+// them: no speckles. Without it every sample reads the base (the failure case, for comparison).
+#include <vector>
+
+#include "prefilter/lobes.h"
+#include "sphere/env_map.h"
+
+namespace probebake {
+
+struct PrefilterOptions {
+  LobeModel model = LobeModel::Ggx;
+  int size = 256;    // level 0's face edge
+  int levels = 0;    // 0: DefaultLevelCount(size)
+  int samples = 128; // lobe samples per texel of levels ≥ 1
+  bool filteredImportance = true;
+};
+
+// Down to 4×4 faces: below that a face cannot hold the roughest lobe's shape anyway, and r = 1
+// changes the result no further.
+int DefaultLevelCount(int size);
+
+// The chain, level 0 first; `source` is any layout.
+std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions& options);
+
+// The exact convolution of every level: Σ_T L_T w(n, d_T) Ω_T / Σ_T w Ω_T over every texel of the
+// base cube `base` (level 0). Slow: for small sizes and the tests.
+std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterOptions& options);
+
+// Irradiance as the radiance of a white Lambertian surface, E(n)/π, on a cube of `size`: through
+// 9 SH coefficients, or by brute force over every texel of `source`.
+enum class IrradianceMethod : uint8_t { Sh9, BruteForce };
+EnvMap IrradianceCube(const EnvMap& source, int size, IrradianceMethod method);
+
+}  // namespace probebake
