@@ -27,6 +27,7 @@ Command RegisterConvert(CLI::App& app);
 Command RegisterInfo(CLI::App& app);
 Command RegisterSh(CLI::App& app);
 Command RegisterProbes(CLI::App& app);
+Command RegisterPrefilter(CLI::App& app);
 
 // -q/--quiet, -v/--verbose, -j/--threads and, when `json` is set, --json.
 void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson);

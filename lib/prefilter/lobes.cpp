@@ -3,16 +3,11 @@
 #include <algorithm>
 
 namespace probebake {
-namespace {
-
-// An orthonormal frame about n (Duff et al. 2017).
-void Frame(const Vec3& n, Vec3& t, Vec3& b) {
+void OrthonormalFrame(const Vec3& n, Vec3& t, Vec3& b) {
   const double sign = std::copysign(1.0, n.z), a = -1.0 / (sign + n.z), c = n.x * n.y * a;
   t = {1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x};
   b = {c, sign + n.y * n.y * a, -n.y};
 }
-
-}  // namespace
 
 std::optional<LobeModel> ParseLobeModel(const std::string& name) {
   if (name == "ggx") return LobeModel::Ggx;
@@ -50,7 +45,7 @@ double LobeWeight(LobeModel model, double alpha, const Vec3& n, const Vec3& l) {
 
 LobeSample SampleLobe(LobeModel model, double alpha, const Vec3& n, double u1, double u2) {
   Vec3 t, b;
-  Frame(n, t, b);
+  OrthonormalFrame(n, t, b);
   const double phi = kTwoPi * u1;
   LobeSample s;
   if (model == LobeModel::Phong) {

@@ -30,6 +30,10 @@ inline double GgxD(double nh, double alpha) {
 // The unnormalised weight of direction l for the output direction n (unit vectors).
 double LobeWeight(LobeModel model, double alpha, const Vec3& n, const Vec3& l);
 
+// An orthonormal frame (t, b, n) about the unit vector n (Duff et al. 2017); for n = +Z it is
+// the identity.
+void OrthonormalFrame(const Vec3& n, Vec3& t, Vec3& b);
+
 // A direction about n drawn from the lobe from two uniforms, with its pdf per steradian of l.
 struct LobeSample {
   Vec3 l;

@@ -63,24 +63,38 @@ std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions&
   std::vector<EnvMap> chain = {pyramid[0]};
   for (int k = 1; k < levels; ++k) {
     const double alpha = GgxAlpha(LevelRoughness(k, levels));
+    // The lobe samples are the same for every texel in the lobe's own frame: drawn, weighted and
+    // given their pyramid level once per level, then turned into each texel's frame.
+    struct Tap {
+      Vec3 local;
+      double weight;
+      int level;
+      double blend;  // towards level + 1
+    };
+    std::vector<Tap> taps;
+    for (const auto& [u1, u2] : hammersley) {
+      const LobeSample s = SampleLobe(o.model, alpha, {0, 0, 1}, u1, u2);
+      if (s.weight <= 0.0 || s.pdf <= 0.0) continue;
+      double lod = 0.0;
+      if (o.filteredImportance) lod = std::clamp(0.5 * std::log2(1.0 / (o.samples * s.pdf * baseTexelOmega)) + 1.0, 0.0, double(top));
+      const int l0 = int(lod);
+      taps.push_back({s.l, s.weight, l0, l0 < top ? lod - l0 : 0.0});
+    }
     chain.push_back(ForEachTexel(LevelSize(o.size, k), [&](const Vec3& n) {
+      Vec3 t, b;
+      OrthonormalFrame(n, t, b);
       Vec3 sum{0, 0, 0};
       double weight = 0.0;
-      for (const auto& [u1, u2] : hammersley) {
-        const LobeSample s = SampleLobe(o.model, alpha, n, u1, u2);
-        if (s.weight <= 0.0 || s.pdf <= 0.0) continue;
-        double lod = 0.0;
-        if (o.filteredImportance) lod = std::clamp(0.5 * std::log2(1.0 / (o.samples * s.pdf * baseTexelOmega)) + 1.0, 0.0, double(top));
-        const int l0 = int(lod);
-        const double f = lod - l0;
-        const Rgba a = samplers[l0].Bilinear(s.l);
+      for (const Tap& tap : taps) {
+        const Vec3 l = tap.local.x * t + tap.local.y * b + tap.local.z * n;
+        const Rgba a = samplers[tap.level].Bilinear(l);
         Vec3 v{a.r, a.g, a.b};
-        if (f > 0.0 && l0 < top) {
-          const Rgba b = samplers[l0 + 1].Bilinear(s.l);
-          v += f * (Vec3{b.r, b.g, b.b} - v);
+        if (tap.blend > 0.0) {
+          const Rgba c = samplers[tap.level + 1].Bilinear(l);
+          v += tap.blend * (Vec3{c.r, c.g, c.b} - v);
         }
-        sum += s.weight * v;
-        weight += s.weight;
+        sum += tap.weight * v;
+        weight += tap.weight;
       }
       return weight > 0.0 ? sum / weight : Vec3{0, 0, 0};
     }));

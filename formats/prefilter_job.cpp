@@ -1,0 +1,147 @@
+#include "formats/prefilter_job.h"
+
+#include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "formats/atomic_file.h"
+#include "formats/dds.h"
+#include "formats/image_file.h"
+#include "formats/ktx2.h"
+#include "image/sanitize.h"
+#include "prefilter/dfg.h"
+#include "resample/resample.h"
+
+namespace probebake {
+namespace {
+
+std::map<std::string, std::string> ChainMetadata(const PrefilterOptions& o, int levels, bool reference) {
+  return {{"probebake.layout", "cube"},
+          {"probebake.model", LobeModelName(o.model)},
+          {"probebake.roughness", "level k of " + std::to_string(levels) + ": perceptual roughness r = k/" + std::to_string(levels - 1) +
+                                      ", GGX alpha = r^2" + (o.model == LobeModel::Ggx ? "" : ", exponent s = 2/alpha^2 - 2")},
+          {"probebake.convolution", std::string(o.model == LobeModel::Ggx ? "split-sum GGX D(h)(n.l), n = v = r" : "normalised lobe") +
+                                        (reference ? ", exact over every texel" : ", " + std::to_string(o.samples) + " samples per texel" +
+                                                                                     (o.filteredImportance ? ", filtered importance sampling" : ""))},
+          {"probebake.units", "radiance in nits (cd/m^2)"},
+          {"probebake.convention", "glTF frame, +Y up; faces +X -X +Y -Y +Z -Z (KTX2 rd)"}};
+}
+
+}  // namespace
+
+Image DfgTable(int size, int samples) {
+  Image lut(size, size);
+  tbb::parallel_for(0, size, [&](int j) {
+    for (int i = 0; i < size; ++i) {
+      const Vec2 t = DfgTerms((i + 0.5) / size, (j + 0.5) / size, samples);
+      float* p = lut.Texel(i, j);
+      p[0] = float(t.x);
+      p[1] = float(t.y);
+      p[2] = 0.0f;
+      p[3] = 1.0f;
+    }
+  });
+  return lut;
+}
+
+PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
+  const auto format = ImageFormatFromPath(spec.output);
+  if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
+  if (spec.textureFormat && !IsTextureFormat(*format)) throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
+  if (spec.exrPixelType && *format != ImageFormat::Exr) throw UsageError("--format half|float applies to .exr outputs only");
+  if (spec.chain.size < 4 || spec.chain.size > 8192) throw UsageError("--size must be between 4 and 8192");
+  if (spec.chain.samples < 1 || spec.chain.samples > (1 << 20)) throw UsageError("--samples must be between 1 and 1048576");
+  if (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size)
+    throw UsageError("--levels " + std::to_string(spec.chain.levels) + " does not fit a " + std::to_string(spec.chain.size) + " face");
+  { const AtomicFile writable(spec.output); }  // a missing folder fails now, not after the work
+
+  PrefilterReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  LoadedEnvMap in = ReadEnvMap(spec.input, spec.read);
+  report.warnings = in.warnings;
+  SanitizeTexels(in.map.faces, in.files.size() == 1 ? in.files[0] : spec.input, NanPolicy::Zero, report.warnings);
+
+  std::vector<EnvMap> chain = PrefilterChain(in.map, spec.chain);
+  if (spec.reference) {
+    PrefilterOptions o = spec.chain;
+    o.levels = int(chain.size());
+    chain = PrefilterChainReference(chain[0], o);
+  }
+  report.levels = int(chain.size());
+  const auto metadata = ChainMetadata(spec.chain, report.levels, spec.reference);
+
+  if (IsTextureFormat(*format)) {
+    Texture tex;
+    tex.format = spec.textureFormat ? *spec.textureFormat : PixelFormat::Rgba16f;
+    tex.width = tex.height = spec.chain.size;
+    tex.faceCount = 6;
+    tex.metadata = metadata;
+    for (const EnvMap& level : chain) tex.levels.push_back(level.faces);
+    AtomicFile file(spec.output);
+    if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
+    else WriteDds(file.TempPath(), tex);
+    if (*format == ImageFormat::Dds) {
+      // DDS has no key/value data: a sidecar says what the levels are.
+      const std::string sidecar = spec.output + ".json";
+      AtomicFile side(sidecar);
+      nlohmann::json j(metadata);
+      j["levels"] = report.levels;
+      std::ofstream(side.TempPath()) << j.dump(1) << "\n";
+      side.Commit();
+      report.written.push_back(sidecar);
+    }
+    file.Commit();
+    report.written.insert(report.written.begin(), spec.output);
+  } else {
+    const std::filesystem::path p(spec.output);
+    EnvWriteOptions write;
+    write.storage = EnvStorage::Faces;
+    write.metadata = metadata;
+    if (spec.exrPixelType) write.exrPixelType = *spec.exrPixelType;
+    for (size_t k = 0; k < chain.size(); ++k) {
+      const std::string name = (p.parent_path() / (p.stem().string() + "_L" + std::to_string(k) + p.extension().string())).string();
+      for (const std::string& w : WriteEnvMap(name, chain[k], write)) report.written.push_back(w);
+    }
+  }
+  if (!spec.irradianceOutput.empty()) {
+    const EnvMap irradiance = IrradianceCube(spec.irradianceMethod == IrradianceMethod::Sh9 ? chain[0] : Resample(chain[0], Layout::Cube, 64, 64),
+                                             spec.irradianceSize, spec.irradianceMethod);
+    const auto f = ImageFormatFromPath(spec.irradianceOutput);
+    if (!f) throw UsageError("cannot write '" + spec.irradianceOutput + "': unknown extension (known: " + KnownExtensions() + ")");
+    EnvWriteOptions write;
+    write.storage = IsTextureFormat(*f) ? EnvStorage::Cube : EnvStorage::Faces;
+    write.metadata = {{"probebake.irradiance", "E(n)/pi: the radiance of a white Lambertian surface, " +
+                                                   std::string(spec.irradianceMethod == IrradianceMethod::Sh9 ? "through 9 SH coefficients" : "by brute force")}};
+    for (const std::string& w : WriteEnvMap(spec.irradianceOutput, irradiance, write)) report.written.push_back(w);
+  }
+  if (!spec.brdfLutOutput.empty()) {
+    const Image lut = DfgTable(spec.brdfLutSize, 1024);
+    const auto f = ImageFormatFromPath(spec.brdfLutOutput);
+    if (!f || (*f != ImageFormat::Exr && *f != ImageFormat::Ktx2))
+      throw UsageError("cannot write '" + spec.brdfLutOutput + "': the DFG table is written as .exr or .ktx2");
+    AtomicFile file(spec.brdfLutOutput);
+    if (*f == ImageFormat::Ktx2) {
+      Texture t;
+      t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f) ? PixelFormat::Rgba32f : PixelFormat::Rgba16f;
+      t.width = t.height = spec.brdfLutSize;
+      t.levels = {{lut}};
+      t.metadata = {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}};
+      WriteKtx2(file.TempPath(), t);
+    } else {
+      ImageWriteOptions o;
+      o.exrPixelType = ExrPixelType::Float;
+      o.metadata = {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}};
+      WriteImage(file.TempPath(), lut, o, ImageFormat::Exr);
+    }
+    file.Commit();
+    report.written.push_back(spec.brdfLutOutput);
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace probebake

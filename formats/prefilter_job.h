@@ -1,0 +1,42 @@
+#pragma once
+// `probebake prefilter`: read an environment map, build its roughness mip chain (and optionally
+// its irradiance map and the DFG table), and write them:
+//   .ktx2 / .dds  one cube with every level; the roughness mapping, model and convention in the
+//                 KTX2 key/value data, or in a JSON sidecar NAME.dds.json for DDS
+//   .exr .hdr .png  one image per level and face: NAME_L<k>_px.EXT … NAME_L<k>_nz.EXT
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "formats/env_map_file.h"
+#include "prefilter/prefilter.h"
+
+namespace probebake {
+
+struct PrefilterSpec {
+  std::string input, output;
+  EnvReadOptions read;
+  PrefilterOptions chain;
+  bool reference = false;  // the brute-force convolution instead of sampling
+  std::optional<PixelFormat> textureFormat;
+  std::optional<ExrPixelType> exrPixelType;
+  std::string irradianceOutput;  // empty: none
+  IrradianceMethod irradianceMethod = IrradianceMethod::Sh9;
+  int irradianceSize = 32;
+  std::string brdfLutOutput;  // empty: none
+  int brdfLutSize = 128;
+};
+
+struct PrefilterReport {
+  std::vector<std::string> written, warnings;
+  int levels = 0;
+  double seconds = 0;
+};
+
+PrefilterReport RunPrefilter(const PrefilterSpec& spec);
+
+// The DFG table as an image: x = n·v from 0 to 1 (texel centres), y = roughness from 0 (top) to 1;
+// R = A (the scale of F0), G = B (the bias), B = 0.
+Image DfgTable(int size, int samples);
+
+}  // namespace probebake
