@@ -58,6 +58,17 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   if (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size)
     throw UsageError("--levels " + std::to_string(spec.chain.levels) + " does not fit a " + std::to_string(spec.chain.size) + " face");
   { const AtomicFile writable(spec.output); }  // a missing folder fails now, not after the work
+  if (!spec.irradianceOutput.empty()) {
+    if (!ImageFormatFromPath(spec.irradianceOutput))
+      throw UsageError("cannot write '" + spec.irradianceOutput + "': unknown extension (known: " + KnownExtensions() + ")");
+    const AtomicFile writable(spec.irradianceOutput);
+  }
+  if (!spec.brdfLutOutput.empty()) {
+    const auto f = ImageFormatFromPath(spec.brdfLutOutput);
+    if (!f || (*f != ImageFormat::Exr && *f != ImageFormat::Ktx2))
+      throw UsageError("cannot write '" + spec.brdfLutOutput + "': the DFG table is written as .exr or .ktx2");
+    const AtomicFile writable(spec.brdfLutOutput);
+  }
 
   PrefilterReport report;
   const auto t0 = std::chrono::steady_clock::now();
@@ -111,7 +122,6 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     const EnvMap irradiance = IrradianceCube(spec.irradianceMethod == IrradianceMethod::Sh9 ? chain[0] : Resample(chain[0], Layout::Cube, 64, 64),
                                              spec.irradianceSize, spec.irradianceMethod);
     const auto f = ImageFormatFromPath(spec.irradianceOutput);
-    if (!f) throw UsageError("cannot write '" + spec.irradianceOutput + "': unknown extension (known: " + KnownExtensions() + ")");
     EnvWriteOptions write;
     write.storage = IsTextureFormat(*f) ? EnvStorage::Cube : EnvStorage::Faces;
     write.metadata = {{"probebake.irradiance", "E(n)/pi: the radiance of a white Lambertian surface, " +
@@ -121,8 +131,6 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   if (!spec.brdfLutOutput.empty()) {
     const Image lut = DfgTable(spec.brdfLutSize, 1024);
     const auto f = ImageFormatFromPath(spec.brdfLutOutput);
-    if (!f || (*f != ImageFormat::Exr && *f != ImageFormat::Ktx2))
-      throw UsageError("cannot write '" + spec.brdfLutOutput + "': the DFG table is written as .exr or .ktx2");
     AtomicFile file(spec.brdfLutOutput);
     if (*f == ImageFormat::Ktx2) {
       Texture t;

@@ -15,8 +15,8 @@ probebake - bake light probes and environment maps for game engines
 # DESCRIPTION
 
 probebake converts HDR environment maps between the layouts engines use, projects them to
-spherical harmonics, and bakes light probes from glTF scenes; roughness mip chains come in a
-later release.
+spherical harmonics, filters them into roughness mip chains and irradiance maps, and bakes light
+probes from glTF scenes.
 
 Every layout, the world frame (glTF: right-handed, +Y up, metres) and every formula probebake
 uses are fixed by its conventions: lat-long with +X at the image centre and +Z at u = 0.75; cube
@@ -33,6 +33,10 @@ and angular map seen from +Z; octahedral after Cigolle et al. 2014.
 
 *sh*
 	Project environment maps to spherical harmonics, many files per run. See *probebake-sh*(1).
+
+*prefilter*
+	Roughness mip chains, irradiance maps and the split-sum DFG table. See
+	*probebake-prefilter*(1).
 
 *probes*
 	Bake light probes of a glTF scene to SH coefficients with Embree. See *probebake-probes*(1),
@@ -80,5 +84,5 @@ The same inputs give bit-identical outputs for any *--threads*.
 
 # SEE ALSO
 
-*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1), *probebake-probes*(1), *probebake-bake*(5),
+*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1), *probebake-probes*(1), *probebake-prefilter*(1), *probebake-bake*(5),
 *probebake-probes*(5)

@@ -1,0 +1,102 @@
+probebake-prefilter(1)
+
+# NAME
+
+probebake prefilter - roughness mip chains, irradiance maps and the split-sum DFG table
+
+# SYNOPSIS
+
+*probebake prefilter* _input_ *-o* _output_ [*--model* ggx|phong|blinn] [*--size* _n_] [*--levels* _n_] [*--samples* _n_] [*--irradiance* _file_] [*--brdf-lut* _file_]
+
+# DESCRIPTION
+
+Turns an environment map (any layout *probebake-convert*(1) reads) into what a physically based
+engine samples at run time: a cube with one mip level per roughness. Level k of N has perceptual
+roughness r = k/(N - 1) and GGX alpha = r^2 (the Phong / Blinn-Phong exponent is 2/alpha^2 - 2);
+level 0 is the mirror image, the input resampled by its footprint. Each texel of a rougher level
+is the normalised convolution of the map with the lobe about its direction (the split sum,
+n = v = r), summed over *--samples* lobe samples with filtered importance sampling (Krivanek and
+Colbert 2008): each sample reads a solid-angle pyramid of the map at the level its share of the
+lobe calls for, so a bright sun does not turn into speckles. The chain goes down to 4x4 faces,
+where roughness stops changing the result.
+
+The roughness mapping, the model and the convention are written into the KTX2 key/value data
+(*probebake.roughness*, *probebake.model*, *probebake.convolution*, *probebake.convention*), or
+into a JSON sidecar _output_.json for DDS.
+
+# OPTIONS
+
+*-o, --output* _file_
+	*.ktx2* or *.dds*: one cube with every level. *.exr*, *.hdr*, *.png*: one image per level
+	and face, _name_\_L_k_\__face_._ext_.
+
+*--model* _ggx|phong|blinn_
+	The lobe (default ggx).
+
+*--size* _n_
+	Face edge of level 0 (default 256).
+
+*--levels* _n_
+	Number of levels (default: down to 4x4 faces).
+
+*--samples* _n_
+	Lobe samples per texel (default 128).
+
+*--reference*
+	The exact convolution over every texel of level 0 instead of sampling: slow, for small sizes
+	and for checking.
+
+*--unfiltered*
+	Plain importance sampling, every sample reading level 0: shows the fireflies filtered
+	sampling removes.
+
+*--format* _f_
+	EXR *half* or *float*; KTX2/DDS *rgba16f* (default), *rgba32f*, *b10g11r11*, *e5b9g9r9*,
+	*rgba8srgb*.
+
+*--irradiance* _file_
+	Also write the irradiance map, E(n)/pi (the radiance of a white Lambertian surface), as a
+	cube (.ktx2/.dds) or six face images.
+
+*--irradiance-method* _sh|brute_
+	Through 9 SH coefficients (default) or by brute force over every texel.
+
+*--irradiance-size* _n_
+	Its face edge (default 32).
+
+*--brdf-lut* _file_
+	Also write the split-sum DFG table (.exr, or .ktx2 RGBA16F/RGBA32F): x = n.v, y = roughness
+	(row 0 is 0), R = A and G = B with specular = F0 A + B, for GGX with the height-correlated
+	Smith visibility and Schlick's Fresnel.
+
+*--brdf-lut-size* _n_
+	Its edge (default 128).
+
+*--from* _layout_
+	The layout of a square input: *mirrorball*, *angular* or *octahedral*.
+
+*--colorspace* _name_
+	The OpenColorIO colour space of the input texels.
+
+*--json*
+	Print the files written, the levels and the time as one JSON object.
+
+*-j, --threads* _N_
+	Worker threads; 0 (default) uses every core. The output is the same for any N.
+
+*-q, --quiet*
+	Print no warnings.
+
+*-v, --verbose*
+	Print the time taken.
+
+# EXAMPLES
+
+```
+probebake prefilter sky.exr -o sky_ggx.ktx2 --irradiance sky_irr.ktx2 --brdf-lut dfg.exr
+probebake prefilter sky.hdr -o sky.dds --model blinn --size 128
+```
+
+# SEE ALSO
+
+*probebake*(1), *probebake-convert*(1), *probebake-sh*(1)

@@ -1,0 +1,113 @@
+// `probebake prefilter` as a user runs it: the chain as KTX2 and DDS checked by the independent
+// readers (and a direction map through every level), EXR faces per level, the irradiance map, the
+// DFG table, and bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "formats/exr_file.h"
+#include "formats/ktx2.h"
+#include "test_support.h"
+
+namespace probebake {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Quote;
+using testing::RunProbebake;
+using testing::TempDir;
+
+const std::string kExample = testing::SourcePath("examples/courtyard.exr");
+
+TEST(CliPrefilter, KtxAndDdsChainsPassTheIndependentReaders) {
+  TempDir dir;
+  const auto r = RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.ktx2") + " --size 64 --samples 32 --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["levels"], 5);
+  const auto k = testing::RunTexcheck("ktx2_check.mjs", dir / "sky.ktx2");
+  EXPECT_EQ(k.exitCode, 0) << k.out;
+  EXPECT_NE(k.out.find("probebake.roughness"), std::string::npos) << k.out;
+  const Texture t = ReadKtx2(dir / "sky.ktx2");
+  EXPECT_EQ(t.LevelCount(), 5);
+  EXPECT_EQ(t.faceCount, 6);
+  EXPECT_NE(t.metadata.at("probebake.roughness").find("r = k/4"), std::string::npos);
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.dds") + " --size 32 --samples 16 --format rgba32f -q").exitCode, 0);
+  EXPECT_EQ(testing::RunTexcheck("dds_check.mjs", dir / "sky.dds").exitCode, 0);
+  std::ifstream side(dir / "sky.dds.json");
+  ASSERT_TRUE(side) << "no DDS sidecar";
+  EXPECT_EQ(nlohmann::json::parse(side)["probebake.model"], "ggx");
+}
+
+TEST(CliPrefilter, DirectionMapThroughEveryLevelKeepsItsOrientation) {
+  // A lat-long whose texels hold their own direction: at every level the lobe's mean direction
+  // is still the texel's (the lobe is symmetric about it), so the chain passes --expect-dirs.
+  TempDir dir;
+  Image im(256, 128);
+  for (int j = 0; j < 128; ++j)
+    for (int i = 0; i < 256; ++i) {
+      const double phi = kTwoPi * ((i + 0.5) / 256 - 0.5), theta = kPi * (j + 0.5) / 128;
+      float* t = im.Texel(i, j);
+      t[0] = float(std::cos(phi) * std::sin(theta));
+      t[1] = float(std::cos(theta));
+      t[2] = float(std::sin(phi) * std::sin(theta));
+    }
+  ImageWriteOptions o;
+  o.exrPixelType = ExrPixelType::Float;
+  // Radiance cannot be negative: shift into [0, 1] (d·½ + ½) and check with the unorm encoding.
+  for (size_t t = 0; t < im.TexelCount(); ++t)
+    for (int c = 0; c < 3; ++c) im.Data()[4 * t + c] = 0.5f * im.Data()[4 * t + c] + 0.5f;
+  WriteExr(dir / "dirs01.exr", im, o);
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(dir / "dirs01.exr") + " -o " + Quote(dir / "dirs.ktx2") + " --size 32 --samples 64 --format rgba32f -q").exitCode, 0);
+  const auto check = testing::RunTexcheck("ktx2_check.mjs", dir / "dirs.ktx2", "--expect-dirs=10 --dir-encoding=unorm --dir-levels=all");
+  EXPECT_EQ(check.exitCode, 0) << check.out;
+}
+
+TEST(CliPrefilter, ExrFacesIrradianceAndDfgTable) {
+  TempDir dir;
+  const auto r = RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.exr") + " --size 16 --samples 16 --irradiance " +
+                              Quote(dir / "irr.exr") + " --irradiance-size 8 --brdf-lut " + Quote(dir / "lut.exr") + " --brdf-lut-size 16 -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (int k = 0; k < 3; ++k)
+    for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"}) EXPECT_TRUE(fs::exists(dir / ("sky_L" + std::to_string(k) + "_" + f + ".exr"))) << k << f;
+  EXPECT_FALSE(fs::exists(dir / "sky_L3_px.exr"));  // 16 → 4: three levels
+  EXPECT_TRUE(fs::exists(dir / "irr_px.exr"));
+  const auto lut = ReadExr(dir / "lut.exr");
+  EXPECT_EQ(lut.image.Width(), 16);
+  // A + B at n·v → 1, r → 0 is 1 (a smooth mirror reflects everything); energy is never gained.
+  EXPECT_NEAR(lut.image.Texel(15, 0)[0] + lut.image.Texel(15, 0)[1], 1.0, 0.03);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      EXPECT_GE(lut.image.Texel(i, j)[1], 0.0f);
+      EXPECT_LE(lut.image.Texel(i, j)[0] + lut.image.Texel(i, j)[1], 1.0f + 1e-3f) << i << " " << j;
+    }
+}
+
+TEST(CliPrefilter, BadInput) {
+  TempDir dir;
+  struct Case {
+    std::string args, expect;
+    int exitCode;
+  };
+  const Case cases[] = {
+      {"prefilter " + Quote(dir / "missing.exr") + " -o " + Quote(dir / "o.ktx2"), "missing.exr': no such file", 1},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.foo"), "o.foo': unknown extension", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "nope/o.ktx2"), "nope/o.ktx2': folder '", 1},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --model cook", "--model cook: unknown", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 2", "--size must be between 4 and 8192", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --levels 12 --size 64", "--levels 12 does not fit a 64 face", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --brdf-lut " + Quote(dir / "lut.png"), "the DFG table is written as .exr or .ktx2", 2},
+  };
+  for (const Case& c : cases) {
+    const auto r = RunProbebake(c.args);
+    EXPECT_EQ(r.exitCode, c.exitCode) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
+    EXPECT_NE(r.err.find("probebake prefilter: error:"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "o.ktx2"));
+}
+
+}  // namespace
+}  // namespace probebake
