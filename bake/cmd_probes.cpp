@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bake/command.h"
+#include "bake/scene_flags.h"
 #include "core/error.h"
 #include "formats/probe_job.h"
 
@@ -17,34 +18,13 @@ namespace probebake::cli {
 namespace {
 
 struct ProbesFlags {
-  std::string scene, bake, output, preview, points, grid, sky, skyColor, ambient, window, convention;
-  double spacing = 0, skyIntensity = NAN, skyRotation = NAN, backfaceThreshold = -1;  // NaN, −1: not given
-  int rays = 0, bounces = -1, coeffs = 0;
-  long long seed = -1;
+  std::string scene, output, preview, points, grid, window, convention;
+  double spacing = 0, backfaceThreshold = -1;  // −1: not given
+  int rays = 0, coeffs = 0;
   bool relocate = false, ktx2 = false;
+  SceneLightFlags lighting;
   CommonFlags common;
 };
-
-std::vector<double> Numbers(const std::string& text, const std::string& flag, size_t count) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ',')) {
-    try {
-      size_t used = 0;
-      v.push_back(std::stod(part, &used));
-      if (used != part.size() || !std::isfinite(v.back())) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw UsageError(flag + " " + text + ": '" + part + "' is not a number");
-    }
-  }
-  if (v.size() != count) throw UsageError(flag + " " + text + ": needs " + std::to_string(count) + " comma-separated numbers");
-  return v;
-}
-Vec3 Triple(const std::string& text, const std::string& flag) {
-  const auto v = Numbers(text, flag, 3);
-  return {v[0], v[1], v[2]};
-}
 
 // --grid MINX,MINY,MINZ:MAXX,MAXY,MAXZ[:NX,NY,NZ]; without counts, --spacing sets them.
 ProbeSet ParseGrid(const std::string& text, double spacing) {
@@ -53,11 +33,11 @@ ProbeSet ParseGrid(const std::string& text, double spacing) {
   std::string part;
   while (std::getline(in, part, ':')) parts.push_back(part);
   if (parts.size() != 2 && parts.size() != 3) throw UsageError("--grid " + text + ": give MIN:MAX:COUNTS, e.g. 0,0,0:4,3,5:5,4,6");
-  const Vec3 lo = Triple(parts[0], "--grid"), hi = Triple(parts[1], "--grid");
+  const Vec3 lo = ParseVec3(parts[0], "--grid"), hi = ParseVec3(parts[1], "--grid");
   for (int a = 0; a < 3; ++a)
     if (hi[a] < lo[a]) throw UsageError("--grid " + text + ": max is below min on axis " + std::string(1, "xyz"[a]));
   if (parts.size() == 3) {
-    const auto c = Numbers(parts[2], "--grid", 3);
+    const auto c = ParseNumbers(parts[2], "--grid", 3);
     std::array<int, 3> counts;
     for (int a = 0; a < 3; ++a) {
       if (c[a] < 1 || c[a] > (1 << 20) || c[a] != std::floor(c[a])) throw UsageError("--grid " + text + ": counts must be whole numbers from 1");
@@ -77,20 +57,11 @@ int RunProbes(const ProbesFlags& f) {
   spec.previewPath = f.preview;
   spec.ktx2 = f.ktx2;
   BakeDescription& b = spec.bake;
-  if (!f.bake.empty()) b = ReadBakeDescription(f.bake);
+  b = DescriptionWithFlags(f.lighting);
   // Flags add probe sets and override the description's settings.
   if (!f.points.empty()) b.sets.push_back(ProbeSet::Points(ParsePointList(f.points)));
   if (!f.grid.empty()) b.sets.push_back(ParseGrid(f.grid, f.spacing));
-  if (!f.sky.empty()) b.environmentMap = f.sky;
-  if (!std::isnan(f.skyIntensity)) b.environmentIntensity = f.skyIntensity;
-  if (!std::isnan(f.skyRotation)) b.environmentRotation = f.skyRotation;
-  if (!f.skyColor.empty()) {
-    b.environmentMap.clear();
-    b.environmentColor = Triple(f.skyColor, "--sky-color");
-  }
-  if (!f.ambient.empty()) b.ambient = Triple(f.ambient, "--ambient");
   if (f.rays) b.probe.rays = f.rays;
-  if (f.bounces >= 0) b.bounces = f.bounces;
   if (f.coeffs) {
     if (f.coeffs != 9 && f.coeffs != 16) throw UsageError("--coeffs " + std::to_string(f.coeffs) + ": must be 9 or 16");
     b.probe.coeffs = f.coeffs;
@@ -105,7 +76,6 @@ int RunProbes(const ProbesFlags& f) {
     if (!c) throw UsageError("--convention " + f.convention + ": unknown (known: " + ShConventionNames() + ")");
     b.convention = *c;
   }
-  if (f.seed >= 0) b.probe.seed = uint64_t(f.seed);
   if (f.backfaceThreshold >= 0) b.probe.backFaceThreshold = f.backfaceThreshold;
   if (f.relocate) b.probe.relocate = true;
 
@@ -158,21 +128,14 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("scene", f->scene, "The glTF scene (.gltf or .glb)")->required();
   sub->add_option("-o,--output", f->output, "The probe file NAME.json (NAME.bin is written beside it)")->required();
   sub->add_option("--preview", f->preview, "Also write an image of the probes' irradiance (each grid's middle layer, seen from above)");
-  sub->add_option("--bake", f->bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
   sub->add_option("--points", f->points, "Probes at explicit points: \"x,y,z;x,y,z\"");
   sub->add_option("--grid", f->grid, "A probe grid MIN:MAX:COUNTS, e.g. 0,0,0:4,3,5:5,4,6 (or MIN:MAX with --spacing)");
   sub->add_option("--spacing", f->spacing, "Largest distance between grid neighbours (with --grid MIN:MAX)");
-  sub->add_option("--sky", f->sky, "Environment map, any layout convert reads");
-  sub->add_option("--sky-intensity", f->skyIntensity, "Multiplies the environment map (default 1)");
-  sub->add_option("--sky-rotation", f->skyRotation, "Turns the environment map about +Y, degrees (default 0)");
-  sub->add_option("--sky-color", f->skyColor, "A constant environment r,g,b (nits) instead of a map");
-  sub->add_option("--ambient", f->ambient, "Ambient light r,g,b (nits from every direction, blocked by geometry)");
+  AddSceneLightFlags(*sub, f->lighting);
   sub->add_option("--rays", f->rays, "Rays per probe (default 1024)");
-  sub->add_option("--bounces", f->bounces, "Diffuse reflections between emitter and probe (default 2)");
   sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9 or 16 (default 9)");
   sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");
   sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");
-  sub->add_option("--seed", f->seed, "Seed of the ray directions and paths (default 1)");
   sub->add_option("--backface-threshold", f->backfaceThreshold, "Back-face hit fraction above which a probe is inside geometry (default 0.25)");
   sub->add_flag("--ktx2", f->ktx2, "Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient");
   sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");

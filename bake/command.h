@@ -28,6 +28,7 @@ Command RegisterInfo(CLI::App& app);
 Command RegisterSh(CLI::App& app);
 Command RegisterProbes(CLI::App& app);
 Command RegisterPrefilter(CLI::App& app);
+Command RegisterCapture(CLI::App& app);
 
 // -q/--quiet, -v/--verbose, -j/--threads and, when `json` is set, --json.
 void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson);

@@ -33,6 +33,48 @@ std::map<std::string, std::string> ChainMetadata(const PrefilterOptions& o, int 
 
 }  // namespace
 
+std::vector<std::string> WriteChain(const std::string& path, const std::vector<EnvMap>& chain, const PrefilterOptions& options,
+                                    bool reference, std::optional<PixelFormat> textureFormat, std::optional<ExrPixelType> exrPixelType) {
+  const auto format = ImageFormatFromPath(path);
+  if (!format) throw UsageError("cannot write '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
+  const auto metadata = ChainMetadata(options, int(chain.size()), reference);
+  std::vector<std::string> written;
+  if (IsTextureFormat(*format)) {
+    Texture tex;
+    tex.format = textureFormat ? *textureFormat : PixelFormat::Rgba16f;
+    tex.width = tex.height = chain[0].Width();
+    tex.faceCount = 6;
+    tex.metadata = metadata;
+    for (const EnvMap& level : chain) tex.levels.push_back(level.faces);
+    AtomicFile file(path);
+    if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
+    else WriteDds(file.TempPath(), tex);
+    written.push_back(path);
+    if (*format == ImageFormat::Dds) {
+      // DDS has no key/value data: a sidecar says what the levels are.
+      const std::string sidecar = path + ".json";
+      AtomicFile side(sidecar);
+      nlohmann::json j(metadata);
+      j["levels"] = chain.size();
+      std::ofstream(side.TempPath()) << j.dump(1) << "\n";
+      side.Commit();
+      written.push_back(sidecar);
+    }
+    file.Commit();
+    return written;
+  }
+  const std::filesystem::path p(path);
+  EnvWriteOptions write;
+  write.storage = EnvStorage::Faces;
+  write.metadata = metadata;
+  if (exrPixelType) write.exrPixelType = *exrPixelType;
+  for (size_t k = 0; k < chain.size(); ++k) {
+    const std::string name = (p.parent_path() / (p.stem().string() + "_L" + std::to_string(k) + p.extension().string())).string();
+    for (const std::string& w : WriteEnvMap(name, chain[k], write)) written.push_back(w);
+  }
+  return written;
+}
+
 Image DfgTable(int size, int samples) {
   Image lut(size, size);
   tbb::parallel_for(0, size, [&](int j) {
@@ -83,41 +125,8 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     chain = PrefilterChainReference(chain[0], o);
   }
   report.levels = int(chain.size());
-  const auto metadata = ChainMetadata(spec.chain, report.levels, spec.reference);
 
-  if (IsTextureFormat(*format)) {
-    Texture tex;
-    tex.format = spec.textureFormat ? *spec.textureFormat : PixelFormat::Rgba16f;
-    tex.width = tex.height = spec.chain.size;
-    tex.faceCount = 6;
-    tex.metadata = metadata;
-    for (const EnvMap& level : chain) tex.levels.push_back(level.faces);
-    AtomicFile file(spec.output);
-    if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
-    else WriteDds(file.TempPath(), tex);
-    if (*format == ImageFormat::Dds) {
-      // DDS has no key/value data: a sidecar says what the levels are.
-      const std::string sidecar = spec.output + ".json";
-      AtomicFile side(sidecar);
-      nlohmann::json j(metadata);
-      j["levels"] = report.levels;
-      std::ofstream(side.TempPath()) << j.dump(1) << "\n";
-      side.Commit();
-      report.written.push_back(sidecar);
-    }
-    file.Commit();
-    report.written.insert(report.written.begin(), spec.output);
-  } else {
-    const std::filesystem::path p(spec.output);
-    EnvWriteOptions write;
-    write.storage = EnvStorage::Faces;
-    write.metadata = metadata;
-    if (spec.exrPixelType) write.exrPixelType = *spec.exrPixelType;
-    for (size_t k = 0; k < chain.size(); ++k) {
-      const std::string name = (p.parent_path() / (p.stem().string() + "_L" + std::to_string(k) + p.extension().string())).string();
-      for (const std::string& w : WriteEnvMap(name, chain[k], write)) report.written.push_back(w);
-    }
-  }
+  report.written = WriteChain(spec.output, chain, spec.chain, spec.reference, spec.textureFormat, spec.exrPixelType);
   if (!spec.irradianceOutput.empty()) {
     const EnvMap irradiance = IrradianceCube(spec.irradianceMethod == IrradianceMethod::Sh9 ? chain[0] : Resample(chain[0], Layout::Cube, 64, 64),
                                              spec.irradianceSize, spec.irradianceMethod);

@@ -35,6 +35,11 @@ struct PrefilterReport {
 
 PrefilterReport RunPrefilter(const PrefilterSpec& spec);
 
+// Writes a chain as the output's extension says (see above); returns the files written.
+std::vector<std::string> WriteChain(const std::string& path, const std::vector<EnvMap>& chain, const PrefilterOptions& options,
+                                    bool reference, std::optional<PixelFormat> textureFormat = std::nullopt,
+                                    std::optional<ExrPixelType> exrPixelType = std::nullopt);
+
 // The DFG table as an image: x = n·v from 0 to 1 (texel centres), y = roughness from 0 (top) to 1;
 // R = A (the scale of F0), G = B (the bias), B = 0.
 Image DfgTable(int size, int samples);

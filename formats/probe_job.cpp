@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "formats/atomic_file.h"
+#include "formats/bake_world.h"
 #include "formats/env_map_file.h"
 #include "formats/gltf_scene.h"
 #include "formats/image_file.h"
@@ -21,15 +22,6 @@
 
 namespace probebake {
 namespace {
-
-MaterialTexture ReadCookie(const std::string& path) {
-  DecodedImage d = ReadImage(path);
-  MaterialTexture t;
-  t.width = d.image.Width();
-  t.height = d.image.Height();
-  t.rgba.assign(d.image.Data(), d.image.Data() + d.image.TexelCount() * 4);
-  return t;
-}
 
 std::string SettingsJson(const BakeDescription& b, const std::string& scene) {
   nlohmann::json j;
@@ -81,14 +73,12 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   }
 
   ProbeJobReport report;
-  LoadedScene loaded = LoadGltfScene(spec.scenePath);
-  report.warnings = loaded.warnings;
-  Scene& scene = loaded.scene;
-  report.triangles = scene.TriangleCount();
-  report.lights = scene.lights.size();
-
+  const LoadedBakeWorld loaded(spec.scenePath, b);
+  report.warnings = loaded.Warnings();
+  report.triangles = loaded.GetScene().TriangleCount();
+  report.lights = loaded.GetScene().lights.size();
   Vec3 lo, hi;
-  scene.Bounds(lo, hi);
+  loaded.SceneBounds(lo, hi);
   for (size_t s = 0; s < b.sets.size(); ++s) {
     const ProbeSet& set = b.sets[s];
     bool inside = false;
@@ -100,50 +90,7 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
       report.warnings.push_back("probe set " + std::to_string(s) + (set.name.empty() ? "" : " ('" + set.name + "')") +
                                 " lies outside the bounds of every surface of '" + spec.scenePath + "'");
   }
-
-  Environment environment;
-  if (!b.environmentMap.empty()) {
-    LoadedEnvMap m = ReadEnvMap(b.environmentMap, {});
-    for (const std::string& w : m.warnings) report.warnings.push_back(w);
-    SanitizeTexels(m.map.faces, b.environmentMap, NanPolicy::Zero, report.warnings);
-    environment = Environment(std::move(m.map), b.environmentIntensity, b.environmentRotation, b.ambient);
-  } else {
-    environment = Environment(b.environmentColor, b.ambient);
-  }
-
-  std::vector<MaterialTexture> cookies;
-  std::vector<BakeLight> lights;
-  std::map<std::string, bool> used;
-  for (const auto& [name, o] : b.lights) used[name] = false;
-  cookies.reserve(scene.lights.size());  // BakeLight points into it
-  for (const Light& l : scene.lights) {
-    BakeLight bl;
-    bl.light = l;
-    auto it = b.lights.find(l.name);
-    if (it == b.lights.end()) it = b.lights.find("*");
-    if (it != b.lights.end()) {
-      used[it->first] = true;
-      bl.settings = it->second.settings;
-      if (!it->second.cookiePath.empty()) {
-        if (l.type != LightType::Spot) report.warnings.push_back("light '" + l.name + "' is not a spot: its cookie is ignored");
-        else {
-          cookies.push_back(ReadCookie(it->second.cookiePath));
-          bl.cookie = &cookies.back();
-        }
-      }
-    }
-    lights.push_back(bl);
-  }
-  for (const auto& [name, u] : used)
-    if (!u && name != "*") report.warnings.push_back("the bake description names light '" + name + "', which the scene does not have");
-
-  const RayTracer tracer(scene);
-  BakeWorld world;
-  world.tracer = &tracer;
-  world.lights = lights;
-  world.environment = &environment;
-  world.bounces = b.bounces;
-  world.epsilon = 1e-5 * std::max(1.0, glm::length(hi - lo));
+  const BakeWorld& world = loaded.World();
 
   std::atomic<size_t> done{0};
   std::atomic<uint64_t> rays{0};

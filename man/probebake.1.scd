@@ -38,6 +38,10 @@ and angular map seen from +Z; octahedral after Cigolle et al. 2014.
 	Roughness mip chains, irradiance maps and the split-sum DFG table. See
 	*probebake-prefilter*(1).
 
+*capture*
+	Render a reflection probe of a glTF scene into a cube, and its roughness chain. See
+	*probebake-capture*(1).
+
 *probes*
 	Bake light probes of a glTF scene to SH coefficients with Embree. See *probebake-probes*(1),
 	and *probebake-bake*(5) and *probebake-probes*(5) for its files.
@@ -84,5 +88,5 @@ The same inputs give bit-identical outputs for any *--threads*.
 
 # SEE ALSO
 
-*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1), *probebake-probes*(1), *probebake-prefilter*(1), *probebake-bake*(5),
+*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1), *probebake-probes*(1), *probebake-prefilter*(1), *probebake-capture*(1), *probebake-bake*(5),
 *probebake-probes*(5)

@@ -38,7 +38,7 @@ TEST(Cli, HelpVersionAndExitCodes) {
   const auto v = RunProbebake("--version");
   EXPECT_EQ(v.exitCode, 0);
   EXPECT_NE(v.out.find("probebake 0."), std::string::npos) << v.out;
-  for (const char* cmd : {"convert", "info", "sh", "probes", "prefilter"}) {
+  for (const char* cmd : {"convert", "info", "sh", "probes", "prefilter", "capture"}) {
     const auto a = RunProbebake(std::string(cmd) + " --help");
     const auto b = RunProbebake(std::string("help ") + cmd);
     EXPECT_EQ(a.exitCode, 0) << cmd;
@@ -59,7 +59,7 @@ TEST(Cli, HelpVersionAndExitCodes) {
 TEST(Cli, ManPagesMatchHelp) {
   const std::regex helpOption(R"((?:^|[ ,])(--[a-z][a-z0-9-]*))");
   const std::regex pageOption(R"(\*(?:-[a-z], )?(--[a-z][a-z0-9-]*)\*)");
-  for (const char* cmd : {"convert", "info", "sh", "probes", "prefilter"}) {
+  for (const char* cmd : {"convert", "info", "sh", "probes", "prefilter", "capture"}) {
     const std::string help = RunProbebake(std::string(cmd) + " --help").out;
     std::set<std::string> fromHelp, fromPage;
     for (std::sregex_iterator it(help.begin(), help.end(), helpOption), end; it != end; ++it) fromHelp.insert((*it)[1]);

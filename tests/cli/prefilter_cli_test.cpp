@@ -85,6 +85,20 @@ TEST(CliPrefilter, ExrFacesIrradianceAndDfgTable) {
     }
 }
 
+TEST(CliCapture, RoomCaptureAndItsChainPassTheReaders) {
+  TempDir dir;
+  const auto r = RunProbebake("capture " + Quote(testing::SourcePath("examples/room.gltf")) + " --bake " +
+                              Quote(testing::SourcePath("examples/room_bake.json")) + " --at 0,1.5,0 --size 16 --samples 4 -o " +
+                              Quote(dir / "cap.ktx2") + " --prefilter " + Quote(dir / "cap_ggx.ktx2") + " --prefilter-samples 16 -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(testing::RunTexcheck("ktx2_check.mjs", dir / "cap.ktx2").exitCode, 0);
+  EXPECT_EQ(testing::RunTexcheck("ktx2_check.mjs", dir / "cap_ggx.ktx2").exitCode, 0);
+  EXPECT_EQ(ReadKtx2(dir / "cap_ggx.ktx2").LevelCount(), 3);  // 16, 8, 4
+  const auto bad = RunProbebake("capture " + Quote(testing::SourcePath("examples/room.gltf")) + " --at 0,1 -o " + Quote(dir / "x.ktx2"));
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--at 0,1: needs 3 comma-separated numbers"), std::string::npos) << bad.err;
+}
+
 TEST(CliPrefilter, BadInput) {
   TempDir dir;
   struct Case {

@@ -1,0 +1,59 @@
+#include "bake/scene_flags.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace probebake::cli {
+
+std::vector<double> ParseNumbers(const std::string& text, const std::string& flag, size_t count) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(part, &used));
+      if (used != part.size() || !std::isfinite(v.back())) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      throw UsageError(flag + " " + text + ": '" + part + "' is not a number");
+    }
+  }
+  if (v.size() != count) throw UsageError(flag + " " + text + ": needs " + std::to_string(count) + " comma-separated numbers");
+  return v;
+}
+
+Vec3 ParseVec3(const std::string& text, const std::string& flag) {
+  const auto v = ParseNumbers(text, flag, 3);
+  return {v[0], v[1], v[2]};
+}
+
+void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& f) {
+  sub.add_option("--bake", f.bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
+  sub.add_option("--sky", f.sky, "Environment map, any layout convert reads");
+  sub.add_option("--sky-intensity", f.skyIntensity, "Multiplies the environment map (default 1)");
+  sub.add_option("--sky-rotation", f.skyRotation, "Turns the environment map about +Y, degrees (default 0)");
+  sub.add_option("--sky-color", f.skyColor, "A constant environment r,g,b (nits) instead of a map");
+  sub.add_option("--ambient", f.ambient, "Ambient light r,g,b (nits from every direction, blocked by geometry)");
+  sub.add_option("--bounces", f.bounces, "Diffuse reflections between emitter and probe (default 2)");
+  sub.add_option("--seed", f.seed, "Seed of the ray directions and paths (default 1)");
+}
+
+BakeDescription DescriptionWithFlags(const SceneLightFlags& f) {
+  BakeDescription b;
+  if (!f.bake.empty()) b = ReadBakeDescription(f.bake);
+  if (!f.sky.empty()) b.environmentMap = f.sky;
+  if (!std::isnan(f.skyIntensity)) b.environmentIntensity = f.skyIntensity;
+  if (!std::isnan(f.skyRotation)) b.environmentRotation = f.skyRotation;
+  if (!f.skyColor.empty()) {
+    b.environmentMap.clear();
+    b.environmentColor = ParseVec3(f.skyColor, "--sky-color");
+  }
+  if (!f.ambient.empty()) b.ambient = ParseVec3(f.ambient, "--ambient");
+  if (f.bounces >= 0) b.bounces = f.bounces;
+  if (f.seed >= 0) b.probe.seed = uint64_t(f.seed);
+  return b;
+}
+
+}  // namespace probebake::cli

@@ -1,0 +1,29 @@
+#pragma once
+// The flags `probes` and `capture` share: the bake description, and the environment, ambient,
+// bounces and seed that override it.
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "formats/bake_description.h"
+
+namespace probebake::cli {
+
+struct SceneLightFlags {
+  std::string bake, sky, skyColor, ambient;
+  double skyIntensity = NAN, skyRotation = NAN;  // NaN: not given
+  int bounces = -1;                             // −1: not given
+  long long seed = -1;
+};
+
+void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& flags);
+// The description of --bake (defaults without it) with the flags applied over it.
+BakeDescription DescriptionWithFlags(const SceneLightFlags& flags);
+
+// "a,b,c" with exactly `count` numbers, or a UsageError naming the flag.
+std::vector<double> ParseNumbers(const std::string& text, const std::string& flag, size_t count);
+Vec3 ParseVec3(const std::string& text, const std::string& flag);
+
+}  // namespace probebake::cli

@@ -1,0 +1,53 @@
+#include "formats/capture_job.h"
+
+#include <chrono>
+
+#include "bake/capture.h"
+#include "core/error.h"
+#include "formats/atomic_file.h"
+#include "formats/bake_world.h"
+#include "formats/convert_file.h"
+#include "formats/image_file.h"
+#include "resample/resample.h"
+
+namespace probebake {
+
+CaptureReport RunCapture(const CaptureSpec& spec) {
+  const auto format = ImageFormatFromPath(spec.output);
+  if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
+  if (spec.size < 1 || spec.size > 4096) throw UsageError("--size must be between 1 and 4096");
+  if (spec.samples < 1 || spec.samples > 65536) throw UsageError("--samples must be between 1 and 65536");
+  { const AtomicFile writable(spec.output); }
+  if (!spec.prefilterOutput.empty()) {
+    if (!ImageFormatFromPath(spec.prefilterOutput))
+      throw UsageError("cannot write '" + spec.prefilterOutput + "': unknown extension (known: " + KnownExtensions() + ")");
+    const AtomicFile writable(spec.prefilterOutput);
+  }
+  CaptureReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  const LoadedBakeWorld loaded(spec.scenePath, spec.bake);
+  report.warnings = loaded.Warnings();
+  const EnvMap cube = CaptureCube(loaded.World(), spec.at, spec.size, spec.samples, spec.bake.probe.seed);
+
+  EnvWriteOptions write;
+  write.storage = spec.to ? *spec.to : (IsTextureFormat(*format) ? EnvStorage::Cube : EnvStorage::LatLong);
+  write.metadata = {{"probebake.capture", "radiance at (" + std::to_string(spec.at.x) + ", " + std::to_string(spec.at.y) + ", " +
+                                              std::to_string(spec.at.z) + "), nits; " + std::to_string(spec.samples) + " rays per texel"}};
+  const Layout layout = StorageLayout(write.storage);
+  EnvMap out = cube;
+  if (layout != Layout::Cube) {
+    int w, h;
+    OutputDimensions(layout, layout == Layout::LatLong ? spec.size * 2 : spec.size * 4, w, h);
+    out = Resample(cube, layout, w, h);
+  }
+  report.written = WriteEnvMap(spec.output, out, write);
+  if (!spec.prefilterOutput.empty()) {
+    PrefilterOptions o = spec.prefilter;
+    o.size = spec.size;
+    for (const std::string& w : WriteChain(spec.prefilterOutput, PrefilterChain(cube, o), o, false)) report.written.push_back(w);
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace probebake

@@ -1,0 +1,67 @@
+probebake-capture(1)
+
+# NAME
+
+probebake capture - render a reflection probe of a glTF scene into a cube
+
+# SYNOPSIS
+
+*probebake capture* _scene_ *--at* _x,y,z_ *-o* _output_ [*--size* _n_] [*--samples* _n_] [*--prefilter* _chain_]
+
+# DESCRIPTION
+
+Renders the radiance arriving at a point of the scene into a cube with the path tracer of
+*probebake-probes*(1): each texel averages *--samples* rays on a stratified grid over its
+footprint, each ray gathering emission, the direct light of lights, emitters and sky, and diffuse
+bounces. Punctual lights are invisible to rays, as in engines' reflection probes: they show only
+in what they light. With *--prefilter* the capture's roughness mip chain is written too, as
+*probebake-prefilter*(1) writes it. The output depends only on the inputs and the seed.
+
+# OPTIONS
+
+*--at* _x,y,z_
+	The probe's position (metres, glTF frame).
+
+*-o, --output* _file_
+	A .ktx2 or .dds cube, or an image in the layout *--to* names.
+
+*--to* _layout_
+	Output layout (default: cube for .ktx2/.dds, else latlong).
+
+*--size* _n_
+	Cube face edge (default 128).
+
+*--samples* _n_
+	Rays per texel (default 64).
+
+*--prefilter* _chain_
+	Also write the capture's roughness chain (.ktx2/.dds, or images per level and face).
+
+*--model* _ggx|phong|blinn_
+	The chain's lobe (default ggx).
+
+*--prefilter-samples* _n_
+	Lobe samples per texel of the chain (default 128).
+
+*--bake* _file.json_
+	A bake description (*probebake-bake*(5)) for the environment, ambient, light settings,
+	bounces and seed; its probe sets are not used.
+
+*--sky* _map_, *--sky-intensity* _s_, *--sky-rotation* _degrees_, *--sky-color* _r,g,b_, *--ambient* _r,g,b_, *--bounces* _n_, *--seed* _n_
+	As in *probebake-probes*(1).
+
+*--json*
+	Print the files written and the time as one JSON object.
+
+*-j, --threads* _N_
+	Worker threads; 0 (default) uses every core.
+
+*-q, --quiet*
+	Print no warnings.
+
+*-v, --verbose*
+	Print the time taken.
+
+# SEE ALSO
+
+*probebake-probes*(1), *probebake-prefilter*(1), *probebake-bake*(5)
