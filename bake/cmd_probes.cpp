@@ -18,7 +18,8 @@ namespace probebake::cli {
 namespace {
 
 struct ProbesFlags {
-  std::string scene, output, preview, points, grid, window, convention;
+  std::string scene, output, preview, points, grid, window, convention, store;
+  int storeSize = 16, storeSamples = 16;
   double spacing = 0, backfaceThreshold = -1;  // −1: not given
   int rays = 0, coeffs = 0;
   bool relocate = false, ktx2 = false;
@@ -56,6 +57,12 @@ int RunProbes(const ProbesFlags& f) {
   spec.outputPath = f.output;
   spec.previewPath = f.preview;
   spec.ktx2 = f.ktx2;
+  if (!f.store.empty()) {
+    if (f.store != "cube" && f.store != "octahedral") throw UsageError("--store " + f.store + ": must be cube or octahedral");
+    spec.store = *ParseLayout(f.store);
+  }
+  spec.storeSize = f.storeSize;
+  spec.storeSamples = f.storeSamples;
   BakeDescription& b = spec.bake;
   b = DescriptionWithFlags(f.lighting);
   // Flags add probe sets and override the description's settings.
@@ -137,6 +144,9 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");
   sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");
   sub->add_option("--backface-threshold", f->backfaceThreshold, "Back-face hit fraction above which a probe is inside geometry (default 0.25)");
+  sub->add_option("--store", f->store, "Also keep a small environment map per probe: cube or octahedral, tiled into NAME_maps.exr");
+  sub->add_option("--store-size", f->storeSize, "Face edge (cube) or side (octahedral) of each probe's map")->capture_default_str();
+  sub->add_option("--store-samples", f->storeSamples, "Rays per texel of each probe's map")->capture_default_str();
   sub->add_flag("--ktx2", f->ktx2, "Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient");
   sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");
   AddCommonFlags(*sub, f->common, true);

@@ -77,6 +77,10 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
   j["probes"] = probes;
   j["settings"] = Json::parse(c.settingsJson);
   j["rays_cast"] = c.result->rays;
+  if (c.maps) {
+    j["maps"] = {{"file", std::filesystem::path(c.maps->file).filename().string()}, {"layout", c.maps->layout}, {"size", c.maps->size},
+                 {"arrangement", c.maps->arrangement}, {"units", "radiance in nits"}};
+  }
   if (!c.textures.empty()) {
     j["textures"] = Json::array();
     for (const ProbeTextureFile& t : c.textures)

@@ -4,6 +4,7 @@
 // each in CONVENTIONS.md grid order: i fastest, then j, then k), then coefficient, then RGB, the
 // coefficients in the chosen convention. Both are written to temporaries and renamed into place
 // only when both are complete. Nothing in them depends on time or threads: same inputs, same bytes.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,12 @@
 
 namespace probebake {
 
+// `--store`: every probe's small environment map, tiled into one image.
+struct ProbeMapsInfo {
+  std::string file, layout, arrangement;
+  int size = 0;
+};
+
 struct ProbeFileContents {
   std::vector<ProbeSet> sets;
   const ProbeBakeResult* result = nullptr;
@@ -20,6 +27,7 @@ struct ProbeFileContents {
   ShConvention convention = ShConvention::Raw;
   std::string settingsJson = "{}";  // the bake's settings, a JSON object, recorded as they were
   std::vector<ProbeTextureFile> textures;  // --ktx2 files, listed in the JSON
+  std::optional<ProbeMapsInfo> maps;       // --store
 };
 
 // NAME.json must end in .json; returns the paths written (json, bin).

@@ -5,10 +5,12 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/error.h"
+#include "bake/capture.h"
 #include "formats/atomic_file.h"
 #include "formats/bake_world.h"
 #include "formats/env_map_file.h"
@@ -54,7 +56,10 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   if (b.sets.empty()) throw UsageError("no probes to bake: give --points, --grid, or a bake description with \"probes\"");
   uint64_t probes = 0;
   for (const ProbeSet& s : b.sets) probes += s.Count();
-  const uint64_t need = ProbeBakeMemoryEstimate(probes, b.probe.coeffs);
+  uint64_t need = ProbeBakeMemoryEstimate(probes, b.probe.coeffs);
+  if (spec.store) need += probes * uint64_t(spec.storeSize) * spec.storeSize * (*spec.store == Layout::Cube ? 6 : 1) * 16 * 2;
+  if (spec.store && (*spec.store != Layout::Cube && *spec.store != Layout::Octahedral)) throw UsageError("--store must be cube or octahedral");
+  if (spec.store && (spec.storeSize < 2 || spec.storeSize > 256)) throw UsageError("--store-size must be between 2 and 256");
   const uint64_t have = uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sysconf(_SC_PAGE_SIZE));
   if (need > have / 2) {
     char msg[256];
@@ -116,11 +121,41 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   contents.coeffs = b.probe.coeffs;
   contents.convention = b.convention;
   contents.settingsJson = SettingsJson(b, spec.scenePath);
+  if (spec.store) {
+    // Tiles: octahedral maps on a near-square grid of probes, cube probes one row each (+X −X +Y −Y +Z −Z).
+    const int n = spec.storeSize;
+    const bool cube = *spec.store == Layout::Cube;
+    const int cols = cube ? 1 : int(std::ceil(std::sqrt(double(report.probes))));
+    const int rows = cube ? int(report.probes) : int((report.probes + cols - 1) / cols);
+    Image atlas((cube ? 6 : cols) * n, rows * n);
+    size_t p = 0;
+    for (const auto& set : result.sets)
+      for (const BakedProbe& probe : set) {
+        const EnvMap m = CaptureMap(world, probe.position, *spec.store, n, n, spec.storeSamples, StreamSeed(b.probe.seed, p, 0x6d617073ull));
+        for (int f = 0; f < m.FaceCount(); ++f)
+          atlas.Paste(m.faces[f], cube ? f * n : int(p % cols) * n, (cube ? int(p) : int(p / cols)) * n);
+        ++p;
+      }
+    const std::filesystem::path out(spec.outputPath);
+    ProbeMapsInfo info;
+    info.file = (out.parent_path() / (out.stem().string() + "_maps.exr")).string();
+    info.layout = LayoutName(*spec.store);
+    info.size = n;
+    info.arrangement = cube ? "probe p in row p: its six faces +X -X +Y -Y +Z -Z left to right, each size x size"
+                            : "probe p at column p % " + std::to_string(cols) + ", row p / " + std::to_string(cols) + ", each size x size";
+    AtomicFile file(info.file);
+    ImageWriteOptions o;
+    o.exrPixelType = ExrPixelType::Half;
+    WriteImage(file.TempPath(), atlas, o, ImageFormat::Exr);
+    file.Commit();
+    contents.maps = info;
+  }
   if (spec.ktx2) {
     contents.textures = ProbeTextureFiles(spec.outputPath, b.sets, b.probe.coeffs);
     WriteProbeTextures(contents.textures, b.sets, result, b.convention);  // before the JSON that names them
   }
   report.written = WriteProbeFiles(spec.outputPath, contents);
+  if (contents.maps) report.written.push_back(contents.maps->file);
   for (const ProbeTextureFile& t : contents.textures) report.written.push_back(t.path);
   if (!spec.previewPath.empty()) report.written.push_back(WriteProbePreview(spec.previewPath, b.sets, result));
   return report;

@@ -2,6 +2,7 @@
 // `probebake probes`: load the scene and what the bake needs beside it (environment map, spot
 // cookies), check the bake will fit, bake every probe set, and write the probe file.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ struct ProbeJobSpec {
   std::string scenePath, outputPath;
   std::string previewPath;  // empty: none
   bool ktx2 = false;        // also each grid as 3D KTX2 textures, one per coefficient
+  // --store cube|octahedral: a small environment map per probe beside its coefficients, rendered
+  // with `storeSamples` rays per texel and tiled into NAME_maps.exr.
+  std::optional<Layout> store;
+  int storeSize = 16, storeSamples = 16;
   BakeDescription bake;
   // Called from worker threads after each probe: probes done, total, rays cast so far.
   std::function<void(size_t done, size_t total, uint64_t rays)> progress;

@@ -37,6 +37,17 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	Also write a picture: each probe of each grid's middle layer (and of each point list) as a
 	small sphere seen from above, shaded by its irradiance.
 
+*--store* _cube|octahedral_
+	Also keep a small environment map per probe (beside its coefficients), rendered like
+	*probebake-capture*(1) at the probe's final position and tiled into _name_\_maps.exr
+	(*probebake-probes*(5)).
+
+*--store-size* _n_
+	Face edge (cube) or side (octahedral) of each probe's map (default 16).
+
+*--store-samples* _n_
+	Rays per texel of each probe's map (default 16).
+
 *--ktx2*
 	Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient:
 	_name_\__set_\_sh_i_.ktx2, texel (i, j, k) = probe (i, j, k) (*probebake-probes*(5)).

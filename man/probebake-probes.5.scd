@@ -49,6 +49,11 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 *binary*
 	*file* (NAME.bin), *type*, *endianness*, *layout*, *shape* ([probes, coeffs, 3]), *bytes*.
 
+*maps* (with *--store*)
+	*file* (NAME_maps.exr), *layout* (cube or octahedral), *size*, *arrangement*: octahedral maps
+	on a near-square grid of tiles, probe p at column p % columns, row p / columns; cubes one
+	probe per row, faces +X -X +Y -Y +Z -Z left to right. Radiance in nits, half floats.
+
 *textures* (with *--ktx2*)
 	Per file: *set*, *coefficient*, *file*, *format*.
 

@@ -9,6 +9,11 @@
 
 namespace probebake {
 
-EnvMap CaptureCube(const BakeWorld& world, const Vec3& at, int size, int samples, uint64_t seed);
+// In any layout (a cube or an octahedral map for probes that store one); disc texels outside
+// the disc stay black.
+EnvMap CaptureMap(const BakeWorld& world, const Vec3& at, Layout layout, int width, int height, int samples, uint64_t seed);
+inline EnvMap CaptureCube(const BakeWorld& world, const Vec3& at, int size, int samples, uint64_t seed) {
+  return CaptureMap(world, at, Layout::Cube, size, size, samples, seed);
+}
 
 }  // namespace probebake

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "bake/example_room.h"
+#include "formats/exr_file.h"
 #include "bake/gltf_writer.h"
 #include "bake/scene_builders.h"
 #include "test_support.h"
@@ -133,6 +134,35 @@ TEST(CliProbes, Ktx2TexturesHoldTheGridCoefficients) {
         EXPECT_NEAR(HalfToFloat(h), want, 1e-3 * std::abs(want) + 1e-4) << c << " " << probe << " " << ch;
       }
     }
+  }
+}
+
+TEST(CliProbes, StoresASmallMapPerProbe) {
+  // The furnace (radiance 3 everywhere after one bounce) stored as 8×8 octahedral maps and as
+  // 4² cubes: every stored texel is about 3, tiled as the JSON says.
+  TempDir dir;
+  const std::string scene = FurnaceScene(dir);
+  for (const std::string layout : {"octahedral", "cube"}) {
+    const std::string out = dir / (layout + ".json");
+    const auto r = RunProbebake("probes " + Quote(scene) + " --points \"0,0,0;0.3,0,0;0,0.3,0\" --bounces 1 --rays 64 --store " + layout +
+                                " --store-size " + (layout == "cube" ? "4" : "8") + " --store-samples 64 -q -o " + Quote(out));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(Slurp(out));
+    EXPECT_EQ(j["maps"]["layout"], layout);
+    const auto atlas = ReadExr(dir / (layout + "_maps.exr"));
+    EXPECT_EQ(atlas.image.Width(), layout == "cube" ? 24 : 16);   // 6 faces × 4, or 2 columns × 8
+    EXPECT_EQ(atlas.image.Height(), layout == "cube" ? 12 : 16);  // 3 probes × 4, or 2 rows × 8
+    const int tiles = layout == "cube" ? 3 * 6 * 16 : 3 * 64;
+    double sum = 0;
+    int count = 0;
+    for (int y = 0; y < atlas.image.Height(); ++y)
+      for (int x = 0; x < atlas.image.Width(); ++x) {
+        if (layout == "octahedral" && x >= 8 && y >= 8) continue;  // the empty fourth tile
+        sum += atlas.image.Texel(x, y)[0];
+        ++count;
+      }
+    EXPECT_EQ(count, tiles);
+    EXPECT_NEAR(sum / count, 3.0, 0.05) << layout;
   }
 }
 
