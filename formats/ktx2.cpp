@@ -37,6 +37,13 @@ std::vector<uint32_t> DataFormatDescriptor(PixelFormat format) {
         samples.push_back({bits * c, bits, channelId[c] | kFloat | kSigned, FloatBits(-1.0f), FloatBits(1.0f)});
       break;
     }
+    case PixelFormat::Rg16f:
+    case PixelFormat::Rg32f: {
+      const uint32_t bits = format == PixelFormat::Rg16f ? 16 : 32;
+      for (int c = 0; c < 2; ++c)
+        samples.push_back({bits * c, bits, channelId[c] | kFloat | kSigned, FloatBits(-1.0f), FloatBits(1.0f)});
+      break;
+    }
     case PixelFormat::B10g11r11:
       samples = {{0, 11, 0 | kFloat, 0, FloatBits(1.0f)},
                  {11, 11, 1 | kFloat, 0, FloatBits(1.0f)},

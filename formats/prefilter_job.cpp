@@ -143,7 +143,10 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     AtomicFile file(spec.brdfLutOutput);
     if (*f == ImageFormat::Ktx2) {
       Texture t;
-      t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f) ? PixelFormat::Rgba32f : PixelFormat::Rgba16f;
+      // RG16F, or RG32F when --format asks for 32-bit floats.
+      t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f || *spec.textureFormat == PixelFormat::Rg32f)
+                     ? PixelFormat::Rg32f
+                     : PixelFormat::Rg16f;
       t.width = t.height = spec.brdfLutSize;
       t.levels = {{lut}};
       t.metadata = {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}};

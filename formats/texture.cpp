@@ -17,6 +17,8 @@ const PixelFormatInfo kFormats[] = {
     {PixelFormat::B10g11r11, "b10g11r11", 122, 26, 4, 4},
     {PixelFormat::E5b9g9r9, "e5b9g9r9", 123, 67, 4, 4},
     {PixelFormat::Rgba8Srgb, "rgba8srgb", 43, 29, 4, 1},
+    {PixelFormat::Rg16f, "rg16f", 83, 34, 4, 2},
+    {PixelFormat::Rg32f, "rg32f", 103, 16, 8, 4},
 };
 
 // Unsigned float with a 5-bit exponent (bias 15) and `mantissaBits` bits, as in B10G11R11:
@@ -105,6 +107,12 @@ void EncodeTexels(PixelFormat format, const float* rgba, size_t count, uint8_t* 
         break;
       }
       case PixelFormat::Rgba32f: std::memcpy(out + 16 * t, rgba, 16); break;
+      case PixelFormat::Rg16f: {
+        const uint16_t h[2] = {Imath::half(rgba[0]).bits(), Imath::half(rgba[1]).bits()};
+        std::memcpy(out + 4 * t, h, 4);
+        break;
+      }
+      case PixelFormat::Rg32f: std::memcpy(out + 8 * t, rgba, 8); break;
       case PixelFormat::B10g11r11: {
         const uint32_t w = PackUnsignedFloat(rgba[0], 6) | (PackUnsignedFloat(rgba[1], 6) << 11) |
                            (PackUnsignedFloat(rgba[2], 5) << 22);
@@ -142,6 +150,20 @@ void DecodeTexels(PixelFormat format, const uint8_t* in, size_t count, float* rg
         break;
       }
       case PixelFormat::Rgba32f: std::memcpy(rgba, in + 16 * t, 16); break;
+      case PixelFormat::Rg16f: {
+        uint16_t h[2];
+        std::memcpy(h, in + 4 * t, 4);
+        rgba[0] = float(Imath::half(Imath::half::FromBits, h[0]));
+        rgba[1] = float(Imath::half(Imath::half::FromBits, h[1]));
+        rgba[2] = 0.0f;
+        rgba[3] = 1.0f;
+        break;
+      }
+      case PixelFormat::Rg32f:
+        std::memcpy(rgba, in + 8 * t, 8);
+        rgba[2] = 0.0f;
+        rgba[3] = 1.0f;
+        break;
       case PixelFormat::B10g11r11: {
         uint32_t w;
         std::memcpy(&w, in + 4 * t, 4);

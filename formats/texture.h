@@ -10,7 +10,8 @@
 
 namespace probebake {
 
-enum class PixelFormat : uint8_t { Rgba16f, Rgba32f, B10g11r11, E5b9g9r9, Rgba8Srgb };
+// Rg16f and Rg32f hold two channels (the DFG table); they decode with B = 0 and A = 1.
+enum class PixelFormat : uint8_t { Rgba16f, Rgba32f, B10g11r11, E5b9g9r9, Rgba8Srgb, Rg16f, Rg32f };
 
 struct PixelFormatInfo {
   PixelFormat format;

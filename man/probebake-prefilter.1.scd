@@ -65,7 +65,7 @@ into a JSON sidecar _output_.json for DDS.
 	Its face edge (default 32).
 
 *--brdf-lut* _file_
-	Also write the split-sum DFG table (.exr, or .ktx2 RGBA16F/RGBA32F): x = n.v, y = roughness
+	Also write the split-sum DFG table (.exr, or .ktx2 RG16F, RG32F with *--format rgba32f*): x = n.v, y = roughness
 	(row 0 is 0), R = A and G = B with specular = F0 A + B, for GGX with the height-correlated
 	Smith visibility and Schlick's Fresnel.
 

@@ -99,6 +99,21 @@ TEST(CliCapture, RoomCaptureAndItsChainPassTheReaders) {
   EXPECT_NE(bad.err.find("--at 0,1: needs 3 comma-separated numbers"), std::string::npos) << bad.err;
 }
 
+TEST(CliPrefilter, DfgTableAsTwoChannelKtx2) {
+  TempDir dir;
+  for (const char* format : {"", " --format rgba32f"}) {
+    const auto r = RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.ktx2") + " --size 8 --samples 4 --brdf-lut " +
+                                Quote(dir / "dfg.ktx2") + " --brdf-lut-size 32 -q" + format);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto check = testing::RunTexcheck("ktx2_check.mjs", dir / "dfg.ktx2");
+    EXPECT_EQ(check.exitCode, 0) << check.out;
+    const Texture t = ReadKtx2(dir / "dfg.ktx2");
+    EXPECT_EQ(t.format, *format ? PixelFormat::Rg32f : PixelFormat::Rg16f);
+    EXPECT_EQ(t.width, 32);
+    EXPECT_NEAR(t.levels[0][0].Texel(31, 0)[0] + t.levels[0][0].Texel(31, 0)[1], 1.0, 0.03);
+  }
+}
+
 TEST(CliPrefilter, BadInput) {
   TempDir dir;
   struct Case {

@@ -30,6 +30,8 @@ double Tolerance(PixelFormat f, float value, float largest) {
     case PixelFormat::B10g11r11: return std::abs(value) * std::ldexp(1.0, -5) + 1e-5;
     case PixelFormat::E5b9g9r9: return largest * std::ldexp(1.0, -9) + 1e-7;
     case PixelFormat::Rgba8Srgb: return 0.5 / 255.0 * 2.4 * std::max(value, 0.04f) + 1e-3;
+    case PixelFormat::Rg16f: return std::abs(value) * std::ldexp(1.0, -11) + 1e-7;
+    case PixelFormat::Rg32f: return 0.0;
   }
   return 0.0;
 }
@@ -37,7 +39,9 @@ double Tolerance(PixelFormat f, float value, float largest) {
 TEST(PixelCodec, RoundTripsWithinEachFormatsPrecision) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<float> exponent(-6.0f, 10.0f);
-  for (PixelFormat f : {PixelFormat::Rgba16f, PixelFormat::Rgba32f, PixelFormat::B10g11r11, PixelFormat::E5b9g9r9, PixelFormat::Rgba8Srgb}) {
+  for (PixelFormat f : {PixelFormat::Rgba16f, PixelFormat::Rgba32f, PixelFormat::B10g11r11, PixelFormat::E5b9g9r9, PixelFormat::Rgba8Srgb,
+                        PixelFormat::Rg16f, PixelFormat::Rg32f}) {
+    const bool twoChannels = f == PixelFormat::Rg16f || f == PixelFormat::Rg32f;
     for (int k = 0; k < 5000; ++k) {
       float in[4];
       for (int c = 0; c < 3; ++c) in[c] = f == PixelFormat::Rgba8Srgb ? std::uniform_real_distribution<float>(0, 1)(rng) : std::exp2(exponent(rng));
@@ -47,8 +51,13 @@ TEST(PixelCodec, RoundTripsWithinEachFormatsPrecision) {
       EncodeTexels(f, in, 1, bytes);
       DecodeTexels(f, bytes, 1, out);
       const float largest = std::max({in[0], in[1], in[2]});
-      for (int c = 0; c < 3; ++c) ASSERT_NEAR(out[c], in[c], Tolerance(f, in[c], largest)) << Info(f).name << " value " << in[c];
-      ASSERT_NEAR(out[3], in[3], 1.0 / 255) << Info(f).name;
+      for (int c = 0; c < (twoChannels ? 2 : 3); ++c) ASSERT_NEAR(out[c], in[c], Tolerance(f, in[c], largest)) << Info(f).name << " value " << in[c];
+      if (twoChannels) {
+        ASSERT_EQ(out[2], 0.0f);
+        ASSERT_EQ(out[3], 1.0f);
+      } else {
+        ASSERT_NEAR(out[3], in[3], 1.0 / 255) << Info(f).name;
+      }
     }
   }
 }
