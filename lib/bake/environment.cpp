@@ -75,9 +75,9 @@ Vec3 Environment::Radiance(const Vec3& d) const {
   return intensity_ * Vec3(t[0], t[1], t[2]) + constant_;
 }
 
-std::optional<Environment::Sample> Environment::Draw(Rng& rng) const {
+std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const {
   if (black_) return std::nullopt;
-  const double u1 = rng.Uniform(), u2 = rng.Uniform();
+  const double u2 = rng.Uniform();
   if (!map_) {  // uniform over the sphere
     const double z = 1.0 - 2.0 * u1, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = kTwoPi * u2;
     return Sample{{r * std::cos(phi), r * std::sin(phi), z}, 1.0 / kFourPi};

@@ -7,6 +7,7 @@
 // cache: a table of 3 MB left the bake waiting on its misses a quarter of the time): a texel by
 // Walker's alias table (O(1)), then a point uniform in the texel's pixel square, so pdf(d) = P(texel) / J(d) with
 // J = dω/dA of the sampling copy at d. Radiance is always read from the full map.
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -30,8 +31,13 @@ class Environment {
     Vec3 direction;
     double pdf = 0;  // per steradian
   };
-  // Nullopt when the sample fell where the map has no texels (beyond a disc map's rim).
-  std::optional<Sample> Draw(Rng& rng) const;
+  // Nullopt when the sample fell where the map has no texels (beyond a disc map's rim). `u` picks
+  // the texel; Prefetch(u) first lets the caller hide the table read behind other work (the
+  // table misses cache, and the miss was a tenth of a probe bake).
+  std::optional<Sample> Draw(double u, Rng& rng) const;
+  void Prefetch(double u) const {
+    if (!alias_.empty()) __builtin_prefetch(&alias_[std::min(alias_.size() - 1, size_t(u * double(alias_.size())))]);
+  }
   double Pdf(const Vec3& unitDirection) const;
 
  private:

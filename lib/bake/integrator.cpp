@@ -90,6 +90,8 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
     if (depth >= world.bounces) break;
     const Vec3 p = s.position + world.epsilon * s.normal;
     const Vec3 f = s.albedo / kPi;  // Lambertian BRDF
+    const double skyU = rng.Uniform();
+    env.Prefetch(skyU);  // read while the lights and emitters are sampled
     for (const BakeLight& light : world.lights) {
       const LightArrival a = ArriveFrom(light, s.position);
       const double c = glm::dot(s.normal, a.towardLight);
@@ -127,7 +129,7 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
       }
     }
     if (!env.IsBlack()) {
-      if (const auto sample = env.Draw(rng)) {
+      if (const auto sample = env.Draw(skyU, rng)) {
         const double c = glm::dot(s.normal, sample->direction);
         if (c > 0.0) {
           ++r.rays;

@@ -20,7 +20,7 @@ TEST(Environment, DrawsMatchTheirPdfAndIntegrateTheMap) {
     const Environment env(m.map, 2.0, yaw, {0.1, 0.1, 0.1});
     Rng rng(9);
     for (int k = 0; k < 2000; ++k) {
-      const auto s = env.Draw(rng);
+      const auto s = env.Draw(rng.Uniform(), rng);
       ASSERT_TRUE(s) << k;
       EXPECT_NEAR(env.Pdf(s->direction), s->pdf, 1e-5 * s->pdf) << k;
     }
@@ -28,7 +28,7 @@ TEST(Environment, DrawsMatchTheirPdfAndIntegrateTheMap) {
     double sum[3] = {0, 0, 0};
     int misses = 0;
     for (int k = 0; k < n; ++k) {
-      const auto s = env.Draw(rng);
+      const auto s = env.Draw(rng.Uniform(), rng);
       if (!s) {
         ++misses;
         continue;
@@ -47,7 +47,7 @@ TEST(Environment, DrawsMatchTheirPdfAndIntegrateTheMap) {
 TEST(Environment, ConstantColourIsUniform) {
   const Environment env(Vec3{1, 2, 3}, {0.5, 0.5, 0.5});
   Rng rng(1);
-  const auto s = env.Draw(rng);
+  const auto s = env.Draw(rng.Uniform(), rng);
   ASSERT_TRUE(s);
   EXPECT_DOUBLE_EQ(s->pdf, 1 / kFourPi);
   EXPECT_DOUBLE_EQ(env.Radiance(s->direction).z, 3.5);
