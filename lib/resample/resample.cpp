@@ -129,20 +129,31 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
               const double ry = c[1]->source.y + fy * (c[3]->source.y - c[1]->source.y);
               const double lj = c[0]->jacobian + fy * (c[2]->jacobian - c[0]->jacobian);
               const double rj = c[1]->jacobian + fy * (c[3]->jacobian - c[1]->jacobian);
-              for (int a = 0; a < k; ++a) {
-                const double fx = (a + 0.5) / k;
-                double w;
-                Rgba v;
-                if (fast) {
-                  w = lj + fx * (rj - lj);
-                  v = sampler.Bilinear(TexelPoint{c[0]->source.face, lx + fx * (rx - lx), ly + fx * (ry - ly)});
-                } else {
-                  // Reference: every node mapped exactly, output pixel → direction → source.
-                  const TexelPoint node{face, i + fx, j + fy};
-                  w = TexelJacobian(layout, width, height, node);
-                  if (w <= 0.0) continue;  // a disc node beyond the rim
-                  v = sampler.Bilinear(TexelPointToDirection(layout, width, height, node));
+              if (fast) {
+                // The row of nodes, summed four channels at a time in float (9 to 400 terms of
+                // one texel: float's 1e-7 is far below the filter's own error).
+                __m128 row = _mm_setzero_ps();
+                double rowWeight = 0.0;
+                for (int a = 0; a < k; ++a) {
+                  const double fx = (a + 0.5) / k;
+                  const double w = lj + fx * (rj - lj);
+                  const __m128 v = sampler.BilinearRgba(TexelPoint{c[0]->source.face, lx + fx * (rx - lx), ly + fx * (ry - ly)});
+                  row = _mm_add_ps(row, _mm_mul_ps(_mm_set1_ps(float(w)), v));
+                  rowWeight += w;
                 }
+                alignas(16) float r[4];
+                _mm_store_ps(r, row);
+                q.sum[0] += r[0]; q.sum[1] += r[1]; q.sum[2] += r[2];
+                q.weight += rowWeight;
+                continue;
+              }
+              for (int a = 0; a < k; ++a) {
+                // Reference: every node mapped exactly, output pixel → direction → source.
+                const double fx = (a + 0.5) / k;
+                const TexelPoint node{face, i + fx, j + fy};
+                const double w = TexelJacobian(layout, width, height, node);
+                if (w <= 0.0) continue;  // a disc node beyond the rim
+                const Rgba v = sampler.Bilinear(TexelPointToDirection(layout, width, height, node));
                 q.sum[0] += w * v.r; q.sum[1] += w * v.g; q.sum[2] += w * v.b;
                 q.weight += w;
               }

@@ -15,6 +15,8 @@
 //     an edge midpoint decode to the same direction); corners take the opposite corner.
 //   - disc layouts: texels beyond the rim (not part of the map) take the nearest texel inside it;
 //     these maps are copied, since texels inside the image change.
+#include <xmmintrin.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -29,6 +31,7 @@ class EnvSampler {
   // `d` need not be normalised.
   Rgba Bilinear(const Vec3& d) const;
   Rgba Bilinear(const TexelPoint& p) const;  // in the map's own pixel coordinates
+  __m128 BilinearRgba(const TexelPoint& p) const;  // the same, as four packed floats (R, G, B, A)
   const EnvMap& Map() const { return map_; }
 
  private:
@@ -56,7 +59,7 @@ class EnvSampler {
 };
 
 // Inline: the resampler calls it for every node (out of line it cost a fifth of a conversion).
-inline Rgba EnvSampler::Bilinear(const TexelPoint& p) const {
+inline __m128 EnvSampler::BilinearRgba(const TexelPoint& p) const {
   const double px = std::clamp(p.x - 0.5, -1.0, double(width_));
   const double py = std::clamp(p.y - 0.5, -1.0, double(height_));
   // floor by truncation of a non-negative number: px, py ≥ −1 here, and std::floor is a library
@@ -77,12 +80,17 @@ inline Rgba EnvSampler::Bilinear(const TexelPoint& p) const {
     t01 = Tap(p.face, x0, y0 + 1);
     t11 = Tap(p.face, x0 + 1, y0 + 1);
   }
-  float out[4];
-  for (int c = 0; c < 4; ++c) {
-    const float top = t00[c] + fx * (t10[c] - t00[c]);
-    const float bottom = t01[c] + fx * (t11[c] - t01[c]);
-    out[c] = top + fy * (bottom - top);
-  }
+  // The four channels at once (SSE is part of the x86-64 baseline).
+  const __m128 a = _mm_loadu_ps(t00), b = _mm_loadu_ps(t10), c = _mm_loadu_ps(t01), d = _mm_loadu_ps(t11);
+  const __m128 vx = _mm_set1_ps(fx), vy = _mm_set1_ps(fy);
+  const __m128 top = _mm_add_ps(a, _mm_mul_ps(vx, _mm_sub_ps(b, a)));
+  const __m128 bottom = _mm_add_ps(c, _mm_mul_ps(vx, _mm_sub_ps(d, c)));
+  return _mm_add_ps(top, _mm_mul_ps(vy, _mm_sub_ps(bottom, top)));
+}
+
+inline Rgba EnvSampler::Bilinear(const TexelPoint& p) const {
+  alignas(16) float out[4];
+  _mm_store_ps(out, BilinearRgba(p));
   return {out[0], out[1], out[2], out[3]};
 }
 
