@@ -63,11 +63,23 @@ set_target_properties(${PROBEBAKE_OIIO_PLUGIN_NAME} PROPERTIES LIBRARY_OUTPUT_DI
 
 # ---- bake/: the command line -------------------------------------------------------------------
 file(GLOB PROBEBAKE_CLI_SOURCES CONFIGURE_DEPENDS bake/*.cpp)
-add_executable(probebake_cli ${PROBEBAKE_CLI_SOURCES})
-set_target_properties(probebake_cli PROPERTIES OUTPUT_NAME probebake RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_include_directories(probebake_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(probebake_cli PRIVATE probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
-add_dependencies(probebake_cli ${PROBEBAKE_OIIO_PLUGIN_NAME})
+# Two executables from the same sources (bake/forward.h): `probebake`, which runs every command
+# but hands `probes` and `capture` to `probebake-bake`, the only one that loads Embree and tinygltf.
+foreach(cli probebake_cli probebake_baker)
+  add_executable(${cli} ${PROBEBAKE_CLI_SOURCES})
+  set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${cli} PRIVATE probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+  target_compile_definitions(${cli} PRIVATE PROBEBAKE_LIBEXEC_INSTALL_DIR="${CMAKE_INSTALL_LIBEXECDIR}/probebake")
+  add_dependencies(${cli} ${PROBEBAKE_OIIO_PLUGIN_NAME})
+endforeach()
+set_target_properties(probebake_cli PROPERTIES OUTPUT_NAME probebake)
+set_target_properties(probebake_baker PROPERTIES OUTPUT_NAME probebake-bake)
+target_compile_definitions(probebake_cli PRIVATE PROBEBAKE_FORWARD_BAKE)
+# Without --as-needed the light one would still name libembree3 and libtinygltf (the static
+# libraries carry them) and pay for loading them.
+target_link_options(probebake_cli PRIVATE -Wl,--as-needed)
+add_dependencies(probebake_cli probebake_baker)
 
 # ---- man pages (scdoc) ---------------------------------------------------------------------------
 find_program(SCDOC scdoc)
@@ -89,6 +101,7 @@ endif()
 install(TARGETS probebake probebake_formats EXPORT probebakeTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS probebake_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS probebake_baker RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/probebake)
 install(TARGETS ${PROBEBAKE_OIIO_PLUGIN_NAME} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/probebake)
 install(DIRECTORY lib/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY formats/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake/formats FILES_MATCHING PATTERN "*.h")

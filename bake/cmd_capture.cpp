@@ -4,9 +4,13 @@
 #include <iostream>
 
 #include "bake/command.h"
+#include "bake/forward.h"
 #include "bake/scene_flags.h"
 #include "core/error.h"
+#include "formats/bake_description.h"
+#ifndef PROBEBAKE_FORWARD_BAKE
 #include "formats/capture_job.h"
+#endif
 
 namespace probebake::cli {
 namespace {
@@ -18,6 +22,7 @@ struct CaptureFlags {
   CommonFlags common;
 };
 
+#ifndef PROBEBAKE_FORWARD_BAKE
 int RunCaptureCommand(const CaptureFlags& f) {
   const auto threadLimit = LimitThreads(f.common.threads);
   CaptureSpec spec;
@@ -50,6 +55,8 @@ int RunCaptureCommand(const CaptureFlags& f) {
   return 0;
 }
 
+#endif
+
 }  // namespace
 
 Command RegisterCapture(CLI::App& app) {
@@ -66,7 +73,11 @@ Command RegisterCapture(CLI::App& app) {
   sub->add_option("--prefilter-samples", f->prefilterSamples, "Lobe samples per texel of the chain")->capture_default_str();
   AddSceneLightFlags(*sub, f->lighting);
   AddCommonFlags(*sub, f->common, true);
+  #ifdef PROBEBAKE_FORWARD_BAKE
+  return {sub, [f] { (void)f; return RunInBaker(); }};  // f must outlive parsing: CLI11 writes into it
+#else
   return {sub, [f] { return RunCaptureCommand(*f); }};
+#endif
 }
 
 }  // namespace probebake::cli

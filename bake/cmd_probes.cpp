@@ -10,9 +10,13 @@
 #include <sstream>
 
 #include "bake/command.h"
+#include "bake/forward.h"
 #include "bake/scene_flags.h"
 #include "core/error.h"
+#include "formats/bake_description.h"
+#ifndef PROBEBAKE_FORWARD_BAKE
 #include "formats/probe_job.h"
+#endif
 
 namespace probebake::cli {
 namespace {
@@ -50,6 +54,7 @@ ProbeSet ParseGrid(const std::string& text, double spacing) {
   return ProbeSet::GridWithSpacing(lo, hi, spacing);
 }
 
+#ifndef PROBEBAKE_FORWARD_BAKE
 int RunProbes(const ProbesFlags& f) {
   const auto threadLimit = LimitThreads(f.common.threads);
   ProbeJobSpec spec;
@@ -127,6 +132,8 @@ int RunProbes(const ProbesFlags& f) {
   return 0;
 }
 
+#endif
+
 }  // namespace
 
 Command RegisterProbes(CLI::App& app) {
@@ -150,7 +157,11 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_flag("--ktx2", f->ktx2, "Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient");
   sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");
   AddCommonFlags(*sub, f->common, true);
+  #ifdef PROBEBAKE_FORWARD_BAKE
+  return {sub, [f] { (void)f; return RunInBaker(); }};  // f must outlive parsing: CLI11 writes into it
+#else
   return {sub, [f] { return RunProbes(*f); }};
+#endif
 }
 
 }  // namespace probebake::cli

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "bake/command.h"
+#include "bake/forward.h"
 #include "core/error.h"
 #include "formats/atomic_file.h"
 
@@ -18,6 +19,7 @@ constexpr int kExitUsage = 2;
 int main(int argc, char** argv) {
   using namespace probebake;
   InstallTemporaryFileCleanup();
+  cli::RememberArguments(argc, argv);
   CLI::App app{"probebake: bake light probes and environment maps for game engines"};
   app.name("probebake");
   app.set_version_flag("--version", std::string("probebake ") + PROBEBAKE_VERSION);
