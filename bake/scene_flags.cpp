@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "formats/env_map_file.h"
 
 namespace probebake::cli {
 
@@ -32,6 +33,7 @@ Vec3 ParseVec3(const std::string& text, const std::string& flag) {
 void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& f) {
   sub.add_option("--bake", f.bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
   sub.add_option("--sky", f.sky, "Environment map, any layout convert reads");
+  sub.add_option("--sky-from", f.skyFrom, "Layout of a square environment map: mirrorball, angular or octahedral");
   sub.add_option("--sky-intensity", f.skyIntensity, "Multiplies the environment map (default 1)");
   sub.add_option("--sky-rotation", f.skyRotation, "Turns the environment map about +Y, degrees (default 0)");
   sub.add_option("--sky-color", f.skyColor, "A constant environment r,g,b (nits) instead of a map");
@@ -44,6 +46,10 @@ BakeDescription DescriptionWithFlags(const SceneLightFlags& f) {
   BakeDescription b;
   if (!f.bake.empty()) b = ReadBakeDescription(f.bake);
   if (!f.sky.empty()) b.environmentMap = f.sky;
+  if (!f.skyFrom.empty()) {
+    if (!ParseEnvStorage(f.skyFrom)) throw UsageError("--sky-from " + f.skyFrom + ": unknown layout (known: " + EnvStorageNames() + ")");
+    b.environmentLayout = f.skyFrom;
+  }
   if (!std::isnan(f.skyIntensity)) b.environmentIntensity = f.skyIntensity;
   if (!std::isnan(f.skyRotation)) b.environmentRotation = f.skyRotation;
   if (!f.skyColor.empty()) {

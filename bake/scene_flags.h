@@ -12,7 +12,7 @@
 namespace probebake::cli {
 
 struct SceneLightFlags {
-  std::string bake, sky, skyColor, ambient;
+  std::string bake, sky, skyFrom, skyColor, ambient;
   double skyIntensity = NAN, skyRotation = NAN;  // NaN: not given
   int bounces = -1;                             // −1: not given
   long long seed = -1;

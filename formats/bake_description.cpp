@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "formats/env_map_file.h"
 
 namespace probebake {
 namespace {
@@ -143,10 +144,14 @@ class Reader {
     }
     if (j.contains("environment")) {
       const Json& e = j["environment"];
-      OnlyKeys(e, "environment", {"map", "intensity", "rotation", "color"});
+      OnlyKeys(e, "environment", {"map", "layout", "intensity", "rotation", "color"});
       if (e.contains("map") == e.contains("color")) Fail("environment", "needs exactly one of 'map' and 'color'");
       if (e.contains("map")) d.environmentMap = Path(e["map"], "environment.map");
       if (e.contains("color")) d.environmentColor = Vector(e["color"], "environment.color");
+      if (e.contains("layout")) {
+        d.environmentLayout = String(e["layout"], "environment.layout");
+        if (!ParseEnvStorage(d.environmentLayout)) Fail("environment.layout", "'" + d.environmentLayout + "' is not a layout (known: " + EnvStorageNames() + ")");
+      }
       if (e.contains("intensity")) d.environmentIntensity = Number(e["intensity"], "environment.intensity");
       if (e.contains("rotation")) d.environmentRotation = Number(e["rotation"], "environment.rotation");
     }

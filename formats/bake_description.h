@@ -4,7 +4,7 @@
 //     "probes": [ {"name": "hall", "grid": {"min": [x,y,z], "max": [x,y,z], "counts": [nx,ny,nz]}},
 //                 {"grid": {"min": [...], "max": [...], "spacing": 0.5}},
 //                 {"points": [[x,y,z], ...]} ],
-//     "environment": {"map": "sky.exr", "intensity": 1.0, "rotation": 0.0} | {"color": [r,g,b]},
+//     "environment": {"map": "sky.exr", "layout": "...", "intensity": 1.0, "rotation": 0.0} | {"color": [r,g,b]},
 //     "ambient": [r,g,b],
 //     "lights": {"NAME or *": {"falloff": "inverse-square|linear|none|range",
 //                              "spot_falloff": "gltf" | {"cosine_power": p},
@@ -33,6 +33,7 @@ struct LightOverride {
 struct BakeDescription {
   std::vector<ProbeSet> sets;
   std::string environmentMap;  // empty: a colour
+  std::string environmentLayout;  // for a square map: mirrorball, angular or octahedral
   double environmentIntensity = 1.0, environmentRotation = 0.0;
   Vec3 environmentColor{0, 0, 0};
   Vec3 ambient{0, 0, 0};

@@ -24,7 +24,9 @@ LoadedBakeWorld::LoadedBakeWorld(const std::string& scenePath, const BakeDescrip
   warnings_ = loaded_.warnings;
   const Scene& scene = loaded_.scene;
   if (!b.environmentMap.empty()) {
-    LoadedEnvMap m = ReadEnvMap(b.environmentMap, {});
+    EnvReadOptions read;
+    if (!b.environmentLayout.empty()) read.from = ParseEnvStorage(b.environmentLayout);
+    LoadedEnvMap m = ReadEnvMap(b.environmentMap, read);
     for (const std::string& w : m.warnings) warnings_.push_back(w);
     SanitizeTexels(m.map.faces, b.environmentMap, NanPolicy::Zero, warnings_);
     environment_ = Environment(std::move(m.map), b.environmentIntensity, b.environmentRotation, b.ambient);

@@ -24,6 +24,8 @@ const OiioPluginApi& OiioPlugin(const std::string& forPath) {
     if (!ec) {
       candidates.push_back(exe.parent_path() / PROBEBAKE_OIIO_PLUGIN_FILE);
       candidates.push_back(exe.parent_path().parent_path() / PROBEBAKE_PLUGIN_INSTALL_DIR / PROBEBAKE_OIIO_PLUGIN_FILE);
+      // probebake-bake lives one level deeper, in <prefix>/libexec/probebake.
+      candidates.push_back(exe.parent_path().parent_path().parent_path() / PROBEBAKE_PLUGIN_INSTALL_DIR / PROBEBAKE_OIIO_PLUGIN_FILE);
     }
     std::string tried;
     for (const fs::path& p : candidates) {

@@ -23,7 +23,8 @@ and add probe sets.
 	*points*: [[x,y,z], ...]: explicit positions.
 
 *environment*: object
-	Either {*map*: file, *intensity*: s (1), *rotation*: degrees about +Y (0)}, a map in any layout
+	Either {*map*: file, *layout*: for a square map *mirrorball*, *angular* or *octahedral*,
+	*intensity*: s (1), *rotation*: degrees about +Y (0)}, a map in any layout
 	*probebake-convert*(1) reads, radiance in nits times *intensity*; or {*color*: [r,g,b]}.
 	Default: black.
 

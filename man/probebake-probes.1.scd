@@ -68,6 +68,9 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 *--sky* _map_
 	The environment map, in any layout *probebake-convert*(1) reads.
 
+*--sky-from* _layout_
+	The layout of a square map: *mirrorball*, *angular* or *octahedral*.
+
 *--sky-intensity* _s_
 	Multiplies the map (default 1).
 

@@ -137,6 +137,20 @@ TEST(CliProbes, Ktx2TexturesHoldTheGridCoefficients) {
   }
 }
 
+TEST(CliProbes, SquareSkyNeedsItsLayout) {
+  TempDir dir;
+  const std::string scene = FurnaceScene(dir), sky = dir / "ball.exr";
+  testing::WriteConstantExr(sky, 64, 64, 2.0f);
+  const std::string args = "probes " + Quote(scene) + " --points 0,0,0 --rays 16 --sky " + Quote(sky) + " -q -o " + Quote(dir / "p.json");
+  const auto without = RunProbebake(args);
+  EXPECT_EQ(without.exitCode, 1);
+  EXPECT_NE(without.err.find("--from mirrorball|angular|octahedral"), std::string::npos) << without.err;
+  EXPECT_EQ(RunProbebake(args + " --sky-from mirrorball").exitCode, 0);
+  std::ofstream(dir / "bake.json") << R"({"environment": {"map": "ball.exr", "layout": "angular"}})";
+  EXPECT_EQ(RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --rays 16 --bake " + Quote(dir / "bake.json") + " -q -o " +
+                         Quote(dir / "q.json")).exitCode, 0);
+}
+
 TEST(CliProbes, StoresASmallMapPerProbe) {
   // The furnace (radiance 3 everywhere after one bounce) stored as 8×8 octahedral maps and as
   // 4² cubes: every stored texel is about 3, tiled as the JSON says.
