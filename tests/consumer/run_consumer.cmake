@@ -20,6 +20,13 @@ run(${WORK_DIR}/prefix/bin/probebake convert ${SOURCE_DIR}/examples/courtyard.ex
 if(NOT EXISTS ${WORK_DIR}/ball.png)
   message(FATAL_ERROR "the installed probebake wrote no PNG")
 endif()
+# The installed `probes` hands over to libexec/probebake/probebake-bake, which must find the
+# plugin too (the PNG sky is read through it).
+run(${WORK_DIR}/prefix/bin/probebake probes ${SOURCE_DIR}/examples/room.gltf --points 0,1.5,0 --rays 16
+    --sky ${WORK_DIR}/ball.png --sky-from mirrorball -q -o ${WORK_DIR}/probes.json)
+if(NOT EXISTS ${WORK_DIR}/probes.bin)
+  message(FATAL_ERROR "the installed probebake probes wrote no probes.bin")
+endif()
 file(GLOB pages ${WORK_DIR}/prefix/share/man/man1/probebake*.1)
 list(LENGTH pages count)
 if(count LESS 3)
