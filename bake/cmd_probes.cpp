@@ -24,8 +24,8 @@ namespace {
 struct ProbesFlags {
   std::string scene, output, preview, points, grid, window, convention, store;
   int storeSize = 16, storeSamples = 16;
-  double spacing = 0, backfaceThreshold = -1;  // −1: not given
-  int rays = 0, coeffs = 0;
+  double spacing = 0, backfaceThreshold = -1, noiseTarget = -1;  // −1: not given
+  int rays = 0, coeffs = 0, maxRays = 0;
   bool relocate = false, ktx2 = false;
   SceneLightFlags lighting;
   CommonFlags common;
@@ -74,6 +74,11 @@ int RunProbes(const ProbesFlags& f) {
   if (!f.points.empty()) b.sets.push_back(ProbeSet::Points(ParsePointList(f.points)));
   if (!f.grid.empty()) b.sets.push_back(ParseGrid(f.grid, f.spacing));
   if (f.rays) b.probe.rays = f.rays;
+  if (f.noiseTarget >= 0) b.probe.noiseTarget = f.noiseTarget;
+  if (f.maxRays) {
+    if (f.maxRays < 4) throw UsageError("--max-rays must be at least 4");
+    b.probe.maxRays = f.maxRays;
+  }
   if (f.coeffs) {
     if (f.coeffs != 9 && f.coeffs != 16) throw UsageError("--coeffs " + std::to_string(f.coeffs) + ": must be 9 or 16");
     b.probe.coeffs = f.coeffs;
@@ -147,6 +152,8 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--spacing", f->spacing, "Largest distance between grid neighbours (with --grid MIN:MAX)");
   AddSceneLightFlags(*sub, f->lighting);
   sub->add_option("--rays", f->rays, "Rays per probe (default 1024)");
+  sub->add_option("--noise-target", f->noiseTarget, "Bake again with twice the rays any probe whose relative noise of L0 exceeds this");
+  sub->add_option("--max-rays", f->maxRays, "Most rays per probe under --noise-target (default 16 x --rays)");
   sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9 or 16 (default 9)");
   sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");
   sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");

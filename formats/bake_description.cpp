@@ -136,7 +136,7 @@ class Reader {
       throw Error("cannot read '" + path_ + "': not valid JSON (" + std::string(e.what()) + ")");
     }
     OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "window", "seed",
-                              "backface_threshold", "relocate", "convention"});
+                              "backface_threshold", "relocate", "convention", "noise_target", "max_rays"});
     BakeDescription d;
     if (j.contains("probes")) {
       if (!j["probes"].is_array()) Fail("probes", "must be an array of probe sets");
@@ -179,6 +179,11 @@ class Reader {
       d.probe.backFaceThreshold = Number(j["backface_threshold"], "backface_threshold");
       if (d.probe.backFaceThreshold < 0 || d.probe.backFaceThreshold > 1) Fail("backface_threshold", "must be between 0 and 1");
     }
+    if (j.contains("noise_target")) {
+      d.probe.noiseTarget = Number(j["noise_target"], "noise_target");
+      if (d.probe.noiseTarget < 0) Fail("noise_target", "must not be negative");
+    }
+    if (j.contains("max_rays")) d.probe.maxRays = Integer(j["max_rays"], "max_rays", 4, 1 << 24);
     if (j.contains("relocate")) {
       if (!j["relocate"].is_boolean()) Fail("relocate", "must be true or false");
       d.probe.relocate = j["relocate"].get<bool>();

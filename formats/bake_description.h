@@ -10,7 +10,8 @@
 //                              "spot_falloff": "gltf" | {"cosine_power": p},
 //                              "cookie": "cookie.png", "contribution": "all|indirect"}},
 //     "rays": 1024, "bounces": 2, "coeffs": 9, "window": "none", "seed": 1,
-//     "backface_threshold": 0.25, "relocate": false, "convention": "raw"
+//     "backface_threshold": 0.25, "relocate": false, "convention": "raw",
+//     "noise_target": 0.02, "max_rays": 16384
 //   }
 // Relative paths are relative to the description's folder. Unknown keys are errors (a typo must
 // not silently bake with defaults).

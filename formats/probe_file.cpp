@@ -65,6 +65,7 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
   probes["filled"] = Json::array();
   probes["backface_fraction"] = Json::array();
   probes["noise"] = Json::array();
+  probes["rays"] = Json::array();
   for (const auto& set : c.result->sets)
     for (const BakedProbe& b : set) {
       probes["position"].push_back(vec(b.position));
@@ -73,6 +74,7 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
       probes["filled"].push_back(b.filled);
       probes["backface_fraction"].push_back(b.backFaceFraction);
       probes["noise"].push_back(b.noise);
+      probes["rays"].push_back(b.rays);
     }
   j["probes"] = probes;
   j["settings"] = Json::parse(c.settingsJson);

@@ -35,6 +35,8 @@ std::string SettingsJson(const BakeDescription& b, const std::string& scene) {
   j["seed"] = b.probe.seed;
   j["backface_threshold"] = b.probe.backFaceThreshold;
   j["relocate"] = b.probe.relocate;
+  j["noise_target"] = b.probe.noiseTarget;
+  j["max_rays"] = b.probe.maxRays > 0 ? b.probe.maxRays : 16 * b.probe.rays;
   if (!b.environmentMap.empty()) {
     j["environment"] = {{"map", b.environmentMap}, {"intensity", b.environmentIntensity}, {"rotation", b.environmentRotation}};
   } else {

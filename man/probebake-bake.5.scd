@@ -49,6 +49,12 @@ and add probe sets.
 *rays*: integer
 	Rays per probe (1024).
 
+*noise_target*: number
+	Re-bake with twice the rays any probe whose relative noise of L_0 exceeds it (0: off).
+
+*max_rays*: integer
+	The most rays per probe under *noise_target* (16 x rays).
+
 *bounces*: integer
 	Diffuse reflections between emitter and probe (2).
 

@@ -89,6 +89,14 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 *--bounces* _n_
 	Diffuse reflections between emitter and probe (default 2; 0 gives only what the probe sees).
 
+*--noise-target* _e_
+	An error target instead of a fixed ray count: a probe whose noise estimate (the relative
+	standard error of L_0's luminance, from four interleaved groups of its rays) is above _e_ is
+	baked again with twice the rays, up to *--max-rays*. The rays each probe used are in the file.
+
+*--max-rays* _n_
+	The most rays per probe under *--noise-target* (default 16 x *--rays*).
+
 *--coeffs* _9|16_
 	SH coefficients per probe (default 9).
 

@@ -37,7 +37,7 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 	Arrays with one entry per probe, in binary order: *position* (final: after relocation),
 	*valid* (false: inside geometry), *relocated*, *filled* (invalid, coefficients taken from
 	neighbours), *backface_fraction*, *noise* (the relative standard error of L_0's luminance,
-	from four interleaved groups of rays).
+	from four interleaved groups of rays), *rays* (how many it was baked with).
 
 *settings*
 	The bake's settings as used: scene, rays, bounces, coeffs, window, seed, backface_threshold,

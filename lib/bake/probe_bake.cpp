@@ -106,6 +106,7 @@ BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, ui
   for (double g : groups) var += (g / (n / 4.0) - mean) * (g / (n / 4.0) - mean) / 3.0;
   probe.noise = mean > 0 ? std::sqrt(var / 4.0) / mean : 0.0;
   probe.sh = settings.window == ShWindow::None ? sh : ApplyShWindow(sh, settings.window).sh;
+  probe.rays = n;
   return probe;
 }
 
@@ -173,7 +174,16 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
   std::atomic<uint64_t> rays{0};
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
     uint64_t cast = 0;
-    result.sets[tasks[t].set][tasks[t].index] = BakeOne(world, sets[tasks[t].set], tasks[t].index, t, settings, cast);
+    BakedProbe probe = BakeOne(world, sets[tasks[t].set], tasks[t].index, t, settings, cast);
+    if (settings.noiseTarget > 0.0) {
+      const int most = settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays;
+      ProbeBakeSettings more = settings;
+      while (probe.noise > settings.noiseTarget && more.rays * 2 <= most) {
+        more.rays *= 2;
+        probe = BakeOne(world, sets[tasks[t].set], tasks[t].index, t, more, cast);
+      }
+    }
+    result.sets[tasks[t].set][tasks[t].index] = probe;
     rays += cast;
     if (onProbeDone) onProbeDone(cast);
   });

@@ -26,6 +26,10 @@ struct ProbeBakeSettings {
   double backFaceThreshold = 0.25;
   bool relocate = false;
   ShWindow window = ShWindow::None;
+  // An error target instead of a fixed count: a probe whose noise estimate is above it is baked
+  // again with twice the rays, up to maxRays (0: no target).
+  double noiseTarget = 0.0;
+  int maxRays = 0;  // 0: 16 × rays
 };
 
 struct BakedProbe {
@@ -35,6 +39,7 @@ struct BakedProbe {
   bool filled = false;  // invalid, coefficients taken from neighbours
   double backFaceFraction = 0;
   double noise = 0;  // relative standard error of L_0's luminance, from 4 interleaved ray groups
+  int rays = 0;      // rays it was baked with (more than the setting under a noise target)
   ShCoeffs sh;
 };
 

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "bake/example_room.h"
 #include "formats/exr_file.h"
@@ -135,6 +136,27 @@ TEST(CliProbes, Ktx2TexturesHoldTheGridCoefficients) {
       }
     }
   }
+}
+
+TEST(CliProbes, NoiseTargetChoosesTheRaysPerProbe) {
+  // Each probe is baked with 64, 128, … rays until its noise estimate meets the target or the
+  // rays reach the cap; the choice is deterministic like everything else.
+  TempDir dir;
+  const std::string args = "probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --bake " +
+                           Quote(testing::SourcePath("examples/room_bake.json")) + " --rays 64 --noise-target 0.05 --max-rays 1024 -q";
+  ASSERT_EQ(RunProbebake(args + " -j1 -o " + Quote(dir / "a.json")).exitCode, 0);
+  ASSERT_EQ(RunProbebake(args + " -j2 -o " + Quote(dir / "b.json")).exitCode, 0);
+  EXPECT_EQ(Slurp(dir / "a.bin"), Slurp(dir / "b.bin"));
+  const auto j = nlohmann::json::parse(Slurp(dir / "a.json"));
+  std::set<int> used;
+  for (size_t k = 0; k < j["probes"]["rays"].size(); ++k) {
+    const int rays = j["probes"]["rays"][k];
+    used.insert(rays);
+    EXPECT_TRUE(j["probes"]["noise"][k].get<double>() <= 0.05 || rays == 1024) << k;
+    EXPECT_EQ(rays & (rays - 1), 0) << rays;  // 64 × a power of two
+  }
+  EXPECT_GT(used.size(), 1u);  // the room's probes are not all equally noisy
+  EXPECT_EQ(j["settings"]["noise_target"], 0.05);
 }
 
 TEST(CliProbes, SquareSkyNeedsItsLayout) {
