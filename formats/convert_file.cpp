@@ -58,7 +58,7 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   if (size > 32768) throw UsageError("--size " + std::to_string(size) + " is larger than 32768");
   OutputDimensions(outLayout, size, report.outputWidth, report.outputHeight);
   const auto t2 = Clock::now();
-  const EnvMap out = Resample(map, outLayout, report.outputWidth, report.outputHeight, spec.resample);
+  EnvMap out = Resample(map, outLayout, report.outputWidth, report.outputHeight, spec.resample);
   const auto t3 = Clock::now();
   report.resampleSeconds = seconds(t2, t3);
   report.outputIntegral = IntegrateSphere(out);
@@ -73,7 +73,7 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   write.metadata[prefix + "layout"] = EnvStorageName(report.outputStorage);
   write.metadata[prefix + "units"] = "radiance (nits)";
   const auto t4 = Clock::now();
-  report.written = WriteEnvMap(spec.output, out, write);
+  report.written = WriteEnvMap(spec.output, std::move(out), write);
   report.writeSeconds = seconds(t4, Clock::now());
   return report;
 }

@@ -174,7 +174,7 @@ LoadedEnvMap ReadEnvMap(const std::string& path, const EnvReadOptions& options) 
       out.recognised = false;
       // A placeholder layout of the right shape; the caller reports the map as unrecognised.
       out.map.layout = w == h ? Layout::Octahedral : Layout::LatLong;
-      out.map.faces = {std::move(image)};
+      out.map.faces.push_back(std::move(image));  // not `= {…}`: an initializer list copies
       return out;
     } else if (w == h)
       throw Error("cannot read '" + path + "': a square " + SizeText(w, h) +
@@ -204,7 +204,7 @@ LoadedEnvMap ReadEnvMap(const std::string& path, const EnvReadOptions& options) 
   } else if (w != h) {
     throw Error("cannot read '" + path + "': a " + std::string(EnvStorageName(*storage)) + " map must be square, this is " + SizeText(w, h));
   }
-  out.map.faces = {std::move(image)};
+  out.map.faces.push_back(std::move(image));  // not `= {…}`: an initializer list copies
   return out;
 }
 
@@ -217,14 +217,14 @@ namespace {
   throw Error(what);
 }
 
-Texture MakeTexture(const EnvMap& map, const EnvWriteOptions& options) {
+Texture MakeTexture(EnvMap map, const EnvWriteOptions& options) {
   Texture tex;
   tex.format = options.textureFormat;
   tex.width = map.Width();
   tex.height = map.Height();
   tex.faceCount = map.FaceCount();
   tex.metadata = options.metadata;
-  tex.levels.push_back(map.faces);
+  tex.levels.push_back(std::move(map.faces));
   // Mips by the same solid-angle footprint integral as any conversion (resample/resample.h).
   int maxLevels = 1;
   while ((std::max(tex.width, tex.height) >> maxLevels) >= 1) ++maxLevels;
@@ -243,7 +243,7 @@ Texture MakeTexture(const EnvMap& map, const EnvWriteOptions& options) {
 
 }  // namespace
 
-std::vector<std::string> WriteEnvMap(const std::string& path, const EnvMap& map, const EnvWriteOptions& options) {
+std::vector<std::string> WriteEnvMap(const std::string& path, EnvMap map, const EnvWriteOptions& options) {
   const auto format = ImageFormatFromPath(path);
   if (!format) throw Error("cannot write '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
   ImageWriteOptions imageOptions;
@@ -274,7 +274,7 @@ std::vector<std::string> WriteEnvMap(const std::string& path, const EnvMap& map,
       if (options.storage != EnvStorage::Cube && map.layout == Layout::Cube)
         throw Error("cannot write '" + path + "': KTX2 / DDS hold a cube or one 2-D map, not a " +
                     EnvStorageName(options.storage) + " atlas");
-      const Texture tex = MakeTexture(map, options);
+      const Texture tex = MakeTexture(std::move(map), options);
       if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
       else WriteDds(file.TempPath(), tex);
     } else {
@@ -282,7 +282,7 @@ std::vector<std::string> WriteEnvMap(const std::string& path, const EnvMap& map,
         throw Error("cannot write '" + path + "': a cube texture needs .ktx2 or .dds; for one image use --to hcross, vcross, hstrip or vstrip, or --to faces");
       if (const auto atlas = AtlasOf(options.storage)) {
         CubeFaces faces;
-        for (int f = 0; f < 6; ++f) faces[f] = map.faces[f];
+        for (int f = 0; f < 6; ++f) faces[f] = std::move(map.faces[f]);
         imageOptions.alpha = true;  // the empty cells
         WriteImage(file.TempPath(), PackCubeAtlas(faces, *atlas), imageOptions, format);
       } else {

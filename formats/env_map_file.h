@@ -63,6 +63,6 @@ std::vector<std::string> FaceFileNames(const std::string& path);
 
 // Writes through temporaries renamed into place only when every file is complete.
 // Returns the paths written.
-std::vector<std::string> WriteEnvMap(const std::string& path, const EnvMap& map, const EnvWriteOptions& options);
+std::vector<std::string> WriteEnvMap(const std::string& path, EnvMap map, const EnvWriteOptions& options);
 
 }  // namespace probebake

@@ -56,10 +56,10 @@ ShFileResult ProjectShFile(const std::string& path, const ShSpec& spec) {
     const int size = spec.reconstructSize > 0 ? spec.reconstructSize : (layout == Layout::LatLong ? 256 : layout == Layout::Cube ? 128 : 256);
     int w, h;
     OutputDimensions(layout, size, w, h);
-    const EnvMap image = Reconstruct(spec.irradiance ? RadianceToIrradiance(r.radiance) : r.radiance, layout, w, h);
+    EnvMap image = Reconstruct(spec.irradiance ? RadianceToIrradiance(r.radiance) : r.radiance, layout, w, h);
     EnvWriteOptions write;
     write.storage = storage;
-    r.written = WriteEnvMap(spec.reconstructPath, image, write);
+    r.written = WriteEnvMap(spec.reconstructPath, std::move(image), write);
   }
   return r;
 }

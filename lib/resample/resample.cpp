@@ -38,9 +38,11 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     double jacobian;
     uint8_t octant;  // signs of the direction, for octahedral sources
   };
+  const bool scaleFreeSource = IsScaleFreeLookup(source.layout);  // corners skip the normalisation
   auto corner = [&](int face, double x, double y) {
     Corner c;
-    const Vec3 d = TexelPointToDirection(layout, width, height, {face, x, y});
+    const Vec3 d = scaleFreeSource ? TexelPointToRay(layout, width, height, {face, x, y})
+                                   : TexelPointToDirection(layout, width, height, {face, x, y});
     c.source = DirectionToTexelPoint(source.layout, sw, sh, d);
     c.direction = d;
     c.jacobian = TexelJacobian(layout, width, height, {face, x, y});
@@ -95,10 +97,10 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
                             smooth(c, disc && glm::length(Vec2{2.0 * (i + 0.5) / width - 1.0, 2.0 * (j + 0.5) / height - 1.0}) > 0.95);
           // The texel centre's direction and source point: from the corners where the map is
           // smooth (saves two trigonometric mappings per texel), exactly elsewhere.
-          Vec3 d;
+          Vec3 d;  // needed by the fast path only if the quadrature fails (see q.weight below)
           TexelPoint sp;
           if (fast) {
-            d = glm::normalize(c[0]->direction + c[1]->direction + c[2]->direction + c[3]->direction);
+            d = c[0]->direction + c[1]->direction + c[2]->direction + c[3]->direction;
             sp = {c[0]->source.face, 0.25 * (c[0]->source.x + c[1]->source.x + c[2]->source.x + c[3]->source.x),
                   0.25 * (c[0]->source.y + c[1]->source.y + c[2]->source.y + c[3]->source.y)};
           } else {
@@ -109,7 +111,10 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           const double omegaOut = outOmega.At(face, i, j);
           const double omegaIn = sourceOmega.At(sp.face, si, sj);
           const double ratio = inside ? omegaOut / std::max(omegaIn, 1e-300) : 0.0;
-          int k = int(std::ceil(options.nodesPerInputTexel * std::sqrt(ratio)));
+          // ceil of a non-negative number without libm's call (no SSE4.1 on the x86-64 baseline)
+          const double nodes = options.nodesPerInputTexel * std::sqrt(ratio);
+          int k = int(std::min(nodes, 1e6));
+          k += double(k) < nodes;
           if (ratio > options.minNodesAbove) k = std::max(k, options.minNodes);
           k = std::clamp(k, 1, options.maxNodesPerAxis);
           // The k×k product rule over the texel.
@@ -118,8 +123,9 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           };
           auto integrate = [&](int k) {
             Quadrature q;
+            const double step = 1.0 / k;  // node spacing in texel fractions (a product, not a division, per node)
             for (int b = 0; b < k; ++b) {
-              const double fy = (b + 0.5) / k;
+              const double fy = (b + 0.5) * step;
               // Fast path: node positions in the source and their weights interpolated bilinearly
               // from the texel's corners (the map is one smooth piece here, see `smooth`): down
               // the left and right edges once per row of nodes, then across.
@@ -135,7 +141,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
                 __m128 row = _mm_setzero_ps();
                 double rowWeight = 0.0;
                 for (int a = 0; a < k; ++a) {
-                  const double fx = (a + 0.5) / k;
+                  const double fx = (a + 0.5) * step;
                   const double w = lj + fx * (rj - lj);
                   const __m128 v = sampler.BilinearRgba(TexelPoint{c[0]->source.face, lx + fx * (rx - lx), ly + fx * (ry - ly)});
                   row = _mm_add_ps(row, _mm_mul_ps(_mm_set1_ps(float(w)), v));
@@ -149,7 +155,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
               }
               for (int a = 0; a < k; ++a) {
                 // Reference: every node mapped exactly, output pixel → direction → source.
-                const double fx = (a + 0.5) / k;
+                const double fx = (a + 0.5) * step;
                 const TexelPoint node{face, i + fx, j + fy};
                 const double w = TexelJacobian(layout, width, height, node);
                 if (w <= 0.0) continue;  // a disc node beyond the rim

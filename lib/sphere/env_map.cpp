@@ -33,12 +33,19 @@ std::optional<Layout> ParseLayout(const std::string& name) {
 bool IsDiscLayout(Layout layout) { return layout == Layout::MirrorBall || layout == Layout::Angular; }
 
 Vec3 TexelPointToDirection(Layout layout, int width, int height, const TexelPoint& p) {
+  const Vec3 ray = TexelPointToRay(layout, width, height, p);
+  return layout == Layout::Cube ? glm::normalize(ray) : ray;
+}
+
+bool IsScaleFreeLookup(Layout layout) { return layout == Layout::LatLong || layout == Layout::Cube; }
+
+Vec3 TexelPointToRay(Layout layout, int width, int height, const TexelPoint& p) {
   switch (layout) {
     case Layout::LatLong: return LatLongToDirection({p.x / width, p.y / height});
     case Layout::MirrorBall: return MirrorBallToDirection(PixelToDisc(width, height, p.x, p.y));
     case Layout::Angular: return AngularToDirection(PixelToDisc(width, height, p.x, p.y));
     case Layout::Octahedral: return OctahedralToDirection({p.x / width, p.y / height});
-    case Layout::Cube: return glm::normalize(CubeToDirection(CubeFace(p.face), p.x / width, p.y / height));
+    case Layout::Cube: return CubeToDirection(CubeFace(p.face), p.x / width, p.y / height);
   }
   return {0, 0, 1};
 }
@@ -102,7 +109,8 @@ EnvMap MakeEnvMap(Layout layout, int width, int height) {
     PROBEBAKE_CHECK(width == height, std::string(LayoutName(layout)) + " maps must be square");
   EnvMap map;
   map.layout = layout;
-  map.faces.assign(layout == Layout::Cube ? 6 : 1, Image(width, height));
+  // One by one: assign(n, Image(…)) would zero a prototype and copy it into n fresh buffers.
+  for (int f = 0; f < (layout == Layout::Cube ? 6 : 1); ++f) map.faces.emplace_back(width, height);
   return map;
 }
 

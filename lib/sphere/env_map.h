@@ -34,6 +34,12 @@ struct TexelPoint {
 };
 
 Vec3 TexelPointToDirection(Layout layout, int width, int height, const TexelPoint& p);  // normalised
+// The same direction, not normalised for the cube (the point on the face): for consumers that are
+// scale-free, such as DirectionToTexelPoint into a lat-long or cube map. The normalisation is
+// most of the cost of a cube texel's direction.
+Vec3 TexelPointToRay(Layout layout, int width, int height, const TexelPoint& p);
+// Whether DirectionToTexelPoint of this layout accepts a direction of any length.
+bool IsScaleFreeLookup(Layout layout);
 TexelPoint DirectionToTexelPoint(Layout layout, int width, int height, const Vec3& d);
 // Exact solid angle of texel (i, j) of `face`; over the whole map the texels sum to 4π.
 double TexelSolidAngle(Layout layout, int width, int height, int face, int i, int j);

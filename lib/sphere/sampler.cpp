@@ -108,9 +108,8 @@ void EnvSampler::FillBorder(int face) {
 }
 
 Rgba EnvSampler::Bilinear(const Vec3& d) const {
-  // Lat-long and cube lookups are scale-free; the disc and octahedral ones need a unit vector.
-  const bool scaleFree = map_.layout == Layout::LatLong || map_.layout == Layout::Cube;
-  return Bilinear(DirectionToTexelPoint(map_.layout, width_, height_, scaleFree ? d : glm::normalize(d)));
+  // The disc and octahedral lookups need a unit vector.
+  return Bilinear(DirectionToTexelPoint(map_.layout, width_, height_, IsScaleFreeLookup(map_.layout) ? d : glm::normalize(d)));
 }
 
 }  // namespace probebake

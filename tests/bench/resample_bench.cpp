@@ -1,7 +1,11 @@
 // Kernel benchmarks of the conversions: the resampler alone, no file I/O.
 #include <benchmark/benchmark.h>
 
+#include <cstring>
+#include <vector>
+
 #include "bench_maps.h"
+#include "core/large_buffer.h"
 #include "resample/resample.h"
 #include "sphere/env_map.h"
 
@@ -35,6 +39,24 @@ void BM_LatLongToMirrorBall(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 512 * 512);
 }
 BENCHMARK(BM_LatLongToMirrorBall)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Six fresh 1 MiB buffers (a 256² RGBA float cube) allocated and written, as every conversion's
+// output is: with LargeBufferAllocator's huge pages (arg 1) or plain malloc'd pages (arg 0).
+void BM_FreshCubeFaces(benchmark::State& state) {
+  constexpr size_t kFloats = size_t(256) * 256 * 4;
+  for (auto _ : state) {
+    if (state.range(0)) {
+      std::vector<std::vector<float, LargeBufferAllocator<float>>> faces(6);
+      for (auto& f : faces) f.resize(kFloats, 1.0f);
+      benchmark::DoNotOptimize(faces.data());
+    } else {
+      std::vector<std::vector<float>> faces(6);
+      for (auto& f : faces) f.resize(kFloats, 1.0f);
+      benchmark::DoNotOptimize(faces.data());
+    }
+  }
+}
+BENCHMARK(BM_FreshCubeFaces)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace probebake
