@@ -11,7 +11,7 @@ namespace probebake::cli {
 namespace {
 
 struct PrefilterFlags {
-  std::string input, output, model = "ggx", format, from, colorspace, irradiance, irradianceMethod = "sh", brdfLut;
+  std::string input, output, model = "ggx", format, from, colorspace, irradiance, irradianceMethod = "sh", brdfLut, gltf;
   int size = 256, levels = 0, samples = 128, irradianceSize = 32, brdfLutSize = 128;
   bool reference = false, unfiltered = false;
   CommonFlags common;
@@ -50,6 +50,7 @@ int RunPrefilterCommand(const PrefilterFlags& f) {
   spec.brdfLutOutput = f.brdfLut;
   if (f.brdfLutSize < 2 || f.brdfLutSize > 4096) throw UsageError("--brdf-lut-size must be between 2 and 4096");
   spec.brdfLutSize = f.brdfLutSize;
+  spec.gltfOutput = f.gltf;
 
   const PrefilterReport r = RunPrefilter(spec);
   for (const std::string& w : r.warnings) Warn("prefilter", w, f.common);
@@ -59,6 +60,7 @@ int RunPrefilterCommand(const PrefilterFlags& f) {
     j["levels"] = r.levels;
     j["model"] = f.model;
     j["seconds"] = r.seconds;
+    if (!f.gltf.empty()) j["gltf_intensity"] = r.gltfIntensity;
     std::cout << j.dump() << "\n";
   } else if (!f.common.quiet) {
     for (const std::string& file : r.written) std::cout << file << "\n";
@@ -86,6 +88,7 @@ Command RegisterPrefilter(CLI::App& app) {
   sub->add_option("--irradiance-size", f->irradianceSize, "Face edge of the irradiance map")->capture_default_str();
   sub->add_option("--brdf-lut", f->brdfLut, "Also write the split-sum DFG table (.exr or .ktx2)");
   sub->add_option("--brdf-lut-size", f->brdfLutSize, "Edge of the DFG table")->capture_default_str();
+  sub->add_option("--gltf", f->gltf, "Also write the chain as a glTF EXT_lights_image_based light (.gltf and RGBD PNGs beside it)");
   sub->add_option("--from", f->from, "Input layout when it cannot be recognised");
   sub->add_option("--colorspace", f->colorspace, "Colour space of the input's texels, an OCIO name");
   AddCommonFlags(*sub, f->common, true);

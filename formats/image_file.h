@@ -48,6 +48,9 @@ struct ImageWriteOptions {
   ExrPixelType exrPixelType = ExrPixelType::Half;
   bool alpha = false;        // write the alpha channel (disc layouts, atlases)
   std::string colorspace;    // encoding of 8-bit outputs (default "sRGB")
+  // 8-bit outputs only: the texels already hold the bytes as b / 255, alpha unassociated (RGBD,
+  // image/rgbd.h), and are written with no colour conversion and no colour-space tag.
+  bool preEncoded = false;
   std::map<std::string, std::string> metadata;  // EXR string attributes
 };
 

@@ -141,13 +141,20 @@ std::string Write(const std::string& path, const Image& image, const ImageWriteO
     const bool alpha = options.alpha && format != "jpeg" && format != "hdr";
     const int nc = alpha ? 4 : 3;
     Image encoded = image;
-    if (eightBit) ConvertColorSpace(encoded, SceneLinearName(), options.colorspace.empty() ? DefaultTextureSpace() : options.colorspace);
+    const bool convert = eightBit && !options.preEncoded;
+    if (convert) ConvertColorSpace(encoded, SceneLinearName(), options.colorspace.empty() ? DefaultTextureSpace() : options.colorspace);
     std::vector<float> pixels(encoded.TexelCount() * nc);
     for (size_t t = 0; t < encoded.TexelCount(); ++t)
       for (int c = 0; c < nc; ++c) pixels[t * nc + c] = encoded.Data()[4 * t + c];
     OIIO::ImageSpec spec(image.Width(), image.Height(), nc, eightBit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
     if (alpha) spec.alpha_channel = 3;
-    spec.attribute("oiio:ColorSpace", eightBit ? "sRGB" : "Linear");
+    if (options.preEncoded) {
+      // Bytes as they are: OIIO would otherwise divide the colour by alpha for PNG's unassociated
+      // alpha, and a colour-space tag would invite a reader to convert them.
+      spec.attribute("oiio:UnassociatedAlpha", 1);
+    } else {
+      spec.attribute("oiio:ColorSpace", eightBit ? "sRGB" : "Linear");
+    }
     spec.attribute("Software", std::string("probebake ") + PROBEBAKE_VERSION);
     if (!output->open(path, spec)) return output->geterror();
     if (!output->write_image(OIIO::TypeDesc::FLOAT, pixels.data())) return output->geterror();

@@ -8,7 +8,7 @@
 
 namespace probebake {
 
-inline constexpr unsigned kOiioPluginAbiVersion = 1;
+inline constexpr unsigned kOiioPluginAbiVersion = 2;  // 2: ImageWriteOptions::preEncoded
 
 struct OiioPluginApi {
   unsigned abiVersion;

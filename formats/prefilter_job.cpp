@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "formats/atomic_file.h"
 #include "formats/dds.h"
+#include "formats/gltf_ibl.h"
 #include "formats/image_file.h"
 #include "formats/ktx2.h"
 #include "image/sanitize.h"
@@ -112,6 +113,15 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     const AtomicFile writable(spec.brdfLutOutput);
   }
 
+  if (!spec.gltfOutput.empty()) {
+    const std::string ext = std::filesystem::path(spec.gltfOutput).extension().string();
+    if (ext != ".gltf" && ext != ".GLTF") throw UsageError("cannot write '" + spec.gltfOutput + "': --gltf writes a .gltf file");
+    if (spec.chain.size & (spec.chain.size - 1))
+      throw UsageError("--gltf needs a power-of-two --size (EXT_lights_image_based images are powers of two), not " +
+                       std::to_string(spec.chain.size));
+    const AtomicFile writable(spec.gltfOutput);
+  }
+
   PrefilterReport report;
   const auto t0 = std::chrono::steady_clock::now();
   LoadedEnvMap in = ReadEnvMap(spec.input, spec.read);
@@ -127,6 +137,11 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   report.levels = int(chain.size());
 
   report.written = WriteChain(spec.output, chain, spec.chain, spec.reference, spec.textureFormat, spec.exrPixelType);
+  if (!spec.gltfOutput.empty()) {
+    const GltfIblReport gltf = WriteGltfIbl(spec.gltfOutput, chain);
+    report.written.insert(report.written.end(), gltf.written.begin(), gltf.written.end());
+    report.gltfIntensity = gltf.intensity;
+  }
   if (!spec.irradianceOutput.empty()) {
     const EnvMap irradiance = IrradianceCube(spec.irradianceMethod == IrradianceMethod::Sh9 ? chain[0] : Resample(chain[0], Layout::Cube, 64, 64),
                                              spec.irradianceSize, spec.irradianceMethod);

@@ -25,12 +25,14 @@ struct PrefilterSpec {
   int irradianceSize = 32;
   std::string brdfLutOutput;  // empty: none
   int brdfLutSize = 128;
+  std::string gltfOutput;  // empty: none; else OUT.gltf with EXT_lights_image_based (formats/gltf_ibl.h)
 };
 
 struct PrefilterReport {
   std::vector<std::string> written, warnings;
   int levels = 0;
   double seconds = 0;
+  double gltfIntensity = 1.0;  // the light's intensity in the --gltf output
 };
 
 PrefilterReport RunPrefilter(const PrefilterSpec& spec);

@@ -6,7 +6,7 @@ probebake prefilter - roughness mip chains, irradiance maps and the split-sum DF
 
 # SYNOPSIS
 
-*probebake prefilter* _input_ *-o* _output_ [*--model* ggx|phong|blinn] [*--size* _n_] [*--levels* _n_] [*--samples* _n_] [*--irradiance* _file_] [*--brdf-lut* _file_]
+*probebake prefilter* _input_ *-o* _output_ [*--model* ggx|phong|blinn] [*--size* _n_] [*--levels* _n_] [*--samples* _n_] [*--irradiance* _file_] [*--brdf-lut* _file_] [*--gltf* _file_.gltf]
 
 # DESCRIPTION
 
@@ -71,6 +71,15 @@ into a JSON sidecar _output_.json for DDS.
 
 *--brdf-lut-size* _n_
 	Its edge (default 128).
+
+*--gltf* _file_.gltf
+	Also write the chain as glTF's EXT_lights_image_based light, as Babylon.js loads it: every
+	level as six RGBD PNGs (_file_\_specular\_L<k>\_px.png ... \_nz.png beside the .gltf; level k
+	has roughness k/(N-1)), the 9 irradiance coefficients of level 0 in the *ext-ibl* preset (see
+	*probebake-sh*(1)), and an intensity that keeps the brightest texel within RGBD's 255 (1 when
+	it already is). Babylon places a glTF scene x-mirrored in its left-handed world; the faces and
+	coefficients are mirrored the same way, so the light matches the scene. Needs a power-of-two
+	*--size*.
 
 *--from* _layout_
 	The layout of a square input: *mirrorball*, *angular* or *octahedral*.

@@ -45,7 +45,8 @@ then 1. When stderr is a terminal, a batch shows how many files are done.
 	How the coefficients are stored: *raw* (L_i, default), *three* (three.js SphericalHarmonics3),
 	*filament* (L_i K_i A_l/pi, as cmgen --sh-shader), *unity* (as filament with x mirrored, plus
 	the packed unity_SHAr ... unity_SHC), *godot* (L_i/pi), *babylon* (Condon-Shortley signs, A_l/pi,
-	z mirrored), *ext-ibl* (glTF EXT_lights_image_based irradianceCoefficients).
+	x mirrored, as Babylon's glTF loader places a glTF scene), *ext-ibl* (glTF
+	EXT_lights_image_based irradianceCoefficients, the same frame).
 
 *--rotate* _yaw[,pitch[,roll]]_
 	Rotate the map before projecting, in degrees: roll about +Z, then pitch about +X, then yaw about

@@ -9,7 +9,6 @@ constexpr ShConvention kAll[] = {ShConvention::Raw,   ShConvention::Three,   ShC
                                  ShConvention::Godot, ShConvention::Babylon, ShConvention::ExtIbl};
 
 bool OddInX(int i) { return i == 3 || i == 4 || i == 7 || i == 10 || i == 13 || i == 15; }
-bool OddInZ(int i) { return i == 2 || i == 5 || i == 7 || i == 10 || i == 12 || i == 14; }
 bool OddM(int i) {
   const int l = ShBandOf(i), m = i - l * (l + 1);
   return m % 2 != 0;
@@ -60,8 +59,8 @@ ShCoeffs ToConvention(const ShCoeffs& raw, ShConvention convention) {
       case ShConvention::Filament: f = ShPolynomialConstant(i) * a / kPi; break;
       case ShConvention::Unity: f = ShPolynomialConstant(i) * a / kPi * (OddInX(i) ? -1.0 : 1.0); break;
       case ShConvention::Godot: f = 1.0 / kPi; break;
-      case ShConvention::Babylon: f = a / kPi * (OddM(i) ? -1.0 : 1.0) * (OddInZ(i) ? -1.0 : 1.0); break;
-      case ShConvention::ExtIbl: f = a * (OddM(i) ? -1.0 : 1.0) * (OddInZ(i) ? -1.0 : 1.0); break;
+      case ShConvention::Babylon: f = a / kPi * (OddM(i) ? -1.0 : 1.0) * (OddInX(i) ? -1.0 : 1.0); break;
+      case ShConvention::ExtIbl: f = a * (OddM(i) ? -1.0 : 1.0) * (OddInX(i) ? -1.0 : 1.0); break;
     }
     for (double& v : out.c[i]) v *= f;
   }

@@ -6,10 +6,13 @@
 //   filament  L_i K_i Â_l / π              the polynomial form of `cmgen --sh-shader`: E(n)/π
 //   unity     filament's, x negated        ShadeSH9 (and the packed unity_SHAr … unity_SHC): E(n)/π
 //   godot     L_i / π                      Ramamoorthi–Hanrahan's formula: E(n)/π
-//   babylon   CS_i Â_l L_i / π, z negated  Babylon's SphericalHarmonics: E(n)/π
-//   ext-ibl   CS_i Â_l L_i, z negated      glTF EXT_lights_image_based.irradianceCoefficients: E(n)
+//   babylon   CS_i Â_l L_i / π, x negated  Babylon's SphericalHarmonics: E(n)/π
+//   ext-ibl   CS_i Â_l L_i, x negated      glTF EXT_lights_image_based.irradianceCoefficients: E(n)
 // K_i is the constant of the polynomial form of Y_i (basis.h), CS_i = (−1)^m, "x negated" flips
-// the coefficients odd in x (Unity is left-handed with x mirrored), "z negated" those odd in z.
+// the coefficients odd in x. Unity is left-handed with x mirrored; so is Babylon.js as its glTF
+// loader places a glTF scene (a node at glTF (1, 2, 3) lands at (−1, 2, 3):
+// tests/cli/babylon_ibl.cjs asks Babylon itself). CONVENTIONS.md says "z negated" for babylon and ext-ibl,
+// which turns the lighting half a turn about y against the scene in Babylon: see README.
 #include <optional>
 #include <string>
 #include <vector>

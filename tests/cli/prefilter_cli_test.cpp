@@ -10,6 +10,9 @@
 
 #include "formats/exr_file.h"
 #include "formats/ktx2.h"
+#include "sh/coeffs.h"
+#include "sh/projection.h"
+#include "sphere/env_map.h"
 #include "test_support.h"
 
 namespace probebake {
@@ -128,6 +131,8 @@ TEST(CliPrefilter, BadInput) {
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 2", "--size must be between 4 and 8192", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --levels 12 --size 64", "--levels 12 does not fit a 64 face", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --brdf-lut " + Quote(dir / "lut.png"), "the DFG table is written as .exr or .ktx2", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --gltf " + Quote(dir / "o.glb"), "--gltf writes a .gltf file", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 48 --gltf " + Quote(dir / "o.gltf"), "--gltf needs a power-of-two --size", 2},
   };
   for (const Case& c : cases) {
     const auto r = RunProbebake(c.args);
@@ -136,6 +141,81 @@ TEST(CliPrefilter, BadInput) {
     EXPECT_NE(r.err.find("probebake prefilter: error:"), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(dir / "o.ktx2"));
+  EXPECT_FALSE(fs::exists(dir / "o.gltf"));
+}
+
+// A smooth map, L(d) = 1 + 0.6 x + 0.3 y − 0.4 z + 0.8 xy with green at half, and a 3000-nit spot
+// of 4° radius around d_s = normalise(−1, 0.3, 1): the spot sets the light's intensity (RGBD holds
+// 255) and makes the map lopsided, so any mirroring or turn of the frame moves E(n) by ~10 nits.
+struct GltfFixture {
+  EnvMap map = MakeEnvMap(Layout::LatLong, 512, 256);
+  Vec3 spot = glm::normalize(Vec3{-1.0, 0.3, 1.0});
+  static double Smooth(const Vec3& d) { return 1 + 0.6 * d.x + 0.3 * d.y - 0.4 * d.z + 0.8 * d.x * d.y; }
+  GltfFixture() {
+    Image& im = map.faces[0];
+    for (int j = 0; j < im.Height(); ++j)
+      for (int i = 0; i < im.Width(); ++i) {
+        const Vec3 d = TexelPointToDirection(Layout::LatLong, im.Width(), im.Height(), {0, i + 0.5, j + 0.5});
+        const double v = Smooth(d) + (glm::dot(d, spot) > std::cos(4.0 * kPi / 180) ? 3000.0 : 0.0);
+        float* t = im.Texel(i, j);
+        t[0] = t[2] = float(v);
+        t[1] = float(0.5 * v);
+      }
+  }
+  // E(n)/π through 9 coefficients in the glTF frame: what a consumer of the light must compute.
+  ShRgb Irradiance9(const Vec3& n) const {
+    const ShRgb e = EvaluateSh(RadianceToIrradiance(ProjectEnvMap(map, 9)), n);
+    return {e[0] / kPi, e[1] / kPi, e[2] / kPi};
+  }
+};
+
+TEST(CliPrefilter, GltfLightAsBabylonLoadsIt) {
+  const std::string modules = PROBEBAKE_TEXCHECK_NODE_MODULES;
+  ASSERT_TRUE(fs::exists(fs::path(modules) / "babylonjs-loaders")) << "Babylon.js is missing: run .ci/deps";
+  TempDir dir;
+  const GltfFixture f;
+  ImageWriteOptions o;
+  o.exrPixelType = ExrPixelType::Float;
+  WriteExr(dir / "map.exr", f.map.faces[0], o);
+  const auto r = RunProbebake("prefilter " + Quote(dir / "map.exr") + " -o " + Quote(dir / "map.ktx2") + " --size 64 --samples 64 --gltf " +
+                              Quote(dir / "ibl.gltf") + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(r.out);
+  const double intensity = report["gltf_intensity"];
+  EXPECT_NEAR(intensity, 3000.0 / 255.0, 0.2) << "the spot must set the intensity (RGBD holds 255)";
+
+  const std::vector<Vec3> normals = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1},
+                                     glm::normalize(Vec3{1, 1, 1}), glm::normalize(Vec3{-1, 0.2, -0.5}), f.spot};
+  nlohmann::json in;
+  for (const Vec3& n : normals) in["normals"].push_back({n.x, n.y, n.z});
+  std::ofstream(dir / "normals.json") << in.dump();
+  const auto b = testing::Run("node " + Quote(testing::SourcePath("tests/cli/babylon_ibl.cjs")) + " " + Quote(modules) + " " +
+                              Quote(dir / "ibl.gltf") + " " + Quote(dir / "normals.json"));
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+  const nlohmann::json out = nlohmann::json::parse(b.out.substr(b.out.find('{')));
+  // Babylon's frame: its loader puts glTF (1, 2, 3) at (−1, 2, 3), the mirroring the light follows.
+  EXPECT_EQ(out["probeWorld"], nlohmann::json({-1, 2, 3}));
+  EXPECT_EQ(out["levels"], report["levels"]);
+  EXPECT_EQ(out["size"], 64);
+  EXPECT_DOUBLE_EQ(out["level"].get<double>(), intensity);
+  for (size_t k = 0; k < normals.size(); ++k) {
+    const ShRgb truth = f.Irradiance9(normals[k]);
+    for (int ch = 0; ch < 3; ++ch) {
+      // The coefficients, as Babylon's loader turns them into its polynomial, at the normal taken
+      // into Babylon's world by the loader's own root transform.
+      EXPECT_NEAR(out["loaderIrradiance"][k][ch].get<double>(), truth[ch], 2e-3 * std::abs(truth[ch]) + 1e-3) << k << " " << ch;
+      // The faces, as Babylon projects them itself: the same, up to RGBD's 8 bits.
+      EXPECT_NEAR(out["cubeIrradiance"][k][ch].get<double>(), truth[ch], 1e-2 * std::abs(truth[ch]) + 1e-2) << k << " " << ch;
+    }
+  }
+  // What Babylon samples in each direction at level 0 (the mirror level): the map's radiance, to
+  // RGBD's precision and a texel's step of the smooth part.
+  for (size_t k = 0; k + 1 < normals.size(); ++k) {
+    const double truth = GltfFixture::Smooth(normals[k]);
+    EXPECT_NEAR(out["radiance"][k][0].get<double>(), truth, 0.04 * truth + 0.02) << k;
+    EXPECT_NEAR(out["radiance"][k][1].get<double>(), 0.5 * truth, 0.04 * truth + 0.02) << k;
+  }
+  EXPECT_GT(out["radiance"][normals.size() - 1][0].get<double>(), 1000.0) << "the spot, where it is";
 }
 
 }  // namespace

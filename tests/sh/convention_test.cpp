@@ -117,11 +117,11 @@ TEST(ShConvention, GodotLightmapProbes) {
 // Babylon.js: SphericalHarmonics.preScaleForRendering multiplies each coefficient by
 // SH3ylmBasisConstants (which carry the Condon–Shortley signs), and computeEnvironmentIrradiance
 // sums them against (y, z, x, yx, yz, 3z² − 1, zx, x² − y²) of the normal in Babylon's
-// left-handed frame (z mirrored).
+// left-handed frame, where its glTF loader puts a glTF scene x mirrored.
 ShRgb BabylonIrradiance(const ShCoeffs& c, const Vec3& world) {
   const double k0 = std::sqrt(1 / (4 * kPi)), k1 = std::sqrt(3 / (4 * kPi)), k2 = std::sqrt(15 / (4 * kPi));
   const double constants[9] = {k0, -k1, k1, -k1, k2, -k2, std::sqrt(5 / (16 * kPi)), -k2, std::sqrt(15 / (16 * kPi))};
-  const Vec3 n{world.x, world.y, -world.z};
+  const Vec3 n{-world.x, world.y, world.z};
   const double terms[9] = {1, n.y, n.z, n.x, n.y * n.x, n.y * n.z, 3 * n.z * n.z - 1, n.z * n.x, n.x * n.x - n.y * n.y};
   double w[9];
   for (int i = 0; i < 9; ++i) w[i] = constants[i] * terms[i];
@@ -164,13 +164,13 @@ TEST(ShConvention, ThreeJsInNode) {
 }
 
 TEST(ShConvention, SignFlipsOfConventionsMd) {
-  // CS_i negates i = 1, 3, 5, 7; z mirroring negates 2, 5, 7; so ext-ibl = Â_l L_i times
-  // (+, −, −, −, +, +, +, +, +) and babylon the same over π.
+  // CS_i negates i = 1, 3, 5, 7; x mirroring negates 3, 4, 7; so ext-ibl = Â_l L_i times
+  // (+, −, +, +, −, −, +, +, +) and babylon the same over π.
   ShCoeffs one;
   one.count = 16;
   for (auto& c : one.c) c = {1, 1, 1};
   const ShCoeffs e = ToConvention(one, ShConvention::ExtIbl);
-  const double sign[16] = {1, -1, -1, -1, 1, 1, 1, 1, 1, -1, -1, -1, -1, -1, -1, -1};
+  const double sign[9] = {1, -1, 1, 1, -1, -1, 1, 1, 1};
   for (int i = 0; i < 9; ++i) EXPECT_DOUBLE_EQ(e.c[i][0], sign[i] * CosineLobeBand(ShBandOf(i))) << i;
   const ShCoeffs u = ToConvention(one, ShConvention::Unity);
   for (int i : {3, 4, 7}) EXPECT_LT(u.c[i][0], 0.0) << i;  // odd in x (band 3 is zero: Â_3 = 0)
