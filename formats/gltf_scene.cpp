@@ -16,8 +16,6 @@
 namespace probebake {
 namespace {
 
-using Mat4 = glm::dmat4;
-
 Mat4 LocalTransform(const tinygltf::Node& n) {
   if (n.matrix.size() == 16) {
     Mat4 m;
@@ -50,30 +48,57 @@ class Loader {
         for (int c : n.children)
           if (c >= 0 && size_t(c) < child.size()) child[c] = true;
       for (size_t k = 0; k < model_.nodes.size(); ++k)
-        if (!child[k]) Visit(int(k), Mat4(1.0), 0);
+        if (!child[k]) roots_.push_back(int(k));
     } else {
       if (size_t(sceneIndex) >= model_.scenes.size()) Fail("the default scene " + std::to_string(sceneIndex) + " does not exist");
-      for (int n : model_.scenes[sceneIndex].nodes) Visit(n, Mat4(1.0), 0);
+      for (int n : model_.scenes[sceneIndex].nodes) roots_.push_back(n);
     }
-    if (out_.scene.TriangleCount() == 0) Fail("the scene has no triangles");
+    // Two walks: the first counts how often each mesh is placed, so that the second stores a
+    // reused mesh once and instances it.
+    meshUses_.assign(model_.meshes.size(), 0);
+    for (int n : roots_) Visit(n, Mat4(1.0), 0, true);
+    for (int n : roots_) Visit(n, Mat4(1.0), 0, false);
+    if (out_.scene.PlacedTriangleCount() == 0) Fail("the scene has no triangles");
   }
 
  private:
   [[noreturn]] void Fail(const std::string& why) const { throw Error("cannot read '" + path_ + "': " + why); }
   void Warn(const std::string& what) { out_.warnings.push_back("'" + path_ + "': " + what); }
 
-  void Visit(int index, const Mat4& parent, int depth) {
+  void Visit(int index, const Mat4& parent, int depth, bool counting) {
     if (index < 0 || size_t(index) >= model_.nodes.size()) Fail("node " + std::to_string(index) + " does not exist");
     if (depth > 256) Fail("the node hierarchy is deeper than 256 (a cycle?)");
     const tinygltf::Node& node = model_.nodes[index];
     const Mat4 world = parent * LocalTransform(node);
     if (node.mesh >= 0) {
       if (size_t(node.mesh) >= model_.meshes.size()) Fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
-      AddMesh(model_.meshes[node.mesh], world);
+      if (counting) ++meshUses_[node.mesh];
+      else PlaceMesh(node.mesh, world);
     }
     const auto ext = node.extensions.find("KHR_lights_punctual");
-    if (ext != node.extensions.end() && ext->second.Has("light")) AddLight(ext->second.Get("light").GetNumberAsInt(), world);
-    for (int c : node.children) Visit(c, world, depth + 1);
+    if (!counting && ext != node.extensions.end() && ext->second.Has("light")) AddLight(ext->second.Get("light").GetNumberAsInt(), world);
+    for (int c : node.children) Visit(c, world, depth + 1, counting);
+  }
+
+  // A mesh placed once goes into world space; a reused one is stored once in its own space
+  // (on its first placement) and each placement is an instance of it.
+  void PlaceMesh(int mesh, const Mat4& world) {
+    if (meshUses_[mesh] < 2) {
+      AddMesh(model_.meshes[mesh], world);
+      return;
+    }
+    auto stored = storedMesh_.find(mesh);
+    if (stored == storedMesh_.end()) {
+      const uint32_t first = uint32_t(out_.scene.TriangleCount());
+      AddMesh(model_.meshes[mesh], Mat4(1.0));
+      stored = storedMesh_.emplace(mesh, std::make_pair(first, uint32_t(out_.scene.TriangleCount()) - first)).first;
+    }
+    if (stored->second.second == 0) return;  // nothing but skipped primitives
+    MeshInstance instance;
+    instance.firstTriangle = stored->second.first;
+    instance.triangleCount = stored->second.second;
+    instance.toWorld = world;
+    out_.scene.instances.push_back(instance);
   }
 
   // The bytes of accessor `a` element by element, bounds-checked against its buffer.
@@ -240,6 +265,9 @@ class Loader {
   LoadedScene& out_;
   int defaultMaterial_ = 0;
   std::map<std::pair<int, bool>, int> textureCache_;
+  std::vector<int> roots_;
+  std::vector<int> meshUses_;                                   // placements per mesh
+  std::map<int, std::pair<uint32_t, uint32_t>> storedMesh_;     // reused mesh → its first triangle and count
 };
 
 }  // namespace

@@ -82,7 +82,7 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   ProbeJobReport report;
   const LoadedBakeWorld loaded(spec.scenePath, b);
   report.warnings = loaded.Warnings();
-  report.triangles = loaded.GetScene().TriangleCount();
+  report.triangles = loaded.GetScene().PlacedTriangleCount();
   report.lights = loaded.GetScene().lights.size();
   Vec3 lo, hi;
   loaded.SceneBounds(lo, hi);

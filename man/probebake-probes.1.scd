@@ -10,7 +10,8 @@ probebake probes - bake light probes of a glTF scene to spherical harmonics
 
 # DESCRIPTION
 
-Loads a glTF 2.0 scene (.gltf or .glb): its triangles in world space, base colour and emission
+Loads a glTF 2.0 scene (.gltf or .glb): its triangles (a mesh that several nodes place is kept once
+and instanced), base colour and emission
 (with textures and KHR_materials_emissive_strength), alpha masks, double-sidedness and
 KHR_lights_punctual lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
 the flags below, which override it. Then, for every probe, casts rays with Embree in a spherical

@@ -15,23 +15,35 @@ namespace probebake {
 class EmitterSampler {
  public:
   explicit EmitterSampler(const Scene& scene);
-  bool Empty() const { return triangles_.empty(); }
+  bool Empty() const { return emitters_.empty(); }
 
   struct Sample {
+    int32_t instance;      // as RayHit has them: −1 for a world-space triangle
     uint32_t triangle;
     double u, v;           // barycentric, as RayHit has them
     Vec3 position;
     double pdfArea;        // per unit area
   };
   Sample Draw(Rng& rng) const;
-  // The area pdf of a point on `triangle` (0 for a triangle that does not emit).
-  double PdfArea(uint32_t triangle) const;
+  // The area pdf of a point on a placed triangle (0 for one that does not emit).
+  double PdfArea(int32_t instance, uint32_t triangle) const;
 
  private:
+  // A placed triangle's slot in pdfArea_: the stored triangle itself for a world-space one,
+  // after the stored ones for each instance's.
+  size_t Slot(int32_t instance, uint32_t triangle) const {
+    return instance < 0 ? triangle : instanceSlot_[size_t(instance)] + (triangle - scene_.instances[size_t(instance)].firstTriangle);
+  }
+  struct Emitter {
+    int32_t instance;
+    uint32_t triangle;
+    Vec3 a, b, c;  // world space
+  };
   const Scene& scene_;
-  std::vector<uint32_t> triangles_;  // emissive ones
-  std::vector<double> cdf_;          // over triangles_, ending at 1
-  std::vector<double> pdfArea_;      // per scene triangle: P(triangle) / area, 0 if dark
+  std::vector<Emitter> emitters_;     // emissive placed triangles
+  std::vector<double> cdf_;           // over emitters_, ending at 1
+  std::vector<size_t> instanceSlot_;  // per instance: its first slot
+  std::vector<double> pdfArea_;       // per slot: P(triangle) / area, 0 if dark
 };
 
 }  // namespace probebake

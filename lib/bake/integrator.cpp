@@ -16,7 +16,7 @@ SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origi
   const Scene& scene = tracer.GetScene();
   const Material& m = scene.materials[scene.triangleMaterial[hit.triangle]];
   SurfacePoint s;
-  const Vec3 ng = tracer.GeometricNormal(hit.triangle);
+  const Vec3 ng = tracer.GeometricNormal(hit);
   s.backFace = glm::dot(ng, dir) > 0.0;
   s.absorbs = s.backFace && !m.doubleSided;
   s.normal = s.backFace ? -ng : ng;
@@ -81,8 +81,8 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
     if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
       double w = 1.0;
       if (depth > 0 && world.emitters) {  // this emitter could also have been drawn at the last vertex
-        const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit.triangle), d));
-        const double lightPdf = cosLight > 0 ? world.emitters->PdfArea(hit.triangle) * hit.t * hit.t / cosLight : 0.0;
+        const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));
+        const double lightPdf = cosLight > 0 ? world.emitters->PdfArea(hit.instance, hit.triangle) * hit.t * hit.t / cosLight : 0.0;
         w = PowerHeuristic(bsdfPdf, lightPdf);
       }
       r.radiance += beta * s.emission * w;
@@ -107,12 +107,13 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
       toLight /= dist;
       const double c = glm::dot(s.normal, toLight);
       const Material& lm = tracer.GetScene().materials[tracer.GetScene().triangleMaterial[e.triangle]];
-      const double cosLightSigned = -glm::dot(tracer.GeometricNormal(e.triangle), toLight);
+      const double cosLightSigned = -glm::dot(tracer.GeometricNormal(e.instance, e.triangle), toLight);
       const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
       if (c > 0.0 && cosLight > 0.0 && dist > world.epsilon) {
         ++r.rays;
         if (!tracer.Occluded(p, toLight, 0.0, dist * (1.0 - 1e-4))) {
           RayHit at;
+          at.instance = e.instance;
           at.triangle = e.triangle;
           at.u = e.u;
           at.v = e.v;

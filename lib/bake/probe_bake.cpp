@@ -27,7 +27,7 @@ double BackFaceFraction(const BakeWorld& world, const Vec3& p, int rays, Rng& rn
   for (const Vec3& d : ProbeDirections(rays, rng)) {
     const RayHit hit = world.tracer->Intersect(p, d, 0.0, INFINITY);
     ++cast;
-    if (hit.hit && glm::dot(world.tracer->GeometricNormal(hit.triangle), d) > 0.0) ++back;
+    if (hit.hit && glm::dot(world.tracer->GeometricNormal(hit), d) > 0.0) ++back;
   }
   return double(back) / rays;
 }

@@ -15,13 +15,34 @@ size_t Scene::AddMesh(const std::vector<Vec3>& p, const std::vector<Vec2>& uv, c
   return first;
 }
 
+std::vector<bool> Scene::InstancedTriangles() const {
+  std::vector<bool> in(TriangleCount(), false);
+  for (const MeshInstance& m : instances)
+    for (uint32_t t = m.firstTriangle; t < m.firstTriangle + m.triangleCount; ++t) in[t] = true;
+  return in;
+}
+
+size_t Scene::PlacedTriangleCount() const {
+  const std::vector<bool> in = InstancedTriangles();
+  size_t n = size_t(std::count(in.begin(), in.end(), false));
+  for (const MeshInstance& m : instances) n += m.triangleCount;
+  return n;
+}
+
 void Scene::Bounds(Vec3& lo, Vec3& hi) const {
   lo = Vec3(std::numeric_limits<double>::infinity());
   hi = -lo;
-  for (const Vec3& p : positions) {
+  auto add = [&](const Vec3& p) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
-  }
+  };
+  const std::vector<bool> in = InstancedTriangles();
+  for (size_t t = 0; t < TriangleCount(); ++t)
+    if (!in[t])
+      for (int k = 0; k < 3; ++k) add(positions[indices[3 * t + k]]);
+  for (const MeshInstance& m : instances)
+    for (uint32_t t = m.firstTriangle; t < m.firstTriangle + m.triangleCount; ++t)
+      for (int k = 0; k < 3; ++k) add(Vec3(m.toWorld * glm::dvec4(positions[indices[3 * t + k]], 1.0)));
 }
 
 }  // namespace probebake

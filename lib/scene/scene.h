@@ -1,15 +1,21 @@
 #pragma once
 // What a probe bake needs of a scene, in world space (glTF frame, metres): triangles with UVs
 // and a material each, the materials' base colour, emission and alpha, and the punctual lights.
+// A mesh placed several times is stored once, in its own space, and placed by instances (Embree
+// instances it: its triangles and BVH are not copied); every other triangle is in world space.
 // Loaded from glTF by formats/gltf_scene; built directly by the tests.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+
 #include "core/math.h"
 #include "scene/material_texture.h"
 
 namespace probebake {
+
+using Mat4 = glm::dmat4;
 
 enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 
@@ -39,6 +45,13 @@ struct Light {
   Vec3 right{1, 0, 0}, up{0, 1, 0};  // the node's +X and +Y: a spot cookie's orientation
 };
 
+// One placement of a reused mesh: the triangles [firstTriangle, firstTriangle + triangleCount)
+// of the arrays below, which are in the mesh's own space, seen through `toWorld`.
+struct MeshInstance {
+  uint32_t firstTriangle = 0, triangleCount = 0;
+  Mat4 toWorld{1.0};
+};
+
 struct Scene {
   std::vector<Vec3> positions;   // per vertex
   std::vector<Vec2> uvs;         // per vertex (0, 0 when the mesh has none)
@@ -47,11 +60,15 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<MaterialTexture> textures;
   std::vector<Light> lights;
+  std::vector<MeshInstance> instances;  // may share triangles; the rest are in world space
 
-  size_t TriangleCount() const { return triangleMaterial.size(); }
+  size_t TriangleCount() const { return triangleMaterial.size(); }  // stored, each once
+  size_t PlacedTriangleCount() const;  // in the world: the world-space ones plus every instance's
   // Adds a triangle list with one material; returns the first triangle's index.
   size_t AddMesh(const std::vector<Vec3>& p, const std::vector<Vec2>& uv, const std::vector<uint32_t>& idx, int material);
-  void Bounds(Vec3& lo, Vec3& hi) const;
+  void Bounds(Vec3& lo, Vec3& hi) const;  // of the placed triangles
+  // Per stored triangle: whether it belongs to some instance's range (and so is not itself placed).
+  std::vector<bool> InstancedTriangles() const;
 };
 
 }  // namespace probebake

@@ -2,7 +2,9 @@
 
 #include <embree3/rtcore.h>
 
+#include <deque>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <string>
 
@@ -13,8 +15,22 @@ namespace probebake {
 struct RayTracer::Embree {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  std::vector<RTCScene> meshScenes;  // one per reused mesh, placed by instances
   std::mutex errorMutex;
   std::string error;  // the first error Embree reported
+
+  // What a triangle geometry's primitive IDs are, for the alpha filter and the hit: stored
+  // triangle = firstTriangle + primID, or flatTriangles[primID] for the world-space geometry.
+  struct Geometry {
+    const RayTracer* tracer;
+    uint32_t firstTriangle;
+    const std::vector<uint32_t>* flatTriangles;
+    uint32_t Triangle(uint32_t prim) const { return flatTriangles ? (*flatTriangles)[prim] : firstTriangle + prim; }
+  };
+  std::deque<Geometry> geometries;      // stable addresses: Embree holds pointers to them
+  std::vector<uint32_t> flatTriangles;  // world-space geometry: primID → stored triangle
+  std::vector<int32_t> instanceOfGeom;  // top-level geomID → Scene::instances index, or −1
+  std::vector<uint32_t> meshFirstOfInstance;  // per instance: its mesh's first stored triangle
 
   void Check(const char* what) {
     std::lock_guard<std::mutex> lock(errorMutex);
@@ -33,45 +49,96 @@ void OnEmbreeError(void* user, RTCError code, const char* message) {
 // Rejects hits where the material's alpha is below its cutoff: MASK by its alphaCutoff, BLEND
 // (which a probe bake cannot blend) as MASK at 0.5.
 void AlphaFilter(const RTCFilterFunctionNArguments* args) {
-  const auto* tracer = static_cast<const RayTracer*>(args->geometryUserPtr);
+  const auto* g = static_cast<const RayTracer::Embree::Geometry*>(args->geometryUserPtr);
+  const Scene& scene = g->tracer->GetScene();
   for (unsigned k = 0; k < args->N; ++k) {
     if (args->valid[k] == 0) continue;
-    const uint32_t prim = RTCHitN_primID(args->hit, args->N, k);
-    const Material& m = tracer->GetScene().materials[tracer->GetScene().triangleMaterial[prim]];
+    const uint32_t t = g->Triangle(RTCHitN_primID(args->hit, args->N, k));
+    const Material& m = scene.materials[scene.triangleMaterial[t]];
     if (m.alphaMode == AlphaMode::Opaque) continue;
     const double cutoff = m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : 0.5;
-    if (tracer->Alpha(prim, RTCHitN_u(args->hit, args->N, k), RTCHitN_v(args->hit, args->N, k)) < cutoff) args->valid[k] = 0;
+    if (g->tracer->Alpha(t, RTCHitN_u(args->hit, args->N, k), RTCHitN_v(args->hit, args->N, k)) < cutoff) args->valid[k] = 0;
   }
 }
 
 }  // namespace
 
 RayTracer::RayTracer(const Scene& scene) : scene_(scene), embree_(std::make_unique<Embree>()) {
-  PROBEBAKE_CHECK(scene.TriangleCount() > 0, "the scene has no triangles");
+  PROBEBAKE_CHECK(scene.PlacedTriangleCount() > 0, "the scene has no triangles");
   embree_->device = rtcNewDevice("threads=0");  // traversal only: the bake's own threads call it
   if (!embree_->device) throw Error("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceErrorFunction(embree_->device, OnEmbreeError, embree_.get());
   embree_->scene = rtcNewScene(embree_->device);
   rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);
-  RTCGeometry geom = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                        scene.positions.size()));
-  auto* ix = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
-                                                            scene.TriangleCount()));
-  embree_->Check("allocating the scene's buffers");
-  for (size_t k = 0; k < scene.positions.size(); ++k)
-    for (int c = 0; c < 3; ++c) v[3 * k + c] = float(scene.positions[k][c]);
-  std::copy(scene.indices.begin(), scene.indices.end(), ix);
   bool alphaTested = false;
   for (const Material& m : scene.materials) alphaTested |= m.alphaMode != AlphaMode::Opaque;
-  if (alphaTested) {
-    rtcSetGeometryUserData(geom, const_cast<RayTracer*>(this));
-    rtcSetGeometryIntersectFilterFunction(geom, AlphaFilter);
-    rtcSetGeometryOccludedFilterFunction(geom, AlphaFilter);
+
+  // A triangle geometry of the given stored triangles, with just the vertices they use, copied
+  // as floats (in world space, or in the reused mesh's own).
+  auto triangles = [&](RTCScene into, const std::vector<uint32_t>& list, const Embree::Geometry& info) {
+    std::map<uint32_t, uint32_t> vertexOf;  // stored vertex → this geometry's
+    for (uint32_t t : list)
+      for (int k = 0; k < 3; ++k) vertexOf.emplace(scene.indices[3 * size_t(t) + k], 0);
+    RTCGeometry geom = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertexOf.size()));
+    auto* ix = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), list.size()));
+    embree_->Check("allocating the scene's buffers");
+    uint32_t next = 0;
+    for (auto& [stored, local] : vertexOf) {
+      local = next++;
+      for (int c = 0; c < 3; ++c) v[3 * local + c] = float(scene.positions[stored][c]);
+    }
+    for (size_t k = 0; k < list.size(); ++k)
+      for (int c = 0; c < 3; ++c) ix[3 * k + c] = vertexOf[scene.indices[3 * size_t(list[k]) + c]];
+    embree_->geometries.push_back(info);
+    if (alphaTested) {
+      rtcSetGeometryUserData(geom, &embree_->geometries.back());
+      rtcSetGeometryIntersectFilterFunction(geom, AlphaFilter);
+      rtcSetGeometryOccludedFilterFunction(geom, AlphaFilter);
+    }
+    rtcCommitGeometry(geom);
+    const unsigned id = rtcAttachGeometry(into, geom);
+    rtcReleaseGeometry(geom);
+    return id;
+  };
+
+  // The world-space triangles: geometry 0 of the top-level scene.
+  const std::vector<bool> instanced = scene.InstancedTriangles();
+  for (uint32_t t = 0; t < scene.TriangleCount(); ++t)
+    if (!instanced[t]) embree_->flatTriangles.push_back(t);
+  if (!embree_->flatTriangles.empty()) {
+    const unsigned id = triangles(embree_->scene, embree_->flatTriangles, {this, 0, &embree_->flatTriangles});
+    embree_->instanceOfGeom.resize(id + 1, -1);
   }
-  rtcCommitGeometry(geom);
-  rtcAttachGeometry(embree_->scene, geom);
-  rtcReleaseGeometry(geom);
+  // Each reused mesh once, in its own scene; each placement an instance of it.
+  std::map<std::pair<uint32_t, uint32_t>, RTCScene> meshScene;
+  for (size_t k = 0; k < scene.instances.size(); ++k) {
+    const MeshInstance& m = scene.instances[k];
+    auto it = meshScene.find({m.firstTriangle, m.triangleCount});
+    if (it == meshScene.end()) {
+      RTCScene child = rtcNewScene(embree_->device);
+      rtcSetSceneFlags(child, RTC_SCENE_FLAG_ROBUST);
+      std::vector<uint32_t> list(m.triangleCount);
+      for (uint32_t t = 0; t < m.triangleCount; ++t) list[t] = m.firstTriangle + t;
+      triangles(child, list, {this, m.firstTriangle, nullptr});
+      rtcCommitScene(child);
+      embree_->meshScenes.push_back(child);
+      it = meshScene.emplace(std::make_pair(m.firstTriangle, m.triangleCount), child).first;
+    }
+    RTCGeometry inst = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, it->second);
+    float xfm[12];  // 3×4, column-major
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r) xfm[3 * c + r] = float(m.toWorld[c][r]);
+    rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    rtcCommitGeometry(inst);
+    const unsigned id = rtcAttachGeometry(embree_->scene, inst);
+    rtcReleaseGeometry(inst);
+    embree_->instanceOfGeom.resize(std::max<size_t>(embree_->instanceOfGeom.size(), id + 1), -1);
+    embree_->instanceOfGeom[id] = int32_t(k);
+    embree_->meshFirstOfInstance.push_back(m.firstTriangle);
+    instanceNormal_.push_back(glm::transpose(glm::inverse(glm::dmat3(m.toWorld))));
+  }
   rtcCommitScene(embree_->scene);
   embree_->Check("building the scene");
   normals_.resize(scene.TriangleCount());
@@ -87,6 +154,7 @@ RayTracer::RayTracer(const Scene& scene) : scene_(scene), embree_(std::make_uniq
 
 RayTracer::~RayTracer() {
   if (embree_->scene) rtcReleaseScene(embree_->scene);
+  for (RTCScene child : embree_->meshScenes) rtcReleaseScene(child);
   if (embree_->device) rtcReleaseDevice(embree_->device);
 }
 
@@ -111,7 +179,12 @@ RayHit RayTracer::Intersect(const Vec3& o, const Vec3& d, double tnear, double t
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
   hit.hit = true;
   hit.t = rh.ray.tfar;
-  hit.triangle = rh.hit.primID;
+  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
+    hit.instance = embree_->instanceOfGeom[rh.hit.instID[0]];
+    hit.triangle = embree_->meshFirstOfInstance[size_t(hit.instance)] + rh.hit.primID;
+  } else {
+    hit.triangle = embree_->flatTriangles[rh.hit.primID];
+  }
   hit.u = rh.hit.u;
   hit.v = rh.hit.v;
   return hit;

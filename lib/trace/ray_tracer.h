@@ -1,12 +1,15 @@
 #pragma once
-// Ray casting against a Scene with Embree 3: one device, one triangle geometry (the scene's
-// triangles flattened into world space), robust traversal (watertight, so back-face counts are
-// exact at shared edges), and an alpha-test filter for MASK and BLEND materials. Embree's errors
-// are turned into probebake::Error at the call that caused them.
+// Ray casting against a Scene with Embree 3: one device; one triangle geometry of the scene's
+// world-space triangles, and for each reused mesh one scene of its own placed by Embree instances
+// (one BVH per mesh, however often it is placed); robust traversal (watertight, so back-face counts
+// are exact at shared edges), and an alpha-test filter for MASK and BLEND materials. Embree's
+// errors are turned into probebake::Error at the call that caused them.
 #include <cstdint>
 #include <memory>
 
 #include <vector>
+
+#include <glm/mat3x3.hpp>
 
 #include "scene/scene.h"
 
@@ -25,7 +28,8 @@ struct RecordedRay {
 struct RayHit {
   bool hit = false;
   double t = 0;
-  uint32_t triangle = 0;
+  int32_t instance = -1;  // the Scene::instances entry hit, or −1 for a world-space triangle
+  uint32_t triangle = 0;  // the stored triangle (Scene's arrays)
   double u = 0, v = 0;  // barycentric: p = (1 − u − v) p0 + u p1 + v p2
 };
 
@@ -40,8 +44,12 @@ class RayTracer {
   bool Occluded(const Vec3& origin, const Vec3& direction, double tnear, double tfar) const;
 
   const Scene& GetScene() const { return scene_; }
-  // Geometric normal (unit, counter-clockwise front face as glTF defines it) and UV at a hit.
-  const Vec3& GeometricNormal(uint32_t triangle) const { return normals_[triangle]; }
+  // Geometric normal in the world (unit, the front face as glTF defines it: counter-clockwise,
+  // or clockwise under a mirroring placement) and UV at a hit.
+  Vec3 GeometricNormal(int instance, uint32_t triangle) const {
+    return instance < 0 ? normals_[triangle] : glm::normalize(instanceNormal_[size_t(instance)] * normals_[triangle]);
+  }
+  Vec3 GeometricNormal(const RayHit& hit) const { return GeometricNormal(hit.instance, hit.triangle); }
   Vec2 HitUv(const RayHit& hit) const;
   // The scene's base-colour alpha at a point of a triangle.
   double Alpha(uint32_t triangle, double u, double v) const;
@@ -56,7 +64,8 @@ class RayTracer {
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
   std::vector<RecordedRay>* record_ = nullptr;
-  std::vector<Vec3> normals_;  // per triangle
+  std::vector<Vec3> normals_;             // per stored triangle, in its own space
+  std::vector<glm::dmat3> instanceNormal_;  // per instance: the inverse transpose of its transform
 };
 
 }  // namespace probebake

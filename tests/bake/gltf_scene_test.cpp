@@ -3,8 +3,11 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
 #include "formats/gltf_scene.h"
+#include "trace/ray_tracer.h"
 #include "gltf_writer.h"
 #include "scene_builders.h"
 #include "test_support.h"
@@ -123,6 +126,47 @@ TEST(GltfScene, BadScenesFailWithTheFileAndTheProblem) {
   // No triangles.
   std::ofstream(dir / "empty.gltf") << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0})";
   expectError(dir / "empty.gltf", "the scene has no triangles");
+}
+
+TEST(GltfScene, AReusedMeshIsStoredOnceAndInstanced) {
+  // One floor quad (facing +y, at y = 0) placed by three nodes: as written, lifted by 1, and lifted
+  // by 3 with y mirrored (glTF: a negative determinant turns the front face, so it faces −y).
+  Scene quad;
+  testing::AddQuad(quad, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}, testing::AddMaterial(quad, {0.5, 0.5, 0.5}));
+  nlohmann::json j = nlohmann::json::parse(testing::GltfText(quad));
+  j["nodes"].push_back({{"mesh", 0}, {"translation", {0, 1, 0}}});
+  j["nodes"].push_back({{"mesh", 0}, {"translation", {0, 3, 0}}, {"scale", {1, -1, 1}}});
+  const size_t n = j["nodes"].size();
+  j["scenes"][0]["nodes"].push_back(n - 2);
+  j["scenes"][0]["nodes"].push_back(n - 1);
+  testing::TempDir dir;
+  std::ofstream(dir / "reused.gltf") << j.dump();
+  const LoadedScene got = LoadGltfScene(dir / "reused.gltf");
+  EXPECT_EQ(got.scene.TriangleCount(), 2u) << "stored once";
+  ASSERT_EQ(got.scene.instances.size(), 3u);
+  EXPECT_EQ(got.scene.PlacedTriangleCount(), 6u);
+  Vec3 lo, hi;
+  got.scene.Bounds(lo, hi);
+  EXPECT_NEAR(lo.y, 0.0, 1e-12);
+  EXPECT_NEAR(hi.y, 3.0, 1e-12);
+
+  const RayTracer tracer(got.scene);
+  // Straight down from y = 2: the instance at 1, facing up; from y = 4: the mirrored one at 3,
+  // whose front faces down.
+  RayHit h = tracer.Intersect({0.2, 2, 0.3}, {0, -1, 0}, 0, INFINITY);
+  ASSERT_TRUE(h.hit);
+  EXPECT_NEAR(h.t, 1.0, 1e-5);
+  EXPECT_GE(h.instance, 0);
+  EXPECT_NEAR(tracer.GeometricNormal(h).y, 1.0, 1e-9);
+  h = tracer.Intersect({0.2, 4, 0.3}, {0, -1, 0}, 0, INFINITY);
+  ASSERT_TRUE(h.hit);
+  EXPECT_NEAR(h.t, 1.0, 1e-5);
+  EXPECT_NEAR(tracer.GeometricNormal(h).y, -1.0, 1e-9);
+  h = tracer.Intersect({0.2, 0.5, 0.3}, {0, -1, 0}, 0, INFINITY);
+  ASSERT_TRUE(h.hit);
+  EXPECT_NEAR(h.t, 0.5, 1e-5);
+  EXPECT_FALSE(tracer.Occluded({3, 0.5, 0}, {0, 1, 0}, 0, INFINITY)) << "beside every placement";
+  EXPECT_TRUE(tracer.Occluded({0, 0.5, 0}, {0, 1, 0}, 0, INFINITY));
 }
 
 }  // namespace

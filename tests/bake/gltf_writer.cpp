@@ -1,5 +1,7 @@
 #include "gltf_writer.h"
 
+#include "core/error.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstring>
@@ -33,6 +35,7 @@ void Append(std::vector<uint8_t>& b, const T& v) {
 }  // namespace
 
 std::string GltfText(const Scene& scene) {
+  PROBEBAKE_CHECK(scene.instances.empty(), "the test writer writes world-space triangles only");
   using Json = nlohmann::json;
   Json j;
   j["asset"] = {{"version", "2.0"}, {"generator", "probebake tests"}};

@@ -1,5 +1,7 @@
 // The probe integrator against analytic scenes; each closed form is in its test's comment.
 #include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
 #include <tbb/global_control.h>
 
 #include <cstdio>
@@ -321,6 +323,60 @@ TEST(ProbeBake, ShErrorFallsAtLeastAsFastAsOneOverRootN) {
     const double expected = errors[k - 1].second * std::sqrt(double(errors[k - 1].first) / errors[k].first);
     EXPECT_LT(errors[k].second, 1.25 * expected) << errors[k].first << " rays";
   }
+}
+
+TEST(ProbeBake, InstancedMeshesBakeAsTheirFlattenedCopies) {
+  // The same scene twice: a lamp (emissive quad) and a grey box, each placed three times, once
+  // mirrored, as Embree instances of one stored copy, and as world-space copies (the mirrored one
+  // with its winding turned, as the glTF loader flattens it). Same rays and seeds, but float
+  // rounding (Embree moves the ray into the instance, not the triangle into the world) sends the
+  // odd ray past an edge to another triangle, after which the probe's random stream differs: the
+  // two bakes agree within their Monte Carlo noise, which is far below what a misplaced lamp or
+  // box would change.
+  const Mat4 placements[3] = {glm::translate(Mat4(1.0), Vec3{0, 2, 0}),
+                              glm::translate(Mat4(1.0), Vec3{1.5, 0.5, -1}) * glm::rotate(Mat4(1.0), 0.7, Vec3{0, 1, 0}),
+                              glm::scale(glm::translate(Mat4(1.0), Vec3{-1.5, 0.3, 0.5}), Vec3{-1, 1, 1})};
+  Scene proto;
+  const int lamp = AddMaterial(proto, {0, 0, 0}, {8, 7, 6}, true);
+  const int grey = AddMaterial(proto, {0.6, 0.6, 0.6});
+  AddQuad(proto, {-0.3, 0, -0.3}, {0.3, 0, -0.3}, {0.3, 0, 0.3}, {-0.3, 0, 0.3}, lamp);
+  AddBox(proto, {-0.2, -0.4, -0.2}, {0.2, -0.1, 0.2}, grey, false);
+  World instanced, flat;
+  instanced.scene = proto;
+  AddQuad(instanced.scene, {-5, -1, -5}, {-5, -1, 5}, {5, -1, 5}, {5, -1, -5}, grey);  // a floor, in world space
+  for (const Mat4& m : placements) {
+    MeshInstance i;
+    i.firstTriangle = 0;
+    i.triangleCount = uint32_t(proto.TriangleCount());
+    i.toWorld = m;
+    instanced.scene.instances.push_back(i);
+  }
+  flat.scene.materials = proto.materials;
+  AddQuad(flat.scene, {-5, -1, -5}, {-5, -1, 5}, {5, -1, 5}, {5, -1, -5}, grey);
+  for (const Mat4& m : placements) {
+    const bool mirrored = glm::determinant(glm::dmat3(m)) < 0;
+    std::vector<Vec3> p;
+    for (const Vec3& v : proto.positions) p.push_back(Vec3(m * glm::dvec4(v, 1.0)));
+    for (size_t t = 0; t < proto.TriangleCount(); ++t) {
+      std::vector<uint32_t> tri = {proto.indices[3 * t], proto.indices[3 * t + 1], proto.indices[3 * t + 2]};
+      if (mirrored) std::swap(tri[1], tri[2]);
+      flat.scene.AddMesh(p, proto.uvs, tri, proto.triangleMaterial[t]);
+    }
+  }
+  EXPECT_EQ(instanced.scene.PlacedTriangleCount(), flat.scene.TriangleCount());
+  instanced.environment = flat.environment = Environment(Vec3{0.2, 0.3, 0.5}, {0, 0, 0});
+  ProbeBakeSettings s;
+  s.rays = 8192;
+  const std::vector<Vec3> points = {{0, 0.8, 0}, {1.2, 1.2, -0.2}, {-1, 1, 1}, {0.3, -0.6, 0.9}};
+  const auto a = instanced.Bake(points, s), b = flat.Bake(points, s);
+  for (size_t k = 0; k < points.size(); ++k) {
+    const double noise = std::hypot(a[k].noise, b[k].noise) * Lum(b[k].sh.c[0]);
+    ASSERT_GT(noise, 0.0);
+    EXPECT_LT(noise, 0.03 * Lum(b[k].sh.c[0])) << "too noisy to tell anything apart";
+    for (int i = 0; i < 9; ++i)
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[k].sh.c[i][c], b[k].sh.c[i][c], 4 * noise) << k << " " << i << " " << c;
+  }
+  EXPECT_GT(Lum(a[0].sh.c[0]), 0.5) << "the lamp above the first probe lights it";
 }
 
 }  // namespace
