@@ -34,7 +34,7 @@ std::map<std::string, std::string> ChainMetadata(const PrefilterOptions& o, int 
 
 }  // namespace
 
-std::vector<std::string> WriteChain(const std::string& path, const std::vector<EnvMap>& chain, const PrefilterOptions& options,
+std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap> chain, const PrefilterOptions& options,
                                     bool reference, std::optional<PixelFormat> textureFormat, std::optional<ExrPixelType> exrPixelType) {
   const auto format = ImageFormatFromPath(path);
   if (!format) throw UsageError("cannot write '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
@@ -46,7 +46,8 @@ std::vector<std::string> WriteChain(const std::string& path, const std::vector<E
     tex.width = tex.height = chain[0].Width();
     tex.faceCount = 6;
     tex.metadata = metadata;
-    for (const EnvMap& level : chain) tex.levels.push_back(level.faces);
+    const size_t levels = chain.size();
+    for (EnvMap& level : chain) tex.levels.push_back(std::move(level.faces));
     AtomicFile file(path);
     if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
     else WriteDds(file.TempPath(), tex);
@@ -56,7 +57,7 @@ std::vector<std::string> WriteChain(const std::string& path, const std::vector<E
       const std::string sidecar = path + ".json";
       AtomicFile side(sidecar);
       nlohmann::json j(metadata);
-      j["levels"] = chain.size();
+      j["levels"] = levels;
       std::ofstream(side.TempPath()) << j.dump(1) << "\n";
       side.Commit();
       written.push_back(sidecar);
@@ -71,7 +72,7 @@ std::vector<std::string> WriteChain(const std::string& path, const std::vector<E
   if (exrPixelType) write.exrPixelType = *exrPixelType;
   for (size_t k = 0; k < chain.size(); ++k) {
     const std::string name = (p.parent_path() / (p.stem().string() + "_L" + std::to_string(k) + p.extension().string())).string();
-    for (const std::string& w : WriteEnvMap(name, chain[k], write)) written.push_back(w);
+    for (const std::string& w : WriteEnvMap(name, std::move(chain[k]), write)) written.push_back(w);
   }
   return written;
 }
@@ -136,21 +137,26 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   }
   report.levels = int(chain.size());
 
-  report.written = WriteChain(spec.output, chain, spec.chain, spec.reference, spec.textureFormat, spec.exrPixelType);
+  // What needs the chain first, so that writing it can take it apart.
+  EnvMap irradiance;
+  if (!spec.irradianceOutput.empty())
+    irradiance = IrradianceCube(spec.irradianceMethod == IrradianceMethod::Sh9 ? chain[0] : Resample(chain[0], Layout::Cube, 64, 64),
+                                spec.irradianceSize, spec.irradianceMethod);
+  std::vector<std::string> gltfWritten;
   if (!spec.gltfOutput.empty()) {
     const GltfIblReport gltf = WriteGltfIbl(spec.gltfOutput, chain);
-    report.written.insert(report.written.end(), gltf.written.begin(), gltf.written.end());
+    gltfWritten = gltf.written;
     report.gltfIntensity = gltf.intensity;
   }
+  report.written = WriteChain(spec.output, std::move(chain), spec.chain, spec.reference, spec.textureFormat, spec.exrPixelType);
+  report.written.insert(report.written.end(), gltfWritten.begin(), gltfWritten.end());
   if (!spec.irradianceOutput.empty()) {
-    const EnvMap irradiance = IrradianceCube(spec.irradianceMethod == IrradianceMethod::Sh9 ? chain[0] : Resample(chain[0], Layout::Cube, 64, 64),
-                                             spec.irradianceSize, spec.irradianceMethod);
     const auto f = ImageFormatFromPath(spec.irradianceOutput);
     EnvWriteOptions write;
     write.storage = IsTextureFormat(*f) ? EnvStorage::Cube : EnvStorage::Faces;
     write.metadata = {{"probebake.irradiance", "E(n)/pi: the radiance of a white Lambertian surface, " +
                                                    std::string(spec.irradianceMethod == IrradianceMethod::Sh9 ? "through 9 SH coefficients" : "by brute force")}};
-    for (const std::string& w : WriteEnvMap(spec.irradianceOutput, irradiance, write)) report.written.push_back(w);
+    for (const std::string& w : WriteEnvMap(spec.irradianceOutput, std::move(irradiance), write)) report.written.push_back(w);
   }
   if (!spec.brdfLutOutput.empty()) {
     const Image lut = DfgTable(spec.brdfLutSize, 1024);

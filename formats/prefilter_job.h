@@ -37,8 +37,9 @@ struct PrefilterReport {
 
 PrefilterReport RunPrefilter(const PrefilterSpec& spec);
 
-// Writes a chain as the output's extension says (see above); returns the files written.
-std::vector<std::string> WriteChain(const std::string& path, const std::vector<EnvMap>& chain, const PrefilterOptions& options,
+// Writes a chain as the output's extension says (see above); returns the files written. Takes
+// the chain by value: a KTX2 or DDS texture is made of its levels, moved rather than copied.
+std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap> chain, const PrefilterOptions& options,
                                     bool reference, std::optional<PixelFormat> textureFormat = std::nullopt,
                                     std::optional<ExrPixelType> exrPixelType = std::nullopt);
 

@@ -60,7 +60,7 @@ std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions&
   std::vector<std::pair<double, double>> hammersley(o.samples);
   for (int m = 0; m < o.samples; ++m) hammersley[m] = {(m + 0.5) / o.samples, RadicalInverse(uint32_t(m))};
 
-  std::vector<EnvMap> chain = {pyramid[0]};
+  std::vector<EnvMap> chain(1);  // level 0 is the pyramid's base, moved in once nothing samples it
   for (int k = 1; k < levels; ++k) {
     const double alpha = GgxAlpha(LevelRoughness(k, levels));
     // The lobe samples are the same for every texel in the lobe's own frame: drawn, weighted and
@@ -86,11 +86,11 @@ std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions&
       Vec3 sum{0, 0, 0};
       double weight = 0.0;
       for (const Tap& tap : taps) {
-        const Vec3 l = tap.local.x * t + tap.local.y * b + tap.local.z * n;
-        const Rgba a = samplers[tap.level].Bilinear(l);
+        const CubeAddress at = DirectionToCube(tap.local.x * t + tap.local.y * b + tap.local.z * n);  // once for both mips
+        const Rgba a = samplers[tap.level].Bilinear(at);
         Vec3 v{a.r, a.g, a.b};
         if (tap.blend > 0.0) {
-          const Rgba c = samplers[tap.level + 1].Bilinear(l);
+          const Rgba c = samplers[tap.level + 1].Bilinear(at);
           v += tap.blend * (Vec3{c.r, c.g, c.b} - v);
         }
         sum += tap.weight * v;
@@ -99,6 +99,8 @@ std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions&
       return weight > 0.0 ? sum / weight : Vec3{0, 0, 0};
     }));
   }
+  samplers.clear();
+  chain[0] = std::move(pyramid[0]);
   return chain;
 }
 

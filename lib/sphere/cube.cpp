@@ -2,27 +2,6 @@
 
 namespace probebake {
 
-CubeAddress DirectionToCube(const Vec3& d) {
-  const double ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
-  CubeFace face;
-  double sc, tc, ma;
-  if (ax >= ay && ax >= az) {
-    ma = ax;
-    if (d.x >= 0) { face = CubeFace::PosX; sc = -d.z; tc = -d.y; }
-    else          { face = CubeFace::NegX; sc = d.z;  tc = -d.y; }
-  } else if (ay >= az) {
-    ma = ay;
-    if (d.y >= 0) { face = CubeFace::PosY; sc = d.x; tc = d.z; }
-    else          { face = CubeFace::NegY; sc = d.x; tc = -d.z; }
-  } else {
-    ma = az;
-    if (d.z >= 0) { face = CubeFace::PosZ; sc = d.x;  tc = -d.y; }
-    else          { face = CubeFace::NegZ; sc = -d.x; tc = -d.y; }
-  }
-  if (ma == 0.0) return {CubeFace::PosX, 0.5, 0.5};  // the zero vector: any answer, but a defined one
-  return {face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)};
-}
-
 Vec3 CubeToDirection(CubeFace face, double s, double t) {
   const double sc = 2.0 * s - 1.0, tc = 2.0 * t - 1.0;
   switch (face) {

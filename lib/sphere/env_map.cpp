@@ -37,8 +37,6 @@ Vec3 TexelPointToDirection(Layout layout, int width, int height, const TexelPoin
   return layout == Layout::Cube ? glm::normalize(ray) : ray;
 }
 
-bool IsScaleFreeLookup(Layout layout) { return layout == Layout::LatLong || layout == Layout::Cube; }
-
 Vec3 TexelPointToRay(Layout layout, int width, int height, const TexelPoint& p) {
   switch (layout) {
     case Layout::LatLong: return LatLongToDirection({p.x / width, p.y / height});

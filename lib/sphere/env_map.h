@@ -39,7 +39,7 @@ Vec3 TexelPointToDirection(Layout layout, int width, int height, const TexelPoin
 // most of the cost of a cube texel's direction.
 Vec3 TexelPointToRay(Layout layout, int width, int height, const TexelPoint& p);
 // Whether DirectionToTexelPoint of this layout accepts a direction of any length.
-bool IsScaleFreeLookup(Layout layout);
+inline bool IsScaleFreeLookup(Layout layout) { return layout == Layout::LatLong || layout == Layout::Cube; }
 TexelPoint DirectionToTexelPoint(Layout layout, int width, int height, const Vec3& d);
 // Exact solid angle of texel (i, j) of `face`; over the whole map the texels sum to 4π.
 double TexelSolidAngle(Layout layout, int width, int height, int face, int i, int j);

@@ -107,7 +107,7 @@ void EnvSampler::FillBorder(int face) {
   }
 }
 
-Rgba EnvSampler::Bilinear(const Vec3& d) const {
+Rgba EnvSampler::BilinearNotCube(const Vec3& d) const {
   // The disc and octahedral lookups need a unit vector.
   return Bilinear(DirectionToTexelPoint(map_.layout, width_, height_, IsScaleFreeLookup(map_.layout) ? d : glm::normalize(d)));
 }

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "sphere/cube.h"
 #include "sphere/env_map.h"
 
 namespace probebake {
@@ -29,7 +30,9 @@ class EnvSampler {
   explicit EnvSampler(const EnvMap& map);
 
   // `d` need not be normalised.
-  Rgba Bilinear(const Vec3& d) const;
+  Rgba Bilinear(const Vec3& d) const;  // inline for cubes (the prefilter's every tap)
+  // A cube map's lookup at an address already found (one direction read from several mips).
+  Rgba Bilinear(const CubeAddress& a) const { return Bilinear(TexelPoint{int(a.face), a.s * width_, a.t * height_}); }
   Rgba Bilinear(const TexelPoint& p) const;  // in the map's own pixel coordinates
   __m128 BilinearRgba(const TexelPoint& p) const;  // the same, as four packed floats (R, G, B, A)
   const EnvMap& Map() const { return map_; }
@@ -48,6 +51,7 @@ class EnvSampler {
     if (y >= height_) return size_t(width_ + 2) + size_t(x + 1);            // the row below
     return 2 * size_t(width_ + 2) + (x < 0 ? 0 : size_t(height_)) + size_t(y);  // left, right
   }
+  Rgba BilinearNotCube(const Vec3& d) const;
   void FillBorder(int face);
   void FillDiscBeyondRim(Image& face);
 
@@ -92,6 +96,11 @@ inline Rgba EnvSampler::Bilinear(const TexelPoint& p) const {
   alignas(16) float out[4];
   _mm_store_ps(out, BilinearRgba(p));
   return {out[0], out[1], out[2], out[3]};
+}
+
+inline Rgba EnvSampler::Bilinear(const Vec3& d) const {
+  if (map_.layout != Layout::Cube) return BilinearNotCube(d);
+  return Bilinear(DirectionToCube(d));  // what DirectionToTexelPoint does for a cube
 }
 
 }  // namespace probebake
