@@ -93,16 +93,20 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
   if (probability <= 0.0) return std::nullopt;
   const EnvMap& s = *sampling_;
   const int w = s.Width(), h = s.Height();
-  const int face = int(k / (size_t(w) * h)), rest = int(k % (size_t(w) * h));
+  // One 32-bit division for the row (the table has at most 6 · 256 · 128 entries), none for the face
+  // of a single-face map: divisions are most of this function's cost otherwise.
+  const uint32_t faceTexels = uint32_t(w) * uint32_t(h);
+  const int face = s.FaceCount() == 1 ? 0 : int(uint32_t(k) / faceTexels);
+  const uint32_t rest = uint32_t(k) - uint32_t(face) * faceTexels;
+  const int j = int(rest / uint32_t(w)), i = int(rest - uint32_t(j) * uint32_t(w));
   const double u3 = rng.Uniform();
   if (!rowSinCos_.empty()) {
     // θ = θ_j + a, φ = φ_i + b with a, b under one texel: sin and cos by angle addition.
-    const int i = rest % w, j = rest / w;
-    const double a = kPi * u3 / h, b = kTwoPi * u2 / w;
+    const double a = u3 * (kPi / h), b = u2 * (kTwoPi / w);
     auto sinCos = [](double x, double& sn, double& cs) {
-      const double x2 = x * x;
-      sn = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
-      cs = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+      const double x2 = x * x;  // Taylor series; products by the reciprocals, not divisions
+      sn = x * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0))));
+      cs = 1.0 - x2 * 0.5 * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0) * (1.0 - x2 * (1.0 / 56.0))));
     };
     double sa, ca, sb, cb;
     sinCos(a, sa, ca);
@@ -113,7 +117,7 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
     if (jacobian <= 0.0) return std::nullopt;
     return Sample{FromMap({cosPhi * sinTheta, cosTheta, sinPhi * sinTheta}), probability / jacobian};
   }
-  const TexelPoint p{face, rest % w + u2, rest / w + u3};
+  const TexelPoint p{face, i + u2, j + u3};
   const double jacobian = TexelJacobian(s.layout, w, h, p);
   if (jacobian <= 0.0) return std::nullopt;  // beyond a disc map's rim
   return Sample{FromMap(TexelPointToDirection(s.layout, w, h, p)), probability / jacobian};

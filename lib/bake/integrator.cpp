@@ -57,7 +57,7 @@ Vec3 CosineSampleHemisphere(const Vec3& n, Rng& rng) {
   const double sign = std::copysign(1.0, n.z), a = -1.0 / (sign + n.z), b = n.x * n.y * a;
   const Vec3 t{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x};
   const Vec3 bt{b, sign + n.y * n.y * a, -n.y};
-  return glm::normalize(x * t + y * bt + z * n);
+  return x * t + y * bt + z * n;  // unit already: an orthonormal basis and x² + y² + z² = 1
 }
 
 ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng) {
@@ -89,7 +89,7 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
     }
     if (depth >= world.bounces) break;
     const Vec3 p = s.position + world.epsilon * s.normal;
-    const Vec3 f = s.albedo / kPi;  // Lambertian BRDF
+    const Vec3 f = s.albedo * kInvPi;  // Lambertian BRDF
     const double skyU = rng.Uniform();
     env.Prefetch(skyU);  // read while the lights and emitters are sampled
     for (const BakeLight& light : world.lights) {
@@ -104,7 +104,7 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
       const EmitterSampler::Sample e = world.emitters->Draw(rng);
       Vec3 toLight = e.position - s.position;
       const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
-      toLight /= dist;
+      toLight *= 1.0 / dist;
       const double c = glm::dot(s.normal, toLight);
       const Material& lm = tracer.GetScene().materials[tracer.GetScene().triangleMaterial[e.triangle]];
       const double cosLightSigned = -glm::dot(tracer.GeometricNormal(e.instance, e.triangle), toLight);
@@ -124,7 +124,7 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
             emission *= Vec3(t[0], t[1], t[2]);
           }
           const double lightPdf = e.pdfArea * dist2 / cosLight;
-          const double w = PowerHeuristic(lightPdf, c / kPi);
+          const double w = PowerHeuristic(lightPdf, c * kInvPi);
           r.radiance += beta * f * emission * (c / lightPdf * w);
         }
       }
@@ -135,20 +135,20 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
         if (c > 0.0) {
           ++r.rays;
           if (!tracer.Occluded(p, sample->direction, 0.0, INFINITY)) {
-            const double w = PowerHeuristic(sample->pdf, c / kPi);
+            const double w = PowerHeuristic(sample->pdf, c * kInvPi);
             r.radiance += beta * f * env.Radiance(sample->direction) * (c / sample->pdf * w);
           }
         }
       }
     }
     d = CosineSampleHemisphere(s.normal, rng);
-    bsdfPdf = glm::dot(s.normal, d) / kPi;
+    bsdfPdf = glm::dot(s.normal, d) * kInvPi;
     beta *= s.albedo;  // f cos / pdf
     o = p;
     if (depth >= 1) {
       const double q = std::min(0.95, std::max({beta.x, beta.y, beta.z}));
       if (q <= 0.0 || rng.Uniform() >= q) break;
-      beta /= q;
+      beta *= 1.0 / q;
     }
   }
   return r;

@@ -45,7 +45,7 @@ LightArrival ArriveFrom(const BakeLight& bl, const Vec3& x) {
   const Vec3 toLight = l.position - x;
   a.distance = glm::length(toLight);
   if (a.distance <= 0.0) return a;
-  a.towardLight = toLight / a.distance;
+  a.towardLight = toLight * (1.0 / a.distance);  // one division, not three
   const DistanceFalloff falloff = bl.settings.falloff ? *bl.settings.falloff : (l.range > 0 ? DistanceFalloff::Range : DistanceFalloff::InverseSquare);
   double scale = l.intensity * DistanceAttenuation(falloff, a.distance, l.range);
   Vec3 color = l.color;

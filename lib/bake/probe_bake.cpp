@@ -150,12 +150,19 @@ void FillInvalid(const ProbeSet& set, std::vector<BakedProbe>& probes) {
 
 std::vector<Vec3> ProbeDirections(int n, Rng& rng) {
   const glm::dmat3 r = RandomRotation(rng);
-  std::vector<Vec3> dirs(n);
-  const double golden = kPi * (3.0 - std::sqrt(5.0));
-  for (int k = 0; k < n; ++k) {
-    const double z = 1.0 - (2.0 * k + 1.0) / n, s = std::sqrt(std::max(0.0, 1.0 - z * z));
-    dirs[k] = r * Vec3(s * std::cos(golden * k), s * std::sin(golden * k), z);
+  // The unturned set is the same for every probe of a bake: made once per thread and size (its
+  // sines and cosines were a few percent of a bake), then turned for each probe.
+  thread_local std::vector<Vec3> fibonacci;
+  if (int(fibonacci.size()) != n) {
+    fibonacci.resize(n);
+    const double golden = kPi * (3.0 - std::sqrt(5.0));
+    for (int k = 0; k < n; ++k) {
+      const double z = 1.0 - (2.0 * k + 1.0) / n, s = std::sqrt(std::max(0.0, 1.0 - z * z));
+      fibonacci[k] = Vec3(s * std::cos(golden * k), s * std::sin(golden * k), z);
+    }
   }
+  std::vector<Vec3> dirs(n);
+  for (int k = 0; k < n; ++k) dirs[k] = r * fibonacci[k];
   return dirs;
 }
 

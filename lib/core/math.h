@@ -15,6 +15,7 @@ using Vec3 = glm::dvec3;
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 inline constexpr double kFourPi = 4.0 * std::numbers::pi;
+inline constexpr double kInvPi = std::numbers::inv_pi;  // a product where a hot path would divide by π
 
 // signNotZero of Cigolle et al. 2014: +1 for a >= 0 (so that 0 maps to a definite half).
 inline double SignNotZero(double a) { return a >= 0.0 ? 1.0 : -1.0; }
