@@ -1,12 +1,13 @@
 #include "formats/texture.h"
 
-#include "formats/byte_io.h"
-
 #include <Imath/half.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+
+#include "formats/byte_io.h"
+#include "formats/half_float.h"
 
 namespace probebake {
 namespace {
@@ -98,14 +99,19 @@ std::string PixelFormatNames() {
 }
 
 void EncodeTexels(PixelFormat format, const float* rgba, size_t count, uint8_t* out) {
+  if (format == PixelFormat::Rgba16f) {  // the common case, eight values at a time where it can
+    uint16_t halves[1024];
+    for (size_t done = 0; done < 4 * count;) {
+      const size_t n = std::min<size_t>(1024, 4 * count - done);
+      FloatsToHalves(rgba + done, n, halves);
+      std::memcpy(out + 2 * done, halves, 2 * n);  // little-endian host
+      done += n;
+    }
+    return;
+  }
   for (size_t t = 0; t < count; ++t, rgba += 4) {
     switch (format) {
-      case PixelFormat::Rgba16f: {
-        uint16_t h[4];
-        for (int c = 0; c < 4; ++c) h[c] = Imath::half(rgba[c]).bits();
-        std::memcpy(out + 8 * t, h, 8);  // little-endian host (checked at build time by x86-64)
-        break;
-      }
+      case PixelFormat::Rgba16f: break;  // above
       case PixelFormat::Rgba32f: std::memcpy(out + 16 * t, rgba, 16); break;
       case PixelFormat::Rg16f: {
         const uint16_t h[2] = {Imath::half(rgba[0]).bits(), Imath::half(rgba[1]).bits()};

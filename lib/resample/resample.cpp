@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -193,14 +194,22 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
 
 ChannelIntegral IntegrateSphere(const EnvMap& map) {
   const SolidAngleTable omega(map.layout, map.Width(), map.Height());
+  // Row sums in parallel, then the rows in order: the same bits for any thread count.
+  const int rows = map.FaceCount() * map.Height();
+  std::vector<std::array<double, 3>> rowSum(size_t(rows), {0, 0, 0});
+  tbb::parallel_for(0, rows, [&](int r) {
+    const int f = r / map.Height(), j = r % map.Height();
+    std::array<double, 3> sum{0, 0, 0};
+    for (int i = 0; i < map.Width(); ++i) {
+      const double w = omega.At(f, i, j);
+      const float* t = map.faces[f].Texel(i, j);
+      for (int c = 0; c < 3; ++c) sum[c] += w * t[c];
+    }
+    rowSum[size_t(r)] = sum;
+  });
   ChannelIntegral total;
-  for (int f = 0; f < map.FaceCount(); ++f)
-    for (int j = 0; j < map.Height(); ++j)
-      for (int i = 0; i < map.Width(); ++i) {
-        const double w = omega.At(f, i, j);
-        const float* t = map.faces[f].Texel(i, j);
-        for (int c = 0; c < 3; ++c) total.rgb[c] += w * t[c];
-      }
+  for (const auto& s : rowSum)
+    for (int c = 0; c < 3; ++c) total.rgb[c] += s[c];
   return total;
 }
 
