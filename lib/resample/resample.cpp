@@ -30,6 +30,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
   const SolidAngleTable outOmega(layout, width, height);
   const int sw = source.Width(), sh = source.Height();
   const bool disc = IsDiscLayout(layout);
+  const double nodesPerTexel2 = options.nodesPerInputTexel * options.nodesPerInputTexel;
 
   // Where a source texel point lies, and whether the map around it is smooth enough to be
   // interpolated between an output texel's corners.
@@ -111,13 +112,16 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           const int si = std::clamp(int(sp.x), 0, sw - 1), sj = std::clamp(int(sp.y), 0, sh - 1);
           const double omegaOut = outOmega.At(face, i, j);
           const double omegaIn = sourceOmega.At(sp.face, si, sj);
-          const double ratio = inside ? omegaOut / std::max(omegaIn, 1e-300) : 0.0;
-          // ceil of a non-negative number without libm's call (no SSE4.1 on the x86-64 baseline)
-          const double nodes = options.nodesPerInputTexel * std::sqrt(ratio);
-          int k = int(std::min(nodes, 1e6));
-          k += double(k) < nodes;
-          if (ratio > options.minNodesAbove) k = std::max(k, options.minNodes);
-          k = std::clamp(k, 1, options.maxNodesPerAxis);
+          // k = ceil(nodesPerInputTexel · √ρ) with ρ = Ω_out / Ω_in, found as the least k with
+          // k² Ω_in ≥ nodesPerInputTexel² Ω_out: no division and no square root per texel (the two
+          // were a tenth of a conversion), and k is small, so the search is short.
+          int k = 1;
+          if (inside) {
+            const double need = nodesPerTexel2 * omegaOut;
+            while (k < options.maxNodesPerAxis && double(k) * k * omegaIn < need) ++k;
+            if (omegaOut > options.minNodesAbove * omegaIn) k = std::max(k, options.minNodes);
+            k = std::min(k, options.maxNodesPerAxis);
+          }
           // The k×k product rule over the texel.
           struct Quadrature {
             double sum[3] = {0, 0, 0}, weight = 0;
