@@ -126,6 +126,18 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
           struct Quadrature {
             double sum[3] = {0, 0, 0}, weight = 0;
           };
+          // Nodes are convex combinations of the corners' source points: when those are all at
+          // least half a texel inside the face, every node's 2×2 taps are, and the lookup needs
+          // no clamping or border.
+          bool interior = false;
+          if (fast) {
+            double x0 = c[0]->source.x, x1 = x0, y0 = c[0]->source.y, y1 = y0;
+            for (int q = 1; q < 4; ++q) {
+              x0 = std::min(x0, c[q]->source.x); x1 = std::max(x1, c[q]->source.x);
+              y0 = std::min(y0, c[q]->source.y); y1 = std::max(y1, c[q]->source.y);
+            }
+            interior = x0 >= 0.5 && y0 >= 0.5 && x1 < sw - 0.5 && y1 < sh - 0.5;
+          }
           auto integrate = [&](int k) {
             Quadrature q;
             const double step = 1.0 / k;  // node spacing in texel fractions (a product, not a division, per node)
@@ -148,7 +160,9 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
                 for (int a = 0; a < k; ++a) {
                   const double fx = (a + 0.5) * step;
                   const double w = lj + fx * (rj - lj);
-                  const __m128 v = sampler.BilinearRgba(TexelPoint{c[0]->source.face, lx + fx * (rx - lx), ly + fx * (ry - ly)});
+                  const double x = lx + fx * (rx - lx), y = ly + fx * (ry - ly);
+                  const __m128 v = interior ? sampler.BilinearRgbaInterior(c[0]->source.face, x, y)
+                                            : sampler.BilinearRgba(TexelPoint{c[0]->source.face, x, y});
                   row = _mm_add_ps(row, _mm_mul_ps(_mm_set1_ps(float(w)), v));
                   rowWeight += w;
                 }
@@ -184,9 +198,8 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
             q.sum[0] = v.r; q.sum[1] = v.g; q.sum[2] = v.b;
             q.weight = 1.0;
           }
-          const double* sum = q.sum;
-          const double weight = q.weight;
-          for (int ch = 0; ch < 3; ++ch) texel[ch] = float(sum[ch] / weight);
+          const double inverseWeight = 1.0 / q.weight;  // one division, not three
+          for (int ch = 0; ch < 3; ++ch) texel[ch] = float(q.sum[ch] * inverseWeight);
           texel[3] = (disc && !inside) ? 0.0f : 1.0f;
         }
         std::swap(top, bottom);

@@ -35,6 +35,9 @@ class EnvSampler {
   Rgba Bilinear(const CubeAddress& a) const { return Bilinear(TexelPoint{int(a.face), a.s * width_, a.t * height_}); }
   Rgba Bilinear(const TexelPoint& p) const;  // in the map's own pixel coordinates
   __m128 BilinearRgba(const TexelPoint& p) const;  // the same, as four packed floats (R, G, B, A)
+  // The same where the caller knows 0.5 ≤ x < W − 0.5 and 0.5 ≤ y < H − 0.5: four texels of the
+  // face itself, no clamping and no border.
+  __m128 BilinearRgbaInterior(int face, double x, double y) const;
   const EnvMap& Map() const { return map_; }
 
  private:
@@ -52,6 +55,15 @@ class EnvSampler {
     return 2 * size_t(width_ + 2) + (x < 0 ? 0 : size_t(height_)) + size_t(y);  // left, right
   }
   Rgba BilinearNotCube(const Vec3& d) const;
+  // The bilinear blend of four RGBA texels, the four channels at once (SSE is part of the
+  // x86-64 baseline).
+  static __m128 Lerp2x2(const float* t00, const float* t10, const float* t01, const float* t11, float fx, float fy) {
+    const __m128 a = _mm_loadu_ps(t00), b = _mm_loadu_ps(t10), c = _mm_loadu_ps(t01), d = _mm_loadu_ps(t11);
+    const __m128 vx = _mm_set1_ps(fx), vy = _mm_set1_ps(fy);
+    const __m128 top = _mm_add_ps(a, _mm_mul_ps(vx, _mm_sub_ps(b, a)));
+    const __m128 bottom = _mm_add_ps(c, _mm_mul_ps(vx, _mm_sub_ps(d, c)));
+    return _mm_add_ps(top, _mm_mul_ps(vy, _mm_sub_ps(bottom, top)));
+  }
   void FillBorder(int face);
   void FillDiscBeyondRim(Image& face);
 
@@ -84,12 +96,16 @@ inline __m128 EnvSampler::BilinearRgba(const TexelPoint& p) const {
     t01 = Tap(p.face, x0, y0 + 1);
     t11 = Tap(p.face, x0 + 1, y0 + 1);
   }
-  // The four channels at once (SSE is part of the x86-64 baseline).
-  const __m128 a = _mm_loadu_ps(t00), b = _mm_loadu_ps(t10), c = _mm_loadu_ps(t01), d = _mm_loadu_ps(t11);
-  const __m128 vx = _mm_set1_ps(fx), vy = _mm_set1_ps(fy);
-  const __m128 top = _mm_add_ps(a, _mm_mul_ps(vx, _mm_sub_ps(b, a)));
-  const __m128 bottom = _mm_add_ps(c, _mm_mul_ps(vx, _mm_sub_ps(d, c)));
-  return _mm_add_ps(top, _mm_mul_ps(vy, _mm_sub_ps(bottom, top)));
+  return Lerp2x2(t00, t10, t01, t11, fx, fy);
+}
+
+inline __m128 EnvSampler::BilinearRgbaInterior(int face, double x, double y) const {
+  const double px = x - 0.5, py = y - 0.5;  // ≥ 0: truncation is floor
+  const int x0 = int(px), y0 = int(py);
+  const float fx = float(px - x0), fy = float(py - y0);
+  const float* t00 = texels_[face] + (size_t(y0) * width_ + x0) * 4;
+  const float* t01 = t00 + size_t(width_) * 4;
+  return Lerp2x2(t00, t00 + 4, t01, t01 + 4, fx, fy);
 }
 
 inline Rgba EnvSampler::Bilinear(const TexelPoint& p) const {
