@@ -73,23 +73,25 @@ RayTracer::RayTracer(const Scene& scene) : scene_(scene), embree_(std::make_uniq
   bool alphaTested = false;
   for (const Material& m : scene.materials) alphaTested |= m.alphaMode != AlphaMode::Opaque;
 
-  // A triangle geometry of the given stored triangles, with just the vertices they use, copied
-  // as floats (in world space, or in the reused mesh's own).
+  // A triangle geometry of the given stored triangles, with the span of vertices they index
+  // copied as floats (in world space, or in the reused mesh's own). A mesh's vertices are one
+  // span (Scene::AddMesh appends them), so this copies little more than is used, in O(n).
   auto triangles = [&](RTCScene into, const std::vector<uint32_t>& list, const Embree::Geometry& info) {
-    std::map<uint32_t, uint32_t> vertexOf;  // stored vertex → this geometry's
+    uint32_t lo = std::numeric_limits<uint32_t>::max(), hi = 0;
     for (uint32_t t : list)
-      for (int k = 0; k < 3; ++k) vertexOf.emplace(scene.indices[3 * size_t(t) + k], 0);
+      for (int k = 0; k < 3; ++k) {
+        lo = std::min(lo, scene.indices[3 * size_t(t) + k]);
+        hi = std::max(hi, scene.indices[3 * size_t(t) + k]);
+      }
+    const size_t vertices = size_t(hi) - lo + 1;
     RTCGeometry geom = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertexOf.size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices));
     auto* ix = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), list.size()));
     embree_->Check("allocating the scene's buffers");
-    uint32_t next = 0;
-    for (auto& [stored, local] : vertexOf) {
-      local = next++;
-      for (int c = 0; c < 3; ++c) v[3 * local + c] = float(scene.positions[stored][c]);
-    }
+    for (size_t k = 0; k < vertices; ++k)
+      for (int c = 0; c < 3; ++c) v[3 * k + c] = float(scene.positions[lo + k][c]);
     for (size_t k = 0; k < list.size(); ++k)
-      for (int c = 0; c < 3; ++c) ix[3 * k + c] = vertexOf[scene.indices[3 * size_t(list[k]) + c]];
+      for (int c = 0; c < 3; ++c) ix[3 * k + c] = scene.indices[3 * size_t(list[k]) + c] - lo;
     embree_->geometries.push_back(info);
     if (alphaTested) {
       rtcSetGeometryUserData(geom, &embree_->geometries.back());
