@@ -136,7 +136,8 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
               x0 = std::min(x0, c[q]->source.x); x1 = std::max(x1, c[q]->source.x);
               y0 = std::min(y0, c[q]->source.y); y1 = std::max(y1, c[q]->source.y);
             }
-            interior = x0 >= 0.5 && y0 >= 0.5 && x1 < sw - 0.5 && y1 < sh - 0.5;
+            // A millionth of a texel of margin: the nodes' lerps may round past the corners.
+            interior = x0 >= 0.5 + 1e-6 && y0 >= 0.5 + 1e-6 && x1 < sw - 0.5 - 1e-6 && y1 < sh - 0.5 - 1e-6;
           }
           auto integrate = [&](int k) {
             Quadrature q;
