@@ -117,7 +117,9 @@ TEST(CliSh, PresetsRotationIrradianceAndWindows) {
     const auto j = run(std::string("--convention ") + ShConventionName(c));
     const ShCoeffs want = ToConvention(raw, c);
     for (int i = 0; i < 9; ++i) EXPECT_NEAR(j["sh"][i][0].get<double>(), want.c[i][0], 1e-12) << ShConventionName(c) << i;
-    if (c == ShConvention::Unity) EXPECT_EQ(j["unity_packed"]["unity_SHAr"].size(), 4u);
+    if (c == ShConvention::Unity) {
+      EXPECT_EQ(j["unity_packed"]["unity_SHAr"].size(), 4u);
+    }
   }
   const auto rotated = run("--rotate 90,10,-20");
   const ShCoeffs want = RotateSh(raw, RotationFromYawPitchRoll(90, 10, -20));

@@ -78,7 +78,9 @@ TEST(ShWindow, AutoReachesNonNegativeAndKeepsTheMostPeak) {
         EXPECT_GE(denseMin, -1e-9 * autoResult.after.peak) << c.name << " " << count;
         EXPECT_GE(autoResult.peakKept, bestFeasiblePeak - 1e-12) << c.name << " " << count;
         // The unwindowed series of these maps does ring below zero: the case the window is for.
-        if (!irradiance) EXPECT_LT(autoResult.before.minimum, 0.0) << c.name << " " << count;
+        if (!irradiance) {
+          EXPECT_LT(autoResult.before.minimum, 0.0) << c.name << " " << count;
+        }
       }
 }
 
