@@ -31,6 +31,7 @@ struct ProbesFlags {
   CommonFlags common;
 };
 
+#ifndef PROBEBAKE_FORWARD_BAKE
 // --grid MINX,MINY,MINZ:MAXX,MAXY,MAXZ[:NX,NY,NZ]; without counts, --spacing sets them.
 ProbeSet ParseGrid(const std::string& text, double spacing) {
   std::vector<std::string> parts;
@@ -54,7 +55,6 @@ ProbeSet ParseGrid(const std::string& text, double spacing) {
   return ProbeSet::GridWithSpacing(lo, hi, spacing);
 }
 
-#ifndef PROBEBAKE_FORWARD_BAKE
 int RunProbes(const ProbesFlags& f) {
   const auto threadLimit = LimitThreads(f.common.threads);
   ProbeJobSpec spec;
