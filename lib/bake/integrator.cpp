@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/error.h"
+
 namespace probebake {
 namespace {
 
@@ -60,58 +62,118 @@ Vec3 CosineSampleHemisphere(const Vec3& n, Rng& rng) {
   return x * t + y * bt + z * n;  // unit already: an orthonormal basis and x² + y² + z² = 1
 }
 
-ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng) {
+namespace {
+
+// A path's state between the stages of a wave.
+struct Path {
+  Vec3 origin, direction;
+  Vec3 beta{1, 1, 1};
+  double bsdfPdf = 0.0;  // of the ray just cast; 0 for the probe's own ray (no MIS)
+};
+
+// A light sample's contribution to a path, throughput × arrival × scale, added if its shadow ray
+// is clear. The sky's arrival is its radiance, read only then: most sky samples in a room are
+// blocked, and the map's texels miss cache. `kind` groups the shadow rays that head alike (one
+// punctual light each, then the emitters, then the sky), so that each packet's rays share their
+// traversal.
+struct PendingLight {
+  uint32_t path;
+  uint32_t kind;
+  Vec3 throughput, arrival;
+  double scale;
+};
+
+// The buffers of a wave, kept per thread so that a probe (or a capture's single path) does not
+// allocate. Safe: a wave calls nothing that could run another wave on the same thread.
+struct WaveScratch {
+  std::vector<Path> paths;
+  std::vector<uint32_t> active, next;
+  std::vector<RayQuery> rays, shadowRays;
+  std::vector<RayHit> hits;
+  std::vector<PendingLight> pending;
+  std::vector<uint32_t> kindStart, shadowOrder;
+  std::vector<uint8_t> blocked;
+};
+
+// Paths [0, n) of TraceProbeRays, stage by stage: all live paths' rays to Embree at once, then
+// each path's hit shaded in turn (queueing its light samples), then all the shadow rays at once.
+// Each path draws its random numbers and adds its terms in the order a path traced alone would.
+void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
+               std::span<ProbeRayResult> results, WaveScratch& w) {
   const RayTracer& tracer = *world.tracer;
   const Environment& env = *world.environment;
-  ProbeRayResult r;
-  Vec3 beta{1, 1, 1}, o = origin, d = direction;
-  double bsdfPdf = 0.0;  // of the ray just cast; 0 for the probe's own ray (no MIS)
-  for (int depth = 0;; ++depth) {
-    const RayHit hit = tracer.Intersect(o, d, 0.0, INFINITY);
-    ++r.rays;
-    if (!hit.hit) {
-      if (depth == 0) r.escaped = true;
-      const double w = depth == 0 ? 1.0 : PowerHeuristic(bsdfPdf, env.Pdf(d));
-      r.radiance += beta * env.Radiance(d) * w;
-      break;
-    }
-    const SurfacePoint s = Shade(tracer, hit, o, d);
-    if (depth == 0) r.backFace = s.backFace;
-    if (s.absorbs) break;
-    if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
-      double w = 1.0;
-      if (depth > 0 && world.emitters) {  // this emitter could also have been drawn at the last vertex
-        const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));
-        const double lightPdf = cosLight > 0 ? world.emitters->PdfArea(hit.instance, hit.triangle) * hit.t * hit.t / cosLight : 0.0;
-        w = PowerHeuristic(bsdfPdf, lightPdf);
-      }
-      r.radiance += beta * s.emission * w;
-    }
-    if (depth >= world.bounces) break;
-    const Vec3 p = s.position + world.epsilon * s.normal;
-    const Vec3 f = s.albedo * kInvPi;  // Lambertian BRDF
-    const double skyU = rng.Uniform();
-    env.Prefetch(skyU);  // read while the lights and emitters are sampled
-    for (const BakeLight& light : world.lights) {
-      const LightArrival a = ArriveFrom(light, s.position);
-      const double c = glm::dot(s.normal, a.towardLight);
-      if (c <= 0.0 || (a.illuminance.x <= 0 && a.illuminance.y <= 0 && a.illuminance.z <= 0)) continue;
+  const uint32_t n = uint32_t(directions.size());
+  const uint32_t lightKinds = uint32_t(world.lights.size()), emitterKind = lightKinds, skyKind = lightKinds + 1;
+  w.paths.assign(n, Path{});
+  w.active.resize(n);
+  for (uint32_t k = 0; k < n; ++k) {
+    w.paths[k].origin = origin;
+    w.paths[k].direction = directions[k];
+    w.active[k] = k;
+    results[k] = ProbeRayResult{};
+  }
+  for (int depth = 0; !w.active.empty(); ++depth) {
+    w.rays.resize(w.active.size());
+    for (size_t a = 0; a < w.active.size(); ++a) w.rays[a] = {w.paths[w.active[a]].origin, w.paths[w.active[a]].direction, INFINITY};
+    w.hits.resize(w.rays.size());
+    tracer.Intersect(w.rays, w.hits);
+    w.next.clear();
+    w.pending.clear();
+    w.shadowRays.clear();
+    for (size_t a = 0; a < w.active.size(); ++a) {
+      const uint32_t k = w.active[a];
+      Path& path = w.paths[k];
+      ProbeRayResult& r = results[k];
+      Rng& rng = rngs[k];
+      const RayHit& hit = w.hits[a];
+      const Vec3& d = path.direction;
+      const Vec3& beta = path.beta;
       ++r.rays;
-      if (!tracer.Occluded(p, a.towardLight, 0.0, std::isinf(a.distance) ? INFINITY : a.distance * (1.0 - 1e-6)))
-        r.radiance += beta * f * a.illuminance * c;
-    }
-    if (world.emitters && !world.emitters->Empty()) {
-      const EmitterSampler::Sample e = world.emitters->Draw(rng);
-      Vec3 toLight = e.position - s.position;
-      const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
-      toLight *= 1.0 / dist;
-      const double c = glm::dot(s.normal, toLight);
-      const Material& lm = tracer.GetScene().materials[tracer.GetScene().triangleMaterial[e.triangle]];
-      const double cosLightSigned = -glm::dot(tracer.GeometricNormal(e.instance, e.triangle), toLight);
-      const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
-      if (c > 0.0 && cosLight > 0.0 && dist > world.epsilon) {
+      if (!hit.hit) {
+        if (depth == 0) r.escaped = true;
+        const double weight = depth == 0 ? 1.0 : PowerHeuristic(path.bsdfPdf, env.Pdf(d));
+        r.radiance += beta * env.Radiance(d) * weight;
+        continue;
+      }
+      const SurfacePoint s = Shade(tracer, hit, path.origin, d);
+      if (depth == 0) r.backFace = s.backFace;
+      if (s.absorbs) continue;
+      if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
+        double weight = 1.0;
+        if (depth > 0 && world.emitters) {  // this emitter could also have been drawn at the last vertex
+          const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));
+          const double lightPdf = cosLight > 0 ? world.emitters->PdfArea(hit.instance, hit.triangle) * hit.t * hit.t / cosLight : 0.0;
+          weight = PowerHeuristic(path.bsdfPdf, lightPdf);
+        }
+        r.radiance += beta * s.emission * weight;
+      }
+      if (depth >= world.bounces) continue;
+      const Vec3 p = s.position + world.epsilon * s.normal;
+      const Vec3 f = s.albedo * kInvPi;  // Lambertian BRDF
+      const double skyU = rng.Uniform();
+      env.Prefetch(skyU);  // read while the lights and emitters are sampled
+      const Vec3 throughput = beta * f;
+      auto queue = [&](uint32_t kind, const Vec3& toward, double tfar, const Vec3& arrival, double scale) {
         ++r.rays;
-        if (!tracer.Occluded(p, toLight, 0.0, dist * (1.0 - 1e-4))) {
+        w.pending.push_back({k, kind, throughput, arrival, scale});
+        w.shadowRays.push_back({p, toward, tfar});
+      };
+      for (uint32_t l = 0; l < lightKinds; ++l) {
+        const LightArrival arrival = ArriveFrom(world.lights[l], s.position);
+        const double c = glm::dot(s.normal, arrival.towardLight);
+        if (c <= 0.0 || (arrival.illuminance.x <= 0 && arrival.illuminance.y <= 0 && arrival.illuminance.z <= 0)) continue;
+        queue(l, arrival.towardLight, std::isinf(arrival.distance) ? INFINITY : arrival.distance * (1.0 - 1e-6), arrival.illuminance, c);
+      }
+      if (world.emitters && !world.emitters->Empty()) {
+        const EmitterSampler::Sample e = world.emitters->Draw(rng);
+        Vec3 toLight = e.position - s.position;
+        const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
+        toLight *= 1.0 / dist;
+        const double c = glm::dot(s.normal, toLight);
+        const Material& lm = tracer.GetScene().materials[tracer.GetScene().triangleMaterial[e.triangle]];
+        const double cosLightSigned = -glm::dot(tracer.GeometricNormal(e.instance, e.triangle), toLight);
+        const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
+        if (c > 0.0 && cosLight > 0.0 && dist > world.epsilon) {
           RayHit at;
           at.instance = e.instance;
           at.triangle = e.triangle;
@@ -124,34 +186,73 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
             emission *= Vec3(t[0], t[1], t[2]);
           }
           const double lightPdf = e.pdfArea * dist2 / cosLight;
-          const double w = PowerHeuristic(lightPdf, c * kInvPi);
-          r.radiance += beta * f * emission * (c / lightPdf * w);
+          const double weight = PowerHeuristic(lightPdf, c * kInvPi);
+          queue(emitterKind, toLight, dist * (1.0 - 1e-4), emission, c / lightPdf * weight);
         }
       }
-    }
-    if (!env.IsBlack()) {
-      if (const auto sample = env.Draw(skyU, rng)) {
-        const double c = glm::dot(s.normal, sample->direction);
-        if (c > 0.0) {
-          ++r.rays;
-          if (!tracer.Occluded(p, sample->direction, 0.0, INFINITY)) {
-            const double w = PowerHeuristic(sample->pdf, c * kInvPi);
-            r.radiance += beta * f * env.Radiance(sample->direction) * (c / sample->pdf * w);
+      if (!env.IsBlack()) {
+        if (const auto sample = env.Draw(skyU, rng)) {
+          const double c = glm::dot(s.normal, sample->direction);
+          if (c > 0.0) {
+            const double weight = PowerHeuristic(sample->pdf, c * kInvPi);
+            queue(skyKind, sample->direction, INFINITY, {}, c / sample->pdf * weight);
           }
         }
       }
+      path.direction = CosineSampleHemisphere(s.normal, rng);
+      path.bsdfPdf = glm::dot(s.normal, path.direction) * kInvPi;
+      path.beta *= s.albedo;  // f cos / pdf
+      path.origin = p;
+      if (depth >= 1) {
+        const double q = std::min(0.95, std::max({path.beta.x, path.beta.y, path.beta.z}));
+        if (q <= 0.0 || rng.Uniform() >= q) continue;
+        path.beta *= 1.0 / q;
+      }
+      w.next.push_back(k);
     }
-    d = CosineSampleHemisphere(s.normal, rng);
-    bsdfPdf = glm::dot(s.normal, d) * kInvPi;
-    beta *= s.albedo;  // f cos / pdf
-    o = p;
-    if (depth >= 1) {
-      const double q = std::min(0.95, std::max({beta.x, beta.y, beta.z}));
-      if (q <= 0.0 || rng.Uniform() >= q) break;
-      beta *= 1.0 / q;
+    // The shadow rays grouped by kind (a counting sort, stable), traced, and each clear one's
+    // contribution added in the order it was queued.
+    w.kindStart.assign(skyKind + 2, 0);
+    for (const PendingLight& q : w.pending) ++w.kindStart[q.kind + 1];
+    for (uint32_t kind = 0; kind <= skyKind; ++kind) w.kindStart[kind + 1] += w.kindStart[kind];
+    w.shadowOrder.resize(w.pending.size());
+    w.rays.resize(w.pending.size());
+    for (uint32_t q = 0; q < w.pending.size(); ++q) {
+      const uint32_t slot = w.kindStart[w.pending[q].kind]++;
+      w.shadowOrder[q] = slot;
+      w.rays[slot] = w.shadowRays[q];
     }
+    w.blocked.resize(w.rays.size());
+    tracer.Occluded(w.rays, w.blocked);
+    for (uint32_t q = 0; q < w.pending.size(); ++q) {
+      if (w.blocked[w.shadowOrder[q]]) continue;
+      const PendingLight& light = w.pending[q];
+      const Vec3 arrival = light.kind == skyKind ? env.Radiance(w.shadowRays[q].direction) : light.arrival;
+      results[light.path].radiance += light.throughput * arrival * light.scale;
+    }
+    w.active.swap(w.next);
   }
-  return r;
+}
+
+// Paths per wave: their state stays in cache between the stages.
+constexpr size_t kWavePaths = 256;
+
+}  // namespace
+
+void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
+                    std::span<ProbeRayResult> results) {
+  PROBEBAKE_CHECK(rngs.size() == directions.size() && results.size() == directions.size(), "one random stream and result per path");
+  thread_local WaveScratch scratch;
+  for (size_t first = 0; first < directions.size(); first += kWavePaths) {
+    const size_t n = std::min(kWavePaths, directions.size() - first);
+    TraceWave(world, origin, directions.subspan(first, n), rngs.subspan(first, n), results.subspan(first, n), scratch);
+  }
+}
+
+ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng) {
+  ProbeRayResult result;
+  TraceProbeRays(world, origin, {&direction, 1}, {&rng, 1}, {&result, 1});
+  return result;
 }
 
 }  // namespace probebake

@@ -10,6 +10,7 @@
 // directly, and a closed furnace of emission Le and albedo ρ gives Le(1 − ρ^(B+1)) / (1 − ρ).
 // A first hit on a back face (the geometric normal facing away, whatever doubleSided says) is
 // reported for the probe's validity; single-sided back faces absorb.
+#include <span>
 #include <vector>
 
 #include "bake/emitters.h"
@@ -37,6 +38,11 @@ struct ProbeRayResult {
 };
 
 ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng);
+// Many paths from one point, each with its own stream: results[k] is what TraceProbeRay gives for
+// directions[k] and rngs[k], bit for bit, but the paths advance together, stage by stage, so that
+// Embree gets their rays in packets (RayTracer's batch calls) and each stage's code stays in cache.
+void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
+                    std::span<ProbeRayResult> results);
 
 // A direction on the hemisphere about n with density cos θ / π.
 Vec3 CosineSampleHemisphere(const Vec3& n, Rng& rng);

@@ -23,12 +23,13 @@ glm::dmat3 RandomRotation(Rng& rng) {
 }
 
 double BackFaceFraction(const BakeWorld& world, const Vec3& p, int rays, Rng& rng, uint64_t& cast) {
+  std::vector<RayQuery> queries;
+  for (const Vec3& d : ProbeDirections(rays, rng)) queries.push_back({p, d, INFINITY});
+  std::vector<RayHit> hits(queries.size());
+  world.tracer->Intersect(queries, hits);
+  cast += queries.size();
   int back = 0;
-  for (const Vec3& d : ProbeDirections(rays, rng)) {
-    const RayHit hit = world.tracer->Intersect(p, d, 0.0, INFINITY);
-    ++cast;
-    if (hit.hit && glm::dot(world.tracer->GeometricNormal(hit), d) > 0.0) ++back;
-  }
+  for (size_t k = 0; k < hits.size(); ++k) back += hits[k].hit && glm::dot(world.tracer->GeometricNormal(hits[k]), queries[k].direction) > 0.0;
   return double(back) / rays;
 }
 
@@ -46,10 +47,14 @@ BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, ui
     ShAccumulator acc(settings.coeffs);
     Rng dirRng(StreamSeed(settings.seed, probeId, 0x5eedull));
     const std::vector<Vec3> dirs = ProbeDirections(n, dirRng);
+    std::vector<Rng> rngs;
+    rngs.reserve(n);
+    for (int k = 0; k < n; ++k) rngs.emplace_back(StreamSeed(settings.seed, probeId, uint64_t(k) + 1));
+    std::vector<ProbeRayResult> results(n);
+    TraceProbeRays(world, at, dirs, rngs, results);
     backFaces = 0;
     for (int k = 0; k < n; ++k) {
-      Rng rayRng(StreamSeed(settings.seed, probeId, uint64_t(k) + 1));
-      const ProbeRayResult r = TraceProbeRay(world, at, dirs[k], rayRng);
+      const ProbeRayResult& r = results[k];
       cast += r.rays;
       backFaces += r.backFace;
       acc.Add(dirs[k], {r.radiance.x, r.radiance.y, r.radiance.z}, weight);

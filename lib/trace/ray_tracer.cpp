@@ -162,6 +162,42 @@ RayTracer::~RayTracer() {
 
 RTCScene RayTracer::NativeScene() const { return embree_->scene; }
 
+namespace {
+
+float FloatFar(double tfar) { return tfar > 3e38 ? std::numeric_limits<float>::infinity() : float(tfar); }
+
+// Writes ray k of a packet (RTCRay4, 8 and 16 differ only in their width).
+template <typename Packet>
+void SetPacketRay(Packet& p, int k, const RayQuery& q) {
+  p.org_x[k] = float(q.origin.x); p.org_y[k] = float(q.origin.y); p.org_z[k] = float(q.origin.z);
+  p.dir_x[k] = float(q.direction.x); p.dir_y[k] = float(q.direction.y); p.dir_z[k] = float(q.direction.z);
+  p.tnear[k] = 0.0f;
+  p.tfar[k] = FloatFar(q.tfar);
+  p.mask[k] = 0xFFFFFFFFu;
+  p.flags[k] = 0;
+  p.time[k] = 0.0f;
+}
+
+constexpr int kPacket = 16;  // AVX-512's width; Embree splits it on narrower machines
+
+}  // namespace
+
+RayHit RayTracer::ToHit(unsigned geomID, unsigned instID, unsigned primID, float t, float u, float v) const {
+  RayHit hit;
+  if (geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  hit.hit = true;
+  hit.t = t;
+  if (instID != RTC_INVALID_GEOMETRY_ID) {
+    hit.instance = embree_->instanceOfGeom[instID];
+    hit.triangle = embree_->meshFirstOfInstance[size_t(hit.instance)] + primID;
+  } else {
+    hit.triangle = embree_->flatTriangles[primID];
+  }
+  hit.u = u;
+  hit.v = v;
+  return hit;
+}
+
 RayHit RayTracer::Intersect(const Vec3& o, const Vec3& d, double tnear, double tfar) const {
   if (record_) record_->push_back({o, d, tfar, false});
   RTCIntersectContext context;
@@ -170,26 +206,14 @@ RayHit RayTracer::Intersect(const Vec3& o, const Vec3& d, double tnear, double t
   rh.ray.org_x = float(o.x); rh.ray.org_y = float(o.y); rh.ray.org_z = float(o.z);
   rh.ray.dir_x = float(d.x); rh.ray.dir_y = float(d.y); rh.ray.dir_z = float(d.z);
   rh.ray.tnear = float(tnear);
-  rh.ray.tfar = tfar > 3e38 ? std::numeric_limits<float>::infinity() : float(tfar);
+  rh.ray.tfar = FloatFar(tfar);
   rh.ray.mask = 0xFFFFFFFFu;
   rh.ray.flags = 0;
   rh.ray.time = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(embree_->scene, &context, &rh);
-  RayHit hit;
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-  hit.hit = true;
-  hit.t = rh.ray.tfar;
-  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
-    hit.instance = embree_->instanceOfGeom[rh.hit.instID[0]];
-    hit.triangle = embree_->meshFirstOfInstance[size_t(hit.instance)] + rh.hit.primID;
-  } else {
-    hit.triangle = embree_->flatTriangles[rh.hit.primID];
-  }
-  hit.u = rh.hit.u;
-  hit.v = rh.hit.v;
-  return hit;
+  return ToHit(rh.hit.geomID, rh.hit.instID[0], rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
 }
 
 bool RayTracer::Occluded(const Vec3& o, const Vec3& d, double tnear, double tfar) const {
@@ -200,12 +224,54 @@ bool RayTracer::Occluded(const Vec3& o, const Vec3& d, double tnear, double tfar
   ray.org_x = float(o.x); ray.org_y = float(o.y); ray.org_z = float(o.z);
   ray.dir_x = float(d.x); ray.dir_y = float(d.y); ray.dir_z = float(d.z);
   ray.tnear = float(tnear);
-  ray.tfar = tfar > 3e38 ? std::numeric_limits<float>::infinity() : float(tfar);
+  ray.tfar = FloatFar(tfar);
   ray.mask = 0xFFFFFFFFu;
   ray.flags = 0;
   ray.time = 0;
   rtcOccluded1(embree_->scene, &context, &ray);
   return ray.tfar < 0.0f;  // Embree sets tfar to −inf when something blocks the ray
+}
+
+void RayTracer::Intersect(std::span<const RayQuery> rays, std::span<RayHit> hits) const {
+  PROBEBAKE_CHECK(hits.size() == rays.size(), "one hit per ray");
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (size_t first = 0; first < rays.size(); first += kPacket) {
+    const int n = int(std::min<size_t>(kPacket, rays.size() - first));
+    alignas(64) RTCRayHit16 p;
+    alignas(64) int valid[kPacket];
+    for (int k = 0; k < kPacket; ++k) {
+      valid[k] = k < n ? -1 : 0;
+      SetPacketRay(p.ray, k, rays[first + std::min(k, n - 1)]);
+      p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, embree_->scene, &context, &p);
+    for (int k = 0; k < n; ++k) {
+      if (record_) record_->push_back({rays[first + k].origin, rays[first + k].direction, rays[first + k].tfar, false});
+      hits[first + k] = ToHit(p.hit.geomID[k], p.hit.instID[0][k], p.hit.primID[k], p.ray.tfar[k], p.hit.u[k], p.hit.v[k]);
+    }
+  }
+}
+
+void RayTracer::Occluded(std::span<const RayQuery> rays, std::span<uint8_t> blocked) const {
+  PROBEBAKE_CHECK(blocked.size() == rays.size(), "one answer per ray");
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (size_t first = 0; first < rays.size(); first += kPacket) {
+    const int n = int(std::min<size_t>(kPacket, rays.size() - first));
+    alignas(64) RTCRay16 p;
+    alignas(64) int valid[kPacket];
+    for (int k = 0; k < kPacket; ++k) {
+      valid[k] = k < n ? -1 : 0;
+      SetPacketRay(p, k, rays[first + std::min(k, n - 1)]);
+    }
+    rtcOccluded16(valid, embree_->scene, &context, &p);
+    for (int k = 0; k < n; ++k) {
+      if (record_) record_->push_back({rays[first + k].origin, rays[first + k].direction, rays[first + k].tfar, true});
+      blocked[first + k] = p.tfar[k] < 0.0f;
+    }
+  }
 }
 
 Vec2 RayTracer::HitUv(const RayHit& h) const {

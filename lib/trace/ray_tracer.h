@@ -6,7 +6,7 @@
 // errors are turned into probebake::Error at the call that caused them.
 #include <cstdint>
 #include <memory>
-
+#include <span>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -23,6 +23,12 @@ struct RecordedRay {
   Vec3 origin, direction;
   double tfar;
   bool occlusion;
+};
+
+// One ray of a batch, from tnear 0.
+struct RayQuery {
+  Vec3 origin, direction;
+  double tfar = INFINITY;
 };
 
 struct RayHit {
@@ -42,6 +48,11 @@ class RayTracer {
 
   RayHit Intersect(const Vec3& origin, const Vec3& direction, double tnear, double tfar) const;
   bool Occluded(const Vec3& origin, const Vec3& direction, double tnear, double tfar) const;
+  // Many rays at once, in Embree's 16-ray packets: the same answers as one ray at a time, but rays
+  // that run alike (shadow rays toward one light) share their traversal, and Embree's code and the
+  // scene stay in cache between rays. hits[k] / blocked[k] answer rays[k].
+  void Intersect(std::span<const RayQuery> rays, std::span<RayHit> hits) const;
+  void Occluded(std::span<const RayQuery> rays, std::span<uint8_t> blocked) const;
 
   const Scene& GetScene() const { return scene_; }
   // Geometric normal in the world (unit, the front face as glTF defines it: counter-clockwise,
@@ -61,6 +72,9 @@ class RayTracer {
   RTCScene NativeScene() const;
 
  private:
+  // The stored triangle, instance and barycentrics of Embree's answer for one ray.
+  RayHit ToHit(unsigned geomID, unsigned instID, unsigned primID, float t, float u, float v) const;
+
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
   std::vector<RecordedRay>* record_ = nullptr;
