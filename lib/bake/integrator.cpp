@@ -122,6 +122,12 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
     w.shadowRays.clear();
     for (size_t a = 0; a < w.active.size(); ++a) {
       const uint32_t k = w.active[a];
+      if (a + 1 < w.active.size() && w.hits[a + 1].hit) {
+        // The sky's table entry the next path will draw first (a copy of its stream gives the
+        // same number), fetched while this path is shaded: the table misses cache.
+        Rng next = rngs[w.active[a + 1]];
+        env.Prefetch(next.Uniform());
+      }
       Path& path = w.paths[k];
       ProbeRayResult& r = results[k];
       Rng& rng = rngs[k];
@@ -141,9 +147,11 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
         double weight = 1.0;
         if (depth > 0 && world.emitters) {  // this emitter could also have been drawn at the last vertex
+          // The power heuristic of the bounce's pdf b against the light's a·t²/cos, scaled by cos
+          // to need one division: (b cos)² / ((b cos)² + (a t²)²).
           const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));
-          const double lightPdf = cosLight > 0 ? world.emitters->PdfArea(hit.instance, hit.triangle) * hit.t * hit.t / cosLight : 0.0;
-          weight = PowerHeuristic(path.bsdfPdf, lightPdf);
+          const double bsdf = path.bsdfPdf * cosLight, light = world.emitters->PdfArea(hit.instance, hit.triangle) * hit.t * hit.t;
+          if (cosLight > 0 && light > 0) weight = bsdf * bsdf / (bsdf * bsdf + light * light);
         }
         r.radiance += beta * s.emission * weight;
       }
@@ -151,7 +159,6 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       const Vec3 p = s.position + world.epsilon * s.normal;
       const Vec3 f = s.albedo * kInvPi;  // Lambertian BRDF
       const double skyU = rng.Uniform();
-      env.Prefetch(skyU);  // read while the lights and emitters are sampled
       const Vec3 throughput = beta * f;
       auto queue = [&](uint32_t kind, const Vec3& toward, double tfar, const Vec3& arrival, double scale) {
         ++r.rays;
@@ -185,17 +192,18 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
             tracer.GetScene().textures[lm.emissiveTexture].Sample(tracer.HitUv(at), t);
             emission *= Vec3(t[0], t[1], t[2]);
           }
-          const double lightPdf = e.pdfArea * dist2 / cosLight;
-          const double weight = PowerHeuristic(lightPdf, c * kInvPi);
-          queue(emitterKind, toLight, dist * (1.0 - 1e-4), emission, c / lightPdf * weight);
+          // c / pdf × the power heuristic, pdf = a·d²/cos against the bounce's c/π, as
+          // c·a·d²·cos / ((a·d²)² + (cos·c/π)²): one division.
+          const double light = e.pdfArea * dist2, bsdf = cosLight * c * kInvPi;
+          queue(emitterKind, toLight, dist * (1.0 - 1e-4), emission, c * light * cosLight / (light * light + bsdf * bsdf));
         }
       }
       if (!env.IsBlack()) {
         if (const auto sample = env.Draw(skyU, rng)) {
           const double c = glm::dot(s.normal, sample->direction);
-          if (c > 0.0) {
-            const double weight = PowerHeuristic(sample->pdf, c * kInvPi);
-            queue(skyKind, sample->direction, INFINITY, {}, c / sample->pdf * weight);
+          if (c > 0.0) {  // c / pdf × the power heuristic against c/π = c·pdf / (pdf² + (c/π)²)
+            const double bsdf = c * kInvPi;
+            queue(skyKind, sample->direction, INFINITY, {}, c * sample->pdf / (sample->pdf * sample->pdf + bsdf * bsdf));
           }
         }
       }
@@ -234,17 +242,15 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
   }
 }
 
-// Paths per wave: their state stays in cache between the stages.
-constexpr size_t kWavePaths = 256;
-
 }  // namespace
 
 void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
                     std::span<ProbeRayResult> results) {
   PROBEBAKE_CHECK(rngs.size() == directions.size() && results.size() == directions.size(), "one random stream and result per path");
   thread_local WaveScratch scratch;
-  for (size_t first = 0; first < directions.size(); first += kWavePaths) {
-    const size_t n = std::min(kWavePaths, directions.size() - first);
+  const size_t wave = std::max<size_t>(1, world.wavePaths);
+  for (size_t first = 0; first < directions.size(); first += wave) {
+    const size_t n = std::min(wave, directions.size() - first);
     TraceWave(world, origin, directions.subspan(first, n), rngs.subspan(first, n), results.subspan(first, n), scratch);
   }
 }

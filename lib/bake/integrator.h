@@ -28,6 +28,9 @@ struct BakeWorld {
   const EmitterSampler* emitters = nullptr;  // none: emitters are found by bounce rays only
   int bounces = 2;
   double epsilon = 1e-4;  // ray offset, scaled to the scene's size
+  // Paths traced together (TraceProbeRays): their state stays in cache between the stages. Any
+  // value gives the same results; 1 casts the same rays path by path (the benchmark's baseline).
+  size_t wavePaths = 256;
 };
 
 struct ProbeRayResult {

@@ -26,14 +26,31 @@ std::optional<DistanceFalloff> ParseDistanceFalloff(const std::string& name) {
   return std::nullopt;
 }
 
+namespace {
+
+DistanceFalloff FalloffInForce(const BakeLight& bl) {
+  return bl.settings.falloff ? *bl.settings.falloff : (bl.light.range > 0 ? DistanceFalloff::Range : DistanceFalloff::InverseSquare);
+}
+
+}  // namespace
+
 void BakeLight::Prepare() {
+  falloff = FalloffInForce(*this);
   cosInner = std::cos(light.innerConeAngle);
   cosOuter = std::cos(light.outerConeAngle);
   tanOuter = std::tan(light.outerConeAngle);
+  spotScale = 1.0 / std::max(0.001, cosInner - cosOuter);
+  spotOffset = -cosOuter * spotScale;
   prepared = true;
 }
 
-LightArrival ArriveFrom(const BakeLight& bl, const Vec3& x) {
+LightArrival ArriveFrom(const BakeLight& given, const Vec3& x) {
+  if (!given.prepared) {
+    BakeLight prepared = given;
+    prepared.Prepare();
+    return ArriveFrom(prepared, x);
+  }
+  const BakeLight& bl = given;
   const Light& l = bl.light;
   LightArrival a;
   if (l.type == LightType::Directional) {
@@ -43,37 +60,35 @@ LightArrival ArriveFrom(const BakeLight& bl, const Vec3& x) {
     return a;
   }
   const Vec3 toLight = l.position - x;
-  a.distance = glm::length(toLight);
-  if (a.distance <= 0.0) return a;
-  a.towardLight = toLight * (1.0 / a.distance);  // one division, not three
-  const DistanceFalloff falloff = bl.settings.falloff ? *bl.settings.falloff : (l.range > 0 ? DistanceFalloff::Range : DistanceFalloff::InverseSquare);
-  double scale = l.intensity * DistanceAttenuation(falloff, a.distance, l.range);
+  const double distance2 = glm::dot(toLight, toLight);
+  if (!(distance2 > 0.0)) return a;
+  const double inverseDistance = 1.0 / std::sqrt(distance2);  // one division, not four
+  a.distance = distance2 * inverseDistance;
+  a.towardLight = toLight * inverseDistance;
+  double scale = l.intensity;
   Vec3 color = l.color;
   if (l.type == LightType::Spot) {
-    const double cd = glm::dot(l.direction, -a.towardLight);  // cosine from the spot's axis
-    const double cosOuter = bl.prepared ? bl.cosOuter : std::cos(l.outerConeAngle);
-    const double cosInner = bl.prepared ? bl.cosInner : std::cos(l.innerConeAngle);
+    const double cd = -glm::dot(l.direction, a.towardLight);  // cosine from the spot's axis
+    if (cd <= bl.cosOuter) return a;  // outside the cone both falloffs are 0
     if (bl.settings.spotFalloff == SpotFalloff::Gltf) {
-      const double s = 1.0 / std::max(0.001, cosInner - cosOuter), o = -cosOuter * s;
-      const double t = std::clamp(cd * s + o, 0.0, 1.0);
+      const double t = std::min(1.0, cd * bl.spotScale + bl.spotOffset);
       scale *= t * t;
     } else {
-      scale *= cd > cosOuter ? std::pow(cd, bl.settings.cosinePower) : 0.0;
+      scale *= std::pow(cd, bl.settings.cosinePower);
     }
-    if (bl.cookie && scale > 0.0) {
+    if (bl.cookie) {
       // The cookie spans the outer cone: its corners at ±tan(outer) in the light's own x and y.
       const Vec3 v = -a.towardLight;
-      const double z = glm::dot(v, l.direction), tanOuter = bl.prepared ? bl.tanOuter : std::tan(l.outerConeAngle);
-      const double cu = glm::dot(v, l.right) / (z * tanOuter), cv = glm::dot(v, l.up) / (z * tanOuter);
-      if (std::abs(cu) > 1.0 || std::abs(cv) > 1.0) {
-        scale = 0.0;
-      } else {
-        float texel[4];
-        bl.cookie->Sample({0.5 + 0.5 * cu, 0.5 - 0.5 * cv}, texel);
-        color *= Vec3(texel[0], texel[1], texel[2]);
-      }
+      const double zt = cd * bl.tanOuter;
+      const double cu = glm::dot(v, l.right) / zt, cv = glm::dot(v, l.up) / zt;
+      if (std::abs(cu) > 1.0 || std::abs(cv) > 1.0) return a;
+      float texel[4];
+      bl.cookie->Sample({0.5 + 0.5 * cu, 0.5 - 0.5 * cv}, texel);
+      color *= Vec3(texel[0], texel[1], texel[2]);
     }
   }
+  scale *= bl.falloff == DistanceFalloff::InverseSquare ? inverseDistance * inverseDistance
+                                                        : DistanceAttenuation(bl.falloff, a.distance, l.range);
   a.illuminance = color * scale;
   return a;
 }

@@ -33,10 +33,12 @@ struct BakeLight {
   LightSettings settings;
   const MaterialTexture* cookie = nullptr;
 
-  // Caches the cone's cosines (ArriveFrom runs at every path vertex); BakeProbes calls it.
+  // Caches what ArriveFrom needs of the light's settings (it runs at every path vertex): the
+  // falloff in force, the cone's cosines and glTF's spot scale and offset. BakeProbes calls it.
   void Prepare();
   bool prepared = false;
-  double cosInner = 1, cosOuter = 0, tanOuter = 1;
+  DistanceFalloff falloff = DistanceFalloff::InverseSquare;
+  double cosInner = 1, cosOuter = 0, tanOuter = 1, spotScale = 1, spotOffset = 0;
 };
 
 // The light arriving at x from one light: the direction towards it, the distance to it

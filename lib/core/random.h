@@ -29,8 +29,9 @@ class Rng {
     const uint32_t rot = uint32_t(old >> 59u);
     return (xorshifted >> rot) | (xorshifted << ((32 - rot) & 31));
   }
-  // Uniform in [0, 1), 53 bits from two draws.
-  double Uniform() { return ((uint64_t(Next()) << 21) ^ Next()) * 0x1.0p-53; }
+  // Uniform in [0, 1) on a grid of 2^-32: finer than any sample position needs, and one step of
+  // the generator, not two (the bake draws about ten per path vertex).
+  double Uniform() { return Next() * 0x1.0p-32; }
 
  private:
   uint64_t state_, inc_;

@@ -51,27 +51,49 @@ void BM_ProbeBakeExampleRoom(benchmark::State& state) {
 }
 BENCHMARK(BM_ProbeBakeExampleRoom)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_ProbeBareEmbreeSameRays(benchmark::State& state) {
+// The rays of one bake as bare Embree calls: recorded in the order the baker casts them (wave by
+// wave), or path by path (a bake with one path per wave casts the very same rays). Whichever
+// order Embree takes faster is the baseline: the baker should not look better because its order
+// slows the replay.
+std::vector<RecordedRay> RecordBakeRays(size_t wavePaths) {
   ExampleBake& e = Example();
   std::vector<RecordedRay> recorded;
-  {
-    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    e.tracer.Record(&recorded);
-    BakeProbes(e.world, e.description.sets, e.description.probe);
-    e.tracer.Record(nullptr);
-  }
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  BakeWorld world = e.world;
+  world.wavePaths = wavePaths;
+  e.tracer.Record(&recorded);
+  BakeProbes(world, e.description.sets, e.description.probe);
+  e.tracer.Record(nullptr);
+  return recorded;
+}
+
+template <typename Packet>
+void SetRay(Packet& r, int k, const RecordedRay& q) {
+  r.org_x[k] = float(q.origin.x); r.org_y[k] = float(q.origin.y); r.org_z[k] = float(q.origin.z);
+  r.dir_x[k] = float(q.direction.x); r.dir_y[k] = float(q.direction.y); r.dir_z[k] = float(q.direction.z);
+  r.tnear[k] = 0.0f;
+  r.tfar[k] = std::isinf(q.tfar) ? std::numeric_limits<float>::infinity() : float(q.tfar);
+  r.mask[k] = 0xFFFFFFFFu;
+  r.flags[k] = 0;
+  r.time[k] = 0;
+}
+
+// Arg 0: the baker's order, 1: path by path. rtcIntersect1 / rtcOccluded1, one ray at a time.
+void BM_ProbeBareEmbreeSameRays(benchmark::State& state) {
+  ExampleBake& e = Example();
+  const std::vector<RecordedRay> recorded = RecordBakeRays(state.range(0) == 0 ? e.world.wavePaths : 1);
   std::vector<RTCRayHit> rays(recorded.size());
   for (size_t k = 0; k < recorded.size(); ++k) {
     RTCRayHit& r = rays[k];
-    const RecordedRay& q = recorded[k];
-    r.ray.org_x = float(q.origin.x); r.ray.org_y = float(q.origin.y); r.ray.org_z = float(q.origin.z);
-    r.ray.dir_x = float(q.direction.x); r.ray.dir_y = float(q.direction.y); r.ray.dir_z = float(q.direction.z);
+    r.ray.org_x = float(recorded[k].origin.x); r.ray.org_y = float(recorded[k].origin.y); r.ray.org_z = float(recorded[k].origin.z);
+    r.ray.dir_x = float(recorded[k].direction.x); r.ray.dir_y = float(recorded[k].direction.y); r.ray.dir_z = float(recorded[k].direction.z);
     r.ray.tnear = 0.0f;
-    r.ray.tfar = std::isinf(q.tfar) ? std::numeric_limits<float>::infinity() : float(q.tfar);
+    r.ray.tfar = std::isinf(recorded[k].tfar) ? std::numeric_limits<float>::infinity() : float(recorded[k].tfar);
     r.ray.mask = 0xFFFFFFFFu;
     r.ray.flags = 0;
     r.ray.time = 0;
     r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   }
   const RTCScene scene = e.tracer.NativeScene();
   for (auto _ : state) {
@@ -87,7 +109,39 @@ void BM_ProbeBareEmbreeSameRays(benchmark::State& state) {
   state.counters["rays_per_s"] = benchmark::Counter(double(rays.size()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["rays"] = double(rays.size());
 }
-BENCHMARK(BM_ProbeBareEmbreeSameRays)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ProbeBareEmbreeSameRays)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same rays in the baker's order as 16-ray packets, about as the baker casts them (runs of up
+// to 16 intersection or occlusion rays; the baker also cuts a packet where its batch ends): what
+// Embree alone takes for the baker's traversal. Not the baseline, which is one ray at a time.
+void BM_ProbeBareEmbreePackets(benchmark::State& state) {
+  ExampleBake& e = Example();
+  const std::vector<RecordedRay> recorded = RecordBakeRays(e.world.wavePaths);
+  const RTCScene scene = e.tracer.NativeScene();
+  for (auto _ : state) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    for (size_t first = 0; first < recorded.size();) {
+      const bool occlusion = recorded[first].occlusion;
+      int n = 0;
+      while (n < 16 && first + n < recorded.size() && recorded[first + n].occlusion == occlusion) ++n;
+      alignas(64) RTCRayHit16 p;
+      alignas(64) int valid[16];
+      for (int k = 0; k < 16; ++k) {
+        valid[k] = k < n ? -1 : 0;
+        SetRay(p.ray, k, recorded[first + std::min(k, n - 1)]);
+        p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      }
+      if (occlusion) rtcOccluded16(valid, scene, &context, &p.ray);
+      else rtcIntersect16(valid, scene, &context, &p);
+      benchmark::DoNotOptimize(p);
+      first += size_t(n);
+    }
+  }
+  state.counters["rays_per_s"] = benchmark::Counter(double(recorded.size()) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ProbeBareEmbreePackets)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace probebake
