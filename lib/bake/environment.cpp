@@ -52,6 +52,8 @@ Environment::Environment(EnvMap map, double intensity, double yawDegrees, const 
   if (s.layout == Layout::LatLong) {
     for (int j = 0; j < h; ++j) rowSinCos_.push_back({std::sin(kPi * j / h), std::cos(kPi * j / h)});
     for (int i = 0; i < w; ++i) columnSinCos_.push_back({std::sin(kTwoPi * (double(i) / w - 0.5)), std::cos(kTwoPi * (double(i) / w - 0.5))});
+    texelTheta_ = kPi / h;
+    texelPhi_ = kTwoPi / w;
   }
   alias_.resize(n);
   for (size_t k = 0; k < n; ++k) alias_[k] = {float(probability[k]), float(probability[alias[k]]), float(keep[k]), alias[k]};
@@ -102,7 +104,7 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
   const double u3 = rng.Uniform();
   if (!rowSinCos_.empty()) {
     // θ = θ_j + a, φ = φ_i + b with a, b under one texel: sin and cos by angle addition.
-    const double a = u3 * (kPi / h), b = u2 * (kTwoPi / w);
+    const double a = u3 * texelTheta_, b = u2 * texelPhi_;
     auto sinCos = [](double x, double& sn, double& cs) {
       const double x2 = x * x;  // Taylor series; products by the reciprocals, not divisions
       sn = x * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0))));
@@ -113,7 +115,7 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
     sinCos(b, sb, cb);
     const double sinTheta = rowSinCos_[j].x * ca + rowSinCos_[j].y * sa, cosTheta = rowSinCos_[j].y * ca - rowSinCos_[j].x * sa;
     const double sinPhi = columnSinCos_[i].x * cb + columnSinCos_[i].y * sb, cosPhi = columnSinCos_[i].y * cb - columnSinCos_[i].x * sb;
-    const double jacobian = (kTwoPi / w) * (kPi / h) * sinTheta;  // LatLongJacobian
+    const double jacobian = texelPhi_ * texelTheta_ * sinTheta;  // LatLongJacobian
     if (jacobian <= 0.0) return std::nullopt;
     return Sample{FromMap({cosPhi * sinTheta, cosTheta, sinPhi * sinTheta}), probability / jacobian};
   }

@@ -59,6 +59,7 @@ class Environment {
   // For a lat-long sampling copy: sin and cos of each row's and column's first edge, so a point
   // inside a texel needs only short Taylor series (its offset is under one texel, π/128).
   std::vector<Vec2> rowSinCos_, columnSinCos_;
+  double texelTheta_ = 0, texelPhi_ = 0;  // a texel's extent in θ and φ
 };
 
 }  // namespace probebake

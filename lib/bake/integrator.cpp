@@ -71,14 +71,21 @@ struct Path {
   double bsdfPdf = 0.0;  // of the ray just cast; 0 for the probe's own ray (no MIS)
 };
 
+// A hit that gathers light and bounces: what the stages after shading need of it.
+struct Vertex {
+  uint32_t path;
+  Vec3 position, normal, albedo;
+  Vec3 offset;      // the position lifted off the surface, where its rays start
+  Vec3 throughput;  // of the path so far times the BRDF, for its light samples
+  double skyU;      // its first random number: the sky sample's table entry
+};
+
 // A light sample's contribution to a path, throughput × arrival × scale, added if its shadow ray
-// is clear. The sky's arrival is its radiance, read only then: most sky samples in a room are
-// blocked, and the map's texels miss cache. `kind` groups the shadow rays that head alike (one
-// punctual light each, then the emitters, then the sky), so that each packet's rays share their
-// traversal.
+// (the same index in WaveScratch::shadowRays) is clear. The sky's arrival is its radiance, read
+// only then: most sky samples in a room are blocked, and the map's texels miss cache.
 struct PendingLight {
   uint32_t path;
-  uint32_t kind;
+  bool sky;
   Vec3 throughput, arrival;
   double scale;
 };
@@ -90,20 +97,26 @@ struct WaveScratch {
   std::vector<uint32_t> active, next;
   std::vector<RayQuery> rays, shadowRays;
   std::vector<RayHit> hits;
+  std::vector<Vertex> vertices;
   std::vector<PendingLight> pending;
-  std::vector<uint32_t> kindStart, shadowOrder;
   std::vector<uint8_t> blocked;
+
+  void Queue(const Vertex& v, bool sky, const Vec3& toward, double tfar, const Vec3& arrival, double scale) {
+    pending.push_back({v.path, sky, v.throughput, arrival, scale});
+    shadowRays.push_back({v.offset, toward, tfar});
+  }
 };
 
-// Paths [0, n) of TraceProbeRays, stage by stage: all live paths' rays to Embree at once, then
-// each path's hit shaded in turn (queueing its light samples), then all the shadow rays at once.
-// Each path draws its random numbers and adds its terms in the order a path traced alone would.
+// Paths [0, n) of TraceProbeRays, stage by stage. Each stage is a short loop over the wave's
+// paths, so the processor overlaps one path's square roots and divisions with the next path's;
+// the light samples come out grouped by light, so each packet of shadow rays heads one way. Each
+// path still draws its random numbers, and adds its terms, in the order it would traced alone.
 void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
                std::span<ProbeRayResult> results, WaveScratch& w) {
   const RayTracer& tracer = *world.tracer;
+  const Scene& scene = tracer.GetScene();
   const Environment& env = *world.environment;
   const uint32_t n = uint32_t(directions.size());
-  const uint32_t lightKinds = uint32_t(world.lights.size()), emitterKind = lightKinds, skyKind = lightKinds + 1;
   w.paths.assign(n, Path{});
   w.active.resize(n);
   for (uint32_t k = 0; k < n; ++k) {
@@ -117,28 +130,20 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
     for (size_t a = 0; a < w.active.size(); ++a) w.rays[a] = {w.paths[w.active[a]].origin, w.paths[w.active[a]].direction, INFINITY};
     w.hits.resize(w.rays.size());
     tracer.Intersect(w.rays, w.hits);
-    w.next.clear();
-    w.pending.clear();
-    w.shadowRays.clear();
+
+    // The hits: the sky where the ray left, emission where it landed, and the vertices that go on.
+    w.vertices.clear();
     for (size_t a = 0; a < w.active.size(); ++a) {
       const uint32_t k = w.active[a];
-      if (a + 1 < w.active.size() && w.hits[a + 1].hit) {
-        // The sky's table entry the next path will draw first (a copy of its stream gives the
-        // same number), fetched while this path is shaded: the table misses cache.
-        Rng next = rngs[w.active[a + 1]];
-        env.Prefetch(next.Uniform());
-      }
-      Path& path = w.paths[k];
+      const Path& path = w.paths[k];
       ProbeRayResult& r = results[k];
-      Rng& rng = rngs[k];
       const RayHit& hit = w.hits[a];
       const Vec3& d = path.direction;
-      const Vec3& beta = path.beta;
       ++r.rays;
       if (!hit.hit) {
         if (depth == 0) r.escaped = true;
         const double weight = depth == 0 ? 1.0 : PowerHeuristic(path.bsdfPdf, env.Pdf(d));
-        r.radiance += beta * env.Radiance(d) * weight;
+        r.radiance += path.beta * env.Radiance(d) * weight;
         continue;
       }
       const SurfacePoint s = Shade(tracer, hit, path.origin, d);
@@ -153,89 +158,87 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
           const double bsdf = path.bsdfPdf * cosLight, light = world.emitters->PdfArea(hit.instance, hit.triangle) * hit.t * hit.t;
           if (cosLight > 0 && light > 0) weight = bsdf * bsdf / (bsdf * bsdf + light * light);
         }
-        r.radiance += beta * s.emission * weight;
+        r.radiance += path.beta * s.emission * weight;
       }
       if (depth >= world.bounces) continue;
-      const Vec3 p = s.position + world.epsilon * s.normal;
-      const Vec3 f = s.albedo * kInvPi;  // Lambertian BRDF
-      const double skyU = rng.Uniform();
-      const Vec3 throughput = beta * f;
-      auto queue = [&](uint32_t kind, const Vec3& toward, double tfar, const Vec3& arrival, double scale) {
-        ++r.rays;
-        w.pending.push_back({k, kind, throughput, arrival, scale});
-        w.shadowRays.push_back({p, toward, tfar});
-      };
-      for (uint32_t l = 0; l < lightKinds; ++l) {
-        const LightArrival arrival = ArriveFrom(world.lights[l], s.position);
-        const double c = glm::dot(s.normal, arrival.towardLight);
+      w.vertices.push_back({k, s.position, s.normal, s.albedo, s.position + world.epsilon * s.normal, path.beta * (s.albedo * kInvPi), 0.0});
+    }
+    // Each vertex's first random number picks its sky sample's table entry: fetched now, read
+    // after the lights and emitters (the table misses cache).
+    for (Vertex& v : w.vertices) {
+      v.skyU = rngs[v.path].Uniform();
+      env.Prefetch(v.skyU);
+    }
+    w.pending.clear();
+    w.shadowRays.clear();
+    for (const BakeLight& light : world.lights)
+      for (const Vertex& v : w.vertices) {
+        const LightArrival arrival = ArriveFrom(light, v.position);
+        const double c = glm::dot(v.normal, arrival.towardLight);
         if (c <= 0.0 || (arrival.illuminance.x <= 0 && arrival.illuminance.y <= 0 && arrival.illuminance.z <= 0)) continue;
-        queue(l, arrival.towardLight, std::isinf(arrival.distance) ? INFINITY : arrival.distance * (1.0 - 1e-6), arrival.illuminance, c);
+        w.Queue(v, false, arrival.towardLight, std::isinf(arrival.distance) ? INFINITY : arrival.distance * (1.0 - 1e-6), arrival.illuminance, c);
       }
-      if (world.emitters && !world.emitters->Empty()) {
-        const EmitterSampler::Sample e = world.emitters->Draw(rng);
-        Vec3 toLight = e.position - s.position;
+    if (world.emitters && !world.emitters->Empty())
+      for (const Vertex& v : w.vertices) {
+        const EmitterSampler::Sample e = world.emitters->Draw(rngs[v.path]);
+        Vec3 toLight = e.position - v.position;
         const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
         toLight *= 1.0 / dist;
-        const double c = glm::dot(s.normal, toLight);
-        const Material& lm = tracer.GetScene().materials[tracer.GetScene().triangleMaterial[e.triangle]];
+        const double c = glm::dot(v.normal, toLight);
+        const Material& lm = scene.materials[scene.triangleMaterial[e.triangle]];
         const double cosLightSigned = -glm::dot(tracer.GeometricNormal(e.instance, e.triangle), toLight);
         const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
-        if (c > 0.0 && cosLight > 0.0 && dist > world.epsilon) {
+        if (!(c > 0.0 && cosLight > 0.0 && dist > world.epsilon)) continue;
+        Vec3 emission = lm.emissive;
+        if (lm.emissiveTexture >= 0) {
           RayHit at;
           at.instance = e.instance;
           at.triangle = e.triangle;
           at.u = e.u;
           at.v = e.v;
-          Vec3 emission = lm.emissive;
-          if (lm.emissiveTexture >= 0) {
-            float t[4];
-            tracer.GetScene().textures[lm.emissiveTexture].Sample(tracer.HitUv(at), t);
-            emission *= Vec3(t[0], t[1], t[2]);
-          }
-          // c / pdf × the power heuristic, pdf = a·d²/cos against the bounce's c/π, as
-          // c·a·d²·cos / ((a·d²)² + (cos·c/π)²): one division.
-          const double light = e.pdfArea * dist2, bsdf = cosLight * c * kInvPi;
-          queue(emitterKind, toLight, dist * (1.0 - 1e-4), emission, c * light * cosLight / (light * light + bsdf * bsdf));
+          float t[4];
+          scene.textures[lm.emissiveTexture].Sample(tracer.HitUv(at), t);
+          emission *= Vec3(t[0], t[1], t[2]);
         }
+        // c / pdf × the power heuristic, pdf = a·d²/cos against the bounce's c/π, as
+        // c·a·d²·cos / ((a·d²)² + (cos·c/π)²): one division.
+        const double light = e.pdfArea * dist2, bsdf = cosLight * c * kInvPi;
+        w.Queue(v, false, toLight, dist * (1.0 - 1e-4), emission, c * light * cosLight / (light * light + bsdf * bsdf));
       }
-      if (!env.IsBlack()) {
-        if (const auto sample = env.Draw(skyU, rng)) {
-          const double c = glm::dot(s.normal, sample->direction);
-          if (c > 0.0) {  // c / pdf × the power heuristic against c/π = c·pdf / (pdf² + (c/π)²)
-            const double bsdf = c * kInvPi;
-            queue(skyKind, sample->direction, INFINITY, {}, c * sample->pdf / (sample->pdf * sample->pdf + bsdf * bsdf));
-          }
-        }
+    if (!env.IsBlack())
+      for (const Vertex& v : w.vertices) {
+        const auto sample = env.Draw(v.skyU, rngs[v.path]);
+        if (!sample) continue;
+        const double c = glm::dot(v.normal, sample->direction);
+        if (c <= 0.0) continue;
+        // c / pdf × the power heuristic against c/π = c·pdf / (pdf² + (c/π)²)
+        const double bsdf = c * kInvPi;
+        w.Queue(v, true, sample->direction, INFINITY, {}, c * sample->pdf / (sample->pdf * sample->pdf + bsdf * bsdf));
       }
-      path.direction = CosineSampleHemisphere(s.normal, rng);
-      path.bsdfPdf = glm::dot(s.normal, path.direction) * kInvPi;
-      path.beta *= s.albedo;  // f cos / pdf
-      path.origin = p;
+    // The bounces, with Russian roulette from the second.
+    w.next.clear();
+    for (const Vertex& v : w.vertices) {
+      Path& path = w.paths[v.path];
+      Rng& rng = rngs[v.path];
+      path.direction = CosineSampleHemisphere(v.normal, rng);
+      path.bsdfPdf = glm::dot(v.normal, path.direction) * kInvPi;
+      path.beta *= v.albedo;  // f cos / pdf
+      path.origin = v.offset;
       if (depth >= 1) {
         const double q = std::min(0.95, std::max({path.beta.x, path.beta.y, path.beta.z}));
         if (q <= 0.0 || rng.Uniform() >= q) continue;
         path.beta *= 1.0 / q;
       }
-      w.next.push_back(k);
+      w.next.push_back(v.path);
     }
-    // The shadow rays grouped by kind (a counting sort, stable), traced, and each clear one's
-    // contribution added in the order it was queued.
-    w.kindStart.assign(skyKind + 2, 0);
-    for (const PendingLight& q : w.pending) ++w.kindStart[q.kind + 1];
-    for (uint32_t kind = 0; kind <= skyKind; ++kind) w.kindStart[kind + 1] += w.kindStart[kind];
-    w.shadowOrder.resize(w.pending.size());
-    w.rays.resize(w.pending.size());
-    for (uint32_t q = 0; q < w.pending.size(); ++q) {
-      const uint32_t slot = w.kindStart[w.pending[q].kind]++;
-      w.shadowOrder[q] = slot;
-      w.rays[slot] = w.shadowRays[q];
-    }
-    w.blocked.resize(w.rays.size());
-    tracer.Occluded(w.rays, w.blocked);
-    for (uint32_t q = 0; q < w.pending.size(); ++q) {
-      if (w.blocked[w.shadowOrder[q]]) continue;
+    // The shadow rays, and each clear one's contribution in the order it was queued.
+    w.blocked.resize(w.shadowRays.size());
+    tracer.Occluded(w.shadowRays, w.blocked);
+    for (size_t q = 0; q < w.pending.size(); ++q) {
       const PendingLight& light = w.pending[q];
-      const Vec3 arrival = light.kind == skyKind ? env.Radiance(w.shadowRays[q].direction) : light.arrival;
+      ++results[light.path].rays;
+      if (w.blocked[q]) continue;
+      const Vec3 arrival = light.sky ? env.Radiance(w.shadowRays[q].direction) : light.arrival;
       results[light.path].radiance += light.throughput * arrival * light.scale;
     }
     w.active.swap(w.next);

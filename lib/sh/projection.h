@@ -18,8 +18,9 @@ class ShAccumulator {
   void Add(const Vec3& unitDirection, const ShRgb& radiance, double weight) {
     double y[kMaxShCoeffs];
     EvalShBasis(unitDirection, sum_.count, y);
+    const double w[3] = {weight * radiance[0], weight * radiance[1], weight * radiance[2]};
     for (int i = 0; i < sum_.count; ++i)
-      for (int ch = 0; ch < 3; ++ch) sum_.c[i][ch] += weight * radiance[ch] * y[i];
+      for (int ch = 0; ch < 3; ++ch) sum_.c[i][ch] += w[ch] * y[i];
   }
   const ShCoeffs& Sum() const { return sum_; }
 
