@@ -23,7 +23,8 @@ EmitterSampler::EmitterSampler(const Scene& scene) : scene_(scene) {
     }
     const double ar = 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
     if (!(ar > 0.0)) return;
-    emitters_.push_back({instance, t, p[0], p[1], p[2]});
+    const Vec3 normal = toWorld ? glm::normalize(scene.instances[size_t(instance)].NormalToWorld() * scene.FrontNormal(t)) : scene.FrontNormal(t);
+    emitters_.push_back({instance, t, p[0], p[1], p[2], normal, &m, 0.0});
     power.push_back(y * ar * (m.doubleSided ? 2.0 : 1.0));
     area.push_back(ar);
   };
@@ -40,7 +41,7 @@ EmitterSampler::EmitterSampler(const Scene& scene) : scene_(scene) {
   for (size_t k = 0; k < emitters_.size(); ++k) {
     run += power[k] / total;
     cdf_.push_back(run);
-    pdfArea_[Slot(emitters_[k].instance, emitters_[k].triangle)] = power[k] / total / area[k];
+    emitters_[k].pdfArea = pdfArea_[Slot(emitters_[k].instance, emitters_[k].triangle)] = power[k] / total / area[k];
   }
   if (!cdf_.empty()) cdf_.back() = 1.0;
 }
@@ -51,7 +52,7 @@ EmitterSampler::Sample EmitterSampler::Draw(Rng& rng) const {
   // Uniform on the triangle: u = 1 − √r1 ... with barycentric (u, v) of p1 and p2.
   const double r1 = std::sqrt(rng.Uniform()), r2 = rng.Uniform();
   const double u = r1 * (1.0 - r2), v = r1 * r2;
-  return {e.instance, e.triangle, u, v, (1.0 - u - v) * e.a + u * e.b + v * e.c, pdfArea_[Slot(e.instance, e.triangle)]};
+  return {e.instance, e.triangle, u, v, (1.0 - u - v) * e.a + u * e.b + v * e.c, e.normal, e.material, e.pdfArea};
 }
 
 double EmitterSampler::PdfArea(int32_t instance, uint32_t triangle) const { return pdfArea_[Slot(instance, triangle)]; }

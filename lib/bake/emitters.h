@@ -22,6 +22,8 @@ class EmitterSampler {
     uint32_t triangle;
     double u, v;           // barycentric, as RayHit has them
     Vec3 position;
+    Vec3 normal;           // the triangle's front normal in the world, as RayTracer gives it
+    const Material* material;
     double pdfArea;        // per unit area
   };
   Sample Draw(Rng& rng) const;
@@ -38,6 +40,9 @@ class EmitterSampler {
     int32_t instance;
     uint32_t triangle;
     Vec3 a, b, c;  // world space
+    Vec3 normal;
+    const Material* material;
+    double pdfArea;
   };
   const Scene& scene_;
   std::vector<Emitter> emitters_;     // emissive placed triangles

@@ -185,8 +185,8 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
         const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
         toLight *= 1.0 / dist;
         const double c = glm::dot(v.normal, toLight);
-        const Material& lm = scene.materials[scene.triangleMaterial[e.triangle]];
-        const double cosLightSigned = -glm::dot(tracer.GeometricNormal(e.instance, e.triangle), toLight);
+        const Material& lm = *e.material;
+        const double cosLightSigned = -glm::dot(e.normal, toLight);
         const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
         if (!(c > 0.0 && cosLight > 0.0 && dist > world.epsilon)) continue;
         Vec3 emission = lm.emissive;

@@ -22,6 +22,15 @@ std::vector<bool> Scene::InstancedTriangles() const {
   return in;
 }
 
+Vec3 Scene::FrontNormal(uint32_t t) const {
+  const Vec3& a = positions[indices[3 * size_t(t)]];
+  const Vec3& b = positions[indices[3 * size_t(t) + 1]];
+  const Vec3& c = positions[indices[3 * size_t(t) + 2]];
+  const Vec3 n = glm::cross(b - a, c - a);
+  const double len = glm::length(n);
+  return len > 0.0 ? n / len : Vec3{0, 1, 0};
+}
+
 size_t Scene::PlacedTriangleCount() const {
   const std::vector<bool> in = InstancedTriangles();
   size_t n = size_t(std::count(in.begin(), in.end(), false));

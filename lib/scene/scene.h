@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 
 #include "core/math.h"
 #include "scene/material_texture.h"
@@ -50,6 +52,8 @@ struct Light {
 struct MeshInstance {
   uint32_t firstTriangle = 0, triangleCount = 0;
   Mat4 toWorld{1.0};
+  // What turns its normals into the world: the inverse transpose of toWorld's linear part.
+  glm::dmat3 NormalToWorld() const { return glm::transpose(glm::inverse(glm::dmat3(toWorld))); }
 };
 
 struct Scene {
@@ -63,6 +67,9 @@ struct Scene {
   std::vector<MeshInstance> instances;  // may share triangles; the rest are in world space
 
   size_t TriangleCount() const { return triangleMaterial.size(); }  // stored, each once
+  // A stored triangle's unit normal in its own space, on the side glTF calls front (its corners
+  // counter-clockwise); +y for a degenerate triangle, which no ray hits.
+  Vec3 FrontNormal(uint32_t triangle) const;
   size_t PlacedTriangleCount() const;  // in the world: the world-space ones plus every instance's
   // Adds a triangle list with one material; returns the first triangle's index.
   size_t AddMesh(const std::vector<Vec3>& p, const std::vector<Vec2>& uv, const std::vector<uint32_t>& idx, int material);

@@ -139,19 +139,12 @@ RayTracer::RayTracer(const Scene& scene) : scene_(scene), embree_(std::make_uniq
     embree_->instanceOfGeom.resize(std::max<size_t>(embree_->instanceOfGeom.size(), id + 1), -1);
     embree_->instanceOfGeom[id] = int32_t(k);
     embree_->meshFirstOfInstance.push_back(m.firstTriangle);
-    instanceNormal_.push_back(glm::transpose(glm::inverse(glm::dmat3(m.toWorld))));
+    instanceNormal_.push_back(m.NormalToWorld());
   }
   rtcCommitScene(embree_->scene);
   embree_->Check("building the scene");
   normals_.resize(scene.TriangleCount());
-  for (size_t t = 0; t < scene.TriangleCount(); ++t) {
-    const Vec3& a = scene.positions[scene.indices[3 * t]];
-    const Vec3& b = scene.positions[scene.indices[3 * t + 1]];
-    const Vec3& c = scene.positions[scene.indices[3 * t + 2]];
-    const Vec3 n = glm::cross(b - a, c - a);
-    const double len = glm::length(n);
-    normals_[t] = len > 0.0 ? n / len : Vec3{0, 1, 0};  // a degenerate triangle is never hit
-  }
+  for (uint32_t t = 0; t < scene.TriangleCount(); ++t) normals_[t] = scene.FrontNormal(t);
 }
 
 RayTracer::~RayTracer() {
