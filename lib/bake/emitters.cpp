@@ -47,7 +47,17 @@ EmitterSampler::EmitterSampler(const Scene& scene) : scene_(scene) {
 }
 
 EmitterSampler::Sample EmitterSampler::Draw(Rng& rng) const {
-  const size_t k = std::min(cdf_.size() - 1, size_t(std::upper_bound(cdf_.begin(), cdf_.end(), rng.Uniform()) - cdf_.begin()));
+  // The first entry of the cdf above u: by counting for a few emitters (no branch that goes
+  // either way at random), by bisection for many.
+  const double pick = rng.Uniform();
+  size_t above;
+  if (cdf_.size() <= 16) {
+    above = 0;
+    for (double c : cdf_) above += c <= pick;
+  } else {
+    above = size_t(std::upper_bound(cdf_.begin(), cdf_.end(), pick) - cdf_.begin());
+  }
+  const size_t k = std::min(cdf_.size() - 1, above);
   const Emitter& e = emitters_[k];
   // Uniform on the triangle: u = 1 − √r1 ... with barycentric (u, v) of p1 and p2.
   const double r1 = std::sqrt(rng.Uniform()), r2 = rng.Uniform();

@@ -87,11 +87,9 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
   const size_t n = alias_.size();
   size_t k = std::min(n - 1, size_t(u1 * double(n)));
   const AliasEntry& e = alias_[k];
-  double probability = e.probability;
-  if (rng.Uniform() >= e.keep) {
-    k = e.alias;
-    probability = e.aliasProbability;
-  }
+  const bool aliased = rng.Uniform() >= e.keep;  // selects, not a branch: it goes either way at random
+  k = aliased ? e.alias : k;
+  const double probability = aliased ? e.aliasProbability : e.probability;
   if (probability <= 0.0) return std::nullopt;
   const EnvMap& s = *sampling_;
   const int w = s.Width(), h = s.Height();

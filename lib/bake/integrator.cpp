@@ -81,8 +81,9 @@ struct Vertex {
 };
 
 // A light sample's contribution to a path, throughput × arrival × scale, added if its shadow ray
-// (the same index in WaveScratch::shadowRays) is clear. The sky's arrival is its radiance, read
-// only then: most sky samples in a room are blocked, and the map's texels miss cache.
+// (the same index in WaveScratch::shadowRays) is clear. For the sky, `arrival` holds the sample's
+// direction: its radiance is read only then (most sky samples in a room are blocked, and the
+// map's texels miss cache).
 struct PendingLight {
   uint32_t path;
   bool sky;
@@ -95,15 +96,18 @@ struct PendingLight {
 struct WaveScratch {
   std::vector<Path> paths;
   std::vector<uint32_t> active, next;
-  std::vector<RayQuery> rays, shadowRays;
+  RayBatch rays, shadowRays;
   std::vector<RayHit> hits;
   std::vector<Vertex> vertices;
-  std::vector<PendingLight> pending;
-  std::vector<uint8_t> blocked;
+  std::vector<PendingLight> pending;  // the first pendingCount are queued
+  size_t pendingCount = 0;
 
-  void Queue(const Vertex& v, bool sky, const Vec3& toward, double tfar, const Vec3& arrival, double scale) {
-    pending.push_back({v.path, sky, v.throughput, arrival, scale});
-    shadowRays.push_back({v.offset, toward, tfar});
+  // Queues a light sample if `accept`, without branching on it: whether a sample faces its
+  // surface goes either way at random, and the mispredicted branches cost more than the work.
+  void Queue(bool accept, const Vertex& v, bool sky, const Vec3& toward, double tfar, const Vec3& arrival, double scale) {
+    pending[pendingCount] = {v.path, sky, v.throughput, sky ? toward : arrival, scale};
+    pendingCount += accept;
+    shadowRays.AddIf(accept, v.offset, toward, tfar);
   }
 };
 
@@ -126,10 +130,11 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
     results[k] = ProbeRayResult{};
   }
   for (int depth = 0; !w.active.empty(); ++depth) {
-    w.rays.resize(w.active.size());
-    for (size_t a = 0; a < w.active.size(); ++a) w.rays[a] = {w.paths[w.active[a]].origin, w.paths[w.active[a]].direction, INFINITY};
-    w.hits.resize(w.rays.size());
-    tracer.Intersect(w.rays, w.hits);
+    w.rays.Clear();
+    for (uint32_t k : w.active) w.rays.Add(w.paths[k].origin, w.paths[k].direction, INFINITY);
+    tracer.Intersect(w.rays);
+    w.hits.resize(w.active.size());
+    for (size_t a = 0; a < w.active.size(); ++a) w.hits[a] = tracer.Hit(w.rays, a);
 
     // The hits: the sky where the ray left, emission where it landed, and the vertices that go on.
     w.vertices.clear();
@@ -169,14 +174,15 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       v.skyU = rngs[v.path].Uniform();
       env.Prefetch(v.skyU);
     }
-    w.pending.clear();
-    w.shadowRays.clear();
+    w.pending.resize(w.vertices.size() * (world.lights.size() + 2) + 1);  // room for every sample, and one written past
+    w.pendingCount = 0;
+    w.shadowRays.Clear();
     for (const BakeLight& light : world.lights)
       for (const Vertex& v : w.vertices) {
         const LightArrival arrival = ArriveFrom(light, v.position);
         const double c = glm::dot(v.normal, arrival.towardLight);
-        if (c <= 0.0 || (arrival.illuminance.x <= 0 && arrival.illuminance.y <= 0 && arrival.illuminance.z <= 0)) continue;
-        w.Queue(v, false, arrival.towardLight, std::isinf(arrival.distance) ? INFINITY : arrival.distance * (1.0 - 1e-6), arrival.illuminance, c);
+        const bool lit = c > 0.0 && (arrival.illuminance.x > 0 || arrival.illuminance.y > 0 || arrival.illuminance.z > 0);
+        w.Queue(lit, v, false, arrival.towardLight, std::isinf(arrival.distance) ? INFINITY : arrival.distance * (1.0 - 1e-6), arrival.illuminance, c);
       }
     if (world.emitters && !world.emitters->Empty())
       for (const Vertex& v : w.vertices) {
@@ -188,9 +194,9 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
         const Material& lm = *e.material;
         const double cosLightSigned = -glm::dot(e.normal, toLight);
         const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
-        if (!(c > 0.0 && cosLight > 0.0 && dist > world.epsilon)) continue;
+        const bool facing = c > 0.0 && cosLight > 0.0 && dist > world.epsilon;
         Vec3 emission = lm.emissive;
-        if (lm.emissiveTexture >= 0) {
+        if (lm.emissiveTexture >= 0 && facing) {
           RayHit at;
           at.instance = e.instance;
           at.triangle = e.triangle;
@@ -203,17 +209,16 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
         // c / pdf × the power heuristic, pdf = a·d²/cos against the bounce's c/π, as
         // c·a·d²·cos / ((a·d²)² + (cos·c/π)²): one division.
         const double light = e.pdfArea * dist2, bsdf = cosLight * c * kInvPi;
-        w.Queue(v, false, toLight, dist * (1.0 - 1e-4), emission, c * light * cosLight / (light * light + bsdf * bsdf));
+        w.Queue(facing, v, false, toLight, dist * (1.0 - 1e-4), emission, c * light * cosLight / (light * light + bsdf * bsdf));
       }
     if (!env.IsBlack())
       for (const Vertex& v : w.vertices) {
         const auto sample = env.Draw(v.skyU, rngs[v.path]);
         if (!sample) continue;
         const double c = glm::dot(v.normal, sample->direction);
-        if (c <= 0.0) continue;
         // c / pdf × the power heuristic against c/π = c·pdf / (pdf² + (c/π)²)
         const double bsdf = c * kInvPi;
-        w.Queue(v, true, sample->direction, INFINITY, {}, c * sample->pdf / (sample->pdf * sample->pdf + bsdf * bsdf));
+        w.Queue(c > 0.0, v, true, sample->direction, INFINITY, {}, c * sample->pdf / (sample->pdf * sample->pdf + bsdf * bsdf));
       }
     // The bounces, with Russian roulette from the second.
     w.next.clear();
@@ -232,13 +237,12 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       w.next.push_back(v.path);
     }
     // The shadow rays, and each clear one's contribution in the order it was queued.
-    w.blocked.resize(w.shadowRays.size());
-    tracer.Occluded(w.shadowRays, w.blocked);
-    for (size_t q = 0; q < w.pending.size(); ++q) {
+    tracer.Occluded(w.shadowRays);
+    for (size_t q = 0; q < w.pendingCount; ++q) {
       const PendingLight& light = w.pending[q];
       ++results[light.path].rays;
-      if (w.blocked[q]) continue;
-      const Vec3 arrival = light.sky ? env.Radiance(w.shadowRays[q].direction) : light.arrival;
+      if (w.shadowRays.Blocked(q)) continue;
+      const Vec3 arrival = light.sky ? env.Radiance(light.arrival) : light.arrival;
       results[light.path].radiance += light.throughput * arrival * light.scale;
     }
     w.active.swap(w.next);

@@ -69,14 +69,13 @@ LightArrival ArriveFrom(const BakeLight& given, const Vec3& x) {
   Vec3 color = l.color;
   if (l.type == LightType::Spot) {
     const double cd = -glm::dot(l.direction, a.towardLight);  // cosine from the spot's axis
-    if (cd <= bl.cosOuter) return a;  // outside the cone both falloffs are 0
     if (bl.settings.spotFalloff == SpotFalloff::Gltf) {
-      const double t = std::min(1.0, cd * bl.spotScale + bl.spotOffset);
+      const double t = std::clamp(cd * bl.spotScale + bl.spotOffset, 0.0, 1.0);  // 0 outside the cone
       scale *= t * t;
     } else {
-      scale *= std::pow(cd, bl.settings.cosinePower);
+      scale *= cd > bl.cosOuter ? std::pow(cd, bl.settings.cosinePower) : 0.0;
     }
-    if (bl.cookie) {
+    if (bl.cookie && scale > 0.0) {
       // The cookie spans the outer cone: its corners at ±tan(outer) in the light's own x and y.
       const Vec3 v = -a.towardLight;
       const double zt = cd * bl.tanOuter;

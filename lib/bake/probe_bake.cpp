@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "sh/projection.h"
+#include "sphere/octahedral.h"
 
 namespace probebake {
 namespace {
@@ -49,7 +50,8 @@ BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, ui
     const std::vector<Vec3> dirs = ProbeDirections(n, dirRng);
     std::vector<Rng> rngs;
     rngs.reserve(n);
-    for (int k = 0; k < n; ++k) rngs.emplace_back(StreamSeed(settings.seed, probeId, uint64_t(k) + 1));
+    const StreamSeeds pathSeeds(settings.seed, probeId);
+    for (int k = 0; k < n; ++k) rngs.emplace_back(pathSeeds(uint64_t(k) + 1));
     std::vector<ProbeRayResult> results(n);
     TraceProbeRays(world, at, dirs, rngs, results);
     backFaces = 0;
@@ -165,6 +167,17 @@ std::vector<Vec3> ProbeDirections(int n, Rng& rng) {
       const double z = 1.0 - (2.0 * k + 1.0) / n, s = std::sqrt(std::max(0.0, 1.0 - z * z));
       fibonacci[k] = Vec3(s * std::cos(golden * k), s * std::sin(golden * k), z);
     }
+    // Neighbours in the set near each other on the sphere (a Morton curve over the octahedral
+    // map): a wave's packets then hold rays that hit near each other, and so do the shadow rays
+    // from those hits, which then share their traversal.
+    auto curve = [](const Vec3& d) {
+      const Vec2 uv = DirectionToOctahedral(d);
+      const uint32_t x = std::min(1023u, uint32_t(uv.x * 1024.0)), y = std::min(1023u, uint32_t(uv.y * 1024.0));
+      uint32_t m = 0;
+      for (int b = 0; b < 10; ++b) m |= ((x >> b) & 1u) << (2 * b) | ((y >> b) & 1u) << (2 * b + 1);
+      return m;
+    };
+    std::stable_sort(fibonacci.begin(), fibonacci.end(), [&](const Vec3& a, const Vec3& b) { return curve(a) < curve(b); });
   }
   std::vector<Vec3> dirs(n);
   for (int k = 0; k < n; ++k) dirs[k] = r * fibonacci[k];

@@ -12,7 +12,17 @@ inline uint64_t MixBits(uint64_t x) {
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
   return x ^ (x >> 31);
 }
-inline uint64_t StreamSeed(uint64_t seed, uint64_t a, uint64_t b = 0) { return MixBits(MixBits(MixBits(seed) ^ a) ^ b); }
+// StreamSeed(seed, a, b) for many b: the part that depends on (seed, a) mixed once (a probe's
+// paths each take a stream).
+class StreamSeeds {
+ public:
+  StreamSeeds(uint64_t seed, uint64_t a) : base_(MixBits(MixBits(seed) ^ a)) {}
+  uint64_t operator()(uint64_t b) const { return MixBits(base_ ^ b); }
+
+ private:
+  uint64_t base_;
+};
+inline uint64_t StreamSeed(uint64_t seed, uint64_t a, uint64_t b = 0) { return StreamSeeds(seed, a)(b); }
 
 // PCG32 (O'Neill 2014): small state, good statistics, 2^64 period per stream.
 class Rng {

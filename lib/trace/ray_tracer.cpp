@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cstddef>
 #include <deque>
 #include <limits>
 #include <map>
@@ -159,21 +160,33 @@ namespace {
 
 float FloatFar(double tfar) { return tfar > 3e38 ? std::numeric_limits<float>::infinity() : float(tfar); }
 
-// Writes ray k of a packet (RTCRay4, 8 and 16 differ only in their width).
-template <typename Packet>
-void SetPacketRay(Packet& p, int k, const RayQuery& q) {
-  p.org_x[k] = float(q.origin.x); p.org_y[k] = float(q.origin.y); p.org_z[k] = float(q.origin.z);
-  p.dir_x[k] = float(q.direction.x); p.dir_y[k] = float(q.direction.y); p.dir_z[k] = float(q.direction.z);
+}  // namespace
+
+void RayBatch::AddIf(bool keep, const Vec3& o, const Vec3& d, double tfar) {
+  // The packets are RTCRayHit16s.
+  static_assert(sizeof(Packet) == sizeof(RTCRayHit16) && alignof(Packet) == alignof(RTCRayHit16));
+  static_assert(RTC_MAX_INSTANCE_LEVEL_COUNT == 1);
+#define PROBEBAKE_SAME_OFFSET(ours, theirs) static_assert(offsetof(Packet, ours) == offsetof(RTCRayHit16, theirs))
+  PROBEBAKE_SAME_OFFSET(orgX, ray.org_x); PROBEBAKE_SAME_OFFSET(tnear, ray.tnear); PROBEBAKE_SAME_OFFSET(dirX, ray.dir_x);
+  PROBEBAKE_SAME_OFFSET(time, ray.time); PROBEBAKE_SAME_OFFSET(tfar, ray.tfar); PROBEBAKE_SAME_OFFSET(mask, ray.mask);
+  PROBEBAKE_SAME_OFFSET(flags, ray.flags); PROBEBAKE_SAME_OFFSET(ngX, hit.Ng_x); PROBEBAKE_SAME_OFFSET(u, hit.u);
+  PROBEBAKE_SAME_OFFSET(v, hit.v); PROBEBAKE_SAME_OFFSET(primID, hit.primID); PROBEBAKE_SAME_OFFSET(geomID, hit.geomID);
+  PROBEBAKE_SAME_OFFSET(instID, hit.instID);
+#undef PROBEBAKE_SAME_OFFSET
+  if (size_ == packets_.size() * kWidth) packets_.emplace_back();
+  Packet& p = packets_[size_ / kWidth];
+  const size_t k = size_ % kWidth;
+  p.orgX[k] = float(o.x); p.orgY[k] = float(o.y); p.orgZ[k] = float(o.z);
+  p.dirX[k] = float(d.x); p.dirY[k] = float(d.y); p.dirZ[k] = float(d.z);
   p.tnear[k] = 0.0f;
-  p.tfar[k] = FloatFar(q.tfar);
+  p.tfar[k] = FloatFar(tfar);
+  p.time[k] = 0.0f;
   p.mask[k] = 0xFFFFFFFFu;
   p.flags[k] = 0;
-  p.time[k] = 0.0f;
+  p.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+  p.instID[k] = RTC_INVALID_GEOMETRY_ID;
+  size_ += keep;
 }
-
-constexpr int kPacket = 16;  // AVX-512's width; Embree splits it on narrower machines
-
-}  // namespace
 
 RayHit RayTracer::ToHit(unsigned geomID, unsigned instID, unsigned primID, float t, float u, float v) const {
   RayHit hit;
@@ -225,46 +238,54 @@ bool RayTracer::Occluded(const Vec3& o, const Vec3& d, double tnear, double tfar
   return ray.tfar < 0.0f;  // Embree sets tfar to −inf when something blocks the ray
 }
 
-void RayTracer::Intersect(std::span<const RayQuery> rays, std::span<RayHit> hits) const {
-  PROBEBAKE_CHECK(hits.size() == rays.size(), "one hit per ray");
+void RayTracer::Intersect(RayBatch& batch) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  for (size_t first = 0; first < rays.size(); first += kPacket) {
-    const int n = int(std::min<size_t>(kPacket, rays.size() - first));
-    alignas(64) RTCRayHit16 p;
-    alignas(64) int valid[kPacket];
-    for (int k = 0; k < kPacket; ++k) {
-      valid[k] = k < n ? -1 : 0;
-      SetPacketRay(p.ray, k, rays[first + std::min(k, n - 1)]);
-      p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
-    rtcIntersect16(valid, embree_->scene, &context, &p);
-    for (int k = 0; k < n; ++k) {
-      if (record_) record_->push_back({rays[first + k].origin, rays[first + k].direction, rays[first + k].tfar, false});
-      hits[first + k] = ToHit(p.hit.geomID[k], p.hit.instID[0][k], p.hit.primID[k], p.ray.tfar[k], p.hit.u[k], p.hit.v[k]);
-    }
+  alignas(64) int valid[RayBatch::kWidth];
+  for (size_t first = 0; first < batch.Size(); first += RayBatch::kWidth) {
+    RayBatch::Packet& p = batch.packets_[first / RayBatch::kWidth];
+    for (int k = 0; k < RayBatch::kWidth; ++k) valid[k] = first + k < batch.Size() ? -1 : 0;
+    if (record_)
+      for (size_t k = 0; k < RayBatch::kWidth && first + k < batch.Size(); ++k)
+        record_->push_back({{p.orgX[k], p.orgY[k], p.orgZ[k]}, {p.dirX[k], p.dirY[k], p.dirZ[k]}, p.tfar[k], false});
+    rtcIntersect16(valid, embree_->scene, &context, reinterpret_cast<RTCRayHit16*>(&p));
   }
+}
+
+void RayTracer::Occluded(RayBatch& batch) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) int valid[RayBatch::kWidth];
+  for (size_t first = 0; first < batch.Size(); first += RayBatch::kWidth) {
+    RayBatch::Packet& p = batch.packets_[first / RayBatch::kWidth];
+    for (int k = 0; k < RayBatch::kWidth; ++k) valid[k] = first + k < batch.Size() ? -1 : 0;
+    if (record_)
+      for (size_t k = 0; k < RayBatch::kWidth && first + k < batch.Size(); ++k)
+        record_->push_back({{p.orgX[k], p.orgY[k], p.orgZ[k]}, {p.dirX[k], p.dirY[k], p.dirZ[k]}, p.tfar[k], true});
+    rtcOccluded16(valid, embree_->scene, &context, reinterpret_cast<RTCRay16*>(&p));
+  }
+}
+
+RayHit RayTracer::Hit(const RayBatch& batch, size_t k) const {
+  const RayBatch::Packet& p = batch.packets_[k / RayBatch::kWidth];
+  const size_t lane = k % RayBatch::kWidth;
+  return ToHit(p.geomID[lane], p.instID[lane], p.primID[lane], p.tfar[lane], p.u[lane], p.v[lane]);
+}
+
+void RayTracer::Intersect(std::span<const RayQuery> rays, std::span<RayHit> hits) const {
+  PROBEBAKE_CHECK(hits.size() == rays.size(), "one hit per ray");
+  RayBatch batch;
+  for (const RayQuery& q : rays) batch.Add(q.origin, q.direction, q.tfar);
+  Intersect(batch);
+  for (size_t k = 0; k < rays.size(); ++k) hits[k] = Hit(batch, k);
 }
 
 void RayTracer::Occluded(std::span<const RayQuery> rays, std::span<uint8_t> blocked) const {
   PROBEBAKE_CHECK(blocked.size() == rays.size(), "one answer per ray");
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  for (size_t first = 0; first < rays.size(); first += kPacket) {
-    const int n = int(std::min<size_t>(kPacket, rays.size() - first));
-    alignas(64) RTCRay16 p;
-    alignas(64) int valid[kPacket];
-    for (int k = 0; k < kPacket; ++k) {
-      valid[k] = k < n ? -1 : 0;
-      SetPacketRay(p, k, rays[first + std::min(k, n - 1)]);
-    }
-    rtcOccluded16(valid, embree_->scene, &context, &p);
-    for (int k = 0; k < n; ++k) {
-      if (record_) record_->push_back({rays[first + k].origin, rays[first + k].direction, rays[first + k].tfar, true});
-      blocked[first + k] = p.tfar[k] < 0.0f;
-    }
-  }
+  RayBatch batch;
+  for (const RayQuery& q : rays) batch.Add(q.origin, q.direction, q.tfar);
+  Occluded(batch);
+  for (size_t k = 0; k < rays.size(); ++k) blocked[k] = batch.Blocked(k);
 }
 
 Vec2 RayTracer::HitUv(const RayHit& h) const {

@@ -31,6 +31,35 @@ struct RayQuery {
   double tfar = INFINITY;
 };
 
+// Rays gathered straight into Embree's 16-ray packet layout (RTCRayHit16: ray_tracer.cpp checks
+// the two agree), so that a batch goes to Embree with no copy and its answers are read in place.
+class RayBatch {
+ public:
+  static constexpr int kWidth = 16;  // AVX-512's; Embree splits packets on narrower machines
+  void Clear() { size_ = 0; }
+  size_t Size() const { return size_; }
+  void Add(const Vec3& origin, const Vec3& direction, double tfar) { AddIf(true, origin, direction, tfar); }
+  // Writes the ray either way but keeps it only if `keep`: no branch for callers whose test
+  // goes either way at random.
+  void AddIf(bool keep, const Vec3& origin, const Vec3& direction, double tfar);
+  // After RayTracer::Occluded: whether ray k is blocked.
+  bool Blocked(size_t k) const { return packets_[k / kWidth].tfar[k % kWidth] < 0.0f; }
+
+ private:
+  friend class RayTracer;
+  struct alignas(64) Packet {
+    float orgX[kWidth], orgY[kWidth], orgZ[kWidth], tnear[kWidth];
+    float dirX[kWidth], dirY[kWidth], dirZ[kWidth], time[kWidth];
+    float tfar[kWidth];
+    uint32_t mask[kWidth], id[kWidth], flags[kWidth];
+    float ngX[kWidth], ngY[kWidth], ngZ[kWidth];
+    float u[kWidth], v[kWidth];
+    uint32_t primID[kWidth], geomID[kWidth], instID[kWidth];
+  };
+  std::vector<Packet> packets_;  // grows, never shrinks: a wave's batches are reused
+  size_t size_ = 0;
+};
+
 struct RayHit {
   bool hit = false;
   double t = 0;
@@ -50,7 +79,11 @@ class RayTracer {
   bool Occluded(const Vec3& origin, const Vec3& direction, double tnear, double tfar) const;
   // Many rays at once, in Embree's 16-ray packets: the same answers as one ray at a time, but rays
   // that run alike (shadow rays toward one light) share their traversal, and Embree's code and the
-  // scene stay in cache between rays. hits[k] / blocked[k] answer rays[k].
+  // scene stay in cache between rays. Hit(batch, k) / batch.Blocked(k) answer ray k.
+  void Intersect(RayBatch& batch) const;
+  void Occluded(RayBatch& batch) const;
+  RayHit Hit(const RayBatch& batch, size_t k) const;
+  // The same for a list of rays: hits[k] / blocked[k] answer rays[k].
   void Intersect(std::span<const RayQuery> rays, std::span<RayHit> hits) const;
   void Occluded(std::span<const RayQuery> rays, std::span<uint8_t> blocked) const;
 

@@ -6,6 +6,8 @@
 #include <embree3/rtcore.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <chrono>
 #include <limits>
 
 #include "bake/probe_bake.h"
@@ -78,25 +80,27 @@ void SetRay(Packet& r, int k, const RecordedRay& q) {
   r.time[k] = 0;
 }
 
-// Arg 0: the baker's order, 1: path by path. rtcIntersect1 / rtcOccluded1, one ray at a time.
-void BM_ProbeBareEmbreeSameRays(benchmark::State& state) {
-  ExampleBake& e = Example();
-  const std::vector<RecordedRay> recorded = RecordBakeRays(state.range(0) == 0 ? e.world.wavePaths : 1);
-  std::vector<RTCRayHit> rays(recorded.size());
-  for (size_t k = 0; k < recorded.size(); ++k) {
-    RTCRayHit& r = rays[k];
-    r.ray.org_x = float(recorded[k].origin.x); r.ray.org_y = float(recorded[k].origin.y); r.ray.org_z = float(recorded[k].origin.z);
-    r.ray.dir_x = float(recorded[k].direction.x); r.ray.dir_y = float(recorded[k].direction.y); r.ray.dir_z = float(recorded[k].direction.z);
-    r.ray.tnear = 0.0f;
-    r.ray.tfar = std::isinf(recorded[k].tfar) ? std::numeric_limits<float>::infinity() : float(recorded[k].tfar);
-    r.ray.mask = 0xFFFFFFFFu;
-    r.ray.flags = 0;
-    r.ray.time = 0;
-    r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+// Recorded rays as Embree's one-ray structures, ready to replay.
+struct SingleRays {
+  std::vector<RecordedRay> recorded;
+  std::vector<RTCRayHit> rays;
+
+  explicit SingleRays(std::vector<RecordedRay> r) : recorded(std::move(r)), rays(recorded.size()) {
+    for (size_t k = 0; k < recorded.size(); ++k) {
+      RTCRayHit& h = rays[k];
+      h.ray.org_x = float(recorded[k].origin.x); h.ray.org_y = float(recorded[k].origin.y); h.ray.org_z = float(recorded[k].origin.z);
+      h.ray.dir_x = float(recorded[k].direction.x); h.ray.dir_y = float(recorded[k].direction.y); h.ray.dir_z = float(recorded[k].direction.z);
+      h.ray.tnear = 0.0f;
+      h.ray.tfar = std::isinf(recorded[k].tfar) ? std::numeric_limits<float>::infinity() : float(recorded[k].tfar);
+      h.ray.mask = 0xFFFFFFFFu;
+      h.ray.flags = 0;
+      h.ray.time = 0;
+      h.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      h.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    }
   }
-  const RTCScene scene = e.tracer.NativeScene();
-  for (auto _ : state) {
+  // rtcIntersect1 / rtcOccluded1, one ray at a time, in the recorded order.
+  void Replay(RTCScene scene) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     for (size_t k = 0; k < rays.size(); ++k) {
@@ -106,10 +110,51 @@ void BM_ProbeBareEmbreeSameRays(benchmark::State& state) {
       benchmark::DoNotOptimize(r);
     }
   }
-  state.counters["rays_per_s"] = benchmark::Counter(double(rays.size()) * state.iterations(), benchmark::Counter::kIsRate);
-  state.counters["rays"] = double(rays.size());
+};
+
+// Arg 0: the baker's order, 1: path by path.
+void BM_ProbeBareEmbreeSameRays(benchmark::State& state) {
+  ExampleBake& e = Example();
+  const SingleRays rays(RecordBakeRays(state.range(0) == 0 ? e.world.wavePaths : 1));
+  for (auto _ : state) rays.Replay(e.tracer.NativeScene());
+  state.counters["rays_per_s"] = benchmark::Counter(double(rays.rays.size()) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["rays"] = double(rays.rays.size());
 }
 BENCHMARK(BM_ProbeBareEmbreeSameRays)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The figure, baker rays/s over bare Embree rays/s on the same rays, measured so that this
+// VM's drifting speed (±30% between runs a minute apart) cancels: each iteration times one bake
+// and right after it both bare replays, and `ratio` is the median over iterations of bare time
+// (the faster order) over bake time. `bake_ms` and `bare_ms` are the medians of each.
+void BM_ProbeBakeAgainstBareEmbree(benchmark::State& state) {
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  ExampleBake& e = Example();
+  const SingleRays waveOrder(RecordBakeRays(e.world.wavePaths)), pathOrder(RecordBakeRays(1));
+  std::vector<double> ratios, bakes, bares;
+  auto seconds = [](auto since) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count(); };
+  for (auto _ : state) {
+    auto t = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(BakeProbes(e.world, e.description.sets, e.description.probe).rays);
+    const double bake = seconds(t);
+    t = std::chrono::steady_clock::now();
+    waveOrder.Replay(e.tracer.NativeScene());
+    const double wave = seconds(t);
+    t = std::chrono::steady_clock::now();
+    pathOrder.Replay(e.tracer.NativeScene());
+    const double bare = std::min(wave, seconds(t));
+    ratios.push_back(bare / bake);
+    bakes.push_back(bake * 1e3);
+    bares.push_back(bare * 1e3);
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  state.counters["ratio"] = median(ratios);
+  state.counters["bake_ms"] = median(bakes);
+  state.counters["bare_ms"] = median(bares);
+}
+BENCHMARK(BM_ProbeBakeAgainstBareEmbree)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 // The same rays in the baker's order as 16-ray packets, about as the baker casts them (runs of up
 // to 16 intersection or occlusion rays; the baker also cuts a packet where its batch ends): what
