@@ -97,7 +97,6 @@ struct WaveScratch {
   std::vector<Path> paths;
   std::vector<uint32_t> active, next;
   RayBatch rays, shadowRays;
-  std::vector<RayHit> hits;
   std::vector<Vertex> vertices;
   std::vector<PendingLight> pending;  // the first pendingCount are queued
   size_t pendingCount = 0;
@@ -133,8 +132,6 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
     w.rays.Clear();
     for (uint32_t k : w.active) w.rays.Add(w.paths[k].origin, w.paths[k].direction, INFINITY);
     tracer.Intersect(w.rays);
-    w.hits.resize(w.active.size());
-    for (size_t a = 0; a < w.active.size(); ++a) w.hits[a] = tracer.Hit(w.rays, a);
 
     // The hits: the sky where the ray left, emission where it landed, and the vertices that go on.
     w.vertices.clear();
@@ -142,7 +139,7 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       const uint32_t k = w.active[a];
       const Path& path = w.paths[k];
       ProbeRayResult& r = results[k];
-      const RayHit& hit = w.hits[a];
+      const RayHit hit = tracer.Hit(w.rays, a);
       const Vec3& d = path.direction;
       ++r.rays;
       if (!hit.hit) {
