@@ -158,10 +158,12 @@ void FillInvalid(const ProbeSet& set, std::vector<BakedProbe>& probes) {
 std::vector<Vec3> ProbeDirections(int n, Rng& rng) {
   const glm::dmat3 r = RandomRotation(rng);
   // The unturned set is the same for every probe of a bake: made once per thread and size (its
-  // sines and cosines were a few percent of a bake), then turned for each probe.
-  thread_local std::vector<Vec3> fibonacci;
-  if (int(fibonacci.size()) != n) {
-    fibonacci.resize(n);
+  // sines and cosines were a few percent of a bake; a bake uses a few sizes, such as the 64 rays
+  // of a relocation test between probes' own), then turned for each probe.
+  thread_local std::vector<std::vector<Vec3>> sets;
+  auto found = std::find_if(sets.begin(), sets.end(), [&](const std::vector<Vec3>& set) { return int(set.size()) == n; });
+  if (found == sets.end()) {
+    std::vector<Vec3>& fibonacci = sets.emplace_back(n);
     const double golden = kPi * (3.0 - std::sqrt(5.0));
     for (int k = 0; k < n; ++k) {
       const double z = 1.0 - (2.0 * k + 1.0) / n, s = std::sqrt(std::max(0.0, 1.0 - z * z));
@@ -178,7 +180,9 @@ std::vector<Vec3> ProbeDirections(int n, Rng& rng) {
       return m;
     };
     std::stable_sort(fibonacci.begin(), fibonacci.end(), [&](const Vec3& a, const Vec3& b) { return curve(a) < curve(b); });
+    found = sets.end() - 1;
   }
+  const std::vector<Vec3>& fibonacci = *found;
   std::vector<Vec3> dirs(n);
   for (int k = 0; k < n; ++k) dirs[k] = r * fibonacci[k];
   return dirs;

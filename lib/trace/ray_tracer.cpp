@@ -162,8 +162,9 @@ float FloatFar(double tfar) { return tfar > 3e38 ? std::numeric_limits<float>::i
 
 }  // namespace
 
-void RayBatch::AddIf(bool keep, const Vec3& o, const Vec3& d, double tfar) {
-  // The packets are RTCRayHit16s.
+// RayBatch's packets are RTCRayHit16s: checked here, where RayTracer (its friend) sees both.
+void RayTracer::CheckPacketLayout() {
+  using Packet = RayBatch::Packet;
   static_assert(sizeof(Packet) == sizeof(RTCRayHit16) && alignof(Packet) == alignof(RTCRayHit16));
   static_assert(RTC_MAX_INSTANCE_LEVEL_COUNT == 1);
 #define PROBEBAKE_SAME_OFFSET(ours, theirs) static_assert(offsetof(Packet, ours) == offsetof(RTCRayHit16, theirs))
@@ -173,19 +174,7 @@ void RayBatch::AddIf(bool keep, const Vec3& o, const Vec3& d, double tfar) {
   PROBEBAKE_SAME_OFFSET(v, hit.v); PROBEBAKE_SAME_OFFSET(primID, hit.primID); PROBEBAKE_SAME_OFFSET(geomID, hit.geomID);
   PROBEBAKE_SAME_OFFSET(instID, hit.instID);
 #undef PROBEBAKE_SAME_OFFSET
-  if (size_ == packets_.size() * kWidth) packets_.emplace_back();
-  Packet& p = packets_[size_ / kWidth];
-  const size_t k = size_ % kWidth;
-  p.orgX[k] = float(o.x); p.orgY[k] = float(o.y); p.orgZ[k] = float(o.z);
-  p.dirX[k] = float(d.x); p.dirY[k] = float(d.y); p.dirZ[k] = float(d.z);
-  p.tnear[k] = 0.0f;
-  p.tfar[k] = FloatFar(tfar);
-  p.time[k] = 0.0f;
-  p.mask[k] = 0xFFFFFFFFu;
-  p.flags[k] = 0;
-  p.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-  p.instID[k] = RTC_INVALID_GEOMETRY_ID;
-  size_ += keep;
+  static_assert(RayBatch::kNoGeometry == RTC_INVALID_GEOMETRY_ID);
 }
 
 RayHit RayTracer::ToHit(unsigned geomID, unsigned instID, unsigned primID, float t, float u, float v) const {

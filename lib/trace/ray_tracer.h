@@ -41,12 +41,27 @@ class RayBatch {
   void Add(const Vec3& origin, const Vec3& direction, double tfar) { AddIf(true, origin, direction, tfar); }
   // Writes the ray either way but keeps it only if `keep`: no branch for callers whose test
   // goes either way at random.
-  void AddIf(bool keep, const Vec3& origin, const Vec3& direction, double tfar);
+  void AddIf(bool keep, const Vec3& origin, const Vec3& direction, double tfar) {
+    if (size_ == packets_.size() * kWidth) packets_.emplace_back();
+    Packet& p = packets_[size_ / kWidth];
+    const size_t k = size_ % kWidth;
+    p.orgX[k] = float(origin.x); p.orgY[k] = float(origin.y); p.orgZ[k] = float(origin.z);
+    p.dirX[k] = float(direction.x); p.dirY[k] = float(direction.y); p.dirZ[k] = float(direction.z);
+    p.tnear[k] = 0.0f;
+    p.tfar[k] = tfar > 3e38 ? INFINITY : float(tfar);
+    p.time[k] = 0.0f;
+    p.mask[k] = 0xFFFFFFFFu;
+    p.flags[k] = 0;
+    p.geomID[k] = kNoGeometry;
+    p.instID[k] = kNoGeometry;
+    size_ += keep;
+  }
   // After RayTracer::Occluded: whether ray k is blocked.
   bool Blocked(size_t k) const { return packets_[k / kWidth].tfar[k % kWidth] < 0.0f; }
 
  private:
   friend class RayTracer;
+  static constexpr uint32_t kNoGeometry = 0xFFFFFFFFu;  // RTC_INVALID_GEOMETRY_ID
   struct alignas(64) Packet {
     float orgX[kWidth], orgY[kWidth], orgZ[kWidth], tnear[kWidth];
     float dirX[kWidth], dirY[kWidth], dirZ[kWidth], time[kWidth];
@@ -105,6 +120,7 @@ class RayTracer {
   RTCScene NativeScene() const;
 
  private:
+  static void CheckPacketLayout();  // compile-time checks only
   // The stored triangle, instance and barycentrics of Embree's answer for one ray.
   RayHit ToHit(unsigned geomID, unsigned instID, unsigned primID, float t, float u, float v) const;
 

@@ -163,7 +163,7 @@ TEST(ProbeBake, SpotCookieIsProjectedAlongTheLightsFrame) {
   MaterialTexture cookie;
   cookie.width = 4;
   cookie.height = 1;
-  for (int x = 0; x < 4; ++x) cookie.rgba.insert(cookie.rgba.end(), {x < 2 ? 0.0f : 1.0f, x < 2 ? 0.0f : 0.5f, x < 2 ? 0.0f : 0.25f, 1.0f});
+  cookie.rgba = {0, 0, 0, 1, 0, 0, 0, 1, 1, 0.5f, 0.25f, 1, 1, 0.5f, 0.25f, 1};  // RGBA: black, black, colour, colour
   BakeLight l;
   l.light.type = LightType::Spot;
   l.light.intensity = 100;
