@@ -25,7 +25,7 @@ glm::dmat3 RandomRotation(Rng& rng) {
 
 double BackFaceFraction(const BakeWorld& world, const Vec3& p, int rays, Rng& rng, uint64_t& cast) {
   std::vector<RayQuery> queries;
-  for (const Vec3& d : ProbeDirections(rays, rng)) queries.push_back({p, d, INFINITY});
+  for (const Vec3& d : ProbeDirections(rays, rng).directions) queries.push_back({p, d, INFINITY});
   std::vector<RayHit> hits(queries.size());
   world.tracer->Intersect(queries, hits);
   cast += queries.size();
@@ -47,7 +47,8 @@ BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, ui
   auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces) {
     ShAccumulator acc(settings.coeffs);
     Rng dirRng(StreamSeed(settings.seed, probeId, 0x5eedull));
-    const std::vector<Vec3> dirs = ProbeDirections(n, dirRng);
+    const ProbeDirectionSet set = ProbeDirections(n, dirRng);
+    const std::vector<Vec3>& dirs = set.directions;
     std::vector<Rng> rngs;
     rngs.reserve(n);
     const StreamSeeds pathSeeds(settings.seed, probeId);
@@ -60,7 +61,11 @@ BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, ui
       cast += r.rays;
       backFaces += r.backFace;
       acc.Add(dirs[k], {r.radiance.x, r.radiance.y, r.radiance.z}, weight);
-      groupL0[k % 4] += 0.2126 * r.radiance.x + 0.7152 * r.radiance.y + 0.0722 * r.radiance.z;
+      // Groups of every fourth point along the spiral: each a good set on its own, so their
+      // spread measures the bounces' noise, not how finely one group covers the sphere (every
+      // fourth point along the curve covers it coarser than the whole set does, and the estimate
+      // came out at 1.75× the true error at 4096 rays, against 1.3× for these).
+      groupL0[set.spiralIndex[k] % 4] += 0.2126 * r.radiance.x + 0.7152 * r.radiance.y + 0.0722 * r.radiance.z;
     }
     sh = acc.Sum();
   };
@@ -155,19 +160,23 @@ void FillInvalid(const ProbeSet& set, std::vector<BakedProbe>& probes) {
 
 }  // namespace
 
-std::vector<Vec3> ProbeDirections(int n, Rng& rng) {
+ProbeDirectionSet ProbeDirections(int n, Rng& rng) {
   const glm::dmat3 r = RandomRotation(rng);
   // The unturned set is the same for every probe of a bake: made once per thread and size (its
   // sines and cosines were a few percent of a bake; a bake uses a few sizes, such as the 64 rays
   // of a relocation test between probes' own), then turned for each probe.
-  thread_local std::vector<std::vector<Vec3>> sets;
-  auto found = std::find_if(sets.begin(), sets.end(), [&](const std::vector<Vec3>& set) { return int(set.size()) == n; });
+  struct Unturned {
+    std::vector<Vec3> directions;
+    std::vector<uint32_t> spiralIndex;
+  };
+  thread_local std::vector<Unturned> sets;
+  auto found = std::find_if(sets.begin(), sets.end(), [&](const Unturned& set) { return int(set.directions.size()) == n; });
   if (found == sets.end()) {
-    std::vector<Vec3>& fibonacci = sets.emplace_back(n);
     const double golden = kPi * (3.0 - std::sqrt(5.0));
+    std::vector<std::pair<Vec3, uint32_t>> spiral(n);
     for (int k = 0; k < n; ++k) {
       const double z = 1.0 - (2.0 * k + 1.0) / n, s = std::sqrt(std::max(0.0, 1.0 - z * z));
-      fibonacci[k] = Vec3(s * std::cos(golden * k), s * std::sin(golden * k), z);
+      spiral[k] = {Vec3(s * std::cos(golden * k), s * std::sin(golden * k), z), uint32_t(k)};
     }
     // Neighbours in the set near each other on the sphere (a Morton curve over the octahedral
     // map): a wave's packets then hold rays that hit near each other, and so do the shadow rays
@@ -179,13 +188,19 @@ std::vector<Vec3> ProbeDirections(int n, Rng& rng) {
       for (int b = 0; b < 10; ++b) m |= ((x >> b) & 1u) << (2 * b) | ((y >> b) & 1u) << (2 * b + 1);
       return m;
     };
-    std::stable_sort(fibonacci.begin(), fibonacci.end(), [&](const Vec3& a, const Vec3& b) { return curve(a) < curve(b); });
+    std::stable_sort(spiral.begin(), spiral.end(), [&](const auto& a, const auto& b) { return curve(a.first) < curve(b.first); });
+    Unturned& set = sets.emplace_back();
+    for (const auto& [d, k] : spiral) {
+      set.directions.push_back(d);
+      set.spiralIndex.push_back(k);
+    }
     found = sets.end() - 1;
   }
-  const std::vector<Vec3>& fibonacci = *found;
-  std::vector<Vec3> dirs(n);
-  for (int k = 0; k < n; ++k) dirs[k] = r * fibonacci[k];
-  return dirs;
+  ProbeDirectionSet out;
+  out.directions.resize(n);
+  for (int k = 0; k < n; ++k) out.directions[k] = r * found->directions[k];
+  out.spiralIndex = found->spiralIndex;
+  return out;
 }
 
 ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,

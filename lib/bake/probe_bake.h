@@ -53,7 +53,12 @@ ProbeBakeResult BakeProbes(const BakeWorld& world, const std::vector<ProbeSet>& 
                            const std::function<void(uint64_t rays)>& onProbeDone = {});
 
 // The probe-ray directions of one probe: N points of a spherical Fibonacci set, turned by a
-// random rotation from `rng`.
-std::vector<Vec3> ProbeDirections(int n, Rng& rng);
+// random rotation from `rng`, in the order of a curve over the sphere (so that neighbours in the
+// list are neighbours on the sphere); spiralIndex[k] is direction k's index along the spiral.
+struct ProbeDirectionSet {
+  std::vector<Vec3> directions;
+  std::vector<uint32_t> spiralIndex;
+};
+ProbeDirectionSet ProbeDirections(int n, Rng& rng);
 
 }  // namespace probebake

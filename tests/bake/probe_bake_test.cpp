@@ -285,18 +285,26 @@ TEST(ProbeBake, IdenticalBitsForAnyThreadCount) {
 namespace probebake {
 namespace {
 
-TEST(ProbeBake, ShErrorFallsAtLeastAsFastAsOneOverRootN) {
-  // The example room lit by a sky colour through its window, its lamp and its spot. Error of 9
-  // coefficients against a 65,536-ray reference, RMS over coefficients and channels relative to
-  // |L_0|, over four probes; it must fall at least as fast as 1/√N (a Fibonacci set's quasi-Monte
-  // Carlo directions do better for what the probe sees directly; the bounces are Monte Carlo).
-  const Scene room = testing::ExampleRoom();
-  const RayTracer tracer(room);
-  const Environment sky(Vec3{2.0, 2.5, 3.0}, {0, 0, 0});
+// The example room lit by a sky colour through its window, its lamp and its spot.
+struct LitExampleRoom {
+  Scene room = testing::ExampleRoom();
+  RayTracer tracer{room};
+  Environment sky{Vec3{2.0, 2.5, 3.0}, {0, 0, 0}};
   BakeWorld w;
-  w.tracer = &tracer;
-  w.environment = &sky;
-  for (const Light& l : room.lights) w.lights.push_back({l, {}, nullptr});
+  LitExampleRoom() {
+    w.tracer = &tracer;
+    w.environment = &sky;
+    for (const Light& l : room.lights) w.lights.push_back({l, {}, nullptr});
+  }
+};
+
+TEST(ProbeBake, ShErrorFallsAtLeastAsFastAsOneOverRootN) {
+  // Error of 9 coefficients against a 65,536-ray reference, RMS over coefficients and channels
+  // relative to |L_0|, over four probes; it must fall at least as fast as 1/√N (a Fibonacci set's
+  // quasi-Monte Carlo directions do better for what the probe sees directly; the bounces are
+  // Monte Carlo).
+  const LitExampleRoom lit;
+  const BakeWorld& w = lit.w;
   const ProbeSet probes = ProbeSet::Points({{0, 1.5, 0}, {1.5, 1.0, -1.5}, {-1.5, 2.0, 1.8}, {0.8, 0.4, -0.5}});
   ProbeBakeSettings s;
   s.rays = 65536;
@@ -323,6 +331,36 @@ TEST(ProbeBake, ShErrorFallsAtLeastAsFastAsOneOverRootN) {
     const double expected = errors[k - 1].second * std::sqrt(double(errors[k - 1].first) / errors[k].first);
     EXPECT_LT(errors[k].second, 1.25 * expected) << errors[k].first << " rays";
   }
+}
+
+TEST(ProbeBake, NoiseEstimateTracksTheTrueError) {
+  // The noise a probe reports (the spread of L_0's luminance over four interleaved groups of its
+  // rays, as a relative standard error) is what --noise-target compares. Against the true error
+  // (RMS over 8 seeds and 6 probes of L_0's luminance against a 65,536-ray reference) at 4096 rays
+  // it must be neither optimistic nor far too cautious: it comes out at 1.3× (groups of every
+  // fourth spiral point), and came out at 1.75× when the groups were every fourth point along
+  // the curve the directions are sorted by.
+  const LitExampleRoom lit;
+  const ProbeSet probes = ProbeSet::Points({{0, 1.5, 0}, {1.5, 1.0, -1.5}, {-1.5, 2.0, 1.8}, {0.8, 0.4, -0.5}, {-1, 1, -2}, {1.5, 2.5, 2}});
+  ProbeBakeSettings s;
+  s.rays = 65536;
+  const auto reference = BakeProbes(lit.w, {probes}, s).sets[0];
+  s.rays = 4096;
+  double estimated = 0, actual = 0;
+  int n = 0;
+  for (int seed = 1; seed <= 8; ++seed) {
+    s.seed = uint64_t(seed);
+    const auto got = BakeProbes(lit.w, {probes}, s).sets[0];
+    for (size_t p = 0; p < got.size(); ++p, ++n) {
+      estimated += got[p].noise;
+      actual += std::pow(Lum(got[p].sh.c[0]) / Lum(reference[p].sh.c[0]) - 1.0, 2);
+    }
+  }
+  estimated /= n;
+  actual = std::sqrt(actual / n);
+  std::printf("[figure] noise estimate %.4f against the true relative error %.4f at 4096 rays\n", estimated, actual);
+  EXPECT_GT(estimated, 0.8 * actual);
+  EXPECT_LT(estimated, 1.6 * actual);
 }
 
 TEST(ProbeBake, InstancedMeshesBakeAsTheirFlattenedCopies) {
