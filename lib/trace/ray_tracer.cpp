@@ -237,6 +237,19 @@ void RayTracer::Intersect(RayBatch& batch) const {
     if (record_)
       for (size_t k = 0; k < RayBatch::kWidth && first + k < batch.Size(); ++k)
         record_->push_back({{p.orgX[k], p.orgY[k], p.orgZ[k]}, {p.dirX[k], p.dirY[k], p.dirZ[k]}, p.tfar[k], false});
+    if (batch.Size() - first == 1) {  // a lone ray (a capture's path, a wave's last) alone is faster
+      RTCRayHit one;
+      one.ray = {p.orgX[0], p.orgY[0], p.orgZ[0], p.tnear[0], p.dirX[0], p.dirY[0], p.dirZ[0], p.time[0], p.tfar[0], p.mask[0], p.id[0], p.flags[0]};
+      one.hit.geomID = one.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(embree_->scene, &context, &one);
+      p.tfar[0] = one.ray.tfar;
+      p.u[0] = one.hit.u;
+      p.v[0] = one.hit.v;
+      p.primID[0] = one.hit.primID;
+      p.geomID[0] = one.hit.geomID;
+      p.instID[0] = one.hit.instID[0];
+      continue;
+    }
     rtcIntersect16(valid, embree_->scene, &context, reinterpret_cast<RTCRayHit16*>(&p));
   }
 }
@@ -251,6 +264,12 @@ void RayTracer::Occluded(RayBatch& batch) const {
     if (record_)
       for (size_t k = 0; k < RayBatch::kWidth && first + k < batch.Size(); ++k)
         record_->push_back({{p.orgX[k], p.orgY[k], p.orgZ[k]}, {p.dirX[k], p.dirY[k], p.dirZ[k]}, p.tfar[k], true});
+    if (batch.Size() - first == 1) {
+      RTCRay one{p.orgX[0], p.orgY[0], p.orgZ[0], p.tnear[0], p.dirX[0], p.dirY[0], p.dirZ[0], p.time[0], p.tfar[0], p.mask[0], p.id[0], p.flags[0]};
+      rtcOccluded1(embree_->scene, &context, &one);
+      p.tfar[0] = one.tfar;
+      continue;
+    }
     rtcOccluded16(valid, embree_->scene, &context, reinterpret_cast<RTCRay16*>(&p));
   }
 }

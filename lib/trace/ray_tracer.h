@@ -52,6 +52,7 @@ class RayBatch {
     p.time[k] = 0.0f;
     p.mask[k] = 0xFFFFFFFFu;
     p.flags[k] = 0;
+    p.id[k] = 0;
     p.geomID[k] = kNoGeometry;
     p.instID[k] = kNoGeometry;
     size_ += keep;

@@ -44,7 +44,7 @@ TEST(RayTracer, BatchesAnswerAsOneRayAtATime) {
   const RayTracer tracer(scene);
   Rng rng(7);
   std::vector<RayQuery> rays;
-  for (int k = 0; k < 1000; ++k) {  // not a multiple of the packet width
+  for (int k = 0; k < 1009; ++k) {  // 63 packets and a lone ray, which goes to Embree by itself
     const Vec3 o{-2.5 + 5 * rng.Uniform(), 0.2 + 2.6 * rng.Uniform(), -2.5 + 5 * rng.Uniform()};
     const double z = 1 - 2 * rng.Uniform(), phi = kTwoPi * rng.Uniform(), r = std::sqrt(1 - z * z);
     rays.push_back({o, {r * std::cos(phi), z, r * std::sin(phi)}, k % 3 == 0 ? 0.5 + 3 * rng.Uniform() : INFINITY});
