@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <optional>
+#include <vector>
 
 namespace probebake {
 
@@ -15,17 +16,29 @@ EnvMap CaptureMap(const BakeWorld& given, const Vec3& at, Layout layout, int wid
   EnvMap out = MakeEnvMap(layout, width, height);
   for (int face = 0; face < out.FaceCount(); ++face)
     tbb::parallel_for(0, height, [&](int j) {
+      // A row's paths traced together (TraceProbeRays), each with its own stream.
+      std::vector<int> texels;
+      std::vector<Vec3> dirs;
+      std::vector<Rng> rngs;
       for (int i = 0; i < width; ++i) {
         if (!TexelInDomain(layout, width, height, i, j)) continue;
-        Rng rng(StreamSeed(seed, (uint64_t(face) * height + j) * width + i, 0xcab7ull));
-        Vec3 sum{0, 0, 0};
+        texels.push_back(i);
+        const uint64_t texel = (uint64_t(face) * height + j) * width + i;
+        Rng jitter(StreamSeed(seed, texel, 0xcab7ull));
+        const StreamSeeds pathSeeds(seed ^ 0xcab7ull, texel);
         for (int s = 0; s < samples; ++s) {
-          const double x = i + ((s % grid) + rng.Uniform()) / grid, y = j + ((s / grid % grid) + rng.Uniform()) / grid;
-          const Vec3 d = TexelPointToDirection(layout, width, height, {face, x, y});
-          sum += TraceProbeRay(world, at, d, rng).radiance;
+          const double x = i + ((s % grid) + jitter.Uniform()) / grid, y = j + ((s / grid % grid) + jitter.Uniform()) / grid;
+          dirs.push_back(TexelPointToDirection(layout, width, height, {face, x, y}));
+          rngs.emplace_back(pathSeeds(uint64_t(s)));
         }
-        float* t = out.faces[face].Texel(i, j);
-        for (int c = 0; c < 3; ++c) t[c] = float(sum[c] / samples);
+      }
+      std::vector<ProbeRayResult> results(dirs.size());
+      TraceProbeRays(world, at, dirs, rngs, results);
+      for (size_t t = 0; t < texels.size(); ++t) {
+        Vec3 sum{0, 0, 0};
+        for (int s = 0; s < samples; ++s) sum += results[t * samples + s].radiance;
+        float* texel = out.faces[face].Texel(texels[t], j);
+        for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / samples);
       }
     });
   return out;
