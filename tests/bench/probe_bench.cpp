@@ -1,7 +1,8 @@
 // The probe bake's speed on the example room: rays per second of the whole baker, and of bare
 // Embree (rtcIntersect1 / rtcOccluded1 on pre-built rays) replaying the very rays the baker cast.
-// The ratio is how much the baker adds on top of traversal. One thread, as ../shared/NOTES.md
-// measures Embree; `--benchmark_filter=Probe`.
+// The ratio is how much the baker adds on top of traversal; BM_ProbeBakeAgainstBareEmbree measures
+// it in pairs, which this VM's drifting speed needs. One thread, as ../shared/NOTES.md measures
+// Embree; `--benchmark_filter=Probe`.
 #include <benchmark/benchmark.h>
 #include <embree3/rtcore.h>
 #include <tbb/global_control.h>
