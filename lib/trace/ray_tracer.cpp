@@ -227,29 +227,45 @@ bool RayTracer::Occluded(const Vec3& o, const Vec3& d, double tnear, double tfar
   return ray.tfar < 0.0f;  // Embree sets tfar to −inf when something blocks the ray
 }
 
+namespace {
+
+// Packets with fewer live rays than this go to Embree one ray at a time: a 16-ray packet with one
+// live lane traverses slower than that ray alone (a capture's single path; a wave's last). Up to
+// 4 or 8 measured the same as 1 in the example bake and the dense-room benchmark.
+constexpr size_t kFewestForPacket = 2;
+
+template <typename Packet>  // RayBatch::Packet, deduced (the name is RayBatch's own)
+RTCRay LaneRay(const Packet& p, size_t k) {
+  return {p.orgX[k], p.orgY[k], p.orgZ[k], p.tnear[k], p.dirX[k], p.dirY[k], p.dirZ[k], p.time[k], p.tfar[k], p.mask[k], p.id[k], p.flags[k]};
+}
+
+}  // namespace
+
 void RayTracer::Intersect(RayBatch& batch) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   alignas(64) int valid[RayBatch::kWidth];
   for (size_t first = 0; first < batch.Size(); first += RayBatch::kWidth) {
     RayBatch::Packet& p = batch.packets_[first / RayBatch::kWidth];
-    for (int k = 0; k < RayBatch::kWidth; ++k) valid[k] = first + k < batch.Size() ? -1 : 0;
+    const size_t live = std::min<size_t>(RayBatch::kWidth, batch.Size() - first);
     if (record_)
-      for (size_t k = 0; k < RayBatch::kWidth && first + k < batch.Size(); ++k)
-        record_->push_back({{p.orgX[k], p.orgY[k], p.orgZ[k]}, {p.dirX[k], p.dirY[k], p.dirZ[k]}, p.tfar[k], false});
-    if (batch.Size() - first == 1) {  // a lone ray (a capture's path, a wave's last) alone is faster
-      RTCRayHit one;
-      one.ray = {p.orgX[0], p.orgY[0], p.orgZ[0], p.tnear[0], p.dirX[0], p.dirY[0], p.dirZ[0], p.time[0], p.tfar[0], p.mask[0], p.id[0], p.flags[0]};
-      one.hit.geomID = one.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(embree_->scene, &context, &one);
-      p.tfar[0] = one.ray.tfar;
-      p.u[0] = one.hit.u;
-      p.v[0] = one.hit.v;
-      p.primID[0] = one.hit.primID;
-      p.geomID[0] = one.hit.geomID;
-      p.instID[0] = one.hit.instID[0];
+      for (size_t k = 0; k < live; ++k) record_->push_back({{p.orgX[k], p.orgY[k], p.orgZ[k]}, {p.dirX[k], p.dirY[k], p.dirZ[k]}, p.tfar[k], false});
+    if (live < kFewestForPacket) {
+      for (size_t k = 0; k < live; ++k) {
+        RTCRayHit one;
+        one.ray = LaneRay(p, k);
+        one.hit.geomID = one.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(embree_->scene, &context, &one);
+        p.tfar[k] = one.ray.tfar;
+        p.u[k] = one.hit.u;
+        p.v[k] = one.hit.v;
+        p.primID[k] = one.hit.primID;
+        p.geomID[k] = one.hit.geomID;
+        p.instID[k] = one.hit.instID[0];
+      }
       continue;
     }
+    for (size_t k = 0; k < RayBatch::kWidth; ++k) valid[k] = k < live ? -1 : 0;
     rtcIntersect16(valid, embree_->scene, &context, reinterpret_cast<RTCRayHit16*>(&p));
   }
 }
@@ -260,16 +276,18 @@ void RayTracer::Occluded(RayBatch& batch) const {
   alignas(64) int valid[RayBatch::kWidth];
   for (size_t first = 0; first < batch.Size(); first += RayBatch::kWidth) {
     RayBatch::Packet& p = batch.packets_[first / RayBatch::kWidth];
-    for (int k = 0; k < RayBatch::kWidth; ++k) valid[k] = first + k < batch.Size() ? -1 : 0;
+    const size_t live = std::min<size_t>(RayBatch::kWidth, batch.Size() - first);
     if (record_)
-      for (size_t k = 0; k < RayBatch::kWidth && first + k < batch.Size(); ++k)
-        record_->push_back({{p.orgX[k], p.orgY[k], p.orgZ[k]}, {p.dirX[k], p.dirY[k], p.dirZ[k]}, p.tfar[k], true});
-    if (batch.Size() - first == 1) {
-      RTCRay one{p.orgX[0], p.orgY[0], p.orgZ[0], p.tnear[0], p.dirX[0], p.dirY[0], p.dirZ[0], p.time[0], p.tfar[0], p.mask[0], p.id[0], p.flags[0]};
-      rtcOccluded1(embree_->scene, &context, &one);
-      p.tfar[0] = one.tfar;
+      for (size_t k = 0; k < live; ++k) record_->push_back({{p.orgX[k], p.orgY[k], p.orgZ[k]}, {p.dirX[k], p.dirY[k], p.dirZ[k]}, p.tfar[k], true});
+    if (live < kFewestForPacket) {
+      for (size_t k = 0; k < live; ++k) {
+        RTCRay one = LaneRay(p, k);
+        rtcOccluded1(embree_->scene, &context, &one);
+        p.tfar[k] = one.tfar;
+      }
       continue;
     }
+    for (size_t k = 0; k < RayBatch::kWidth; ++k) valid[k] = k < live ? -1 : 0;
     rtcOccluded16(valid, embree_->scene, &context, reinterpret_cast<RTCRay16*>(&p));
   }
 }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <memory>
 
 #include "bake/probe_bake.h"
 #include "formats/bake_description.h"
@@ -188,6 +189,54 @@ void BM_ProbeBareEmbreePackets(benchmark::State& state) {
   state.counters["rays_per_s"] = benchmark::Counter(double(recorded.size()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ProbeBareEmbreePackets)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Waves against paths one at a time where traversal dominates: the example room with a bumpy
+// sphere of 360k triangles in it (the room alone has 44). Arg: paths per wave (1 casts the same
+// rays path by path, through rtcIntersect1 for the probe and bounce rays).
+struct DenseBake {
+  LoadedScene scene = LoadGltfScene(PROBEBAKE_SOURCE_DIR "/examples/room.gltf");
+  BakeDescription description = ReadBakeDescription(PROBEBAKE_SOURCE_DIR "/examples/room_bake.json");
+  Environment environment{Vec3{2.0, 2.5, 3.0}, {0, 0, 0}};
+  std::unique_ptr<RayTracer> tracer;
+  BakeWorld world;
+
+  DenseBake() {
+    const int rows = 300, columns = 600;
+    std::vector<Vec3> p;
+    std::vector<Vec2> uv;
+    std::vector<uint32_t> idx;
+    for (int j = 0; j <= rows; ++j)
+      for (int i = 0; i <= columns; ++i) {
+        const double theta = kPi * j / rows, phi = kTwoPi * i / columns;
+        const double r = 0.5 + 0.03 * std::sin(20 * theta) * std::sin(20 * phi);
+        p.push_back(Vec3{-0.3, 1.4, 0.6} + r * Vec3{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
+        uv.push_back({0, 0});
+      }
+    for (int j = 0; j < rows; ++j)
+      for (int i = 0; i < columns; ++i) {
+        const uint32_t a = uint32_t(j * (columns + 1) + i), b = a + 1, c = a + uint32_t(columns + 1), d = c + 1;
+        idx.insert(idx.end(), {a, c, b, b, c, d});  // outward
+      }
+    scene.scene.AddMesh(p, uv, idx, 0);
+    tracer = std::make_unique<RayTracer>(scene.scene);
+    world.tracer = tracer.get();
+    world.environment = &environment;
+    world.bounces = description.bounces;
+    for (const Light& l : scene.scene.lights) world.lights.push_back({l, {}, nullptr});
+    description.probe.rays = 256;
+  }
+};
+
+void BM_ProbeBakeDenseRoom(benchmark::State& state) {
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  static DenseBake e;
+  BakeWorld world = e.world;
+  world.wavePaths = size_t(state.range(0));
+  uint64_t rays = 0;
+  for (auto _ : state) rays += BakeProbes(world, e.description.sets, e.description.probe).rays;
+  state.counters["rays_per_s"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ProbeBakeDenseRoom)->Arg(1)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace probebake
