@@ -24,7 +24,8 @@ target_compile_definitions(probebake_tests PRIVATE
   PROBEBAKE_BINARY="$<TARGET_FILE:probebake_cli>"
   PROBEBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PROBEBAKE_SHARED_DIR="${PROBEBAKE_SHARED_DIR}"
-  PROBEBAKE_TEXCHECK_NODE_MODULES="${CMAKE_BINARY_DIR}/texcheck/node_modules")
+  PROBEBAKE_TEXCHECK_NODE_MODULES="${CMAKE_BINARY_DIR}/texcheck/node_modules"
+  PROBEBAKE_CORPUS_DIR="${CMAKE_BINARY_DIR}/corpus/hdri")
 add_dependencies(probebake_tests probebake_cli)
 gtest_discover_tests(probebake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

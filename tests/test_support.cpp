@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -9,7 +10,9 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "formats/env_map_file.h"
 #include "formats/exr_file.h"
+#include "image/sanitize.h"
 
 namespace probebake::testing {
 namespace fs = std::filesystem;
@@ -86,6 +89,37 @@ void WriteExrClaimingSize(const std::string& path, int w, int h) {
   const int32_t box[4] = {0, 0, w - 1, h - 1};
   f.seekp(std::streamoff(at + key.size() + 4));
   f.write(reinterpret_cast<const char*>(box), sizeof box);
+}
+
+}  // namespace probebake::testing
+
+namespace probebake::testing {
+
+std::vector<CorpusMap> CorpusMaps() {
+  const fs::path hdri = PROBEBAKE_CORPUS_DIR;
+  std::vector<CorpusMap> maps;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(hdri, ec))
+    if (entry.path().extension() == ".exr") maps.push_back({entry.path().stem().string(), entry.path().string()});
+  if (maps.size() < 18)
+    throw std::runtime_error("the real HDRI corpus is missing or incomplete in " + hdri.string() + " (" + std::to_string(maps.size()) +
+                             " of 18 maps): run `sh .ci/deps` (README command 2)");
+  std::sort(maps.begin(), maps.end(), [](const CorpusMap& a, const CorpusMap& b) { return a.name < b.name; });
+  if (!SharedAvailable()) throw std::runtime_error("../shared/data is missing: the corpus needs its three 1024×512 maps");
+  for (const char* name : {"courtyard", "studio", "sunset"}) maps.push_back({std::string("shared-") + name, SharedPath("data/" + std::string(name) + ".exr")});
+  maps.push_back({"sun30k", ""});
+  return maps;
+}
+
+EnvMap ReadCorpusMap(const CorpusMap& map) {
+  LoadedEnvMap loaded = ReadEnvMap(map.path.empty() ? SourcePath("examples/courtyard.exr") : map.path, {});
+  std::vector<std::string> warnings;
+  SanitizeTexels(loaded.map.faces, map.name, NanPolicy::Zero, warnings);
+  if (map.path.empty()) {
+    float* sun = loaded.map.faces[0].Texel(kSunColumn, kSunRow);
+    for (int c = 0; c < 3; ++c) sun[c] = kSunNits;
+  }
+  return std::move(loaded.map);
 }
 
 }  // namespace probebake::testing

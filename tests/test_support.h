@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/math.h"
+#include "sphere/env_map.h"
 
 namespace probebake::testing {
 
@@ -38,6 +40,23 @@ bool SharedAvailable();
 CommandResult RunTexcheck(const std::string& tool, const std::string& file, const std::string& args = "");
 
 std::string Quote(const std::string& s);
+
+// The real corpus that accuracy tests sweep (tests/corpus/README.md): the 18 Poly Haven HDRIs of
+// npm @pmndrs/assets (512×256 half DWAB, decoded into the build tree by .ci/deps), the three
+// 1024×512 maps of ../shared/data, and `sun30k`, the shipped courtyard with one texel of a
+// 30,000-nit sun. Throws, naming the fix, when the decoded HDRIs are missing: the sweep must
+// not silently shrink.
+struct CorpusMap {
+  std::string name;
+  std::string path;  // empty for the made map
+};
+std::vector<CorpusMap> CorpusMaps();
+// The made map: examples/courtyard.exr with texel (kSunColumn, kSunRow) set to 30,000 nits.
+constexpr int kSunColumn = 700, kSunRow = 140;
+constexpr float kSunNits = 30000.0f;
+// Reads a corpus map as a lat-long EnvMap (NaN/Inf zeroed as the commands do by default;
+// negative texels kept).
+EnvMap ReadCorpusMap(const CorpusMap& map);
 
 // A w×h EXR of one constant grey.
 void WriteConstantExr(const std::string& path, int w, int h, float value, bool half = false);
