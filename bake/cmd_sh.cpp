@@ -216,7 +216,8 @@ int RunSh(const ShFlags& f) {
     outFile->Commit();
   }
   if (failed > 0) {
-    std::cerr << "probebake sh: " << failed << " of " << files.size() << " files failed\n";
+    // One file's error is already its one line; a batch also says how many failed.
+    if (files.size() > 1) std::cerr << "probebake sh: " << failed << " of " << files.size() << " files failed\n";
     return 1;
   }
   return 0;

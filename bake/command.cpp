@@ -4,6 +4,8 @@
 
 #include <iostream>
 
+#include "formats/input_limits.h"
+
 namespace probebake::cli {
 
 void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson) {
@@ -11,6 +13,10 @@ void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson) {
   sub.add_flag("-v,--verbose", flags.verbose, "Print more detail on stderr");
   sub.add_option("-j,--threads", flags.threads, "Worker threads (0 = all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   if (withJson) sub.add_flag("--json", flags.json, "Print the result as one JSON object on stdout");
+  sub.add_option_function<uint64_t>("--max-pixels", [](const uint64_t& n) { SetMaxPixels(n); },
+                                    "Most texels one input file may decode to, over faces and mips (default 2^27 = " +
+                                        std::to_string(kDefaultMaxPixels) + ", or $PROBEBAKE_MAX_PIXELS)")
+      ->check(CLI::PositiveNumber);
 }
 
 std::shared_ptr<void> LimitThreads(int threads) {

@@ -132,7 +132,7 @@ class Reader {
     Json j;
     try {
       j = Json::parse(in);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {  // parse errors, and out_of_range for numbers such as 1e999
       throw Error("cannot read '" + path_ + "': not valid JSON (" + std::string(e.what()) + ")");
     }
     OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "window", "seed",
@@ -202,7 +202,15 @@ class Reader {
 
 }  // namespace
 
-BakeDescription ReadBakeDescription(const std::string& path) { return Reader(path).Read(); }
+BakeDescription ReadBakeDescription(const std::string& path) {
+  try {
+    return Reader(path).Read();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {  // nlohmann's own, std::bad_alloc: never without the file's name
+    throw Error("cannot read '" + path + "': " + e.what());
+  }
+}
 
 std::vector<Vec3> ParsePointList(const std::string& text) {
   std::vector<Vec3> out;

@@ -1,12 +1,14 @@
 #include "formats/dds.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
 #include "core/error.h"
 #include "formats/byte_io.h"
 #include "formats/file_bytes.h"
+#include "formats/input_limits.h"
 
 namespace probebake {
 namespace {
@@ -87,7 +89,16 @@ Texture ReadDds(const std::string& path) {
   in.Seek(112);
   const uint32_t caps2 = in.U32();
   std::optional<PixelFormat> format;
-  bool cube = (caps2 & kCaps2Cubemap) != 0;
+  // DDSCAPS2_CUBEMAP with fewer than all six face bits is a partial cube (D3D9 allowed it); the
+  // faces present are stored in order, so reading it as a full cube would misplace them.
+  const bool capsCube = (caps2 & kCaps2Cubemap) != 0;
+  if (capsCube && (caps2 & kCaps2AllFaces) != kCaps2AllFaces) {
+    char faceBits[12];
+    std::snprintf(faceBits, sizeof faceBits, "0x%04x", caps2 & kCaps2AllFaces);
+    throw Error("cannot read '" + path + "': a partial cube map (DDSCAPS2 face bits " + faceBits +
+                ", not all six faces) is not an environment map");
+  }
+  bool cube = capsCube;
   uint32_t arraySize = 1;
   uint64_t dataStart = 128;
   std::string what;
@@ -118,14 +129,22 @@ Texture ReadDds(const std::string& path) {
   if (arraySize != 1) throw Error("cannot read '" + path + "': DDS texture arrays are not environment maps");
   if ((flags & 0x800000) && depth > 1) throw Error("cannot read '" + path + "': 3D DDS textures are not environment maps");
   if (width == 0 || height == 0) throw Error("cannot read '" + path + "': DDS texture has zero size");
+  if (cube && width != height)
+    throw Error("cannot read '" + path + "': a cube's faces must be square, this one's are " + std::to_string(width) + "x" +
+                std::to_string(height));
+  uint32_t maxLevels = 1;  // levels until the larger side reaches 1
+  while ((std::max(width, height) >> maxLevels) >= 1) ++maxLevels;
   const uint32_t levels = (flags & kDdsdMipMapCount) ? std::max(1u, mipCount) : 1u;
-  if (levels > 32) throw Error("cannot read '" + path + "': mipMapCount " + std::to_string(levels) + " is impossible");
+  if (levels > maxLevels)
+    throw Error("cannot read '" + path + "': mipMapCount " + std::to_string(levels) + " is more than a " + std::to_string(width) + "x" +
+                std::to_string(height) + " image has (" + std::to_string(maxLevels) + ")");
   const int faces = cube ? 6 : 1;
-  CheckDecodedSize(path, width, height, uint64_t(faces) * 2);
   const uint32_t texelBytes = Info(*format).texelBytes;
-  uint64_t need = 0;
-  for (uint32_t l = 0; l < levels; ++l)
-    need += uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * texelBytes * faces;
+  uint64_t texels = 0;
+  for (uint32_t l = 0; l < levels; ++l) texels += uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * faces;
+  CheckTexelTotal(path, texels, "the " + std::to_string(width) + "x" + std::to_string(height) + " texture (" + std::to_string(faces) +
+                                    " faces, " + std::to_string(levels) + " levels)");
+  const uint64_t need = texels * texelBytes;
   if (bytes.size() < dataStart || bytes.size() - dataStart < need)
     throw Error("cannot read '" + path + "': file is truncated (needs " + std::to_string(dataStart + need) +
                 " bytes, has " + std::to_string(bytes.size()) + ")");

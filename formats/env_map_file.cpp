@@ -85,6 +85,10 @@ LoadedEnvMap ReadFaceFiles(const std::string& basePath, const EnvReadOptions& op
 
 }  // namespace
 
+namespace {
+LoadedEnvMap ReadEnvMapFile(const std::string& path, const EnvReadOptions& options);  // below ReadEnvMap, which wraps it
+}  // namespace
+
 const char* EnvStorageName(EnvStorage storage) {
   for (const auto& s : kStorageNames)
     if (s.storage == storage) return s.name;
@@ -124,6 +128,18 @@ std::vector<std::string> FaceFileNames(const std::string& path) {
 }
 
 LoadedEnvMap ReadEnvMap(const std::string& path, const EnvReadOptions& options) {
+  try {
+    return ReadEnvMapFile(path, options);
+  } catch (const std::bad_alloc&) {
+    throw Error("cannot read '" + path + "': out of memory decoding it (see --max-pixels)");
+  } catch (const std::length_error& e) {
+    throw Error("cannot read '" + path + "': " + e.what());
+  }
+}
+
+namespace {
+
+LoadedEnvMap ReadEnvMapFile(const std::string& path, const EnvReadOptions& options) {
   const auto format = ImageFormatFromPath(path);
   if (!format) throw Error("cannot read '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
 
@@ -207,8 +223,6 @@ LoadedEnvMap ReadEnvMap(const std::string& path, const EnvReadOptions& options) 
   out.map.faces.push_back(std::move(image));  // not `= {…}`: an initializer list copies
   return out;
 }
-
-namespace {
 
 // Rewrites messages about a temporary so that they name the file the user asked for.
 [[noreturn]] void RethrowNamingFinal(const Error& e, const AtomicFile& file) {

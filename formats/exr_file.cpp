@@ -11,11 +11,13 @@
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/openexr.h>
 
+#include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
 #include "core/error.h"
-#include "formats/file_bytes.h"
+#include "formats/input_limits.h"
 
 namespace probebake {
 namespace {
@@ -50,21 +52,105 @@ const char* PixelTypeName(Imf::PixelType t) {
   }
 }
 
-// The C++ reader allocates the chunk offset table from the header's data window before we can
-// look at it, so a hostile header is checked first with OpenEXR's C core, which parses only the
-// header. A file the core cannot open is left to the C++ reader and its message.
-void CheckDataWindowFitsInMemory(const std::string& path) {
+// The most a chunk's bytes can expand by under each compression: deflate's 1032:1 (ZIP, ZIPS,
+// and PXR24's 24-bit floats), RLE's 128-byte runs from 2 bytes, B44A's 3 bytes for a flat 4x4
+// block of halves (32 bytes); PIZ and DWA stack entropy coding over zlib, bounded loosely.
+double MostExpansion(exr_compression_t c) {
+  switch (c) {
+    case EXR_COMPRESSION_NONE: return 1.0;
+    case EXR_COMPRESSION_RLE: return 64.0;
+    case EXR_COMPRESSION_ZIPS:
+    case EXR_COMPRESSION_ZIP: return 1032.0;
+    case EXR_COMPRESSION_PXR24: return 1032.0 * 4.0 / 3.0;
+    case EXR_COMPRESSION_B44:
+    case EXR_COMPRESSION_B44A: return 32.0 / 3.0;
+    default: return 1u << 20;  // PIZ, DWAA, DWAB
+  }
+}
+
+// Checks a file with OpenEXR's C core before the C++ reader touches it, since that one allocates
+// the chunk offset table and the frame buffer from the header alone: the data window against the
+// texel cap, the chunk offset table against the file size, and each chunk of the image (level 0
+// of a tiled file) for being present and no smaller than its compression allows. A zero-length
+// chunk would otherwise decode as black without an error.
+void CheckBeforeDecoding(const std::string& path) {
+  std::string coreError;
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-  init.error_handler_fn = [](exr_const_context_t, exr_result_t, const char*) {};  // no printing
+  init.user_data = &coreError;
+  init.error_handler_fn = [](exr_const_context_t ctxt, exr_result_t code, const char* msg) {
+    void* user = nullptr;
+    if (exr_get_user_data(ctxt, &user) == EXR_ERR_SUCCESS && user) {
+      std::string& out = *static_cast<std::string*>(user);
+      if (out.empty()) out = msg ? msg : exr_get_default_error_message(code);
+    }
+  };
   exr_context_t context = nullptr;
-  if (exr_start_read(&context, path.c_str(), &init) != EXR_ERR_SUCCESS) return;
+  auto fail = [&](const std::string& why) -> Error {
+    if (context) exr_finish(&context);
+    return Error("cannot read '" + path + "': " + why);
+  };
+  auto coreWhy = [&](exr_result_t code) {
+    std::string why = coreError.empty() ? exr_get_default_error_message(code) : coreError;
+    // The core names the file itself in some messages; the caller's prefix already does.
+    for (size_t at; (at = why.find(path)) != std::string::npos;) why.replace(at, path.size(), "");
+    for (const char* junk : {"'': ", "'' ", ": : "})
+      for (size_t at; (at = why.find(junk)) != std::string::npos;) why.erase(at, std::strlen(junk));
+    return why;
+  };
+  if (const exr_result_t r = exr_start_read(&context, path.c_str(), &init); r != EXR_ERR_SUCCESS) {
+    context = nullptr;
+    throw fail("not a readable OpenEXR file (" + coreWhy(r) + ")");
+  }
+  // The core reports some header damage (an attribute claiming 2 GB) and still opens the file.
+  if (!coreError.empty()) throw fail("broken OpenEXR header (" + coreWhy(EXR_ERR_FILE_BAD_HEADER) + ")");
   exr_attr_box2i_t box;
-  const bool ok = exr_get_data_window(context, 0, &box) == EXR_ERR_SUCCESS;
-  exr_finish(&context);
-  if (!ok) return;
+  exr_storage_t storage;
+  exr_compression_t compression;
+  int32_t chunks = 0;
+  if (exr_get_data_window(context, 0, &box) != EXR_ERR_SUCCESS || exr_get_storage(context, 0, &storage) != EXR_ERR_SUCCESS ||
+      exr_get_compression(context, 0, &compression) != EXR_ERR_SUCCESS || exr_get_chunk_count(context, 0, &chunks) != EXR_ERR_SUCCESS)
+    throw fail("broken OpenEXR header (" + coreWhy(EXR_ERR_FILE_BAD_HEADER) + ")");
   const int64_t w = int64_t(box.max.x) - box.min.x + 1, h = int64_t(box.max.y) - box.min.y + 1;
-  if (w <= 0 || h <= 0) throw Error("cannot read '" + path + "': empty data window");
-  CheckDecodedSize(path, uint64_t(w), uint64_t(h), 1);
+  if (w <= 0 || h <= 0) throw fail("empty data window");
+  try {
+    CheckPixelCount(path, uint64_t(w), uint64_t(h));
+    // Each chunk has an 8-byte entry in the offset table and at least 8 bytes of its own header.
+    std::error_code ec;
+    const uintmax_t fileBytes = std::filesystem::file_size(path, ec);
+    CheckFileHolds(path, ec ? 0 : uint64_t(fileBytes), 16.0L * chunks, "the chunk table of " + std::to_string(chunks) + " chunks");
+  } catch (const Error&) {
+    exr_finish(&context);
+    throw;
+  }
+  if (storage != EXR_STORAGE_SCANLINE && storage != EXR_STORAGE_TILED) {
+    exr_finish(&context);
+    return;  // deep data: the C++ reader refuses it with its own message
+  }
+  auto checkChunk = [&](exr_result_t r, const exr_chunk_info_t& c, const std::string& where) {
+    if (r != EXR_ERR_SUCCESS) throw fail(where + " is unreadable (" + coreWhy(r) + ")");
+    if (c.packed_size == 0) throw fail(where + " is empty (zero bytes of pixel data)");
+    if (double(c.packed_size) * MostExpansion(compression) < double(c.unpacked_size))
+      throw fail(where + " holds " + std::to_string(c.packed_size) + " bytes, too few for the " + std::to_string(c.unpacked_size) +
+                 " bytes it decodes to under its compression");
+  };
+  exr_chunk_info_t c;
+  if (storage == EXR_STORAGE_SCANLINE) {
+    int32_t lines = 1;
+    exr_get_scanlines_per_chunk(context, 0, &lines);
+    for (int64_t y = box.min.y; y <= box.max.y; y += std::max(1, lines))
+      checkChunk(exr_read_scanline_chunk_info(context, 0, int(y), &c), c, "the chunk of scanline " + std::to_string(y));
+  } else {
+    uint32_t tx = 0, ty = 0;
+    exr_tile_level_mode_t levelMode;
+    exr_tile_round_mode_t round;
+    if (exr_get_tile_descriptor(context, 0, &tx, &ty, &levelMode, &round) != EXR_ERR_SUCCESS || tx == 0 || ty == 0)
+      throw fail("broken OpenEXR tile description");
+    for (int64_t j = 0; j < (h + ty - 1) / ty; ++j)
+      for (int64_t i = 0; i < (w + tx - 1) / tx; ++i)
+        checkChunk(exr_read_tile_chunk_info(context, 0, int(i), int(j), 0, 0, &c), c,
+                   "tile (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+  }
+  exr_finish(&context);
 }
 
 }  // namespace
@@ -72,14 +158,11 @@ void CheckDataWindowFitsInMemory(const std::string& path) {
 DecodedImage ReadExr(const std::string& path) {
   UseAllCoresOnce();
   try {
-    CheckDataWindowFitsInMemory(path);
+    CheckBeforeDecoding(path);
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
     const Imath::Box2i dw = header.dataWindow();
-    const int64_t w64 = int64_t(dw.max.x) - dw.min.x + 1, h64 = int64_t(dw.max.y) - dw.min.y + 1;
-    if (w64 <= 0 || h64 <= 0) throw Error("cannot read '" + path + "': empty data window");
-    CheckDecodedSize(path, uint64_t(w64), uint64_t(h64), 1);
-    const int w = int(w64), h = int(h64);
+    const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;  // checked above
 
     const Imf::ChannelList& channels = header.channels();
     auto has = [&](const char* name) { return channels.findChannel(name) != nullptr; };

@@ -2,19 +2,37 @@
 
 #include <tiny_gltf.h>
 
+#include <nlohmann/json.hpp>
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 
 #include "core/error.h"
+#include "formats/input_limits.h"
 
 namespace probebake {
+namespace fs = std::filesystem;
 namespace {
+
+// The largest |coordinate| a vertex or a light may have in world space. Embree asserts on
+// non-finite vertices (aborting the process), and works in float: at 1e18 m a squared distance
+// (1e36) still fits a float (3.4e38), and no real scene comes near it.
+constexpr double kMaxCoordinate = 1e18;
+constexpr const char* kMaxCoordinateText = "1e18";
+
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 Mat4 LocalTransform(const tinygltf::Node& n) {
   if (n.matrix.size() == 16) {
@@ -40,18 +58,35 @@ class Loader {
     Material fallback;
     fallback.name = "(default)";
     out_.scene.materials.push_back(fallback);
+    CheckLights();
+    // glTF's nodes form disjoint strict trees: each node has at most one parent, and a scene
+    // lists roots only, each once. Checked here, this also rules out cycles, and a node listed
+    // twice (which the walk below would follow 2^depth times).
+    std::vector<int> parent(model_.nodes.size(), -1);
+    for (size_t p = 0; p < model_.nodes.size(); ++p)
+      for (int c : model_.nodes[p].children) {
+        if (c < 0 || size_t(c) >= model_.nodes.size()) Fail("node " + std::to_string(p) + " has child " + std::to_string(c) + ", which does not exist");
+        if (parent[c] == int(p)) Fail("node " + std::to_string(p) + " lists child " + std::to_string(c) + " twice");
+        if (parent[c] >= 0)
+          Fail("node " + std::to_string(c) + " is a child of both node " + std::to_string(parent[c]) + " and node " + std::to_string(p) +
+               " (glTF allows one parent)");
+        parent[c] = int(p);
+      }
     int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
     if (model_.scenes.empty()) {
       // No scene: every root node.
-      std::vector<bool> child(model_.nodes.size(), false);
-      for (const auto& n : model_.nodes)
-        for (int c : n.children)
-          if (c >= 0 && size_t(c) < child.size()) child[c] = true;
       for (size_t k = 0; k < model_.nodes.size(); ++k)
-        if (!child[k]) roots_.push_back(int(k));
+        if (parent[k] < 0) roots_.push_back(int(k));
     } else {
       if (size_t(sceneIndex) >= model_.scenes.size()) Fail("the default scene " + std::to_string(sceneIndex) + " does not exist");
-      for (int n : model_.scenes[sceneIndex].nodes) roots_.push_back(n);
+      std::vector<bool> listed(model_.nodes.size(), false);
+      for (int n : model_.scenes[sceneIndex].nodes) {
+        if (n < 0 || size_t(n) >= model_.nodes.size()) Fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(n) + ", which does not exist");
+        if (parent[n] >= 0) Fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(n) + ", a child of node " + std::to_string(parent[n]) + " (a scene lists root nodes)");
+        if (listed[n]) Fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(n) + " twice");
+        listed[n] = true;
+        roots_.push_back(n);
+      }
     }
     // Two walks: the first counts how often each mesh is placed, so that the second stores a
     // reused mesh once and instances it.
@@ -73,7 +108,7 @@ class Loader {
     if (node.mesh >= 0) {
       if (size_t(node.mesh) >= model_.meshes.size()) Fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
       if (counting) ++meshUses_[node.mesh];
-      else PlaceMesh(node.mesh, world);
+      else PlaceMesh(node.mesh, world, index);
     }
     const auto ext = node.extensions.find("KHR_lights_punctual");
     if (!counting && ext != node.extensions.end() && ext->second.Has("light")) AddLight(ext->second.Get("light").GetNumberAsInt(), world);
@@ -82,21 +117,30 @@ class Loader {
 
   // A mesh placed once goes into world space; a reused one is stored once in its own space
   // (on its first placement) and each placement is an instance of it.
-  void PlaceMesh(int mesh, const Mat4& world) {
+  void PlaceMesh(int mesh, const Mat4& world, int node) {
     if (meshUses_[mesh] < 2) {
-      AddMesh(model_.meshes[mesh], world);
+      AddMesh(mesh, world);
       return;
     }
     auto stored = storedMesh_.find(mesh);
     if (stored == storedMesh_.end()) {
       const uint32_t first = uint32_t(out_.scene.TriangleCount());
-      AddMesh(model_.meshes[mesh], Mat4(1.0));
-      stored = storedMesh_.emplace(mesh, std::make_pair(first, uint32_t(out_.scene.TriangleCount()) - first)).first;
+      const double extent = AddMesh(mesh, Mat4(1.0));
+      stored = storedMesh_.emplace(mesh, StoredMesh{first, uint32_t(out_.scene.TriangleCount()) - first, extent}).first;
     }
-    if (stored->second.second == 0) return;  // nothing but skipped primitives
+    if (stored->second.triangleCount == 0) return;  // nothing but skipped primitives
+    // The instance's world-space vertices are bounded by |M|_inf · extent + |t|_inf.
+    double rowSum = 0.0, shift = 0.0;
+    for (int r = 0; r < 3; ++r) {
+      rowSum = std::max(rowSum, std::abs(world[0][r]) + std::abs(world[1][r]) + std::abs(world[2][r]));
+      shift = std::max(shift, std::abs(world[3][r]));
+    }
+    if (!(rowSum * stored->second.extent + shift <= kMaxCoordinate))
+      Fail("node " + std::to_string(node) + " places mesh " + MeshName(mesh) + " with a transform that takes its vertices beyond " +
+           kMaxCoordinateText + " (or is not finite)");
     MeshInstance instance;
-    instance.firstTriangle = stored->second.first;
-    instance.triangleCount = stored->second.second;
+    instance.firstTriangle = stored->second.firstTriangle;
+    instance.triangleCount = stored->second.triangleCount;
     instance.toWorld = world;
     out_.scene.instances.push_back(instance);
   }
@@ -109,24 +153,32 @@ class Loader {
     bool normalized;
   };
   View Access(int accessorIndex, const char* what) const {
-    if (accessorIndex < 0 || size_t(accessorIndex) >= model_.accessors.size())
-      Fail(std::string(what) + " accessor " + std::to_string(accessorIndex) + " does not exist");
+    const std::string name = std::string(what) + " accessor " + std::to_string(accessorIndex);
+    if (accessorIndex < 0 || size_t(accessorIndex) >= model_.accessors.size()) Fail(name + " does not exist");
     const tinygltf::Accessor& a = model_.accessors[accessorIndex];
     if (a.bufferView < 0 || size_t(a.bufferView) >= model_.bufferViews.size())
-      Fail(std::string(what) + " accessor " + std::to_string(accessorIndex) + " has no buffer view (sparse accessors are not supported)");
+      Fail(name + " has no buffer view (sparse accessors are not supported)");
     const tinygltf::BufferView& bv = model_.bufferViews[a.bufferView];
     if (bv.buffer < 0 || size_t(bv.buffer) >= model_.buffers.size()) Fail("buffer view " + std::to_string(a.bufferView) + " names a missing buffer");
     const tinygltf::Buffer& b = model_.buffers[bv.buffer];
     const int components = tinygltf::GetNumComponentsInType(a.type);
     const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
-    if (components <= 0 || size <= 0) Fail(std::string(what) + " accessor " + std::to_string(accessorIndex) + " has an unknown type");
-    const size_t elem = size_t(components) * size, stride = bv.byteStride ? bv.byteStride : elem;
-    const size_t start = bv.byteOffset + a.byteOffset;
-    const size_t need = a.count == 0 ? 0 : start + stride * (a.count - 1) + elem;
-    if (a.byteOffset + (a.count ? stride * (a.count - 1) + elem : 0) > bv.byteLength || need > b.data.size())
-      Fail(std::string(what) + " accessor " + std::to_string(accessorIndex) + " reaches past the end of buffer " + std::to_string(bv.buffer) +
-           " (" + std::to_string(b.data.size()) + " bytes): the buffer is missing or truncated");
-    return {b.data.data() + start, stride, a.count, a.componentType, components, a.normalized};
+    if (components <= 0 || size <= 0) Fail(name + " has an unknown type");
+    // Every sum and product below is checked against what it is compared with before it is
+    // formed, so a byteOffset near 2^64 cannot wrap around a bounds check.
+    const uint64_t elem = uint64_t(components) * size, stride = bv.byteStride ? bv.byteStride : elem;
+    if (bv.byteStride && (bv.byteStride < elem || bv.byteStride > 252))
+      Fail("buffer view " + std::to_string(a.bufferView) + " has byteStride " + std::to_string(bv.byteStride) + " (must be " +
+           std::to_string(elem) + " to 252 for " + name + ")");
+    auto fits = [](uint64_t offset, uint64_t length, uint64_t size) { return offset <= size && length <= size - offset; };
+    if (!fits(bv.byteOffset, bv.byteLength, b.data.size()))
+      Fail("buffer view " + std::to_string(a.bufferView) + " reaches past the end of buffer " + std::to_string(bv.buffer) + " (" +
+           std::to_string(b.data.size()) + " bytes): the buffer is missing or truncated");
+    // count ≤ byteLength (an element has at least one byte), so (count − 1) · stride ≤ 2^48 · 252.
+    if (a.count > bv.byteLength || (a.count && !fits(a.byteOffset, (uint64_t(a.count) - 1) * stride + elem, bv.byteLength)))
+      Fail(name + " (" + std::to_string(a.count) + " elements from byte " + std::to_string(a.byteOffset) + ") reaches past the end of buffer view " +
+           std::to_string(a.bufferView) + " (" + std::to_string(bv.byteLength) + " bytes)");
+    return {b.data.data() + bv.byteOffset + (a.count ? a.byteOffset : 0), size_t(stride), a.count, a.componentType, components, a.normalized};
   }
   static double Component(const View& v, size_t k, int c) {
     const unsigned char* p = v.data + k * v.stride;
@@ -139,49 +191,76 @@ class Loader {
     }
   }
 
-  void AddMesh(const tinygltf::Mesh& mesh, const Mat4& world) {
+  std::string MeshName(int mesh) const {
+    const std::string& name = model_.meshes[mesh].name;
+    return name.empty() ? std::to_string(mesh) : "'" + name + "' (" + std::to_string(mesh) + ")";
+  }
+
+  // Adds the mesh's triangle primitives in `world`'s frame; returns their largest |coordinate|.
+  double AddMesh(int meshIndex, const Mat4& world) {
+    const tinygltf::Mesh& mesh = model_.meshes[meshIndex];
+    const std::string where = "mesh " + MeshName(meshIndex);
     const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
+    double extent = 0.0;
     for (const tinygltf::Primitive& prim : mesh.primitives) {
       if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
-        Warn("mesh '" + mesh.name + "': a primitive of mode " + std::to_string(prim.mode) + " (not triangles) is skipped");
+        Warn(where + ": a primitive of mode " + std::to_string(prim.mode) + " (not triangles) is skipped");
         continue;
       }
       const auto pos = prim.attributes.find("POSITION");
       if (pos == prim.attributes.end()) {
-        Warn("mesh '" + mesh.name + "': a primitive without POSITION is skipped");
+        Warn(where + ": a primitive without POSITION is skipped");
         continue;
       }
       const View p = Access(pos->second, "POSITION");
-      if (p.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || p.components != 3) Fail("mesh '" + mesh.name + "': POSITION is not float VEC3");
+      if (p.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || p.components != 3) Fail(where + ": POSITION is not float VEC3");
+      // Embree asserts on non-finite or huge vertices (and aborts the process): refuse them here.
       std::vector<Vec3> positions(p.count);
-      for (size_t k = 0; k < p.count; ++k)
+      for (size_t k = 0; k < p.count; ++k) {
         positions[k] = Vec3(world * glm::dvec4(Component(p, k, 0), Component(p, k, 1), Component(p, k, 2), 1.0));
+        const double m = std::max({std::abs(positions[k].x), std::abs(positions[k].y), std::abs(positions[k].z)});
+        if (!(m <= kMaxCoordinate))
+          Fail(where + ", POSITION accessor " + std::to_string(pos->second) + ": vertex " + std::to_string(k) + " is (" +
+               std::to_string(Component(p, k, 0)) + ", " + std::to_string(Component(p, k, 1)) + ", " + std::to_string(Component(p, k, 2)) +
+               "), which its node's transform takes to a coordinate that is not finite or beyond " + kMaxCoordinateText);
+        extent = std::max(extent, m);
+      }
       std::vector<Vec2> uvs;
       const auto tc = prim.attributes.find("TEXCOORD_0");
       if (tc != prim.attributes.end()) {
         const View t = Access(tc->second, "TEXCOORD_0");
-        if (t.count != p.count || t.components != 2) Fail("mesh '" + mesh.name + "': TEXCOORD_0 does not match POSITION");
+        if (t.count != p.count || t.components != 2) Fail(where + ": TEXCOORD_0 does not match POSITION");
         uvs.resize(t.count);
         for (size_t k = 0; k < t.count; ++k) uvs[k] = {Component(t, k, 0), Component(t, k, 1)};
       }
       std::vector<uint32_t> indices;
       if (prim.indices >= 0) {
         const View ix = Access(prim.indices, "index");
+        const std::string name = where + ", index accessor " + std::to_string(prim.indices);
+        if (ix.components != 1 || (ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                                   ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                                   ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+          Fail(name + ": indices must be unsigned byte, short or int scalars");
+        if (ix.count % 3) Fail(name + ": " + std::to_string(ix.count) + " indices are not whole triangles (a multiple of 3)");
         indices.resize(ix.count);
         for (size_t k = 0; k < ix.count; ++k) {
           const double v = Component(ix, k, 0);
-          if (v >= double(p.count)) Fail("mesh '" + mesh.name + "': index " + std::to_string(size_t(v)) + " is past the " + std::to_string(p.count) + " vertices");
+          if (v >= double(p.count)) Fail(name + ": index " + std::to_string(size_t(v)) + " is past the " + std::to_string(p.count) + " vertices");
           indices[k] = uint32_t(v);
         }
       } else {
+        if (p.count % 3) Fail(where + ": " + std::to_string(p.count) + " vertices without indices are not whole triangles (a multiple of 3)");
         for (size_t k = 0; k < p.count; ++k) indices.push_back(uint32_t(k));
       }
-      indices.resize(indices.size() / 3 * 3);
+      if (out_.scene.TriangleCount() + indices.size() / 3 > MaxTriangles() || out_.scene.positions.size() + positions.size() > MaxTriangles() * 3)
+        Fail("the scene stores more than " + std::to_string(MaxTriangles()) +
+             " triangles, the limit (raise it with --max-triangles or PROBEBAKE_MAX_TRIANGLES)");
       if (mirrored)  // a mirroring transform turns the winding: keep glTF's counter-clockwise front
         for (size_t k = 0; k < indices.size(); k += 3) std::swap(indices[k + 1], indices[k + 2]);
       const int material = prim.material >= 0 && size_t(prim.material) < model_.materials.size() ? prim.material : defaultMaterial_;
       out_.scene.AddMesh(positions, uvs, indices, material);
     }
+    return extent;
   }
 
   int TextureImage(int textureIndex, bool srgb) {
@@ -239,6 +318,30 @@ class Loader {
     return out;
   }
 
+  // KHR_lights_punctual's own ranges: intensity and colour not negative, range positive when
+  // given (tinygltf reads an absent range as 0, so the raw extension object is asked), and a
+  // spot's cone 0 ≤ inner < outer ≤ π/2.
+  void CheckLights() const {
+    const tinygltf::Value* raw = nullptr;
+    if (const auto it = model_.extensions.find("KHR_lights_punctual"); it != model_.extensions.end() && it->second.Has("lights"))
+      raw = &it->second.Get("lights");
+    for (size_t i = 0; i < model_.lights.size(); ++i) {
+      const tinygltf::Light& l = model_.lights[i];
+      const std::string name = "KHR_lights_punctual light " + (l.name.empty() ? std::to_string(i) : "'" + l.name + "' (" + std::to_string(i) + ")");
+      if (!std::isfinite(l.intensity) || l.intensity < 0) Fail(name + ": intensity " + Number(l.intensity) + " (must be finite, not negative)");
+      for (double c : l.color)
+        if (!std::isfinite(c) || c < 0) Fail(name + ": color component " + Number(c) + " (must be finite, not negative)");
+      const bool rangeGiven = raw && raw->IsArray() && i < raw->ArrayLen() && raw->Get(int(i)).Has("range");
+      if (!std::isfinite(l.range) || l.range < 0 || (rangeGiven && l.range <= 0))
+        Fail(name + ": range " + Number(l.range) + " (must be positive)");
+      if (l.type == "spot") {
+        const double inner = l.spot.innerConeAngle, outer = l.spot.outerConeAngle;
+        if (!(inner >= 0 && inner < outer && outer <= kPi / 2))
+          Fail(name + ": spot cone angles inner " + Number(inner) + ", outer " + Number(outer) + " (must be 0 <= inner < outer <= pi/2)");
+      }
+    }
+  }
+
   void AddLight(int index, const Mat4& world) {
     if (index < 0 || size_t(index) >= model_.lights.size()) Fail("KHR_lights_punctual light " + std::to_string(index) + " does not exist");
     const tinygltf::Light& l = model_.lights[index];
@@ -257,6 +360,11 @@ class Loader {
     out.direction = glm::normalize(Vec3(world * glm::dvec4(0, 0, -1, 0)));
     out.right = glm::normalize(Vec3(world * glm::dvec4(1, 0, 0, 0)));
     out.up = glm::normalize(Vec3(world * glm::dvec4(0, 1, 0, 0)));
+    const double far = std::max({std::abs(out.position.x), std::abs(out.position.y), std::abs(out.position.z)});
+    const bool finite = std::isfinite(out.direction.x + out.direction.y + out.direction.z + out.right.x + out.right.y + out.right.z +
+                                      out.up.x + out.up.y + out.up.z);
+    if (!(far <= kMaxCoordinate) || !finite)
+      Fail("light '" + out.name + "' is placed by a transform that is degenerate, not finite or beyond " + kMaxCoordinateText);
     out_.scene.lights.push_back(out);
   }
 
@@ -267,32 +375,156 @@ class Loader {
   std::map<std::pair<int, bool>, int> textureCache_;
   std::vector<int> roots_;
   std::vector<int> meshUses_;                                   // placements per mesh
-  std::map<int, std::pair<uint32_t, uint32_t>> storedMesh_;     // reused mesh → its first triangle and count
+  struct StoredMesh {
+    uint32_t firstTriangle, triangleCount;
+    double extent;  // largest |coordinate| of its vertices
+  };
+  std::map<int, StoredMesh> storedMesh_;  // reused mesh → where it is stored
 };
+
+// The files a glTF asset names, read through tinygltf's callbacks so that a buffer or image URI
+// cannot reach outside the asset's folder (`../../etc/passwd`, `/etc/passwd`, or a symlink out)
+// unless --allow-outside-uris says so, and only regular files are read.
+struct AssetFolder {
+  fs::path folder;      // canonical
+  std::string refused;  // the first file refused, and why
+};
+
+// The same rule, checked on the URIs as written before tinygltf resolves them, so that the
+// message names the buffer or image: an absolute URI, or one whose path leaves the folder.
+// Unparsable JSON is left to tinygltf's message.
+void CheckUrisStayInside(const std::string& path, const fs::path& folder) {
+  if (AllowOutsideUris()) return;
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (text.size() >= 20 && text.compare(0, 4, "glTF") == 0) {  // GLB: the JSON chunk follows the 12-byte header
+    uint32_t length = 0;
+    std::memcpy(&length, text.data() + 12, 4);
+    text = text.substr(20, std::min<size_t>(length, text.size() - 20));
+  }
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object()) return;
+  for (const char* kind : {"buffers", "images"}) {
+    if (!j.contains(kind) || !j[kind].is_array()) continue;
+    for (size_t i = 0; i < j[kind].size(); ++i) {
+      const nlohmann::json& item = j[kind][i];
+      if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+      const std::string uri = item["uri"].get<std::string>();
+      if (uri.rfind("data:", 0) == 0) continue;
+      std::error_code ec;
+      const fs::path resolved = fs::weakly_canonical(folder / uri, ec);
+      const fs::path inside = ec ? fs::path() : resolved.lexically_relative(folder);
+      if (fs::path(uri).is_absolute() || inside.empty() || *inside.begin() == "..")
+        throw Error("cannot read '" + path + "': " + std::string(kind).substr(0, std::strlen(kind) - 1) + " " + std::to_string(i) +
+                    " names '" + uri + "', outside the asset's folder '" + folder.string() + "' (--allow-outside-uris allows that)");
+    }
+  }
+}
+
+bool ReadAssetFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  AssetFolder& asset = *static_cast<AssetFolder*>(user);
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(path, ec);
+  if (!AllowOutsideUris()) {
+    const fs::path inside = ec ? fs::path() : real.lexically_relative(asset.folder);
+    if (inside.empty() || *inside.begin() == "..") {
+      if (asset.refused.empty())
+        asset.refused = "it names '" + (ec ? path : real.string()) + "', outside the asset's folder '" + asset.folder.string() +
+                        "' (--allow-outside-uris allows that)";
+      *err = "outside the asset's folder";
+      return false;
+    }
+  }
+  if (!fs::is_regular_file(real, ec)) {
+    if (asset.refused.empty()) asset.refused = "it names '" + real.string() + "', which is not a regular file";
+    *err = "not a regular file";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, path, nullptr);
+}
+
+// The width and height in a PNG's IHDR or a JPEG's first start-of-frame marker (glTF images are
+// one or the other), read before stb_image allocates anything.
+bool ImageHeaderSize(const unsigned char* b, size_t n, uint64_t& w, uint64_t& h) {
+  auto be16 = [&](size_t at) { return uint64_t(b[at]) << 8 | b[at + 1]; };
+  auto be32 = [&](size_t at) { return be16(at) << 16 | be16(at + 2); };
+  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (n >= 24 && std::memcmp(b, kPng, 8) == 0 && std::memcmp(b + 12, "IHDR", 4) == 0) {
+    w = be32(16);
+    h = be32(20);
+    return true;
+  }
+  if (n < 4 || b[0] != 0xFF || b[1] != 0xD8) return false;
+  for (size_t at = 2; at + 4 <= n;) {
+    if (b[at] != 0xFF) return false;
+    const unsigned marker = b[at + 1];
+    if (marker == 0xFF) { ++at; continue; }  // fill byte
+    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD9)) { at += 2; continue; }  // no length
+    const bool frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (frame) {
+      if (at + 9 > n) return false;
+      h = be16(at + 5);
+      w = be16(at + 7);
+      return true;
+    }
+    at += 2 + be16(at + 2);
+  }
+  return false;
+}
+
+bool LoadAssetImage(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int reqWidth, int reqHeight,
+                    const unsigned char* bytes, int size, void*) {
+  uint64_t w = 0, h = 0;
+  const std::string name = "image " + std::to_string(index);
+  if (size <= 0 || !ImageHeaderSize(bytes, size_t(size), w, h)) {
+    *err += name + " is not a PNG or JPEG file (glTF images are one or the other)\n";
+    return false;
+  }
+  if (w == 0 || h == 0 || w * h > MaxPixels()) {
+    *err += name + " is " + std::to_string(w) + "x" + std::to_string(h) + ", more than the limit of " + std::to_string(MaxPixels()) +
+            " texels (raise it with --max-pixels or PROBEBAKE_MAX_PIXELS)\n";
+    return false;
+  }
+  return tinygltf::LoadImageData(image, index, err, warn, reqWidth, reqHeight, bytes, size, nullptr);
+}
 
 }  // namespace
 
 LoadedScene LoadGltfScene(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error("cannot read '" + path + "': no such file");
-  const std::string ext = std::filesystem::path(path).extension().string();
+  if (!fs::exists(path, ec)) throw Error("cannot read '" + path + "': no such file");
+  const std::string ext = fs::path(path).extension().string();
+  if (ext != ".glb" && ext != ".gltf") throw Error("cannot read '" + path + "': unknown extension (known: .gltf .glb)");
+  AssetFolder asset{fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec), ""};
+  CheckUrisStayInside(path, asset.folder);
   tinygltf::TinyGLTF gltf;
+  gltf.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &ReadAssetFile, nullptr, &asset});
+  gltf.SetImageLoader(&LoadAssetImage, nullptr);
   tinygltf::Model model;
   std::string err, warn;
-  bool ok;
-  if (ext == ".glb") ok = gltf.LoadBinaryFromFile(&model, &err, &warn, path);
-  else if (ext == ".gltf") ok = gltf.LoadASCIIFromFile(&model, &err, &warn, path);
-  else throw Error("cannot read '" + path + "': unknown extension (known: .gltf .glb)");
   auto oneLine = [](std::string s) {
     for (char& c : s)
       if (c == '\n' || c == '\r') c = ' ';
     while (!s.empty() && s.back() == ' ') s.pop_back();
     return s;
   };
+  bool ok = false;
+  try {
+    ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warn, path) : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+  } catch (const std::exception& e) {  // tinygltf's JSON parser throws on numbers such as 1e999
+    throw Error("cannot read '" + path + "': " + oneLine(e.what()));
+  }
+  if (!asset.refused.empty()) throw Error("cannot read '" + path + "': " + asset.refused);
   if (!ok) throw Error("cannot read '" + path + "': " + (err.empty() ? std::string("not a glTF file") : oneLine(err)));
   LoadedScene out;
   if (!warn.empty()) out.warnings.push_back("'" + path + "': " + oneLine(warn));
-  Loader(path, model, out).Run();
+  try {
+    Loader(path, model, out).Run();
+  } catch (const std::bad_alloc&) {
+    throw Error("cannot read '" + path + "': out of memory building the scene");
+  } catch (const std::length_error& e) {
+    throw Error("cannot read '" + path + "': " + oneLine(e.what()));
+  }
   return out;
 }
 

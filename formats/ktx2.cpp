@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "formats/byte_io.h"
 #include "formats/file_bytes.h"
+#include "formats/input_limits.h"
 
 namespace probebake {
 namespace {
@@ -168,29 +169,72 @@ bool LooksLikeKtx2(const std::string& path) {
   return in.read(reinterpret_cast<char*>(id), 12) && std::memcmp(id, kIdentifier, 12) == 0;
 }
 
+namespace {
+
+// Checks that the Data Format Descriptor at `dfd` (its `length` bytes) describes `format` as
+// DataFormatDescriptor writes it: the block layout, colour model, transfer function, texel size and
+// every sample's bit offset, length and channel (sample bounds are not compared: writers differ).
+std::string DfdMismatch(const uint8_t* dfd, uint64_t length, PixelFormat format) {
+  const std::vector<uint32_t> want = DataFormatDescriptor(format);
+  if (length < 4 * 7) return "is shorter than one basic descriptor block";
+  std::vector<uint32_t> got(size_t(std::min<uint64_t>(length, 4 * want.size())) / 4);
+  std::memcpy(got.data(), dfd, 4 * got.size());
+  if (got[0] != length) return "dfdTotalSize " + std::to_string(got[0]) + " is not the dfdByteLength " + std::to_string(length);
+  if (got[1] != 0 || (got[2] & 0xffff) != 2) return "is not a Khronos basic descriptor block, version 2";
+  if (got.size() != want.size() || got[2] != want[2]) return "has the wrong number of samples for the format";
+  if ((got[3] & 0xff) != (want[3] & 0xff)) return "has colour model " + std::to_string(got[3] & 0xff) + ", not RGBSDA";
+  if (((got[3] >> 16) & 0xff) != ((want[3] >> 16) & 0xff))
+    return "has transfer function " + std::to_string((got[3] >> 16) & 0xff) + ", not the format's " + std::to_string((want[3] >> 16) & 0xff);
+  if (got[4] != want[4] || (got[5] & 0xff) != (want[5] & 0xff)) return "has the wrong texel block size";
+  for (size_t w = 7; w < want.size(); w += 4)
+    if (got[w] != want[w]) return "sample " + std::to_string((w - 7) / 4) + " does not match the format";
+  return "";
+}
+
+}  // namespace
+
 Texture ReadKtx2(const std::string& path) {
   const std::vector<uint8_t> bytes = ReadFileBytes(path);
   ByteReader in(bytes, path);
+  auto fail = [&](const std::string& why) -> Error { return Error("cannot read '" + path + "': " + why); };
   in.Require(kHeaderBytes, "the KTX2 header");
-  if (std::memcmp(bytes.data(), kIdentifier, 12) != 0) throw Error("cannot read '" + path + "': not a KTX2 file");
+  if (std::memcmp(bytes.data(), kIdentifier, 12) != 0) throw fail("not a KTX2 file");
   in.Seek(12);
   const uint32_t vkFormat = in.U32(), typeSize = in.U32(), width = in.U32(), height = in.U32(), depth = in.U32();
   const uint32_t layers = in.U32(), faces = in.U32(), levelCount = in.U32(), scheme = in.U32();
-  (void)typeSize;
   const auto format = PixelFormatFromVk(vkFormat);
   if (!format)
-    throw Error("cannot read '" + path + "': KTX2 vkFormat " + std::to_string(vkFormat) +
-                " is not supported (supported: " + PixelFormatNames() + ")");
-  if (scheme != 0) throw Error("cannot read '" + path + "': supercompressed KTX2 (scheme " + std::to_string(scheme) + ") is not supported");
-  if (depth > 1 || layers > 1) throw Error("cannot read '" + path + "': 3D and array KTX2 textures are not environment maps");
-  if (faces != 1 && faces != 6) throw Error("cannot read '" + path + "': faceCount " + std::to_string(faces) + " (must be 1 or 6)");
-  if (width == 0 || height == 0) throw Error("cannot read '" + path + "': KTX2 texture has zero size");
+    throw fail("KTX2 vkFormat " + std::to_string(vkFormat) + " is not supported (supported: " + PixelFormatNames() + ")");
+  const PixelFormatInfo& info = Info(*format);
+  if (typeSize != info.typeSize)
+    throw fail("typeSize " + std::to_string(typeSize) + " does not match vkFormat " + std::to_string(vkFormat) + " (" + info.name +
+               ", typeSize " + std::to_string(info.typeSize) + ")");
+  if (scheme != 0) throw fail("supercompressed KTX2 (scheme " + std::to_string(scheme) + ") is not supported");
+  if (depth > 1 || layers > 1) throw fail("3D and array KTX2 textures are not environment maps");
+  if (faces != 1 && faces != 6) throw fail("faceCount " + std::to_string(faces) + " (must be 1 or 6)");
+  if (width == 0 || height == 0) throw fail("KTX2 texture has zero size");
+  if (faces == 6 && width != height)
+    throw fail("a cube's faces must be square, this one's are " + std::to_string(width) + "x" + std::to_string(height));
+  uint32_t maxLevels = 1;  // levels until the larger side reaches 1
+  while ((std::max(width, height) >> maxLevels) >= 1) ++maxLevels;
   const uint32_t levels = std::max(1u, levelCount);
-  if (levels > 32) throw Error("cannot read '" + path + "': levelCount " + std::to_string(levels) + " is impossible");
-  CheckDecodedSize(path, width, height, uint64_t(faces) * 2);  // a full chain is < 4/3 of level 0
+  if (levels > maxLevels)
+    throw fail("levelCount " + std::to_string(levels) + " is more than a " + std::to_string(width) + "x" + std::to_string(height) +
+               " image has (" + std::to_string(maxLevels) + ")");
+  const uint64_t indexEnd = kHeaderBytes + uint64_t(kLevelIndexEntryBytes) * levels;
+  in.Require(indexEnd - in.Position(), "the KTX2 level index");
+  uint64_t texels = 0;
+  for (uint32_t l = 0; l < levels; ++l) texels += uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * faces;
+  CheckTexelTotal(path, texels, "the " + std::to_string(width) + "x" + std::to_string(height) + " texture (" + std::to_string(faces) +
+                                    " faces, " + std::to_string(levels) + " levels)");
+  CheckFileHolds(path, bytes.size(), (long double)texels * info.texelBytes, "its header's texture");
+
   const uint32_t dfdOffset = in.U32(), dfdLength = in.U32(), kvdOffset = in.U32(), kvdLength = in.U32();
-  (void)dfdOffset;
-  (void)dfdLength;
+  if (dfdLength == 0) throw fail("the KTX2 file has no Data Format Descriptor");
+  in.Seek(dfdOffset);
+  in.Require(dfdLength, "the KTX2 Data Format Descriptor");
+  if (const std::string why = DfdMismatch(bytes.data() + dfdOffset, dfdLength, *format); !why.empty())
+    throw fail("the Data Format Descriptor " + why + " (vkFormat " + std::to_string(vkFormat) + ", " + info.name + ")");
 
   Texture tex;
   tex.format = *format;
@@ -203,33 +247,56 @@ Texture ReadKtx2(const std::string& path) {
     const uint64_t end = uint64_t(kvdOffset) + kvdLength;
     while (in.Position() + 4 <= end) {
       const uint32_t len = in.U32();
-      if (len == 0 || in.Position() + len > end) throw Error("cannot read '" + path + "': broken KTX2 key/value data");
+      if (len == 0 || in.Position() + len > end) throw fail("broken KTX2 key/value data");
       const char* p = reinterpret_cast<const char*>(bytes.data() + in.Position());
       const size_t keyLen = strnlen(p, len);
       std::string key(p, keyLen);
       std::string value = keyLen < len ? std::string(p + keyLen + 1, len - keyLen - 1) : std::string();
       while (!value.empty() && value.back() == '\0') value.pop_back();
       tex.metadata[key] = value;
-      in.Seek(in.Position() + ((len + 3) & ~3u));
+      in.Seek(in.Position() + ((uint64_t(len) + 3) & ~uint64_t(3)));
     }
   }
-  const uint32_t texelBytes = Info(*format).texelBytes;
+
+  // The level index, all of it checked before any level is decoded: each level where the spec
+  // puts it (past the index, aligned to lcm(texel size, 4)), of the size its dimensions give,
+  // inside the file, and no two levels sharing bytes.
+  const uint64_t align = Lcm(info.texelBytes, 4);
+  struct Range {
+    uint64_t begin, end;
+    uint32_t level;
+  };
+  std::vector<Range> ranges;
+  for (uint32_t l = 0; l < levels; ++l) {
+    in.Seek(kHeaderBytes + kLevelIndexEntryBytes * l);
+    const uint64_t offset = in.U64(), length = in.U64(), uncompressed = in.U64();
+    const std::string level = "level " + std::to_string(l);
+    const uint64_t expected = uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * faces * info.texelBytes;
+    if (length != expected)
+      throw fail(level + " holds " + std::to_string(length) + " bytes, expected " + std::to_string(expected));
+    if (uncompressed != length)
+      throw fail(level + ": uncompressedByteLength " + std::to_string(uncompressed) + " is not its byteLength " + std::to_string(length) +
+                 " (no supercompression)");
+    if (offset < indexEnd) throw fail(level + " starts at byte " + std::to_string(offset) + ", inside the header or level index");
+    if (offset % align) throw fail(level + " starts at byte " + std::to_string(offset) + ", not a multiple of " + std::to_string(align));
+    if (offset > bytes.size() || bytes.size() - offset < length)
+      throw fail("file is truncated (" + level + " ends past the end of the file)");
+    ranges.push_back({offset, offset + length, l});
+  }
+  std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.begin < b.begin; });
+  for (size_t k = 1; k < ranges.size(); ++k)
+    if (ranges[k].begin < ranges[k - 1].end)
+      throw fail("levels " + std::to_string(ranges[k - 1].level) + " and " + std::to_string(ranges[k].level) + " overlap");
+
   tex.levels.resize(levels);
   for (uint32_t l = 0; l < levels; ++l) {
     in.Seek(kHeaderBytes + kLevelIndexEntryBytes * l);
-    const uint64_t offset = in.U64(), length = in.U64();
+    const uint8_t* p = bytes.data() + in.U64();
     const int w = LevelSize(int(width), int(l)), h = LevelSize(int(height), int(l));
-    const uint64_t expected = uint64_t(w) * h * faces * texelBytes;
-    if (length != expected)
-      throw Error("cannot read '" + path + "': level " + std::to_string(l) + " holds " + std::to_string(length) +
-                  " bytes, expected " + std::to_string(expected));
-    if (offset > bytes.size() || bytes.size() - offset < length)
-      throw Error("cannot read '" + path + "': file is truncated (level " + std::to_string(l) + " ends past the end of the file)");
-    const uint8_t* p = bytes.data() + offset;
     for (uint32_t f = 0; f < faces; ++f) {
       Image face(w, h);
       DecodeTexels(*format, p, face.TexelCount(), face.Data());
-      p += face.TexelCount() * texelBytes;
+      p += face.TexelCount() * info.texelBytes;
       tex.levels[l].push_back(std::move(face));
     }
   }

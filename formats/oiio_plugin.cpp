@@ -4,12 +4,18 @@
 #include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imageio.h>
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <mutex>
 
 #include "core/error.h"
-#include "formats/file_bytes.h"
+#include "formats/input_limits.h"
 #include "formats/oiio_plugin_api.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -90,21 +96,101 @@ std::string SceneLinearName() {
   return cs ? cs->getName() : "linear";
 }
 
+// Decoders below OpenImageIO print their own complaints on stderr (libpng's "libpng error: IDAT:
+// CRC error"), beside the message OpenImageIO hands back. While one is open, stderr goes into a
+// memory file instead; what it caught is folded into our one-line message when that has nothing
+// better. Files are read one at a time, before any worker prints.
+class CapturedStderr {
+ public:
+  CapturedStderr() {
+    std::fflush(stderr);
+    sink_ = memfd_create("probebake-stderr", 0);
+    saved_ = sink_ >= 0 ? dup(2) : -1;
+    if (saved_ >= 0) dup2(sink_, 2);
+  }
+  ~CapturedStderr() { Restore(); }
+  CapturedStderr(const CapturedStderr&) = delete;
+  CapturedStderr& operator=(const CapturedStderr&) = delete;
+  // Ends the capture and returns what was printed, on one line.
+  std::string Text() {
+    Restore();
+    std::string text;
+    if (sink_ < 0) return text;
+    char buf[512];
+    const ssize_t n = pread(sink_, buf, sizeof buf, 0);
+    if (n > 0) text.assign(buf, size_t(n));
+    close(sink_);
+    sink_ = -1;
+    for (char& c : text)
+      if (c == '\n' || c == '\r') c = ' ';
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text;
+  }
+
+ private:
+  void Restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    dup2(saved_, 2);
+    close(saved_);
+    saved_ = -1;
+  }
+  int sink_ = -1, saved_ = -1;
+};
+
+// The fewest bytes a file of this format could encode the claimed image in, so that a header
+// claiming a huge image in a tiny file fails before anything is allocated. Radiance HDR: a
+// run-length scanline (widths 8 to 32767) is 4 header bytes plus, per channel, 2 bytes for each
+// run of up to 127 texels; other scanlines are flat, 4 bytes a texel. PNG: deflate expands by at
+// most 1032:1, over the filtered rows (one filter byte each). Others: only the texel cap applies.
+long double LeastEncodedBytes(const std::string& format, const OIIO::ImageSpec& spec) {
+  const long double w = spec.width, h = spec.height;
+  if (format == "hdr") {
+    const long double runLength = 4 + 8 * std::ceil(w / 127);
+    return h * ((spec.width >= 8 && spec.width <= 32767) ? std::min(4 * w, runLength) : 4 * w);
+  }
+  if (format == "png") {
+    const long double bitsPerTexel = (long double)spec.nchannels * spec.format.size() * 8;
+    return h * (1 + std::ceil(w * bitsPerTexel / 8)) / 1032;
+  }
+  return 0;
+}
+
 std::string Read(const std::string& path, const ImageReadOptions& options, DecodedImage& out) {
+  // Limits fail with our full message; they come back as the reason without the file name.
+  const std::string prefix = "cannot read '" + path + "': ";
+  auto reason = [&](const Error& e) {
+    const std::string what = e.what();
+    return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+  };
   try {
+    CapturedStderr captured;
     auto input = OIIO::ImageInput::open(path);
     if (!input) {
       std::string why = OIIO::geterror();
-      return why.empty() ? "cannot open" : why;
+      const std::string printed = captured.Text();
+      if (why.empty()) why = printed.empty() ? "cannot open" : printed;
+      return why;
     }
     const OIIO::ImageSpec spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0) return "image has zero size";
-    CheckDecodedSize(path, uint64_t(spec.width), uint64_t(spec.height), 1);
+    if (spec.nchannels <= 0) return "image has no channels";
+    try {
+      CheckPixelCount(path, uint64_t(spec.width), uint64_t(spec.height));
+      std::error_code ec;
+      const uintmax_t fileBytes = std::filesystem::file_size(path, ec);
+      CheckFileHolds(path, ec ? 0 : uint64_t(fileBytes), LeastEncodedBytes(input->format_name(), spec),
+                     "a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " " + input->format_name() + " image");
+    } catch (const Error& e) {
+      return reason(e);
+    }
     const int nc = spec.nchannels;
     std::vector<float> pixels(size_t(spec.width) * spec.height * nc);
     if (!input->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())) {
       std::string why = input->geterror();
-      return why.empty() ? "cannot decode the pixels (truncated?)" : why;
+      const std::string printed = captured.Text();
+      if (why.empty()) why = printed.empty() ? "cannot decode the pixels (truncated?)" : printed;
+      return why;
     }
     out.image = Image(spec.width, spec.height);
     for (size_t t = 0; t < out.image.TexelCount(); ++t) {

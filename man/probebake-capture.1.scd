@@ -53,6 +53,18 @@ in what they light. With *--prefilter* the capture's roughness mip chain is writ
 *--json*
 	Print the files written and the time as one JSON object.
 
+*--max-pixels* _N_
+	Most texels one input file may decode to, over its faces and mip levels (default 2^27 =
+	134,217,728, or *PROBEBAKE_MAX_PIXELS*); see LIMITS ON INPUT in *probebake*(1).
+
+*--max-triangles* _N_
+	Most triangles the scene may store, an instanced mesh counted once (default 2^26 =
+	67,108,864, or *PROBEBAKE_MAX_TRIANGLES*).
+
+*--allow-outside-uris*
+	Let the glTF's buffer and image URIs name files outside the asset's folder (*../x.bin*, an
+	absolute path, a symlink out). Without it such a scene fails, naming the URI.
+
 *-j, --threads* _N_
 	Worker threads; 0 (default) uses every core.
 

@@ -87,6 +87,10 @@ rgba8srgb; optional mips). An unknown extension fails with the list of known one
 	What to do with NaN and Inf texels: *zero* (default) sets them to 0 with a warning that counts
 	them; *fail* stops with an error. Negative values are always set to 0 with a warning.
 
+*--max-pixels* _N_
+	Most texels one input file may decode to, over its faces and mip levels (default 2^27 =
+	134,217,728, or *PROBEBAKE_MAX_PIXELS*); see LIMITS ON INPUT in *probebake*(1).
+
 *-j, --threads* _N_
 	Worker threads; 0 (default) uses every core. The output does not depend on it.
 

@@ -27,6 +27,10 @@ pixel format. A square image whose layout is not given is described as unknown.
 *--json*
 	Print one JSON object on stdout instead of text.
 
+*--max-pixels* _N_
+	Most texels one input file may decode to, over its faces and mip levels (default 2^27 =
+	134,217,728, or *PROBEBAKE_MAX_PIXELS*); see LIMITS ON INPUT in *probebake*(1).
+
 *-j, --threads* _N_
 	Worker threads for decoding; 0 (default) uses every core.
 

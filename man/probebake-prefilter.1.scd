@@ -90,6 +90,10 @@ into a JSON sidecar _output_.json for DDS.
 *--json*
 	Print the files written, the levels and the time as one JSON object.
 
+*--max-pixels* _N_
+	Most texels one input file may decode to, over its faces and mip levels (default 2^27 =
+	134,217,728, or *PROBEBAKE_MAX_PIXELS*); see LIMITS ON INPUT in *probebake*(1).
+
 *-j, --threads* _N_
 	Worker threads; 0 (default) uses every core. The output is the same for any N.
 

@@ -25,6 +25,15 @@ A probe whose rays hit back faces more often than the threshold is inside geomet
 *--relocate* it moves to the nearest valid point within half a grid cell; otherwise, or when none
 is found, it is marked invalid and takes the mean of its valid neighbours.
 
+The scene is refused, with a message naming the file and the mesh, accessor, node or light, when
+it breaks what glTF requires or what a bake can take: an accessor reaching past its buffer view or
+buffer; indices that are not unsigned integers or not whole triangles; a vertex (after its node's
+transform) or a light that is not finite or lies beyond 1e18 m; a node with two parents, a cycle,
+or a scene listing a child node; a light of negative intensity or colour, a range of 0 or less, a
+spot cone outside 0 <= inner < outer <= pi/2; an image that is not PNG or JPEG or has more than
+*--max-pixels* texels; more than *--max-triangles* triangles; a buffer or image URI outside the
+asset's folder unless *--allow-outside-uris*.
+
 Writes _name.json_ and _name.bin_ (*probebake-probes*(5)). The files depend only on the inputs and
 the seed: the same bytes for any *--threads*. While baking, a terminal shows the probes done, the
 rays per second and the time left; Ctrl-C stops with no output left behind.
@@ -119,6 +128,18 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 
 *--json*
 	Print a JSON summary on stdout: files written, probe counts, rays, seconds, rays per second.
+
+*--max-pixels* _N_
+	Most texels one input file may decode to, over its faces and mip levels (default 2^27 =
+	134,217,728, or *PROBEBAKE_MAX_PIXELS*); see LIMITS ON INPUT in *probebake*(1).
+
+*--max-triangles* _N_
+	Most triangles the scene may store, an instanced mesh counted once (default 2^26 =
+	67,108,864, or *PROBEBAKE_MAX_TRIANGLES*).
+
+*--allow-outside-uris*
+	Let the glTF's buffer and image URIs name files outside the asset's folder (*../x.bin*, an
+	absolute path, a symlink out). Without it such a scene fails, naming the URI.
 
 *-j, --threads* _N_
 	Worker threads; 0 (default) uses every core.

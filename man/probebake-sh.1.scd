@@ -80,6 +80,10 @@ then 1. When stderr is a terminal, a batch shows how many files are done.
 *--nan* _zero|fail_
 	NaN and Inf texels are set to 0 with a warning (default), or the file fails.
 
+*--max-pixels* _N_
+	Most texels one input file may decode to, over its faces and mip levels (default 2^27 =
+	134,217,728, or *PROBEBAKE_MAX_PIXELS*); see LIMITS ON INPUT in *probebake*(1).
+
 *-j, --threads* _N_
 	Worker threads; 0 (default) uses every core. The results are identical for any N.
 

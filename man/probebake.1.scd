@@ -64,6 +64,21 @@ warnings go to stderr. Every output is written to a temporary file beside it and
 place, so an interrupted or failed run never leaves a half-written file under the final name.
 The same inputs give bit-identical outputs for any *--threads*.
 
+# LIMITS ON INPUT
+
+Every reader checks a file's header before it allocates: an image of more than *--max-pixels*
+texels (default 2^27 = 134,217,728 over all faces and mip levels: a 16384x8192 lat-long, or a
+4096² cube with its full chain) fails, and so does a header claiming more texels than the file's
+size could encode (uncompressed KTX2 and DDS exactly; Radiance HDR at its densest run-length
+coding; PNG at deflate's 1032:1; OpenEXR per chunk at its compression's densest ratio). KTX2 and
+DDS cubes need square faces; a DDS partial cube is refused; a KTX2 file's typeSize, Data Format
+Descriptor, level count, level offsets (past the index, aligned, not overlapping) are checked.
+An OpenEXR file with a damaged header or an empty chunk fails instead of decoding to black. glTF
+scenes are checked as *probebake-probes*(1) describes.
+
+*--max-pixels* _N_
+	Raises (or lowers) the texel cap for this run; every command takes it.
+
 # EXIT STATUS
 
 *0*
@@ -81,6 +96,12 @@ The same inputs give bit-identical outputs for any *--threads*.
 *OCIO*
 	The OpenColorIO config used to decode 8/16-bit images and encode 8-bit outputs. Without it a
 	built-in config with the colour spaces *linear*, *sRGB* and *raw* serves.
+
+*PROBEBAKE_MAX_PIXELS*
+	The texel cap when *--max-pixels* is not given (a positive integer).
+
+*PROBEBAKE_MAX_TRIANGLES*
+	The scene triangle cap of *probes* and *capture* when *--max-triangles* is not given.
 
 *PROBEBAKE_PLUGIN_DIR*
 	Where to look first for the OpenImageIO plugin (libprobebake_oiio.so) that reads and writes

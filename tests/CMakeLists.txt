@@ -37,6 +37,24 @@ add_test(NAME install_and_consume
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 
+# The readers' libFuzzer targets (tests/fuzz), in a clang build of their own so that this g++ build
+# is unchanged: registered only where clang++ and its libFuzzer runtime are installed.
+find_program(PROBEBAKE_CLANGXX NAMES clang++ clang++-14)
+if(PROBEBAKE_CLANGXX)
+  execute_process(COMMAND ${PROBEBAKE_CLANGXX} --print-runtime-dir OUTPUT_VARIABLE clang_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  file(GLOB libfuzzer "${clang_runtime}/libclang_rt.fuzzer-*.a")
+  if(libfuzzer)
+    add_test(NAME fuzz_readers
+      COMMAND ${CMAKE_COMMAND}
+        -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
+        -DCLANGXX=${PROBEBAKE_CLANGXX} -DSECONDS=12
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.cmake)
+    set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900)
+  else()
+    message(STATUS "clang++ has no libFuzzer runtime (Debian: libclang-rt-14-dev): the fuzz_readers test is not registered")
+  endif()
+endif()
+
 if(PROBEBAKE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,13 +1,26 @@
 #include "sphere/sampler.h"
 
 #include <algorithm>
+#include <string>
 
+#include "core/error.h"
 #include "sphere/cube.h"
 #include "sphere/disc.h"
 
 namespace probebake {
 
 EnvSampler::EnvSampler(const EnvMap& map) : map_(map), width_(map.Width()), height_(map.Height()) {
+  // The border filling and the lookups index every face by the first face's size, and a cube's
+  // borders by its side: anything else would read past the faces.
+  const int expected = map.layout == Layout::Cube ? 6 : 1;
+  PROBEBAKE_CHECK(map.FaceCount() == expected && width_ >= 1 && height_ >= 1,
+                  std::string("a ") + LayoutName(map.layout) + " map needs " + std::to_string(expected) + " non-empty face(s), this one has " +
+                      std::to_string(map.FaceCount()));
+  for (const Image& face : map.faces)
+    PROBEBAKE_CHECK(face.Width() == width_ && face.Height() == height_ && (map.layout != Layout::Cube || width_ == height_),
+                    std::string("a ") + LayoutName(map.layout) + " map's faces must be of one size" +
+                        (map.layout == Layout::Cube ? " and square" : "") + ", this one has " + std::to_string(face.Width()) + "x" +
+                        std::to_string(face.Height()) + " beside " + std::to_string(width_) + "x" + std::to_string(height_));
   if (IsDiscLayout(map.layout)) {
     ownedFaces_ = map.faces;
     for (Image& face : ownedFaces_) FillDiscBeyondRim(face);

@@ -212,7 +212,7 @@ TEST(CliBadInput, ImageTooLargeForMemoryIsRefusedBeforeAllocating) {
   // A valid EXR whose dataWindow then claims 200000 × 100000 texels (320 GB decoded).
   const std::string huge = dir / "huge.exr";
   testing::WriteExrClaimingSize(huge, 200000, 100000);
-  ExpectFailure(dir, out, {"convert " + Quote(huge) + " -o " + Quote(out), "huge.exr': decoded image (200000x100000) would need", 1});
+  ExpectFailure(dir, out, {"convert " + Quote(huge) + " -o " + Quote(out), "huge.exr': the 200000x100000 image decodes to 20,000,000,000 texels, more than the limit", 1});
 }
 
 TEST(CliBadInput, OutputFolderMissingOrNotWritable) {

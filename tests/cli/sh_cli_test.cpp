@@ -172,7 +172,7 @@ TEST(CliSh, BadInput) {
   std::ofstream(unknown) << "x";
   const Case cases[] = {
       {"sh " + Quote(dir / "missing.exr"), "missing.exr': no such file", 1},
-      {"sh " + Quote(huge), "huge.exr': decoded image (200000x100000) would need", 1},
+      {"sh " + Quote(huge), "huge.exr': the 200000x100000 image decodes to 20,000,000,000 texels, more than the limit", 1},
       {"sh " + Quote(kExample) + " -o /proc/probebake-sh.txt", "cannot write '/proc/probebake-sh.txt'", 1},
       {"sh " + Quote(unknown), "sky.xyz': unknown extension", 1},
       {"sh " + Quote(square), "--from mirrorball|angular|octahedral", 1},

@@ -222,7 +222,7 @@ TEST(Ktx2, TruncatedAndHostileFilesFailWithTheFileName) {
     ReadKtx2(path);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than the limit of 134,217,728 (raise it with --max-pixels"), std::string::npos) << e.what();
   }
 }
 

@@ -1,0 +1,56 @@
+# The libFuzzer build of the readers: a project of its own, configured with clang by
+# run_fuzzers.cmake (from ctest) or run.sh, so the main g++ build is unchanged. Every source is
+# built with ASan, UBSan and libFuzzer's coverage; each target links one reader (read_file_fuzzer.cpp).
+cmake_minimum_required(VERSION 3.22)
+project(probebake_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the fuzz build needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+
+find_package(PkgConfig REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED COMPONENTS tbb)
+find_package(OpenEXR 3.1 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(embree 3.13 CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
+
+# -O1 and no debug info: enough for ASan's reports, and the build stays inside ctest's budget.
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_compile_options(-O1 ${SANITIZE} -fsanitize=fuzzer-no-link)
+add_compile_definitions(GLM_FORCE_XYZW_ONLY PROBEBAKE_VERSION="fuzz")
+add_link_options(${SANITIZE})
+
+# Only the parts of lib/ the readers reach (the linker takes what is used from the archive).
+file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/lib/core/*.cpp ${ROOT}/lib/image/*.cpp ${ROOT}/lib/sphere/*.cpp
+     ${ROOT}/lib/scene/*.cpp ${ROOT}/lib/sh/*.cpp ${ROOT}/lib/resample/*.cpp)
+set(FORMATS_SOURCES atomic_file bake_description byte_io dds env_map_file exr_file file_bytes gltf_scene half_float
+    image_file input_limits ktx2 oiio_bridge texture)
+list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
+list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
+add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
+target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT})
+target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF
+                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_compile_definitions(readers PRIVATE PROBEBAKE_OIIO_PLUGIN_FILE="libprobebake_oiio.so" PROBEBAKE_PLUGIN_INSTALL_DIR="lib/probebake")
+
+set(TARGETS ktx2 dds exr hdr png gltf glb bake_description)
+foreach(t ${TARGETS})
+  set(sources read_file_fuzzer.cpp)
+  if(t STREQUAL "hdr" OR t STREQUAL "png")
+    list(APPEND sources ${ROOT}/formats/oiio_plugin.cpp)  # the OpenImageIO plugin, linked in
+  endif()
+  add_executable(fuzz_${t} ${sources})
+  string(TOUPPER ${t} T)
+  target_compile_definitions(fuzz_${t} PRIVATE PROBEBAKE_FUZZ_${T})
+  target_link_libraries(fuzz_${t} PRIVATE readers)
+  if(t STREQUAL "hdr" OR t STREQUAL "png")
+    target_link_libraries(fuzz_${t} PRIVATE PkgConfig::OIIO PkgConfig::OCIO)
+  endif()
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+endforeach()

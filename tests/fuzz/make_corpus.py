@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Writes the seed corpus of each fuzz target into corpus/TARGET/ (committed; this says how it was
+made): small valid files, the texture ones written by probebake itself.
+Usage: make_corpus.py PROBEBAKE_BINARY"""
+import os, shutil, struct, subprocess, sys, tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tests/hostile"))
+import make_hostile as h  # noqa: E402  (the byte-level EXR, PNG and glTF builders)
+
+
+def put(target, name, data):
+    os.makedirs(os.path.join(HERE, "corpus", target), exist_ok=True)
+    with open(os.path.join(HERE, "corpus", target, name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def convert(binary, ext, args):
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "t" + ext)
+        subprocess.run([binary, "convert", os.path.join(ROOT, "examples/courtyard.exr"), "-q", "-o", out] + args, check=True)
+        return open(out, "rb").read()
+
+
+def glb(gltf_text):
+    j = gltf_text.encode()
+    j += b" " * (-len(j) % 4)
+    return b"glTF" + struct.pack("<II", 2, 12 + 8 + len(j)) + struct.pack("<I", len(j)) + b"JSON" + j
+
+
+def main(binary):
+    shutil.rmtree(os.path.join(HERE, "corpus"), ignore_errors=True)
+    for ext, target in ((".ktx2", "ktx2"), (".dds", "dds")):
+        put(target, "cube4_mips" + ext, convert(binary, ext, ["--to", "cube", "--size", "4", "--mips", "0", "--format", "rgba16f"]))
+        put(target, "cube2_rgba32f" + ext, convert(binary, ext, ["--to", "cube", "--size", "2", "--format", "rgba32f"]))
+        put(target, "latlong8x4_e5b9g9r9" + ext, convert(binary, ext, ["--to", "latlong", "--size", "4", "--format", "e5b9g9r9"]))
+        put(target, "latlong8x4_rgba8srgb" + ext, convert(binary, ext, ["--to", "latlong", "--size", "4", "--format", "rgba8srgb"]))
+    put("exr", "scanline_none_16x8.exr", h.exr(16, 8))
+    put("exr", "zip_latlong_8x4.exr", convert(binary, ".exr", ["--to", "latlong", "--size", "4"]))
+    with tempfile.TemporaryDirectory() as d:
+        src = os.path.join(d, "s.exr")
+        open(src, "wb").write(h.exr(16, 8))
+        for name, args in (("tiled_piz_16x8.exr", ["--tile", "8", "8", "--compression", "piz"]),
+                           ("rle_half_16x8.exr", ["-d", "half", "--compression", "rle"]),
+                           ("dwab_half_16x8.exr", ["-d", "half", "--compression", "dwab"])):
+            out = os.path.join(d, name)
+            subprocess.run(["oiiotool", src, "--nosoftwareattrib", "--eraseattrib", ".*"] + args + ["-o", out], check=True)
+            put("exr", name, open(out, "rb").read())
+    put("png", "rgb8_16x8.png", h.png(16, 8))
+    put("png", "latlong_8x4.png", convert(binary, ".png", ["--to", "latlong", "--size", "4"]))
+    put("hdr", "latlong_16x8.hdr", convert(binary, ".hdr", ["--to", "latlong", "--size", "8"]))
+    put("hdr", "latlong_8x4.hdr", convert(binary, ".hdr", ["--to", "latlong", "--size", "4"]))
+    tri = h.gltf(h.TRI, indices=[0, 1, 2], lights=[{"type": "spot", "intensity": 3, "range": 5, "spot": {"outerConeAngle": 0.5}}])
+    put("gltf", "triangle.gltf", tri)
+    put("gltf", "room.gltf", open(os.path.join(ROOT, "examples/room.gltf")).read())
+    put("glb", "triangle.glb", glb(tri))
+    put("bake_description", "room_bake.json", open(os.path.join(ROOT, "examples/room_bake.json")).read())
+    put("bake_description", "grid.json", '{"probes": [{"name": "g", "grid": {"min": [0, 0, 0], "max": [1, 1, 1], "spacing": 0.5}}],'
+        ' "environment": {"color": [1, 1, 1], "intensity": 2}, "lights": {"a": {"falloff": "range", "spot_falloff": {"cosine_power": 2}}},'
+        ' "rays": 64, "bounces": 1, "coeffs": 16, "window": "hann", "seed": 3, "relocate": true, "convention": "three"}\n')
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: make_corpus.py PROBEBAKE_BINARY")
+    main(sys.argv[1])

@@ -1,0 +1,52 @@
+# Builds the libFuzzer targets of tests/fuzz with clang (a build of its own, so the main g++ build
+# is unchanged) and runs each for SECONDS on a copy of its seed corpus. Any crash, sanitizer report,
+# timeout, memory blow-up or broken error message fails the test and names the input left in
+# WORK_DIR/findings: copy it to tests/fuzz/regressions/TARGET/ (see tests/fuzz/README.md).
+# Arguments: -DSOURCE_DIR= -DWORK_DIR= -DCLANGXX= -DSECONDS= [-DTARGETS="ktx2;dds;..."]
+if(NOT TARGETS)
+  set(TARGETS ktx2 dds exr hdr png gltf glb bake_description)
+endif()
+find_program(CCACHE ccache)
+set(launcher)
+if(CCACHE)
+  set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${CCACHE})
+endif()
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "failed (${result}): ${ARGN}\n${out}\n${err}")
+  endif()
+endfunction()
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/fuzz -B ${WORK_DIR}/build -DCMAKE_CXX_COMPILER=${CLANGXX} ${launcher})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
+file(REMOVE_RECURSE ${WORK_DIR}/findings)
+file(MAKE_DIRECTORY ${WORK_DIR}/findings)
+set(failed)
+foreach(t ${TARGETS})
+  # A fresh copy of the seeds each run, so that the committed corpus stays as it is.
+  file(REMOVE_RECURSE ${WORK_DIR}/corpus/${t})
+  file(MAKE_DIRECTORY ${WORK_DIR}/corpus/${t})
+  file(GLOB seeds ${SOURCE_DIR}/tests/fuzz/corpus/${t}/*)
+  file(COPY ${seeds} DESTINATION ${WORK_DIR}/corpus/${t})
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 TMPDIR=${WORK_DIR}
+            ${WORK_DIR}/build/fuzz_${t} ${WORK_DIR}/corpus/${t} -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2560
+            -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${WORK_DIR}/findings/${t}-
+    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REGEX MATCH "stat::number_of_executed_units: *[0-9]+" runs "${err}")
+  message(STATUS "fuzz_${t}: ${runs}, exit ${result}")
+  if(NOT result EQUAL 0)
+    string(LENGTH "${err}" n)
+    math(EXPR from "${n} - 4000")
+    if(from LESS 0)
+      set(from 0)
+    endif()
+    string(SUBSTRING "${err}" ${from} -1 tail)
+    message(STATUS "fuzz_${t} found a problem:\n${tail}")
+    list(APPEND failed ${t})
+  endif()
+endforeach()
+if(failed)
+  file(GLOB findings ${WORK_DIR}/findings/*)
+  message(FATAL_ERROR "fuzz targets failed: ${failed}; inputs: ${findings}")
+endif()
