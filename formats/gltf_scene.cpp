@@ -102,7 +102,7 @@ class Loader {
 
   void Visit(int index, const Mat4& parent, int depth, bool counting) {
     if (index < 0 || size_t(index) >= model_.nodes.size()) Fail("node " + std::to_string(index) + " does not exist");
-    if (depth > 256) Fail("the node hierarchy is deeper than 256 (a cycle?)");
+    if (depth > 256) Fail("the node hierarchy is deeper than 256 levels");
     const tinygltf::Node& node = model_.nodes[index];
     const Mat4 world = parent * LocalTransform(node);
     if (node.mesh >= 0) {

@@ -142,17 +142,15 @@ class CapturedStderr {
 // claiming a huge image in a tiny file fails before anything is allocated. Radiance HDR: a
 // run-length scanline (widths 8 to 32767) is 4 header bytes plus, per channel, 2 bytes for each
 // run of up to 127 texels; other scanlines are flat, 4 bytes a texel. PNG: deflate expands by at
-// most 1032:1, over the filtered rows (one filter byte each). Others: only the texel cap applies.
+// most 1032:1, over rows of one filter byte and at least one bit a texel (1-bit grey or palette).
+// Others: only the texel cap applies.
 long double LeastEncodedBytes(const std::string& format, const OIIO::ImageSpec& spec) {
   const long double w = spec.width, h = spec.height;
   if (format == "hdr") {
     const long double runLength = 4 + 8 * std::ceil(w / 127);
     return h * ((spec.width >= 8 && spec.width <= 32767) ? std::min(4 * w, runLength) : 4 * w);
   }
-  if (format == "png") {
-    const long double bitsPerTexel = (long double)spec.nchannels * spec.format.size() * 8;
-    return h * (1 + std::ceil(w * bitsPerTexel / 8)) / 1032;
-  }
+  if (format == "png") return h * (1 + std::ceil(w / 8)) / 1032;  // 1 bit a texel, the least PNG stores
   return 0;
 }
 

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "core/error.h"
 #include "sphere/cube.h"
 #include "sphere/env_map.h"
 #include "sphere/sampler.h"
@@ -112,6 +113,19 @@ TEST(Sampler, ReproducesAConstantEverywhere) {
       ASSERT_FLOAT_EQ(s.Bilinear(d).r, 2.5f) << LayoutName(layout) << " dir " << d;
     }
   }
+}
+
+TEST(Sampler, RefusesCubesWhoseFacesAreNotSquareOrOfOneSize) {
+  // Filling a cube's border indexes every face by its side: 8x4 faces read past the images.
+  EnvMap cube = MakeEnvMap(Layout::Cube, 8, 8);
+  for (Image& face : cube.faces) face = Image(8, 4);
+  EXPECT_THROW(EnvSampler{cube}, Error);
+  cube = MakeEnvMap(Layout::Cube, 8, 8);
+  cube.faces[3] = Image(4, 4);
+  EXPECT_THROW(EnvSampler{cube}, Error);
+  cube.faces.pop_back();
+  EXPECT_THROW(EnvSampler{cube}, Error);
+  EXPECT_NO_THROW(EnvSampler{MakeEnvMap(Layout::Cube, 8, 8)});
 }
 
 }  // namespace
