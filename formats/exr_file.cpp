@@ -11,7 +11,6 @@
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/openexr.h>
 
-#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -89,14 +88,7 @@ void CheckBeforeDecoding(const std::string& path) {
     if (context) exr_finish(&context);
     return Error("cannot read '" + path + "': " + why);
   };
-  auto coreWhy = [&](exr_result_t code) {
-    std::string why = coreError.empty() ? exr_get_default_error_message(code) : coreError;
-    // The core names the file itself in some messages; the caller's prefix already does.
-    for (size_t at; (at = why.find(path)) != std::string::npos;) why.replace(at, path.size(), "");
-    for (const char* junk : {"'': ", "'' ", ": : "})
-      for (size_t at; (at = why.find(junk)) != std::string::npos;) why.erase(at, std::strlen(junk));
-    return why;
-  };
+  auto coreWhy = [&](exr_result_t code) { return coreError.empty() ? std::string(exr_get_default_error_message(code)) : coreError; };
   if (const exr_result_t r = exr_start_read(&context, path.c_str(), &init); r != EXR_ERR_SUCCESS) {
     context = nullptr;
     throw fail("not a readable OpenEXR file (" + coreWhy(r) + ")");

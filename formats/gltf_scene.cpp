@@ -65,7 +65,8 @@ class Loader {
     std::vector<int> parent(model_.nodes.size(), -1);
     for (size_t p = 0; p < model_.nodes.size(); ++p)
       for (int c : model_.nodes[p].children) {
-        if (c < 0 || size_t(c) >= model_.nodes.size()) Fail("node " + std::to_string(p) + " has child " + std::to_string(c) + ", which does not exist");
+        if (c < 0 || size_t(c) >= model_.nodes.size())
+          Fail("node " + std::to_string(p) + " has child " + std::to_string(c) + ", which does not exist");
         if (parent[c] == int(p)) Fail("node " + std::to_string(p) + " lists child " + std::to_string(c) + " twice");
         if (parent[c] >= 0)
           Fail("node " + std::to_string(c) + " is a child of both node " + std::to_string(parent[c]) + " and node " + std::to_string(p) +
@@ -81,9 +82,10 @@ class Loader {
       if (size_t(sceneIndex) >= model_.scenes.size()) Fail("the default scene " + std::to_string(sceneIndex) + " does not exist");
       std::vector<bool> listed(model_.nodes.size(), false);
       for (int n : model_.scenes[sceneIndex].nodes) {
-        if (n < 0 || size_t(n) >= model_.nodes.size()) Fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(n) + ", which does not exist");
-        if (parent[n] >= 0) Fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(n) + ", a child of node " + std::to_string(parent[n]) + " (a scene lists root nodes)");
-        if (listed[n]) Fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(n) + " twice");
+        const std::string lists = "scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(n);
+        if (n < 0 || size_t(n) >= model_.nodes.size()) Fail(lists + ", which does not exist");
+        if (parent[n] >= 0) Fail(lists + ", a child of node " + std::to_string(parent[n]) + " (a scene lists root nodes)");
+        if (listed[n]) Fail(lists + " twice");
         listed[n] = true;
         roots_.push_back(n);
       }
@@ -98,7 +100,7 @@ class Loader {
 
  private:
   [[noreturn]] void Fail(const std::string& why) const { throw Error("cannot read '" + path_ + "': " + why); }
-  void Warn(const std::string& what) { out_.warnings.push_back("'" + path_ + "': " + what); }
+  void Warn(const std::string& what) { out_.warnings.push_back(Error::OneLine("'" + path_ + "': " + what)); }
 
   void Visit(int index, const Mat4& parent, int depth, bool counting) {
     if (index < 0 || size_t(index) >= model_.nodes.size()) Fail("node " + std::to_string(index) + " does not exist");
@@ -502,28 +504,22 @@ LoadedScene LoadGltfScene(const std::string& path) {
   gltf.SetImageLoader(&LoadAssetImage, nullptr);
   tinygltf::Model model;
   std::string err, warn;
-  auto oneLine = [](std::string s) {
-    for (char& c : s)
-      if (c == '\n' || c == '\r') c = ' ';
-    while (!s.empty() && s.back() == ' ') s.pop_back();
-    return s;
-  };
   bool ok = false;
   try {
     ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warn, path) : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
   } catch (const std::exception& e) {  // tinygltf's JSON parser throws on numbers such as 1e999
-    throw Error("cannot read '" + path + "': " + oneLine(e.what()));
+    throw Error("cannot read '" + path + "': " + e.what());
   }
   if (!asset.refused.empty()) throw Error("cannot read '" + path + "': " + asset.refused);
-  if (!ok) throw Error("cannot read '" + path + "': " + (err.empty() ? std::string("not a glTF file") : oneLine(err)));
+  if (!ok) throw Error("cannot read '" + path + "': " + (err.empty() ? std::string("not a glTF file") : err));
   LoadedScene out;
-  if (!warn.empty()) out.warnings.push_back("'" + path + "': " + oneLine(warn));
+  if (!warn.empty()) out.warnings.push_back("'" + path + "': " + Error::OneLine(warn));
   try {
     Loader(path, model, out).Run();
   } catch (const std::bad_alloc&) {
     throw Error("cannot read '" + path + "': out of memory building the scene");
   } catch (const std::length_error& e) {
-    throw Error("cannot read '" + path + "': " + oneLine(e.what()));
+    throw Error("cannot read '" + path + "': " + e.what());
   }
   return out;
 }

@@ -20,14 +20,6 @@ constexpr Extension kExtensions[] = {
     {".tiff", ImageFormat::Tiff}, {".ktx2", ImageFormat::Ktx2}, {".dds", ImageFormat::Dds},
 };
 
-// OpenImageIO's reasons may span lines; a message is one line.
-std::string OneLine(std::string why) {
-  for (char& c : why)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!why.empty() && why.back() == ' ') why.pop_back();
-  return why;
-}
-
 }  // namespace
 
 std::optional<ImageFormat> ImageFormatFromPath(const std::string& path) {
@@ -72,7 +64,7 @@ DecodedImage ReadImage(const std::string& path, const ImageReadOptions& options)
   }
   DecodedImage out;
   const std::string why = OiioPlugin(path).read(path, options, out);
-  if (!why.empty()) throw Error("cannot read '" + path + "': " + OneLine(why));
+  if (!why.empty()) throw Error("cannot read '" + path + "': " + why);
   return out;
 }
 

@@ -97,45 +97,69 @@ std::string SceneLinearName() {
 }
 
 // Decoders below OpenImageIO print their own complaints on stderr (libpng's "libpng error: IDAT:
-// CRC error"), beside the message OpenImageIO hands back. While one is open, stderr goes into a
-// memory file instead; what it caught is folded into our one-line message when that has nothing
-// better. Files are read one at a time, before any worker prints.
+// CRC error", "libpng warning: ..."), beside the message OpenImageIO hands back. While any file is
+// being decoded, stderr goes into a memory file instead (reference-counted: `sh` decodes several
+// at once); a reader folds what was printed into its one-line message when OpenImageIO gives
+// none, and when the last reader is done, whatever other threads printed meanwhile that is not
+// libpng's goes on to the real stderr, so nothing of ours is lost.
 class CapturedStderr {
  public:
   CapturedStderr() {
-    std::fflush(stderr);
-    sink_ = memfd_create("probebake-stderr", 0);
-    saved_ = sink_ >= 0 ? dup(2) : -1;
-    if (saved_ >= 0) dup2(sink_, 2);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (users_++ == 0) {
+      std::fflush(stderr);
+      sink_ = memfd_create("probebake-stderr", 0);
+      saved_ = sink_ >= 0 ? dup(2) : -1;
+      if (saved_ >= 0) dup2(sink_, 2);
+    }
+    start_ = sink_ >= 0 ? lseek(sink_, 0, SEEK_END) : 0;
   }
-  ~CapturedStderr() { Restore(); }
+  ~CapturedStderr() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (--users_ > 0 || sink_ < 0) return;
+    std::fflush(stderr);
+    const std::string printed = ReadSink(0);
+    if (saved_ >= 0) {
+      dup2(saved_, 2);
+      close(saved_);
+    }
+    close(sink_);
+    sink_ = saved_ = -1;
+    std::string others;
+    for (size_t at = 0; at < printed.size();) {
+      const size_t end = std::min(printed.find('\n', at), printed.size());
+      const std::string line = printed.substr(at, end - at);
+      if (!line.empty() && line.rfind("libpng", 0) != 0) others += line + "\n";
+      at = end + 1;
+    }
+    if (!others.empty() && write(2, others.data(), others.size()) < 0) {}  // best effort, as stderr always is
+  }
   CapturedStderr(const CapturedStderr&) = delete;
   CapturedStderr& operator=(const CapturedStderr&) = delete;
-  // Ends the capture and returns what was printed, on one line.
-  std::string Text() {
-    Restore();
-    std::string text;
-    if (sink_ < 0) return text;
-    char buf[512];
-    const ssize_t n = pread(sink_, buf, sizeof buf, 0);
-    if (n > 0) text.assign(buf, size_t(n));
-    close(sink_);
-    sink_ = -1;
+
+  // What was printed since this reader started, on one (short) line.
+  std::string Text() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::fflush(stderr);
+    std::string text = ReadSink(start_);
     for (char& c : text)
       if (c == '\n' || c == '\r') c = ' ';
     while (!text.empty() && text.back() == ' ') text.pop_back();
+    if (text.size() > 300) text = text.substr(0, 300) + "...";
     return text;
   }
 
  private:
-  void Restore() {
-    if (saved_ < 0) return;
-    std::fflush(stderr);
-    dup2(saved_, 2);
-    close(saved_);
-    saved_ = -1;
+  static std::string ReadSink(off_t from) {
+    std::string text;
+    if (sink_ < 0) return text;
+    char buf[4096];
+    for (ssize_t n; (n = pread(sink_, buf, sizeof buf, from)) > 0; from += n) text.append(buf, size_t(n));
+    return text;
   }
-  int sink_ = -1, saved_ = -1;
+  static inline std::mutex mutex_;
+  static inline int users_ = 0, sink_ = -1, saved_ = -1;
+  off_t start_ = 0;
 };
 
 // The fewest bytes a file of this format could encode the claimed image in, so that a header

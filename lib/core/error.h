@@ -8,7 +8,17 @@ namespace probebake {
 
 class Error : public std::runtime_error {
  public:
-  explicit Error(const std::string& what) : std::runtime_error(what) {}
+  explicit Error(const std::string& what) : std::runtime_error(OneLine(what)) {}
+
+  // A message is one line, whatever bytes of a hostile file it quotes (a key, a name, a
+  // decoder's reason): line breaks become spaces, other control characters '?'.
+  static std::string OneLine(std::string text) {
+    for (char& c : text)
+      if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+      else if ((unsigned char)c < 0x20 || c == 0x7f) c = '?';
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text;
+  }
 };
 
 // An error in what the user asked for (bad flag value, unknown layout): the CLI exits 2 for it.

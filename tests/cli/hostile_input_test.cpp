@@ -70,6 +70,38 @@ TEST(HostileInput, HandBuiltFilesFailCleanly) {
   EXPECT_GE(cases, 30);
 }
 
+// A floor of two triangles whose buffer sits in `bufferUri`, relative to the glTF.
+void WriteFloorWithBuffer(const fs::path& gltf, const std::string& bufferUri, const fs::path& buffer) {
+  const float positions[] = {-5, 0, -5, 5, 0, -5, 5, 0, 5, -5, 0, -5, 5, 0, 5, -5, 0, 5};
+  std::ofstream(buffer, std::ios::binary).write(reinterpret_cast<const char*>(positions), sizeof positions);
+  std::ofstream(gltf) << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 6, "type": "VEC3"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 72}], "buffers": [{"byteLength": 72, "uri": ")"
+                      << bufferUri << R"("}]})";
+}
+
+TEST(HostileInput, UrisOutsideTheAssetsFolderNeedTheFlag) {
+  testing::TempDir dir;
+  fs::create_directories(dir.Path() / "scene");
+  fs::create_directory(dir.Path() / "out");
+  const std::string gltf = (dir.Path() / "scene/floor.gltf").string();
+  WriteFloorWithBuffer(gltf, "../floor.bin", dir.Path() / "floor.bin");
+  const std::string args = "probes " + Quote(gltf) + " --points 0,1,0 --rays 16 -q -o " + Quote(dir / "out/p.json");
+  ExpectCleanFailure(RunBounded(args), gltf, "buffer 0 names '../floor.bin', outside the asset's folder", dir.Path());
+  const testing::CommandResult allowed = RunBounded(args + " --allow-outside-uris");
+  EXPECT_EQ(allowed.exitCode, 0) << allowed.err;
+  EXPECT_TRUE(fs::exists(dir.Path() / "out/p.bin"));
+  // Inside the folder it needs no flag; a symlink leading out of it does.
+  WriteFloorWithBuffer(gltf, "floor.bin", dir.Path() / "scene/floor.bin");
+  EXPECT_EQ(RunBounded(args).exitCode, 0);
+  fs::remove(dir.Path() / "scene/floor.bin");
+  fs::create_symlink(dir.Path() / "floor.bin", dir.Path() / "scene/floor.bin");
+  fs::remove_all(dir.Path() / "out");
+  fs::create_directory(dir.Path() / "out");
+  ExpectCleanFailure(RunBounded(args), gltf, "outside the asset's folder", dir.Path());
+}
+
 // What each fuzz target's findings are replayed through: a command that reads the whole file.
 std::string ReplayCommand(const std::string& target) {
   if (target == "gltf" || target == "glb") return "probes {} --points 0,1,0 --rays 16 -q -o {dir}/p.json";

@@ -29,10 +29,13 @@ add_link_options(${SANITIZE})
 # Only the parts of lib/ the readers reach (the linker takes what is used from the archive).
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/lib/core/*.cpp ${ROOT}/lib/image/*.cpp ${ROOT}/lib/sphere/*.cpp
      ${ROOT}/lib/scene/*.cpp ${ROOT}/lib/sh/*.cpp ${ROOT}/lib/resample/*.cpp)
+list(APPEND LIB_SOURCES ${ROOT}/lib/bake/probe_set.cpp ${ROOT}/lib/bake/light_model.cpp)  # for the bake description
 set(FORMATS_SOURCES atomic_file bake_description byte_io dds env_map_file exr_file file_bytes gltf_scene half_float
     image_file input_limits ktx2 oiio_bridge texture)
 list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
 list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
+# clang 14 does not know "f16c" in __builtin_cpu_supports; the writers' scalar half path serves.
+set_source_files_properties(${ROOT}/formats/half_float.cpp PROPERTIES COMPILE_OPTIONS "-D__builtin_cpu_supports(feature)=false")
 add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
 target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT})
 target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF
