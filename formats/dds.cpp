@@ -132,13 +132,14 @@ Texture ReadDds(const std::string& path) {
   if (cube && width != height)
     throw Error("cannot read '" + path + "': a cube's faces must be square, this one's are " + std::to_string(width) + "x" +
                 std::to_string(height));
+  const int faces = cube ? 6 : 1;
+  CheckPixelCount(path, width, height, faces);  // level 0 alone first: this also bounds the sides
   uint32_t maxLevels = 1;  // levels until the larger side reaches 1
   while ((std::max(width, height) >> maxLevels) >= 1) ++maxLevels;
   const uint32_t levels = (flags & kDdsdMipMapCount) ? std::max(1u, mipCount) : 1u;
   if (levels > maxLevels)
     throw Error("cannot read '" + path + "': mipMapCount " + std::to_string(levels) + " is more than a " + std::to_string(width) + "x" +
                 std::to_string(height) + " image has (" + std::to_string(maxLevels) + ")");
-  const int faces = cube ? 6 : 1;
   const uint32_t texelBytes = Info(*format).texelBytes;
   uint64_t texels = 0;
   for (uint32_t l = 0; l < levels; ++l) texels += uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * faces;

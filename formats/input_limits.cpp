@@ -68,6 +68,9 @@ void CheckTexelTotal(const std::string& path, uint64_t texels, const std::string
 
 void CheckPixelCount(const std::string& path, uint64_t width, uint64_t height, uint64_t images) {
   if (width == 0 || height == 0) throw Error("cannot read '" + path + "': image has zero size");
+  if (width > kMaxImageSide || height > kMaxImageSide)
+    throw Error("cannot read '" + path + "': the " + std::to_string(width) + "x" + std::to_string(height) + " image has a side longer than " +
+                Grouped(kMaxImageSide) + " texels");
   std::string what = "the " + std::to_string(width) + "x" + std::to_string(height) + " image";
   if (images > 1) what += " x " + std::to_string(images);
   // Each factor is below 2^32 from every header we read; the product is checked without overflow.

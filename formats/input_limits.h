@@ -13,6 +13,8 @@
 namespace probebake {
 
 inline constexpr uint64_t kDefaultMaxPixels = uint64_t(1) << 27;
+// No side may be longer than this, whatever the cap: sides are ints in the image code.
+inline constexpr uint64_t kMaxImageSide = uint64_t(1) << 20;
 
 // The cap in force: SetMaxPixels's, else $PROBEBAKE_MAX_PIXELS's, else kDefaultMaxPixels.
 // Throws a UsageError if the environment variable is not a positive integer.
@@ -20,7 +22,8 @@ uint64_t MaxPixels();
 void SetMaxPixels(uint64_t texels);  // also sets $PROBEBAKE_MAX_PIXELS (0 clears both)
 
 // Throws "cannot read 'PATH': the WxH image decodes to T texels, more than the limit of L (raise it
-// with --max-pixels or PROBEBAKE_MAX_PIXELS)"; `images` same-sized images count together.
+// with --max-pixels or PROBEBAKE_MAX_PIXELS)"; `images` same-sized images count together. Also
+// throws for a zero side or one longer than kMaxImageSide.
 void CheckPixelCount(const std::string& path, uint64_t width, uint64_t height, uint64_t images = 1);
 // The same for a total already summed (faces and mip levels of a texture).
 void CheckTexelTotal(const std::string& path, uint64_t texels, const std::string& what);

@@ -215,6 +215,7 @@ Texture ReadKtx2(const std::string& path) {
   if (width == 0 || height == 0) throw fail("KTX2 texture has zero size");
   if (faces == 6 && width != height)
     throw fail("a cube's faces must be square, this one's are " + std::to_string(width) + "x" + std::to_string(height));
+  CheckPixelCount(path, width, height, faces);  // level 0 alone first: this also bounds the sides
   uint32_t maxLevels = 1;  // levels until the larger side reaches 1
   while ((std::max(width, height) >> maxLevels) >= 1) ++maxLevels;
   const uint32_t levels = std::max(1u, levelCount);
