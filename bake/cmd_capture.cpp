@@ -31,6 +31,7 @@ int RunCaptureCommand(const CaptureFlags& f) {
   spec.prefilterOutput = f.prefilter;
   spec.bake = DescriptionWithFlags(f.lighting);
   spec.at = ParseVec3(f.at, "--at");
+  CheckPosition(spec.at, "--at " + f.at);
   spec.size = f.size;
   spec.samples = f.samples;
   if (!f.to.empty()) {
@@ -43,6 +44,7 @@ int RunCaptureCommand(const CaptureFlags& f) {
   spec.prefilter.samples = f.prefilterSamples;
   const CaptureReport r = RunCapture(spec);
   for (const std::string& w : r.warnings) Warn("capture", w, f.common);
+  WarnHalfClamps("capture", f.common);
   if (f.common.json) {
     nlohmann::json j;
     j["written"] = r.written;
@@ -66,11 +68,11 @@ Command RegisterCapture(CLI::App& app) {
   sub->add_option("--at", f->at, "The probe's position x,y,z")->required();
   sub->add_option("-o,--output", f->output, "The capture: .ktx2/.dds cube, or an image in --to's layout")->required();
   sub->add_option("--to", f->to, "Output layout (default: cube for .ktx2/.dds, else latlong)");
-  sub->add_option("--size", f->size, "Cube face edge")->capture_default_str();
-  sub->add_option("--samples", f->samples, "Rays per texel")->capture_default_str();
+  sub->add_option("--size", f->size, "Cube face edge")->capture_default_str()->check(Within(limits::kCaptureSize));
+  sub->add_option("--samples", f->samples, "Rays per texel")->capture_default_str()->check(Within(limits::kCaptureSamples));
   sub->add_option("--prefilter", f->prefilter, "Also write the capture's roughness chain (as probebake prefilter writes it)");
   sub->add_option("--model", f->model, "Lobe of the chain: ggx, phong, blinn")->capture_default_str();
-  sub->add_option("--prefilter-samples", f->prefilterSamples, "Lobe samples per texel of the chain")->capture_default_str();
+  sub->add_option("--prefilter-samples", f->prefilterSamples, "Lobe samples per texel of the chain")->capture_default_str()->check(Within(limits::kPrefilterSamples));
   AddSceneLightFlags(*sub, f->lighting);
   AddCommonFlags(*sub, f->common, true);
   #ifdef PROBEBAKE_FORWARD_BAKE

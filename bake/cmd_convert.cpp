@@ -50,6 +50,7 @@ int RunConvert(const ConvertFlags& f) {
 
   const ConvertReport r = ConvertFile(spec);
   for (const std::string& w : r.warnings) Warn("convert", w, f.common);
+  WarnHalfClamps("convert", f.common);
 
   double drift[3];
   for (int c = 0; c < 3; ++c) drift[c] = RelativeDrift(r.inputIntegral.rgb[c], r.outputIntegral.rgb[c]);
@@ -89,11 +90,13 @@ Command RegisterConvert(CLI::App& app) {
   sub->add_option("-o,--output", flags->output, "Output file; the format follows the extension (.exr .hdr .png .ktx2 .dds)")->required();
   sub->add_option("--from", flags->from, "Input layout when it cannot be recognised: " + EnvStorageNames());
   sub->add_option("--to", flags->to, "Output layout (default: cube for .ktx2/.dds, else latlong): " + EnvStorageNames());
-  sub->add_option("--size", flags->size, "Cube face edge, square map side, or lat-long height (0 = keep the input's texel count)")->capture_default_str();
+  sub->add_option("--size", flags->size, "Cube face edge, square map side, or lat-long height (0 = keep the input's texel count)")
+      ->capture_default_str()
+      ->check(ZeroOrBetween(2, 32768));
   sub->add_option("--format", flags->format, "Pixel format: EXR half|float (default half); KTX2/DDS " + PixelFormatNames() + " (default rgba16f)");
   sub->add_option("--colorspace", flags->inputColorspace, "Colour space of the input's texels, an OCIO name (default: sRGB for 8/16-bit files, linear for float)");
   sub->add_option("--output-colorspace", flags->colorspace, "Colour space 8-bit outputs are encoded to (default sRGB)");
-  sub->add_option("--mips", flags->mips, "KTX2/DDS mip levels (1 = none, 0 = full chain)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub->add_option("--mips", flags->mips, "KTX2/DDS mip levels (1 = none, 0 = full chain)")->capture_default_str()->check(Between(0, 16));
   sub->add_option("--nan", flags->nan, "NaN/Inf texels: zero (set to 0 with a warning) or fail")->capture_default_str();
   AddCommonFlags(*sub, flags->common, true);
   return {sub, [flags] { return RunConvert(*flags); }};

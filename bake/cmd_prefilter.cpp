@@ -54,6 +54,7 @@ int RunPrefilterCommand(const PrefilterFlags& f) {
 
   const PrefilterReport r = RunPrefilter(spec);
   for (const std::string& w : r.warnings) Warn("prefilter", w, f.common);
+  WarnHalfClamps("prefilter", f.common);
   if (f.common.json) {
     nlohmann::json j;
     j["written"] = r.written;
@@ -85,9 +86,9 @@ Command RegisterPrefilter(CLI::App& app) {
   sub->add_option("--format", f->format, "Pixel format: EXR half|float; KTX2/DDS rgba16f, rgba32f, b10g11r11, e5b9g9r9, rgba8srgb");
   sub->add_option("--irradiance", f->irradiance, "Also write the irradiance map (E/pi) to this file");
   sub->add_option("--irradiance-method", f->irradianceMethod, "Irradiance through sh (9 coefficients) or brute (every texel)")->capture_default_str();
-  sub->add_option("--irradiance-size", f->irradianceSize, "Face edge of the irradiance map")->capture_default_str();
+  sub->add_option("--irradiance-size", f->irradianceSize, "Face edge of the irradiance map")->capture_default_str()->check(Between(1, 1024));
   sub->add_option("--brdf-lut", f->brdfLut, "Also write the split-sum DFG table (.exr or .ktx2)");
-  sub->add_option("--brdf-lut-size", f->brdfLutSize, "Edge of the DFG table")->capture_default_str();
+  sub->add_option("--brdf-lut-size", f->brdfLutSize, "Edge of the DFG table")->capture_default_str()->check(Between(2, 4096));
   sub->add_option("--gltf", f->gltf, "Also write the chain as a glTF EXT_lights_image_based light (.gltf and RGBD PNGs beside it)");
   sub->add_option("--from", f->from, "Input layout when it cannot be recognised");
   sub->add_option("--colorspace", f->colorspace, "Colour space of the input's texels, an OCIO name");

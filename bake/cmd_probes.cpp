@@ -40,6 +40,8 @@ ProbeSet ParseGrid(const std::string& text, double spacing) {
   while (std::getline(in, part, ':')) parts.push_back(part);
   if (parts.size() != 2 && parts.size() != 3) throw UsageError("--grid " + text + ": give MIN:MAX:COUNTS, e.g. 0,0,0:4,3,5:5,4,6");
   const Vec3 lo = ParseVec3(parts[0], "--grid"), hi = ParseVec3(parts[1], "--grid");
+  CheckPosition(lo, "--grid " + text);
+  CheckPosition(hi, "--grid " + text);
   for (int a = 0; a < 3; ++a)
     if (hi[a] < lo[a]) throw UsageError("--grid " + text + ": max is below min on axis " + std::string(1, "xyz"[a]));
   if (parts.size() == 3) {
@@ -75,10 +77,7 @@ int RunProbes(const ProbesFlags& f) {
   if (!f.grid.empty()) b.sets.push_back(ParseGrid(f.grid, f.spacing));
   if (f.rays) b.probe.rays = f.rays;
   if (f.noiseTarget >= 0) b.probe.noiseTarget = f.noiseTarget;
-  if (f.maxRays) {
-    if (f.maxRays < 4) throw UsageError("--max-rays must be at least 4");
-    b.probe.maxRays = f.maxRays;
-  }
+  if (f.maxRays) b.probe.maxRays = f.maxRays;
   if (f.coeffs) {
     if (f.coeffs != 9 && f.coeffs != 16) throw UsageError("--coeffs " + std::to_string(f.coeffs) + ": must be 9 or 16");
     b.probe.coeffs = f.coeffs;
@@ -115,6 +114,7 @@ int RunProbes(const ProbesFlags& f) {
   const ProbeJobReport r = RunProbeJob(spec);
   if (progress) std::fprintf(stderr, "\n");
   for (const std::string& w : r.warnings) Warn("probes", w, f.common);
+  WarnHalfClamps("probes", f.common);
   if (r.invalid) Warn("probes", std::to_string(r.invalid) + " of " + std::to_string(r.probes) + " probes are inside geometry and were filled from their neighbours" +
                                    (b.probe.relocate ? "" : " (--relocate moves them)"), f.common);
   if (f.common.json) {
@@ -149,18 +149,20 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--preview", f->preview, "Also write an image of the probes' irradiance (each grid's middle layer, seen from above)");
   sub->add_option("--points", f->points, "Probes at explicit points: \"x,y,z;x,y,z\"");
   sub->add_option("--grid", f->grid, "A probe grid MIN:MAX:COUNTS, e.g. 0,0,0:4,3,5:5,4,6 (or MIN:MAX with --spacing)");
-  sub->add_option("--spacing", f->spacing, "Largest distance between grid neighbours (with --grid MIN:MAX)");
+  sub->add_option("--spacing", f->spacing, "Largest distance between grid neighbours (with --grid MIN:MAX)")->check(Between(1e-9, 1e18));
   AddSceneLightFlags(*sub, f->lighting);
-  sub->add_option("--rays", f->rays, "Rays per probe (default 1024)");
-  sub->add_option("--noise-target", f->noiseTarget, "Bake again with twice the rays any probe whose relative noise of L0 exceeds this");
-  sub->add_option("--max-rays", f->maxRays, "Most rays per probe under --noise-target (default 16 x --rays)");
+  sub->add_option("--rays", f->rays, "Rays per probe (default 1024)")->check(Within(limits::kRays));
+  sub->add_option("--noise-target", f->noiseTarget, "Bake again with twice the rays any probe whose relative noise of L0 exceeds this")
+      ->check(Within(limits::kNoiseTarget));
+  sub->add_option("--max-rays", f->maxRays, "Most rays per probe under --noise-target (default 16 x --rays)")->check(Within(limits::kMaxRays));
   sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9 or 16 (default 9)");
   sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");
   sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");
-  sub->add_option("--backface-threshold", f->backfaceThreshold, "Back-face hit fraction above which a probe is inside geometry (default 0.25)");
+  sub->add_option("--backface-threshold", f->backfaceThreshold, "Back-face hit fraction above which a probe is inside geometry (default 0.25)")
+      ->check(Within(limits::kBackfaceThreshold));
   sub->add_option("--store", f->store, "Also keep a small environment map per probe: cube or octahedral, tiled into NAME_maps.exr");
-  sub->add_option("--store-size", f->storeSize, "Face edge (cube) or side (octahedral) of each probe's map")->capture_default_str();
-  sub->add_option("--store-samples", f->storeSamples, "Rays per texel of each probe's map")->capture_default_str();
+  sub->add_option("--store-size", f->storeSize, "Face edge (cube) or side (octahedral) of each probe's map")->capture_default_str()->check(Within(limits::kStoreSize));
+  sub->add_option("--store-samples", f->storeSamples, "Rays per texel of each probe's map")->capture_default_str()->check(Within(limits::kStoreSamples));
   sub->add_flag("--ktx2", f->ktx2, "Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient");
   sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");
   AddCommonFlags(*sub, f->common, true);

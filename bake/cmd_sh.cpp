@@ -54,6 +54,9 @@ std::vector<std::string> ExpandInputs(const std::vector<std::string>& args) {
     }
   }
   if (files.empty()) throw UsageError("no input files");
+  for (const std::string& a : args)
+    if (a.size() > 1 && a[0] == '@') ProtectInput(a.substr(1));  // no output may replace a list or an input
+  for (const std::string& file : files) ProtectInput(file);
   return files;
 }
 
@@ -160,7 +163,6 @@ int RunSh(const ShFlags& f) {
     spec.reconstructStorage = ParseEnvStorage(f.reconstructLayout);
     if (!spec.reconstructStorage) throw UsageError("--reconstruct-layout " + f.reconstructLayout + ": unknown layout (known: " + EnvStorageNames() + ")");
   }
-  if (f.reconstructSize < 0 || f.reconstructSize > 8192) throw UsageError("--reconstruct-size must be between 2 and 8192");
   spec.reconstructSize = f.reconstructSize;
 
   const std::vector<std::string> files = ExpandInputs(f.inputs);
@@ -193,7 +195,7 @@ int RunSh(const ShFlags& f) {
         for (const std::string& w : r.warnings) errors += "probebake sh: warning: " + w + "\n";
       text = f.common.json ? FormatJson(r, spec) : FormatText(r, spec);
     } catch (const std::exception& e) {
-      errors += "probebake sh: error: " + std::string(e.what()) + "\n";
+      errors += "probebake sh: error: " + NameOutputsNotTemporaries(e.what()) + "\n";
       ++failed;
     }
     std::lock_guard<std::mutex> lock(printing);
@@ -210,6 +212,7 @@ int RunSh(const ShFlags& f) {
     out.flush();
   });
   if (progress) std::cerr << "\n";
+  WarnHalfClamps("sh", f.common);
   if (outFile) {
     outStream.close();
     if (!outStream) throw Error("cannot write '" + f.output + "' (disk full?)");
@@ -236,7 +239,9 @@ Command RegisterSh(CLI::App& app) {
   sub->add_option("-o,--output", flags->output, "Write the results to this file instead of stdout");
   sub->add_option("--reconstruct", flags->reconstruct, "Write the reconstruction to this image; {} stands for the input's name");
   sub->add_option("--reconstruct-layout", flags->reconstructLayout, "Layout of the reconstruction (default: cube for .ktx2/.dds, else latlong)");
-  sub->add_option("--reconstruct-size", flags->reconstructSize, "Cube face edge, square map side, or lat-long height of the reconstruction (0 = 256, cube 128)")->capture_default_str();
+  sub->add_option("--reconstruct-size", flags->reconstructSize, "Cube face edge, square map side, or lat-long height of the reconstruction (0 = 256, cube 128)")
+      ->capture_default_str()
+      ->check(ZeroOrBetween(2, 8192));
   sub->add_option("--from", flags->from, "Input layout when it cannot be recognised: mirrorball, angular, octahedral, ...");
   sub->add_option("--colorspace", flags->colorspace, "Colour space of the input's texels, an OCIO name (default: sRGB for 8/16-bit files, linear for float)");
   sub->add_option("--nan", flags->nan, "NaN/Inf texels: zero (set to 0 with a warning) or fail")->capture_default_str();

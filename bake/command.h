@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "formats/bake_limits.h"
+
 namespace probebake::cli {
 
 struct CommonFlags {
@@ -33,10 +35,18 @@ Command RegisterCapture(CLI::App& app);
 // -q/--quiet, -v/--verbose, -j/--threads and, when `json` is set, --json.
 void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson);
 
+// CLI11 checks of a number flag with one clear line ("--rays: 0 must be between 4 and 16777216");
+// NaN and Inf never pass. A failed check is a usage error (exit 2).
+CLI::Validator Between(double lo, double hi);
+CLI::Validator ZeroOrBetween(double lo, double hi);  // 0 means "the default"
+CLI::Validator Within(const SettingLimit& limit);    // formats/bake_limits.h
+
 // Caps the worker threads for the life of the returned object (0 = all cores).
 std::shared_ptr<void> LimitThreads(int threads);
 
 // "probebake <command>: warning: <what>" on stderr, unless quiet.
 void Warn(const std::string& command, const std::string& what, const CommonFlags& flags);
+// The warning for values the half-float writers clamped to 65504 (formats/half_float.h), if any.
+void WarnHalfClamps(const std::string& command, const CommonFlags& flags);
 
 }  // namespace probebake::cli

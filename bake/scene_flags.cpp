@@ -3,7 +3,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "bake/command.h"
 #include "core/error.h"
+#include "formats/atomic_file.h"
+#include "formats/bake_limits.h"
 #include "formats/env_map_file.h"
 
 namespace probebake::cli {
@@ -30,21 +33,32 @@ Vec3 ParseVec3(const std::string& text, const std::string& flag) {
   return {v[0], v[1], v[2]};
 }
 
+// r,g,b in nits, each inside limits::kRadiance.
+static Vec3 ParseRadiance(const std::string& text, const std::string& flag) {
+  const Vec3 v = ParseVec3(text, flag);
+  for (int c = 0; c < 3; ++c)
+    if (!WithinLimit(v[c], limits::kRadiance)) throw UsageError(flag + " " + text + ": each component " + LimitText(limits::kRadiance) + " (nits)");
+  return v;
+}
+
 void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& f) {
   sub.add_option("--bake", f.bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
   sub.add_option("--sky", f.sky, "Environment map, any layout convert reads");
   sub.add_option("--sky-from", f.skyFrom, "Layout of a square environment map: mirrorball, angular or octahedral");
-  sub.add_option("--sky-intensity", f.skyIntensity, "Multiplies the environment map (default 1)");
-  sub.add_option("--sky-rotation", f.skyRotation, "Turns the environment map about +Y, degrees (default 0)");
+  sub.add_option("--sky-intensity", f.skyIntensity, "Multiplies the environment map (default 1)")->check(Within(limits::kSkyIntensity));
+  sub.add_option("--sky-rotation", f.skyRotation, "Turns the environment map about +Y, degrees (default 0)")->check(Within(limits::kSkyRotation));
   sub.add_option("--sky-color", f.skyColor, "A constant environment r,g,b (nits) instead of a map");
   sub.add_option("--ambient", f.ambient, "Ambient light r,g,b (nits from every direction, blocked by geometry)");
-  sub.add_option("--bounces", f.bounces, "Diffuse reflections between emitter and probe (default 2)");
-  sub.add_option("--seed", f.seed, "Seed of the ray directions and paths (default 1)");
+  sub.add_option("--bounces", f.bounces, "Diffuse reflections between emitter and probe (default 2)")->check(Within(limits::kBounces));
+  sub.add_option("--seed", f.seed, "Seed of the ray directions and paths (default 1)")->check(Within(limits::kSeed));
 }
 
 BakeDescription DescriptionWithFlags(const SceneLightFlags& f) {
   BakeDescription b;
-  if (!f.bake.empty()) b = ReadBakeDescription(f.bake);
+  if (!f.bake.empty()) {
+    b = ReadBakeDescription(f.bake);
+    ProtectInput(f.bake);  // no output may replace it
+  }
   if (!f.sky.empty()) b.environmentMap = f.sky;
   if (!f.skyFrom.empty()) {
     if (!ParseEnvStorage(f.skyFrom)) throw UsageError("--sky-from " + f.skyFrom + ": unknown layout (known: " + EnvStorageNames() + ")");
@@ -54,9 +68,9 @@ BakeDescription DescriptionWithFlags(const SceneLightFlags& f) {
   if (!std::isnan(f.skyRotation)) b.environmentRotation = f.skyRotation;
   if (!f.skyColor.empty()) {
     b.environmentMap.clear();
-    b.environmentColor = ParseVec3(f.skyColor, "--sky-color");
+    b.environmentColor = ParseRadiance(f.skyColor, "--sky-color");
   }
-  if (!f.ambient.empty()) b.ambient = ParseVec3(f.ambient, "--ambient");
+  if (!f.ambient.empty()) b.ambient = ParseRadiance(f.ambient, "--ambient");
   if (f.bounces >= 0) b.bounces = f.bounces;
   if (f.seed >= 0) b.probe.seed = uint64_t(f.seed);
   return b;

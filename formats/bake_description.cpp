@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "formats/bake_limits.h"
 #include "formats/env_map_file.h"
 
 namespace probebake {
@@ -37,6 +38,27 @@ class Reader {
     if (!j.is_number()) Fail(where, "must be a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) Fail(where, "must be finite");
+    return v;
+  }
+  double Number(const Json& j, const std::string& where, const SettingLimit& limit) const {
+    const double v = Number(j, where);
+    if (!WithinLimit(v, limit)) Fail(where, LimitText(limit));
+    return v;
+  }
+  int Integer(const Json& j, const std::string& where, const SettingLimit& limit) const {
+    return Integer(j, where, int(limit.lo), int(limit.hi));
+  }
+  // A position in metres, inside limits::kCoordinate (Embree works in floats).
+  Vec3 Position(const Json& j, const std::string& where) const {
+    const Vec3 v = Vector(j, where);
+    for (int a = 0; a < 3; ++a)
+      if (!WithinLimit(v[a], limits::kCoordinate)) Fail(where, "coordinates must be between -1e18 and 1e18 (metres)");
+    return v;
+  }
+  Vec3 Radiance(const Json& j, const std::string& where) const {
+    const Vec3 v = Vector(j, where);
+    for (int a = 0; a < 3; ++a)
+      if (!WithinLimit(v[a], limits::kRadiance)) Fail(where, "each component " + LimitText(limits::kRadiance) + " (nits)");
     return v;
   }
   int Integer(const Json& j, const std::string& where, int lo, int hi) const {
@@ -67,7 +89,7 @@ class Reader {
       const std::string gw = where + ".grid";
       OnlyKeys(g, gw, {"min", "max", "counts", "spacing"});
       if (!g.contains("min") || !g.contains("max")) Fail(gw, "needs 'min' and 'max'");
-      const Vec3 lo = Vector(g["min"], gw + ".min"), hi = Vector(g["max"], gw + ".max");
+      const Vec3 lo = Position(g["min"], gw + ".min"), hi = Position(g["max"], gw + ".max");
       for (int a = 0; a < 3; ++a)
         if (hi[a] < lo[a]) Fail(gw, "'max' is below 'min' on axis " + std::string(1, "xyz"[a]));
       if (g.contains("counts") == g.contains("spacing")) Fail(gw, "needs exactly one of 'counts' and 'spacing'");
@@ -87,7 +109,7 @@ class Reader {
       const Json& p = j["points"];
       if (!p.is_array() || p.empty()) Fail(where + ".points", "must be a non-empty array of [x, y, z]");
       std::vector<Vec3> pts;
-      for (size_t k = 0; k < p.size(); ++k) pts.push_back(Vector(p[k], where + ".points[" + std::to_string(k) + "]"));
+      for (size_t k = 0; k < p.size(); ++k) pts.push_back(Position(p[k], where + ".points[" + std::to_string(k) + "]"));
       s = ProbeSet::Points(std::move(pts));
     }
     if (j.contains("name")) s.name = String(j["name"], where + ".name");
@@ -147,21 +169,21 @@ class Reader {
       OnlyKeys(e, "environment", {"map", "layout", "intensity", "rotation", "color"});
       if (e.contains("map") == e.contains("color")) Fail("environment", "needs exactly one of 'map' and 'color'");
       if (e.contains("map")) d.environmentMap = Path(e["map"], "environment.map");
-      if (e.contains("color")) d.environmentColor = Vector(e["color"], "environment.color");
+      if (e.contains("color")) d.environmentColor = Radiance(e["color"], "environment.color");
       if (e.contains("layout")) {
         d.environmentLayout = String(e["layout"], "environment.layout");
         if (!ParseEnvStorage(d.environmentLayout)) Fail("environment.layout", "'" + d.environmentLayout + "' is not a layout (known: " + EnvStorageNames() + ")");
       }
-      if (e.contains("intensity")) d.environmentIntensity = Number(e["intensity"], "environment.intensity");
-      if (e.contains("rotation")) d.environmentRotation = Number(e["rotation"], "environment.rotation");
+      if (e.contains("intensity")) d.environmentIntensity = Number(e["intensity"], "environment.intensity", limits::kSkyIntensity);
+      if (e.contains("rotation")) d.environmentRotation = Number(e["rotation"], "environment.rotation", limits::kSkyRotation);
     }
-    if (j.contains("ambient")) d.ambient = Vector(j["ambient"], "ambient");
+    if (j.contains("ambient")) d.ambient = Radiance(j["ambient"], "ambient");
     if (j.contains("lights")) {
       if (!j["lights"].is_object()) Fail("lights", "must be an object of light names");
       for (const auto& [name, v] : j["lights"].items()) d.lights[name] = Light(v, "lights." + name);
     }
-    if (j.contains("rays")) d.probe.rays = Integer(j["rays"], "rays", 4, 1 << 24);
-    if (j.contains("bounces")) d.bounces = Integer(j["bounces"], "bounces", 0, 64);
+    if (j.contains("rays")) d.probe.rays = Integer(j["rays"], "rays", limits::kRays);
+    if (j.contains("bounces")) d.bounces = Integer(j["bounces"], "bounces", limits::kBounces);
     if (j.contains("coeffs")) {
       d.probe.coeffs = Integer(j["coeffs"], "coeffs", 9, 16);
       if (d.probe.coeffs != 9 && d.probe.coeffs != 16) Fail("coeffs", "must be 9 or 16");
@@ -172,18 +194,17 @@ class Reader {
       d.probe.window = *w;
     }
     if (j.contains("seed")) {
-      if (!j["seed"].is_number_unsigned()) Fail("seed", "must be a non-negative integer");
+      if (!j["seed"].is_number_unsigned() || j["seed"].get<uint64_t>() > uint64_t(limits::kSeed.hi))
+        Fail("seed", "must be an integer from 0 to 9.2e18");
       d.probe.seed = j["seed"].get<uint64_t>();
     }
     if (j.contains("backface_threshold")) {
-      d.probe.backFaceThreshold = Number(j["backface_threshold"], "backface_threshold");
-      if (d.probe.backFaceThreshold < 0 || d.probe.backFaceThreshold > 1) Fail("backface_threshold", "must be between 0 and 1");
+      d.probe.backFaceThreshold = Number(j["backface_threshold"], "backface_threshold", limits::kBackfaceThreshold);
     }
     if (j.contains("noise_target")) {
-      d.probe.noiseTarget = Number(j["noise_target"], "noise_target");
-      if (d.probe.noiseTarget < 0) Fail("noise_target", "must not be negative");
+      d.probe.noiseTarget = Number(j["noise_target"], "noise_target", limits::kNoiseTarget);
     }
-    if (j.contains("max_rays")) d.probe.maxRays = Integer(j["max_rays"], "max_rays", 4, 1 << 24);
+    if (j.contains("max_rays")) d.probe.maxRays = Integer(j["max_rays"], "max_rays", limits::kMaxRays);
     if (j.contains("relocate")) {
       if (!j["relocate"].is_boolean()) Fail("relocate", "must be true or false");
       d.probe.relocate = j["relocate"].get<bool>();
@@ -226,6 +247,7 @@ std::vector<Vec3> ParsePointList(const std::string& text) {
       ++n;
     }
     if (n != 3) throw UsageError("--points '" + point + "': a point has 3 coordinates");
+    CheckPosition(v, "--points '" + point + "'");
     out.push_back(v);
   }
   if (out.empty()) throw UsageError("--points needs at least one x,y,z");

@@ -1,7 +1,11 @@
 #include "formats/bake_world.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
+#include "core/error.h"
+#include "formats/bake_limits.h"
 #include "formats/env_map_file.h"
 #include "formats/image_file.h"
 #include "image/sanitize.h"
@@ -37,6 +41,11 @@ LoadedBakeWorld::LoadedBakeWorld(const std::string& scenePath, const BakeDescrip
   for (const auto& [name, o] : b.lights) used[name] = false;
   cookies_.reserve(scene.lights.size());
   for (const Light& l : scene.lights) {
+    // Brighter than this, a bake overflows 32-bit floats into Inf / NaN coefficients.
+    const bool finite = std::isfinite(l.intensity) && std::isfinite(l.color.x) && std::isfinite(l.color.y) && std::isfinite(l.color.z);
+    if (!finite || std::abs(l.intensity) * std::max({std::abs(l.color.x), std::abs(l.color.y), std::abs(l.color.z)}) > limits::kLightIntensityMax)
+      throw Error("cannot bake '" + scenePath + "': light '" + l.name + "' has an intensity of " + std::to_string(l.intensity) +
+                  " times its colour, beyond the 1e15 a bake can hold in 32-bit floats");
     BakeLight bl;
     bl.light = l;
     auto it = b.lights.find(l.name);

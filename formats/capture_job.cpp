@@ -7,6 +7,7 @@
 #include "formats/atomic_file.h"
 #include "formats/bake_world.h"
 #include "formats/convert_file.h"
+#include "formats/gltf_files.h"
 #include "formats/image_file.h"
 #include "resample/resample.h"
 
@@ -17,6 +18,9 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
   if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
   if (spec.size < 1 || spec.size > 4096) throw UsageError("--size must be between 1 and 4096");
   if (spec.samples < 1 || spec.samples > 65536) throw UsageError("--samples must be between 1 and 65536");
+  for (const std::string& f : GltfAssetFiles(spec.scenePath)) ProtectInput(f);  // no output may replace them
+  ProtectInput(spec.bake.environmentMap);
+  for (const auto& [name, light] : spec.bake.lights) ProtectInput(light.cookiePath);
   { const AtomicFile writable(spec.output); }
   if (!spec.prefilterOutput.empty()) {
     if (!ImageFormatFromPath(spec.prefilterOutput))
@@ -40,12 +44,14 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
     OutputDimensions(layout, layout == Layout::LatLong ? spec.size * 2 : spec.size * 4, w, h);
     out = Resample(cube, layout, w, h);
   }
+  OutputBatch outputs;  // the capture and its chain renamed into place together
   report.written = WriteEnvMap(spec.output, out, write);
   if (!spec.prefilterOutput.empty()) {
     PrefilterOptions o = spec.prefilter;
     o.size = spec.size;
     for (const std::string& w : WriteChain(spec.prefilterOutput, PrefilterChain(cube, o), o, false)) report.written.push_back(w);
   }
+  outputs.Commit();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "formats/atomic_file.h"
 #include "formats/image_file.h"
 
 namespace probebake {
@@ -43,6 +44,7 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   const auto t0 = Clock::now();
   report.input = ReadEnvMap(spec.input, spec.read);
+  for (const std::string& f : report.input.files) ProtectInput(f);  // the output must not replace it
   const auto t1 = Clock::now();
   report.readSeconds = seconds(t0, t1);
   report.warnings = report.input.warnings;

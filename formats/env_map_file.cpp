@@ -210,13 +210,6 @@ LoadedEnvMap ReadEnvMap(const std::string& path, const EnvReadOptions& options) 
 
 namespace {
 
-// Rewrites messages about a temporary so that they name the file the user asked for.
-[[noreturn]] void RethrowNamingFinal(const Error& e, const AtomicFile& file) {
-  std::string what = e.what();
-  for (size_t at; (at = what.find(file.TempPath())) != std::string::npos;) what.replace(at, file.TempPath().size(), file.FinalPath());
-  throw Error(what);
-}
-
 Texture MakeTexture(EnvMap map, const EnvWriteOptions& options) {
   Texture tex;
   tex.format = options.textureFormat;
@@ -257,41 +250,31 @@ std::vector<std::string> WriteEnvMap(const std::string& path, EnvMap map, const 
     std::vector<AtomicFile> files;
     const std::vector<std::string> names = FaceFileNames(path);
     for (const std::string& name : names) files.emplace_back(name);
-    for (int f = 0; f < 6; ++f) {
-      try {
-        WriteImage(files[f].TempPath(), map.faces[f], imageOptions, format);
-      } catch (const Error& e) {
-        RethrowNamingFinal(e, files[f]);
-      }
-    }
-    for (auto& file : files) file.Commit();
+    for (int f = 0; f < 6; ++f) WriteImage(files[f].TempPath(), map.faces[f], imageOptions, format);
+    CommitTogether({&files[0], &files[1], &files[2], &files[3], &files[4], &files[5]});
     return names;
   }
 
   AtomicFile file(path);
-  try {
-    if (IsTextureFormat(*format)) {
-      if (options.storage != EnvStorage::Cube && map.layout == Layout::Cube)
-        throw Error("cannot write '" + path + "': KTX2 / DDS hold a cube or one 2-D map, not a " +
-                    EnvStorageName(options.storage) + " atlas");
-      const Texture tex = MakeTexture(std::move(map), options);
-      if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
-      else WriteDds(file.TempPath(), tex);
+  if (IsTextureFormat(*format)) {
+    if (options.storage != EnvStorage::Cube && map.layout == Layout::Cube)
+      throw Error("cannot write '" + path + "': KTX2 / DDS hold a cube or one 2-D map, not a " +
+                  EnvStorageName(options.storage) + " atlas");
+    const Texture tex = MakeTexture(std::move(map), options);
+    if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
+    else WriteDds(file.TempPath(), tex);
+  } else {
+    if (options.storage == EnvStorage::Cube)
+      throw Error("cannot write '" + path + "': a cube texture needs .ktx2 or .dds; for one image use --to hcross, vcross, hstrip or vstrip, or --to faces");
+    if (const auto atlas = AtlasOf(options.storage)) {
+      CubeFaces faces;
+      for (int f = 0; f < 6; ++f) faces[f] = std::move(map.faces[f]);
+      imageOptions.alpha = true;  // the empty cells
+      WriteImage(file.TempPath(), PackCubeAtlas(faces, *atlas), imageOptions, format);
     } else {
-      if (options.storage == EnvStorage::Cube)
-        throw Error("cannot write '" + path + "': a cube texture needs .ktx2 or .dds; for one image use --to hcross, vcross, hstrip or vstrip, or --to faces");
-      if (const auto atlas = AtlasOf(options.storage)) {
-        CubeFaces faces;
-        for (int f = 0; f < 6; ++f) faces[f] = std::move(map.faces[f]);
-        imageOptions.alpha = true;  // the empty cells
-        WriteImage(file.TempPath(), PackCubeAtlas(faces, *atlas), imageOptions, format);
-      } else {
-        imageOptions.alpha = IsDiscLayout(map.layout);  // alpha 0 outside the disc
-        WriteImage(file.TempPath(), map.faces[0], imageOptions, format);
-      }
+      imageOptions.alpha = IsDiscLayout(map.layout);  // alpha 0 outside the disc
+      WriteImage(file.TempPath(), map.faces[0], imageOptions, format);
     }
-  } catch (const Error& e) {
-    RethrowNamingFinal(e, file);
   }
   file.Commit();
   return {path};

@@ -16,6 +16,7 @@
 
 #include "core/error.h"
 #include "formats/file_bytes.h"
+#include "formats/half_float.h"
 
 namespace probebake {
 namespace {
@@ -149,7 +150,8 @@ void WriteExr(const std::string& path, const Image& image, const ImageWriteOptio
     const float* data = image.Data();
     if (type == Imf::HALF) {
       halves.resize(image.TexelCount() * 4);
-      for (size_t i = 0; i < halves.size(); ++i) halves[i] = Imath::half(data[i]);
+      static_assert(sizeof(Imath::half) == sizeof(uint16_t));
+      FloatsToHalvesClamped(data, halves.size(), reinterpret_cast<uint16_t*>(halves.data()));
     }
     const size_t elem = type == Imf::HALF ? sizeof(Imath::half) : sizeof(float);
     const size_t xs = 4 * elem, ys = xs * size_t(w);

@@ -92,7 +92,8 @@ GltfIblReport WriteGltfIbl(const std::string& path, const std::vector<EnvMap>& c
   {
     std::ofstream out(files.back().TempPath());
     out << gltf.dump(1) << "\n";
-    if (!out) throw Error("cannot write '" + path + "'");
+    out.close();
+    if (!out) throw Error("cannot write '" + path + "' (disk full?)");
   }
   for (AtomicFile& file : files) {
     file.Commit();

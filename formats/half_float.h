@@ -10,6 +10,13 @@
 namespace probebake {
 
 void FloatsToHalves(const float* in, size_t count, uint16_t* out);
+
+// What every half-float writer (EXR half, RGBA16F / RG16F KTX2 and DDS) stores: as FloatsToHalves,
+// but a finite value beyond the largest half (65504) is stored as ±65504 instead of Inf, and
+// counted. The count is process-wide, for the command's one warning (TakeHalfClampCount).
+constexpr float kHalfMax = 65504.0f;
+void FloatsToHalvesClamped(const float* in, size_t count, uint16_t* out);
+size_t TakeHalfClampCount();  // values clamped since the last call
 bool HalvesUseF16c();  // whether this CPU takes the F16C path
 
 }  // namespace probebake

@@ -4,8 +4,14 @@
 #include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imageio.h>
 
+#include <OpenImageIO/filesystem.h>
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 
 #include "core/error.h"
@@ -132,8 +138,30 @@ std::string Read(const std::string& path, const ImageReadOptions& options, Decod
   }
 }
 
+// Writes the whole of `bytes` to `path`, checking every write and the close: OpenImageIO's PNG
+// writer ignores failed writes (a full disk gave a truncated PNG and success).
+std::string WriteWholeFile(const std::string& path, const std::vector<unsigned char>& bytes) {
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return std::strerror(errno);
+  for (size_t done = 0; done < bytes.size();) {
+    const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? std::strerror(errno) : "nothing written";
+      close(fd);
+      return why;
+    }
+    done += size_t(n);
+  }
+  if (close(fd) != 0) return std::strerror(errno);
+  return "";
+}
+
 std::string Write(const std::string& path, const Image& image, const ImageWriteOptions& options) {
   try {
+    // Encoded in memory where the writer can (PNG can), then written with every error checked.
+    std::vector<unsigned char> encodedBytes;
+    OIIO::Filesystem::IOVecOutput memory(encodedBytes);
     auto output = OIIO::ImageOutput::create(path);
     if (!output) return "no writer for this extension";
     const std::string format = output->format_name();
@@ -156,10 +184,11 @@ std::string Write(const std::string& path, const Image& image, const ImageWriteO
       spec.attribute("oiio:ColorSpace", eightBit ? "sRGB" : "Linear");
     }
     spec.attribute("Software", std::string("probebake ") + PROBEBAKE_VERSION);
+    const bool inMemory = output->supports("ioproxy") && output->set_ioproxy(&memory);
     if (!output->open(path, spec)) return output->geterror();
     if (!output->write_image(OIIO::TypeDesc::FLOAT, pixels.data())) return output->geterror();
     if (!output->close()) return output->geterror();
-    return "";
+    return inMemory ? WriteWholeFile(path, encodedBytes) : "";
   } catch (const std::exception& e) {
     return e.what();
   }

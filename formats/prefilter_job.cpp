@@ -58,7 +58,10 @@ std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap>
       AtomicFile side(sidecar);
       nlohmann::json j(metadata);
       j["levels"] = levels;
-      std::ofstream(side.TempPath()) << j.dump(1) << "\n";
+      std::ofstream out(side.TempPath());
+      out << j.dump(1) << "\n";
+      out.close();
+      if (!out) throw Error("cannot write '" + sidecar + "' (disk full?)");
       side.Commit();
       written.push_back(sidecar);
     }
@@ -101,6 +104,7 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   if (spec.chain.samples < 1 || spec.chain.samples > (1 << 20)) throw UsageError("--samples must be between 1 and 1048576");
   if (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size)
     throw UsageError("--levels " + std::to_string(spec.chain.levels) + " does not fit a " + std::to_string(spec.chain.size) + " face");
+  ProtectInput(spec.input);  // no output may replace it (formats/atomic_file.h)
   { const AtomicFile writable(spec.output); }  // a missing folder fails now, not after the work
   if (!spec.irradianceOutput.empty()) {
     if (!ImageFormatFromPath(spec.irradianceOutput))
@@ -126,6 +130,7 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   PrefilterReport report;
   const auto t0 = std::chrono::steady_clock::now();
   LoadedEnvMap in = ReadEnvMap(spec.input, spec.read);
+  for (const std::string& f : in.files) ProtectInput(f);
   report.warnings = in.warnings;
   SanitizeTexels(in.map.faces, in.files.size() == 1 ? in.files[0] : spec.input, NanPolicy::Zero, report.warnings);
 
@@ -142,6 +147,7 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   if (!spec.irradianceOutput.empty())
     irradiance = IrradianceCube(spec.irradianceMethod == IrradianceMethod::Sh9 ? chain[0] : Resample(chain[0], Layout::Cube, 64, 64),
                                 spec.irradianceSize, spec.irradianceMethod);
+  OutputBatch outputs;  // every file of the run renamed into place together, at the end
   std::vector<std::string> gltfWritten;
   if (!spec.gltfOutput.empty()) {
     const GltfIblReport gltf = WriteGltfIbl(spec.gltfOutput, chain);
@@ -181,6 +187,7 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     file.Commit();
     report.written.push_back(spec.brdfLutOutput);
   }
+  outputs.Commit();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

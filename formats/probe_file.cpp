@@ -12,10 +12,15 @@
 
 namespace probebake {
 
+std::string ProbeBinaryPath(const std::string& jsonPath) {
+  const std::filesystem::path p(jsonPath);
+  return (p.parent_path() / (p.stem().string() + ".bin")).string();
+}
+
 std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const ProbeFileContents& c) {
   const std::filesystem::path p(jsonPath);
   if (p.extension() != ".json") throw UsageError("cannot write '" + jsonPath + "': the probe file's name must end in .json");
-  const std::string binPath = (p.parent_path() / (p.stem().string() + ".bin")).string();
+  const std::string binPath = ProbeBinaryPath(jsonPath);
   AtomicFile jsonFile(jsonPath), binFile(binPath);
 
   using Json = nlohmann::json;

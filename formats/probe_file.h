@@ -30,6 +30,8 @@ struct ProbeFileContents {
   std::optional<ProbeMapsInfo> maps;       // --store
 };
 
+// NAME.bin beside NAME.json.
+std::string ProbeBinaryPath(const std::string& jsonPath);
 // NAME.json must end in .json; returns the paths written (json, bin).
 std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const ProbeFileContents& contents);
 

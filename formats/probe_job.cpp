@@ -14,6 +14,7 @@
 #include "formats/atomic_file.h"
 #include "formats/bake_world.h"
 #include "formats/env_map_file.h"
+#include "formats/gltf_files.h"
 #include "formats/gltf_scene.h"
 #include "formats/image_file.h"
 #include "formats/probe_file.h"
@@ -72,7 +73,12 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   if (b.probe.rays < 4) throw UsageError("--rays must be at least 4");
   if (std::filesystem::path(spec.outputPath).extension() != ".json")
     throw UsageError("cannot write '" + spec.outputPath + "': the probe file's name must end in .json");
-  { const AtomicFile writable(spec.outputPath); }  // fail on a missing or read-only folder before baking
+  // No output may replace what the bake reads (formats/atomic_file.h).
+  for (const std::string& f : GltfAssetFiles(spec.scenePath)) ProtectInput(f);
+  ProtectInput(b.environmentMap);
+  for (const auto& [name, light] : b.lights) ProtectInput(light.cookiePath);
+  // Fail on a missing or read-only folder, or an output that is an input, before baking.
+  for (const std::string& path : {spec.outputPath, ProbeBinaryPath(spec.outputPath)}) const AtomicFile writable(path);
   if (!spec.previewPath.empty()) {
     if (!ImageFormatFromPath(spec.previewPath) || IsTextureFormat(*ImageFormatFromPath(spec.previewPath)))
       throw UsageError("cannot write '" + spec.previewPath + "': the preview is an image (.exr .hdr .png .tif .jpg)");
@@ -117,6 +123,17 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
       report.filled += p.filled;
     }
 
+  OutputBatch outputs;  // every file of the run renamed into place together, at the end
+  // Checked before anything is written: a coefficient past float range would be stored as Inf.
+  for (size_t s = 0; s < result.sets.size(); ++s)
+    for (size_t k = 0; k < result.sets[s].size(); ++k) {
+      const BakedProbe& p = result.sets[s][k];
+      for (int i = 0; i < b.probe.coeffs; ++i)
+        for (int c = 0; c < 3; ++c)
+          if (!std::isfinite(p.sh.c[i][c]) || std::abs(p.sh.c[i][c]) > 3e38)
+            throw Error("cannot bake '" + spec.scenePath + "': probe " + std::to_string(k) + " of set " + std::to_string(s) +
+                        " has a coefficient that is not a finite 32-bit float; the environment, the ambient or a light is too bright");
+    }
   ProbeFileContents contents;
   contents.sets = b.sets;
   contents.result = &result;
@@ -160,6 +177,7 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   if (contents.maps) report.written.push_back(contents.maps->file);
   for (const ProbeTextureFile& t : contents.textures) report.written.push_back(t.path);
   if (!spec.previewPath.empty()) report.written.push_back(WriteProbePreview(spec.previewPath, b.sets, result));
+  outputs.Commit();
   return report;
 }
 

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/error.h"
+#include "formats/atomic_file.h"
 #include "formats/convert_file.h"
 #include "formats/image_file.h"
 #include "sh/projection.h"
@@ -34,6 +35,7 @@ ShFileResult ProjectShFile(const std::string& path, const ShSpec& spec) {
   ShFileResult r;
   r.file = path;
   LoadedEnvMap loaded = ReadEnvMap(path, spec.read);
+  for (const std::string& f : loaded.files) ProtectInput(f);  // --reconstruct must not replace it
   r.warnings = loaded.warnings;
   const std::string& name = loaded.files.size() == 1 ? loaded.files[0] : path;
   r.bad = SanitizeTexels(loaded.map.faces, name, spec.nan, r.warnings);

@@ -103,7 +103,7 @@ void EncodeTexels(PixelFormat format, const float* rgba, size_t count, uint8_t* 
     uint16_t halves[1024];
     for (size_t done = 0; done < 4 * count;) {
       const size_t n = std::min<size_t>(1024, 4 * count - done);
-      FloatsToHalves(rgba + done, n, halves);
+      FloatsToHalvesClamped(rgba + done, n, halves);
       std::memcpy(out + 2 * done, halves, 2 * n);  // little-endian host
       done += n;
     }
@@ -114,7 +114,8 @@ void EncodeTexels(PixelFormat format, const float* rgba, size_t count, uint8_t* 
       case PixelFormat::Rgba16f: break;  // above
       case PixelFormat::Rgba32f: std::memcpy(out + 16 * t, rgba, 16); break;
       case PixelFormat::Rg16f: {
-        const uint16_t h[2] = {Imath::half(rgba[0]).bits(), Imath::half(rgba[1]).bits()};
+        uint16_t h[2];
+        FloatsToHalvesClamped(rgba, 2, h);
         std::memcpy(out + 4 * t, h, 4);
         break;
       }

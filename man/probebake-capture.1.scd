@@ -20,7 +20,7 @@ in what they light. With *--prefilter* the capture's roughness mip chain is writ
 # OPTIONS
 
 *--at* _x,y,z_
-	The probe's position (metres, glTF frame).
+	The probe's position (metres, glTF frame); each coordinate a finite number from -1e18 to 1e18.
 
 *-o, --output* _file_
 	A .ktx2 or .dds cube, or an image in the layout *--to* names.
@@ -29,10 +29,10 @@ in what they light. With *--prefilter* the capture's roughness mip chain is writ
 	Output layout (default: cube for .ktx2/.dds, else latlong).
 
 *--size* _n_
-	Cube face edge (default 128).
+	Cube face edge, 1 to 4096 (default 128).
 
 *--samples* _n_
-	Rays per texel (default 64).
+	Rays per texel, 1 to 65536 (default 64).
 
 *--prefilter* _chain_
 	Also write the capture's roughness chain (.ktx2/.dds, or images per level and face).
@@ -41,7 +41,7 @@ in what they light. With *--prefilter* the capture's roughness mip chain is writ
 	The chain's lobe (default ggx).
 
 *--prefilter-samples* _n_
-	Lobe samples per texel of the chain (default 128).
+	Lobe samples per texel of the chain, 1 to 1048576 (default 128).
 
 *--bake* _file.json_
 	A bake description (*probebake-bake*(5)) for the environment, ambient, light settings,
@@ -54,7 +54,7 @@ in what they light. With *--prefilter* the capture's roughness mip chain is writ
 	Print the files written and the time as one JSON object.
 
 *-j, --threads* _N_
-	Worker threads; 0 (default) uses every core.
+	Worker threads, 0 to 4096; 0 (default) uses every core.
 
 *-q, --quiet*
 	Print no warnings.

@@ -66,11 +66,12 @@ rgba8srgb; optional mips). An unknown extension fails with the list of known one
 
 *--size* _N_
 	Cube face edge, square map side, or lat-long height (the width is 2N). Default 0: the same
-	number of texels as the input, rounded to the nearest power of two.
+	number of texels as the input, rounded to the nearest power of two. Otherwise 2 to 32768.
 
 *--format* _F_
 	EXR: *half* (default) or *float*. KTX2 and DDS: *rgba16f* (default), *rgba32f*, *b10g11r11*,
-	*e5b9g9r9*, *rgba8srgb*.
+	*e5b9g9r9*, *rgba8srgb*. Half floats end at 65504: a brighter texel is written as 65504, with
+	a warning that counts them (*float* and *rgba32f* keep it).
 
 *--colorspace* _name_
 	The OpenColorIO colour space of the input's texels. Default: *sRGB* for 8/16-bit files,
@@ -80,7 +81,7 @@ rgba8srgb; optional mips). An unknown extension fails with the list of known one
 	The colour space 8-bit outputs are encoded to. Default *sRGB*.
 
 *--mips* _N_
-	Mip levels of a KTX2 or DDS output: 1 (default) writes level 0 only, 0 the full chain. Each
+	Mip levels of a KTX2 or DDS output, 0 to 16: 1 (default) writes level 0 only, 0 the full chain. Each
 	level is resampled from the one above by the same footprint integral.
 
 *--nan* zero|fail
@@ -88,7 +89,7 @@ rgba8srgb; optional mips). An unknown extension fails with the list of known one
 	them; *fail* stops with an error. Negative values are always set to 0 with a warning.
 
 *-j, --threads* _N_
-	Worker threads; 0 (default) uses every core. The output does not depend on it.
+	Worker threads, 0 to 4096; 0 (default) uses every core. The output does not depend on it.
 
 *-q, --quiet*
 	Print nothing but errors.

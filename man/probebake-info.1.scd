@@ -28,7 +28,7 @@ pixel format. A square image whose layout is not given is described as unknown.
 	Print one JSON object on stdout instead of text.
 
 *-j, --threads* _N_
-	Worker threads for decoding; 0 (default) uses every core.
+	Worker threads, 0 to 4096 for decoding; 0 (default) uses every core.
 
 *-q, --quiet*
 	Print no warnings.

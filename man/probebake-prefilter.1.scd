@@ -34,13 +34,13 @@ into a JSON sidecar _output_.json for DDS.
 	The lobe (default ggx).
 
 *--size* _n_
-	Face edge of level 0 (default 256).
+	Face edge of level 0, 4 to 8192 (default 256).
 
 *--levels* _n_
-	Number of levels (default: down to 4x4 faces).
+	Number of levels, 0 to 14 (default 0: down to 4x4 faces).
 
 *--samples* _n_
-	Lobe samples per texel (default 128).
+	Lobe samples per texel, 1 to 1048576 (default 128).
 
 *--reference*
 	The exact convolution over every texel of level 0 instead of sampling: slow, for small sizes
@@ -62,7 +62,7 @@ into a JSON sidecar _output_.json for DDS.
 	Through 9 SH coefficients (default) or by brute force over every texel.
 
 *--irradiance-size* _n_
-	Its face edge (default 32).
+	Its face edge, 1 to 1024 (default 32).
 
 *--brdf-lut* _file_
 	Also write the split-sum DFG table (.exr, or .ktx2 RG16F, RG32F with *--format rgba32f*): x = n.v, y = roughness
@@ -70,7 +70,7 @@ into a JSON sidecar _output_.json for DDS.
 	Smith visibility and Schlick's Fresnel.
 
 *--brdf-lut-size* _n_
-	Its edge (default 128).
+	Its edge, 2 to 4096 (default 128).
 
 *--gltf* _file_.gltf
 	Also write the chain as glTF's EXT_lights_image_based light, as Babylon.js loads it: every
@@ -91,7 +91,7 @@ into a JSON sidecar _output_.json for DDS.
 	Print the files written, the levels and the time as one JSON object.
 
 *-j, --threads* _N_
-	Worker threads; 0 (default) uses every core. The output is the same for any N.
+	Worker threads, 0 to 4096; 0 (default) uses every core. The output is the same for any N.
 
 *-q, --quiet*
 	Print no warnings.

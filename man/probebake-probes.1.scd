@@ -44,10 +44,10 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	(*probebake-probes*(5)).
 
 *--store-size* _n_
-	Face edge (cube) or side (octahedral) of each probe's map (default 16).
+	Face edge (cube) or side (octahedral) of each probe's map, 2 to 256 (default 16).
 
 *--store-samples* _n_
-	Rays per texel of each probe's map (default 16).
+	Rays per texel of each probe's map, 1 to 65536 (default 16).
 
 *--ktx2*
 	Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient:
@@ -58,13 +58,15 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	coefficients, window, seed (*probebake-bake*(5)).
 
 *--points* _"x,y,z;x,y,z"_
-	Adds a set of probes at these points (metres, glTF frame).
+	Adds a set of probes at these points (metres, glTF frame). Every coordinate must be a finite
+	number from -1e18 to 1e18, as for *--grid* and the bake description (NaN, Inf and 1e308 are
+	rejected, exit 2).
 
 *--grid* _MIN:MAX:COUNTS_
 	Adds a grid, e.g. *0,0,0:4,3,5:5,4,6*: probe (i, j, k) at min + (i, j, k)(max - min)/(n - 1).
 
 *--spacing* _d_
-	With *--grid* _MIN:MAX_: the counts that keep neighbours at most _d_ apart.
+	With *--grid* _MIN:MAX_: the counts that keep neighbours at most _d_ apart (1e-9 to 1e18).
 
 *--sky* _map_
 	The environment map, in any layout *probebake-convert*(1) reads.
@@ -73,30 +75,32 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	The layout of a square map: *mirrorball*, *angular* or *octahedral*.
 
 *--sky-intensity* _s_
-	Multiplies the map (default 1).
+	Multiplies the map, 0 to 1e9 (default 1).
 
 *--sky-rotation* _degrees_
-	Turns the map about +Y (default 0).
+	Turns the map about +Y, -1e6 to 1e6 (default 0).
 
 *--sky-color* _r,g,b_
-	A constant environment radiance in nits instead of a map.
+	A constant environment radiance in nits instead of a map, each component 0 to 1e12.
 
 *--ambient* _r,g,b_
-	Ambient light: a constant radiance from every direction, blocked by geometry.
+	Ambient light: a constant radiance from every direction, blocked by geometry, each component
+	0 to 1e12 nits.
 
 *--rays* _n_
-	Rays per probe (default 1024).
+	Rays per probe, 4 to 16777216 (default 1024).
 
 *--bounces* _n_
-	Diffuse reflections between emitter and probe (default 2; 0 gives only what the probe sees).
+	Diffuse reflections between emitter and probe 0 to 64 (default 2; 0 gives only what the probe sees).
 
 *--noise-target* _e_
 	An error target instead of a fixed ray count: a probe whose noise estimate (the relative
 	standard error of L_0's luminance, from four interleaved groups of its rays) is above _e_ is
 	baked again with twice the rays, up to *--max-rays*. The rays each probe used are in the file.
+	0 to 1000.
 
 *--max-rays* _n_
-	The most rays per probe under *--noise-target* (default 16 x *--rays*).
+	The most rays per probe under *--noise-target*, 4 to 16777216 (default 16 x *--rays*).
 
 *--coeffs* _9|16_
 	SH coefficients per probe (default 9).
@@ -109,10 +113,10 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	*babylon*, *ext-ibl* (see *probebake-sh*(1)).
 
 *--seed* _n_
-	Seed of the ray directions and paths (default 1).
+	Seed of the ray directions and paths, 0 to 9.2e18 (default 1).
 
 *--backface-threshold* _f_
-	Fraction of back-face hits above which a probe is inside geometry (default 0.25).
+	Fraction of back-face hits above which a probe is inside geometry, 0 to 1 (default 0.25).
 
 *--relocate*
 	Move probes inside geometry to a valid point within half a cell.
@@ -121,13 +125,20 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	Print a JSON summary on stdout: files written, probe counts, rays, seconds, rays per second.
 
 *-j, --threads* _N_
-	Worker threads; 0 (default) uses every core.
+	Worker threads, 0 to 4096; 0 (default) uses every core.
 
 *-q, --quiet*
 	Print no warnings and no progress.
 
 *-v, --verbose*
 	Print the scene's size and the bake's speed.
+
+The ranges of the settings are the bake description's (*probebake-bake*(5)): a flag out of range
+is a usage error (exit 2), the same value in the description a bad file (exit 1). A light brighter
+than 1e15 (intensity times colour) and a bake whose coefficients would not be finite 32-bit
+floats fail (exit 1) before anything is written. No output may be one of the inputs (the scene,
+its buffers and images, the description, the sky map, cookies); the run's files are renamed
+into place together (*probebake*(1), OUTPUTS).
 
 # EXAMPLES
 

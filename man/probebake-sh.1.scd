@@ -69,7 +69,8 @@ then 1. When stderr is a terminal, a batch shows how many files are done.
 	The reconstruction's layout (default: cube for .ktx2/.dds, else latlong).
 
 *--reconstruct-size* _n_
-	Its cube face edge, square side or lat-long height (default 256; cube faces 128).
+	Its cube face edge, square side or lat-long height: 0 (default: 256; cube faces 128) or 2 to
+	8192. It must not be one of the inputs (*{}.exr* beside *map.exr* is refused).
 
 *--from* _layout_
 	The layout of square inputs: *mirrorball*, *angular* or *octahedral*.
@@ -81,7 +82,7 @@ then 1. When stderr is a terminal, a batch shows how many files are done.
 	NaN and Inf texels are set to 0 with a warning (default), or the file fails.
 
 *-j, --threads* _N_
-	Worker threads; 0 (default) uses every core. The results are identical for any N.
+	Worker threads, 0 to 4096; 0 (default) uses every core. The results are identical for any N.
 
 *-q, --quiet*
 	Print no warnings.

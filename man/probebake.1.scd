@@ -60,9 +60,21 @@ and angular map seen from +Z; octahedral after Cigolle et al. 2014.
 # CONVENTIONS SHARED BY ALL COMMANDS
 
 Results that a script reads go to stdout (plain text, or one JSON object per line with *--json*);
-warnings go to stderr. Every output is written to a temporary file beside it and renamed into
-place, so an interrupted or failed run never leaves a half-written file under the final name.
-The same inputs give bit-identical outputs for any *--threads*.
+warnings go to stderr. A failed write to stdout (a full disk, */dev/full*) is a failure (exit 1).
+The same inputs give bit-identical outputs for any *--threads* (0 to 4096; 0 uses every core).
+
+# OUTPUTS
+
+Every output is written to a temporary *.NAME.probebake-PID-XXXXXX.EXT* beside it and renamed
+into place once every write succeeded, so an interrupted or failed run (a full disk included)
+never leaves a half-written file under the final name and keeps the previous one. A run's files
+(faces, chain levels, a probe file's .json, .bin, maps and textures) are renamed together at the
+end under an exclusive *flock*(2) on their folders: two runs writing the same set leave the whole
+set of one of them. A symlink is followed and its target replaced, as *cp*(1) does; a device,
+FIFO, socket or folder is refused (exit 2), and so is an output that is one of the run's inputs
+(same device and inode). After a SIGKILL, the next run writing the same output removes the
+temporaries of that name whose writer is gone (its PID runs no process and holds no flock on it).
+Half-float outputs clamp texels above 65504 to 65504 with a warning.
 
 # EXIT STATUS
 

@@ -1,0 +1,380 @@
+// Faults a user's machine throws at the outputs (issue 11, "Lost data"), each injected for real:
+// a full disk (RLIMIT_FSIZE through the shell's `ulimit -f`: the same failed write(2) as ENOSPC,
+// without privileges), /dev/full on stdout, symlinks and FIFOs as -o, outputs that are inputs,
+// concurrent writers of one multi-file output, and a writer killed by SIGKILL. Then the values a
+// bake or a half-float writer must not turn into Inf / NaN, and the flag ranges shared with the
+// bake description (formats/bake_limits.h).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "bake/gltf_writer.h"
+#include "bake/scene_builders.h"
+#include "formats/exr_file.h"
+#include "test_support.h"
+
+namespace probebake {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Quote;
+using testing::Run;
+using testing::RunProbebake;
+using testing::TempDir;
+using testing::WriteConstantExr;
+
+const std::string kBinary = Quote(PROBEBAKE_BINARY);
+const std::string kExample = testing::SourcePath("examples/courtyard.exr");
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+void WriteText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+std::vector<std::string> Temporaries(const TempDir& dir) {
+  std::vector<std::string> t;
+  for (const auto& e : fs::directory_iterator(dir.Path()))
+    if (e.path().filename().string().find(".probebake-") != std::string::npos) t.push_back(e.path().filename().string());
+  return t;
+}
+
+// Runs probebake with files limited to `blocks` × 512 bytes (dash's unit), SIGXFSZ ignored so
+// that write(2) fails with EFBIG instead of killing the process: a disk that fills up.
+testing::CommandResult RunOnFullDisk(const std::string& arguments, int blocks = 1) {
+  return Run("ulimit -f " + std::to_string(blocks) + "; trap '' XFSZ; " + kBinary + " " + arguments);
+}
+
+TEST(CliFaults, AFullDiskFailsAndKeepsThePreviousFile) {
+  TempDir dir;
+  for (const char* ext : {"png", "exr", "hdr", "ktx2", "dds"}) {
+    const std::string out = dir / (std::string("sky.") + ext);
+    ASSERT_EQ(RunProbebake("convert " + Quote(kExample) + " -o " + Quote(out) + " --size 8 -q").exitCode, 0) << ext;
+    const std::string before = Slurp(out);
+    const auto r = RunOnFullDisk("convert " + Quote(kExample) + " -o " + Quote(out) + " --size 64 -q");
+    EXPECT_EQ(r.exitCode, 1) << ext << ": " << r.err;
+    EXPECT_NE(r.err.find("'" + out + "'"), std::string::npos) << ext << ": the message names the output: " << r.err;
+    EXPECT_EQ(r.err.find(".probebake-"), std::string::npos) << ext << ": not the temporary: " << r.err;
+    EXPECT_EQ(Slurp(out), before) << ext << ": the previous file must survive";
+    EXPECT_TRUE(Temporaries(dir).empty()) << ext;
+  }
+  // A chain of PNG faces (prefilter), the whole set kept.
+  const std::string chain = dir / "chain.png";
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(chain) + " --size 4 --samples 4 -q").exitCode, 0);
+  const std::string face = dir / "chain_L0_px.png", before = Slurp(face);
+  const auto r = RunOnFullDisk("prefilter " + Quote(kExample) + " -o " + Quote(chain) + " --size 64 --samples 4 -q");
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(Slurp(face), before);
+  EXPECT_TRUE(Temporaries(dir).empty());
+}
+
+TEST(CliFaults, AFailedWriteToStandardOutputFails) {
+  for (const std::string& args : {"sh " + Quote(kExample), "info --json " + Quote(kExample), "info " + Quote(kExample)}) {
+    const auto r = Run(kBinary + " " + args + " > /dev/full");
+    EXPECT_EQ(r.exitCode, 1) << args;
+    EXPECT_NE(r.err.find("cannot write to standard output"), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_EQ(Run(kBinary + " sh " + Quote(kExample) + " > /dev/null").exitCode, 0);
+}
+
+TEST(CliFaults, SymlinksAreFollowedAndFifosRefused) {
+  TempDir dir;
+  fs::create_directory(dir / "real");
+  const std::string target = dir / "real/sky.exr", link = dir / "link.exr";
+  WriteText(target, "old");
+  fs::create_symlink("real/sky.exr", link);  // relative, as ln -s makes them
+  auto r = RunProbebake("convert " + Quote(kExample) + " -o " + Quote(link) + " --size 8 -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link)) << "the link itself must stay";
+  EXPECT_NE(Slurp(target), "old") << "the link's target is replaced";
+  EXPECT_EQ(ReadExr(target).image.Width(), 16);
+  EXPECT_TRUE(Temporaries(dir).empty());
+
+  const std::string dangling = dir / "dangling.exr";
+  fs::create_symlink("real/new.exr", dangling);
+  ASSERT_EQ(RunProbebake("convert " + Quote(kExample) + " -o " + Quote(dangling) + " --size 8 -q").exitCode, 0);
+  EXPECT_TRUE(fs::is_symlink(dangling));
+  EXPECT_TRUE(fs::is_regular_file(dir / "real/new.exr")) << "a dangling link's target is created, as cp does";
+
+  const std::string fifo = dir / "pipe.exr";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  r = RunProbebake("convert " + Quote(kExample) + " -o " + Quote(fifo) + " --size 8 -q");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("device, FIFO or socket"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  r = RunProbebake("convert " + Quote(kExample) + " -o " + Quote(dir.Path().string()) + " --size 8 -q");
+  EXPECT_NE(r.exitCode, 0);
+}
+
+// The decoded bytes of a glTF's embedded buffer, to put them in a file of their own.
+std::string DecodeBase64(const std::string& s) {
+  const std::string abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  int bits = 0, value = 0;
+  for (char c : s) {
+    const size_t k = abc.find(c);
+    if (k == std::string::npos) continue;
+    value = value << 6 | int(k);
+    if ((bits += 6) >= 8) out += char((value >> (bits -= 8)) & 0xff);
+  }
+  return out;
+}
+
+// A closed box whose buffer is the external file `buffer` beside the .gltf.
+std::string SceneWithExternalBuffer(const TempDir& dir, const std::string& buffer) {
+  Scene s;
+  testing::AddBox(s, {-1, -1, -1}, {1, 1, 1}, testing::AddMaterial(s, {0.5, 0.5, 0.5}, {1, 1, 1}), true);
+  nlohmann::json j = nlohmann::json::parse(testing::GltfText(s));
+  const std::string uri = j["buffers"][0]["uri"];
+  WriteText(dir / buffer, DecodeBase64(uri.substr(uri.find(',') + 1)));
+  j["buffers"][0]["uri"] = buffer;
+  const std::string path = dir / "level.gltf";
+  WriteText(path, j.dump());
+  return path;
+}
+
+TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
+  TempDir dir;
+  const std::string map = dir / "map.exr";
+  fs::copy_file(kExample, map);
+  const std::string original = Slurp(map);
+  fs::create_symlink("map.exr", dir / "alias.exr");
+  fs::create_hard_link(map, dir / "hard.exr");
+  for (const std::string& args : {"convert " + Quote(map) + " -o " + Quote(map),
+                                  "convert " + Quote(map) + " -o " + Quote(dir / "alias.exr"),
+                                  "convert " + Quote(dir / "hard.exr") + " -o " + Quote(map),
+                                  "prefilter " + Quote(map) + " -o " + Quote(map) + " --size 4",
+                                  "sh " + Quote(map) + " --reconstruct " + Quote(dir / "{}.exr"),
+                                  "sh " + Quote(map) + " -o " + Quote(map)}) {
+    const auto r = RunProbebake(args + " -q");
+    EXPECT_NE(r.exitCode, 0) << args;
+    EXPECT_EQ(Slurp(map), original) << args;
+    EXPECT_NE(r.err.find("it is the input"), std::string::npos) << args << ": " << r.err;
+  }
+  // The scene's own buffer, the bake description.
+  const std::string scene = SceneWithExternalBuffer(dir, "buf7.bin");
+  const std::string buffer = Slurp(dir / "buf7.bin");
+  auto r = RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --rays 16 -o " + Quote(dir / "buf7.json") + " -q");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("it is the input"), std::string::npos) << r.err;
+  EXPECT_EQ(Slurp(dir / "buf7.bin"), buffer);
+  const std::string bake = dir / "d.json";
+  WriteText(bake, R"({"probes": [{"points": [[0, 0, 0]]}], "rays": 16})");
+  r = RunProbebake("probes " + Quote(scene) + " --bake " + Quote(bake) + " -o " + Quote(bake) + " -q");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("it is the input"), std::string::npos) << r.err;
+  r = RunProbebake("capture " + Quote(scene) + " --sky " + Quote(map) + " --at 0,0,0 --size 4 --samples 1 -o " + Quote(map));
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(Slurp(map), original);
+  // The scene still bakes when the outputs are elsewhere.
+  r = RunProbebake("probes " + Quote(scene) + " --bake " + Quote(bake) + " -o " + Quote(dir / "probes.json") + " -q");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(Temporaries(dir).empty());
+}
+
+TEST(CliFaults, ConcurrentWritersOfOneSetLeaveOneRunsSet) {
+  // Two runs writing the same six faces at once, from inputs of different constant radiance:
+  // every face must come from the same run.
+  TempDir dir;
+  const std::string one = dir / "one.exr", two = dir / "two.exr", out = dir / "sky.exr";
+  WriteConstantExr(one, 16, 8, 1.0f, false);
+  WriteConstantExr(two, 16, 8, 2.0f, false);
+  const std::string a = kBinary + " convert " + Quote(one) + " -o " + Quote(out) + " --to faces --size 2 -q";
+  const std::string b = kBinary + " convert " + Quote(two) + " -o " + Quote(out) + " --to faces --size 2 -q";
+  for (int round = 0; round < 12; ++round) {
+    ASSERT_EQ(Run(a + " & " + b + " & wait").exitCode, 0);
+    std::set<float> seen;
+    for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"}) seen.insert(ReadExr(dir / (std::string("sky_") + f + ".exr")).image.Data()[0]);
+    ASSERT_EQ(seen.size(), 1u) << "round " << round << ": faces of both runs";
+  }
+  EXPECT_TRUE(Temporaries(dir).empty());
+}
+
+TEST(CliFaults, ConcurrentPrefiltersLeaveOneRunsChain) {
+  TempDir dir;
+  const std::string one = dir / "one.exr", two = dir / "two.exr", out = dir / "chain.exr";
+  WriteConstantExr(one, 16, 8, 1.0f, false);
+  WriteConstantExr(two, 16, 8, 2.0f, false);
+  const std::string a = kBinary + " prefilter " + Quote(one) + " -o " + Quote(out) + " --size 4 --samples 1 -q";
+  const std::string b = kBinary + " prefilter " + Quote(two) + " -o " + Quote(out) + " --size 4 --samples 1 -q";
+  for (int round = 0; round < 6; ++round) {
+    ASSERT_EQ(Run(a + " & " + b + " & wait").exitCode, 0);
+    std::set<float> seen;
+    for (const auto& e : fs::directory_iterator(dir.Path()))
+      if (e.path().filename().string().rfind("chain_L", 0) == 0) seen.insert(std::round(ReadExr(e.path()).image.Data()[0]));
+    ASSERT_EQ(seen.size(), 1u) << "round " << round << ": levels or faces of both runs";
+  }
+}
+
+TEST(CliFaults, StaleTemporariesOfAKilledWriterAreRemoved) {
+  TempDir dir;
+  // A writer that never finishes: its input is a FIFO nobody writes, so it waits with its
+  // temporary open until SIGKILL.
+  const std::string fifo = dir / "blocked.exr", out = dir / "results.txt";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const std::string binary = PROBEBAKE_BINARY;
+  std::vector<std::string> args = {binary, "sh", fifo, "-o", out, "-q"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  std::vector<std::string> temps;
+  for (int k = 0; k < 200 && temps.empty(); ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    temps = Temporaries(dir);
+  }
+  ASSERT_EQ(temps.size(), 1u) << "the writer made no temporary";
+  EXPECT_NE(temps[0].find(".results.probebake-" + std::to_string(pid) + "-"), std::string::npos) << temps[0];
+  kill(pid, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the writer ended before it was killed";
+  EXPECT_EQ(Temporaries(dir), temps) << "SIGKILL cannot clean up";
+
+  // A temporary of the same name whose writer is alive (this test), and one of another output.
+  const std::string live = ".results.probebake-" + std::to_string(getpid()) + "-abcdef.txt";
+  const std::string other = ".others.probebake-" + std::to_string(pid) + "-abcdef.txt";
+  WriteText(dir / live, "live");
+  WriteText(dir / other, "other");
+  const auto r = RunProbebake("sh " + Quote(kExample) + " -o " + Quote(out));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir / temps[0])) << "the dead writer's temporary is removed";
+  EXPECT_TRUE(fs::exists(dir / live)) << "a live writer's temporary stays";
+  EXPECT_TRUE(fs::exists(dir / other)) << "another output's temporary stays";
+  EXPECT_NE(Slurp(out).find("coefficients"), std::string::npos);
+}
+
+TEST(CliFaults, TexelsAboveTheLargestHalfAreClampedWithAWarning) {
+  TempDir dir;
+  const std::string in = dir / "bright.exr";
+  WriteConstantExr(in, 16, 8, 1e5f, false);
+  const std::string exr = dir / "out.exr";
+  auto r = RunProbebake("convert " + Quote(in) + " -o " + Quote(exr) + " --size 4");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("above 65504"), std::string::npos) << r.err;
+  const DecodedImage d = ReadExr(exr);
+  for (size_t t = 0; t < d.image.TexelCount(); ++t) ASSERT_EQ(d.image.Data()[4 * t], 65504.0f) << t;
+  for (const char* ext : {"ktx2", "dds"}) {
+    const std::string tex = dir / (std::string("out.") + ext);
+    r = RunProbebake("convert " + Quote(in) + " -o " + Quote(tex) + " --size 4 --mips 0");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("above 65504"), std::string::npos) << r.err;
+    const auto info = RunProbebake("info --json " + Quote(tex));
+    const auto j = nlohmann::json::parse(info.out);
+    EXPECT_NEAR(double(j["luminance"]["max"]), 65504.0, 1.0) << ext << ": " << info.out;
+  }
+  r = RunProbebake("prefilter " + Quote(in) + " -o " + Quote(dir / "chain.ktx2") + " --size 4 --samples 1");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("above 65504"), std::string::npos) << r.err;
+  // 32-bit outputs keep the value, and say nothing.
+  r = RunProbebake("convert " + Quote(in) + " -o " + Quote(exr) + " --size 4 --format float");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("65504"), std::string::npos) << r.err;
+  EXPECT_NEAR(ReadExr(exr).image.Data()[0], 1e5f, 1.0f);
+}
+
+std::string FurnaceScene(const TempDir& dir, double lightIntensity = 0) {
+  Scene s;
+  testing::AddBox(s, {-1, -1, -1}, {1, 1, 1}, testing::AddMaterial(s, {0.5, 0.5, 0.5}, {1, 1, 1}), true);
+  if (lightIntensity > 0) {
+    Light l;
+    l.name = "lamp";
+    l.type = LightType::Point;
+    l.position = {0, 0.5, 0};
+    l.intensity = lightIntensity;
+    s.lights.push_back(l);
+  }
+  const std::string path = dir / (lightIntensity > 0 ? "lit.gltf" : "furnace.gltf");
+  testing::WriteGltf(path, s);
+  return path;
+}
+
+// Each setting: one flag value and one description value out of the range in
+// formats/bake_limits.h. The flag is a usage error (2), the description a bad file (1), and both
+// say the same range.
+TEST(CliFaults, FlagsAndTheBakeDescriptionShareOneValidation) {
+  TempDir dir;
+  const std::string scene = FurnaceScene(dir), out = dir / "p.json";
+  struct Case {
+    const char* flag;
+    const char* key;
+    const char* value;
+    const char* range;
+  };
+  for (const Case& c : {Case{"--bounces", "bounces", "1000000", "between 0 and 64"}, Case{"--bounces", "bounces", "-1", "between 0 and 64"},
+                        Case{"--rays", "rays", "200000000", "between 4 and 16777216"}, Case{"--rays", "rays", "0", "between 4 and 16777216"},
+                        Case{"--backface-threshold", "backface_threshold", "5", "between 0 and 1"},
+                        Case{"--max-rays", "max_rays", "2", "between 4 and 16777216"},
+                        Case{"--noise-target", "noise_target", "-1", "between 0 and 1000"}}) {
+    const auto flag = RunProbebake("probes " + Quote(scene) + " --points 0,0,0 -o " + Quote(out) + " " + c.flag + " " + c.value);
+    EXPECT_EQ(flag.exitCode, 2) << c.flag << " " << c.value << ": " << flag.err;
+    EXPECT_NE(flag.err.find(c.range), std::string::npos) << c.flag << ": " << flag.err;
+    const std::string bake = dir / "bad.json";
+    WriteText(bake, std::string(R"({"probes": [{"points": [[0, 0, 0]]}], ")") + c.key + "\": " + c.value + "}");
+    const auto file = RunProbebake("probes " + Quote(scene) + " --bake " + Quote(bake) + " -o " + Quote(out));
+    EXPECT_EQ(file.exitCode, 1) << c.key << " " << c.value << ": " << file.err;
+    EXPECT_NE(file.err.find(c.range), std::string::npos) << c.key << ": " << file.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliFaults, ValuesThatWouldBakeInfOrNanAreRejectedUpFront) {
+  TempDir dir;
+  const std::string scene = FurnaceScene(dir), out = dir / "p.json";
+  const std::string probes = "probes " + Quote(scene) + " -o " + Quote(out) + " ";
+  for (const std::string& args :
+       {probes + "--points 0,0,0 --sky-intensity inf", probes + "--points 0,0,0 --sky-intensity nan", probes + "--points 0,0,0 --seed -7",
+        probes + "--points 0,0,0 --store cube --store-samples 0", probes + "--points 0,0,0 --store cube --store-samples -5",
+        probes + "--points nan,1,0", probes + "--points inf,1,0", probes + "--points 1e308,1,0", probes + "--grid -1e308,0,0:1e308,1,1:2,2,2",
+        probes + "--points 0,0,0 --sky-color 1e308,1,1", probes + "--points 0,0,0 --ambient 1,inf,1",
+        "capture " + Quote(scene) + " --at 1e308,1,0 -o " + Quote(dir / "c.exr"),
+        "capture " + Quote(scene) + " --at 0,0,0 --prefilter-samples 0 -o " + Quote(dir / "c.exr"),
+        "sh " + Quote(kExample) + " --reconstruct " + Quote(dir / "r.exr") + " --reconstruct-size 1"}) {
+    const auto r = RunProbebake(args);
+    EXPECT_EQ(r.exitCode, 2) << args << ": " << r.err;
+    EXPECT_LT(r.err.size(), 400u) << args << ": one clear line: " << r.err;
+  }
+  for (const char* description : {R"({"probes": [{"points": [[1e308, 0, 0]]}]})",
+                                  R"({"probes": [{"grid": {"min": [-1e308, 0, 0], "max": [1e308, 1, 1], "counts": [2, 2, 2]}}]})",
+                                  R"({"probes": [{"points": [[0, 0, 0]]}], "environment": {"color": [1e308, 1, 1]}})",
+                                  R"({"probes": [{"points": [[0, 0, 0]]}], "ambient": [1e308, 0, 0]})",
+                                  R"({"probes": [{"points": [[0, 0, 0]]}], "environment": {"map": "x.exr", "intensity": 1e308}})"}) {
+    WriteText(dir / "bad.json", description);
+    const auto r = RunProbebake(probes + "--bake " + Quote(dir / "bad.json"));
+    EXPECT_EQ(r.exitCode, 1) << description << ": " << r.err;
+    EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+  }
+  // A light too bright for 32-bit floats: named, and nothing written.
+  const auto r = RunProbebake("probes " + Quote(FurnaceScene(dir, 1e20)) + " --points 0,0,0 --rays 16 -o " + Quote(out));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("lamp"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir / "p.bin"));
+}
+
+TEST(CliFaults, EveryCommandsThreadCountIsChecked) {
+  for (const char* cmd : {"convert x.exr -o y.exr", "info x.exr", "sh x.exr", "prefilter x.exr -o y.ktx2", "probes s.gltf -o p.json",
+                          "capture s.gltf --at 0,0,0 -o c.exr"}) {
+    const auto r = RunProbebake(std::string(cmd) + " -j -1");
+    EXPECT_EQ(r.exitCode, 2) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("between 0 and 4096"), std::string::npos) << cmd << ": " << r.err;
+    EXPECT_LT(r.err.size(), 300u) << cmd << ": " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace probebake
