@@ -13,7 +13,7 @@ namespace {
 
 CLI::Validator NumberCheck(double lo, double hi, bool zeroToo) {
   const SettingLimit limit{"", "", lo, hi};
-  const std::string text = (zeroToo ? "must be 0 or " : "") + LimitText(limit).substr(zeroToo ? 5 : 0);
+  const std::string text = (zeroToo ? "must be 0 or " : "") + LimitText(limit).substr(zeroToo ? 8 : 0);
   return CLI::Validator(
       [=](std::string& value) -> std::string {
         double v;

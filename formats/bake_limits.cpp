@@ -10,7 +10,7 @@ namespace {
 
 std::string NumberText(double v) {
   char buf[32];
-  if (v == std::floor(v) && std::abs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+  if (v == std::floor(v) && std::abs(v) <= 1e8) std::snprintf(buf, sizeof buf, "%.0f", v);
   else std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }

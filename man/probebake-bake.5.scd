@@ -14,8 +14,8 @@ and add probe sets.
 # KEYS
 
 The ranges below are the command line's too (a flag out of range exits 2, a key out of range
-exits 1 naming the file and the key). Positions (points, grid corners) are finite numbers from
--1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits; *rays* and
+exits 1 naming the file and the key). Positions (points, grid corners) are finite numbers
+from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits; *rays* and
 *max_rays* 4 to 16777216; *bounces* 0 to 64; *backface_threshold* 0 to 1; *noise_target* 0 to
 1000; *seed* 0 to 9.2e18; *intensity* 0 to 1e9; *rotation* -1e6 to 1e6.
 

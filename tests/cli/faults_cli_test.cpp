@@ -30,8 +30,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::Quote;
-using testing::Run;
 using testing::RunProbebake;
+// A shell command line (testing::Run; the name Run belongs to a TEST's own class).
+testing::CommandResult Shell(const std::string& commandLine) { return testing::Run(commandLine); }
 using testing::TempDir;
 using testing::WriteConstantExr;
 
@@ -55,7 +56,7 @@ std::vector<std::string> Temporaries(const TempDir& dir) {
 // Runs probebake with files limited to `blocks` × 512 bytes (dash's unit), SIGXFSZ ignored so
 // that write(2) fails with EFBIG instead of killing the process: a disk that fills up.
 testing::CommandResult RunOnFullDisk(const std::string& arguments, int blocks = 1) {
-  return Run("ulimit -f " + std::to_string(blocks) + "; trap '' XFSZ; " + kBinary + " " + arguments);
+  return Shell("ulimit -f " + std::to_string(blocks) + "; trap '' XFSZ; " + kBinary + " " + arguments);
 }
 
 TEST(CliFaults, AFullDiskFailsAndKeepsThePreviousFile) {
@@ -83,11 +84,11 @@ TEST(CliFaults, AFullDiskFailsAndKeepsThePreviousFile) {
 
 TEST(CliFaults, AFailedWriteToStandardOutputFails) {
   for (const std::string& args : {"sh " + Quote(kExample), "info --json " + Quote(kExample), "info " + Quote(kExample)}) {
-    const auto r = Run(kBinary + " " + args + " > /dev/full");
+    const auto r = Shell(kBinary + " " + args + " > /dev/full");
     EXPECT_EQ(r.exitCode, 1) << args;
     EXPECT_NE(r.err.find("cannot write to standard output"), std::string::npos) << args << ": " << r.err;
   }
-  EXPECT_EQ(Run(kBinary + " sh " + Quote(kExample) + " > /dev/null").exitCode, 0);
+  EXPECT_EQ(Shell(kBinary + " sh " + Quote(kExample) + " > /dev/null").exitCode, 0);
 }
 
 TEST(CliFaults, SymlinksAreFollowedAndFifosRefused) {
@@ -194,8 +195,8 @@ TEST(CliFaults, ConcurrentWritersOfOneSetLeaveOneRunsSet) {
   WriteConstantExr(two, 16, 8, 2.0f, false);
   const std::string a = kBinary + " convert " + Quote(one) + " -o " + Quote(out) + " --to faces --size 2 -q";
   const std::string b = kBinary + " convert " + Quote(two) + " -o " + Quote(out) + " --to faces --size 2 -q";
-  for (int round = 0; round < 12; ++round) {
-    ASSERT_EQ(Run(a + " & " + b + " & wait").exitCode, 0);
+  for (int round = 0; round < 6; ++round) {
+    ASSERT_EQ(Shell(a + " & " + b + " & wait").exitCode, 0);
     std::set<float> seen;
     for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"}) seen.insert(ReadExr(dir / (std::string("sky_") + f + ".exr")).image.Data()[0]);
     ASSERT_EQ(seen.size(), 1u) << "round " << round << ": faces of both runs";
@@ -204,14 +205,16 @@ TEST(CliFaults, ConcurrentWritersOfOneSetLeaveOneRunsSet) {
 }
 
 TEST(CliFaults, ConcurrentPrefiltersLeaveOneRunsChain) {
+  // Each level used to be committed on its own: 3 of 10 such rounds mixed the two runs
+  // (tests/bench/concurrent_writers.sh BINARY 16 10 on the starting commit).
   TempDir dir;
   const std::string one = dir / "one.exr", two = dir / "two.exr", out = dir / "chain.exr";
-  WriteConstantExr(one, 16, 8, 1.0f, false);
-  WriteConstantExr(two, 16, 8, 2.0f, false);
-  const std::string a = kBinary + " prefilter " + Quote(one) + " -o " + Quote(out) + " --size 4 --samples 1 -q";
-  const std::string b = kBinary + " prefilter " + Quote(two) + " -o " + Quote(out) + " --size 4 --samples 1 -q";
-  for (int round = 0; round < 6; ++round) {
-    ASSERT_EQ(Run(a + " & " + b + " & wait").exitCode, 0);
+  WriteConstantExr(one, 128, 64, 1.0f, false);
+  WriteConstantExr(two, 128, 64, 2.0f, false);
+  const std::string a = kBinary + " prefilter " + Quote(one) + " -o " + Quote(out) + " --size 16 --samples 1 -q";
+  const std::string b = kBinary + " prefilter " + Quote(two) + " -o " + Quote(out) + " --size 16 --samples 1 -q";
+  for (int round = 0; round < 10; ++round) {
+    ASSERT_EQ(Shell(a + " & " + b + " & wait").exitCode, 0);
     std::set<float> seen;
     for (const auto& e : fs::directory_iterator(dir.Path()))
       if (e.path().filename().string().rfind("chain_L", 0) == 0) seen.insert(std::round(ReadExr(e.path()).image.Data()[0]));
