@@ -11,6 +11,13 @@
 namespace probebake::cli {
 namespace {
 
+// "[4..16777216]" for --help.
+std::string RangeText(double lo, double hi) {
+  const std::string t = LimitText({"", "", lo, hi});  // "must be between LO and HI"
+  const size_t from = t.find("between ") + 8, sep = t.find(" and ");
+  return "[" + t.substr(from, sep - from) + ".." + t.substr(sep + 5) + "]";
+}
+
 CLI::Validator NumberCheck(double lo, double hi, bool zeroToo) {
   const SettingLimit limit{"", "", lo, hi};
   const std::string text = (zeroToo ? "must be 0 or " : "") + LimitText(limit).substr(zeroToo ? 8 : 0);
@@ -27,7 +34,7 @@ CLI::Validator NumberCheck(double lo, double hi, bool zeroToo) {
         if ((zeroToo && v == 0) || WithinLimit(v, limit)) return "";
         return value + " " + text;
       },
-      "", "RANGE");
+      (zeroToo ? "0|" : "") + RangeText(lo, hi), "RANGE");
 }
 
 }  // namespace

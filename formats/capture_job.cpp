@@ -1,6 +1,7 @@
 #include "formats/capture_job.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "bake/capture.h"
 #include "core/error.h"
@@ -32,6 +33,10 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
   const LoadedBakeWorld loaded(spec.scenePath, spec.bake);
   report.warnings = loaded.Warnings();
   const EnvMap cube = CaptureCube(loaded.World(), spec.at, spec.size, spec.samples, spec.bake.probe.seed);
+  for (const Image& face : cube.faces)  // checked before anything is written
+    for (size_t k = 0; k < face.TexelCount() * 4; ++k)
+      if (!std::isfinite(face.Data()[k]))
+        throw Error("cannot capture '" + spec.scenePath + "': the radiance is not a finite 32-bit float; the environment, the ambient or a light is too bright");
 
   EnvWriteOptions write;
   write.storage = spec.to ? *spec.to : (IsTextureFormat(*format) ? EnvStorage::Cube : EnvStorage::LatLong);

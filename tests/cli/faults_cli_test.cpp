@@ -361,6 +361,18 @@ TEST(CliFaults, ValuesThatWouldBakeInfOrNanAreRejectedUpFront) {
     EXPECT_EQ(r.exitCode, 1) << description << ": " << r.err;
     EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
   }
+  // A sky too bright for 32-bit floats once baked, seen from outside the box: nothing written.
+  const std::string sky = dir / "blinding.exr";
+  WriteConstantExr(sky, 16, 8, 3e38f, false);
+  for (const std::string& args : {probes + "--points 0,5,0 --rays 16 --sky " + Quote(sky) + " --sky-intensity 1e9",
+                                  "capture " + Quote(scene) + " --at 0,5,0 --size 2 --samples 1 --sky " + Quote(sky) +
+                                      " --sky-intensity 1e9 -o " + Quote(dir / "c.exr")}) {
+    const auto r = RunProbebake(args);
+    EXPECT_EQ(r.exitCode, 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("too bright"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "c.exr"));
+  EXPECT_FALSE(fs::exists(out));
   // A light too bright for 32-bit floats: named, and nothing written.
   const auto r = RunProbebake("probes " + Quote(FurnaceScene(dir, 1e20)) + " --points 0,0,0 --rays 16 -o " + Quote(out));
   EXPECT_EQ(r.exitCode, 1) << r.err;
