@@ -5,8 +5,10 @@
 #include <map>
 
 #include "core/error.h"
+#include "formats/atomic_file.h"
 #include "formats/bake_limits.h"
 #include "formats/env_map_file.h"
+#include "formats/gltf_files.h"
 #include "formats/image_file.h"
 #include "image/sanitize.h"
 
@@ -23,6 +25,12 @@ MaterialTexture ReadCookie(const std::string& path) {
 }
 
 }  // namespace
+
+void ProtectBakeInputs(const std::string& scenePath, const BakeDescription& b) {
+  for (const std::string& f : GltfAssetFiles(scenePath)) ProtectInput(f);
+  ProtectInput(b.environmentMap);
+  for (const auto& [name, light] : b.lights) ProtectInput(light.cookiePath);
+}
 
 LoadedBakeWorld::LoadedBakeWorld(const std::string& scenePath, const BakeDescription& b) : loaded_(LoadGltfScene(scenePath)) {
   warnings_ = loaded_.warnings;

@@ -12,6 +12,10 @@
 
 namespace probebake {
 
+// Marks every file such a trace reads (the scene with the buffers and images its URIs name, the
+// environment map, the cookies) as an input that no output may replace (formats/atomic_file.h).
+void ProtectBakeInputs(const std::string& scenePath, const BakeDescription& description);
+
 class LoadedBakeWorld {
  public:
   LoadedBakeWorld(const std::string& scenePath, const BakeDescription& description);

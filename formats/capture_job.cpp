@@ -8,7 +8,6 @@
 #include "formats/atomic_file.h"
 #include "formats/bake_world.h"
 #include "formats/convert_file.h"
-#include "formats/gltf_files.h"
 #include "formats/image_file.h"
 #include "resample/resample.h"
 
@@ -19,9 +18,7 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
   if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
   if (spec.size < 1 || spec.size > 4096) throw UsageError("--size must be between 1 and 4096");
   if (spec.samples < 1 || spec.samples > 65536) throw UsageError("--samples must be between 1 and 65536");
-  for (const std::string& f : GltfAssetFiles(spec.scenePath)) ProtectInput(f);  // no output may replace them
-  ProtectInput(spec.bake.environmentMap);
-  for (const auto& [name, light] : spec.bake.lights) ProtectInput(light.cookiePath);
+  ProtectBakeInputs(spec.scenePath, spec.bake);
   { const AtomicFile writable(spec.output); }
   if (!spec.prefilterOutput.empty()) {
     if (!ImageFormatFromPath(spec.prefilterOutput))

@@ -14,7 +14,6 @@
 #include "formats/atomic_file.h"
 #include "formats/bake_world.h"
 #include "formats/env_map_file.h"
-#include "formats/gltf_files.h"
 #include "formats/gltf_scene.h"
 #include "formats/image_file.h"
 #include "formats/probe_file.h"
@@ -73,10 +72,7 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   if (b.probe.rays < 4) throw UsageError("--rays must be at least 4");
   if (std::filesystem::path(spec.outputPath).extension() != ".json")
     throw UsageError("cannot write '" + spec.outputPath + "': the probe file's name must end in .json");
-  // No output may replace what the bake reads (formats/atomic_file.h).
-  for (const std::string& f : GltfAssetFiles(spec.scenePath)) ProtectInput(f);
-  ProtectInput(b.environmentMap);
-  for (const auto& [name, light] : b.lights) ProtectInput(light.cookiePath);
+  ProtectBakeInputs(spec.scenePath, b);
   // Fail on a missing or read-only folder, or an output that is an input, before baking.
   for (const std::string& path : {spec.outputPath, ProbeBinaryPath(spec.outputPath)}) const AtomicFile writable(path);
   if (!spec.previewPath.empty()) {
