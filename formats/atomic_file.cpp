@@ -275,8 +275,13 @@ void CommitTogether(std::vector<AtomicFile*> files) {
       return;
     }
   }
-  std::set<std::string> folders;
-  for (const AtomicFile* f : files) folders.insert(FolderOf(f->targetPath_));
+  std::set<std::string> folders, targets;
+  for (const AtomicFile* f : files) {
+    folders.insert(FolderOf(f->targetPath_));
+    std::error_code ec;
+    if (!targets.insert(fs::weakly_canonical(f->targetPath_, ec).string()).second)
+      throw UsageError("cannot write '" + f->finalPath_ + "': the run names it twice among its outputs");
+  }
   const FolderLocks locks(folders);
   for (AtomicFile* f : files) f->RenameIntoPlace();
 }

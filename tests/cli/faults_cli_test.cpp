@@ -165,6 +165,12 @@ TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
     EXPECT_EQ(Slurp(map), original) << args;
     EXPECT_NE(r.err.find("it is the input"), std::string::npos) << args << ": " << r.err;
   }
+  // Two outputs of one run that are the same file.
+  auto twice = RunProbebake("prefilter " + Quote(map) + " -o " + Quote(dir / "c.ktx2") + " --size 4 --samples 1 --irradiance " +
+                            Quote(dir / "./c.ktx2"));
+  EXPECT_EQ(twice.exitCode, 2) << twice.err;
+  EXPECT_NE(twice.err.find("names it twice"), std::string::npos) << twice.err;
+  EXPECT_FALSE(fs::exists(dir / "c.ktx2"));
   // The scene's own buffer, the bake description.
   const std::string scene = SceneWithExternalBuffer(dir, "buf7.bin");
   const std::string buffer = Slurp(dir / "buf7.bin");
