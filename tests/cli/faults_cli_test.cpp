@@ -230,20 +230,20 @@ TEST(CliFaults, ConcurrentPrefiltersLeaveOneRunsChain) {
 
 TEST(CliFaults, StaleTemporariesOfAKilledWriterAreRemoved) {
   TempDir dir;
-  // A writer that never finishes: its input is a FIFO nobody writes, so it waits with its
-  // temporary open until SIGKILL.
-  const std::string fifo = dir / "blocked.exr", out = dir / "results.txt";
-  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  // A writer with a long way to go (the example map 300 times on one thread, seconds of work),
+  // killed as soon as its temporary appears.
+  const std::string out = dir / "results.txt";
   const std::string binary = PROBEBAKE_BINARY;
-  std::vector<std::string> args = {binary, "sh", fifo, "-o", out, "-q"};
+  std::vector<std::string> args = {binary, "sh", "-q", "-j", "1", "-o", out};
+  for (int k = 0; k < 300; ++k) args.push_back(kExample);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
   std::vector<std::string> temps;
-  for (int k = 0; k < 200 && temps.empty(); ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int k = 0; k < 2000 && temps.empty(); ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
     temps = Temporaries(dir);
   }
   ASSERT_EQ(temps.size(), 1u) << "the writer made no temporary";
