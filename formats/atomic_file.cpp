@@ -109,33 +109,51 @@ bool ProcessRuns(long pid) {
   return !(paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] == 'Z');
 }
 
+// The names in `dir` that look like a temporary (".probebake-" in them), read once per folder
+// and process: a batch of thousands of outputs in one folder must not read it thousands of times.
+// Temporaries that appear later are a later run's to clean up.
+std::mutex gFoldersMutex;
+std::map<std::string, std::vector<std::string>> gTemporaryNames;
+
+std::vector<std::string>& TemporaryNamesIn(const std::string& dir) {
+  const auto [it, fresh] = gTemporaryNames.try_emplace(dir);
+  if (fresh)
+    if (DIR* d = opendir(dir.c_str())) {
+      while (const dirent* e = readdir(d))
+        if (std::strstr(e->d_name, ".probebake-")) it->second.push_back(e->d_name);
+      closedir(d);
+    }
+  return it->second;
+}
+
 // Removes `.STEM.probebake-PID-XXXXXX.EXT` beside the output whose writer is gone: its PID runs
 // no process here and nobody holds its flock (the flock also covers writers on other hosts of a
 // shared file system, whose PIDs mean nothing here).
-void RemoveStaleTemporaries(const fs::path& dir, const std::string& stem, const std::string& ext) {
+void RemoveStaleTemporaries(const std::string& dir, const std::string& stem, const std::string& ext) {
   const std::string prefix = "." + stem + ".probebake-";
-  DIR* d = opendir(dir.c_str());
-  if (!d) return;
-  while (const dirent* e = readdir(d)) {
-    const std::string name = e->d_name;
-    if (name.size() < prefix.size() + ext.size() + 8 || name.compare(0, prefix.size(), prefix) != 0 ||
-        name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
-      continue;
-    // PID, '-', six characters of mkstemps, then exactly the extension.
-    const std::string rest = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());
-    const size_t dash = rest.find('-');
-    if (dash == std::string::npos || dash == 0 || rest.size() - dash - 1 != 6 ||
-        rest.find_first_not_of("0123456789") != dash)
-      continue;
-    const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
-    if (pid <= 0 || pid == long(getpid()) || ProcessRuns(pid)) continue;
-    const std::string path = (dir / name).string();
-    const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
-    if (fd < 0) continue;
-    if (flock(fd, LOCK_EX | LOCK_NB) == 0) unlink(path.c_str());
-    close(fd);
+  std::lock_guard<std::mutex> lock(gFoldersMutex);
+  std::vector<std::string>& names = TemporaryNamesIn(dir);
+  for (auto name = names.begin(); name != names.end();) {
+    const bool removed = [&] {
+      if (name->size() < prefix.size() + ext.size() + 8 || name->compare(0, prefix.size(), prefix) != 0 ||
+          name->compare(name->size() - ext.size(), ext.size(), ext) != 0)
+        return false;
+      // PID, '-', six characters of mkstemps, then exactly the extension.
+      const std::string rest = name->substr(prefix.size(), name->size() - prefix.size() - ext.size());
+      const size_t dash = rest.find('-');
+      if (dash == std::string::npos || dash == 0 || rest.size() - dash - 1 != 6 || rest.find_first_not_of("0123456789") != dash)
+        return false;
+      const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+      if (pid <= 0 || pid == long(getpid()) || ProcessRuns(pid)) return false;
+      const std::string path = (fs::path(dir) / *name).string();
+      const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+      if (fd < 0) return true;  // gone already
+      const bool stale = flock(fd, LOCK_EX | LOCK_NB) == 0 && unlink(path.c_str()) == 0;
+      close(fd);
+      return stale;
+    }();
+    name = removed ? names.erase(name) : name + 1;
   }
-  closedir(d);
 }
 
 // Exclusive flocks on folders, taken in name order so that two writers cannot deadlock.
