@@ -1,6 +1,7 @@
 #include "formats/capture_job.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "bake/capture.h"
 #include "core/error.h"
@@ -17,6 +18,7 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
   if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
   if (spec.size < 1 || spec.size > 4096) throw UsageError("--size must be between 1 and 4096");
   if (spec.samples < 1 || spec.samples > 65536) throw UsageError("--samples must be between 1 and 65536");
+  ProtectBakeInputs(spec.scenePath, spec.bake);
   { const AtomicFile writable(spec.output); }
   if (!spec.prefilterOutput.empty()) {
     if (!ImageFormatFromPath(spec.prefilterOutput))
@@ -28,6 +30,10 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
   const LoadedBakeWorld loaded(spec.scenePath, spec.bake);
   report.warnings = loaded.Warnings();
   const EnvMap cube = CaptureCube(loaded.World(), spec.at, spec.size, spec.samples, spec.bake.probe.seed);
+  for (const Image& face : cube.faces)  // checked before anything is written
+    for (size_t k = 0; k < face.TexelCount() * 4; ++k)
+      if (!std::isfinite(face.Data()[k]))
+        throw Error("cannot capture '" + spec.scenePath + "': the radiance is not a finite 32-bit float; the environment, the ambient or a light is too bright");
 
   EnvWriteOptions write;
   write.storage = spec.to ? *spec.to : (IsTextureFormat(*format) ? EnvStorage::Cube : EnvStorage::LatLong);
@@ -40,12 +46,14 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
     OutputDimensions(layout, layout == Layout::LatLong ? spec.size * 2 : spec.size * 4, w, h);
     out = Resample(cube, layout, w, h);
   }
+  OutputBatch outputs;  // the capture and its chain renamed into place together
   report.written = WriteEnvMap(spec.output, out, write);
   if (!spec.prefilterOutput.empty()) {
     PrefilterOptions o = spec.prefilter;
     o.size = spec.size;
     for (const std::string& w : WriteChain(spec.prefilterOutput, PrefilterChain(cube, o), o, false)) report.written.push_back(w);
   }
+  outputs.Commit();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

@@ -32,7 +32,7 @@ pixel format. A square image whose layout is not given is described as unknown.
 	134,217,728, or *PROBEBAKE_MAX_PIXELS*); see LIMITS ON INPUT in *probebake*(1).
 
 *-j, --threads* _N_
-	Worker threads for decoding; 0 (default) uses every core.
+	Worker threads, 0 to 4096 for decoding; 0 (default) uses every core.
 
 *-q, --quiet*
 	Print no warnings.
