@@ -12,7 +12,8 @@ namespace {
 
 struct PrefilterFlags {
   std::string input, output, model = "ggx", format, from, colorspace, irradiance, irradianceMethod = "sh", brdfLut, gltf;
-  int size = 256, levels = 0, samples = 128, irradianceSize = 32, brdfLutSize = 128;
+  int size = 256, levels = 0, samples = 0, irradianceSize = 32, brdfLutSize = 128;
+  double tolerance = kDefaultPrefilterTolerance;
   bool reference = false, unfiltered = false;
   CommonFlags common;
 };
@@ -28,6 +29,7 @@ int RunPrefilterCommand(const PrefilterFlags& f) {
   spec.chain.size = f.size;
   spec.chain.levels = f.levels;
   spec.chain.samples = f.samples;
+  spec.chain.tolerance = f.tolerance;
   spec.chain.filteredImportance = !f.unfiltered;
   spec.reference = f.reference;
   if (!f.format.empty()) {
@@ -79,9 +81,10 @@ Command RegisterPrefilter(CLI::App& app) {
   sub->add_option("--model", f->model, "Lobe: ggx, phong, blinn")->capture_default_str();
   sub->add_option("--size", f->size, "Face edge of level 0")->capture_default_str();
   sub->add_option("--levels", f->levels, "Levels (0: down to 4x4 faces)")->capture_default_str();
-  sub->add_option("--samples", f->samples, "Lobe samples per texel")->capture_default_str();
+  sub->add_option("--samples", f->samples, "Sum N filtered importance samples per texel instead of the convolution (0: the convolution)")->capture_default_str();
+  sub->add_option("--tolerance", f->tolerance, "Error per texel-group of the convolution, as a fraction of the map's mean radiance (larger: faster)")->capture_default_str();
   sub->add_flag("--reference", f->reference, "Exact convolution over every texel (slow: small sizes, tests)");
-  sub->add_flag("--unfiltered", f->unfiltered, "Plain importance sampling, without filtered importance sampling (shows fireflies)");
+  sub->add_flag("--unfiltered", f->unfiltered, "With --samples: plain importance sampling, without filtered importance sampling (shows fireflies)");
   sub->add_option("--format", f->format, "Pixel format: EXR half|float; KTX2/DDS rgba16f, rgba32f, b10g11r11, e5b9g9r9, rgba8srgb");
   sub->add_option("--irradiance", f->irradiance, "Also write the irradiance map (E/pi) to this file");
   sub->add_option("--irradiance-method", f->irradianceMethod, "Irradiance through sh (9 coefficients) or brute (every texel)")->capture_default_str();

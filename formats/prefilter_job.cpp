@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -20,14 +21,21 @@
 namespace probebake {
 namespace {
 
+std::string ConvolutionMethod(const PrefilterOptions& o, bool reference) {
+  if (reference) return "exact over every texel";
+  if (o.samples > 0) return std::to_string(o.samples) + " samples per texel" + (o.filteredImportance ? ", filtered importance sampling" : "");
+  char tolerance[32];
+  std::snprintf(tolerance, sizeof tolerance, "%g", o.tolerance);
+  return std::string("over a texel hierarchy, tolerance ") + tolerance + " of the mean radiance per node";
+}
+
 std::map<std::string, std::string> ChainMetadata(const PrefilterOptions& o, int levels, bool reference) {
   return {{"probebake.layout", "cube"},
           {"probebake.model", LobeModelName(o.model)},
           {"probebake.roughness", "level k of " + std::to_string(levels) + ": perceptual roughness r = k/" + std::to_string(levels - 1) +
                                       ", GGX alpha = r^2" + (o.model == LobeModel::Ggx ? "" : ", exponent s = 2/alpha^2 - 2")},
-          {"probebake.convolution", std::string(o.model == LobeModel::Ggx ? "split-sum GGX D(h)(n.l), n = v = r" : "normalised lobe") +
-                                        (reference ? ", exact over every texel" : ", " + std::to_string(o.samples) + " samples per texel" +
-                                                                                     (o.filteredImportance ? ", filtered importance sampling" : ""))},
+          {"probebake.convolution", std::string(o.model == LobeModel::Ggx ? "split-sum GGX D(h)(n.l), n = v = r" : "normalised lobe") + ", " +
+                                        ConvolutionMethod(o, reference)},
           {"probebake.units", "radiance in nits (cd/m^2)"},
           {"probebake.convention", "glTF frame, +Y up; faces +X -X +Y -Y +Z -Z (KTX2 rd)"}};
 }
@@ -98,7 +106,9 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   if (spec.textureFormat && !IsTextureFormat(*format)) throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
   if (spec.exrPixelType && *format != ImageFormat::Exr) throw UsageError("--format half|float applies to .exr outputs only");
   if (spec.chain.size < 4 || spec.chain.size > 8192) throw UsageError("--size must be between 4 and 8192");
-  if (spec.chain.samples < 1 || spec.chain.samples > (1 << 20)) throw UsageError("--samples must be between 1 and 1048576");
+  if (spec.chain.samples < 0 || spec.chain.samples > (1 << 20)) throw UsageError("--samples must be between 1 and 1048576 (0: the convolution)");
+  if (!spec.chain.filteredImportance && spec.chain.samples == 0) throw UsageError("--unfiltered applies to --samples N (the importance sampler)");
+  if (!(spec.chain.tolerance >= 1e-6 && spec.chain.tolerance <= 0.1)) throw UsageError("--tolerance must be between 1e-6 and 0.1");
   if (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size)
     throw UsageError("--levels " + std::to_string(spec.chain.levels) + " does not fit a " + std::to_string(spec.chain.size) + " face");
   { const AtomicFile writable(spec.output); }  // a missing folder fails now, not after the work

@@ -25,20 +25,15 @@ const char* LobeModelName(LobeModel model) {
   return "?";
 }
 
-double LobeWeight(LobeModel model, double alpha, const Vec3& n, const Vec3& l) {
-  const double nl = glm::dot(n, l);
+double LobeWeightOfCosine(LobeModel model, double alpha, double c) {
+  if (c <= 0.0) return 0.0;
   switch (model) {
     case LobeModel::Ggx: {
-      if (nl <= 0.0) return 0.0;
-      const Vec3 h = glm::normalize(n + l);
-      return GgxD(glm::dot(n, h), alpha) * nl;
+      const double a2 = alpha * alpha, d = a2 + 0.5 * (1.0 - c) * (1.0 - a2);  // GgxD's denominator with nh² = (1 + c)/2
+      return a2 / (kPi * d * d) * c;
     }
-    case LobeModel::Phong: return nl > 0.0 ? std::pow(nl, PhongExponent(alpha)) : 0.0;  // r = n
-    case LobeModel::BlinnPhong: {
-      if (nl <= 0.0) return 0.0;
-      const Vec3 h = glm::normalize(n + l);
-      return std::pow(std::max(0.0, glm::dot(n, h)), PhongExponent(alpha)) * nl;
-    }
+    case LobeModel::Phong: return std::pow(std::min(c, 1.0), PhongExponent(alpha));  // r = n
+    case LobeModel::BlinnPhong: return std::pow(0.5 * (1.0 + std::min(c, 1.0)), 0.5 * PhongExponent(alpha)) * c;
   }
   return 0.0;
 }

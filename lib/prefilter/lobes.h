@@ -27,8 +27,11 @@ inline double GgxD(double nh, double alpha) {
   return a2 / (kPi * d * d);
 }
 
-// The unnormalised weight of direction l for the output direction n (unit vectors).
-double LobeWeight(LobeModel model, double alpha, const Vec3& n, const Vec3& l);
+// The unnormalised weight of direction l for the output direction n (unit vectors). Every lobe is
+// symmetric about n, so the weight is a function of c = n·l alone: with n = v, n·h = cos(θ/2),
+// (n·h)² = (1 + c)/2.
+double LobeWeightOfCosine(LobeModel model, double alpha, double c);
+inline double LobeWeight(LobeModel model, double alpha, const Vec3& n, const Vec3& l) { return LobeWeightOfCosine(model, alpha, glm::dot(n, l)); }
 
 // An orthonormal frame (t, b, n) about the unit vector n (Duff et al. 2017); for n = +Z it is
 // the identity.

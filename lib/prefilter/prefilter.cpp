@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/low_discrepancy.h"
+#include "prefilter/lobe_convolution.h"
 #include "resample/resample.h"
 #include "sh/projection.h"
 #include "sphere/sampler.h"
@@ -43,11 +44,13 @@ int DefaultLevelCount(int size) {
   return levels;
 }
 
-std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions& o) {
-  PROBEBAKE_CHECK(o.size >= 1 && o.samples >= 1, "prefilter: size and samples must be positive");
-  const int levels = o.levels > 0 ? o.levels : DefaultLevelCount(o.size);
+namespace {
+
+// The chain from lobe samples of the base's pyramid (prefilter.h); `base` becomes level 0.
+std::vector<EnvMap> SampledChain(EnvMap base, int levels, const PrefilterOptions& o) {
   // The pyramid of the base cube, each level the footprint mean of the one above.
-  std::vector<EnvMap> pyramid = {Resample(source, Layout::Cube, o.size, o.size)};
+  std::vector<EnvMap> pyramid;
+  pyramid.push_back(std::move(base));
   while (pyramid.back().Width() > 1) {
     const int s = pyramid.back().Width() / 2;
     pyramid.push_back(Resample(pyramid.back(), Layout::Cube, s, s));
@@ -101,6 +104,22 @@ std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions&
   }
   samplers.clear();
   chain[0] = std::move(pyramid[0]);
+  return chain;
+}
+
+}  // namespace
+
+std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions& o) {
+  PROBEBAKE_CHECK(o.size >= 1 && o.samples >= 0 && o.tolerance > 0.0, "prefilter: size, samples and tolerance must be positive");
+  const int levels = o.levels > 0 ? o.levels : DefaultLevelCount(o.size);
+  EnvMap base = Resample(source, Layout::Cube, o.size, o.size);
+  if (o.samples > 0) return SampledChain(std::move(base), levels, o);
+  std::vector<EnvMap> chain(1);  // level 0 is the base, moved in once nothing reads it
+  {
+    const CubeTexelTree tree(base);
+    for (int k = 1; k < levels; ++k) chain.push_back(tree.Convolve(o.model, GgxAlpha(LevelRoughness(k, levels)), LevelSize(o.size, k), o.tolerance));
+  }
+  chain[0] = std::move(base);
   return chain;
 }
 

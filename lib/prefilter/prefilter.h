@@ -1,9 +1,13 @@
 #pragma once
 // Roughness mip chains: level k of a cube holds the environment convolved with the lobe of
 // roughness r_k = k/(N − 1) (lobes.h). Level 0 is the mirror: the source resampled to the base
-// size by its footprint. Each texel of a rougher level sums M lobe samples (a Hammersley set) of a
-// pyramid of the base cube. With filtered importance sampling (Křivánek & Colbert 2008) each
-// sample reads the pyramid at the level whose texels cover the sample's share of the lobe,
+// size by its footprint. Each texel of a rougher level is, by default, the normalised convolution
+// of the base with the lobe, computed over a hierarchy of the base's texels to a tolerance
+// (lobe_convolution.h): deterministic, within 1% relative RMS of the exact sum over every texel.
+//
+// With `samples` > 0 it is instead a sum of that many lobe samples (a Hammersley set) of a pyramid
+// of the base cube. With filtered importance sampling (Křivánek & Colbert 2008) each sample reads
+// the pyramid at the level whose texels cover the sample's share of the lobe,
 // lod = ½ log2(Ω_s / Ω_p) + 1 with Ω_s = 1/(M pdf) and Ω_p the base texel's mean solid angle,
 // so a small bright source is spread over the samples that see it instead of lighting a few of
 // them: no speckles. Without it every sample reads the base (the failure case, for comparison).
@@ -14,12 +18,18 @@
 
 namespace probebake {
 
+// τ of lobe_convolution.h: each node kept whole moves a texel by at most this fraction of the
+// map's mean radiance. 1e-3 keeps every level of the corpus within 1% relative RMS of the exact
+// convolution (tests/prefilter/prefilter_corpus_test.cpp).
+inline constexpr double kDefaultPrefilterTolerance = 0.01;
+
 struct PrefilterOptions {
   LobeModel model = LobeModel::Ggx;
   int size = 256;    // level 0's face edge
   int levels = 0;    // 0: DefaultLevelCount(size)
-  int samples = 128; // lobe samples per texel of levels ≥ 1
-  bool filteredImportance = true;
+  int samples = 0;   // 0: the convolution over the texel hierarchy; else lobe samples per texel
+  double tolerance = kDefaultPrefilterTolerance;  // of the convolution
+  bool filteredImportance = true;                 // of the samples
 };
 
 // Down to 4×4 faces: below that a face cannot hold the roughest lobe's shape anyway, and r = 1

@@ -5,3 +5,15 @@ find_package(benchmark CONFIG REQUIRED)
 add_executable(probebake_bench resample_bench.cpp sh_bench.cpp probe_bench.cpp prefilter_bench.cpp bench_maps.cpp)
 target_link_libraries(probebake_bench PRIVATE probebake_formats probebake benchmark::benchmark_main embree TBB::tbb)
 target_compile_definitions(probebake_bench PRIVATE PROBEBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The chain's accuracy on the real corpus against the exact convolution (README "Roughness mip
+# chains"): reads the corpus through the tests' helpers.
+add_executable(prefilter_accuracy prefilter_accuracy.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+target_include_directories(prefilter_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
+target_link_libraries(prefilter_accuracy PRIVATE probebake_formats probebake GTest::gtest TBB::tbb)
+target_compile_definitions(prefilter_accuracy PRIVATE
+  PROBEBAKE_BINARY="$<TARGET_FILE:probebake_cli>"
+  PROBEBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PROBEBAKE_SHARED_DIR="${PROBEBAKE_SHARED_DIR}"
+  PROBEBAKE_TEXCHECK_NODE_MODULES="${CMAKE_BINARY_DIR}/texcheck/node_modules"
+  PROBEBAKE_CORPUS_DIR="${CMAKE_BINARY_DIR}/corpus/hdri")

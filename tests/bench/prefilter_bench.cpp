@@ -1,10 +1,13 @@
-// The GGX chain's error against time: the shipped 1024×512 map to a 64² chain (5 levels) at a
-// growing sample count, each run's relative RMS against the exact convolution as counters
-// (rms1 … rms4 per level), and the 256² chain at the default 128 samples. `--benchmark_filter=Prefilter`.
+// The GGX chain's error against time: the shipped 1024×512 map to a 64² chain (5 levels) by the
+// importance sampler at a growing sample count (0: the default convolution), each run's relative
+// RMS against the exact convolution as counters (rms1 … rms4 per level), and the 256² chain by the
+// convolution (0) and at 64 and 128 samples. `--benchmark_filter=Prefilter`. The corpus-wide
+// figures come from prefilter_accuracy.cpp.
 #include <benchmark/benchmark.h>
 
 #include "formats/env_map_file.h"
 #include "image/sanitize.h"
+#include "prefilter/chain_error.h"
 #include "prefilter/prefilter.h"
 
 namespace probebake {
@@ -20,20 +23,6 @@ const EnvMap& Courtyard() {
   return map;
 }
 
-double RelativeRms(const EnvMap& got, const EnvMap& want) {
-  const SolidAngleTable omega(Layout::Cube, want.Width(), want.Height());
-  double num = 0, den = 0;
-  for (int f = 0; f < 6; ++f)
-    for (int j = 0; j < want.Height(); ++j)
-      for (int i = 0; i < want.Width(); ++i)
-        for (int c = 0; c < 3; ++c) {
-          const double a = got.faces[f].Texel(i, j)[c], b = want.faces[f].Texel(i, j)[c];
-          num += omega.At(f, i, j) * (a - b) * (a - b);
-          den += omega.At(f, i, j) * b * b;
-        }
-  return std::sqrt(num / den);
-}
-
 void BM_PrefilterChain64ErrorVsSamples(benchmark::State& state) {
   PrefilterOptions o;
   o.size = 64;
@@ -45,9 +34,9 @@ void BM_PrefilterChain64ErrorVsSamples(benchmark::State& state) {
   }();
   std::vector<EnvMap> chain;
   for (auto _ : state) chain = PrefilterChain(Courtyard(), o);
-  for (size_t k = 1; k < chain.size(); ++k) state.counters["rms" + std::to_string(k)] = RelativeRms(chain[k], reference[k]);
+  for (size_t k = 1; k < chain.size(); ++k) state.counters["rms" + std::to_string(k)] = RelativeRmsDifference(chain[k], reference[k]);
 }
-BENCHMARK(BM_PrefilterChain64ErrorVsSamples)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PrefilterChain64ErrorVsSamples)->Arg(0)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_PrefilterChain256(benchmark::State& state) {
   PrefilterOptions o;
@@ -55,7 +44,7 @@ void BM_PrefilterChain256(benchmark::State& state) {
   o.samples = int(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(PrefilterChain(Courtyard(), o));
 }
-BENCHMARK(BM_PrefilterChain256)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PrefilterChain256)->Arg(0)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace probebake

@@ -53,20 +53,22 @@ TEST(Prefilter, WhiteFurnaceStaysConstantAtEveryLevel) {
   EnvMap grey = MakeEnvMap(Layout::LatLong, 128, 64);
   for (size_t t = 0; t < grey.faces[0].TexelCount(); ++t)
     for (int c = 0; c < 3; ++c) grey.faces[0].Data()[4 * t + c] = 0.75f;
-  for (LobeModel model : {LobeModel::Ggx, LobeModel::Phong, LobeModel::BlinnPhong}) {
-    PrefilterOptions o;
-    o.model = model;
-    o.size = 32;
-    o.samples = 64;
-    const auto chain = PrefilterChain(grey, o);
-    ASSERT_EQ(int(chain.size()), DefaultLevelCount(32));
-    for (const EnvMap& level : chain)
-      for (const Image& face : level.faces)
-        for (size_t t = 0; t < face.TexelCount(); ++t) ASSERT_NEAR(face.Data()[4 * t], 0.75, 1e-4) << LobeModelName(model);
-  }
+  for (LobeModel model : {LobeModel::Ggx, LobeModel::Phong, LobeModel::BlinnPhong})
+    for (int samples : {0, 64}) {  // the default convolution, and the importance sampler
+      PrefilterOptions o;
+      o.model = model;
+      o.size = 32;
+      o.samples = samples;
+      const auto chain = PrefilterChain(grey, o);
+      ASSERT_EQ(int(chain.size()), DefaultLevelCount(32));
+      for (const EnvMap& level : chain)
+        for (const Image& face : level.faces)
+          for (size_t t = 0; t < face.TexelCount(); ++t) ASSERT_NEAR(face.Data()[4 * t], 0.75, 1e-4) << LobeModelName(model) << " samples " << samples;
+    }
 }
 
-TEST(Prefilter, EachLevelAgainstTheExactConvolution) {
+TEST(Prefilter, SampledLevelsAgainstTheExactConvolution) {
+  // The importance sampler (--samples 256; the default convolution is prefilter_corpus_test.cpp).
   // Base 64² faces, 5 levels (r = 0, 0.25, 0.5, 0.75, 1), 256 samples per texel with filtered
   // importance sampling, against the convolution over every base texel. The first rough level is
   // the hardest: its lobe is narrow, and filtered sampling blurs it by reading coarser levels.
@@ -126,31 +128,33 @@ TEST(Prefilter, EveryLevelIsContinuousAcrossCubeEdges) {
   // The mean step between the two texels on either side of a cube edge, against the mean step
   // between neighbours one texel inside the face: a seam shows as a ratio well above 1.
   const EnvMap map = ReadMap(testing::SourcePath("examples/courtyard.exr"));
-  PrefilterOptions o;
-  o.size = 64;
-  o.samples = 128;
-  const auto chain = PrefilterChain(map, o);
-  for (size_t k = 0; k < chain.size(); ++k) {
-    const EnvMap& m = chain[k];
-    const int n = m.Width();
-    if (n < 4) continue;
-    double across = 0, inside = 0;
-    int count = 0;
-    for (int f = 0; f < 6; ++f)
-      for (int t = 0; t < n; ++t) {
-        // The +s edge of face f: the texel at column n−1 and its neighbour across the edge.
-        const Vec3 out = TexelPointToDirection(Layout::Cube, n, n, {f, n + 0.5, t + 0.5});
-        const TexelPoint q = DirectionToTexelPoint(Layout::Cube, n, n, out);
-        const double a = Lum(m.faces[f].Texel(n - 1, t));
-        const double b = Lum(m.faces[q.face].Texel(std::clamp(int(q.x), 0, n - 1), std::clamp(int(q.y), 0, n - 1)));
-        const double c = Lum(m.faces[f].Texel(n - 2, t));
-        across += std::abs(a - b);
-        inside += std::abs(a - c);
-        ++count;
-      }
-    const double ratio = across / std::max(inside, 1e-30);
-    std::printf("[figure] seam metric level %zu (%dx%d): step across edges / step inside faces = %.2f\n", k, n, n, ratio);
-    EXPECT_LT(ratio, 1.6) << "level " << k;
+  for (int samples : {0, 128}) {  // the default convolution, and the importance sampler
+    PrefilterOptions o;
+    o.size = 64;
+    o.samples = samples;
+    const auto chain = PrefilterChain(map, o);
+    for (size_t k = 0; k < chain.size(); ++k) {
+      const EnvMap& m = chain[k];
+      const int n = m.Width();
+      if (n < 4) continue;
+      double across = 0, inside = 0;
+      int count = 0;
+      for (int f = 0; f < 6; ++f)
+        for (int t = 0; t < n; ++t) {
+          // The +s edge of face f: the texel at column n−1 and its neighbour across the edge.
+          const Vec3 out = TexelPointToDirection(Layout::Cube, n, n, {f, n + 0.5, t + 0.5});
+          const TexelPoint q = DirectionToTexelPoint(Layout::Cube, n, n, out);
+          const double a = Lum(m.faces[f].Texel(n - 1, t));
+          const double b = Lum(m.faces[q.face].Texel(std::clamp(int(q.x), 0, n - 1), std::clamp(int(q.y), 0, n - 1)));
+          const double c = Lum(m.faces[f].Texel(n - 2, t));
+          across += std::abs(a - b);
+          inside += std::abs(a - c);
+          ++count;
+        }
+      const double ratio = across / std::max(inside, 1e-30);
+      std::printf("[figure] seam metric, samples %d, level %zu (%dx%d): step across edges / step inside faces = %.2f\n", samples, k, n, n, ratio);
+      EXPECT_LT(ratio, 1.6) << "samples " << samples << " level " << k;
+    }
   }
 }
 
