@@ -6,7 +6,7 @@ probebake prefilter - roughness mip chains, irradiance maps and the split-sum DF
 
 # SYNOPSIS
 
-*probebake prefilter* _input_ *-o* _output_ [*--model* ggx|phong|blinn] [*--size* _n_] [*--levels* _n_] [*--samples* _n_] [*--irradiance* _file_] [*--brdf-lut* _file_] [*--gltf* _file_.gltf]
+*probebake prefilter* _input_ *-o* _output_ [*--model* ggx|phong|blinn] [*--size* _n_] [*--levels* _n_] [*--tolerance* _t_] [*--samples* _n_] [*--irradiance* _file_] [*--brdf-lut* _file_] [*--gltf* _file_.gltf]
 
 # DESCRIPTION
 
@@ -15,9 +15,16 @@ engine samples at run time: a cube with one mip level per roughness. Level k of 
 roughness r = k/(N - 1) and GGX alpha = r^2 (the Phong / Blinn-Phong exponent is 2/alpha^2 - 2);
 level 0 is the mirror image, the input resampled by its footprint. Each texel of a rougher level
 is the normalised convolution of the map with the lobe about its direction (the split sum,
-n = v = r), summed over *--samples* lobe samples with filtered importance sampling (Krivanek and
-Colbert 2008): each sample reads a solid-angle pyramid of the map at the level its share of the
-lobe calls for, so a bright sun does not turn into speckles. The chain goes down to 4x4 faces,
+n = v = r), Sum L w Omega / Sum w Omega over the texels of level 0. By default it is computed
+deterministically over a hierarchy of level 0's texels: near the lobe's peak every texel counts
+on its own, farther out groups of texels count as one where that changes the result by less than
+*--tolerance* of the map's mean radiance, and a bright source is always taken texel by texel, so
+a sun neither turns into speckles nor blurs. At the default tolerance every level is within 1%
+relative RMS (solid-angle weighted, over R, G and B, relative to the level's own RMS) of the exact
+convolution over every texel, on the 22 maps of the test corpus including a one-texel
+30,000-nit sun. *--samples* _n_ instead sums _n_ lobe samples per texel with filtered importance
+sampling (Krivanek and Colbert 2008), the method of earlier versions: 3-20% off at 128 samples.
+The chain goes down to 4x4 faces,
 where roughness stops changing the result.
 
 The roughness mapping, the model and the convention are written into the KTX2 key/value data
@@ -39,16 +46,23 @@ into a JSON sidecar _output_.json for DDS.
 *--levels* _n_
 	Number of levels (default: down to 4x4 faces).
 
+*--tolerance* _t_
+	How far a group of texels that counts as one may move a texel of the result, as a fraction
+	of the map's mean radiance (default 0.004; 1e-6 to 0.1). Larger is faster: 0.02 takes about
+	half the time, at up to about 2% relative RMS per level.
+
 *--samples* _n_
-	Lobe samples per texel (default 128).
+	Sum _n_ filtered importance samples of the lobe per texel instead of the convolution (the
+	sampler of earlier versions; 0, the default, is the convolution). Its error falls as the
+	samples grow: 3-20% relative RMS per level at 128.
 
 *--reference*
 	The exact convolution over every texel of level 0 instead of sampling: slow, for small sizes
 	and for checking.
 
 *--unfiltered*
-	Plain importance sampling, every sample reading level 0: shows the fireflies filtered
-	sampling removes.
+	With *--samples*: plain importance sampling, every sample reading level 0: shows the
+	fireflies filtered sampling removes.
 
 *--format* _f_
 	EXR *half* or *float*; KTX2/DDS *rgba16f* (default), *rgba32f*, *b10g11r11*, *e5b9g9r9*,

@@ -3,10 +3,11 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "prefilter/prefilter.h"
 
 namespace probebake {
 
-double RelativeRmsDifference(const EnvMap& got, const EnvMap& want) {
+double RelativeRmsDifference(const EnvMap& got, const EnvMap& want, int referenceStride) {
   PROBEBAKE_CHECK(got.layout == want.layout && got.Width() == want.Width() && got.Height() == want.Height() && got.FaceCount() == want.FaceCount(),
                   "relative RMS: the maps differ in shape");
   const SolidAngleTable omega(want.layout, want.Width(), want.Height());
@@ -14,6 +15,7 @@ double RelativeRmsDifference(const EnvMap& got, const EnvMap& want) {
   for (int f = 0; f < want.FaceCount(); ++f)
     for (int j = 0; j < want.Height(); ++j)
       for (int i = 0; i < want.Width(); ++i) {
+        if (!OnReferenceGrid(want.Width(), referenceStride, i, j)) continue;
         const float *a = got.faces[f].Texel(i, j), *b = want.faces[f].Texel(i, j);
         const double w = omega.At(f, i, j);
         for (int c = 0; c < 3; ++c) {

@@ -7,6 +7,7 @@
 
 namespace probebake {
 
-double RelativeRmsDifference(const EnvMap& got, const EnvMap& want);
+// With `referenceStride` > 1, over the texels a PrefilterChainReference of that stride computes.
+double RelativeRmsDifference(const EnvMap& got, const EnvMap& want, int referenceStride = 1);
 
 }  // namespace probebake

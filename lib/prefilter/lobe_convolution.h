@@ -49,14 +49,12 @@ class CubeTexelTree {
     int32_t firstChild;          // children are contiguous
     int32_t childCount;          // 0: a texel
   };
-  void Build(int face, int i0, int i1, int j0, int j1, int self);
+  void Build(const EnvMap& cube, const SolidAngleTable& omega, int face, int i0, int i1, int j0, int j1, int self);
   template <LobeModel kModel>
   EnvMap ConvolveWith(double alpha, int size, double tolerance) const;
 
-  const EnvMap& cube_;
-  SolidAngleTable omega_;
   std::vector<Node> nodes_;  // 0–5: the faces
-  double meanRadiance_ = 0;  // L̄map, the mean of R, G, B over the sphere
+  double meanRadiance_ = 0;  // L̄map, the mean of |R|, |G|, |B| over the sphere
 };
 
 }  // namespace probebake

@@ -25,19 +25,6 @@ const char* LobeModelName(LobeModel model) {
   return "?";
 }
 
-double LobeWeightOfCosine(LobeModel model, double alpha, double c) {
-  if (c <= 0.0) return 0.0;
-  switch (model) {
-    case LobeModel::Ggx: {
-      const double a2 = alpha * alpha, d = a2 + 0.5 * (1.0 - c) * (1.0 - a2);  // GgxD's denominator with nh² = (1 + c)/2
-      return a2 / (kPi * d * d) * c;
-    }
-    case LobeModel::Phong: return std::pow(std::min(c, 1.0), PhongExponent(alpha));  // r = n
-    case LobeModel::BlinnPhong: return std::pow(0.5 * (1.0 + std::min(c, 1.0)), 0.5 * PhongExponent(alpha)) * c;
-  }
-  return 0.0;
-}
-
 LobeSample SampleLobe(LobeModel model, double alpha, const Vec3& n, double u1, double u2) {
   Vec3 t, b;
   OrthonormalFrame(n, t, b);

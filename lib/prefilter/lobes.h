@@ -6,6 +6,8 @@
 //   Phong        (r·l)^s, sampled as a power-cosine lobe about r
 //   Blinn-Phong  (n·h)^s (n·l)
 // Each level stores Σ L w / Σ w over the lobe's weights w (the normalised convolution).
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -30,7 +32,18 @@ inline double GgxD(double nh, double alpha) {
 // The unnormalised weight of direction l for the output direction n (unit vectors). Every lobe is
 // symmetric about n, so the weight is a function of c = n·l alone: with n = v, n·h = cos(θ/2),
 // (n·h)² = (1 + c)/2.
-double LobeWeightOfCosine(LobeModel model, double alpha, double c);
+inline double LobeWeightOfCosine(LobeModel model, double alpha, double c) {
+  if (c <= 0.0) return 0.0;
+  switch (model) {
+    case LobeModel::Ggx: {
+      const double a2 = alpha * alpha, d = a2 + 0.5 * (1.0 - c) * (1.0 - a2);  // GgxD's denominator with nh² = (1 + c)/2
+      return a2 / (kPi * d * d) * c;
+    }
+    case LobeModel::Phong: return std::pow(std::min(c, 1.0), PhongExponent(alpha));  // r = n
+    case LobeModel::BlinnPhong: return std::pow(0.5 * (1.0 + std::min(c, 1.0)), 0.5 * PhongExponent(alpha)) * c;
+  }
+  return 0.0;
+}
 inline double LobeWeight(LobeModel model, double alpha, const Vec3& n, const Vec3& l) { return LobeWeightOfCosine(model, alpha, glm::dot(n, l)); }
 
 // An orthonormal frame (t, b, n) about the unit vector n (Duff et al. 2017); for n = +Z it is

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "core/error.h"
 #include "core/low_discrepancy.h"
@@ -17,7 +18,7 @@ namespace {
 
 int LevelSize(int size, int level) { return std::max(1, size >> level); }
 
-// Fills every texel of a cube level from its centre direction.
+// Fills every texel of a cube level from its centre direction (and, if `value` takes them, its column and row).
 template <typename F>
 EnvMap ForEachTexel(int size, F value) {
   EnvMap out = MakeEnvMap(Layout::Cube, size, size);
@@ -25,7 +26,9 @@ EnvMap ForEachTexel(int size, F value) {
     tbb::parallel_for(0, size, [&](int j) {
       for (int i = 0; i < size; ++i) {
         const Vec3 n = TexelPointToDirection(Layout::Cube, size, size, {face, i + 0.5, j + 0.5});
-        const Vec3 v = value(n);
+        Vec3 v;
+        if constexpr (std::is_invocable_v<F, const Vec3&, int, int>) v = value(n, i, j);
+        else v = value(n);
         float* t = out.faces[face].Texel(i, j);
         t[0] = float(v.x);
         t[1] = float(v.y);
@@ -123,7 +126,7 @@ std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions&
   return chain;
 }
 
-std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterOptions& o) {
+std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterOptions& o, int stride) {
   PROBEBAKE_CHECK(base.layout == Layout::Cube, "prefilter reference: the base must be a cube");
   const int levels = o.levels > 0 ? o.levels : DefaultLevelCount(base.Width());
   struct Texel {
@@ -142,7 +145,9 @@ std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterO
   std::vector<EnvMap> chain = {base};
   for (int k = 1; k < levels; ++k) {
     const double alpha = GgxAlpha(LevelRoughness(k, levels));
-    chain.push_back(ForEachTexel(LevelSize(base.Width(), k), [&](const Vec3& n) {
+    const int size = LevelSize(base.Width(), k);
+    chain.push_back(ForEachTexel(size, [&](const Vec3& n, int i, int j) {
+      if (!OnReferenceGrid(size, stride, i, j)) return Vec3{0, 0, 0};
       Vec3 sum{0, 0, 0};
       double weight = 0.0;
       for (const Texel& t : texels) {

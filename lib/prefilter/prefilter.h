@@ -21,7 +21,7 @@ namespace probebake {
 // τ of lobe_convolution.h: each node kept whole moves a texel by at most this fraction of the
 // map's mean radiance. 1e-3 keeps every level of the corpus within 1% relative RMS of the exact
 // convolution (tests/prefilter/prefilter_corpus_test.cpp).
-inline constexpr double kDefaultPrefilterTolerance = 0.01;
+inline constexpr double kDefaultPrefilterTolerance = 0.004;
 
 struct PrefilterOptions {
   LobeModel model = LobeModel::Ggx;
@@ -40,8 +40,14 @@ int DefaultLevelCount(int size);
 std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions& options);
 
 // The exact convolution of every level: Σ_T L_T w(n, d_T) Ω_T / Σ_T w Ω_T over every texel of the
-// base cube `base` (level 0). Slow: for small sizes and the tests.
-std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterOptions& options);
+// base cube `base` (level 0). Slow: for small sizes and the tests. With `stride` > 1 only the
+// texels on a grid of every stride-th row and column (i, j ≡ stride/2 mod stride) of faces wider
+// than 32 texels are computed, the rest left 0: enough to measure an error at large sizes.
+std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterOptions& options, int stride = 1);
+// Whether texel (i, j) of a level with `size`² faces is computed by a reference of `stride`.
+inline bool OnReferenceGrid(int size, int stride, int i, int j) {
+  return size <= 32 || stride <= 1 || (i % stride == stride / 2 && j % stride == stride / 2);
+}
 
 // Irradiance as the radiance of a white Lambertian surface, E(n)/π, on a cube of `size`: through
 // 9 SH coefficients, or by brute force over every texel of `source`.

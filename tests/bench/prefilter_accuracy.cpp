@@ -3,10 +3,11 @@
 // (PrefilterChainReference) and the chain's time in this process, for the default convolution,
 // a faster tolerance, and the importance sampler at --samples N; then the median and the worst
 // over the maps per level.
-//   build/tests/bench/prefilter_accuracy [--size N] [--samples N] [--fast-tolerance T] [MAP...]
+//   build/tests/bench/prefilter_accuracy [--size N] [--samples N] [--fast-tolerance T] [--stride S] [MAP...]
 // MAP: corpus names (testing::CorpusMaps(): the 18 Poly Haven HDRIs, shared-courtyard,
 // shared-studio, shared-sunset, sun30k); none: all of them. The reference costs
-// O(texels²): about 10 s per map at 128², minutes at 256².
+// O(texels²): about 10 s per map at 128², minutes at 256²; `--stride 4` computes it (and the
+// error) on every 4th row and column of the faces wider than 32 texels only.
 
 #include <algorithm>
 #include <chrono>
@@ -36,7 +37,7 @@ double Median(std::vector<double> v) {
 }
 
 int Main(int argc, char** argv) {
-  int size = 128, samples = 128;
+  int size = 128, samples = 128, stride = 1;
   double fastTolerance = 4e-3;
   std::vector<std::string> names;
   for (int a = 1; a < argc; ++a) {
@@ -44,6 +45,7 @@ int Main(int argc, char** argv) {
     if (arg == "--size" && a + 1 < argc) size = std::atoi(argv[++a]);
     else if (arg == "--samples" && a + 1 < argc) samples = std::atoi(argv[++a]);
     else if (arg == "--fast-tolerance" && a + 1 < argc) fastTolerance = std::atof(argv[++a]);
+    else if (arg == "--stride" && a + 1 < argc) stride = std::atoi(argv[++a]);
     else names.push_back(arg);
   }
   std::vector<testing::CorpusMap> maps;
@@ -72,11 +74,11 @@ int Main(int argc, char** argv) {
       r.seconds.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     }
     const auto t0 = Clock::now();
-    const std::vector<EnvMap> reference = PrefilterChainReference(chains[0][0], runs[0].options);
+    const std::vector<EnvMap> reference = PrefilterChainReference(chains[0][0], runs[0].options, stride);
     referenceSeconds.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     for (size_t r = 0; r < runs.size(); ++r) {
       std::vector<double> e;
-      for (size_t k = 1; k < reference.size(); ++k) e.push_back(RelativeRmsDifference(chains[r][k], reference[k]));
+      for (size_t k = 1; k < reference.size(); ++k) e.push_back(RelativeRmsDifference(chains[r][k], reference[k], stride));
       runs[r].errors.push_back(e);
       std::printf("%-24s %4d²  %-24s %7.3f s  level 1..%zu:", m.name.c_str(), size, runs[r].label.c_str(), runs[r].seconds.back(), e.size());
       for (double x : e) std::printf(" %.4f", x);
@@ -85,8 +87,8 @@ int Main(int argc, char** argv) {
     std::printf("%-24s %4d²  %-24s %7.3f s\n", m.name.c_str(), size, "reference", referenceSeconds.back());
     std::fflush(stdout);
   }
-  std::printf("\nover %zu maps at %d² (chain time in this process, median of the maps; reference %.2f s):\n", maps.size(), size,
-              Median(referenceSeconds));
+  std::printf("\nover %zu maps at %d² (chain time in this process, median of the maps; reference %.2f s, stride %d):\n", maps.size(), size,
+              Median(referenceSeconds), stride);
   for (const Run& r : runs) {
     const size_t levels = r.errors[0].size();
     std::printf("%-24s %7.3f s  median per level:", r.label.c_str(), Median(r.seconds));
