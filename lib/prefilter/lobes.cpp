@@ -25,24 +25,6 @@ const char* LobeModelName(LobeModel model) {
   return "?";
 }
 
-double LobeWeight(LobeModel model, double alpha, const Vec3& n, const Vec3& l) {
-  const double nl = glm::dot(n, l);
-  switch (model) {
-    case LobeModel::Ggx: {
-      if (nl <= 0.0) return 0.0;
-      const Vec3 h = glm::normalize(n + l);
-      return GgxD(glm::dot(n, h), alpha) * nl;
-    }
-    case LobeModel::Phong: return nl > 0.0 ? std::pow(nl, PhongExponent(alpha)) : 0.0;  // r = n
-    case LobeModel::BlinnPhong: {
-      if (nl <= 0.0) return 0.0;
-      const Vec3 h = glm::normalize(n + l);
-      return std::pow(std::max(0.0, glm::dot(n, h)), PhongExponent(alpha)) * nl;
-    }
-  }
-  return 0.0;
-}
-
 LobeSample SampleLobe(LobeModel model, double alpha, const Vec3& n, double u1, double u2) {
   Vec3 t, b;
   OrthonormalFrame(n, t, b);

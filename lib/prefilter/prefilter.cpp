@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "core/error.h"
 #include "core/low_discrepancy.h"
+#include "prefilter/lobe_convolution.h"
 #include "resample/resample.h"
 #include "sh/projection.h"
 #include "sphere/sampler.h"
@@ -16,7 +18,7 @@ namespace {
 
 int LevelSize(int size, int level) { return std::max(1, size >> level); }
 
-// Fills every texel of a cube level from its centre direction.
+// Fills every texel of a cube level from its centre direction (and, if `value` takes them, its column and row).
 template <typename F>
 EnvMap ForEachTexel(int size, F value) {
   EnvMap out = MakeEnvMap(Layout::Cube, size, size);
@@ -24,7 +26,9 @@ EnvMap ForEachTexel(int size, F value) {
     tbb::parallel_for(0, size, [&](int j) {
       for (int i = 0; i < size; ++i) {
         const Vec3 n = TexelPointToDirection(Layout::Cube, size, size, {face, i + 0.5, j + 0.5});
-        const Vec3 v = value(n);
+        Vec3 v;
+        if constexpr (std::is_invocable_v<F, const Vec3&, int, int>) v = value(n, i, j);
+        else v = value(n);
         float* t = out.faces[face].Texel(i, j);
         t[0] = float(v.x);
         t[1] = float(v.y);
@@ -43,11 +47,13 @@ int DefaultLevelCount(int size) {
   return levels;
 }
 
-std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions& o) {
-  PROBEBAKE_CHECK(o.size >= 1 && o.samples >= 1, "prefilter: size and samples must be positive");
-  const int levels = o.levels > 0 ? o.levels : DefaultLevelCount(o.size);
+namespace {
+
+// The chain from lobe samples of the base's pyramid (prefilter.h); `base` becomes level 0.
+std::vector<EnvMap> SampledChain(EnvMap base, int levels, const PrefilterOptions& o) {
   // The pyramid of the base cube, each level the footprint mean of the one above.
-  std::vector<EnvMap> pyramid = {Resample(source, Layout::Cube, o.size, o.size)};
+  std::vector<EnvMap> pyramid;
+  pyramid.push_back(std::move(base));
   while (pyramid.back().Width() > 1) {
     const int s = pyramid.back().Width() / 2;
     pyramid.push_back(Resample(pyramid.back(), Layout::Cube, s, s));
@@ -104,7 +110,23 @@ std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions&
   return chain;
 }
 
-std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterOptions& o) {
+}  // namespace
+
+std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions& o) {
+  PROBEBAKE_CHECK(o.size >= 1 && o.samples >= 0 && o.tolerance > 0.0, "prefilter: size, samples and tolerance must be positive");
+  const int levels = o.levels > 0 ? o.levels : DefaultLevelCount(o.size);
+  EnvMap base = Resample(source, Layout::Cube, o.size, o.size);
+  if (o.samples > 0) return SampledChain(std::move(base), levels, o);
+  std::vector<EnvMap> chain(1);  // level 0 is the base, moved in once nothing reads it
+  {
+    const CubeTexelTree tree(base);
+    for (int k = 1; k < levels; ++k) chain.push_back(tree.Convolve(o.model, GgxAlpha(LevelRoughness(k, levels)), LevelSize(o.size, k), o.tolerance));
+  }
+  chain[0] = std::move(base);
+  return chain;
+}
+
+std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterOptions& o, int stride) {
   PROBEBAKE_CHECK(base.layout == Layout::Cube, "prefilter reference: the base must be a cube");
   const int levels = o.levels > 0 ? o.levels : DefaultLevelCount(base.Width());
   struct Texel {
@@ -123,7 +145,9 @@ std::vector<EnvMap> PrefilterChainReference(const EnvMap& base, const PrefilterO
   std::vector<EnvMap> chain = {base};
   for (int k = 1; k < levels; ++k) {
     const double alpha = GgxAlpha(LevelRoughness(k, levels));
-    chain.push_back(ForEachTexel(LevelSize(base.Width(), k), [&](const Vec3& n) {
+    const int size = LevelSize(base.Width(), k);
+    chain.push_back(ForEachTexel(size, [&](const Vec3& n, int i, int j) {
+      if (!OnReferenceGrid(size, stride, i, j)) return Vec3{0, 0, 0};
       Vec3 sum{0, 0, 0};
       double weight = 0.0;
       for (const Texel& t : texels) {
