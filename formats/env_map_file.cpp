@@ -224,8 +224,6 @@ LoadedEnvMap ReadEnvMapFile(const std::string& path, const EnvReadOptions& optio
   return out;
 }
 
-namespace {
-
 Texture MakeTexture(EnvMap map, const EnvWriteOptions& options) {
   Texture tex;
   tex.format = options.textureFormat;
