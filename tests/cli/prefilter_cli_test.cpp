@@ -117,6 +117,15 @@ TEST(CliPrefilter, DfgTableAsTwoChannelKtx2) {
   }
 }
 
+TEST(CliPrefilter, TheFileSaysWhichConvolutionMadeIt) {
+  // The default convolution and the importance sampler name themselves in the KTX2 metadata.
+  TempDir dir;
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "conv.ktx2") + " --size 16 -q").exitCode, 0);
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "samp.ktx2") + " --size 16 --samples 8 -q").exitCode, 0);
+  EXPECT_NE(ReadKtx2(dir / "conv.ktx2").metadata.at("probebake.convolution").find("over a texel hierarchy, tolerance 0.004"), std::string::npos);
+  EXPECT_NE(ReadKtx2(dir / "samp.ktx2").metadata.at("probebake.convolution").find("8 samples per texel, filtered importance sampling"), std::string::npos);
+}
+
 TEST(CliPrefilter, BadInput) {
   TempDir dir;
   struct Case {
@@ -133,6 +142,9 @@ TEST(CliPrefilter, BadInput) {
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --brdf-lut " + Quote(dir / "lut.png"), "the DFG table is written as .exr or .ktx2", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --gltf " + Quote(dir / "o.glb"), "--gltf writes a .gltf file", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 48 --gltf " + Quote(dir / "o.gltf"), "--gltf needs a power-of-two --size", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --tolerance 0", "--tolerance must be between 1e-6 and 0.1", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --unfiltered", "--unfiltered applies to --samples N", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --samples -3", "--samples must be between 1 and 1048576", 2},
   };
   for (const Case& c : cases) {
     const auto r = RunProbebake(c.args);
