@@ -18,14 +18,13 @@ is the normalised convolution of the map with the lobe about its direction (the 
 n = v = r), Sum L w Omega / Sum w Omega over the texels of level 0. By default it is computed
 deterministically over a hierarchy of level 0's texels: near the lobe's peak every texel counts
 on its own, farther out groups of texels count as one where that changes the result by less than
-*--tolerance* of the map's mean radiance, and a bright source is always taken texel by texel, so
-a sun neither turns into speckles nor blurs. At the default tolerance every level is within 1%
+*--tolerance* of the map's mean radiance, and a bright source is taken texel by texel wherever
+the lobe's weight changes across it, so a sun neither turns into speckles nor blurs. At the default tolerance every level is within 1%
 relative RMS (solid-angle weighted, over R, G and B, relative to the level's own RMS) of the exact
 convolution over every texel, on the 22 maps of the test corpus including a one-texel
 30,000-nit sun. *--samples* _n_ instead sums _n_ lobe samples per texel with filtered importance
 sampling (Krivanek and Colbert 2008), the method of earlier versions: 3-20% off at 128 samples.
-The chain goes down to 4x4 faces,
-where roughness stops changing the result.
+The chain goes down to 4x4 faces, where roughness stops changing the result.
 
 The roughness mapping, the model and the convention are written into the KTX2 key/value data
 (*probebake.roughness*, *probebake.model*, *probebake.convolution*, *probebake.convention*), or
@@ -49,7 +48,8 @@ into a JSON sidecar _output_.json for DDS.
 *--tolerance* _t_
 	How far a group of texels that counts as one may move a texel of the result, as a fraction
 	of the map's mean radiance (default 0.004; 1e-6 to 0.1). Larger is faster: 0.02 takes about
-	half the time, at up to about 2% relative RMS per level.
+	0.6 of the default's time, at up to 1.6% relative RMS per level on the test corpus (the
+	default: up to 0.7%).
 
 *--samples* _n_
 	Sum _n_ filtered importance samples of the lobe per texel instead of the convolution (the
@@ -118,6 +118,7 @@ into a JSON sidecar _output_.json for DDS.
 ```
 probebake prefilter sky.exr -o sky_ggx.ktx2 --irradiance sky_irr.ktx2 --brdf-lut dfg.exr
 probebake prefilter sky.hdr -o sky.dds --model blinn --size 128
+probebake prefilter sky.exr -o sky_fast.ktx2 --tolerance 0.02
 ```
 
 # SEE ALSO
