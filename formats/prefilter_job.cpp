@@ -139,11 +139,13 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   report.warnings = in.warnings;
   SanitizeTexels(in.map.faces, in.files.size() == 1 ? in.files[0] : spec.input, NanPolicy::Zero, report.warnings);
 
-  std::vector<EnvMap> chain = PrefilterChain(in.map, spec.chain);
+  std::vector<EnvMap> chain;
   if (spec.reference) {
-    PrefilterOptions o = spec.chain;
-    o.levels = int(chain.size());
-    chain = PrefilterChainReference(chain[0], o);
+    PrefilterOptions base = spec.chain;
+    base.levels = 1;  // level 0 only: the reference convolves it
+    chain = PrefilterChainReference(PrefilterChain(in.map, base)[0], spec.chain);
+  } else {
+    chain = PrefilterChain(in.map, spec.chain);
   }
   report.levels = int(chain.size());
 
