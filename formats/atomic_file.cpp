@@ -99,6 +99,20 @@ void RefuseInput(const std::string& finalPath, const std::string& targetPath) {
                      "' of this run (an output never replaces an input; name another output)");
 }
 
+// The umask, read without setting it (umask(2) can only set it, and other threads may be
+// creating files): Linux shows it in /proc/self/status since 4.7.
+mode_t ProcessUmask() {
+  static const mode_t mask = [] {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("Umask:", 0) == 0) return mode_t(std::strtol(line.c_str() + 6, nullptr, 8));
+    const mode_t m = umask(022);  // older kernels: the racy way, once
+    umask(m);
+    return m;
+  }();
+  return mask;
+}
+
 // Whether `pid` is a running process (a zombie is not: it has closed its files, flocks released).
 bool ProcessRuns(long pid) {
   if (kill(pid_t(pid), 0) != 0 && errno == ESRCH) return false;
@@ -254,14 +268,7 @@ void AtomicFile::RenameIntoPlace() {
   // mkstemps creates the file 0600: an output replacing a file keeps that file's permissions,
   // a new one gets the usual 0666 less the umask.
   struct stat st;
-  mode_t mode;
-  if (stat(targetPath_.c_str(), &st) == 0) {
-    mode = st.st_mode & 07777;
-  } else {
-    const mode_t mask = umask(0);
-    umask(mask);
-    mode = 0666 & ~mask;
-  }
+  const mode_t mode = stat(targetPath_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0666 & ~ProcessUmask());
   if (fd_ >= 0) fchmod(fd_, mode);
   if (std::rename(tempPath_.c_str(), targetPath_.c_str()) != 0)
     throw Error("cannot write '" + finalPath_ + "': rename failed: " + Why());

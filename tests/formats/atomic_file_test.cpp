@@ -67,6 +67,15 @@ TEST(AtomicFile, RefusesAnInputAndKeepsTheReplacedFilesPermissions) {
   struct stat st;
   ASSERT_EQ(stat(out.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0640u);
+  // A new file: 0666 less the umask, not mkstemps' 0600.
+  const std::string fresh = dir / "fresh.txt";
+  AtomicFile g(fresh);
+  Fill(g, "new");
+  g.Commit();
+  const mode_t mask = umask(022);
+  umask(mask);
+  ASSERT_EQ(stat(fresh.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0666u & ~mask);
 }
 
 TEST(AtomicFile, MessagesNameTheOutputNotTheTemporary) {
