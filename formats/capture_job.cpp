@@ -6,6 +6,7 @@
 #include "bake/capture.h"
 #include "core/error.h"
 #include "formats/atomic_file.h"
+#include "formats/bake_limits.h"
 #include "formats/bake_world.h"
 #include "formats/convert_file.h"
 #include "formats/image_file.h"
@@ -16,8 +17,8 @@ namespace probebake {
 CaptureReport RunCapture(const CaptureSpec& spec) {
   const auto format = ImageFormatFromPath(spec.output);
   if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
-  if (spec.size < 1 || spec.size > 4096) throw UsageError("--size must be between 1 and 4096");
-  if (spec.samples < 1 || spec.samples > 65536) throw UsageError("--samples must be between 1 and 65536");
+  if (!WithinLimit(spec.size, limits::kCaptureSize)) throw UsageError("--size " + LimitText(limits::kCaptureSize));
+  if (!WithinLimit(spec.samples, limits::kCaptureSamples)) throw UsageError("--samples " + LimitText(limits::kCaptureSamples));
   ProtectBakeInputs(spec.scenePath, spec.bake);
   { const AtomicFile writable(spec.output); }
   if (!spec.prefilterOutput.empty()) {

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "bake/capture.h"
 #include "formats/atomic_file.h"
+#include "formats/bake_limits.h"
 #include "formats/bake_world.h"
 #include "formats/env_map_file.h"
 #include "formats/gltf_scene.h"
@@ -61,7 +62,10 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   uint64_t need = ProbeBakeMemoryEstimate(probes, b.probe.coeffs);
   if (spec.store) need += probes * uint64_t(spec.storeSize) * spec.storeSize * (*spec.store == Layout::Cube ? 6 : 1) * 16 * 2;
   if (spec.store && (*spec.store != Layout::Cube && *spec.store != Layout::Octahedral)) throw UsageError("--store must be cube or octahedral");
-  if (spec.store && (spec.storeSize < 2 || spec.storeSize > 256)) throw UsageError("--store-size must be between 2 and 256");
+  if (spec.store && !WithinLimit(spec.storeSize, limits::kStoreSize))
+    throw UsageError("--store-size " + std::to_string(spec.storeSize) + ": " + LimitText(limits::kStoreSize));
+  if (spec.store && !WithinLimit(spec.storeSamples, limits::kStoreSamples))
+    throw UsageError("--store-samples " + std::to_string(spec.storeSamples) + ": " + LimitText(limits::kStoreSamples));
   const uint64_t have = uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sysconf(_SC_PAGE_SIZE));
   if (need > have / 2) {
     char msg[256];
