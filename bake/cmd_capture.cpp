@@ -17,7 +17,7 @@ namespace {
 
 struct CaptureFlags {
   std::string scene, output, at, to, prefilter, model = "ggx";
-  int size = 128, samples = 64, prefilterSamples = 128;
+  int size = 128, samples = 64, prefilterSamples = 0;
   SceneLightFlags lighting;
   CommonFlags common;
 };
@@ -72,7 +72,7 @@ Command RegisterCapture(CLI::App& app) {
   sub->add_option("--samples", f->samples, "Rays per texel")->capture_default_str()->check(Within(limits::kCaptureSamples));
   sub->add_option("--prefilter", f->prefilter, "Also write the capture's roughness chain (as probebake prefilter writes it)");
   sub->add_option("--model", f->model, "Lobe of the chain: ggx, phong, blinn")->capture_default_str();
-  sub->add_option("--prefilter-samples", f->prefilterSamples, "Lobe samples per texel of the chain")->capture_default_str()->check(Within(limits::kPrefilterSamples));
+  sub->add_option("--prefilter-samples", f->prefilterSamples, "Lobe samples per texel of the chain's importance sampler (0: the convolution, as prefilter does)")->capture_default_str()->check(Within(limits::kPrefilterSamples));
   AddSceneLightFlags(*sub, f->lighting);
   AddCommonFlags(*sub, f->common, true);
   #ifdef PROBEBAKE_FORWARD_BAKE

@@ -27,7 +27,8 @@ inline constexpr SettingLimit kStoreSize{"", "--store-size", 2, 256};
 inline constexpr SettingLimit kStoreSamples{"", "--store-samples", 1, 65536};
 inline constexpr SettingLimit kCaptureSize{"", "--size", 1, 4096};
 inline constexpr SettingLimit kCaptureSamples{"", "--samples", 1, 65536};
-inline constexpr SettingLimit kPrefilterSamples{"", "--prefilter-samples", 1, 1 << 20};
+// Lobe samples of a chain's importance sampler; 0 is the default convolution (prefilter/lobe_convolution.h).
+inline constexpr SettingLimit kPrefilterSamples{"", "--prefilter-samples", 0, 1 << 20};
 // Multiplier of the environment map, and radiance of a colour environment or ambient, in nits
 // (the Sun's disc is about 1.6e9).
 inline constexpr SettingLimit kSkyIntensity{"environment.intensity", "--sky-intensity", 0, 1e9};

@@ -41,7 +41,8 @@ in what they light. With *--prefilter* the capture's roughness mip chain is writ
 	The chain's lobe (default ggx).
 
 *--prefilter-samples* _n_
-	Lobe samples per texel of the chain, 1 to 1048576 (default 128).
+	Sum _n_ filtered importance samples of the lobe per texel of the chain instead of the
+	convolution, 0 to 1048576 (default 0: the convolution, as *probebake-prefilter*(1) does).
 
 *--bake* _file.json_
 	A bake description (*probebake-bake*(5)) for the environment, ambient, light settings,

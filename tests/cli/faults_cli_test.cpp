@@ -351,7 +351,7 @@ TEST(CliFaults, ValuesThatWouldBakeInfOrNanAreRejectedUpFront) {
         probes + "--points nan,1,0", probes + "--points inf,1,0", probes + "--points 1e308,1,0", probes + "--grid -1e308,0,0:1e308,1,1:2,2,2",
         probes + "--points 0,0,0 --sky-color 1e308,1,1", probes + "--points 0,0,0 --ambient 1,inf,1",
         "capture " + Quote(scene) + " --at 1e308,1,0 -o " + Quote(dir / "c.exr"),
-        "capture " + Quote(scene) + " --at 0,0,0 --prefilter-samples 0 -o " + Quote(dir / "c.exr"),
+        "capture " + Quote(scene) + " --at 0,0,0 --prefilter-samples -1 -o " + Quote(dir / "c.exr"),
         "sh " + Quote(kExample) + " --reconstruct " + Quote(dir / "r.exr") + " --reconstruct-size 1"}) {
     const auto r = RunProbebake(args);
     EXPECT_EQ(r.exitCode, 2) << args << ": " << r.err;
