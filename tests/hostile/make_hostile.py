@@ -179,6 +179,10 @@ def gltf_cases():
     write("light_range_0.gltf", gltf(TRI, lights=[{"type": "point", "range": 0}]))
     write("spot_outer_below_inner.gltf", gltf(TRI, lights=[{"type": "spot", "spot": {"innerConeAngle": 0.6, "outerConeAngle": 0.3}}]))
     write("spot_outer_past_half_pi.gltf", gltf(TRI, lights=[{"type": "spot", "spot": {"outerConeAngle": 2.0}}]))
+    bomb = "data:image/png;base64," + base64.b64encode(png(20000, 20000, rows=4)).decode()
+    write("image_20000x20000.gltf", gltf(TRI, extra={
+        "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+        "textures": [{"source": 0}], "images": [{"uri": bomb}]}).replace('"attributes"', '"material": 0, "attributes"'))
     write("number_1e999.gltf", gltf(TRI).replace('"version": "2.0"', '"version": "2.0", "extras": 1e999'))
     write("number_1e999_bake.json", '{"rays": 64, "ambient": [1e999, 0, 0]}\n')
 
