@@ -12,7 +12,7 @@ namespace probebake::cli {
 namespace {
 
 struct ConvertFlags {
-  std::string input, output, from, to, format, colorspace, inputColorspace, nan = "zero";
+  std::string input, output, from, to, format, colorspace, inputColorspace, nan = "zero", negative = "keep";
   int size = 0, mips = 1;
   CommonFlags common;
 };
@@ -47,6 +47,10 @@ int RunConvert(const ConvertFlags& f) {
   if (f.nan == "zero") spec.nan = NanPolicy::Zero;
   else if (f.nan == "fail") spec.nan = NanPolicy::Fail;
   else throw UsageError("--nan " + f.nan + ": must be zero or fail");
+  if (f.negative == "keep") spec.negative = NegativePolicy::Keep;
+  else if (f.negative == "zero") spec.negative = NegativePolicy::Zero;
+  else if (f.negative == "fail") spec.negative = NegativePolicy::Fail;
+  else throw UsageError("--negative " + f.negative + ": must be keep, zero or fail");
 
   const ConvertReport r = ConvertFile(spec);
   for (const std::string& w : r.warnings) Warn("convert", w, f.common);
@@ -95,6 +99,7 @@ Command RegisterConvert(CLI::App& app) {
   sub->add_option("--output-colorspace", flags->colorspace, "Colour space 8-bit outputs are encoded to (default sRGB)");
   sub->add_option("--mips", flags->mips, "KTX2/DDS mip levels (1 = none, 0 = full chain)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--nan", flags->nan, "NaN/Inf texels: zero (set to 0 with a warning) or fail")->capture_default_str();
+  sub->add_option("--negative", flags->negative, "Texels with a negative channel: keep (with a warning), zero (clamp to 0) or fail")->capture_default_str();
   AddCommonFlags(*sub, flags->common, true);
   return {sub, [flags] { return RunConvert(*flags); }};
 }

@@ -48,7 +48,7 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   report.warnings = report.input.warnings;
   EnvMap& map = report.input.map;
   const std::string& inName = report.input.files.size() == 1 ? report.input.files[0] : spec.input;
-  report.bad = SanitizeTexels(map.faces, inName, spec.nan, report.warnings);
+  report.bad = SanitizeTexels(map.faces, inName, spec.nan, report.warnings, spec.negative);
   report.inputIntegral = IntegrateSphere(map);
 
   const Layout outLayout = StorageLayout(report.outputStorage);

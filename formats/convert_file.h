@@ -21,6 +21,7 @@ struct ConvertSpec {
   std::string outputColorspace;
   int mipLevels = 1;
   NanPolicy nan = NanPolicy::Zero;
+  NegativePolicy negative = NegativePolicy::Keep;  // a layout change must not alter data
   ResampleOptions resample;
 };
 

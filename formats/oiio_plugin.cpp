@@ -146,6 +146,9 @@ std::string Write(const std::string& path, const Image& image, const ImageWriteO
     std::vector<float> pixels(encoded.TexelCount() * nc);
     for (size_t t = 0; t < encoded.TexelCount(); ++t)
       for (int c = 0; c < nc; ++c) pixels[t * nc + c] = encoded.Data()[4 * t + c];
+    // RGBE holds no sign (OIIO's encoder turns a negative channel into a wrapped byte): clamp.
+    if (format == "hdr")
+      for (float& v : pixels) v = std::max(v, 0.0f);
     OIIO::ImageSpec spec(image.Width(), image.Height(), nc, eightBit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
     if (alpha) spec.alpha_channel = 3;
     if (options.preEncoded) {

@@ -6,17 +6,26 @@ probebake convert - convert an environment map between layouts and formats
 
 # SYNOPSIS
 
-*probebake convert* _input_ *-o* _output_ [*--from* _layout_] [*--to* _layout_] [*--size* _N_] [*--format* _F_] [*--colorspace* _C_] [*--mips* _N_] [*--nan* zero|fail]
+*probebake convert* _input_ *-o* _output_ [*--from* _layout_] [*--to* _layout_] [*--size* _N_] [*--format* _F_] [*--colorspace* _C_] [*--mips* _N_] [*--nan* zero|fail] [*--negative* keep|zero|fail]
 
 # DESCRIPTION
 
 Reads an environment map in any layout, resamples it into another layout and size, and writes it.
-Each output texel is the solid-angle-weighted mean of the input over the texel's footprint, found
-with a product rule of 2.5 nodes per input texel along each axis (at least three per axis) that
-reads the input bilinearly,
-continuously across cube edges and corners, the lat-long seam and poles, the octahedral fold and
-the disc rim. The solid-angle integral of every channel changes by less than 0.1% (measured on
-real HDRIs, see the README).
+
+Where the output is coarser than the input, or up to 2× finer along each axis (an output texel
+covering at least a quarter of the input texel under its centre), each output texel is the exact
+mean of the input over its footprint, each input texel taken as constant over its own solid angle
+(conservative remapping, as climate models regrid fluxes): the input texel's integral is shared
+among the output texels in proportion to the exact solid angles of their overlaps. The
+solid-angle integral ∫ L dω of every channel is then conserved to float rounding (below 1e-5 in
+every conversion of the README's corpus, a one-texel 30,000-nit sun included), a one-texel sun
+keeps its energy, and a same-size conversion in the same layout returns the input unchanged. No
+filter is applied beyond the footprint: there is no blur, and no new extrema.
+
+Where the output is finer still, each texel is the solid-angle-weighted mean of one (or 2×2)
+bilinear taps, continuous across cube edges and corners, the lat-long seam and poles, the
+octahedral fold and the disc rim. That is smooth but not energy exact: a magnified region's
+integral moves by the bilinear filter's error (up to a few 1e-4 on real HDRIs; see the README).
 
 # LAYOUTS
 
@@ -81,11 +90,20 @@ rgba8srgb; optional mips). An unknown extension fails with the list of known one
 
 *--mips* _N_
 	Mip levels of a KTX2 or DDS output: 1 (default) writes level 0 only, 0 the full chain. Each
-	level is resampled from the one above by the same footprint integral.
+	level is the exact footprint mean of the level above.
 
 *--nan* zero|fail
 	What to do with NaN and Inf texels: *zero* (default) sets them to 0 with a warning that counts
-	them; *fail* stops with an error. Negative values are always set to 0 with a warning.
+	them; *fail* stops with an error.
+
+*--negative* keep|zero|fail
+	What to do with texels that have a negative channel (DWAB compression noise, out-of-gamut
+	colour conversions, direction or normal maps): *keep* (default) keeps them, with a warning
+	that counts them, since a resampling is linear and must not alter data; *zero* clamps them to
+	0; *fail* stops with an error (exit 1) naming the file and the count. Output formats that
+	cannot hold a negative value (.hdr, .png, *e5b9g9r9*, *b10g11r11*, *rgba8srgb*) clamp it to 0
+	when they are written. (*probebake sh*, *prefilter* and *probes* always clamp negatives to 0,
+	with a warning: radiance cannot be negative, and their filters would spread a negative lobe.)
 
 *-j, --threads* _N_
 	Worker threads; 0 (default) uses every core. The output does not depend on it.

@@ -24,6 +24,14 @@ NonFiniteCounts CountBadTexels(const Image& image) {
   return counts;
 }
 
+void ReplaceNonFiniteTexels(Image& image) {
+  float* p = image.Data();
+  for (size_t t = 0; t < image.TexelCount(); ++t, p += 4)
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(p[c])) p[c] = 0.0f;
+    }
+}
+
 void ReplaceBadTexels(Image& image) {
   float* p = image.Data();
   for (size_t t = 0; t < image.TexelCount(); ++t, p += 4)
@@ -33,7 +41,7 @@ void ReplaceBadTexels(Image& image) {
 }
 
 NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& name, NanPolicy policy,
-                               std::vector<std::string>& warnings) {
+                               std::vector<std::string>& warnings, NegativePolicy negative) {
   NonFiniteCounts bad;
   for (const Image& image : images) {
     const NonFiniteCounts c = CountBadTexels(image);
@@ -46,10 +54,23 @@ NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& na
     if (policy == NanPolicy::Fail) throw Error("'" + name + "' has " + counts + " (--nan fail)");
     warnings.push_back("'" + name + "' has " + counts + "; set to 0 (--nan zero)");
   }
-  if (bad.negative)
-    warnings.push_back("'" + name + "' has " + std::to_string(bad.negative) +
-                       " texels with negative values; radiance cannot be negative, set to 0");
-  for (Image& image : images) ReplaceBadTexels(image);
+  if (bad.negative) {
+    const std::string counts = "'" + name + "' has " + std::to_string(bad.negative) + " texels with negative values";
+    switch (negative) {
+      case NegativePolicy::Fail: throw Error(counts + " (--negative fail)");
+      case NegativePolicy::Keep:
+        warnings.push_back(counts + "; kept, as a resampling must not alter data (--negative zero clamps them to 0)");
+        break;
+      case NegativePolicy::Zero:
+        warnings.push_back(counts + "; clamped to 0: radiance cannot be negative (they are compression noise or "
+                           "out-of-gamut colour), and filtering would spread them over their neighbours");
+        break;
+    }
+  }
+  for (Image& image : images) {
+    if (negative == NegativePolicy::Zero) ReplaceBadTexels(image);
+    else ReplaceNonFiniteTexels(image);
+  }
   return bad;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// HDR input can hold NaN, ±Inf and negative values; none is a radiance. Count them, and replace
-// them before any filter spreads them over their neighbours.
+// HDR input can hold NaN, ±Inf and negative values. NaN and Inf are never data: count them and
+// replace them before any filter spreads them over their neighbours. Negative values are data to a
+// linear resampling (DWAB noise, out-of-gamut colour conversions, direction or normal maps): they
+// are kept or clamped as the caller says.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,17 +16,26 @@ struct NonFiniteCounts {
 };
 
 NonFiniteCounts CountBadTexels(const Image& image);
-// Sets NaN, ±Inf and negative values to 0 (`--nan zero`): an infinite texel would otherwise
-// turn every footprint that touches it infinite.
+// Sets NaN and ±Inf values to 0 (`--nan zero`): an infinite texel would otherwise turn every
+// footprint that touches it infinite.
+void ReplaceNonFiniteTexels(Image& image);
+// The same, and negative values to 0 too.
 void ReplaceBadTexels(Image& image);
 
 // What to do with NaN and Inf texels (`--nan`): set them to 0 with a warning, or refuse the file.
 enum class NanPolicy : uint8_t { Zero, Fail };
 
-// Counts the bad texels of every image of a map, refuses NaN/Inf under NanPolicy::Fail (naming
-// `name`), adds a warning for each kind found, and replaces them all with 0.
+// What to do with texels that have a negative channel (`convert --negative`): keep them (a
+// resampling is linear: it must not alter data), clamp them to 0, or refuse the file. Radiance
+// filters (SH projection, GGX chains, probe bakes) clamp: radiance cannot be negative, and their
+// wide kernels would spread a negative lobe over many texels.
+enum class NegativePolicy : uint8_t { Keep, Zero, Fail };
+
+// Counts the bad texels of every image of a map, refuses NaN/Inf under NanPolicy::Fail and
+// negatives under NegativePolicy::Fail (naming `name`), adds a warning for each kind found, and
+// replaces NaN/Inf with 0, and negatives too under NegativePolicy::Zero.
 NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& name, NanPolicy policy,
-                               std::vector<std::string>& warnings);
+                               std::vector<std::string>& warnings, NegativePolicy negative = NegativePolicy::Zero);
 
 // Rec. 709 luminance statistics over texels in the domain (all texels unless a mask is given).
 struct LuminanceStats {

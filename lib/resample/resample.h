@@ -1,37 +1,32 @@
 #pragma once
 // Resampling an environment map into another layout or size.
 //
-// Each output texel is the solid-angle-weighted mean of the input over the texel's footprint:
-//   out(T) = ∫_T L dω / ∫_T dω.
-// With ρ = Ω_out / Ω_in the ratio of the output texel's solid angle to the input texels' there,
-// the integral is a k×k product rule over the texel in the output's own pixel coordinates, each
-// node weighted by the output layout's Jacobian dω/dA and reading the input bilinearly, with
-// k = max(3, ceil(2.5 · sqrt(ρ))) for ρ > 1/4, so the nodes are at most 0.4 input texels apart.
-// Where the output is more than 4× finer (ρ ≤ 1/4), one bilinear tap at the texel centre is the
-// footprint mean to first order. A reduction by more than 64× in texel count first halves the
-// source in its own layout, step by step. The bilinear lookups are continuous across every seam (sphere/sampler.h).
-// Disc-layout output texels outside the disc get alpha 0 and the rim's colour.
+// Where the output is coarser than the input, or up to 2× finer along each axis (its texel's solid
+// angle at least `exactAbove` = 1/4 of the input texel's under its centre), each output texel is the
+// exact mean of the input over its footprint, each input texel taken as constant over its own
+// solid angle: out(T) = Σ_in L_in · Ω(T ∩ T_in) / Ω(T), by conservative remapping
+// (resample/conservative_remap.h). The energy ∫ L dω of every channel is then conserved exactly (to
+// float rounding), a same-size conversion in the same layout returns the input unchanged, and a
+// one-texel sun stays where it was, with its energy.
+// Where the output is finer still (magnification), a texel is the solid-angle-weighted mean of
+// bilinear taps (sphere/sampler.h, continuous across every seam): one at its centre, or 2×2 where
+// it covers more than 0.16 of an input texel. That is smooth, but not energy exact: a magnified
+// region's integral moves by the bilinear filter's error (see the README's "How it resamples").
+// Disc-layout output texels outside the disc get alpha 0 and the colour of their own footprint's
+// part inside the disc, or of the rim when they have none.
 #include "sphere/env_map.h"
 
 namespace probebake {
 
 struct ResampleOptions {
-  // Nodes per input texel along each axis of the footprint, and at least minNodes per axis once
-  // the output texel covers more than minNodesAbove of an input texel: two nodes cannot
-  // integrate the kink of a bilinear tent, and a one-texel 6500-nit sun (sunset.exr) then drifts
-  // the energy of an angular map by 9.5e-4; three keep it at 1.4e-4. Measured against the same
-  // filter at 8 nodes per texel (tests/resample/resample_test.cpp), 2.5 / 3 is as accurate as
-  // 3 / 1 and 30% faster on lat-long → cube. (Refining only high-contrast footprints was tried
-  // and rejected: refining some texels and not others biased studio.exr's integral by 1e-3.)
-  double nodesPerInputTexel = 2.5;
-  int minNodes = 3;
-  double minNodesAbove = 0.25;
-  int maxNodesPerAxis = 32;
-  // Halve the source first when the output has under 1/64 of its texels (see Resample).
-  bool prereduce = true;
-  // Map every node exactly instead of interpolating from texel corners: the slow reference that
-  // tests check the fast path against.
-  bool exactNodes = false;
+  // Output texels whose solid angle is at least this fraction of that of the input texel under
+  // their centre get the exact footprint mean; finer ones are magnified bilinearly. 0 = exact
+  // everywhere (blocky where magnified), infinity = bilinear everywhere.
+  double exactAbove = 0.25;
+  // Where an input texel's edge is curved in the output layout's chart, it is split into chords
+  // until the sliver between edge and chords is below this fraction of the texel's solid angle
+  // (resample/conservative_remap.h).
+  double edgeTolerance = 1e-6;
 };
 
 EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, const ResampleOptions& options = {});

@@ -21,7 +21,7 @@ Vec3 AngularToDirection(const Vec2& ab) {
 }
 
 // F(r) = ∫₀ʳ π sin(πρ) dρ = 1 − cos(πr); G = F / r² (limit π²/2 at 0), 2/r² beyond the rim.
-static double AngularPotential(double r2) {
+double AngularPotential(double r2) {
   if (r2 > 1.0) return 2.0 / r2;
   if (r2 < 1e-12) return 0.5 * kPi * kPi;
   const double r = std::sqrt(r2);

@@ -12,5 +12,7 @@ Vec2 DirectionToAngular(const Vec3& d);
 Vec3 AngularToDirection(const Vec2& ab);
 double AngularTexelSolidAngle(int width, int height, int i, int j);
 double AngularJacobian(int width, int height, double x, double y);
+// The contour potential G(r²) of sphere/disc.h for this map.
+double AngularPotential(double r2);
 
 }  // namespace probebake

@@ -57,6 +57,12 @@ double DiscTexelSolidAngle(int width, int height, int i, int j, DiscPotential po
   return std::max(0.0, omega);  // a texel wholly beyond the rim sums to 0 up to rounding
 }
 
+double DiscPolygonSolidAngle(const Vec2* ab, int n, DiscPotential potential) {
+  double omega = 0.0;
+  for (int k = 0; k < n; ++k) omega += EdgeIntegral(ab[k], ab[(k + 1) % n], potential);
+  return omega;
+}
+
 bool DiscTexelInside(int width, int height, int i, int j) {
   const Vec2 ab = PixelToDisc(width, height, i + 0.5, j + 0.5);
   return glm::dot(ab, ab) <= 1.0;

@@ -17,6 +17,9 @@ namespace probebake {
 using DiscPotential = double (*)(double r2);
 
 double DiscTexelSolidAngle(int width, int height, int i, int j, DiscPotential potential);
+// The signed solid angle (positive counter-clockwise in (a, b)) of the part of a polygon, given
+// in normalised disc coordinates, that lies on the disc: the same contour integral, edge by edge.
+double DiscPolygonSolidAngle(const Vec2* ab, int n, DiscPotential potential);
 
 // Normalised disc coordinates of pixel coordinates (x, y) (texel centre at i + 0.5).
 inline Vec2 PixelToDisc(int width, int height, double x, double y) {

@@ -24,7 +24,7 @@ Vec3 MirrorBallToDirection(const Vec2& ab) {
 }
 
 // F(r) = ∫₀ʳ 4ρ dρ = 2r², so G = 2 on the disc and 2/r² beyond it.
-static double MirrorBallPotential(double r2) { return r2 <= 1.0 ? 2.0 : 2.0 / r2; }
+double MirrorBallPotential(double r2) { return r2 <= 1.0 ? 2.0 : 2.0 / r2; }
 
 double MirrorBallTexelSolidAngle(int width, int height, int i, int j) {
   // A texel wholly inside the disc is exactly 4 × its area; only the rim needs the contour integral.

@@ -15,5 +15,7 @@ Vec3 MirrorBallToDirection(const Vec2& ab);
 double MirrorBallTexelSolidAngle(int width, int height, int i, int j);
 // dω per unit pixel area (constant on the disc, 0 outside).
 double MirrorBallJacobian(int width, int height, double x, double y);
+// The contour potential G(r²) of sphere/disc.h for this map.
+double MirrorBallPotential(double r2);
 
 }  // namespace probebake

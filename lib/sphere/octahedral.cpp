@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "sphere/solid_angle.h"
+
 namespace probebake {
 
 Vec2 DirectionToOctahedral(const Vec3& d) {
@@ -11,8 +13,7 @@ Vec2 DirectionToOctahedral(const Vec3& d) {
   return 0.5 * p + 0.5;
 }
 
-// Unnormalised point on the octahedron for p in [−1, 1]².
-static Vec3 OctahedronPoint(const Vec2& p) {
+Vec3 OctahedronPoint(const Vec2& p) {
   Vec3 v{p.x, p.y, 1.0 - std::abs(p.x) - std::abs(p.y)};
   if (v.z < 0.0) {
     const double x = v.x;
@@ -46,14 +47,6 @@ Polygon ClipHalfPlane(const Polygon& poly, const Vec2& n, double c) {
   return out;
 }
 
-// Van Oosterom & Strackee (1983): tan(Ω/2) = a·(b×c) / (|a||b||c| + (a·b)|c| + (a·c)|b| + (b·c)|a|).
-double TriangleSolidAngle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
-  const double num = glm::dot(a, glm::cross(b, c));
-  const double den = la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb + glm::dot(b, c) * la;
-  return 2.0 * std::atan2(num, den);
-}
-
 }  // namespace
 
 double OctahedralTexelSolidAngle(int size, int i, int j) {
@@ -73,9 +66,7 @@ double OctahedralTexelSolidAngle(int size, int i, int j) {
         if (piece.n < 3) continue;
         std::array<Vec3, 8> v;
         for (int k = 0; k < piece.n; ++k) v[k] = OctahedronPoint(piece.v[k]);
-        double omega = 0.0;
-        for (int k = 1; k + 1 < piece.n; ++k) omega += TriangleSolidAngle(v[0], v[k], v[k + 1]);
-        total += std::abs(omega);
+        total += std::abs(PlanarPolygonSolidAngle(v.data(), piece.n));
       }
     }
   return total;

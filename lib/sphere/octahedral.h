@@ -17,6 +17,8 @@ namespace probebake {
 
 Vec2 DirectionToOctahedral(const Vec3& d);  // -> uv in [0, 1]²
 Vec3 OctahedralToDirection(const Vec2& uv);  // normalised
+// The unnormalised point on the octahedron |x| + |y| + |z| = 1 for p = 2·uv − 1 in [−1, 1]².
+Vec3 OctahedronPoint(const Vec2& p);
 double OctahedralTexelSolidAngle(int size, int i, int j);
 double OctahedralJacobian(int size, double x, double y);
 

@@ -190,11 +190,11 @@ TEST(CliBadInput, NanInfAndNegativeTexels) {
   ImageWriteOptions o;
   o.exrPixelType = ExrPixelType::Float;
   WriteExr(nan, im, o);
-  // Default: zeroed with a warning that counts them, and the conversion goes on.
+  // Default: NaN/Inf zeroed, negatives kept, with warnings that count them, and the conversion goes on.
   const auto r = RunProbebake("convert " + Quote(nan) + " -o " + Quote(out) + " --json");
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("1 NaN and 2 Inf texels; set to 0"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("1 texels with negative values"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 texels with negative values; kept"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("\"nan\":1"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(out));
   const auto info = RunProbebake("info " + Quote(out));
@@ -204,6 +204,44 @@ TEST(CliBadInput, NanInfAndNegativeTexels) {
   const auto i = RunProbebake("info " + Quote(nan));
   EXPECT_NE(i.out.find("nan:         1"), std::string::npos) << i.out;
   EXPECT_NE(i.out.find("inf:         2"), std::string::npos) << i.out;
+}
+
+TEST(Cli, ConvertKeepsNegativeTexelsUnlessAskedOtherwise) {
+  // A linear resampling must not alter data: a 2×2 block of R = −3 survives a same-size
+  // conversion texel for texel and a halving as one texel of −3, with a warning that counts them.
+  TempDir dir;
+  const std::string in = dir / "negative.exr", same = dir / "same.exr", half = dir / "half.exr";
+  Image im(64, 32);
+  for (size_t t = 0; t < im.TexelCount(); ++t)
+    for (int c = 0; c < 3; ++c) im.Data()[4 * t + c] = 0.25f * float(t % 7) + 0.5f;
+  for (int y : {2, 3})
+    for (int x : {6, 7}) im.Texel(x, y)[0] = -3.0f;
+  ImageWriteOptions o;
+  o.exrPixelType = ExrPixelType::Float;
+  WriteExr(in, im, o);
+  const auto r = RunProbebake("convert " + Quote(in) + " -o " + Quote(same) + " --format float");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("has 4 texels with negative values; kept"), std::string::npos) << r.err;
+  const Image kept = ReadExr(same).image;
+  ASSERT_EQ(kept.Width(), 64);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 64; ++x)
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(kept.Texel(x, y)[c], im.Texel(x, y)[c], 1e-5) << x << ", " << y;
+  ASSERT_EQ(RunProbebake("convert " + Quote(in) + " -o " + Quote(half) + " --size 16 --format float -q").exitCode, 0);
+  EXPECT_NEAR(ReadExr(half).image.Texel(3, 1)[0], -3.0f, 1e-5);
+  // --negative zero clamps them, --negative fail refuses the file.
+  const auto z = RunProbebake("convert " + Quote(in) + " -o " + Quote(same) + " --format float --negative zero");
+  ASSERT_EQ(z.exitCode, 0) << z.err;
+  EXPECT_NE(z.err.find("clamped to 0"), std::string::npos) << z.err;
+  EXPECT_EQ(ReadExr(same).image.Texel(6, 3)[0], 0.0f);
+  EXPECT_NEAR(ReadExr(same).image.Texel(8, 3)[0], im.Texel(8, 3)[0], 1e-5);
+  fs::remove(same);
+  ExpectFailure(dir, same, {"convert " + Quote(in) + " -o " + Quote(same) + " --negative fail", "negative.exr' has 4 texels with negative values (--negative fail)", 1});
+  ExpectFailure(dir, same, {"convert " + Quote(in) + " -o " + Quote(same) + " --negative maybe", "--negative maybe: must be keep, zero or fail", 2});
+  // The radiance filters clamp, and say so.
+  const auto sh = RunProbebake("sh " + Quote(in));
+  EXPECT_EQ(sh.exitCode, 0) << sh.err;
+  EXPECT_NE(sh.err.find("has 4 texels with negative values; clamped to 0: radiance cannot be negative"), std::string::npos) << sh.err;
 }
 
 TEST(CliBadInput, ImageTooLargeForMemoryIsRefusedBeforeAllocating) {

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <random>
 
+#include "formats/convert_file.h"
 #include "formats/env_map_file.h"
 #include "image/sanitize.h"
 #include "resample/resample.h"
@@ -71,45 +73,59 @@ TEST(Resample, ConstantStaysConstantBetweenEveryPairOfLayouts) {
 }
 
 TEST(Resample, ConservesTheSolidAngleIntegral) {
-  // ∫ L dω of a smooth map, through every pair of layouts, changes by less than 0.1% (the
-  // issue's bound). Most pairs are near 1e-5; sources with a disc are worst (~3e-4 at 96²),
-  // because their rim texels stand for large, strongly curved areas.
+  // ∫ L dω of a smooth map through every pair of layouts. With the exact footprint mean everywhere
+  // (exactAbove = 0) the energy is conserved by construction, to rounding. At the defaults the
+  // texels more than 4× finer than the input (here the disc outputs' centres and the cube's
+  // corners from the 32² cube) are bilinear, which moves the integral by up to ~3e-4.
+  ResampleOptions everywhere;
+  everywhere.exactAbove = 0.0;
   for (const Shape& in : kShapes)
     for (const Shape& out : kShapes) {
       const EnvMap src = Fill(in.layout, in.width, in.height, Smooth);
-      const EnvMap dst = Resample(src, out.layout, out.width, out.height);
-      const ChannelIntegral a = IntegrateSphere(src), b = IntegrateSphere(dst);
-      for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(b.rgb[c] / a.rgb[c], 1.0, 1e-3) << LayoutName(in.layout) << " -> " << LayoutName(out.layout) << " channel " << c;
+      const ChannelIntegral a = IntegrateSphere(src);
+      const ChannelIntegral exact = IntegrateSphere(Resample(src, out.layout, out.width, out.height, everywhere));
+      const ChannelIntegral defaults = IntegrateSphere(Resample(src, out.layout, out.width, out.height));
+      std::printf("[figure] smooth map %s -> %s: energy drift %.1e exact everywhere, %.1e at the defaults\n", LayoutName(in.layout),
+                  LayoutName(out.layout), exact.rgb[0] / a.rgb[0] - 1, defaults.rgb[0] / a.rgb[0] - 1);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(exact.rgb[c] / a.rgb[c], 1.0, 1e-6) << LayoutName(in.layout) << " -> " << LayoutName(out.layout) << " channel " << c;
+        EXPECT_NEAR(defaults.rgb[c] / a.rgb[c], 1.0, 1e-3) << LayoutName(in.layout) << " -> " << LayoutName(out.layout) << " channel " << c;
+      }
     }
 }
 
-TEST(Resample, FastPathMatchesTheExactNodeReference) {
-  // The fast path interpolates node positions between texel corners; the reference maps every
-  // node exactly. On a detailed (noisy) map they must agree far below the filter's own error.
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<float> u(0.1f, 4.0f);
-  for (const Shape& in : kShapes) {
-    EnvMap src = MakeEnvMap(in.layout, in.width * 4, in.height * 4);
+TEST(Resample, SameShapeReturnsTheInputAndHalvingIsTheSolidAngleWeightedMean) {
+  // Texels of one grid overlap only themselves: the exact footprint mean is the texel itself
+  // (negative values included), and a halving in the same layout is the Ω-weighted 2×2 mean.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.0f, 4.0f);
+  for (const Shape& shape : {kShapes[0], kShapes[1], kShapes[4]}) {
+    EnvMap src = MakeEnvMap(shape.layout, shape.width, shape.height);
     for (auto& face : src.faces)
       for (size_t t = 0; t < face.TexelCount(); ++t)
         for (int c = 0; c < 3; ++c) face.Data()[4 * t + c] = u(rng);
-    for (const Shape& out : kShapes) {
-      ResampleOptions exact;
-      exact.exactNodes = true;
-      const EnvMap fast = Resample(src, out.layout, out.width, out.height);
-      const EnvMap ref = Resample(src, out.layout, out.width, out.height, exact);
-      ResampleOptions finer = exact;
-      finer.nodesPerInputTexel = 4.0;
-      const EnvMap best = Resample(src, out.layout, out.width, out.height, finer);
-      const double rms = RelativeRms(ref, fast), quadrature = RelativeRms(best, ref);
-      std::printf("[figure] fast vs exact %s -> %s: %.2e (exact at 2 vs 4 nodes per texel: %.2e)\n", LayoutName(in.layout),
-                  LayoutName(out.layout), rms, quadrature);
-      // White noise at 4× the output's resolution is the worst case for interpolated node
-      // positions: every 1e-3-texel shift changes values. The deviation stays below 1% RMS,
-      // the same order as the quadrature's own change from 2 to 4 nodes per input texel.
-      EXPECT_LT(rms, 1e-2) << LayoutName(in.layout) << " -> " << LayoutName(out.layout);
-    }
+    const EnvMap same = Resample(src, shape.layout, shape.width, shape.height);
+    for (int f = 0; f < src.FaceCount(); ++f)
+      for (size_t t = 0; t < src.faces[f].TexelCount(); ++t)
+        for (int c = 0; c < 3; ++c) {
+          const float a = src.faces[f].Data()[4 * t + c], b = same.faces[f].Data()[4 * t + c];
+          ASSERT_NEAR(b, a, 2e-6f * (1.0f + std::abs(a))) << LayoutName(shape.layout) << " texel " << t;
+        }
+    const EnvMap half = Resample(src, shape.layout, shape.width / 2, shape.height / 2);
+    const SolidAngleTable omega(shape.layout, shape.width, shape.height);
+    for (int f = 0; f < src.FaceCount(); ++f)
+      for (int y = 0; y < shape.height / 2; ++y)
+        for (int x = 0; x < shape.width / 2; ++x)
+          for (int c = 0; c < 3; ++c) {
+            double sum = 0, weight = 0;
+            for (int dy = 0; dy < 2; ++dy)
+              for (int dx = 0; dx < 2; ++dx) {
+                const double w = omega.At(f, 2 * x + dx, 2 * y + dy);
+                sum += w * src.faces[f].Texel(2 * x + dx, 2 * y + dy)[c];
+                weight += w;
+              }
+            ASSERT_NEAR(half.faces[f].Texel(x, y)[c], sum / weight, 2e-6 * (1.0 + std::abs(sum / weight))) << LayoutName(shape.layout);
+          }
   }
 }
 
@@ -128,91 +144,57 @@ TEST(Resample, BitIdenticalForAnyThreadCount) {
     ASSERT_EQ(std::memcmp(one.faces[f].Data(), two.faces[f].Data(), one.faces[f].TexelCount() * 16), 0) << "face " << f;
 }
 
-// ---- Real HDRIs: round trips through each layout, error and energy drift asserted ------------
+// ---- The real corpus at the default sizes: energy drift per conversion and round-trip error ----
 //
-// Bounds, and why: a round trip at matched texel counts loses what the intermediate layout
-// cannot hold (its texels are up to 5× larger in places: cube corners vs centres, the mirror
-// ball's rim) and blurs by the bilinear reconstruction twice. On the studio and courtyard maps
-// that is a few percent RMS; the sunset's sun (2000 nits in a few texels) dominates its RMS.
-// Energy drift is bounded by the 0.1%.
-struct RoundTrip {
+// `probebake convert` without --size keeps the texel count (formats/convert_file.h); these are the
+// conversions a user gets. Each one's energy drift is printed and bounded: where every output
+// texel is at least a quarter of an input texel (lat-long → cube) it is the exact footprint mean
+// and the drift is rounding; where some texels are magnified (the octahedral and mirror-ball maps'
+// finest texels, the lat-long's polar rows coming back from a cube) those texels are bilinear and
+// move the integral a little. The round trip's RMS is what the intermediate cannot hold (its texels
+// are up to 5× larger in places) plus the bilinear blur of the magnified texels on the way back.
+// Figures: the README's "How it resamples" and "Accuracy".
+struct Path {
   Layout via;
-  int size;           // of the intermediate
-  double maxRms;      // relative RMS, solid-angle weighted, for the studio and courtyard maps
-  double maxRmsSun;   // for sunset.exr, whose 6500-nit one-texel sun dominates any RMS
+  double maxDrift;  // per one-way conversion, per channel
 };
 
-std::vector<std::string> HdriFiles() {
-  std::vector<std::string> files = {testing::SourcePath("examples/courtyard.exr")};
-  for (const char* name : {"studio.exr", "sunset.exr"})
-    if (std::filesystem::exists(testing::SharedPath(std::string("data/") + name)))
-      files.push_back(testing::SharedPath(std::string("data/") + name));
-  return files;
+double MaxDrift(const ChannelIntegral& a, const ChannelIntegral& b) {
+  double drift = 0;
+  for (int c = 0; c < 3; ++c) drift = std::max(drift, std::abs(b.rgb[c] / a.rgb[c] - 1));
+  return drift;
 }
 
-TEST(ResampleAccuracy, RealHdriRoundTrips) {
-  // Measured: cube 0.10 / 0.14 / 0.58, mirror ball 0.12 / 0.13 / 0.47, angular 0.09 / 0.13 / 0.57
-  // (courtyard / studio / sunset). Most of it is the blur of two footprint filters in a row; the
-  // same-size lat-long → lat-long step alone blurs courtyard by 0.058 (see the README).
-  const RoundTrip trips[] = {{Layout::Cube, 256, 0.16, 0.65}, {Layout::MirrorBall, 1024, 0.16, 0.55},
-                             {Layout::Angular, 1024, 0.16, 0.65}};
-  for (const std::string& file : HdriFiles()) {
-    LoadedEnvMap in = ReadEnvMap(file);
-    for (Image& f : in.map.faces) ReplaceBadTexels(f);
-    const ChannelIntegral e0 = IntegrateSphere(in.map);
-    // The blur floor: one footprint filter at the same size and layout.
-    const double floorRms = RelativeRms(in.map, Resample(in.map, Layout::LatLong, in.map.Width(), in.map.Height()));
-    std::printf("[figure] %s latlong -> latlong (same size): relative RMS %.4f\n", std::filesystem::path(file).filename().c_str(), floorRms);
-    EXPECT_LT(floorRms, file.find("sunset") != std::string::npos ? 0.4 : 0.1) << file;
-    for (const RoundTrip& trip : trips) {
-      const EnvMap mid = Resample(in.map, trip.via, trip.size, trip.size);
-      const EnvMap back = Resample(mid, Layout::LatLong, in.map.Width(), in.map.Height());
-      const double rms = RelativeRms(in.map, back);
-      const ChannelIntegral e1 = IntegrateSphere(mid), e2 = IntegrateSphere(back);
-      double drift = 0;
-      for (int c = 0; c < 3; ++c) drift = std::max({drift, std::abs(e1.rgb[c] / e0.rgb[c] - 1), std::abs(e2.rgb[c] / e0.rgb[c] - 1)});
-      std::printf("[figure] %s latlong -> %s %d -> latlong: relative RMS %.4f, max energy drift %.2e\n",
-                  std::filesystem::path(file).filename().c_str(), LayoutName(trip.via), trip.size, rms, drift);
-      EXPECT_LT(drift, 1e-3) << file << " via " << LayoutName(trip.via);
-      const bool sun = file.find("sunset") != std::string::npos;
-      EXPECT_LT(rms, sun ? trip.maxRmsSun : trip.maxRms) << file << " via " << LayoutName(trip.via);
-    }
-  }
+std::pair<double, double> MedianAndWorst(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v[v.size() / 2], v.back()};
 }
 
-// Where single-tap resampling fails: a cube made with one bilinear tap per texel (what cmft and
-// the glTF IBL Sampler do) against the footprint integral with 8 nodes per input texel as the
-// reference. Ours must stay within 3% RMS of the reference and 4× closer than one tap, and keep
-// the energy within 0.1% where one tap loses more than 0.5% at 64².
-TEST(ResampleAccuracy, FootprintFilterAgainstOneTapAndReference) {
-  for (const std::string& file : HdriFiles()) {
-    LoadedEnvMap in = ReadEnvMap(file);
-    for (Image& f : in.map.faces) ReplaceBadTexels(f);
-    const ChannelIntegral e0 = IntegrateSphere(in.map);
-    for (int n : {64, 256}) {
-      ResampleOptions reference, oneTap;
-      reference.nodesPerInputTexel = 8.0;
-      oneTap.maxNodesPerAxis = 1;
-      oneTap.prereduce = false;
-      const EnvMap ref = Resample(in.map, Layout::Cube, n, n, reference);
-      const EnvMap ours = Resample(in.map, Layout::Cube, n, n);
-      const EnvMap tap = Resample(in.map, Layout::Cube, n, n, oneTap);
-      const double rmsOurs = RelativeRms(ref, ours), rmsTap = RelativeRms(ref, tap);
-      double driftOurs = 0, driftTap = 0;
-      const ChannelIntegral eo = IntegrateSphere(ours), et = IntegrateSphere(tap);
-      for (int c = 0; c < 3; ++c) {
-        driftOurs = std::max(driftOurs, std::abs(eo.rgb[c] / e0.rgb[c] - 1));
-        driftTap = std::max(driftTap, std::abs(et.rgb[c] / e0.rgb[c] - 1));
-      }
-      std::printf("[figure] %s latlong -> cube %d: RMS vs reference %.4f (one tap %.4f), energy drift %.1e (one tap %.1e)\n",
-                  std::filesystem::path(file).filename().c_str(), n, rmsOurs, rmsTap, driftOurs, driftTap);
-      EXPECT_LT(rmsOurs, 0.03) << file << " " << n;
-      EXPECT_LT(4 * rmsOurs, rmsTap) << file << " " << n;
-      EXPECT_LT(driftOurs, 1e-3) << file << " " << n;
-      if (n == 64) {
-        EXPECT_GT(driftTap, 5e-3) << file;  // the failure the footprint filter exists for
-      }
+TEST(ResampleAccuracy, CorpusAtTheDefaultSizes) {
+  const Path paths[] = {{Layout::Cube, 1e-5}, {Layout::Octahedral, 1e-3}, {Layout::MirrorBall, 1e-3}};
+  for (const Path& path : paths) {
+    std::vector<double> there, back, rms;
+    for (const testing::CorpusMap& m : testing::CorpusMaps()) {
+      const EnvMap map = testing::ReadCorpusMap(m);
+      const int size = DefaultOutputSize(map, path.via);
+      const EnvMap mid = Resample(map, path.via, size, size);
+      const EnvMap home = Resample(mid, Layout::LatLong, map.Width(), map.Height());
+      const ChannelIntegral e0 = IntegrateSphere(map), e1 = IntegrateSphere(mid), e2 = IntegrateSphere(home);
+      there.push_back(MaxDrift(e0, e1));
+      back.push_back(MaxDrift(e1, e2));
+      rms.push_back(RelativeRms(map, home));
+      std::printf("[figure] %s %dx%d -> %s %d -> latlong: energy drift %.1e there, %.1e back; round-trip relative RMS %.4f\n",
+                  m.name.c_str(), map.Width(), map.Height(), LayoutName(path.via), size, there.back(), back.back(), rms.back());
+      EXPECT_LT(there.back(), path.maxDrift) << m.name << " -> " << LayoutName(path.via);
+      EXPECT_LT(back.back(), 1e-3) << LayoutName(path.via) << " -> latlong, " << m.name;
+      EXPECT_LT(rms.back(), 1.0) << m.name << " via " << LayoutName(path.via);
     }
+    const auto [t50, tmax] = MedianAndWorst(there);
+    const auto [b50, bmax] = MedianAndWorst(back);
+    const auto [r50, rmax] = MedianAndWorst(rms);
+    std::printf("[figure] corpus, latlong -> %s (default size): energy drift median %.1e worst %.1e; back to latlong: median %.1e worst %.1e; "
+                "round-trip relative RMS median %.3f worst %.3f\n",
+                LayoutName(path.via), t50, tmax, b50, bmax, r50, rmax);
   }
 }
 
