@@ -26,7 +26,7 @@ struct ResampleOptions {
   // Where an input texel's edge is curved in the output layout's chart, it is split into chords
   // until the sliver between edge and chords is below this fraction of the texel's solid angle
   // (resample/conservative_remap.h).
-  double edgeTolerance = 1e-6;
+  double edgeTolerance = 3e-6;
 };
 
 EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, const ResampleOptions& options = {});

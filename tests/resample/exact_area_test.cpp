@@ -12,6 +12,7 @@
 // integrand is one such term or a constant, so the reference is exact up to rounding. It checks
 // itself: each input texel's overlaps must add up to its solid angle, each output texel's to its own.
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -219,8 +220,13 @@ std::vector<std::pair<uint32_t, std::vector<Vec3>>> OutputPolygons(Layout layout
 }
 
 std::vector<Overlap> ReferenceOverlaps(int width, int height, Layout layout, int n) {
+  const auto polygons = OutputPolygons(layout, n);
+  std::vector<std::vector<Overlap>> each(polygons.size());
+  tbb::parallel_for(size_t(0), polygons.size(), [&](size_t k) {
+    OverlapWithLatLong(polygons[k].second, polygons[k].first, width, height, each[k]);
+  });
   std::vector<Overlap> result;
-  for (const auto& [index, q] : OutputPolygons(layout, n)) OverlapWithLatLong(q, index, width, height, result);
+  for (const auto& e : each) result.insert(result.end(), e.begin(), e.end());
   return result;
 }
 
