@@ -10,6 +10,7 @@
 #include "sphere/angular.h"
 #include "sphere/cube.h"
 #include "sphere/disc.h"
+#include "sphere/latlong.h"
 #include "sphere/mirror_ball.h"
 #include "sphere/octahedral.h"
 
@@ -19,7 +20,7 @@ namespace {
 using Polygon2 = std::vector<Vec2>;
 using Polygon3 = std::vector<Vec3>;
 
-constexpr int kMaxChordsPerEdge = 256;
+constexpr int kMaxChordsPerEdge = 128;
 constexpr int kMaxKinks = 8;
 // How far from −Z a disc input's rim point is put, in the direction of its azimuth; directions
 // closer to −Z than 10× this count as −Z.
@@ -162,6 +163,9 @@ class Remapper {
         cosTheta_.push_back(std::cos(theta));
       }
     }
+    // The disc layouts' charts curve fast near the rim, where chords are costly and the maps
+    // least reliable (CONVENTIONS.md): their edges get 10× the sliver.
+    if (IsDiscLayout(in_) || IsDiscLayout(out_)) tolerance_ *= 10.0;
     if (out_ == Layout::MirrorBall) potential_ = MirrorBallPotential;
     if (out_ == Layout::Angular) potential_ = AngularPotential;
   }
@@ -201,7 +205,7 @@ class Remapper {
       }
       const double omegaIn = inOmega_.At(face, i, j);
       if (!(omegaIn > 0.0)) continue;
-      const int f = out_ == Layout::Cube ? chart : 0;
+      const int f = out_ == Layout::Cube ? chart % 8 : 0;
       const uint32_t o = OutputIndex(f, out_ == Layout::LatLong ? ((x % ow_) + ow_) % ow_ : x, y);
       if (need_[o] == OutputNeed::Exact) pieces.push_back({o, uint32_t(i), omegaIn});
     }
@@ -246,7 +250,7 @@ class Remapper {
         // A texel across a fold has a kink: let the exact path split it.
         const double px = 2.0 * i / sw_ - 1.0, py = 2.0 * j / sh_ - 1.0;
         const int fold = int(px < 0) | (int(py < 0) << 1) | (int(std::abs(px) + std::abs(py) > 1.0) << 2);
-        chart = chart < 0 ? -1 : chart * 8 + fold;
+        chart = chart < 0 ? -1 : chart + 8 * fold;  // the output face or octant stays chart % 8
       }
       if (IsDiscLayout(in_)) {
         const Vec2 ab = PixelToDisc(sw_, sh_, i, j);
@@ -353,9 +357,10 @@ class Remapper {
   // Pixel coordinates in a planar output chart (lat-long unwrapped to within half a turn of `near`).
   Vec2 PlanarPoint(const Vec3& d, double near) const {
     if (out_ == Layout::LatLong) {
-      double u = (0.5 + std::atan2(d.z, d.x) / kTwoPi) * ow_;
+      const Vec2 uv = DirectionToLatLong(d);  // to 3e-9 rad: far below what the rescaling absorbs
+      double u = uv.x * ow_;
       u += ow_ * std::round((near - u) / ow_);
-      return {u, std::atan2(std::hypot(d.x, d.z), d.y) / kPi * oh_};
+      return {u, uv.y * oh_};
     }
     const TexelPoint p = DirectionToTexelPoint(out_, ow_, oh_, d);
     return {p.x, p.y};
@@ -487,8 +492,12 @@ class Remapper {
   double PieceSolidAngle(int chart, const Polygon2& cell, Scratch& s) const {
     if (IsDiscLayout(out_)) {
       s.ab.clear();
-      for (const Vec2& p : cell) s.ab.push_back(PixelToDisc(ow_, oh_, p.x, p.y));
-      return DiscPolygonSolidAngle(s.ab.data(), int(s.ab.size()), potential_);
+      bool nearRim = false;
+      for (const Vec2& p : cell) {
+        s.ab.push_back(PixelToDisc(ow_, oh_, p.x, p.y));
+        nearRim |= glm::dot(s.ab.back(), s.ab.back()) > 0.96;
+      }
+      if (nearRim) return DiscPolygonSolidAngle(s.ab.data(), int(s.ab.size()), potential_);
     }
     // Moments relative to the first vertex, for precision.
     double a2 = 0.0, mx = 0.0, my = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
@@ -552,7 +561,17 @@ class Remapper {
         jxy = a * qx * qy - b * qxy;
         break;
       }
-      default: break;
+      case Layout::MirrorBall:
+      case Layout::Angular: {
+        // Smooth inside the rim: its Hessian by central differences over half a pixel.
+        const double h = 0.5;
+        auto at = [&](double dx, double dy) { return TexelJacobian(out_, ow_, oh_, {0, x + dx, y + dy}); };
+        j = at(0, 0);
+        jxx = (at(h, 0) - 2.0 * j + at(-h, 0)) / (h * h);
+        jyy = (at(0, h) - 2.0 * j + at(0, -h)) / (h * h);
+        jxy = (at(h, h) - at(h, -h) - at(-h, h) + at(-h, -h)) / (4.0 * h * h);
+        break;
+      }
     }
     return area * j + 0.5 * (jxx * ixx + 2.0 * jxy * ixy + jyy * iyy);
   }

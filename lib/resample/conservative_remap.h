@@ -20,7 +20,7 @@
 //     where that integral vanishes.
 // An outline edge is exact where the input texel's edge is straight in the chart (cube and
 // octahedral texels have great-circle edges, split at the octahedral folds; lat-long rows and
-// columns are straight in a lat-long chart); elsewhere it is split into up to 256 chords, as many as
+// columns are straight in a lat-long chart); elsewhere it is split into up to 128 chords, as many as
 // keep the sliver between chord and edge below `edgeTolerance` × Ω_in. Whatever the outline's own
 // error, its pieces are rescaled to sum to the input texel's exact Ω_in, so no energy is lost.
 // Where the geometry is degenerate (an outline with no vertex off a pole or the rim), the whole

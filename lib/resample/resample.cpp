@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "resample/conservative_remap.h"
@@ -31,14 +32,13 @@ TexelPoint SamplingCentre(Layout layout, int width, int height, int face, int i,
 
 EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, const ResampleOptions& options) {
   EnvMap out = MakeEnvMap(layout, width, height);
-  const SolidAngleTable sourceOmega(source.layout, source.Width(), source.Height());
   const SolidAngleTable outOmega(layout, width, height);
   const int sw = source.Width(), sh = source.Height();
   const bool disc = IsDiscLayout(layout);
   const int rows = out.FaceCount() * height;
   auto index = [&](int face, int i, int j) { return (size_t(face) * height + j) * width + i; };
 
-  // Per output texel: its solid angle over that of the source texel under its centre.
+  // Per output texel: its size over that of the source texels under its centre.
   std::vector<double> ratio(size_t(rows) * width);
   std::vector<OutputNeed> need(ratio.size());
   tbb::parallel_for(0, rows, [&](int r) {
@@ -46,16 +46,22 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     for (int i = 0; i < width; ++i) {
       const Vec3 d = TexelPointToDirection(layout, width, height, SamplingCentre(layout, width, height, face, i, j));
       const TexelPoint sp = DirectionToTexelPoint(source.layout, sw, sh, d);
-      const double omegaIn = sourceOmega.At(sp.face, std::clamp(int(sp.x), 0, sw - 1), std::clamp(int(sp.y), 0, sh - 1));
+      // The local ratio of texel sizes, from the Jacobians at one direction: a partial texel at a
+      // disc's rim is no finer than its neighbours.
+      const double jacobianIn = TexelJacobian(source.layout, sw, sh, sp);
+      const double jacobianOut = TexelJacobian(layout, width, height, SamplingCentre(layout, width, height, face, i, j));
       const double omegaOut = outOmega.At(face, i, j);
-      const double rho = omegaIn > 0.0 ? omegaOut / omegaIn : 0.0;
+      const double rho = jacobianIn > 0.0 ? jacobianOut / jacobianIn : std::numeric_limits<double>::infinity();
       const size_t o = index(face, i, j);
       ratio[o] = rho;
       // Input texels centred on a texel far finer than the threshold (4× below it) overlap no
       // texel that needs the exact mean: the remap skips them.
-      need[o] = omegaOut > 0.0 && rho >= options.exactAbove      ? OutputNeed::Exact
-                : omegaOut > 0.0 && rho >= 0.25 * options.exactAbove ? OutputNeed::Near
-                                                                      : OutputNeed::Far;
+      // A disc texel with (almost) none of its area on the disc has no footprint to average.
+      const bool footprint = omegaOut > 1e-6 * jacobianOut;
+      // (Not at a disc's rim, where the ratio changes within a texel.)
+      need[o] = footprint && rho >= options.exactAbove                 ? OutputNeed::Exact
+                : (footprint && rho >= 0.25 * options.exactAbove) || disc ? OutputNeed::Near
+                                                                            : OutputNeed::Far;
     }
   });
   RemapSums exact;
