@@ -447,25 +447,37 @@ class Remapper {
       const int to = edge == 0 ? i + 1 : i;
       const Vec3 da{c0 * st, ct, s0 * st};
       const Vec3 db{cosPhi_[size_t(to)] * st, ct, sinPhi_[size_t(to)] * st};
-      outline.push_back(da);
-      if (st == 0.0) continue;  // the pole: one vertex
+      if (st == 0.0) {  // the pole: one vertex
+        outline.push_back(da);
+        continue;
+      }
       const double ch = std::cos(0.5 * step), sh = std::sin(0.5 * step);
       const Vec3 dm{(c0 * ch - s0 * sh) * st, ct, (s0 * ch + c0 * sh) * st};
       const Vec3 normal = glm::cross(da, db);
-      const double sliver = (2.0 / 3.0) * std::abs(glm::dot(dm, normal));
+      // The chords are moved off the row by the mean of their sag (below), which leaves far less
+      // misplaced area than chords through the row's own points: a quarter as many do better
+      // (tests/resample/exact_area_test.cpp, worst corpus RMS against the exact area average:
+      // 1.9e-6 this way, 4.8e-6 with 4× as many plain chords).
+      const double sliver = (2.0 / 3.0) / 16.0 * std::abs(glm::dot(dm, normal));
       const double chords = std::ceil(std::sqrt(sliver / (tolerance_ * omegaIn)));
       const int n = std::isfinite(chords) ? std::clamp(int(chords), 1, kMaxChordsPerEdge) : kMaxChordsPerEdge;
+      // A chord bulges towards the pole by σ = δ² sin θ cos θ / 8 (δ = its longitude span) at its
+      // middle, 2σ/3 on average: the whole polyline moves towards the equator by that, so that
+      // each chord's sliver is as much on one side of the row as on the other.
+      const double d = step / n, shifted = kPi * row / sh_ + d * d * std::sin(2.0 * kPi * row / sh_) / 24.0;
+      const double sts = std::sin(shifted), cts = std::cos(shifted);
+      outline.push_back({c0 * sts, cts, s0 * sts});
       if (n > 1) {
-        const double cs = std::cos(step / n), ss = std::sin(step / n);
+        const double cs = std::cos(d), ss = std::sin(d);
         double c = c0, sn = s0;
         for (int k = 1; k < n; ++k) {
           const double nc = c * cs - sn * ss;
           sn = sn * cs + c * ss;
           c = nc;
-          outline.push_back({c * st, ct, sn * st});
+          outline.push_back({c * sts, cts, sn * sts});
         }
       }
-      outline.push_back(db);
+      outline.push_back({cosPhi_[size_t(to)] * sts, cts, sinPhi_[size_t(to)] * sts});
     }
   }
 

@@ -21,7 +21,8 @@
 // An outline edge is exact where the input texel's edge is straight in the chart (cube and
 // octahedral texels have great-circle edges, split at the octahedral folds; lat-long rows and
 // columns are straight in a lat-long chart); elsewhere it is split into up to 128 chords, as many as
-// keep the sliver between chord and edge below `edgeTolerance` × Ω_in. Whatever the outline's own
+// keep the sliver between chord and edge below `edgeTolerance` × Ω_in (a lat-long row seen on a cube
+// or octahedral map: chords moved off the row by their mean sag, so that their slivers cancel). Whatever the outline's own
 // error, its pieces are rescaled to sum to the input texel's exact Ω_in, so no energy is lost.
 // Where the geometry is degenerate (an outline with no vertex off a pole or the rim), the whole
 // texel goes to the output texel at its centre: still conservative, only coarser there.
