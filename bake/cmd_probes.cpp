@@ -117,12 +117,19 @@ int RunProbes(const ProbesFlags& f) {
   for (const std::string& w : r.warnings) Warn("probes", w, f.common);
   if (r.invalid) Warn("probes", std::to_string(r.invalid) + " of " + std::to_string(r.probes) + " probes are inside geometry and were filled from their neighbours" +
                                    (b.probe.relocate ? "" : " (--relocate moves them)"), f.common);
+  if (r.missedNoiseTarget) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "%zu of %zu probes missed --noise-target %g at --max-rays %d (worst noise %.3g); raise --max-rays", r.missedNoiseTarget,
+                  r.probes, b.probe.noiseTarget, b.probe.maxRays > 0 ? b.probe.maxRays : 16 * b.probe.rays, r.worstNoise);
+    Warn("probes", msg, f.common);
+  }
   if (f.common.json) {
     nlohmann::json j;
     j["written"] = r.written;
     j["probes"] = r.probes;
     j["invalid"] = r.invalid;
     j["relocated"] = r.relocated;
+    j["noise_target_missed"] = r.missedNoiseTarget;
     j["rays"] = r.rays;
     j["seconds"] = r.seconds;
     j["rays_per_second"] = r.rays / std::max(r.seconds, 1e-9);

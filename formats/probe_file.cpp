@@ -79,6 +79,7 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
   j["probes"] = probes;
   j["settings"] = Json::parse(c.settingsJson);
   j["rays_cast"] = c.result->rays;
+  j["noise_target_missed"] = c.result->missedNoiseTarget;
   if (c.maps) {
     j["maps"] = {{"file", std::filesystem::path(c.maps->file).filename().string()}, {"layout", c.maps->layout}, {"size", c.maps->size},
                  {"arrangement", c.maps->arrangement}, {"units", "radiance in nits"}};

@@ -109,6 +109,8 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   });
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.rays = result.rays;
+  report.missedNoiseTarget = result.missedNoiseTarget;
+  report.worstNoise = result.worstNoise;
   for (const auto& set : result.sets)
     for (const BakedProbe& p : set) {
       ++report.probes;

@@ -26,6 +26,8 @@ struct ProbeJobSpec {
 struct ProbeJobReport {
   std::vector<std::string> written, warnings;
   size_t probes = 0, invalid = 0, relocated = 0, filled = 0;
+  size_t missedNoiseTarget = 0;  // valid probes above --noise-target at --max-rays
+  double worstNoise = 0;
   uint64_t rays = 0;
   double seconds = 0;  // of the bake itself (not in the files: they do not depend on time)
   size_t triangles = 0, lights = 0;

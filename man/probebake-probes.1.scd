@@ -21,6 +21,15 @@ with the bounce by multiple importance sampling, Lambertian bounces with Russian
 projects the radiance to 9 or 16 SH coefficients. Point, spot and directional lights are invisible
 to rays: the direct light of each one a probe sees is added as a delta in its direction.
 
+The sky a probe sees directly is not point-sampled by its rays: the bake starts from the sky's
+exact projection (as *probebake-sh*(1) computes it, with the intensity, rotation and ambient) and
+the rays estimate only what geometry changes. A ray that leaves the scene adds nothing; one that
+hits geometry adds the surface's radiance and takes away the sky it hides; the sky's small bright
+parts (a sun, a studio's lamps: where it is more than 16 times brighter than its mean) are tested
+instead by shadow rays from the probe drawn over them alone, a quarter as many as the rays. So a
+probe with a clear view of the sky gives the map's own projection at any ray count, and a sun is
+never missed or hit by chance.
+
 A probe whose rays hit back faces more often than the threshold is inside geometry. With
 *--relocate* it moves to the nearest valid point within half a grid cell; otherwise, or when none
 is found, it is marked invalid and takes the mean of its valid neighbours.
@@ -94,6 +103,9 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	An error target instead of a fixed ray count: a probe whose noise estimate (the relative
 	standard error of L_0's luminance, from four interleaved groups of its rays) is above _e_ is
 	baked again with twice the rays, up to *--max-rays*. The rays each probe used are in the file.
+	Probes still above _e_ at *--max-rays* are reported in a warning that names how many missed
+	the target and the worst noise, counted in *--json* output as *noise_target_missed* and in
+	the probe file (*probebake-probes*(5)).
 
 *--max-rays* _n_
 	The most rays per probe under *--noise-target* (default 16 x *--rays*).

@@ -46,6 +46,10 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 *rays_cast*
 	Rays traced in all.
 
+*noise_target_missed*
+	Under a noise target: how many valid probes still had a noise above it at the most rays
+	allowed (0 without a target).
+
 *binary*
 	*file* (NAME.bin), *type*, *endianness*, *layout*, *shape* ([probes, coeffs, 3]), *bytes*.
 

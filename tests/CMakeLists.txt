@@ -15,11 +15,16 @@ add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_
   ${CMAKE_CURRENT_SOURCE_DIR}/sh/sh_test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/scene_builders.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/gltf_writer.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bake/example_room.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bake/example_room.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bake/real_scenes.cpp)
 target_include_directories(probebake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(probebake_tests PRIVATE probebake_formats probebake GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json)
 # Where the tests find the binary, the shipped data, the shared data and the independent readers.
-get_filename_component(PROBEBAKE_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+# ../shared beside the checkout; -DPROBEBAKE_SHARED_DIR=... for a checkout elsewhere (a git worktree).
+set(PROBEBAKE_SHARED_DIR "" CACHE PATH "The shared data and tools (default: ../shared beside the sources)")
+if(NOT PROBEBAKE_SHARED_DIR)
+  get_filename_component(PROBEBAKE_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+endif()
 target_compile_definitions(probebake_tests PRIVATE
   PROBEBAKE_BINARY="$<TARGET_FILE:probebake_cli>"
   PROBEBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

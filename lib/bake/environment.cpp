@@ -4,14 +4,29 @@
 
 #include "image/sanitize.h"
 #include "resample/resample.h"
+#include "sh/projection.h"
+#include "sh/rotation.h"
 
 namespace probebake {
 
 Environment::Environment(EnvMap map, double intensity, double yawDegrees, const Vec3& ambient)
     : map_(std::move(map)), intensity_(intensity), cosYaw_(std::cos(yawDegrees * kPi / 180.0)),
       sinYaw_(std::sin(yawDegrees * kPi / 180.0)), constant_(ambient) {
+  const double peakMass = FindPeaks();
+  // The sampling copy holds the rest: the map with its peaks black (they have their own table).
+  std::optional<EnvMap> rest;
+  if (!peakTexels_.empty()) {
+    rest = *map_;
+    const uint32_t faceTexels = uint32_t(map_->Width()) * uint32_t(map_->Height());
+    for (uint32_t k : peakTexels_) {
+      float* t = rest->faces[k / faceTexels].Texel(int(k % faceTexels % uint32_t(map_->Width())), int(k % faceTexels / uint32_t(map_->Width())));
+      t[0] = t[1] = t[2] = 0.0f;
+    }
+  }
+  const EnvMap& source = rest ? *rest : *map_;
   const double texels = double(map_->Width()) * map_->Height() * map_->FaceCount();
-  sampling_ = texels > 32768.0 ? Resample(*map_, Layout::LatLong, 256, 128) : *map_;
+  sampling_ = texels > 32768.0 ? Resample(source, Layout::LatLong, 256, 128) : source;
+  rest.reset();
   const EnvMap& s = *sampling_;
   const int w = s.Width(), h = s.Height();
   const SolidAngleTable omega(s.layout, w, h);
@@ -26,8 +41,10 @@ Environment::Environment(EnvMap map, double intensity, double yawDegrees, const 
         probability[(size_t(f) * h + j) * w + i] = p;
         total += p;
       }
-  black_ = !(total > 0.0);
-  for (double& p : probability) p = black_ ? 0.0 : p / total;
+  black_ = !(total > 0.0) && peakTexels_.empty();
+  peakShare_ = peakTexels_.empty() ? 0.0 : total > 0.0 ? peakMass / (peakMass + total) : 1.0;
+  for (double& p : probability) p = total > 0.0 ? p / total : 0.0;
+  MarkTexelsNearPeaks();
   // Vose's construction of the alias table.
   const size_t n = probability.size();
   std::vector<double> scaled(n);
@@ -59,6 +76,82 @@ Environment::Environment(EnvMap map, double intensity, double yawDegrees, const 
   for (size_t k = 0; k < n; ++k) alias_[k] = {float(probability[k]), float(probability[alias[k]]), float(keep[k]), alias[k]};
 }
 
+double Environment::FindPeaks() {
+  // On the full map, as Radiance reads it: a peak's texel is constant, so a draw inside it
+  // carries its share exactly (on the sampling copy a one-texel sun would fill a sixteenth of a
+  // texel, and draws would find it or miss it by chance).
+  const EnvMap& m = *map_;
+  const int w = m.Width(), h = m.Height();
+  const SolidAngleTable omega(m.layout, w, h);
+  const double ambientY = 0.2126 * constant_.x + 0.7152 * constant_.y + 0.0722 * constant_.z;
+  std::vector<double> density(size_t(m.FaceCount()) * w * h, 0.0);  // luminance per texel
+  double total = 0.0;
+  for (int f = 0; f < m.FaceCount(); ++f)
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const double y = std::max(0.0, intensity_ * Luminance(m.faces[f].Texel(i, j)) + ambientY);
+        density[(size_t(f) * h + j) * w + i] = y;
+        total += y * omega.At(f, i, j);
+      }
+  if (!(total > 0.0)) return 0.0;
+  inPeak_.assign(density.size(), false);
+  double peakTotal = 0.0;
+  for (int f = 0; f < m.FaceCount(); ++f)
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const size_t k = (size_t(f) * h + j) * w + i;
+        const double o = omega.At(f, i, j);
+        if (o > 0.0 && density[k] * kFourPi > kPeakContrast * total) {
+          inPeak_[k] = true;
+          peakTexels_.push_back(uint32_t(k));
+          peakTotal += density[k] * o;
+          peakCumulative_.push_back(peakTotal);
+        }
+      }
+  for (double& c : peakCumulative_) c /= peakTotal;
+  if (peakTexels_.empty()) inPeak_.clear();
+  return peakTotal;
+}
+
+void Environment::MarkTexelsNearPeaks() {
+  // The sampling copy's texels that a peak texel may overlap: those of its corners and centre
+  // and, where the copy is a reduction, their neighbours (a lat-long copy: columns wrap).
+  if (peakTexels_.empty()) return;
+  const EnvMap& m = *map_;
+  const EnvMap& s = *sampling_;
+  nearPeak_.assign(size_t(s.FaceCount()) * s.Width() * s.Height(), false);
+  const bool same = s.layout == m.layout && s.Width() == m.Width() && s.Height() == m.Height();
+  const uint32_t faceTexels = uint32_t(m.Width()) * uint32_t(m.Height());
+  for (uint32_t k : peakTexels_) {
+    if (same) {
+      nearPeak_[k] = true;
+      continue;
+    }
+    const int face = int(k / faceTexels), j = int(k % faceTexels / uint32_t(m.Width())), i = int(k % uint32_t(m.Width()));
+    for (const Vec2 at : {Vec2(0.5, 0.5), Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(0.0, 1.0), Vec2(1.0, 1.0)}) {
+      const TexelPoint p{face, i + std::clamp(at.x, 1e-6, 1.0 - 1e-6), j + std::clamp(at.y, 1e-6, 1.0 - 1e-6)};
+      const TexelPoint q = DirectionToTexelPoint(s.layout, s.Width(), s.Height(), TexelPointToDirection(m.layout, m.Width(), m.Height(), p));
+      const int ci = std::clamp(int(q.x), 0, s.Width() - 1), cj = std::clamp(int(q.y), 0, s.Height() - 1);
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int jj = std::clamp(cj + dj, 0, s.Height() - 1), ii = (ci + di + s.Width()) % s.Width();
+          nearPeak_[(size_t(q.face) * s.Height() + jj) * s.Width() + ii] = true;
+        }
+    }
+  }
+}
+
+double Environment::PeakPdf(const Vec3& mapDirection) const {
+  const EnvMap& m = *map_;
+  const TexelPoint p = DirectionToTexelPoint(m.layout, m.Width(), m.Height(), mapDirection);
+  const size_t k = TexelIndex(m, p);
+  if (!inPeak_[k]) return 0.0;
+  const size_t at = size_t(std::lower_bound(peakTexels_.begin(), peakTexels_.end(), uint32_t(k)) - peakTexels_.begin());
+  const double probability = peakCumulative_[at] - (at > 0 ? peakCumulative_[at - 1] : 0.0);
+  const double jacobian = TexelJacobian(m.layout, m.Width(), m.Height(), p);
+  return jacobian > 0.0 ? probability / jacobian : 0.0;
+}
+
 Environment::Environment(const Vec3& color, const Vec3& ambient) : constant_(color + ambient) {
   black_ = !(constant_.x > 0 || constant_.y > 0 || constant_.z > 0);
 }
@@ -84,6 +177,12 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
     const double z = 1.0 - 2.0 * u1, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = kTwoPi * u2;
     return Sample{{r * std::cos(phi), r * std::sin(phi), z}, 1.0 / kFourPi};
   }
+  if (u1 < peakShare_) {  // a peak, from its own table
+    auto sample = DrawPeak(u1 / peakShare_, rng);
+    if (sample) sample->pdf = peakShare_ * sample->pdf + (1.0 - peakShare_) * RestPdf(ToMap(sample->direction));
+    return sample;
+  }
+  if (peakShare_ > 0.0) u1 = (u1 - peakShare_) / (1.0 - peakShare_);
   const size_t n = alias_.size();
   size_t k = std::min(n - 1, size_t(u1 * double(n)));
   const AliasEntry& e = alias_[k];
@@ -115,21 +214,107 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
     const double sinPhi = columnSinCos_[i].x * cb + columnSinCos_[i].y * sb, cosPhi = columnSinCos_[i].y * cb - columnSinCos_[i].x * sb;
     const double jacobian = texelPhi_ * texelTheta_ * sinTheta;  // LatLongJacobian
     if (jacobian <= 0.0) return std::nullopt;
-    return Sample{FromMap({cosPhi * sinTheta, cosTheta, sinPhi * sinTheta}), probability / jacobian};
+    const Vec3 d{cosPhi * sinTheta, cosTheta, sinPhi * sinTheta};
+    return Sample{FromMap(d), WithPeaks(probability / jacobian, k, d)};
   }
   const TexelPoint p{face, i + u2, j + u3};
   const double jacobian = TexelJacobian(s.layout, w, h, p);
   if (jacobian <= 0.0) return std::nullopt;  // beyond a disc map's rim
-  return Sample{FromMap(TexelPointToDirection(s.layout, w, h, p)), probability / jacobian};
+  const Vec3 d = TexelPointToDirection(s.layout, w, h, p);
+  return Sample{FromMap(d), WithPeaks(probability / jacobian, k, d)};
+}
+
+ShCoeffs Environment::Projection(int coeffs) const {
+  ShCoeffs sh;
+  sh.count = coeffs;
+  if (map_) {
+    // Radiance(d) = intensity · map(ToMap d): the map's coefficients turned by ToMap's inverse.
+    const Mat3 fromMap(Vec3(cosYaw_, 0.0, -sinYaw_), Vec3(0.0, 1.0, 0.0), Vec3(sinYaw_, 0.0, cosYaw_));  // columns
+    sh = RotateSh(ProjectEnvMap(*map_, coeffs), fromMap);
+    for (int i = 0; i < coeffs; ++i)
+      for (double& v : sh.c[i]) v *= intensity_;
+  }
+  const double y0 = 0.5 / std::sqrt(kPi), fourPiY0 = kFourPi * y0;  // ∫ c Y_0 dω = 4π Y_0 c = 2√π c
+  for (int ch = 0; ch < 3; ++ch) sh.c[0][ch] += fourPiY0 * constant_[ch];
+  return sh;
+}
+
+ShCoeffs Environment::PeakProjection(int coeffs) const {
+  ShAccumulator acc(coeffs);
+  if (peakTexels_.empty()) return acc.Sum();
+  const EnvMap& m = *map_;
+  const int w = m.Width(), h = m.Height();
+  const uint32_t faceTexels = uint32_t(w) * uint32_t(h);
+  for (uint32_t k : peakTexels_) {
+    const int face = int(k / faceTexels), j = int(k % faceTexels / uint32_t(w)), i = int(k % uint32_t(w));
+    const float* t = m.faces[face].Texel(i, j);
+    const Vec3 d = FromMap(TexelPointToDirection(m.layout, w, h, {face, i + 0.5, j + 0.5}));
+    const Vec3 radiance = intensity_ * Vec3(t[0], t[1], t[2]) + constant_;
+    acc.Add(d, {radiance.x, radiance.y, radiance.z}, TexelSolidAngle(m.layout, w, h, face, i, j));
+  }
+  return acc.Sum();
+}
+
+EnvMap Environment::MeanOutsidePeaks(int texels) const {
+  const int h = std::max(2, int(std::lround(std::sqrt(texels / 2.0)))), w = 2 * h;
+  if (!map_) {
+    EnvMap flat = MakeEnvMap(Layout::LatLong, w, h);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        float* t = flat.faces[0].Texel(i, j);
+        t[0] = float(constant_.x), t[1] = float(constant_.y), t[2] = float(constant_.z);
+      }
+    return flat;
+  }
+  EnvMap sky = *map_;
+  const uint32_t faceTexels = uint32_t(sky.Width()) * uint32_t(sky.Height());
+  for (int f = 0; f < sky.FaceCount(); ++f)
+    for (int j = 0; j < sky.Height(); ++j)
+      for (int i = 0; i < sky.Width(); ++i) {
+        const size_t k = size_t(f) * faceTexels + size_t(j) * sky.Width() + i;
+        float* t = sky.faces[f].Texel(i, j);
+        const bool peak = !inPeak_.empty() && inPeak_[k];
+        for (int c = 0; c < 3; ++c) t[c] = peak ? 0.0f : float(intensity_ * t[c] + constant_[c]);
+      }
+  return Resample(sky, Layout::LatLong, w, h);
+}
+
+std::optional<Environment::Sample> Environment::DrawPeak(double u, Rng& rng) const {
+  if (peakTexels_.empty()) return std::nullopt;
+  const size_t at = std::min(peakTexels_.size() - 1, size_t(std::upper_bound(peakCumulative_.begin(), peakCumulative_.end(), u) - peakCumulative_.begin()));
+  const double probability = peakCumulative_[at] - (at > 0 ? peakCumulative_[at - 1] : 0.0);
+  const EnvMap& m = *map_;
+  const int w = m.Width(), h = m.Height();
+  const uint32_t k = peakTexels_[at], faceTexels = uint32_t(w) * uint32_t(h);
+  const int face = int(k / faceTexels), j = int((k % faceTexels) / uint32_t(w)), i = int(k % uint32_t(w));
+  const double u2 = rng.Uniform(), u3 = rng.Uniform();
+  const TexelPoint p{face, i + u2, j + u3};
+  const double jacobian = TexelJacobian(m.layout, w, h, p);
+  if (!(jacobian > 0.0) || !(probability > 0.0)) return std::nullopt;
+  return Sample{FromMap(TexelPointToDirection(m.layout, w, h, p)), probability / jacobian};
+}
+
+double Environment::RestPdf(const Vec3& mapDirection) const {
+  const EnvMap& s = *sampling_;
+  const TexelPoint p = DirectionToTexelPoint(s.layout, s.Width(), s.Height(), mapDirection);
+  const double jacobian = TexelJacobian(s.layout, s.Width(), s.Height(), p);
+  return jacobian > 0.0 ? alias_[TexelIndex(s, p)].probability / jacobian : 0.0;
+}
+
+double Environment::WithPeaks(double restPdf, size_t samplingTexel, const Vec3& mapDirection) const {
+  if (peakShare_ == 0.0) return restPdf;
+  const double rest = (1.0 - peakShare_) * restPdf;
+  return nearPeak_[samplingTexel] ? rest + peakShare_ * PeakPdf(mapDirection) : rest;
 }
 
 double Environment::Pdf(const Vec3& d) const {
   if (black_) return 0.0;
   if (!map_) return 1.0 / kFourPi;
   const EnvMap& s = *sampling_;
-  const TexelPoint p = DirectionToTexelPoint(s.layout, s.Width(), s.Height(), ToMap(d));
+  const Vec3 m = ToMap(d);
+  const TexelPoint p = DirectionToTexelPoint(s.layout, s.Width(), s.Height(), m);
   const double jacobian = TexelJacobian(s.layout, s.Width(), s.Height(), p);
-  return jacobian > 0.0 ? alias_[TexelIndex(s, p)].probability / jacobian : 0.0;
+  return WithPeaks(jacobian > 0.0 ? alias_[TexelIndex(s, p)].probability / jacobian : 0.0, TexelIndex(s, p), m);
 }
 
 }  // namespace probebake

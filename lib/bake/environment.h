@@ -2,16 +2,25 @@
 // What a ray that leaves the scene sees: an environment map in any layout (times an intensity,
 // turned by a yaw about +Y) or a constant colour, plus the bake's ambient light (a constant
 // colour from every direction, blocked by geometry like the sky). Importance-sampled in
-// proportion to luminance × texel solid angle of a sampling copy of the map (the map itself up to
-// 32k texels, else its footprint reduction to a 256×128 lat-long, whose 512 KB table stays in
-// cache: a table of 3 MB left the bake waiting on its misses a quarter of the time): a texel by
-// Walker's alias table (O(1)), then a point uniform in the texel's pixel square, so pdf(d) = P(texel) / J(d) with
-// J = dω/dA of the sampling copy at d. Radiance is always read from the full map.
+// proportion to luminance × texel solid angle, from two tables: the map's peaks (below), at the
+// map's own resolution, drawn with probability equal to their share of the luminance; the rest,
+// a sampling copy of the map with its peaks black (the copy itself up to 32k texels, else its
+// footprint reduction to a 256×128 lat-long, whose 512 KB table stays in cache: a table of 3 MB
+// left the bake waiting on its misses a quarter of the time), a texel by Walker's alias table
+// (O(1)), then a point uniform in the texel's pixel square. pdf(d) = share · P_peak(texel) / J(d) +
+// (1 − share) · P_rest(copy texel) / J_copy(d), J = dω/dA. Radiance is always read from the full
+// map. (A copy of the whole map made a one-texel 30,000-nit sun a sixteenth of a copy texel: a
+// draw found it one time in sixteen, and the surfaces it lit were that noisy.)
+//
+// For the probes' own view of the sky (probe_bake.h): the map's exact SH projection, and its
+// peaks, the map's texels more than kPeakContrast times brighter than the sphere's mean (a sun, a
+// studio's lamps), with a table of their own for stratified draws.
 #include <algorithm>
 #include <optional>
 #include <vector>
 
 #include "core/random.h"
+#include "sh/coeffs.h"
 #include "sphere/env_map.h"
 
 namespace probebake {
@@ -36,14 +45,45 @@ class Environment {
   // table misses cache, and the miss was a tenth of a probe bake).
   std::optional<Sample> Draw(double u, Rng& rng) const;
   void Prefetch(double u) const {
-    if (!alias_.empty()) __builtin_prefetch(&alias_[std::min(alias_.size() - 1, size_t(u * double(alias_.size())))]);
+    if (u < peakShare_ || alias_.empty()) return;
+    if (peakShare_ > 0.0) u = (u - peakShare_) / (1.0 - peakShare_);
+    __builtin_prefetch(&alias_[std::min(alias_.size() - 1, size_t(u * double(alias_.size())))]);
   }
   double Pdf(const Vec3& unitDirection) const;
+
+  // ∫ Radiance(d) Y_i(d) dω, exactly for the map as Radiance reads it (ProjectEnvMap: each texel
+  // constant over its solid angle), times the intensity, turned by the yaw, plus the ambient.
+  ShCoeffs Projection(int coeffs) const;
+
+  // The peaks: the map's texels whose luminance (times the intensity, plus the ambient's) exceeds
+  // kPeakContrast × the sphere's mean. Uniform probe rays sample the rest of the sky well (its
+  // contrast is at most kPeakContrast); the peaks are sampled by DrawPeak.
+  static constexpr double kPeakContrast = 16.0;
+  // The part of Projection that the peaks' texels make (as ProjectEnvMap: each texel's value ×
+  // its solid angle × Y at its centre).
+  ShCoeffs PeakProjection(int coeffs) const;
+  bool HasPeaks() const { return !peakTexels_.empty(); }
+  // The sky outside the peaks (Radiance, 0 in the peaks) averaged over the texels of a lat-long
+  // of about `texels` texels, each the exact mean over its footprint (Resample), in the map's
+  // own frame: for the probes' control variate. Read it with the direction MapFrame gives.
+  EnvMap MeanOutsidePeaks(int texels) const;
+  Vec3 MapFrame(const Vec3& d) const { return ToMap(d); }
+  // A direction inside the peaks with density `pdf` over them (∫_peaks pdf = 1): the texel at `u`
+  // of the peaks' cumulative distribution by luminance × solid angle (u stratified by the caller
+  // spreads the draws over every peak in proportion), a point uniform in its pixel square.
+  // Nullopt beyond a disc map's rim.
+  std::optional<Sample> DrawPeak(double u, Rng& rng) const;
 
  private:
   Vec3 ToMap(const Vec3& d) const { return {cosYaw_ * d.x - sinYaw_ * d.z, d.y, sinYaw_ * d.x + cosYaw_ * d.z}; }
   Vec3 FromMap(const Vec3& d) const { return {cosYaw_ * d.x + sinYaw_ * d.z, d.y, -sinYaw_ * d.x + cosYaw_ * d.z}; }
   static size_t TexelIndex(const EnvMap& m, const TexelPoint& p);
+  double FindPeaks();  // returns the peaks' luminance × solid angle
+  void MarkTexelsNearPeaks();
+  double PeakPdf(const Vec3& mapDirection) const;  // of DrawPeak
+  double RestPdf(const Vec3& mapDirection) const;  // of the alias table
+  // The density of Draw from the alias table's: plus the peaks' where the texel may overlap one.
+  double WithPeaks(double restPdf, size_t samplingTexel, const Vec3& mapDirection) const;
 
   std::optional<EnvMap> map_, sampling_;
   double intensity_ = 1.0, cosYaw_ = 1.0, sinYaw_ = 0.0;
@@ -60,6 +100,13 @@ class Environment {
   // inside a texel needs only short Taylor series (its offset is under one texel, π/128).
   std::vector<Vec2> rowSinCos_, columnSinCos_;
   double texelTheta_ = 0, texelPhi_ = 0;  // a texel's extent in θ and φ
+  // The peaks' texels of the map, in index order, with their cumulative probability (normalised
+  // to 1 over the peaks), and a flag per texel of the map (empty without peaks).
+  std::vector<uint32_t> peakTexels_;
+  std::vector<double> peakCumulative_;
+  std::vector<bool> inPeak_;
+  std::vector<bool> nearPeak_;  // per texel of the sampling copy
+  double peakShare_ = 0.0;      // of Draw's samples taken from the peaks' table
 };
 
 }  // namespace probebake

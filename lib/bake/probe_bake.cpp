@@ -4,10 +4,13 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <limits>
 
+#include "core/error.h"
 #include "sh/projection.h"
+#include "sphere/sampler.h"
 #include "sphere/octahedral.h"
 
 namespace probebake {
@@ -38,14 +41,65 @@ struct ProbeTask {
   size_t set, index;
 };
 
-BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, uint64_t probeId, const ProbeBakeSettings& settings,
-                   uint64_t& cast) {
+// What the probe sees, L(d) = V(d) S(d) + (1 − V(d)) H(d) with V the visibility of the sky S and
+// H the radiance of the surface a ray hits. The surfaces' part ∫ (1 − V) H Y dω is the rays'
+// plain sum Σ_{k hit} H_k Y(d_k) 4π/N (H from the path tracer, integrator.h, which samples the
+// sky by importance at each hit). The sky's part D = ∫ V S Y dω is split by direction into the
+// sky's peaks (its texels brighter than kPeakContrast × its mean, Environment::InPeak: a sun, a
+// studio's lamps) and the rest S°, a partition fixed before any ray, D = D° + D^peak, and each is
+// estimated with its exact projection as a control variate:
+//
+//   D° ≈ α P[S°] + Σ_k (V_k − α) S°(d_k) Y(d_k) 4π/N          over the N uniform rays,
+//   D^peak ≈ β P[S^peak] + Σ_j (V_j − β) S(e_j) Y(e_j) / (M q(e_j))   over M = N/4 shadow rays,
+//
+// e_j drawn over the peaks alone with density q, stratified in their cumulative distribution so
+// that each lamp gets its share of draws. For any fixed α and β each line is unbiased (the rays
+// are each uniform over the sphere; the draws have density q over the peaks, and the exact
+// projection P has the expectation of the sum it is weighed against). α = 1 (subtract the hidden
+// sky from the exact projection) is exact for a clear view and poor in a room, where the hidden
+// sky is nearly all of P[S] and its point samples' small relative error becomes a large one of
+// the little the probe sees through a window; α = 0 (the plain sum of the visible sky) is the
+// reverse. If the point samples' errors are independent per ray, the variance is
+// (1 − α)² n_visible + α² n_hidden, least at α = the visible fraction: α is the fraction of rays
+// that escaped and β the fraction of draws that did. So a probe with a clear view gives P[S]
+// exactly at any ray count (α = β = 1: every term vanishes), a closed room the plain sum, and a
+// sun is never hit or missed by chance: its draws see it or not. Taking α and β from the same
+// rays makes the estimate biased by their covariance with the sums, O(1/N), far below the noise;
+// it stays consistent (α, β converge and every sum converges to its integral).
+struct SkyView {
+  const Environment* sky;
+  ShCoeffs rest, peaks;  // P[S°], P[S^peak]
+  // S̄°, the rest averaged over cells of about the size of a ray's, for each ray count baked.
+  struct Mean {
+    int rays;
+    std::unique_ptr<EnvMap> map;  // held where the sampler refers to it
+    std::unique_ptr<EnvSampler> sampler;
+  };
+  std::vector<Mean> means;
+  const EnvSampler& MeanFor(int rays) const {
+    for (const Mean& m : means)
+      if (m.rays == rays) return *m.sampler;
+    throw Error("probe bake: no mean sky for " + std::to_string(rays) + " rays");
+  }
+};
+
+BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& set, size_t index, uint64_t probeId,
+                   const ProbeBakeSettings& settings, uint64_t& cast) {
   BakedProbe probe;
   probe.requested = probe.position = set.Position(index);
   const int n = settings.rays;
   const double weight = kFourPi / n;
-  auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces) {
+  const Environment& sky = *view.sky;
+  const int peakDraws = sky.HasPeaks() ? 4 * std::max(1, n / 16) : 0;
+  const EnvSampler& meanSky = view.MeanFor(n);
+  // Each estimate's terms are added to `sh` and, as L_0's luminance, to one of four interleaved
+  // groups whose spread is the noise estimate.
+  auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces, double& skyL0) {
     ShAccumulator acc(settings.coeffs);
+    auto add = [&](const Vec3& d, const Vec3& radiance, double w, int group) {
+      acc.Add(d, {radiance.x, radiance.y, radiance.z}, w);
+      groupL0[group] += w * (0.2126 * radiance.x + 0.7152 * radiance.y + 0.0722 * radiance.z);
+    };
     Rng dirRng(StreamSeed(settings.seed, probeId, 0x5eedull));
     const ProbeDirectionSet set = ProbeDirections(n, dirRng);
     const std::vector<Vec3>& dirs = set.directions;
@@ -56,23 +110,64 @@ BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, ui
     std::vector<ProbeRayResult> results(n);
     TraceProbeRays(world, at, dirs, rngs, results);
     backFaces = 0;
+    int escaped = 0;
+    for (int k = 0; k < n; ++k) {
+      cast += results[k].rays;
+      backFaces += results[k].backFace;
+      escaped += results[k].escaped;
+    }
+    const double alpha = double(escaped) / n;
     for (int k = 0; k < n; ++k) {
       const ProbeRayResult& r = results[k];
-      cast += r.rays;
-      backFaces += r.backFace;
-      acc.Add(dirs[k], {r.radiance.x, r.radiance.y, r.radiance.z}, weight);
+      const Rgba m = meanSky.Bilinear(sky.MapFrame(dirs[k]));
+      const Vec3 rest(m.r, m.g, m.b);
       // Groups of every fourth point along the spiral: each a good set on its own, so their
       // spread measures the bounces' noise, not how finely one group covers the sphere (every
       // fourth point along the curve covers it coarser than the whole set does, and the estimate
       // came out at 1.75× the true error at 4096 rays, against 1.3× for these).
-      groupL0[set.spiralIndex[k] % 4] += 0.2126 * r.radiance.x + 0.7152 * r.radiance.y + 0.0722 * r.radiance.z;
+      const int group = int(set.spiralIndex[k] % 4);
+      if (r.escaped) {
+        if (alpha < 1.0) add(dirs[k], (1.0 - alpha) * rest, weight, group);
+      } else {
+        add(dirs[k], r.radiance - alpha * rest, weight, group);
+      }
+    }
+    double beta = 0.0;
+    if (peakDraws > 0) {
+      Rng peakRng(StreamSeed(settings.seed, probeId, 0x9ea6ull));
+      RayBatch shadows;
+      std::vector<Environment::Sample> draws;
+      for (int j = 0; j < peakDraws; ++j) {
+        const double u = (j + peakRng.Uniform()) / peakDraws;
+        const auto e = sky.DrawPeak(u, peakRng);
+        draws.push_back(e ? *e : Environment::Sample{{0, 1, 0}, 0.0});
+        shadows.Add(at, draws.back().direction, INFINITY);
+      }
+      world.tracer->Occluded(shadows);
+      cast += peakDraws;
+      int clear = 0;
+      for (int j = 0; j < peakDraws; ++j) clear += draws[j].pdf > 0.0 && !shadows.Blocked(j);
+      beta = double(clear) / peakDraws;
+      for (int j = 0; j < peakDraws; ++j) {
+        if (!(draws[j].pdf > 0.0)) continue;
+        const double v = shadows.Blocked(j) ? -beta : 1.0 - beta;
+        if (v != 0.0) add(draws[j].direction, v * sky.Radiance(draws[j].direction), 1.0 / (peakDraws * draws[j].pdf), j % 4);
+      }
+    }
+    skyL0 = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double l0 = alpha * view.rest.c[0][c] + beta * view.peaks.c[0][c];
+      skyL0 += (c == 0 ? 0.2126 : c == 1 ? 0.7152 : 0.0722) * l0 * 2.0 * std::sqrt(kPi);  // ∫ S dω = P_0 / Y_0
     }
     sh = acc.Sum();
+    for (int i = 0; i < settings.coeffs; ++i)
+      for (int c = 0; c < 3; ++c) sh.c[i][c] += alpha * view.rest.c[i][c] + beta * view.peaks.c[i][c];
   };
   ShCoeffs sh;
   double groups[4] = {0, 0, 0, 0};
   int backFaces = 0;
-  gather(probe.position, sh, groups, backFaces);
+  double skyL0 = 0;  // the projections' part of the estimate of ∫ L dω (luminance)
+  gather(probe.position, sh, groups, backFaces, skyL0);
   probe.backFaceFraction = double(backFaces) / n;
   if (probe.backFaceFraction > settings.backFaceThreshold) {
     probe.valid = false;
@@ -92,7 +187,7 @@ BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, ui
           probe.position = candidate;
           probe.relocated = true;
           std::fill(groups, groups + 4, 0.0);
-          gather(probe.position, sh, groups, backFaces);
+          gather(probe.position, sh, groups, backFaces, skyL0);
           probe.backFaceFraction = double(backFaces) / n;
           probe.valid = probe.backFaceFraction <= settings.backFaceThreshold;
           break;
@@ -112,10 +207,11 @@ BakedProbe BakeOne(const BakeWorld& world, const ProbeSet& set, size_t index, ui
   }
   for (int i = 0; i < settings.coeffs; ++i)
     for (int c = 0; c < 3; ++c) sh.c[i][c] += deltas.Sum().c[i][c];
-  // The spread of the four groups' means: the standard error of the mean radiance.
+  // Each group alone estimates L_0 as the projections' part + 4 × its terms; their spread is the standard error
+  // of the whole estimate, their mean the estimate itself (without the punctual deltas).
   double mean = 0, var = 0;
-  for (double g : groups) mean += g / (n / 4.0) / 4.0;
-  for (double g : groups) var += (g / (n / 4.0) - mean) * (g / (n / 4.0) - mean) / 3.0;
+  for (double g : groups) mean += (skyL0 + 4.0 * g) / 4.0;
+  for (double g : groups) var += (skyL0 + 4.0 * g - mean) * (skyL0 + 4.0 * g - mean) / 3.0;
   probe.noise = mean > 0 ? std::sqrt(var / 4.0) / mean : 0.0;
   probe.sh = settings.window == ShWindow::None ? sh : ApplyShWindow(sh, settings.window).sh;
   probe.rays = n;
@@ -209,6 +305,18 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
   for (BakeLight& l : world.lights) l.Prepare();
   std::optional<EmitterSampler> emitters;
   if (!world.emitters) world.emitters = &emitters.emplace(world.tracer->GetScene());
+  SkyView view{world.environment, world.environment->Projection(settings.coeffs), world.environment->PeakProjection(settings.coeffs)};
+  for (int i = 0; i < settings.coeffs; ++i)
+    for (int c = 0; c < 3; ++c) view.rest.c[i][c] -= view.peaks.c[i][c];
+  {
+    const int most = settings.noiseTarget > 0.0 ? (settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays) : settings.rays;
+    for (int n = settings.rays; n <= most; n *= 2) {
+      SkyView::Mean& m = view.means.emplace_back();
+      m.rays = n;
+      m.map = std::make_unique<EnvMap>(view.sky->MeanOutsidePeaks(4 * n));
+      m.sampler = std::make_unique<EnvSampler>(*m.map);
+    }
+  }
   std::vector<ProbeTask> tasks;
   ProbeBakeResult result;
   for (size_t s = 0; s < sets.size(); ++s) {
@@ -218,13 +326,13 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
   std::atomic<uint64_t> rays{0};
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
     uint64_t cast = 0;
-    BakedProbe probe = BakeOne(world, sets[tasks[t].set], tasks[t].index, t, settings, cast);
+    BakedProbe probe = BakeOne(world, view, sets[tasks[t].set], tasks[t].index, t, settings, cast);
     if (settings.noiseTarget > 0.0) {
       const int most = settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays;
       ProbeBakeSettings more = settings;
       while (probe.noise > settings.noiseTarget && more.rays * 2 <= most) {
         more.rays *= 2;
-        probe = BakeOne(world, sets[tasks[t].set], tasks[t].index, t, more, cast);
+        probe = BakeOne(world, view, sets[tasks[t].set], tasks[t].index, t, more, cast);
       }
     }
     result.sets[tasks[t].set][tasks[t].index] = probe;
@@ -233,6 +341,13 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
   });
   for (size_t s = 0; s < sets.size(); ++s) FillInvalid(sets[s], result.sets[s]);
   result.rays = rays;
+  if (settings.noiseTarget > 0.0)
+    for (const auto& set : result.sets)
+      for (const BakedProbe& p : set) {
+        if (!p.valid) continue;  // inside geometry: its rays measure nothing a consumer sees
+        result.missedNoiseTarget += p.noise > settings.noiseTarget;
+        result.worstNoise = std::max(result.worstNoise, p.noise);
+      }
   return result;
 }
 

@@ -1,9 +1,15 @@
 #pragma once
 // Baking probe sets: for each probe, N rays in a spherical Fibonacci set turned by a random
 // rotation drawn from the probe's own stream (so every probe samples differently, and results are
-// bit-identical for any thread count), the radiance of each projected to SH with weight 4π/N,
-// plus the direct light of every punctual light the probe sees, as a delta in the light's
-// direction (punctual lights are invisible to rays). A probe whose rays hit back faces more often
+// bit-identical for any thread count). The sky the probe sees directly is not point-sampled: the
+// probe starts from the sky's exact SH projection P[S] (Environment::Projection) and its rays
+// estimate only what geometry changes (probe_bake.cpp derives it):
+//   L_i = P_i[S] + Σ_{k hit} (H_k − S°(d_k)) Y_i(d_k) 4π/N − Σ_{j blocked} S(e_j) Y_i(e_j) / (M q(e_j)),
+// H_k the radiance the path tracer brings back from ray k's hit, S° the sky outside its peaks
+// (Environment::InPeak), e_j M = N/4 shadow rays drawn over the peaks alone with density q. A ray
+// that escapes adds nothing, so a probe with a clear view of the sky is the map's own projection
+// at any ray count. Then the direct light of every punctual light the probe sees, as a delta in
+// the light's direction (punctual lights are invisible to rays). A probe whose rays hit back faces more often
 // than the threshold is inside geometry: with `relocate` it moves to the nearest point within half
 // a grid cell (a 5×5×5 lattice of candidates, tested by 64 rays each) that is valid; otherwise, or
 // when none is, it is invalid and takes the mean of its valid grid neighbours (the nearest valid
@@ -27,7 +33,8 @@ struct ProbeBakeSettings {
   bool relocate = false;
   ShWindow window = ShWindow::None;
   // An error target instead of a fixed count: a probe whose noise estimate is above it is baked
-  // again with twice the rays, up to maxRays (0: no target).
+  // again with twice the rays (and peak draws), up to maxRays (0: no target); those still above
+  // it are counted in ProbeBakeResult.
   double noiseTarget = 0.0;
   int maxRays = 0;  // 0: 16 × rays
 };
@@ -38,7 +45,10 @@ struct BakedProbe {
   bool relocated = false;
   bool filled = false;  // invalid, coefficients taken from neighbours
   double backFaceFraction = 0;
-  double noise = 0;  // relative standard error of L_0's luminance, from 4 interleaved ray groups
+  // Relative standard error of L_0's luminance: the spread of the estimate over 4 interleaved
+  // groups of the rays (every fourth point along the spiral) and of the peaks' draws (every
+  // fourth stratum).
+  double noise = 0;
   int rays = 0;      // rays it was baked with (more than the setting under a noise target)
   ShCoeffs sh;
 };
@@ -46,6 +56,10 @@ struct BakedProbe {
 struct ProbeBakeResult {
   std::vector<std::vector<BakedProbe>> sets;
   uint64_t rays = 0;
+  // Under a noise target: the valid probes still above it at maxRays, and the largest noise of any
+  // valid probe (0 without a target).
+  size_t missedNoiseTarget = 0;
+  double worstNoise = 0;
 };
 
 // `onProbeDone` is called after each probe from the worker threads (for progress).

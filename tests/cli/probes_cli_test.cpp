@@ -159,6 +159,24 @@ TEST(CliProbes, NoiseTargetChoosesTheRaysPerProbe) {
   EXPECT_EQ(j["settings"]["noise_target"], 0.05);
 }
 
+TEST(CliProbes, MissedNoiseTargetIsReported) {
+  // A target the probes cannot reach by --max-rays: a warning with the count and the worst noise,
+  // the count in --json and in the probe file; a reachable one leaves both at 0.
+  TempDir dir;
+  const std::string args = "probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --bake " +
+                           Quote(testing::SourcePath("examples/room_bake.json")) + " --grid -1,1,-1:1,2,1:2,1,1 --rays 64 --max-rays 128 --json";
+  const auto tight = RunProbebake(args + " --noise-target 0.0001 -o " + Quote(dir / "a.json"));
+  ASSERT_EQ(tight.exitCode, 0) << tight.err;
+  EXPECT_NE(tight.err.find("2 of 2 probes missed --noise-target 0.0001 at --max-rays 128 (worst noise "), std::string::npos) << tight.err;
+  EXPECT_EQ(nlohmann::json::parse(tight.out)["noise_target_missed"], 2);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "a.json"))["noise_target_missed"], 2);
+  const auto loose = RunProbebake(args + " --noise-target 5 -o " + Quote(dir / "b.json"));
+  ASSERT_EQ(loose.exitCode, 0) << loose.err;
+  EXPECT_EQ(loose.err.find("missed"), std::string::npos) << loose.err;
+  EXPECT_EQ(nlohmann::json::parse(loose.out)["noise_target_missed"], 0);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "b.json"))["noise_target_missed"], 0);
+}
+
 TEST(CliProbes, SquareSkyNeedsItsLayout) {
   TempDir dir;
   const std::string scene = FurnaceScene(dir), sky = dir / "ball.exr";

@@ -1,0 +1,76 @@
+// The probe bake's accuracy at default settings over the whole corpus (testing::CorpusMaps(): 18
+// Poly Haven HDRIs, the three maps of ../shared/data and the 30,000-nit one-texel sun) on both
+// scenes of tests/bake/real_scenes.h (an open city block, a flat lit through a window and a
+// doorway), against a reference of 262,144 rays per probe (the estimator the tests check against
+// the plain sum of the rays, ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts).
+// Per map and scene: the median and worst over 6 probes × 4 seeds of the RMS coefficient error
+// relative to |L_0| (9 coefficients), of the bake and of the plain sum Σ L(d_k) Y(d_k) 4π/N of the
+// same 1024 rays (the estimator before the sky's projection); then the corpus-wide median and
+// worst, and the noise estimate against the true error of L_0. Takes about a minute on 2 cores:
+//   build/tests/bench/probe_accuracy [REFERENCE_RAYS]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bake/probe_accuracy.h"
+#include "bake/real_scenes.h"
+#include "test_support.h"
+
+using namespace probebake;
+
+namespace {
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+double Worst(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int referenceRays = argc > 1 ? std::atoi(argv[1]) : 262144;
+  const int seeds = 4;
+  std::vector<double> all[2], plainAll[2];
+  double noise2 = 0, error2 = 0;
+  int noiseCount = 0;
+  std::printf("%-28s %-5s %9s %9s %9s %9s\n", "map", "scene", "median", "worst", "plain med", "plain wst");
+  for (const testing::CorpusMap& c : testing::CorpusMaps()) {
+    const EnvMap map = testing::ReadCorpusMap(c);
+    for (int scene = 0; scene < 2; ++scene) {
+      const testing::SkyWorld w(scene == 0 ? testing::CityBlock() : testing::WindowedFlat(), Environment(map, 1.0, 0.0, {0, 0, 0}));
+      const std::vector<Vec3> points = scene == 0 ? testing::CityProbes() : testing::FlatProbes();
+      const ProbeSet set = ProbeSet::Points(points);
+      ProbeBakeSettings s;
+      s.rays = referenceRays;
+      s.seed = 99;
+      const auto reference = BakeProbes(w.world, {set}, s).sets[0];
+      std::vector<double> errors, plain;
+      s.rays = 1024;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        s.seed = uint64_t(seed);
+        const auto got = BakeProbes(w.world, {set}, s).sets[0];
+        for (size_t p = 0; p < points.size(); ++p) {
+          errors.push_back(testing::RelativeRmsError(got[p].sh, reference[p].sh));
+          plain.push_back(testing::RelativeRmsError(testing::PlainProbeSum(w.world, points[p], s.rays, s.seed, p), reference[p].sh));
+          noise2 += got[p].noise * got[p].noise;
+          error2 += std::pow(testing::ShLuminance(got[p].sh.c[0]) / testing::ShLuminance(reference[p].sh.c[0]) - 1.0, 2);
+          ++noiseCount;
+        }
+      }
+      std::printf("%-28s %-5s %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name.c_str(), scene == 0 ? "city" : "flat", 100 * Median(errors), 100 * Worst(errors),
+                  100 * Median(plain), 100 * Worst(plain));
+      std::fflush(stdout);
+      all[scene].insert(all[scene].end(), errors.begin(), errors.end());
+      plainAll[scene].insert(plainAll[scene].end(), plain.begin(), plain.end());
+    }
+  }
+  for (int scene = 0; scene < 2; ++scene)
+    std::printf("corpus, %s (%zu probe bakes): median %.2f%%, worst %.2f%%; plain sum median %.2f%%, worst %.2f%%\n", scene == 0 ? "city" : "flat",
+                all[scene].size(), 100 * Median(all[scene]), 100 * Worst(all[scene]), 100 * Median(plainAll[scene]), 100 * Worst(plainAll[scene]));
+  std::printf("noise estimate %.4f against the true relative error of L_0 %.4f (RMS over all): %.2fx\n", std::sqrt(noise2 / noiseCount),
+              std::sqrt(error2 / noiseCount), std::sqrt(noise2 / error2));
+  return 0;
+}
