@@ -95,20 +95,32 @@ double Environment::FindPeaks() {
       }
   if (!(total > 0.0)) return 0.0;
   inPeak_.assign(density.size(), false);
-  double peakTotal = 0.0;
+  // The peaks' texels in the order of a Morton curve over each face, so that draws stratified
+  // along their cumulative distribution are stratified over each lamp in two dimensions (in
+  // row order, the strata were rows, and a lamp's edge across them kept the error at 1/M).
+  std::vector<std::pair<uint64_t, uint32_t>> order;
   for (int f = 0; f < m.FaceCount(); ++f)
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
         const size_t k = (size_t(f) * h + j) * w + i;
-        const double o = omega.At(f, i, j);
-        if (o > 0.0 && density[k] * kFourPi > kPeakContrast * total) {
+        if (omega.At(f, i, j) > 0.0 && density[k] * kFourPi > kPeakContrast * total) {
           inPeak_[k] = true;
-          peakTexels_.push_back(uint32_t(k));
-          peakTotal += density[k] * o;
-          peakCumulative_.push_back(peakTotal);
+          uint64_t code = 0;
+          for (int b = 0; b < 16; ++b) code |= uint64_t((uint32_t(i) >> b) & 1u) << (2 * b) | uint64_t((uint32_t(j) >> b) & 1u) << (2 * b + 1);
+          order.push_back({uint64_t(f) << 32 | code, uint32_t(k)});
         }
       }
+  std::sort(order.begin(), order.end());
+  double peakTotal = 0.0;
+  for (const auto& [code, k] : order) {
+    const int f = int(k / (uint32_t(w) * uint32_t(h))), j = int(k % (uint32_t(w) * uint32_t(h)) / uint32_t(w)), i = int(k % uint32_t(w));
+    peakSlot_.push_back({k, uint32_t(peakTexels_.size())});
+    peakTexels_.push_back(k);
+    peakTotal += density[k] * omega.At(f, i, j);
+    peakCumulative_.push_back(peakTotal);
+  }
   for (double& c : peakCumulative_) c /= peakTotal;
+  std::sort(peakSlot_.begin(), peakSlot_.end());
   if (peakTexels_.empty()) inPeak_.clear();
   return peakTotal;
 }
@@ -146,7 +158,7 @@ double Environment::PeakPdf(const Vec3& mapDirection) const {
   const TexelPoint p = DirectionToTexelPoint(m.layout, m.Width(), m.Height(), mapDirection);
   const size_t k = TexelIndex(m, p);
   if (!inPeak_[k]) return 0.0;
-  const size_t at = size_t(std::lower_bound(peakTexels_.begin(), peakTexels_.end(), uint32_t(k)) - peakTexels_.begin());
+  const size_t at = std::lower_bound(peakSlot_.begin(), peakSlot_.end(), std::pair<uint32_t, uint32_t>(uint32_t(k), 0u))->second;
   const double probability = peakCumulative_[at] - (at > 0 ? peakCumulative_[at - 1] : 0.0);
   const double jacobian = TexelJacobian(m.layout, m.Width(), m.Height(), p);
   return jacobian > 0.0 ? probability / jacobian : 0.0;
@@ -256,27 +268,53 @@ ShCoeffs Environment::PeakProjection(int coeffs) const {
 }
 
 EnvMap Environment::MeanOutsidePeaks(int texels) const {
-  const int h = std::max(2, int(std::lround(std::sqrt(texels / 2.0)))), w = 2 * h;
   if (!map_) {
-    EnvMap flat = MakeEnvMap(Layout::LatLong, w, h);
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        float* t = flat.faces[0].Texel(i, j);
-        t[0] = float(constant_.x), t[1] = float(constant_.y), t[2] = float(constant_.z);
-      }
+    EnvMap flat = MakeEnvMap(Layout::LatLong, 2, 1);
+    for (int i = 0; i < 2; ++i) {
+      float* t = flat.faces[0].Texel(i, 0);
+      t[0] = float(constant_.x), t[1] = float(constant_.y), t[2] = float(constant_.z);
+    }
     return flat;
   }
-  EnvMap sky = *map_;
-  const uint32_t faceTexels = uint32_t(sky.Width()) * uint32_t(sky.Height());
-  for (int f = 0; f < sky.FaceCount(); ++f)
-    for (int j = 0; j < sky.Height(); ++j)
-      for (int i = 0; i < sky.Width(); ++i) {
-        const size_t k = size_t(f) * faceTexels + size_t(j) * sky.Width() + i;
-        float* t = sky.faces[f].Texel(i, j);
-        const bool peak = !inPeak_.empty() && inPeak_[k];
-        for (int c = 0; c < 3; ++c) t[c] = peak ? 0.0f : float(intensity_ * t[c] + constant_[c]);
+  EnvMap mean;
+  if (sampling_->layout == Layout::LatLong && sampling_->Height() % 2 == 0) {
+    // The sampling copy is already the footprint mean of the map without its peaks: halved in
+    // both directions, each 2 × 2 block weighted by its rows' solid angles, it stays one, at the
+    // cost of a few thousand texels (a Resample of the whole map took longer than the bake).
+    mean = *sampling_;
+    while (double(mean.Width()) * mean.Height() > 2.0 * texels && mean.Height() % 2 == 0 && mean.Width() % 2 == 0) {
+      const int w = mean.Width() / 2, h = mean.Height() / 2;
+      EnvMap half = MakeEnvMap(Layout::LatLong, w, h);
+      const SolidAngleTable omega(Layout::LatLong, mean.Width(), mean.Height());
+      for (int j = 0; j < h; ++j) {
+        const double top = omega.At(0, 0, 2 * j), bottom = omega.At(0, 0, 2 * j + 1);
+        for (int i = 0; i < w; ++i) {
+          float* out = half.faces[0].Texel(i, j);
+          const float *a = mean.faces[0].Texel(2 * i, 2 * j), *b = mean.faces[0].Texel(2 * i + 1, 2 * j);
+          const float *c = mean.faces[0].Texel(2 * i, 2 * j + 1), *d = mean.faces[0].Texel(2 * i + 1, 2 * j + 1);
+          for (int ch = 0; ch < 4; ++ch) out[ch] = float((top * (double(a[ch]) + b[ch]) + bottom * (double(c[ch]) + d[ch])) / (2.0 * (top + bottom)));
+        }
       }
-  return Resample(sky, Layout::LatLong, w, h);
+      mean = std::move(half);
+    }
+  } else {
+    EnvMap rest = *map_;
+    const uint32_t faceTexels = uint32_t(rest.Width()) * uint32_t(rest.Height());
+    for (uint32_t k : peakTexels_) {
+      float* t = rest.faces[k / faceTexels].Texel(int(k % faceTexels % uint32_t(rest.Width())), int(k % faceTexels / uint32_t(rest.Width())));
+      t[0] = t[1] = t[2] = 0.0f;
+    }
+    const int h = std::max(2, int(std::lround(std::sqrt(texels / 2.0))));
+    mean = Resample(rest, Layout::LatLong, 2 * h, h);
+  }
+  // Radiance's intensity and ambient (the ambient is kept in the peaks too: it is part of
+  // their texels, and far below them).
+  for (int j = 0; j < mean.Height(); ++j)
+    for (int i = 0; i < mean.Width(); ++i) {
+      float* t = mean.faces[0].Texel(i, j);
+      for (int c = 0; c < 3; ++c) t[c] = float(intensity_ * t[c] + constant_[c]);
+    }
+  return mean;
 }
 
 std::optional<Environment::Sample> Environment::DrawPeak(double u, Rng& rng) const {

@@ -64,8 +64,9 @@ class Environment {
   ShCoeffs PeakProjection(int coeffs) const;
   bool HasPeaks() const { return !peakTexels_.empty(); }
   // The sky outside the peaks (Radiance, 0 in the peaks) averaged over the texels of a lat-long
-  // of about `texels` texels, each the exact mean over its footprint (Resample), in the map's
-  // own frame: for the probes' control variate. Read it with the direction MapFrame gives.
+  // of `texels` to 2 × `texels` texels (fewer if the sampling copy has fewer), each the exact
+  // mean over its footprint, in the map's own frame: for the probes' control variate. Read it
+  // with the direction MapFrame gives.
   EnvMap MeanOutsidePeaks(int texels) const;
   Vec3 MapFrame(const Vec3& d) const { return ToMap(d); }
   // A direction inside the peaks with density `pdf` over them (∫_peaks pdf = 1): the texel at `u`
@@ -100,9 +101,11 @@ class Environment {
   // inside a texel needs only short Taylor series (its offset is under one texel, π/128).
   std::vector<Vec2> rowSinCos_, columnSinCos_;
   double texelTheta_ = 0, texelPhi_ = 0;  // a texel's extent in θ and φ
-  // The peaks' texels of the map, in index order, with their cumulative probability (normalised
-  // to 1 over the peaks), and a flag per texel of the map (empty without peaks).
+  // The peaks' texels of the map, in the order they are drawn in, with their cumulative
+  // probability (normalised to 1 over the peaks); (texel, its place in that order) sorted by
+  // texel; a flag per texel of the map (empty without peaks).
   std::vector<uint32_t> peakTexels_;
+  std::vector<std::pair<uint32_t, uint32_t>> peakSlot_;
   std::vector<double> peakCumulative_;
   std::vector<bool> inPeak_;
   std::vector<bool> nearPeak_;  // per texel of the sampling copy

@@ -45,31 +45,37 @@ struct ProbeTask {
 // H the radiance of the surface a ray hits. The surfaces' part ∫ (1 − V) H Y dω is the rays'
 // plain sum Σ_{k hit} H_k Y(d_k) 4π/N (H from the path tracer, integrator.h, which samples the
 // sky by importance at each hit). The sky's part D = ∫ V S Y dω is split by direction into the
-// sky's peaks (its texels brighter than kPeakContrast × its mean, Environment::InPeak: a sun, a
-// studio's lamps) and the rest S°, a partition fixed before any ray, D = D° + D^peak, and each is
-// estimated with its exact projection as a control variate:
+// sky's peaks (its texels brighter than kPeakContrast × its mean: a sun, a studio's lamps) and
+// the rest S°, a partition fixed before any ray, D = D° + D^peak, and each is estimated with its
+// exact projection as a control variate:
 //
-//   D° ≈ α P[S°] + Σ_k (V_k − α) S°(d_k) Y(d_k) 4π/N          over the N uniform rays,
+//   D° ≈ α P[S°] + Σ_k (V_k − α) S̄°(d_k) Y(d_k) 4π/N          over the N uniform rays,
 //   D^peak ≈ β P[S^peak] + Σ_j (V_j − β) S(e_j) Y(e_j) / (M q(e_j))   over M = N/4 shadow rays,
 //
-// e_j drawn over the peaks alone with density q, stratified in their cumulative distribution so
-// that each lamp gets its share of draws. For any fixed α and β each line is unbiased (the rays
-// are each uniform over the sphere; the draws have density q over the peaks, and the exact
-// projection P has the expectation of the sum it is weighed against). α = 1 (subtract the hidden
-// sky from the exact projection) is exact for a clear view and poor in a room, where the hidden
-// sky is nearly all of P[S] and its point samples' small relative error becomes a large one of
-// the little the probe sees through a window; α = 0 (the plain sum of the visible sky) is the
-// reverse. If the point samples' errors are independent per ray, the variance is
-// (1 − α)² n_visible + α² n_hidden, least at α = the visible fraction: α is the fraction of rays
-// that escaped and β the fraction of draws that did. So a probe with a clear view gives P[S]
-// exactly at any ray count (α = β = 1: every term vanishes), a closed room the plain sum, and a
-// sun is never hit or missed by chance: its draws see it or not. Taking α and β from the same
-// rays makes the estimate biased by their covariance with the sums, O(1/N), far below the noise;
-// it stays consistent (α, β converge and every sum converges to its integral).
+// e_j drawn over the peaks alone with density q, stratified in their cumulative distribution
+// (ordered along a Morton curve) so that each lamp gets its share of draws, spread over it. For
+// fixed α and β the second line is unbiased (the draws have density q over the peaks, and
+// P[S^peak] is the expectation of the sum it is weighed against). In the first, S̄° is the rest
+// averaged over texels finer than a ray's cell (Environment::MeanOutsidePeaks, read bilinearly)
+// rather than S° at a point: the detail below the cell size, which point samples alias, is left
+// out of the sum, and its expectation is off by ∫ (V − α)(S̄° − S°) Y dω. That bias lives only
+// where visibility changes within a texel of S̄° (elsewhere S̄° − S° averages out over a texel, and
+// α P[S°] carries the blur's effect on the low bands) and vanishes as the texels shrink with N:
+// the estimate is consistent. α = 1 (subtract the hidden sky from the exact projection) is
+// exact for a clear view and poor in a room, where the hidden sky is nearly all of P[S] and its
+// samples' small relative error becomes a large one of the little the probe sees through a
+// window; α = 0 (the plain sum of the visible sky) is the reverse. If the samples' errors are
+// independent per ray, the variance is (1 − α)² n_visible + α² n_hidden, least at α = the visible
+// fraction: α is the fraction of rays that escaped and β the fraction of draws that did. So a
+// probe with a clear view gives P[S] exactly at any ray count (α = β = 1: every term vanishes), a
+// closed room the plain sum, and a sun is never hit or missed by chance: its draws see it or not.
+// Taking α and β from the same rays biases the estimate by their covariance with the sums,
+// O(1/N), far below the noise; it stays consistent (α, β converge, every sum to its integral).
 struct SkyView {
   const Environment* sky;
   ShCoeffs rest, peaks;  // P[S°], P[S^peak]
-  // S̄°, the rest averaged over cells of about the size of a ray's, for each ray count baked.
+  // S̄°, the rest averaged over texels of an eighth to a half of a ray's cell, for each ray
+  // count baked.
   struct Mean {
     int rays;
     std::unique_ptr<EnvMap> map;  // held where the sampler refers to it

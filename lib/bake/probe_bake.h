@@ -2,18 +2,22 @@
 // Baking probe sets: for each probe, N rays in a spherical Fibonacci set turned by a random
 // rotation drawn from the probe's own stream (so every probe samples differently, and results are
 // bit-identical for any thread count). The sky the probe sees directly is not point-sampled: the
-// probe starts from the sky's exact SH projection P[S] (Environment::Projection) and its rays
-// estimate only what geometry changes (probe_bake.cpp derives it):
-//   L_i = P_i[S] + Σ_{k hit} (H_k − S°(d_k)) Y_i(d_k) 4π/N − Σ_{j blocked} S(e_j) Y_i(e_j) / (M q(e_j)),
-// H_k the radiance the path tracer brings back from ray k's hit, S° the sky outside its peaks
-// (Environment::InPeak), e_j M = N/4 shadow rays drawn over the peaks alone with density q. A ray
-// that escapes adds nothing, so a probe with a clear view of the sky is the map's own projection
-// at any ray count. Then the direct light of every punctual light the probe sees, as a delta in
-// the light's direction (punctual lights are invisible to rays). A probe whose rays hit back faces more often
-// than the threshold is inside geometry: with `relocate` it moves to the nearest point within half
-// a grid cell (a 5×5×5 lattice of candidates, tested by 64 rays each) that is valid; otherwise, or
-// when none is, it is invalid and takes the mean of its valid grid neighbours (the nearest valid
-// probe for a point list).
+// probe starts from the sky's exact SH projection (Environment::Projection), split into the
+// peaks' part P[S^peak] and the rest's P[S°], and its rays estimate only what geometry changes
+// (probe_bake.cpp derives it):
+//   L_i = α P_i[S°] + Σ_k (V_k − α) S̄°(d_k) Y_i(d_k) 4π/N + Σ_{k hit} H_k Y_i(d_k) 4π/N
+//       + β P_i[S^peak] + Σ_j (V_j − β) S(e_j) Y_i(e_j) / (M q(e_j)),
+// V_k = 1 where ray k escaped, H_k the radiance the path tracer brings back from its hit, S̄° the
+// rest of the sky averaged over cells finer than a ray's (Environment::MeanOutsidePeaks), e_j
+// M = N/4 shadow rays drawn over the peaks alone with density q, α and β the fractions of rays
+// and of peak draws that were clear. A probe with a clear view of the sky (α = β = 1) is the map's
+// own projection at any ray count; a closed room gets the plain sum of its rays. Then the
+// direct light of every punctual light the probe sees, as a delta in the light's direction
+// (punctual lights are invisible to rays). A probe whose rays hit back faces more often than the
+// threshold is inside geometry: with `relocate` it moves to the nearest point within half a grid
+// cell (a 5×5×5 lattice of candidates, tested by 64 rays each) that is valid; otherwise, or when
+// none is, it is invalid and takes the mean of its valid grid neighbours (the nearest valid probe
+// for a point list).
 #include <atomic>
 #include <functional>
 #include <vector>

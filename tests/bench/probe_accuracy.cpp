@@ -1,12 +1,13 @@
 // The probe bake's accuracy at default settings over the whole corpus (testing::CorpusMaps(): 18
 // Poly Haven HDRIs, the three maps of ../shared/data and the 30,000-nit one-texel sun) on both
-// scenes of tests/bake/real_scenes.h (an open city block, a flat lit through a window and a
-// doorway), against a reference of 262,144 rays per probe (the estimator the tests check against
-// the plain sum of the rays, ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts).
+// scenes of tests/bake/real_scenes.h (an open city block, a room lit through an opening and a
+// doorway), against a reference of 65,536 rays per probe (64× the default; the argument changes
+// it), the estimator that ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts checks
+// against the plain sum of the rays.
 // Per map and scene: the median and worst over 6 probes × 4 seeds of the RMS coefficient error
 // relative to |L_0| (9 coefficients), of the bake and of the plain sum Σ L(d_k) Y(d_k) 4π/N of the
 // same 1024 rays (the estimator before the sky's projection); then the corpus-wide median and
-// worst, and the noise estimate against the true error of L_0. Takes about a minute on 2 cores:
+// worst, and the noise estimate against the true error of L_0. About a minute on 2 idle cores:
 //   build/tests/bench/probe_accuracy [REFERENCE_RAYS]
 #include <algorithm>
 #include <cstdio>
@@ -31,7 +32,7 @@ double Worst(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int referenceRays = argc > 1 ? std::atoi(argv[1]) : 262144;
+  const int referenceRays = argc > 1 ? std::atoi(argv[1]) : 65536;
   const int seeds = 4;
   std::vector<double> all[2], plainAll[2];
   double noise2 = 0, error2 = 0;
