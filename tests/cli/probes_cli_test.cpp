@@ -160,16 +160,21 @@ TEST(CliProbes, NoiseTargetChoosesTheRaysPerProbe) {
 }
 
 TEST(CliProbes, MissedNoiseTargetIsReported) {
-  // A target the probes cannot reach by --max-rays: a warning with the count and the worst noise,
-  // the count in --json and in the probe file; a reachable one leaves both at 0.
+  // A target the probes cannot reach by --max-rays: a warning with the count (every valid probe)
+  // and the worst noise, the count in --json and in the probe file; a reachable one leaves both
+  // at 0.
   TempDir dir;
   const std::string args = "probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --bake " +
                            Quote(testing::SourcePath("examples/room_bake.json")) + " --grid -1,1,-1:1,2,1:2,1,1 --rays 64 --max-rays 128 --json";
   const auto tight = RunProbebake(args + " --noise-target 0.0001 -o " + Quote(dir / "a.json"));
   ASSERT_EQ(tight.exitCode, 0) << tight.err;
-  EXPECT_NE(tight.err.find("2 of 2 probes missed --noise-target 0.0001 at --max-rays 128 (worst noise "), std::string::npos) << tight.err;
-  EXPECT_EQ(nlohmann::json::parse(tight.out)["noise_target_missed"], 2);
-  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "a.json"))["noise_target_missed"], 2);
+  const auto report = nlohmann::json::parse(tight.out);
+  const int probes = report["probes"], valid = probes - report["invalid"].get<int>();
+  EXPECT_GT(valid, 100);  // the bake file's 120 and the two of --grid, most of them valid
+  const std::string count = std::to_string(valid) + " of " + std::to_string(probes);
+  EXPECT_NE(tight.err.find(count + " probes missed --noise-target 0.0001 at --max-rays 128 (worst noise "), std::string::npos) << tight.err;
+  EXPECT_EQ(report["noise_target_missed"], valid);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "a.json"))["noise_target_missed"], valid);
   const auto loose = RunProbebake(args + " --noise-target 5 -o " + Quote(dir / "b.json"));
   ASSERT_EQ(loose.exitCode, 0) << loose.err;
   EXPECT_EQ(loose.err.find("missed"), std::string::npos) << loose.err;
