@@ -56,3 +56,34 @@ TEST(Environment, ConstantColourIsUniform) {
 
 }  // namespace
 }  // namespace probebake
+
+namespace probebake {
+namespace {
+
+TEST(Environment, OneTexelSunIsDrawnAtTheMapsResolution) {
+  // The 30,000-nit one-texel sun over the courtyard: next-event estimation draws it from the
+  // peaks' table at the map's own resolution, so a draw's luminance / pdf is nearly the map's
+  // integral for every draw: a relative spread of 0.33 (drawn from the 256×128 sampling copy
+  // alone, the sun filled a sixteenth of its copy texel, the draws there gave 16× or 0, and the
+  // spread was 1.28).
+  const EnvMap map = testing::ReadCorpusMap({"sun30k", ""});
+  const Environment env(map, 1.0, 0.0, {0, 0, 0});
+  ASSERT_TRUE(env.HasPeaks());
+  Rng rng(3);
+  const int n = 20000;
+  double sum = 0, sum2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const auto s = env.Draw(rng.Uniform(), rng);
+    ASSERT_TRUE(s);
+    const Vec3 l = env.Radiance(s->direction);
+    const double w = (0.2126 * l.x + 0.7152 * l.y + 0.0722 * l.z) / s->pdf;
+    sum += w / n;
+    sum2 += w * w / n;
+  }
+  const double spread = std::sqrt(std::max(0.0, sum2 - sum * sum)) / sum;
+  std::printf("[figure] sun30k: relative spread of luminance / pdf over next-event draws %.3f\n", spread);
+  EXPECT_LT(spread, 0.5);
+}
+
+}  // namespace
+}  // namespace probebake
