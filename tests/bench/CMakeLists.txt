@@ -6,14 +6,23 @@ add_executable(probebake_bench resample_bench.cpp sh_bench.cpp probe_bench.cpp p
 target_link_libraries(probebake_bench PRIVATE probebake_formats probebake benchmark::benchmark_main embree TBB::tbb)
 target_compile_definitions(probebake_bench PRIVATE PROBEBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The chain's accuracy on the real corpus against the exact convolution (README "Roughness mip
-# chains"): reads the corpus through the tests' helpers.
-add_executable(prefilter_accuracy prefilter_accuracy.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
-target_include_directories(prefilter_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
-target_link_libraries(prefilter_accuracy PRIVATE probebake_formats probebake GTest::gtest TBB::tbb)
-target_compile_definitions(prefilter_accuracy PRIVATE
-  PROBEBAKE_BINARY="$<TARGET_FILE:probebake_cli>"
-  PROBEBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PROBEBAKE_SHARED_DIR="${PROBEBAKE_SHARED_DIR}"
-  PROBEBAKE_TEXCHECK_NODE_MODULES="${CMAKE_BINARY_DIR}/texcheck/node_modules"
-  PROBEBAKE_CORPUS_DIR="${CMAKE_BINARY_DIR}/corpus/hdri")
+# Accuracy tools over the real corpus (tests/corpus/README.md), reading it through the tests'
+# helpers; their output is what the README's accuracy figures quote.
+find_package(GTest CONFIG REQUIRED)
+function(probebake_corpus_tool name)
+  add_executable(${name} ${ARGN} ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE probebake_formats probebake GTest::gtest TBB::tbb)
+  target_compile_definitions(${name} PRIVATE
+    PROBEBAKE_BINARY="$<TARGET_FILE:probebake_cli>"
+    PROBEBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PROBEBAKE_SHARED_DIR="${PROBEBAKE_SHARED_DIR}"
+    PROBEBAKE_TEXCHECK_NODE_MODULES="${CMAKE_BINARY_DIR}/texcheck/node_modules"
+    PROBEBAKE_CORPUS_DIR="${CMAKE_BINARY_DIR}/corpus/hdri")
+endfunction()
+# The chain against the exact convolution (README "Roughness mip chains"):
+#   build/tests/bench/prefilter_accuracy --size 128 --stride 2
+probebake_corpus_tool(prefilter_accuracy prefilter_accuracy.cpp)
+# The probe bake on the two real scenes (README "Probe bake"): build/tests/bench/probe_accuracy
+probebake_corpus_tool(probe_accuracy probe_accuracy.cpp ${PROJECT_SOURCE_DIR}/tests/bake/scene_builders.cpp
+                      ${PROJECT_SOURCE_DIR}/tests/bake/real_scenes.cpp)
