@@ -44,6 +44,7 @@ static Vec3 ParseRadiance(const std::string& text, const std::string& flag) {
 
 void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& f) {
   sub.add_option("--bake", f.bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
+  sub.add_option("--scene", f.scene, "Which of the glTF's scenes, by index or name (default: the file's default scene, else 0)");
   sub.add_option("--sky", f.sky, "Environment map, any layout convert reads");
   sub.add_option("--sky-from", f.skyFrom, "Layout of a square environment map: mirrorball, angular or octahedral");
   sub.add_option("--sky-intensity", f.skyIntensity, "Multiplies the environment map (default 1)")->check(Within(limits::kSkyIntensity));
@@ -66,6 +67,7 @@ BakeDescription DescriptionWithFlags(const SceneLightFlags& f) {
     b = ReadBakeDescription(f.bake);
     ProtectInput(f.bake);  // no output may replace it
   }
+  if (!f.scene.empty()) b.scene = f.scene;
   if (!f.sky.empty()) b.environmentMap = f.sky;
   if (!f.skyFrom.empty()) {
     if (!ParseEnvStorage(f.skyFrom)) throw UsageError("--sky-from " + f.skyFrom + ": unknown layout (known: " + EnvStorageNames() + ")");

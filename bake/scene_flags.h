@@ -1,6 +1,6 @@
 #pragma once
-// The flags `probes` and `capture` share: the bake description, and the environment, ambient,
-// bounces and seed that override it.
+// The flags `probes` and `capture` share: the bake description, and the glTF scene, environment,
+// ambient, bounces and seed that override it.
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -12,7 +12,7 @@
 namespace probebake::cli {
 
 struct SceneLightFlags {
-  std::string bake, sky, skyFrom, skyColor, ambient;
+  std::string bake, sky, skyFrom, skyColor, ambient, scene;
   double skyIntensity = NAN, skyRotation = NAN;  // NaN: not given
   int bounces = -1;                             // −1: not given
   long long seed = -1;

@@ -158,7 +158,7 @@ class Reader {
       throw Error("cannot read '" + path_ + "': not valid JSON (" + std::string(e.what()) + ")");
     }
     OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "window", "seed",
-                              "backface_threshold", "relocate", "convention", "noise_target", "max_rays"});
+                              "backface_threshold", "relocate", "convention", "noise_target", "max_rays", "scene"});
     BakeDescription d;
     if (j.contains("probes")) {
       if (!j["probes"].is_array()) Fail("probes", "must be an array of probe sets");
@@ -203,6 +203,12 @@ class Reader {
     }
     if (j.contains("noise_target")) {
       d.probe.noiseTarget = Number(j["noise_target"], "noise_target", limits::kNoiseTarget);
+    }
+    if (j.contains("scene")) {
+      const Json& s = j["scene"];
+      if (s.is_number_unsigned()) d.scene = std::to_string(s.get<uint64_t>());
+      else if (s.is_string() && !s.get<std::string>().empty()) d.scene = s.get<std::string>();
+      else Fail("scene", "must be a scene's index (0, 1, ...) or its name");
     }
     if (j.contains("max_rays")) d.probe.maxRays = Integer(j["max_rays"], "max_rays", limits::kMaxRays);
     if (j.contains("relocate")) {

@@ -11,7 +11,7 @@
 //                              "cookie": "cookie.png", "contribution": "all|indirect"}},
 //     "rays": 1024, "bounces": 2, "coeffs": 9, "window": "none", "seed": 1,
 //     "backface_threshold": 0.25, "relocate": false, "convention": "raw",
-//     "noise_target": 0.02, "max_rays": 16384
+//     "noise_target": 0.02, "max_rays": 16384, "scene": 0 | "NAME"
 //   }
 // Relative paths are relative to the description's folder. Unknown keys are errors (a typo must
 // not silently bake with defaults).
@@ -42,6 +42,7 @@ struct BakeDescription {
   ProbeBakeSettings probe;
   int bounces = 2;
   ShConvention convention = ShConvention::Raw;
+  std::string scene;  // which of the glTF's scenes, by index or name; empty: its default
 };
 
 // Reads a description; errors name the file and the key.

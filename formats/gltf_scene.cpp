@@ -50,7 +50,8 @@ Mat4 LocalTransform(const tinygltf::Node& n) {
 
 class Loader {
  public:
-  Loader(const std::string& path, const tinygltf::Model& model, LoadedScene& out) : path_(path), model_(model), out_(out) {}
+  Loader(const std::string& path, const std::string& sceneChoice, const tinygltf::Model& model, LoadedScene& out)
+      : path_(path), sceneChoice_(sceneChoice), model_(model), out_(out) {}
 
   void Run() {
     for (const tinygltf::Material& m : model_.materials) out_.scene.materials.push_back(ReadMaterial(m));
@@ -73,13 +74,12 @@ class Loader {
                " (glTF allows one parent)");
         parent[c] = int(p);
       }
-    int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+    const int sceneIndex = ChosenScene();
     if (model_.scenes.empty()) {
       // No scene: every root node.
       for (size_t k = 0; k < model_.nodes.size(); ++k)
         if (parent[k] < 0) roots_.push_back(int(k));
     } else {
-      if (size_t(sceneIndex) >= model_.scenes.size()) Fail("the default scene " + std::to_string(sceneIndex) + " does not exist");
       std::vector<bool> listed(model_.nodes.size(), false);
       for (int n : model_.scenes[sceneIndex].nodes) {
         const std::string lists = "scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(n);
@@ -99,6 +99,23 @@ class Loader {
   }
 
  private:
+  // The scene `sceneChoice_` names (its index or its name), else the file's default scene, else 0.
+  int ChosenScene() const {
+    if (sceneChoice_.empty()) {
+      const int index = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      if (!model_.scenes.empty() && size_t(index) >= model_.scenes.size()) Fail("the default scene " + std::to_string(index) + " does not exist");
+      return index;
+    }
+    std::string known;
+    for (size_t k = 0; k < model_.scenes.size(); ++k) {
+      const std::string& name = model_.scenes[k].name;
+      if (name == sceneChoice_ || std::to_string(k) == sceneChoice_) return int(k);
+      known += (k ? ", " : "") + std::to_string(k) + (name.empty() ? "" : " '" + name + "'");
+    }
+    throw UsageError("cannot read '" + path_ + "': --scene " + sceneChoice_ + ": no such scene (" +
+                     (known.empty() ? std::string("the file has no scenes") : "its scenes: " + known) + ")");
+  }
+
   [[noreturn]] void Fail(const std::string& why) const { throw Error("cannot read '" + path_ + "': " + why); }
   void Warn(const std::string& what) { out_.warnings.push_back(Error::OneLine("'" + path_ + "': " + what)); }
 
@@ -198,6 +215,50 @@ class Loader {
     return name.empty() ? std::to_string(mesh) : "'" + name + "' (" + std::to_string(mesh) + ")";
   }
 
+  // A UV set of a primitive (float, or normalized unsigned byte or short), or none.
+  std::vector<Vec2> ReadUvs(const tinygltf::Primitive& prim, const char* attribute, size_t vertices, const std::string& where) const {
+    const auto it = prim.attributes.find(attribute);
+    if (it == prim.attributes.end()) return {};
+    const View t = Access(it->second, attribute);
+    if (t.count != vertices || t.components != 2) Fail(where + ": " + attribute + " does not match POSITION");
+    std::vector<Vec2> uvs(t.count);
+    for (size_t k = 0; k < t.count; ++k) uvs[k] = {Component(t, k, 0), Component(t, k, 1)};
+    return uvs;
+  }
+
+  // COLOR_0, linear RGB or RGBA (alpha 1 when VEC3), which multiplies the base colour; or none.
+  std::vector<glm::vec4> ReadColors(const tinygltf::Primitive& prim, size_t vertices, const std::string& where) const {
+    const auto it = prim.attributes.find("COLOR_0");
+    if (it == prim.attributes.end()) return {};
+    const View c = Access(it->second, "COLOR_0");
+    const bool normalizedInteger = c.normalized && (c.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                                    c.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    if ((c.components != 3 && c.components != 4) || (c.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalizedInteger))
+      Fail(where + ": COLOR_0 accessor " + std::to_string(it->second) + " is not VEC3 or VEC4 of float or normalized unsigned byte or short");
+    if (c.count != vertices) Fail(where + ": COLOR_0 does not match POSITION");
+    std::vector<glm::vec4> colors(c.count);
+    for (size_t k = 0; k < c.count; ++k) {
+      for (int i = 0; i < c.components; ++i) {
+        const double v = Component(c, k, i);
+        if (!std::isfinite(v)) Fail(where + ": COLOR_0 of vertex " + std::to_string(k) + " is not finite");
+        colors[k][i] = float(v);
+      }
+      if (c.components == 3) colors[k][3] = 1.0f;
+    }
+    return colors;
+  }
+
+  // A triangle strip's or fan's vertices (in primitive order) as a triangle list, as glTF's
+  // spec defines them: strip triangle i is (i, i + 1 + i % 2, i + 2 − i % 2), fan triangle i is
+  // (i + 1, i + 2, 0), both counter-clockwise when the first is.
+  static std::vector<uint32_t> StripOrFanTriangles(const std::vector<uint32_t>& v, bool fan) {
+    std::vector<uint32_t> out;
+    for (size_t i = 0; i + 2 < v.size(); ++i)
+      if (fan) out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
+      else out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
+    return out;
+  }
+
   // Adds the mesh's triangle primitives in `world`'s frame; returns their largest |coordinate|.
   double AddMesh(int meshIndex, const Mat4& world) {
     const tinygltf::Mesh& mesh = model_.meshes[meshIndex];
@@ -205,8 +266,9 @@ class Loader {
     const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
     double extent = 0.0;
     for (const tinygltf::Primitive& prim : mesh.primitives) {
-      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
-        Warn(where + ": a primitive of mode " + std::to_string(prim.mode) + " (not triangles) is skipped");
+      const bool strip = prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP, fan = prim.mode == TINYGLTF_MODE_TRIANGLE_FAN;
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1 && !strip && !fan) {
+        Warn(where + ": a primitive of mode " + std::to_string(prim.mode) + " (points or lines) is skipped");
         continue;
       }
       const auto pos = prim.attributes.find("POSITION");
@@ -227,15 +289,10 @@ class Loader {
                "), which its node's transform takes to a coordinate that is not finite or beyond " + kMaxCoordinateText);
         extent = std::max(extent, m);
       }
-      std::vector<Vec2> uvs;
-      const auto tc = prim.attributes.find("TEXCOORD_0");
-      if (tc != prim.attributes.end()) {
-        const View t = Access(tc->second, "TEXCOORD_0");
-        if (t.count != p.count || t.components != 2) Fail(where + ": TEXCOORD_0 does not match POSITION");
-        uvs.resize(t.count);
-        for (size_t k = 0; k < t.count; ++k) uvs[k] = {Component(t, k, 0), Component(t, k, 1)};
-      }
-      std::vector<uint32_t> indices;
+      const std::vector<Vec2> uvs = ReadUvs(prim, "TEXCOORD_0", p.count, where), uvs1 = ReadUvs(prim, "TEXCOORD_1", p.count, where);
+      const std::vector<glm::vec4> colors = ReadColors(prim, p.count, where);
+      // The vertices in the primitive's order: its indices, or the vertices themselves.
+      std::vector<uint32_t> order;
       if (prim.indices >= 0) {
         const View ix = Access(prim.indices, "index");
         const std::string name = where + ", index accessor " + std::to_string(prim.indices);
@@ -243,24 +300,25 @@ class Loader {
                                    ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
                                    ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
           Fail(name + ": indices must be unsigned byte, short or int scalars");
-        if (ix.count % 3) Fail(name + ": " + std::to_string(ix.count) + " indices are not whole triangles (a multiple of 3)");
-        indices.resize(ix.count);
+        if (!strip && !fan && ix.count % 3) Fail(name + ": " + std::to_string(ix.count) + " indices are not whole triangles (a multiple of 3)");
+        order.resize(ix.count);
         for (size_t k = 0; k < ix.count; ++k) {
           const double v = Component(ix, k, 0);
           if (v >= double(p.count)) Fail(name + ": index " + std::to_string(size_t(v)) + " is past the " + std::to_string(p.count) + " vertices");
-          indices[k] = uint32_t(v);
+          order[k] = uint32_t(v);
         }
       } else {
-        if (p.count % 3) Fail(where + ": " + std::to_string(p.count) + " vertices without indices are not whole triangles (a multiple of 3)");
-        for (size_t k = 0; k < p.count; ++k) indices.push_back(uint32_t(k));
+        if (!strip && !fan && p.count % 3) Fail(where + ": " + std::to_string(p.count) + " vertices without indices are not whole triangles (a multiple of 3)");
+        for (size_t k = 0; k < p.count; ++k) order.push_back(uint32_t(k));
       }
+      std::vector<uint32_t> indices = strip || fan ? StripOrFanTriangles(order, fan) : std::move(order);
       if (out_.scene.TriangleCount() + indices.size() / 3 > MaxTriangles() || out_.scene.positions.size() + positions.size() > MaxTriangles() * 3)
         Fail("the scene stores more than " + std::to_string(MaxTriangles()) +
              " triangles, the limit (raise it with --max-triangles or PROBEBAKE_MAX_TRIANGLES)");
       if (mirrored)  // a mirroring transform turns the winding: keep glTF's counter-clockwise front
         for (size_t k = 0; k < indices.size(); k += 3) std::swap(indices[k + 1], indices[k + 2]);
       const int material = prim.material >= 0 && size_t(prim.material) < model_.materials.size() ? prim.material : defaultMaterial_;
-      out_.scene.AddMesh(positions, uvs, indices, material);
+      out_.scene.AddMesh(positions, uvs, indices, material, uvs1, colors);
     }
     return extent;
   }
@@ -299,6 +357,53 @@ class Loader {
     return textureCache_[key] = int(out_.scene.textures.size()) - 1;
   }
 
+  std::string MaterialName(const tinygltf::Material& m) const {
+    const size_t index = size_t(&m - model_.materials.data());
+    return "material " + (m.name.empty() ? std::to_string(index) : "'" + m.name + "' (" + std::to_string(index) + ")");
+  }
+
+  // An sRGB texture as a material reads it: its UV set, KHR_texture_transform (whose texCoord
+  // overrides the textureInfo's) and its sampler's wrap modes.
+  TextureLookup ReadLookup(const tinygltf::TextureInfo& info, const std::string& where) {
+    TextureLookup l;
+    l.texture = TextureImage(info.index, true);
+    int texCoord = info.texCoord;
+    if (const auto ext = info.extensions.find("KHR_texture_transform"); ext != info.extensions.end()) {
+      const tinygltf::Value& t = ext->second;
+      auto number = [&](const tinygltf::Value& v, const char* key) {
+        const double x = v.IsNumber() ? v.GetNumberAsDouble() : NAN;
+        if (!std::isfinite(x)) Fail(where + ": KHR_texture_transform " + key + " is not a finite number");
+        return x;
+      };
+      auto pair = [&](const char* key, Vec2 fallback) {
+        if (!t.Has(key)) return fallback;
+        const tinygltf::Value& v = t.Get(key);
+        if (!v.IsArray() || v.ArrayLen() != 2) Fail(where + ": KHR_texture_transform " + key + " is not two numbers");
+        return Vec2{number(v.Get(0), key), number(v.Get(1), key)};
+      };
+      const double rotation = t.Has("rotation") ? number(t.Get("rotation"), "rotation") : 0.0;
+      l.SetTransform(pair("offset", {0, 0}), rotation, pair("scale", {1, 1}));
+      if (t.Has("texCoord")) texCoord = int(number(t.Get("texCoord"), "texCoord"));
+    }
+    if (texCoord == 0 || texCoord == 1) l.texCoord = texCoord;
+    else Warn(where + " reads TEXCOORD_" + std::to_string(texCoord) + ", which is not read: TEXCOORD_0 is used");
+    const int sampler = model_.textures[info.index].sampler;
+    if (sampler >= 0) {
+      if (size_t(sampler) >= model_.samplers.size()) Fail("texture " + std::to_string(info.index) + " uses sampler " + std::to_string(sampler) + ", which does not exist");
+      auto wrap = [&](int mode) {
+        switch (mode) {
+          case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return TextureWrap::ClampToEdge;
+          case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return TextureWrap::MirroredRepeat;
+          case TINYGLTF_TEXTURE_WRAP_REPEAT: return TextureWrap::Repeat;
+        }
+        Fail("sampler " + std::to_string(sampler) + " has the unknown wrap mode " + std::to_string(mode) + " (known: 10497, 33071, 33648)");
+      };
+      l.wrapS = wrap(model_.samplers[sampler].wrapS);
+      l.wrapT = wrap(model_.samplers[sampler].wrapT);
+    }
+    return l;
+  }
+
   Material ReadMaterial(const tinygltf::Material& m) {
     Material out;
     out.name = m.name;
@@ -307,12 +412,12 @@ class Loader {
       out.baseColor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]};
       out.baseAlpha = pbr.baseColorFactor[3];
     }
-    if (pbr.baseColorTexture.index >= 0) out.baseColorTexture = TextureImage(pbr.baseColorTexture.index, true);
+    if (pbr.baseColorTexture.index >= 0) out.baseColorTexture = ReadLookup(pbr.baseColorTexture, MaterialName(m) + " baseColorTexture");
     if (m.emissiveFactor.size() == 3) out.emissive = {m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]};
     const auto strength = m.extensions.find("KHR_materials_emissive_strength");
     if (strength != m.extensions.end() && strength->second.Has("emissiveStrength"))
       out.emissive *= strength->second.Get("emissiveStrength").GetNumberAsDouble();
-    if (m.emissiveTexture.index >= 0) out.emissiveTexture = TextureImage(m.emissiveTexture.index, true);
+    if (m.emissiveTexture.index >= 0) out.emissiveTexture = ReadLookup(m.emissiveTexture, MaterialName(m) + " emissiveTexture");
     if (m.alphaMode == "MASK") out.alphaMode = AlphaMode::Mask;
     else if (m.alphaMode == "BLEND") out.alphaMode = AlphaMode::Blend;
     out.alphaCutoff = m.alphaCutoff;
@@ -371,6 +476,7 @@ class Loader {
   }
 
   const std::string& path_;
+  const std::string& sceneChoice_;
   const tinygltf::Model& model_;
   LoadedScene& out_;
   int defaultMaterial_ = 0;
@@ -392,11 +498,9 @@ struct AssetFolder {
   std::string refused;  // the first file refused, and why
 };
 
-// The same rule, checked on the URIs as written before tinygltf resolves them, so that the
-// message names the buffer or image: an absolute URI, or one whose path leaves the folder.
-// Unparsable JSON is left to tinygltf's message.
-void CheckUrisStayInside(const std::string& path, const fs::path& folder) {
-  if (AllowOutsideUris()) return;
+// The asset's JSON (a GLB's JSON chunk), parsed before tinygltf reads it; null when it does not
+// parse, which is left to tinygltf's message.
+nlohmann::json AssetJson(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   if (text.size() >= 20 && text.compare(0, 4, "glTF") == 0) {  // GLB: the JSON chunk follows the 12-byte header
@@ -404,8 +508,53 @@ void CheckUrisStayInside(const std::string& path, const fs::path& folder) {
     std::memcpy(&length, text.data() + 12, 4);
     text = text.substr(20, std::min<size_t>(length, text.size() - 20));
   }
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (!j.is_object()) return;
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  return j.is_object() ? j : nlohmann::json();
+}
+
+// The extensions the loader reads; every other one is ignored (when used) or refused (when required).
+constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"};
+
+bool Supported(const std::string& name) {
+  for (const char* s : kSupportedExtensions)
+    if (name == s) return true;
+  return false;
+}
+
+// What a user can do about a required extension the loader does not read.
+std::string RequiredExtensionFix(const std::string& name) {
+  if (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression")
+    return "decompress it first, e.g. with `gltf-transform copy IN OUT` (glTF Transform decodes it on reading)";
+  if (name == "KHR_mesh_quantization") return "dequantize it first, e.g. with `gltf-transform dequantize IN OUT`";
+  if (name == "KHR_texture_basisu") return "convert its KTX2 textures to PNG first, e.g. with `gltf-transform ktxdecompress IN OUT`";
+  return "export the asset without it";
+}
+
+// glTF's extensionsRequired, checked before anything else is read: a required extension the
+// loader does not read stops the load (its data would be misread); the extensions used but not
+// read are listed in one warning.
+void CheckExtensions(const std::string& path, const nlohmann::json& j, std::vector<std::string>& warnings) {
+  auto names = [&](const char* key) {
+    std::vector<std::string> out;
+    if (j.contains(key) && j[key].is_array())
+      for (const nlohmann::json& e : j[key])
+        if (e.is_string()) out.push_back(e.get<std::string>());
+    return out;
+  };
+  for (const std::string& name : names("extensionsRequired"))
+    if (!Supported(name))
+      throw Error("cannot read '" + path + "': it requires the glTF extension " + name + ", which probebake does not read; " +
+                  RequiredExtensionFix(name));
+  std::string ignored;
+  for (const std::string& name : names("extensionsUsed"))
+    if (!Supported(name)) ignored += (ignored.empty() ? "" : ", ") + name;
+  if (!ignored.empty()) warnings.push_back("'" + path + "': glTF extensions ignored (the bake does not read them): " + ignored);
+}
+
+// The same rule, checked on the URIs as written before tinygltf resolves them, so that the
+// message names the buffer or image: an absolute URI, or one whose path leaves the folder.
+void CheckUrisStayInside(const std::string& path, const fs::path& folder, const nlohmann::json& j) {
+  if (AllowOutsideUris() || !j.is_object()) return;
   for (const char* kind : {"buffers", "images"}) {
     if (!j.contains(kind) || !j[kind].is_array()) continue;
     for (size_t i = 0; i < j[kind].size(); ++i) {
@@ -492,13 +641,16 @@ bool LoadAssetImage(tinygltf::Image* image, const int index, std::string* err, s
 
 }  // namespace
 
-LoadedScene LoadGltfScene(const std::string& path) {
+LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoice) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error("cannot read '" + path + "': no such file");
   const std::string ext = fs::path(path).extension().string();
   if (ext != ".glb" && ext != ".gltf") throw Error("cannot read '" + path + "': unknown extension (known: .gltf .glb)");
   AssetFolder asset{fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec), ""};
-  CheckUrisStayInside(path, asset.folder);
+  const nlohmann::json json = AssetJson(path);
+  LoadedScene out;
+  CheckExtensions(path, json, out.warnings);
+  CheckUrisStayInside(path, asset.folder, json);
   tinygltf::TinyGLTF gltf;
   gltf.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &ReadAssetFile, nullptr, &asset});
   gltf.SetImageLoader(&LoadAssetImage, nullptr);
@@ -512,10 +664,9 @@ LoadedScene LoadGltfScene(const std::string& path) {
   }
   if (!asset.refused.empty()) throw Error("cannot read '" + path + "': " + asset.refused);
   if (!ok) throw Error("cannot read '" + path + "': " + (err.empty() ? std::string("not a glTF file") : err));
-  LoadedScene out;
   if (!warn.empty()) out.warnings.push_back("'" + path + "': " + Error::OneLine(warn));
   try {
-    Loader(path, model, out).Run();
+    Loader(path, sceneChoice, model, out).Run();
   } catch (const std::bad_alloc&) {
     throw Error("cannot read '" + path + "': out of memory building the scene");
   } catch (const std::length_error& e) {

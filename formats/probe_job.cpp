@@ -29,6 +29,7 @@ namespace {
 std::string SettingsJson(const BakeDescription& b, const std::string& scene) {
   nlohmann::json j;
   j["scene"] = scene;
+  if (!b.scene.empty()) j["gltf_scene"] = b.scene;  // --scene, when one was chosen
   j["rays"] = b.probe.rays;
   j["bounces"] = b.bounces;
   j["coeffs"] = b.probe.coeffs;

@@ -82,6 +82,10 @@ from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits;
 *convention*: string
 	The SH preset stored: *raw*, *three*, *filament*, *unity*, *godot*, *babylon*, *ext-ibl* (raw).
 
+*scene*: integer or string
+	Which of the glTF file's *scenes* to bake, by index or name (the file's *scene*, else 0);
+	*--scene* overrides it. One the file does not have is an error listing its scenes.
+
 # EXAMPLE
 
 ```

@@ -10,9 +10,11 @@ probebake probes - bake light probes of a glTF scene to spherical harmonics
 
 # DESCRIPTION
 
-Loads a glTF 2.0 scene (.gltf or .glb): its triangles (a mesh that several nodes place is kept once
-and instanced), base colour and emission
-(with textures and KHR_materials_emissive_strength), alpha masks, double-sidedness and
+Loads one scene of a glTF 2.0 file (.gltf or .glb; *--scene*): its triangles (lists, strips and
+fans; a mesh that several nodes place is kept once and instanced), base colour (times the COLOR_0
+vertex colours) and emission (with their textures, read from TEXCOORD_0 or TEXCOORD_1 as the
+material says, through KHR_texture_transform and the sampler's wrap modes: repeat, clamp-to-edge,
+mirrored-repeat), KHR_materials_emissive_strength, alpha masks, double-sidedness and
 KHR_lights_punctual lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
 the flags below, which override it. Then, for every probe, casts rays with Embree in a spherical
 Fibonacci set turned by a random rotation of the probe's own, follows each into the scene (emission,
@@ -24,6 +26,15 @@ to rays: the direct light of each one a probe sees is added as a delta in its di
 A probe whose rays hit back faces more often than the threshold is inside geometry. With
 *--relocate* it moves to the nearest valid point within half a grid cell; otherwise, or when none
 is found, it is marked invalid and takes the mean of its valid neighbours.
+
+GLTF EXTENSIONS: the file's *extensionsRequired* is checked before anything else is read. One the
+loader does not read (any but KHR_lights_punctual, KHR_materials_emissive_strength and
+KHR_texture_transform) stops the load with a message naming it and the fix: for
+KHR_draco_mesh_compression and EXT_meshopt_compression, decompress the asset first (*gltf-transform
+copy* _in_ _out_ decodes them); for KHR_mesh_quantization, *gltf-transform dequantize*; for
+KHR_texture_basisu, *gltf-transform ktxdecompress*. The extensions in *extensionsUsed* that are
+not read are listed in one warning, by name. Points and lines are skipped with a warning; a
+texture reading TEXCOORD_2 or higher is read from TEXCOORD_0, with a warning.
 
 The scene is refused, with a message naming the file and the mesh, accessor, node or light, when
 it breaks what glTF requires or what a bake can take: an accessor reaching past its buffer view or
@@ -126,6 +137,10 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 
 *--backface-threshold* _f_
 	Fraction of back-face hits above which a probe is inside geometry, 0 to 1 (default 0.25).
+
+*--scene* _N_|_name_
+	Which of the file's *scenes* to bake, by index or name (default: the file's *scene*, else 0;
+	the description's *scene* key). An unknown one is a usage error listing the scenes.
 
 *--relocate*
 	Move probes inside geometry to a valid point within half a cell.

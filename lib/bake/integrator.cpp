@@ -23,20 +23,8 @@ SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origi
   s.absorbs = s.backFace && !m.doubleSided;
   s.normal = s.backFace ? -ng : ng;
   s.position = origin + hit.t * dir;
-  s.albedo = m.baseColor;
-  s.emission = m.emissive;
-  if (m.baseColorTexture >= 0 || m.emissiveTexture >= 0) {
-    const Vec2 uv = tracer.HitUv(hit);
-    float t[4];
-    if (m.baseColorTexture >= 0) {
-      scene.textures[m.baseColorTexture].Sample(uv, t);
-      s.albedo *= Vec3(t[0], t[1], t[2]);
-    }
-    if (m.emissiveTexture >= 0) {
-      scene.textures[m.emissiveTexture].Sample(uv, t);
-      s.emission *= Vec3(t[0], t[1], t[2]);
-    }
-  }
+  s.albedo = Vec3(scene.BaseColor(hit.triangle, hit.u, hit.v));
+  s.emission = scene.Emission(hit.triangle, hit.u, hit.v);
   s.albedo = glm::clamp(s.albedo, 0.0, 1.0);
   return s;
 }
@@ -192,17 +180,7 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
         const double cosLightSigned = -glm::dot(e.normal, toLight);
         const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
         const bool facing = c > 0.0 && cosLight > 0.0 && dist > world.epsilon;
-        Vec3 emission = lm.emissive;
-        if (lm.emissiveTexture >= 0 && facing) {
-          RayHit at;
-          at.instance = e.instance;
-          at.triangle = e.triangle;
-          at.u = e.u;
-          at.v = e.v;
-          float t[4];
-          scene.textures[lm.emissiveTexture].Sample(tracer.HitUv(at), t);
-          emission *= Vec3(t[0], t[1], t[2]);
-        }
+        const Vec3 emission = facing ? scene.Emission(e.triangle, e.u, e.v) : lm.emissive;
         // c / pdf × the power heuristic, pdf = a·d²/cos against the bounce's c/π, as
         // c·a·d²·cos / ((a·d²)² + (cos·c/π)²): one division.
         const double light = e.pdfArea * dist2, bsdf = cosLight * c * kInvPi;

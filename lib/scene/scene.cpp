@@ -5,14 +5,63 @@
 
 namespace probebake {
 
-size_t Scene::AddMesh(const std::vector<Vec3>& p, const std::vector<Vec2>& uv, const std::vector<uint32_t>& idx, int material) {
+namespace {
+
+// Appends `n` per-vertex values to an optional attribute `into` (empty while no mesh has it) that
+// already covers `before` vertices: `from` when given, else `fill`.
+template <class T>
+void AppendOptional(std::vector<T>& into, size_t before, const std::vector<T>& from, size_t n, const T& fill) {
+  if (from.empty() && into.empty()) return;
+  into.resize(before, fill);
+  for (size_t k = 0; k < n; ++k) into.push_back(k < from.size() ? from[k] : fill);
+}
+
+}  // namespace
+
+size_t Scene::AddMesh(const std::vector<Vec3>& p, const std::vector<Vec2>& uv, const std::vector<uint32_t>& idx, int material,
+                      const std::vector<Vec2>& uv1, const std::vector<glm::vec4>& color) {
   const uint32_t base = uint32_t(positions.size());
   const size_t first = TriangleCount();
   positions.insert(positions.end(), p.begin(), p.end());
   for (size_t k = 0; k < p.size(); ++k) uvs.push_back(k < uv.size() ? uv[k] : Vec2{0, 0});
+  AppendOptional(uvs1, base, uv1, p.size(), Vec2{0, 0});
+  AppendOptional(colors, base, color, p.size(), glm::vec4(1.0f));
   for (uint32_t i : idx) indices.push_back(base + i);
   triangleMaterial.insert(triangleMaterial.end(), idx.size() / 3, material);
   return first;
+}
+
+Vec2 Scene::Uv(uint32_t t, double u, double v, int set) const {
+  const std::vector<Vec2>& from = set == 1 ? uvs1 : uvs;
+  if (from.empty()) return {0, 0};
+  const uint32_t* i = &indices[3 * size_t(t)];
+  return (1.0 - u - v) * from[i[0]] + u * from[i[1]] + v * from[i[2]];
+}
+
+glm::dvec4 Scene::BaseColor(uint32_t t, double u, double v) const {
+  const Material& m = materials[triangleMaterial[t]];
+  glm::dvec4 c(m.baseColor, m.baseAlpha);
+  if (!colors.empty()) {
+    const uint32_t* i = &indices[3 * size_t(t)];
+    c *= (1.0 - u - v) * glm::dvec4(colors[i[0]]) + u * glm::dvec4(colors[i[1]]) + v * glm::dvec4(colors[i[2]]);
+  }
+  if (const TextureLookup& l = m.baseColorTexture; l.Present()) {
+    float texel[4];
+    textures[l.texture].Sample(l.Transform(Uv(t, u, v, l.texCoord)), texel, l.wrapS, l.wrapT);
+    c *= glm::dvec4(texel[0], texel[1], texel[2], texel[3]);
+  }
+  return c;
+}
+
+Vec3 Scene::Emission(uint32_t t, double u, double v) const {
+  const Material& m = materials[triangleMaterial[t]];
+  Vec3 e = m.emissive;
+  if (const TextureLookup& l = m.emissiveTexture; l.Present()) {
+    float texel[4];
+    textures[l.texture].Sample(l.Transform(Uv(t, u, v, l.texCoord)), texel, l.wrapS, l.wrapT);
+    e *= Vec3(texel[0], texel[1], texel[2]);
+  }
+  return e;
 }
 
 std::vector<bool> Scene::InstancedTriangles() const {

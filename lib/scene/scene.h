@@ -1,6 +1,7 @@
 #pragma once
 // What a probe bake needs of a scene, in world space (glTF frame, metres): triangles with UVs
-// and a material each, the materials' base colour, emission and alpha, and the punctual lights.
+// (two sets), optional vertex colours and a material each, the materials' base colour, emission
+// and alpha, and the punctual lights.
 // A mesh placed several times is stored once, in its own space, and placed by instances (Embree
 // instances it: its triangles and BVH are not copied); every other triangle is in world space.
 // Loaded from glTF by formats/gltf_scene; built directly by the tests.
@@ -11,6 +12,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vec4.hpp>
 
 #include "core/math.h"
 #include "scene/material_texture.h"
@@ -25,9 +27,9 @@ struct Material {
   std::string name;
   Vec3 baseColor{1, 1, 1};  // linear, times the texture's
   double baseAlpha = 1.0;
-  int baseColorTexture = -1;  // index into Scene::textures, sRGB-decoded
-  Vec3 emissive{0, 0, 0};     // nits: emissiveFactor × KHR_materials_emissive_strength
-  int emissiveTexture = -1;
+  TextureLookup baseColorTexture;  // sRGB-decoded
+  Vec3 emissive{0, 0, 0};          // nits: emissiveFactor × KHR_materials_emissive_strength
+  TextureLookup emissiveTexture;
   AlphaMode alphaMode = AlphaMode::Opaque;
   double alphaCutoff = 0.5;
   bool doubleSided = false;
@@ -59,6 +61,8 @@ struct MeshInstance {
 struct Scene {
   std::vector<Vec3> positions;   // per vertex
   std::vector<Vec2> uvs;         // per vertex (0, 0 when the mesh has none)
+  std::vector<Vec2> uvs1;        // TEXCOORD_1 per vertex, or empty when no mesh has one
+  std::vector<glm::vec4> colors; // COLOR_0 (linear RGBA) per vertex, or empty when no mesh has one
   std::vector<uint32_t> indices; // three per triangle
   std::vector<int> triangleMaterial;
   std::vector<Material> materials;
@@ -71,8 +75,15 @@ struct Scene {
   // counter-clockwise); +y for a degenerate triangle, which no ray hits.
   Vec3 FrontNormal(uint32_t triangle) const;
   size_t PlacedTriangleCount() const;  // in the world: the world-space ones plus every instance's
-  // Adds a triangle list with one material; returns the first triangle's index.
-  size_t AddMesh(const std::vector<Vec3>& p, const std::vector<Vec2>& uv, const std::vector<uint32_t>& idx, int material);
+  // Adds a triangle list with one material; returns the first triangle's index. `uv1` and
+  // `color` may be empty (then (0, 0) and white).
+  size_t AddMesh(const std::vector<Vec3>& p, const std::vector<Vec2>& uv, const std::vector<uint32_t>& idx, int material,
+                 const std::vector<Vec2>& uv1 = {}, const std::vector<glm::vec4>& color = {});
+  // At barycentric (u, v) of stored triangle `t`: its UV set `set`; its material's base colour
+  // (linear RGB, not clamped) and alpha: factor × vertex colour × texture; its emission in nits.
+  Vec2 Uv(uint32_t t, double u, double v, int set) const;
+  glm::dvec4 BaseColor(uint32_t t, double u, double v) const;
+  Vec3 Emission(uint32_t t, double u, double v) const;
   void Bounds(Vec3& lo, Vec3& hi) const;  // of the placed triangles
   // Per stored triangle: whether it belongs to some instance's range (and so is not itself placed).
   std::vector<bool> InstancedTriangles() const;

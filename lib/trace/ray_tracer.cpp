@@ -314,26 +314,6 @@ void RayTracer::Occluded(std::span<const RayQuery> rays, std::span<uint8_t> bloc
   for (size_t k = 0; k < rays.size(); ++k) blocked[k] = batch.Blocked(k);
 }
 
-Vec2 RayTracer::HitUv(const RayHit& h) const {
-  const Vec2& a = scene_.uvs[scene_.indices[3 * h.triangle]];
-  const Vec2& b = scene_.uvs[scene_.indices[3 * h.triangle + 1]];
-  const Vec2& c = scene_.uvs[scene_.indices[3 * h.triangle + 2]];
-  return (1.0 - h.u - h.v) * a + h.u * b + h.v * c;
-}
-
-double RayTracer::Alpha(uint32_t t, double u, double v) const {
-  const Material& m = scene_.materials[scene_.triangleMaterial[t]];
-  double alpha = m.baseAlpha;
-  if (m.baseColorTexture >= 0) {
-    RayHit h;
-    h.triangle = t;
-    h.u = u;
-    h.v = v;
-    float texel[4];
-    scene_.textures[m.baseColorTexture].Sample(HitUv(h), texel);
-    alpha *= texel[3];
-  }
-  return alpha;
-}
+double RayTracer::Alpha(uint32_t t, double u, double v) const { return scene_.BaseColor(t, u, v).w; }
 
 }  // namespace probebake

@@ -105,12 +105,11 @@ class RayTracer {
 
   const Scene& GetScene() const { return scene_; }
   // Geometric normal in the world (unit, the front face as glTF defines it: counter-clockwise,
-  // or clockwise under a mirroring placement) and UV at a hit.
+  // or clockwise under a mirroring placement) at a hit.
   Vec3 GeometricNormal(int instance, uint32_t triangle) const {
     return instance < 0 ? normals_[triangle] : glm::normalize(instanceNormal_[size_t(instance)] * normals_[triangle]);
   }
   Vec3 GeometricNormal(const RayHit& hit) const { return GeometricNormal(hit.instance, hit.triangle); }
-  Vec2 HitUv(const RayHit& hit) const;
   // The scene's base-colour alpha at a point of a triangle.
   double Alpha(uint32_t triangle, double u, double v) const;
 

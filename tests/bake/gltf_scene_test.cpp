@@ -122,7 +122,7 @@ TEST(GltfScene, BadScenesFailWithTheFileAndTheProblem) {
   std::ofstream(dir / "textured.gltf") << textured;
   expectError(dir / "textured.gltf", "image 0 ('missing.png') does not exist");
   std::ofstream(dir / "missing.png") << "not a png";
-  expectError(dir / "textured.gltf", "cannot decode image data for image[0]");  // tinygltf's own words
+  expectError(dir / "textured.gltf", "image 0 is not a PNG or JPEG file");
   // No triangles.
   std::ofstream(dir / "empty.gltf") << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0})";
   expectError(dir / "empty.gltf", "the scene has no triangles");

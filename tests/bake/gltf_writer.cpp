@@ -2,8 +2,6 @@
 
 #include "core/error.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cstring>
 #include <fstream>
 #include <glm/gtc/quaternion.hpp>
@@ -135,5 +133,24 @@ std::string GltfText(const Scene& scene) {
 }
 
 void WriteGltf(const std::string& path, const Scene& scene) { std::ofstream(path) << GltfText(scene); }
+
+int GltfBuffer::Add(const void* bytes, size_t size, int componentType, int components, size_t count, bool normalized) {
+  bytes_.resize((bytes_.size() + 3) / 4 * 4, 0);  // glTF aligns accessors to their component size
+  const size_t at = bytes_.size();
+  bytes_.resize(at + size);
+  std::memcpy(&bytes_[at], bytes, size);
+  views_.push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", size}});
+  static const char* kTypes[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
+  nlohmann::json a = {{"bufferView", views_.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", kTypes[components]}};
+  if (normalized) a["normalized"] = true;
+  accessors_.push_back(a);
+  return int(accessors_.size()) - 1;
+}
+
+void GltfBuffer::Into(nlohmann::json& j) const {
+  j["buffers"] = {{{"byteLength", bytes_.size()}, {"uri", "data:application/octet-stream;base64," + Base64(bytes_)}}};
+  j["bufferViews"] = views_;
+  j["accessors"] = accessors_;
+}
 
 }  // namespace probebake::testing

@@ -212,7 +212,7 @@ TEST(ProbeBake, AlphaMaskedQuadLetsLightThroughItsCutOut) {
       t.height = 1;
       for (int x = 0; x < 8; ++x) t.rgba.insert(t.rgba.end(), {1, 1, 1, x < 4 ? 1.0f : 0.0f});
       w.scene.textures.push_back(t);
-      w.scene.materials[blocker].baseColorTexture = 0;
+      w.scene.materials[blocker].baseColorTexture.texture = 0;
       w.scene.materials[blocker].alphaMode = AlphaMode::Mask;
     }
     AddQuad(w.scene, {-1.5, -1.5, -1}, {1.5, -1.5, -1}, {1.5, 1.5, -1}, {-1.5, 1.5, -1}, blocker);

@@ -33,7 +33,7 @@ Scene MixedScene() {
   t.height = 1;
   t.rgba = {1, 1, 1, 1, 1, 1, 1, 0};
   s.textures.push_back(t);
-  s.materials[masked].baseColorTexture = 0;
+  s.materials[masked].baseColorTexture.texture = 0;
   s.materials[masked].alphaMode = AlphaMode::Mask;
   testing::AddQuad(s, {-2, 0.5, -1}, {2, 0.5, -1}, {2, 2.5, -1}, {-2, 2.5, -1}, masked);
   return s;

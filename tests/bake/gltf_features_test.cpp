@@ -1,0 +1,267 @@
+// glTF features of real assets that the loader reads (issue 12): extensionsRequired and
+// extensionsUsed, UV sets, KHR_texture_transform, wrap modes, COLOR_0, strips and fans, and the
+// choice among several scenes. Each test fails when its feature is ignored.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "formats/gltf_scene.h"
+#include "gltf_writer.h"
+#include "test_support.h"
+
+namespace probebake {
+namespace {
+
+using Json = nlohmann::json;
+constexpr int kUbyte = 5121, kUshort = 5123, kFloat = 5126;
+
+// A unit quad in y = 0 facing +y (two triangles), with TEXCOORD_0 = `uv0` and TEXCOORD_1 = `uv1`
+// at every corner, so that every point of it reads the texture at one UV.
+struct Quad {
+  int position, uv0, uv1, indices;
+};
+Quad AddQuad(testing::GltfBuffer& b, Vec2 uv0 = {0.25, 0.25}, Vec2 uv1 = {0.75, 0.25}) {
+  const std::vector<float> p = {0, 0, 0, 0, 0, 1, 1, 0, 1, 1, 0, 0};
+  std::vector<float> t0, t1;
+  for (int k = 0; k < 4; ++k) t0.insert(t0.end(), {float(uv0.x), float(uv0.y)}), t1.insert(t1.end(), {float(uv1.x), float(uv1.y)});
+  const std::vector<uint16_t> idx = {0, 1, 2, 0, 2, 3};
+  return {b.Add(p, kFloat, 3), b.Add(t0, kFloat, 2), b.Add(t1, kFloat, 2), b.Add(idx, kUshort, 1)};
+}
+
+// One mesh of one quad primitive per material (the quad's triangles 2k and 2k + 1 have material k).
+Json QuadPerMaterial(testing::GltfBuffer& b, const Json& materials) {
+  const Quad q = AddQuad(b);
+  Json prims = Json::array();
+  for (size_t m = 0; m < materials.size(); ++m)
+    prims.push_back({{"attributes", {{"POSITION", q.position}, {"TEXCOORD_0", q.uv0}, {"TEXCOORD_1", q.uv1}}}, {"indices", q.indices}, {"material", m}});
+  Json j = {{"asset", {{"version", "2.0"}}}, {"scene", 0}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", {{{"mesh", 0}}}},
+            {"meshes", {{{"primitives", prims}}}}, {"materials", materials}};
+  b.Into(j);
+  return j;
+}
+
+std::string Write(const std::string& path, const Json& j) {
+  std::ofstream(path) << j.dump(1);
+  return path;
+}
+
+// An 8-bit RGB PNG of `rgb` (rows top first), its image data in stored (uncompressed) deflate
+// blocks: what the loader's PNG decoder reads, without an encoder in the unit tests.
+std::string Png(int width, int height, const std::vector<uint8_t>& rgb) {
+  auto crc = [](const std::string& bytes) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (unsigned char b : bytes) {
+      c ^= b;
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return ~c;
+  };
+  auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+  auto chunk = [&](const std::string& type, const std::string& data) { return be32(uint32_t(data.size())) + type + data + be32(crc(type + data)); };
+  std::string raw;  // filter byte 0 (none) before each row
+  for (int y = 0; y < height; ++y) raw += '\0' + std::string(rgb.begin() + 3 * width * y, rgb.begin() + 3 * width * (y + 1));
+  uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) a = (a + c) % 65521, b = (b + a) % 65521;
+  const uint16_t n = uint16_t(raw.size());  // one stored block: the tests' images are tiny
+  const std::string zlib = std::string{0x78, 0x01, 0x01, char(n), char(n >> 8), char(~n), char(uint16_t(~n) >> 8)} + raw + be32(b << 16 | a);
+  const std::string ihdr = be32(width) + be32(height) + std::string{8, 2, 0, 0, 0};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", zlib) + chunk("IEND", "");
+}
+
+// A 2×2 texture: red, green on the top row (v < 0.5), blue, white below (sRGB 0 and 255 decode
+// to exactly 0 and 1).
+void WriteQuadrants(const std::string& path) {
+  std::ofstream(path, std::ios::binary) << Png(2, 2, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
+}
+
+void ExpectColour(const glm::dvec4& got, const Vec3& want, const std::string& what) {
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-4) << what << " channel " << c;
+}
+
+std::string LoadError(const std::string& path, const std::string& sceneChoice = "") {
+  try {
+    LoadGltfScene(path, sceneChoice);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(GltfFeatures, ARequiredExtensionNotReadStopsTheLoadNamingItAndTheFix) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  Json j = QuadPerMaterial(b, Json::array({Json::object()}));
+  for (const auto& [ext, fix] : {std::pair{"KHR_draco_mesh_compression", "gltf-transform copy"}, {"EXT_meshopt_compression", "gltf-transform copy"},
+                                 {"KHR_mesh_quantization", "gltf-transform dequantize"}, {"KHR_texture_basisu", "gltf-transform ktxdecompress"},
+                                 {"KHR_materials_pbrSpecularGlossiness", "without it"}}) {
+    j["extensionsUsed"] = {ext};
+    j["extensionsRequired"] = {ext};
+    // An image tinygltf could not decode: the check must come first to give its own message.
+    j["images"] = {{{"uri", "texture.ktx2"}}};
+    const std::string path = Write(dir / "required.gltf", j), e = LoadError(path);
+    EXPECT_NE(e.find("requires the glTF extension " + std::string(ext)), std::string::npos) << e;
+    EXPECT_NE(e.find(fix), std::string::npos) << e;
+    EXPECT_NE(e.find(path), std::string::npos) << e;
+  }
+  // A required extension the loader reads is fine.
+  j.erase("images");
+  j["extensionsUsed"] = {"KHR_texture_transform"};
+  j["extensionsRequired"] = {"KHR_texture_transform"};
+  EXPECT_TRUE(LoadGltfScene(Write(dir / "fine.gltf", j)).warnings.empty());
+}
+
+TEST(GltfFeatures, ExtensionsUsedButIgnoredAreListedInOneWarning) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  Json j = QuadPerMaterial(b, Json::array({Json::object()}));
+  j["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_texture_transform", "KHR_materials_sheen"};
+  const LoadedScene s = LoadGltfScene(Write(dir / "used.gltf", j));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("ignored"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("KHR_materials_clearcoat, KHR_materials_sheen"), std::string::npos) << s.warnings[0];
+  EXPECT_EQ(s.warnings[0].find("KHR_texture_transform"), std::string::npos) << s.warnings[0];
+}
+
+TEST(GltfFeatures, TextureLookupsHonourTheUvSetTheTransformAndTheWrapModes) {
+  testing::TempDir dir;
+  WriteQuadrants(dir / "quadrants.png");
+  // Every corner has TEXCOORD_0 (0.25, 0.25), the red texel, and TEXCOORD_1 (0.75, 0.25), green.
+  auto textured = [](const Json& info, int texture = 0) {
+    Json t = info;
+    t["index"] = texture;
+    return Json{{"pbrMetallicRoughness", {{"baseColorTexture", t}}}};
+  };
+  auto transform = [](const Json& t) { return Json{{"extensions", {{"KHR_texture_transform", t}}}}; };
+  struct Case {
+    const char* what;
+    Json material;
+    Vec3 want;
+  };
+  const std::vector<Case> cases = {
+      {"TEXCOORD_0", textured(Json::object()), {1, 0, 0}},
+      {"texCoord 1", textured({{"texCoord", 1}}), {0, 1, 0}},
+      {"offset", textured(transform({{"offset", {0, 0.5}}})), {0, 0, 1}},
+      // (0.25, 0.25) turned by π/2 is (0.25, −0.25), repeated to (0.25, 0.75): blue (the other
+      // sense of rotation gives green).
+      {"rotation", textured(transform({{"rotation", kPi / 2}})), {0, 0, 1}},
+      {"scale", textured(transform({{"scale", {3, 3}}})), {1, 1, 1}},
+      {"the transform's texCoord", textured(transform({{"texCoord", 1}})), {0, 1, 0}},
+      // u 1.25: repeat reads red, clamp-to-edge the last column (green).
+      {"clamp-to-edge", textured(transform({{"offset", {1.0, 0}}}), 1), {0, 1, 0}},
+      // u 1.75: repeat reads green, mirrored repeat the first column again (red).
+      {"mirrored-repeat", textured(transform({{"offset", {1.5, 0}}}), 2), {1, 0, 0}},
+      {"emissive texCoord 1", {{"emissiveFactor", {1, 1, 1}}, {"emissiveTexture", {{"index", 0}, {"texCoord", 1}}}}, {0, 1, 0}},
+      {"emissive offset",
+       {{"emissiveFactor", {1, 1, 1}}, {"emissiveTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.5}}}}}}}}},
+       {1, 1, 1}},
+  };
+  Json materials = Json::array();
+  for (const Case& c : cases) materials.push_back(c.material);
+  testing::GltfBuffer b;
+  Json j = QuadPerMaterial(b, materials);
+  j["images"] = {{{"uri", "quadrants.png"}}};
+  j["samplers"] = {{{"wrapS", 33071}, {"wrapT", 33071}}, {{"wrapS", 33648}, {"wrapT", 33648}}};
+  j["textures"] = {{{"source", 0}}, {{"source", 0}, {"sampler", 0}}, {{"source", 0}, {"sampler", 1}}};
+  j["extensionsUsed"] = {"KHR_texture_transform"};
+  const LoadedScene s = LoadGltfScene(Write(dir / "lookups.gltf", j));
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const bool emissive = std::string(cases[k].what).rfind("emissive", 0) == 0;
+    for (uint32_t t : {uint32_t(2 * k), uint32_t(2 * k + 1)})
+      for (const Vec2 at : {Vec2{1.0 / 3, 1.0 / 3}, Vec2{0.8, 0.1}})
+        ExpectColour(emissive ? glm::dvec4(s.scene.Emission(t, at.x, at.y), 1) : s.scene.BaseColor(t, at.x, at.y), cases[k].want, cases[k].what);
+  }
+}
+
+TEST(GltfFeatures, VertexColoursMultiplyTheBaseColour) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  const Quad q = AddQuad(b);
+  // Float RGB; normalized unsigned byte RGBA; normalized unsigned short RGBA; and none (white).
+  const std::vector<float> rgb = {1, 0.5f, 0.25f, 1, 0.5f, 0.25f, 0, 1, 0, 1, 0.5f, 0.25f};
+  const std::vector<uint8_t> rgba8 = {255, 0, 51, 255, 255, 0, 51, 255, 255, 0, 51, 255, 255, 0, 51, 255};
+  const std::vector<uint16_t> rgba16 = {0, 65535, 0, 32768, 0, 65535, 0, 32768, 0, 65535, 0, 32768, 0, 65535, 0, 32768};
+  const int c3 = b.Add(rgb, kFloat, 3), c8 = b.Add(rgba8, kUbyte, 4, true), c16 = b.Add(rgba16, kUshort, 4, true);
+  Json prims = Json::array();
+  for (const int colour : {c3, c8, c16, -1}) {
+    Json attributes = {{"POSITION", q.position}};
+    if (colour >= 0) attributes["COLOR_0"] = colour;
+    prims.push_back({{"attributes", attributes}, {"indices", q.indices}, {"material", 0}});
+  }
+  Json j = {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", {{{"mesh", 0}}}}, {"meshes", {{{"primitives", prims}}}},
+            {"materials", {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.8, 0.8, 1.0}}}}}}}};
+  b.Into(j);
+  const LoadedScene s = LoadGltfScene(Write(dir / "colours.gltf", j));
+  // Triangle 0 is corners (0, 1, 2): at its corner 2 (u = 0, v = 1) the third vertex colour, green.
+  ExpectColour(s.scene.BaseColor(0, 0, 0), {0.8, 0.4, 0.2}, "float RGB at corner 0");
+  ExpectColour(s.scene.BaseColor(0, 0, 1), {0, 0.8, 0}, "float RGB at corner 2");
+  ExpectColour(s.scene.BaseColor(0, 0, 0.5), {0.4, 0.6, 0.1}, "float RGB halfway");
+  ExpectColour(s.scene.BaseColor(2, 0.3, 0.3), {0.8, 0, 0.16}, "normalized byte RGBA");
+  ExpectColour(s.scene.BaseColor(4, 0.3, 0.3), {0, 0.8, 0}, "normalized short RGBA");
+  EXPECT_NEAR(s.scene.BaseColor(4, 0.3, 0.3).w, 32768.0 / 65535.0, 1e-6) << "COLOR_0's alpha multiplies the base alpha";
+  ExpectColour(s.scene.BaseColor(6, 0.3, 0.3), {0.8, 0.8, 0.8}, "no COLOR_0");
+  // Integer colours that are not normalized are not colours.
+  j["accessors"][c8].erase("normalized");
+  const std::string e = LoadError(Write(dir / "raw.gltf", j));
+  EXPECT_NE(e.find("COLOR_0 accessor " + std::to_string(c8) + " is not VEC3 or VEC4"), std::string::npos) << e;
+}
+
+TEST(GltfFeatures, StripsAndFansBecomeTrianglesFacingAsWritten) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  // The unit quad (y = 0, seen from +y counter-clockwise) as a strip, and the quad beside it (x + 2)
+  // as an indexed fan around its corner.
+  const std::vector<float> strip = {0, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0, 1};
+  const std::vector<float> fan = {2, 0, 0, 2, 0, 1, 3, 0, 1, 3, 0, 0};
+  const std::vector<uint8_t> fanOrder = {0, 1, 2, 3};
+  const int sp = b.Add(strip, kFloat, 3), fp = b.Add(fan, kFloat, 3), fi = b.Add(fanOrder, kUbyte, 1);
+  const Json prims = {{{"attributes", {{"POSITION", sp}}}, {"mode", 5}}, {{"attributes", {{"POSITION", fp}}}, {"indices", fi}, {"mode", 6}},
+                      {{"attributes", {{"POSITION", sp}}}, {"mode", 1}}};
+  Json j = {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", {{{"mesh", 0}}}}, {"meshes", {{{"primitives", prims}}}}};
+  b.Into(j);
+  const LoadedScene s = LoadGltfScene(Write(dir / "strips.gltf", j));
+  ASSERT_EQ(s.scene.TriangleCount(), 4u);
+  double area = 0;
+  for (uint32_t t = 0; t < 4; ++t) {
+    const Vec3 n = s.scene.FrontNormal(t);
+    EXPECT_NEAR(n.y, 1.0, 1e-12) << "triangle " << t << " faces " << n.x << " " << n.y << " " << n.z;
+    const Vec3 &p0 = s.scene.positions[s.scene.indices[3 * t]], &p1 = s.scene.positions[s.scene.indices[3 * t + 1]],
+               &p2 = s.scene.positions[s.scene.indices[3 * t + 2]];
+    area += 0.5 * glm::length(glm::cross(p1 - p0, p2 - p0));
+  }
+  EXPECT_NEAR(area, 2.0, 1e-12) << "the two quads, each covered once";
+  ASSERT_EQ(s.warnings.size(), 1u);  // the lines are still skipped, and said so
+  EXPECT_NE(s.warnings[0].find("mode 1 (points or lines) is skipped"), std::string::npos) << s.warnings[0];
+}
+
+TEST(GltfFeatures, SceneChoosesAmongSeveralScenesByIndexOrName) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  const Quad q = AddQuad(b);
+  Json j = {{"asset", {{"version", "2.0"}}},
+            {"scene", 1},
+            {"scenes", {{{"name", "small"}, {"nodes", {0}}}, {{"name", "big"}, {"nodes", {0, 1}}}}},
+            {"nodes", {{{"mesh", 0}}, {{"mesh", 0}, {"translation", {5, 0, 0}}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", q.position}}}, {"indices", q.indices}}}}}}}};
+  b.Into(j);
+  const std::string path = Write(dir / "scenes.gltf", j);
+  EXPECT_EQ(LoadGltfScene(path).scene.PlacedTriangleCount(), 4u) << "the file's default scene, 1";
+  EXPECT_EQ(LoadGltfScene(path, "0").scene.PlacedTriangleCount(), 2u);
+  EXPECT_EQ(LoadGltfScene(path, "small").scene.PlacedTriangleCount(), 2u);
+  EXPECT_EQ(LoadGltfScene(path, "big").scene.PlacedTriangleCount(), 4u);
+  try {
+    LoadGltfScene(path, "medium");
+    ADD_FAILURE() << "no error for an unknown scene";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--scene medium: no such scene (its scenes: 0 'small', 1 'big')"), std::string::npos) << e.what();
+  }
+  j.erase("scene");
+  EXPECT_EQ(LoadGltfScene(Write(dir / "first.gltf", j)).scene.PlacedTriangleCount(), 2u) << "no default scene: the first";
+}
+
+}  // namespace
+}  // namespace probebake
