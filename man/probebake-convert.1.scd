@@ -25,7 +25,8 @@ filter is applied beyond the footprint: there is no blur, and no new extrema.
 Where the output is finer still, each texel is the solid-angle-weighted mean of one (or 2×2)
 bilinear taps, continuous across cube edges and corners, the lat-long seam and poles, the
 octahedral fold and the disc rim. That is smooth but not energy exact: a magnified region's
-integral moves by the bilinear filter's error (up to ~1e-3 where a bright source is magnified; see the README).
+integral moves by the bilinear filter's error (a few 1e-4 in the tests, more where a bright
+source is magnified; see the README).
 
 # LAYOUTS
 

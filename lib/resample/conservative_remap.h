@@ -9,21 +9,23 @@
 // a chart of the output layout in which the output texels' edges are straight lines, where it is
 // clipped against the output grid (Sutherland–Hodgman). The charts:
 //   - cube: each face, gnomonic (great circles are straight lines): the outline is first clipped
-//     to the face's pyramid of directions, and each piece's solid angle is exact (a planar polygon
-//     seen from the origin);
+//     to the face's pyramid of directions;
 //   - octahedral: each of the 8 octants, whose central projection onto the octahedron is affine
-//     in the map's coordinates; exact solid angles likewise;
+//     in the map's coordinates;
 //   - lat-long: the map's own (u, v), unwrapped across the seam, a pole inside the outline closed
-//     along the pole row; solid angle of a piece in closed form (the Jacobian depends on v only);
-//   - mirror ball, angular: the map's own (a, b), solid angle by the disc's contour integral; −Z
-//     (the whole rim) as a vertex or inside the outline is closed round the outside of the rim,
-//     where that integral vanishes.
+//     along the pole row;
+//   - mirror ball, angular: the map's own (a, b); −Z (the whole rim) as a vertex or inside the
+//     outline is closed round the outside of the rim, where the disc's solid-angle form vanishes.
+// A piece's solid angle is the integral of the chart's Jacobian over it, to second order from its
+// area, centroid and second moments (exact for a quadratic Jacobian), and by the disc's exact
+// contour integral near a disc's rim.
 // An outline edge is exact where the input texel's edge is straight in the chart (cube and
 // octahedral texels have great-circle edges, split at the octahedral folds; lat-long rows and
 // columns are straight in a lat-long chart); elsewhere it is split into up to 128 chords, as many as
 // keep the sliver between chord and edge below `edgeTolerance` × Ω_in (a lat-long row seen on a cube
-// or octahedral map: chords moved off the row by their mean sag, so that their slivers cancel). Whatever the outline's own
-// error, its pieces are rescaled to sum to the input texel's exact Ω_in, so no energy is lost.
+// or octahedral map: chords moved off the row by their mean sag, so that their slivers cancel).
+// Whatever the outline's own error, its pieces are rescaled to sum to the input texel's exact
+// Ω_in, so no energy is lost.
 // Where the geometry is degenerate (an outline with no vertex off a pole or the rim), the whole
 // texel goes to the output texel at its centre: still conservative, only coarser there.
 //
