@@ -315,8 +315,9 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
   for (int i = 0; i < settings.coeffs; ++i)
     for (int c = 0; c < 3; ++c) view.rest.c[i][c] -= view.peaks.c[i][c];
   {
+    // Every ray count a probe may be baked with: the setting, doubled up to the cap of a target.
     const int most = settings.noiseTarget > 0.0 ? (settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays) : settings.rays;
-    for (int n = settings.rays; n <= most; n *= 2) {
+    for (int n = settings.rays; n == settings.rays || n <= most; n *= 2) {
       SkyView::Mean& m = view.means.emplace_back();
       m.rays = n;
       m.map = std::make_unique<EnvMap>(view.sky->MeanOutsidePeaks(4 * n));
