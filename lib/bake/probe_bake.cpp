@@ -311,7 +311,7 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
   for (BakeLight& l : world.lights) l.Prepare();
   std::optional<EmitterSampler> emitters;
   if (!world.emitters) world.emitters = &emitters.emplace(world.tracer->GetScene());
-  SkyView view{world.environment, world.environment->Projection(settings.coeffs), world.environment->PeakProjection(settings.coeffs)};
+  SkyView view{world.environment, world.environment->Projection(settings.coeffs), world.environment->PeakProjection(settings.coeffs), {}};
   for (int i = 0; i < settings.coeffs; ++i)
     for (int c = 0; c < 3; ++c) view.rest.c[i][c] -= view.peaks.c[i][c];
   {
