@@ -422,6 +422,13 @@ class Loader {
     else if (m.alphaMode == "BLEND") out.alphaMode = AlphaMode::Blend;
     out.alphaCutoff = m.alphaCutoff;
     out.doubleSided = m.doubleSided;
+    if (m.extensions.count("KHR_materials_unlit")) {
+      // Unlit: its base colour is what it shows, whatever lights it. As the bake's nits: base
+      // colour 1 is 1 nit of emission, and it reflects nothing (its alpha still cuts it out).
+      out.emissive = out.baseColor;
+      out.emissiveTexture = out.baseColorTexture;
+      out.baseColor = {0, 0, 0};
+    }
     return out;
   }
 
@@ -513,7 +520,8 @@ nlohmann::json AssetJson(const std::string& path) {
 }
 
 // The extensions the loader reads; every other one is ignored (when used) or refused (when required).
-constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"};
+constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit",
+                                                "KHR_texture_transform"};
 
 bool Supported(const std::string& name) {
   for (const char* s : kSupportedExtensions)

@@ -116,13 +116,28 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   });
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.rays = result.rays;
-  for (const auto& set : result.sets)
-    for (const BakedProbe& p : set) {
+  // Probes exactly black (L_0 = 0 in every channel) saw no light at all: usually a blocked sky
+  // (a single-sided shell around the scene absorbs from behind) or no light in the scene.
+  std::string blackSets;
+  size_t black = 0;
+  for (size_t s = 0; s < result.sets.size(); ++s) {
+    size_t inSet = 0;
+    for (const BakedProbe& p : result.sets[s]) {
       ++report.probes;
       report.invalid += !p.valid;
       report.relocated += p.relocated;
       report.filled += p.filled;
+      inSet += p.sh.c[0][0] == 0.0 && p.sh.c[0][1] == 0.0 && p.sh.c[0][2] == 0.0;
     }
+    if (inSet)
+      blackSets += std::string(blackSets.empty() ? "" : ", ") + "set " + std::to_string(s) +
+                   (b.sets[s].name.empty() ? "" : " ('" + b.sets[s].name + "')") + " " + std::to_string(inSet);
+    black += inSet;
+  }
+  if (black)
+    report.warnings.push_back(std::to_string(black) + " of " + std::to_string(report.probes) + " probes of '" + spec.scenePath +
+                              "' are exactly black (L0 = 0: no light reaches them): " + blackSets +
+                              "; is the sky blocked (a single-sided surface around the scene absorbs from behind) or the scene unlit?");
 
   OutputBatch outputs;  // every file of the run renamed into place together, at the end
   // Checked before anything is written: a coefficient past float range would be stored as Inf.

@@ -14,8 +14,10 @@ Loads one scene of a glTF 2.0 file (.gltf or .glb; *--scene*): its triangles (li
 fans; a mesh that several nodes place is kept once and instanced), base colour (times the COLOR_0
 vertex colours) and emission (with their textures, read from TEXCOORD_0 or TEXCOORD_1 as the
 material says, through KHR_texture_transform and the sampler's wrap modes: repeat, clamp-to-edge,
-mirrored-repeat), KHR_materials_emissive_strength, alpha masks, double-sidedness and
-KHR_lights_punctual lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
+mirrored-repeat), KHR_materials_emissive_strength, KHR_materials_unlit (approximated: the base
+colour factor and texture become emission, base colour 1 as 1 nit, and the surface reflects
+nothing; vertex colours do not tint it), alpha masks, double-sidedness and KHR_lights_punctual
+lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
 the flags below, which override it. Then, for every probe, casts rays with Embree in a spherical
 Fibonacci set turned by a random rotation of the probe's own, follows each into the scene (emission,
 direct light of every light and of the sky by shadow rays, the sky importance-sampled and combined
@@ -23,13 +25,17 @@ with the bounce by multiple importance sampling, Lambertian bounces with Russian
 projects the radiance to 9 or 16 SH coefficients. Point, spot and directional lights are invisible
 to rays: the direct light of each one a probe sees is added as a delta in its direction.
 
+Probes that come out exactly black (L0 = 0 in every channel: no light reached them) are counted
+in one warning, per probe set; a single-sided surface around the scene that blocks the sky is
+the usual cause.
+
 A probe whose rays hit back faces more often than the threshold is inside geometry. With
 *--relocate* it moves to the nearest valid point within half a grid cell; otherwise, or when none
 is found, it is marked invalid and takes the mean of its valid neighbours.
 
 GLTF EXTENSIONS: the file's *extensionsRequired* is checked before anything else is read. One the
-loader does not read (any but KHR_lights_punctual, KHR_materials_emissive_strength and
-KHR_texture_transform) stops the load with a message naming it and the fix: for
+loader does not read (any but KHR_lights_punctual, KHR_materials_emissive_strength,
+KHR_materials_unlit and KHR_texture_transform) stops the load with a message naming it and the fix: for
 KHR_draco_mesh_compression and EXT_meshopt_compression, decompress the asset first (*gltf-transform
 copy* _in_ _out_ decodes them); for KHR_mesh_quantization, *gltf-transform dequantize*; for
 KHR_texture_basisu, *gltf-transform ktxdecompress*. The extensions in *extensionsUsed* that are

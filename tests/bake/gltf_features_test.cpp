@@ -210,6 +210,22 @@ TEST(GltfFeatures, VertexColoursMultiplyTheBaseColour) {
   EXPECT_NE(e.find("COLOR_0 accessor " + std::to_string(c8) + " is not VEC3 or VEC4"), std::string::npos) << e;
 }
 
+TEST(GltfFeatures, AnUnlitMaterialEmitsItsBaseColourAndReflectsNothing) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  Json j = QuadPerMaterial(b, {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.5}}}}, {"extensions", {{"KHR_materials_unlit", Json::object()}}}},
+                               {{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.5}}}}}});
+  j["extensionsUsed"] = {"KHR_materials_unlit"};
+  const LoadedScene s = LoadGltfScene(Write(dir / "unlit.gltf", j));
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
+  const Vec3 e = s.scene.Emission(0, 0.3, 0.3);
+  ExpectColour(glm::dvec4(e, 1), {0.2, 0.4, 0.6}, "unlit emission");
+  ExpectColour(s.scene.BaseColor(0, 0.3, 0.3), {0, 0, 0}, "unlit reflection");
+  EXPECT_EQ(s.scene.BaseColor(0, 0.3, 0.3).w, 0.5) << "its alpha still applies";
+  ExpectColour(glm::dvec4(s.scene.Emission(2, 0.3, 0.3), 1), {0, 0, 0}, "lit emission");
+  ExpectColour(s.scene.BaseColor(2, 0.3, 0.3), {0.2, 0.4, 0.6}, "lit reflection");
+}
+
 TEST(GltfFeatures, StripsAndFansBecomeTrianglesFacingAsWritten) {
   testing::TempDir dir;
   testing::GltfBuffer b;

@@ -223,6 +223,23 @@ TEST(CliProbes, ConventionPresetsAndSixteenCoefficients) {
   EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "g.json"))["convention"], "godot");
 }
 
+TEST(CliProbes, BlackProbesAreCountedInAWarning) {
+  // A closed box with no emission and the sky outside: the probe inside sees no light at all,
+  // the one outside sees the sky.
+  TempDir dir;
+  Scene s;
+  testing::AddBox(s, {-1, -1, -1}, {1, 1, 1}, testing::AddMaterial(s, {0.5, 0.5, 0.5}), true);
+  const std::string scene = dir / "dark.gltf";
+  testing::WriteGltf(scene, s);
+  const auto r = RunProbebake("probes " + Quote(scene) + " --points \"0,0,0;5,0,0\" --sky-color 1,1,1 --rays 16 -o " + Quote(dir / "p.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("1 of 2 probes of '" + scene + "' are exactly black (L0 = 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("): set 0 1;"), std::string::npos) << r.err;
+  const auto lit = RunProbebake("probes " + Quote(scene) + " --points 5,0,0 --sky-color 1,1,1 --rays 16 -o " + Quote(dir / "q.json"));
+  ASSERT_EQ(lit.exitCode, 0) << lit.err;
+  EXPECT_EQ(lit.err.find("exactly black"), std::string::npos) << lit.err;
+}
+
 TEST(CliProbes, BadScenesAndFlags) {
   TempDir dir;
   const std::string scene = FurnaceScene(dir);
@@ -233,6 +250,7 @@ TEST(CliProbes, BadScenesAndFlags) {
   broken.erase(broken.find("base64,") + 7, 100);
   std::ofstream(dir / "broken.gltf") << broken;
   std::ofstream(dir / "typo.json") << R"({"probes": [{"points": [[0, 0, 0]]}], "rayz": 10})";
+  std::ofstream(dir / "badscene.json") << R"({"probes": [{"points": [[0, 0, 0]]}], "scene": -1})";
   std::ofstream(dir / "badgrid.json") << R"({"probes": [{"grid": {"min": [0, 0, 0], "max": [1, 1, 1]}}]})";
   struct Case {
     std::string args, expect;
@@ -253,6 +271,8 @@ TEST(CliProbes, BadScenesAndFlags) {
       {"probes " + Quote(scene) + " --grid 0,0,0:1,1,1:100000,100000,1000 -o " + Quote(out), "probes need about", 1},
       {"probes " + Quote(scene) + " --points 0,0,0 --coeffs 4 -o " + Quote(out), "--coeffs 4: must be 9 or 16", 2},
       {"probes " + Quote(scene) + " --points 0,0,0 --sky " + Quote(dir / "nosky.exr") + " -o " + Quote(out), "nosky.exr': no such file", 1},
+      {"probes " + Quote(scene) + " --points 0,0,0 --scene hall -o " + Quote(out), "--scene hall: no such scene (its scenes: 0)", 2},
+      {"probes " + Quote(scene) + " --bake " + Quote(dir / "badscene.json") + " -o " + Quote(out), "scene: must be a scene's index (0, 1, ...) or its name", 1},
   };
   for (const Case& c : cases) {
     const auto r = RunProbebake(c.args);
