@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -175,8 +176,47 @@ class Loader {
     const std::string name = std::string(what) + " accessor " + std::to_string(accessorIndex);
     if (accessorIndex < 0 || size_t(accessorIndex) >= model_.accessors.size()) Fail(name + " does not exist");
     const tinygltf::Accessor& a = model_.accessors[accessorIndex];
-    if (a.bufferView < 0 || size_t(a.bufferView) >= model_.bufferViews.size())
-      Fail(name + " has no buffer view (sparse accessors are not supported)");
+    return a.sparse.isSparse ? Sparse(a, name) : Viewed(a, name);
+  }
+
+  // A sparse accessor made dense: its buffer view's elements (or zeros without one), then its
+  // `sparse.count` replacements at their indices.
+  View Sparse(const tinygltf::Accessor& a, const std::string& name) const {
+    const int components = tinygltf::GetNumComponentsInType(a.type), size = tinygltf::GetComponentSizeInBytes(a.componentType);
+    if (components <= 0 || size <= 0) Fail(name + " has an unknown type");
+    if (a.count > MaxTriangles() * 3) Fail(name + " has " + std::to_string(a.count) + " elements, more than the scene's vertex limit");
+    if (a.sparse.count < 1 || size_t(a.sparse.count) > a.count)
+      Fail(name + ": sparse count " + std::to_string(a.sparse.count) + " (must be 1 to its " + std::to_string(a.count) + " elements)");
+    const size_t elem = size_t(components) * size;
+    std::vector<unsigned char>& dense = dense_.emplace_back(a.count * elem, 0);
+    if (a.bufferView >= 0) {
+      const View base = Viewed(a, name);
+      for (size_t k = 0; k < a.count; ++k) std::memcpy(&dense[k * elem], base.data + k * base.stride, elem);
+    }
+    tinygltf::Accessor indices, values = a;
+    indices.bufferView = a.sparse.indices.bufferView;
+    indices.byteOffset = size_t(std::max(0, a.sparse.indices.byteOffset));
+    indices.componentType = a.sparse.indices.componentType;
+    indices.type = TINYGLTF_TYPE_SCALAR;
+    indices.count = size_t(a.sparse.count);
+    values.sparse.isSparse = false;
+    values.bufferView = a.sparse.values.bufferView;
+    values.byteOffset = size_t(std::max(0, a.sparse.values.byteOffset));
+    values.count = size_t(a.sparse.count);
+    const View ix = Viewed(indices, name + ", sparse indices"), v = Viewed(values, name + ", sparse values");
+    if (ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      Fail(name + ": sparse indices must be unsigned byte, short or int");
+    for (size_t k = 0; k < ix.count; ++k) {
+      const double at = Component(ix, k, 0);
+      if (at >= double(a.count)) Fail(name + ": sparse index " + std::to_string(size_t(at)) + " is past its " + std::to_string(a.count) + " elements");
+      std::memcpy(&dense[size_t(at) * elem], v.data + k * v.stride, elem);
+    }
+    return {dense.data(), elem, a.count, a.componentType, components, a.normalized};
+  }
+
+  View Viewed(const tinygltf::Accessor& a, const std::string& name) const {
+    if (a.bufferView < 0 || size_t(a.bufferView) >= model_.bufferViews.size()) Fail(name + " has no buffer view");
     const tinygltf::BufferView& bv = model_.bufferViews[a.bufferView];
     if (bv.buffer < 0 || size_t(bv.buffer) >= model_.buffers.size()) Fail("buffer view " + std::to_string(a.bufferView) + " names a missing buffer");
     const tinygltf::Buffer& b = model_.buffers[bv.buffer];
@@ -495,6 +535,7 @@ class Loader {
     double extent;  // largest |coordinate| of its vertices
   };
   std::map<int, StoredMesh> storedMesh_;  // reused mesh → where it is stored
+  mutable std::deque<std::vector<unsigned char>> dense_;  // sparse accessors made dense (stable addresses)
 };
 
 // The files a glTF asset names, read through tinygltf's callbacks so that a buffer or image URI

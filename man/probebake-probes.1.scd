@@ -14,7 +14,7 @@ Loads one scene of a glTF 2.0 file (.gltf or .glb; *--scene*): its triangles (li
 fans; a mesh that several nodes place is kept once and instanced), base colour (times the COLOR_0
 vertex colours) and emission (with their textures, read from TEXCOORD_0 or TEXCOORD_1 as the
 material says, through KHR_texture_transform and the sampler's wrap modes: repeat, clamp-to-edge,
-mirrored-repeat), KHR_materials_emissive_strength, KHR_materials_unlit (approximated: the base
+mirrored-repeat), KHR_materials_emissive_strength, sparse accessors, KHR_materials_unlit (approximated: the base
 colour factor and texture become emission, base colour 1 as 1 nit, and the surface reflects
 nothing; vertex colours do not tint it), alpha masks, double-sidedness and KHR_lights_punctual
 lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and

@@ -254,6 +254,40 @@ TEST(GltfFeatures, StripsAndFansBecomeTrianglesFacingAsWritten) {
   EXPECT_NE(s.warnings[0].find("mode 1 (points or lines) is skipped"), std::string::npos) << s.warnings[0];
 }
 
+TEST(GltfFeatures, SparseAccessorsReplaceTheirElements) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  // Quad corners (0,0,0) (0,0,1) (1,0,1) (1,0,0); the first primitive's base values have corner 2
+  // at the origin and the sparse values put it back; the second has no buffer view (zeros) and
+  // three sparse corners, the fourth staying at (0, 0, 0).
+  const std::vector<float> base = {0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0}, fix = {1, 0, 1}, three = {0, 0, 1, 1, 0, 1, 1, 0, 0};
+  const std::vector<uint16_t> at = {2}, at3 = {1, 2, 3}, idx = {0, 1, 2, 0, 2, 3};
+  const int p0 = b.Add(base, kFloat, 3), fixAt = b.Add(at, kUshort, 1), fixValues = b.Add(fix, kFloat, 3);
+  const int threeAt = b.Add(at3, kUshort, 1), threeValues = b.Add(three, kFloat, 3), ix = b.Add(idx, kUshort, 1);
+  Json j = {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", {{{"mesh", 0}}}}};
+  b.Into(j);
+  auto sparse = [&](int count, int indicesAccessor, int valuesAccessor) {
+    return Json{{"count", count},
+                {"indices", {{"bufferView", j["accessors"][indicesAccessor]["bufferView"]}, {"componentType", kUshort}}},
+                {"values", {{"bufferView", j["accessors"][valuesAccessor]["bufferView"]}}}};
+  };
+  j["accessors"][p0]["sparse"] = sparse(1, fixAt, fixValues);
+  j["accessors"].push_back({{"componentType", kFloat}, {"count", 4}, {"type", "VEC3"}, {"sparse", sparse(3, threeAt, threeValues)}});
+  const int p1 = int(j["accessors"].size()) - 1;
+  Json prims = Json::array();
+  for (const int position : {p0, p1}) prims.push_back({{"attributes", {{"POSITION", position}}}, {"indices", ix}});
+  j["meshes"] = Json::array({{{"primitives", prims}}});
+  const LoadedScene s = LoadGltfScene(Write(dir / "sparse.gltf", j));
+  ASSERT_EQ(s.scene.positions.size(), 8u);
+  const std::vector<Vec3> want = {{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}};
+  for (size_t k = 0; k < 8; ++k)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(s.scene.positions[k][c], want[k % 4][c]) << "vertex " << k << " axis " << c;
+  // A sparse index past the accessor's elements is refused.
+  j["accessors"][p1]["count"] = 3;
+  const std::string e = LoadError(Write(dir / "past.gltf", j));
+  EXPECT_NE(e.find("sparse index 3 is past its 3 elements"), std::string::npos) << e;
+}
+
 TEST(GltfFeatures, SceneChoosesAmongSeveralScenesByIndexOrName) {
   testing::TempDir dir;
   testing::GltfBuffer b;
