@@ -111,15 +111,20 @@ std::vector<CorpusMap> CorpusMaps() {
   return maps;
 }
 
-EnvMap ReadCorpusMap(const CorpusMap& map) {
-  LoadedEnvMap loaded = ReadEnvMap(map.path.empty() ? SourcePath("examples/courtyard.exr") : map.path, {});
+EnvMap ReadSanitizedMap(const std::string& path) {
+  LoadedEnvMap loaded = ReadEnvMap(path, {});
   std::vector<std::string> warnings;
-  SanitizeTexels(loaded.map.faces, map.name, NanPolicy::Zero, warnings);
+  SanitizeTexels(loaded.map.faces, path, NanPolicy::Zero, warnings);
+  return std::move(loaded.map);
+}
+
+EnvMap ReadCorpusMap(const CorpusMap& map) {
+  EnvMap read = ReadSanitizedMap(map.path.empty() ? SourcePath("examples/courtyard.exr") : map.path);
   if (map.path.empty()) {
-    float* sun = loaded.map.faces[0].Texel(kSunColumn, kSunRow);
+    float* sun = read.faces[0].Texel(kSunColumn, kSunRow);
     for (int c = 0; c < 3; ++c) sun[c] = kSunNits;
   }
-  return std::move(loaded.map);
+  return read;
 }
 
 }  // namespace probebake::testing

@@ -54,8 +54,10 @@ std::vector<CorpusMap> CorpusMaps();
 // The made map: examples/courtyard.exr with texel (kSunColumn, kSunRow) set to 30,000 nits.
 constexpr int kSunColumn = 700, kSunRow = 140;
 constexpr float kSunNits = 30000.0f;
-// Reads a corpus map as a lat-long EnvMap (NaN/Inf zeroed as the commands do by default;
-// negative texels kept).
+// Reads a map as `sh`, `prefilter` and `probes` do by default: NaN, Inf and negative texels set
+// to 0.
+EnvMap ReadSanitizedMap(const std::string& path);
+// Reads a corpus map as a lat-long EnvMap, sanitised as ReadSanitizedMap does.
 EnvMap ReadCorpusMap(const CorpusMap& map);
 
 // A w×h EXR of one constant grey.

@@ -12,12 +12,10 @@ namespace probebake {
 namespace {
 
 TEST(Environment, DrawsMatchTheirPdfAndIntegrateTheMap) {
-  LoadedEnvMap m = ReadEnvMap(testing::SourcePath("examples/courtyard.exr"), {});
-  std::vector<std::string> warnings;
-  SanitizeTexels(m.map.faces, "courtyard", NanPolicy::Zero, warnings);
-  const ChannelIntegral exact = IntegrateSphere(m.map);
+  const EnvMap map = testing::ReadSanitizedMap(testing::SourcePath("examples/courtyard.exr"));
+  const ChannelIntegral exact = IntegrateSphere(map);
   for (const double yaw : {0.0, 73.0}) {
-    const Environment env(m.map, 2.0, yaw, {0.1, 0.1, 0.1});
+    const Environment env(map, 2.0, yaw, {0.1, 0.1, 0.1});
     Rng rng(9);
     for (int k = 0; k < 2000; ++k) {
       const auto s = env.Draw(rng.Uniform(), rng);

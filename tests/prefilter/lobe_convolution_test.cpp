@@ -17,10 +17,7 @@ namespace probebake {
 namespace {
 
 TEST(LobeConvolution, ConvergesToTheExactSumAsTheToleranceShrinks) {
-  LoadedEnvMap m = ReadEnvMap(testing::SourcePath("examples/courtyard.exr"), {});
-  std::vector<std::string> warnings;
-  SanitizeTexels(m.map.faces, "courtyard", NanPolicy::Zero, warnings);
-  const EnvMap base = Resample(m.map, Layout::Cube, 24, 24);  // quadrants of 12, 6, 3, then 2 and 1
+  const EnvMap base = Resample(testing::ReadSanitizedMap(testing::SourcePath("examples/courtyard.exr")), Layout::Cube, 24, 24);  // quadrants of 12, 6, 3, then 2 and 1
   const CubeTexelTree tree(base);
   for (LobeModel model : {LobeModel::Ggx, LobeModel::Phong, LobeModel::BlinnPhong}) {
     PrefilterOptions o;

@@ -35,12 +35,7 @@ Difference Compare(const EnvMap& got, const EnvMap& want) {
   return {std::sqrt(num / den), worst};
 }
 
-EnvMap ReadMap(const std::string& path) {
-  LoadedEnvMap m = ReadEnvMap(path, {});
-  std::vector<std::string> warnings;
-  SanitizeTexels(m.map.faces, path, NanPolicy::Zero, warnings);
-  return m.map;
-}
+EnvMap ReadMap(const std::string& path) { return testing::ReadSanitizedMap(path); }
 
 std::vector<std::pair<std::string, EnvMap>> Maps() {
   std::vector<std::pair<std::string, EnvMap>> maps = {{"courtyard", ReadMap(testing::SourcePath("examples/courtyard.exr"))}};
