@@ -27,7 +27,16 @@ foreach(t ${TARGETS})
   file(REMOVE_RECURSE ${WORK_DIR}/corpus/${t})
   file(MAKE_DIRECTORY ${WORK_DIR}/corpus/${t})
   file(GLOB seeds ${SOURCE_DIR}/tests/fuzz/corpus/${t}/*)
-  file(COPY ${seeds} DESTINATION ${WORK_DIR}/corpus/${t})
+  # The regression files and the hand-built hostile files of this reader go in too: libFuzzer runs
+  # every file of the corpus once before mutating, so each is replayed under ASan and UBSan here
+  # (the g++ suite replays them through the CLI without sanitizers).
+  if(t STREQUAL "bake_description")
+    set(pattern "*_bake.json")
+  else()
+    set(pattern "*.${t}")
+  endif()
+  file(GLOB regressions ${SOURCE_DIR}/tests/fuzz/regressions/${t}/* ${SOURCE_DIR}/tests/hostile/${pattern})
+  file(COPY ${seeds} ${regressions} DESTINATION ${WORK_DIR}/corpus/${t})
   execute_process(
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 TMPDIR=${WORK_DIR}
             ${WORK_DIR}/build/fuzz_${t} ${WORK_DIR}/corpus/${t} -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2560
