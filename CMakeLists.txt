@@ -14,6 +14,14 @@ add_compile_definitions(PROBEBAKE_VERSION="${PROJECT_VERSION}")
 
 option(PROBEBAKE_BUILD_TESTS "Build the tests" ON)
 option(PROBEBAKE_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+# ASan + UBSan over everything the project compiles (tests/sanitize/run.sh builds the suite so).
+# UBSan stops at the first report, so a test cannot pass over undefined behaviour.
+option(PROBEBAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PROBEBAKE_SANITIZE)
+  set(PROBEBAKE_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${PROBEBAKE_SANITIZE_FLAGS})
+  add_link_options(${PROBEBAKE_SANITIZE_FLAGS})
+endif()
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)

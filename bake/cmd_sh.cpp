@@ -16,8 +16,10 @@
 #include <unistd.h>
 
 #include "bake/command.h"
+#include "bake/shard_flag.h"
 #include "core/error.h"
 #include "formats/atomic_file.h"
+#include "formats/part_file.h"
 #include "formats/sh_file.h"
 
 namespace probebake::cli {
@@ -25,7 +27,7 @@ namespace {
 
 struct ShFlags {
   std::vector<std::string> inputs;
-  std::string output, window = "none", convention = "raw", rotate, reconstruct, reconstructLayout, from, colorspace, nan = "zero";
+  std::string output, window = "none", convention = "raw", rotate, reconstruct, reconstructLayout, from, colorspace, nan = "zero", shard;
   int coeffs = 9, reconstructSize = 0;
   bool irradiance = false;
   CommonFlags common;
@@ -138,6 +140,17 @@ std::string FormatJson(const ShFileResult& r, const ShSpec& spec) {
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
+// The identity of a batch for its part files: everything that shapes what is printed, and the
+// inputs in order. Threads, -q and -v change nothing printed, so shards may differ in them.
+uint64_t BatchId(const ShFlags& f, const std::vector<std::string>& files) {
+  std::ostringstream s;
+  s << "sh\n" << f.coeffs << "\n" << f.window << "\n" << f.convention << "\n" << f.irradiance << "\n" << f.rotate << "\n"
+    << f.reconstruct << "\n" << f.reconstructLayout << "\n" << f.reconstructSize << "\n" << f.from << "\n" << f.colorspace << "\n"
+    << f.nan << "\n" << f.common.json << "\n";
+  for (const std::string& file : files) s << file.size() << ":" << file << "\n";
+  return Fnv1a64(s.str());
+}
+
 int RunSh(const ShFlags& f) {
   const auto threadLimit = LimitThreads(f.common.threads);
   ShSpec spec;
@@ -165,7 +178,11 @@ int RunSh(const ShFlags& f) {
   }
   spec.reconstructSize = f.reconstructSize;
 
+  const Shard shard = f.shard.empty() ? Shard{} : ParseShard(f.shard);
   const std::vector<std::string> files = ExpandInputs(f.inputs);
+  std::vector<size_t> chosen;  // the inputs this process projects, in order
+  for (size_t k = 0; k < files.size(); ++k)
+    if (shard.Holds(k)) chosen.push_back(k);
   if (!f.reconstruct.empty() && files.size() > 1 && f.reconstruct.find("{}") == std::string::npos)
     throw UsageError("--reconstruct " + f.reconstruct + ": with several inputs the name needs {} (the input's name), e.g. {}_sh.exr");
 
@@ -178,14 +195,16 @@ int RunSh(const ShFlags& f) {
     if (!outStream) throw Error("cannot write '" + f.output + "': " + std::strerror(errno));
   }
   std::ostream& out = f.output.empty() ? std::cout : outStream;
-  std::vector<std::optional<std::string>> ready(files.size());
+  if (!f.shard.empty()) out << PartHeaderLine({"sh", BatchId(f, files), shard.index, shard.count, files.size()});
+  std::vector<std::optional<std::string>> ready(chosen.size());
   size_t nextToPrint = 0;
   std::mutex printing;
   std::atomic<size_t> failed{0};
   size_t done = 0;
   // Progress for a person watching a long batch: only on a terminal, so scripts see clean stderr.
-  const bool progress = !f.common.quiet && files.size() > 1 && isatty(STDERR_FILENO);
-  tbb::parallel_for(size_t(0), files.size(), [&](size_t k) {
+  const bool progress = !f.common.quiet && chosen.size() > 1 && isatty(STDERR_FILENO);
+  tbb::parallel_for(size_t(0), chosen.size(), [&](size_t c) {
+    const size_t k = chosen[c];
     std::string text, errors;
     try {
       ShSpec one = spec;
@@ -194,6 +213,7 @@ int RunSh(const ShFlags& f) {
       if (!f.common.quiet)
         for (const std::string& w : r.warnings) errors += "probebake sh: warning: " + w + "\n";
       text = f.common.json ? FormatJson(r, spec) : FormatText(r, spec);
+      if (!f.shard.empty()) text = PartItemLine({k, files[k], text});
     } catch (const std::exception& e) {
       errors += "probebake sh: error: " + NameOutputsNotTemporaries(e.what()) + "\n";
       ++failed;
@@ -201,10 +221,10 @@ int RunSh(const ShFlags& f) {
     std::lock_guard<std::mutex> lock(printing);
     if (progress) std::cerr << "\r\033[K";
     if (!errors.empty()) std::cerr << errors;
-    if (progress) std::cerr << "probebake sh: " << ++done << " of " << files.size() << " files";
+    if (progress) std::cerr << "probebake sh: " << ++done << " of " << chosen.size() << " files";
     std::cerr << std::flush;
-    ready[k] = std::move(text);
-    while (nextToPrint < files.size() && ready[nextToPrint]) {
+    ready[c] = std::move(text);
+    while (nextToPrint < chosen.size() && ready[nextToPrint]) {
       out << *ready[nextToPrint];
       std::string().swap(*ready[nextToPrint]);  // printed: stays marked done, text dropped
       ++nextToPrint;
@@ -220,7 +240,7 @@ int RunSh(const ShFlags& f) {
   }
   if (failed > 0) {
     // One file's error is already its one line; a batch also says how many failed.
-    if (files.size() > 1) std::cerr << "probebake sh: " << failed << " of " << files.size() << " files failed\n";
+    if (chosen.size() > 1) std::cerr << "probebake sh: " << failed << " of " << chosen.size() << " files failed\n";
     return 1;
   }
   return 0;
@@ -246,6 +266,7 @@ Command RegisterSh(CLI::App& app) {
   sub->add_option("--from", flags->from, "Input layout when it cannot be recognised: mirrorball, angular, octahedral, ...");
   sub->add_option("--colorspace", flags->colorspace, "Colour space of the input's texels, an OCIO name (default: sRGB for 8/16-bit files, linear for float)");
   sub->add_option("--nan", flags->nan, "NaN/Inf texels: zero (set to 0 with a warning) or fail")->capture_default_str();
+  AddShardFlag(*sub, flags->shard, "the inputs (inputs K, K+N, ...)");
   AddCommonFlags(*sub, flags->common, true);
   sub->get_option("--json")->description("Print one JSON object per file, one per line");
   return {sub, [flags] { return RunSh(*flags); }};

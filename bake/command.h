@@ -31,6 +31,7 @@ Command RegisterSh(CLI::App& app);
 Command RegisterProbes(CLI::App& app);
 Command RegisterPrefilter(CLI::App& app);
 Command RegisterCapture(CLI::App& app);
+Command RegisterMerge(CLI::App& app);
 
 // -q/--quiet, -v/--verbose, -j/--threads and, when `json` is set, --json.
 void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson);

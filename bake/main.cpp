@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
   app.footer("Run 'probebake help COMMAND' or 'probebake COMMAND --help' for a command's options.\n"
              "Manual: man probebake");
 
-  std::vector<cli::Command> commands = {cli::RegisterConvert(app), cli::RegisterInfo(app), cli::RegisterSh(app), cli::RegisterProbes(app), cli::RegisterPrefilter(app), cli::RegisterCapture(app)};
+  std::vector<cli::Command> commands = {cli::RegisterConvert(app), cli::RegisterInfo(app), cli::RegisterSh(app), cli::RegisterProbes(app), cli::RegisterPrefilter(app), cli::RegisterCapture(app),
+                                         cli::RegisterMerge(app)};
 
   std::string helpTopic;
   CLI::App* help = app.add_subcommand("help", "Show the options of a command");

@@ -1,6 +1,7 @@
 #include "formats/half_float.h"
 
 #include <Imath/half.h>
+#include <cpuid.h>
 #include <immintrin.h>
 
 #include <algorithm>
@@ -21,8 +22,19 @@ std::atomic<size_t> gHalfClamped{0};
 
 }  // namespace
 
+// CPUID rather than __builtin_cpu_supports("f16c"), which clang 14 does not know: F16C (leaf 1,
+// ECX bit 29) and the OS saving the YMM registers it uses (OSXSAVE, bit 27, and XCR0 bits 1-2).
+static bool CpuHasF16c() {
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return false;
+  if (!(ecx & (1u << 29)) || !(ecx & (1u << 27))) return false;
+  unsigned xcr0_low = 0, xcr0_high = 0;
+  __asm__("xgetbv" : "=a"(xcr0_low), "=d"(xcr0_high) : "c"(0));
+  return (xcr0_low & 0x6) == 0x6;
+}
+
 bool HalvesUseF16c() {
-  static const bool has = __builtin_cpu_supports("f16c");
+  static const bool has = CpuHasF16c();
   return has;
 }
 

@@ -81,6 +81,18 @@ then 1. When stderr is a terminal, a batch shows how many files are done.
 *--nan* _zero|fail_
 	NaN and Inf texels are set to 0 with a warning (default), or the file fails.
 
+*--shard* _K/N_|*auto*|*auto/*_N_
+	Project only shard _K_ of _N_ (from 0) of the inputs: inputs _K_, _K_+_N_, _K_+2_N_, ... (interleaved,
+	so that neighbouring files, which tend to cost alike, spread over the shards), and write a part
+	file instead of the results: a header naming the batch (a hash of the settings and the whole
+	input list) and the shard, then one line per input holding exactly what the one-process run
+	prints for it. *probebake merge* joins the parts into the one-process output, byte for byte;
+	see *probebake-merge*(1). Every shard must be given the same input list and settings (threads,
+	*-q* and *-v* may differ). *auto* takes _K_ and _N_ from a Slurm job array
+	(SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT); *auto/*_N_ takes _K_ from
+	Slurm or from a Kubernetes Indexed Job (JOB_COMPLETION_INDEX), of _N_ shards. A rerun shard
+	writes the same bytes.
+
 *--max-pixels* _N_
 	Most texels one input file may decode to, over its faces and mip levels (default 2^27 =
 	134,217,728, or *PROBEBAKE_MAX_PIXELS*); see LIMITS ON INPUT in *probebake*(1).
@@ -107,6 +119,7 @@ probebake sh maps/*.exr --coeffs 16 --window auto --json -o sh.jsonl
 find maps -name '*.hdr' | probebake sh - --convention three --json
 probebake sh sky.exr --convention unity --irradiance
 probebake sh sky.exr --reconstruct sky_sh.exr --window auto
+parallel probebake sh @maps.txt --json --shard {}/8 -o part{}.jsonl ::: $(seq 0 7) && probebake merge part*.jsonl -o sh.jsonl
 ```
 
 # EXIT STATUS
@@ -115,4 +128,4 @@ probebake sh sky.exr --reconstruct sky_sh.exr --window auto
 
 # SEE ALSO
 
-*probebake*(1), *probebake-convert*(1)
+*probebake*(1), *probebake-convert*(1), *probebake-merge*(1)

@@ -46,6 +46,10 @@ and angular map seen from +Z; octahedral after Cigolle et al. 2014.
 	Bake light probes of a glTF scene to SH coefficients with Embree. See *probebake-probes*(1),
 	and *probebake-bake*(5) and *probebake-probes*(5) for its files.
 
+*merge*
+	Join the part files of a job split over processes with *--shard* into the output of one
+	process. See *probebake-merge*(1).
+
 *help* _command_
 	Print a command's options.
 
@@ -121,5 +125,5 @@ scenes are checked as *probebake-probes*(1) describes.
 
 # SEE ALSO
 
-*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1), *probebake-probes*(1), *probebake-prefilter*(1), *probebake-capture*(1), *probebake-bake*(5),
+*probebake-convert*(1), *probebake-info*(1), *probebake-sh*(1), *probebake-probes*(1), *probebake-prefilter*(1), *probebake-capture*(1), *probebake-merge*(1), *probebake-bake*(5),
 *probebake-probes*(5)

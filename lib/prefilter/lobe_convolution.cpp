@@ -122,7 +122,7 @@ EnvMap CubeTexelTree::Convolve(LobeModel model, double alpha, int size, double t
 template <LobeModel kModel>
 EnvMap CubeTexelTree::ConvolveWith(double alpha, int size, double tolerance) const {
   constexpr int kBlock = 4;  // output texels per block side
-  const RadialLobe<kModel> w(alpha);
+  const RadialLobe<kModel> w{alpha};  // braces: clang 14 has no parenthesised aggregate init
   const double budget = tolerance * TotalWeight(kModel, alpha) * meanRadiance_;
   const int blocks = (size + kBlock - 1) / kBlock;
   EnvMap out = MakeEnvMap(Layout::Cube, size, size);

@@ -34,8 +34,6 @@ set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map
     image_file input_limits ktx2 oiio_bridge texture)
 list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
 list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
-# clang 14 does not know "f16c" in __builtin_cpu_supports; the writers' scalar half path serves.
-set_source_files_properties(${ROOT}/formats/half_float.cpp PROPERTIES COMPILE_OPTIONS "-D__builtin_cpu_supports(feature)=false")
 add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
 target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT})
 target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF

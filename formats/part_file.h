@@ -1,0 +1,39 @@
+#pragma once
+// A part file: what one shard of a split job writes (`sh --shard K/N`), and `probebake merge`
+// joins into the output one process would have written, byte for byte (man probebake-merge(1)).
+// NDJSON: a header line
+//   {"probebake_part":1,"command":"sh","batch":"<16 hex digits>","shard":K,"shards":N,"items":T}
+// then one line per item of the shard, in order: {"index":I,"file":"...","text":"..."}, where text
+// is exactly what the one-process run prints for item I.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace probebake {
+
+struct PartHeader {
+  std::string command;  // the command that wrote it: "sh"
+  uint64_t batch = 0;   // Fnv1a64 of the settings and the input list
+  int shard = 0, shards = 1;
+  uint64_t items = 0;   // items in the whole job, over every shard
+};
+
+struct PartItem {
+  uint64_t index = 0;
+  std::string file, text;
+};
+
+struct PartFile {
+  std::string path;
+  PartHeader header;
+  std::vector<PartItem> items;
+};
+
+std::string PartHeaderLine(const PartHeader& header);
+std::string PartItemLine(const PartItem& item);
+
+// Reads and checks a part file: the header, and items that belong to its shard, in increasing
+// order, below `items`. Errors name the file and the line.
+PartFile ReadPartFile(const std::string& path);
+
+}  // namespace probebake
