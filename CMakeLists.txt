@@ -81,6 +81,9 @@ target_compile_definitions(probebake_cli PRIVATE PROBEBAKE_FORWARD_BAKE)
 target_link_options(probebake_cli PRIVATE -Wl,--as-needed)
 add_dependencies(probebake_cli probebake_baker)
 
+# ---- runtime/: the reader engines link (standard library only) -----------------------------------
+add_subdirectory(runtime)
+
 # ---- man pages (scdoc) ---------------------------------------------------------------------------
 find_program(SCDOC scdoc)
 file(GLOB PROBEBAKE_MAN_SOURCES CONFIGURE_DEPENDS man/*.scd)

@@ -10,7 +10,8 @@ file(GLOB_RECURSE PROBEBAKE_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/prefilter/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/formats/*_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/*_test.cpp)
 add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sh/sh_test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/scene_builders.cpp
@@ -18,7 +19,7 @@ add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/example_room.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/real_scenes.cpp)
 target_include_directories(probebake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
-target_link_libraries(probebake_tests PRIVATE probebake_formats probebake GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(probebake_tests PRIVATE probebake_formats probebake probebake_runtime GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json)
 # Where the tests find the binary, the shipped data, the shared data and the independent readers.
 # ../shared beside the checkout; -DPROBEBAKE_SHARED_DIR=... for a checkout elsewhere (a git worktree).
 set(PROBEBAKE_SHARED_DIR "" CACHE PATH "The shared data and tools (default: ../shared beside the sources)")
