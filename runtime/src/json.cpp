@@ -1,5 +1,6 @@
 #include "json.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -8,8 +9,9 @@
 namespace probebake::runtime {
 
 const JsonValue* JsonValue::Find(std::string_view key) const {
-  for (const auto& [k, v] : object)
-    if (k == key) return &v;
+  if (type != Type::Object) return nullptr;
+  for (size_t k = 0; k < keys.size(); ++k)
+    if (keys[k] == key) return &array[k];
   return nullptr;
 }
 
@@ -57,6 +59,16 @@ class Parser {
     pos_ += word.size();
   }
 
+  // Up to this many keys, each new key is compared with those before it; a larger object is
+  // checked once, sorted, when it closes (no quadratic time on a hostile object of many keys).
+  static constexpr size_t kLinearKeyCheck = 16;
+  void CheckUniqueKeys(const std::vector<std::string>& keys) {
+    std::vector<std::string_view> sorted(keys.begin(), keys.end());
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t k = 1; k < sorted.size(); ++k)
+      if (sorted[k] == sorted[k - 1]) Fail("duplicate key \"" + std::string(sorted[k]) + "\" in the object that ends here");
+  }
+
   JsonValue Value(int depth) {
     if (pos_ >= text_.size()) Fail("unexpected end of text");
     JsonValue v;
@@ -94,13 +106,18 @@ class Parser {
       SkipSpace();
       if (pos_ >= text_.size() || text_[pos_] != '"') Fail("a key string expected");
       std::string key = String();
-      if (v.Find(key)) Fail("duplicate key \"" + key + "\"");
+      if (v.keys.size() < kLinearKeyCheck && v.Find(key)) Fail("duplicate key \"" + key + "\"");
       SkipSpace();
       if (!Eat(':')) Fail("':' expected");
       SkipSpace();
-      v.object.emplace_back(std::move(key), Value(depth));
+      JsonValue member = Value(depth);
+      v.keys.push_back(std::move(key));
+      v.array.push_back(std::move(member));
       SkipSpace();
-      if (Eat('}')) return;
+      if (Eat('}')) {
+        if (v.keys.size() > kLinearKeyCheck) CheckUniqueKeys(v.keys);
+        return;
+      }
       if (!Eat(',')) Fail("',' or '}' expected");
     }
   }

@@ -4,7 +4,6 @@
 // anything past the one value refused. Numbers are doubles; strings are UTF-8 with escapes decoded.
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 namespace probebake::runtime {
@@ -16,8 +15,8 @@ struct JsonValue {
   bool boolean = false;
   double number = 0;
   std::string string;
-  std::vector<JsonValue> array;
-  std::vector<std::pair<std::string, JsonValue>> object;
+  std::vector<JsonValue> array;  // an array's elements, or an object's values
+  std::vector<std::string> keys;  // an object's keys, one per value, in file order
 
   const JsonValue* Find(std::string_view key) const;  // objects only; nullptr when absent
 };

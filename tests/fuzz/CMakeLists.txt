@@ -1,6 +1,7 @@
 # The libFuzzer build of the readers: a project of its own, configured with clang by
 # run_fuzzers.cmake (from ctest) or run.sh, so the main g++ build is unchanged. Every source is
-# built with ASan, UBSan and libFuzzer's coverage; each target links one reader (read_file_fuzzer.cpp).
+# built with ASan, UBSan and libFuzzer's coverage; each target links one reader (read_file_fuzzer.cpp,
+# and runtime_fuzzer.cpp for the runtime library's own readers).
 cmake_minimum_required(VERSION 3.22)
 project(probebake_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -55,5 +56,17 @@ foreach(t ${TARGETS})
   if(t STREQUAL "hdr" OR t STREQUAL "png")
     target_link_libraries(fuzz_${t} PRIVATE PkgConfig::OIIO PkgConfig::OCIO)
   endif()
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+endforeach()
+
+# The runtime library (runtime/): standard library only, so its targets link nothing of the above.
+file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS ${ROOT}/runtime/src/*.cpp)
+add_library(runtime STATIC ${RUNTIME_SOURCES})
+target_include_directories(runtime PUBLIC ${ROOT}/runtime/include)
+foreach(t runtime_probes runtime_ktx2)
+  add_executable(fuzz_${t} runtime_fuzzer.cpp)
+  string(TOUPPER ${t} T)
+  target_compile_definitions(fuzz_${t} PRIVATE PROBEBAKE_FUZZ_${T})
+  target_link_libraries(fuzz_${t} PRIVATE runtime)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -2,7 +2,7 @@
 """Writes the seed corpus of each fuzz target into corpus/TARGET/ (committed; this says how it was
 made): small valid files, the texture ones written by probebake itself.
 Usage: make_corpus.py PROBEBAKE_BINARY"""
-import os, shutil, struct, subprocess, sys, tempfile
+import json, os, shutil, struct, subprocess, sys, tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -21,6 +21,26 @@ def convert(binary, ext, args):
         out = os.path.join(d, "t" + ext)
         subprocess.run([binary, "convert", os.path.join(ROOT, "examples/courtyard.exr"), "-q", "-o", out] + args, check=True)
         return open(out, "rb").read()
+
+
+def probe_file(binary, args):
+    """A bake by the CLI as one runtime_probes input: NAME.json, a NUL byte, NAME.bin."""
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "p.json")
+        subprocess.run([binary, "probes", os.path.join(ROOT, "examples/room.gltf"), "--sky", os.path.join(ROOT, "examples/courtyard.exr"),
+                        "--rays", "16", "-q", "-o", out] + args, check=True)
+        return open(out, "rb").read(), open(os.path.join(d, "p.bin"), "rb").read()
+
+
+def four_coefficients(json_bytes, bin_bytes):
+    """The same file cut to 4 coefficients (the library writes 4; the CLI only 9 or 16)."""
+    j = json.loads(json_bytes)
+    n, c = j["probe_count"], j["coeffs"]
+    j["coeffs"] = j["settings"]["coeffs"] = 4
+    j["binary"]["shape"] = [n, 4, 3]
+    j["binary"]["bytes"] = n * 4 * 12
+    b = b"".join(bin_bytes[p * c * 12:p * c * 12 + 48] for p in range(n))
+    return json.dumps(j, indent=1, sort_keys=True).encode() + b"\n", b
 
 
 def glb(gltf_text):
@@ -59,6 +79,22 @@ def main(binary):
     put("bake_description", "grid.json", '{"probes": [{"name": "g", "grid": {"min": [0, 0, 0], "max": [1, 1, 1], "spacing": 0.5}}],'
         ' "environment": {"color": [1, 1, 1], "intensity": 2}, "lights": {"a": {"falloff": "range", "spot_falloff": {"cosine_power": 2}}},'
         ' "rays": 64, "bounces": 1, "coeffs": 16, "window": "hann", "seed": 3, "relocate": true, "convention": "three"}\n')
+
+    # The runtime's readers: small bakes of every set kind, 4/9/16 coefficients and three presets
+    # (grid probes 0, 2 and 5 fall inside the room's furniture: invalid and filled), and chains.
+    grid = ["--grid", "-0.85,0.3,-1.32:0.85,1.1,1.32:2,2,2"]
+    for name, args in (("grid_raw_9", grid), ("grid_unity_16_ktx2", grid + ["--coeffs", "16", "--convention", "unity", "--ktx2"]),
+                       ("points_ext-ibl_9", ["--points", "0,1.5,0;1,1,1;-1,0.5,2", "--convention", "ext-ibl"])):
+        j, b = probe_file(binary, args)
+        put("runtime_probes", name + ".runtime_probes", j + b"\0" + b)
+        if name == "grid_raw_9":
+            j4, b4 = four_coefficients(j, b)
+            put("runtime_probes", "grid_raw_4.runtime_probes", j4 + b"\0" + b4)
+    with tempfile.TemporaryDirectory() as d:
+        for name, args in (("chain8_rgba16f.ktx2", ["--size", "8"]), ("chain4_rgba32f.ktx2", ["--size", "4", "--format", "rgba32f"])):
+            out = os.path.join(d, name)
+            subprocess.run([binary, "prefilter", os.path.join(ROOT, "examples/courtyard.exr"), "-q", "-o", out] + args, check=True)
+            put("runtime_ktx2", name, open(out, "rb").read())
 
 
 if __name__ == "__main__":

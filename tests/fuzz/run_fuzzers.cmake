@@ -4,7 +4,7 @@
 # WORK_DIR/findings: copy it to tests/fuzz/regressions/TARGET/ (see tests/fuzz/README.md).
 # Arguments: -DSOURCE_DIR= -DWORK_DIR= -DCLANGXX= -DSECONDS= [-DTARGETS="ktx2;dds;..."]
 if(NOT TARGETS)
-  set(TARGETS ktx2 dds exr hdr png gltf glb bake_description)
+  set(TARGETS ktx2 dds exr hdr png gltf glb bake_description runtime_probes runtime_ktx2)
 endif()
 find_program(CCACHE ccache)
 set(launcher)
@@ -32,6 +32,10 @@ foreach(t ${TARGETS})
   # (the g++ suite replays them through the CLI without sanitizers).
   if(t STREQUAL "bake_description")
     set(pattern "*_bake.json")
+  elseif(t STREQUAL "runtime_ktx2")
+    set(pattern "*.ktx2")  # the hostile KTX2 files of formats/ktx2.cpp, replayed through the runtime's own parser
+  elseif(t STREQUAL "runtime_probes")
+    set(pattern "*.runtime_probes")
   else()
     set(pattern "*.${t}")
   endif()

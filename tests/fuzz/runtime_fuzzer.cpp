@@ -1,0 +1,95 @@
+// The runtime library's readers (runtime/), one libFuzzer target each, chosen at build time:
+//   PROBEBAKE_FUZZ_RUNTIME_PROBES  the probe file. An input is NAME.json, one NUL byte, NAME.bin
+//                                  (valid JSON holds no NUL, so the first one splits them); both are
+//                                  written beside each other and read with ProbeFile::Read.
+//   PROBEBAKE_FUZZ_RUNTIME_KTX2    the roughness chain, read with CubeChain::Read.
+// Besides crashes (ASan/UBSan), the target enforces the runtime's contract: a read may fail only
+// with runtime::Error, on one line, naming the file; what it accepts samples to finite values.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include <probebake/runtime/cube_chain.h>
+#include <probebake/runtime/error.h>
+#include <probebake/runtime/probe_file.h>
+
+namespace {
+
+namespace rt = probebake::runtime;
+
+void Write(const std::string& path, const uint8_t* data, size_t size) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) std::abort();
+  if (size && std::fwrite(data, 1, size, f) != size) std::abort();
+  std::fclose(f);
+}
+
+void RequireFinite(const rt::Rgb& v, const char* what) {
+  if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+    std::fprintf(stderr, "%s is not finite for an accepted file\n", what);
+    __builtin_trap();
+  }
+}
+
+constexpr rt::Vec3 kDirections[] = {{1, 0, 0}, {0, -1, 0}, {0.3, 0.4, -0.8}, {0, 0, 0}};
+
+#if defined(PROBEBAKE_FUZZ_RUNTIME_PROBES)
+void Use(const std::string& base) {
+  const rt::ProbeFile file = rt::ProbeFile::Read(base + ".json");
+  for (size_t s = 0; s < file.Sets().size(); ++s) {
+    const rt::ProbeSetInfo& set = file.Sets()[s];
+    const rt::Vec3 centre{0.5 * (set.min[0] + set.max[0]), 0.5 * (set.min[1] + set.max[1]), 0.5 * (set.min[2] + set.max[2])};
+    for (const rt::Vec3& p : {set.min, set.max, centre, rt::Vec3{1e30, -1e30, 0}}) {
+      for (const rt::Vec3& d : kDirections) {
+        RequireFinite(file.Radiance(s, p, d), "the radiance");
+        RequireFinite(file.Irradiance(s, p, d), "the irradiance");
+      }
+    }
+  }
+}
+#elif defined(PROBEBAKE_FUZZ_RUNTIME_KTX2)
+void Use(const std::string& base) {
+  const rt::CubeChain chain = rt::CubeChain::Read(base + ".ktx2");
+  for (const rt::Vec3& d : kDirections)
+    for (double r : {0.0, 0.3, 1.0, 7.0}) RequireFinite(chain.Sample(d, r), "the chain's sample");
+}
+#else
+#error "define PROBEBAKE_FUZZ_RUNTIME_PROBES or PROBEBAKE_FUZZ_RUNTIME_KTX2"
+#endif
+
+std::string BasePath() {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir && *dir ? dir : "/tmp") + "/probebake-fuzz-runtime-" + std::to_string(getpid());
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const std::string base = BasePath();
+#if defined(PROBEBAKE_FUZZ_RUNTIME_PROBES)
+  const void* nul = size ? std::memchr(data, 0, size) : nullptr;
+  const size_t jsonSize = nul ? size_t(static_cast<const uint8_t*>(nul) - data) : size;
+  Write(base + ".json", data, jsonSize);
+  Write(base + ".bin", data + jsonSize + (nul ? 1 : 0), size - jsonSize - (nul ? 1 : 0));
+#else
+  Write(base + ".ktx2", data, size);
+#endif
+  try {
+    Use(base);
+  } catch (const rt::Error& e) {
+    const std::string what = e.what();
+    if (what.find(base) == std::string::npos || what.find('\n') != std::string::npos) {
+      std::fprintf(stderr, "error message breaks the contract (one line naming the file): %s\n", what.c_str());
+      __builtin_trap();
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "the runtime threw something other than runtime::Error: %s\n", e.what());
+    __builtin_trap();
+  }
+  return 0;
+}
