@@ -60,6 +60,20 @@ class Fields {
     const auto& a = Array(v, field, 3);
     return {Number(a[0], field + "[0]"), Number(a[1], field + "[1]"), Number(a[2], field + "[2]")};
   }
+  // The per-probe entries: element `index` of array `field`, its name built only for an error.
+  Vec3 VectorAt(const JsonValue& v, const char* field, size_t index) const {
+    if (v.type == JsonValue::Type::Array && v.array.size() == 3 && v.array[0].type == JsonValue::Type::Number &&
+        v.array[1].type == JsonValue::Type::Number && v.array[2].type == JsonValue::Type::Number)
+      return {v.array[0].number, v.array[1].number, v.array[2].number};
+    return Vector(v, Name(field, index));
+  }
+  bool BoolAt(const JsonValue& v, const char* field, size_t index) const {
+    return v.type == JsonValue::Type::Bool ? v.boolean : Bool(v, Name(field, index));
+  }
+  double NumberAt(const JsonValue& v, const char* field, size_t index) const {
+    return v.type == JsonValue::Type::Number ? v.number : Number(v, Name(field, index));
+  }
+  static std::string Name(const char* field, size_t index) { return std::string(field) + "[" + std::to_string(index) + "]"; }
 
  private:
   const std::string& file_;
@@ -95,7 +109,8 @@ ProbeSetInfo ReadSet(const Fields& f, const JsonValue& v, const std::string& fie
     if (const JsonValue* spacing = v.Find("spacing")) f.Vector(*spacing, field + ".spacing");  // informative: derived from min/max/counts
   } else if (kind == "points") {
     const auto& points = f.Array(f.Member(v, field, "points"), field + ".points", s.count);
-    for (size_t i = 0; i < points.size(); ++i) s.points.push_back(f.Vector(points[i], Index(field + ".points", i)));
+    const std::string name = field + ".points";
+    for (size_t i = 0; i < points.size(); ++i) s.points.push_back(f.VectorAt(points[i], name.c_str(), i));
   } else {
     f.Fail(field + ".kind", "\"" + kind + "\" is neither \"grid\" nor \"points\"");
   }
@@ -166,13 +181,14 @@ ProbeFile ProbeFile::Parse(std::string_view json, std::string_view bin, const st
   file.probes_.resize(n);
   for (size_t p = 0; p < n; ++p) {
     ProbeInfo& info = file.probes_[p];
-    info.position = f.Vector(position[p], Index("probes.position", p));
-    info.valid = f.Bool(valid[p], Index("probes.valid", p));
-    info.relocated = f.Bool(relocated[p], Index("probes.relocated", p));
-    info.filled = f.Bool(filled[p], Index("probes.filled", p));
-    info.backfaceFraction = f.Number(backface[p], Index("probes.backface_fraction", p));
-    info.noise = f.Number(noise[p], Index("probes.noise", p));
-    info.rays = f.Integer(rays[p], Index("probes.rays", p), uint64_t(1) << 53);
+    info.position = f.VectorAt(position[p], "probes.position", p);
+    info.valid = f.BoolAt(valid[p], "probes.valid", p);
+    info.relocated = f.BoolAt(relocated[p], "probes.relocated", p);
+    info.filled = f.BoolAt(filled[p], "probes.filled", p);
+    info.backfaceFraction = f.NumberAt(backface[p], "probes.backface_fraction", p);
+    info.noise = f.NumberAt(noise[p], "probes.noise", p);
+    const double r = f.NumberAt(rays[p], "probes.rays", p);
+    info.rays = r >= 0 && r == std::floor(r) && r <= 9007199254740992.0 ? uint64_t(r) : f.Integer(rays[p], Fields::Name("probes.rays", p), uint64_t(1) << 53);
   }
 
   if (const JsonValue* textures = root.Find("textures")) {

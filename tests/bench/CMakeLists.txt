@@ -26,3 +26,7 @@ probebake_corpus_tool(prefilter_accuracy prefilter_accuracy.cpp)
 # The probe bake on the two real scenes (README "Probe bake"): build/tests/bench/probe_accuracy
 probebake_corpus_tool(probe_accuracy probe_accuracy.cpp ${PROJECT_SOURCE_DIR}/tests/bake/scene_builders.cpp
                       ${PROJECT_SOURCE_DIR}/tests/bake/real_scenes.cpp)
+
+# The runtime library (runtime/): build/tests/bench/runtime_bench
+add_executable(runtime_bench runtime_bench.cpp)
+target_link_libraries(runtime_bench PRIVATE probebake_runtime probebake_formats probebake benchmark::benchmark_main)
