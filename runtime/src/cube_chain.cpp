@@ -1,9 +1,11 @@
 #include "probebake/runtime/cube_chain.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "probebake/runtime/error.h"
+#include "quote.h"
 #include "read_bytes.h"
 
 namespace probebake::runtime {
@@ -63,6 +65,9 @@ int RoughnessLevelCount(const std::string& value) {
   return int(n);
 }
 
+// The face edge of `level` (< 32) of a chain `size` wide.
+uint64_t Edge(uint32_t size, uint32_t level) { return std::max<uint64_t>(1, size >> level); }
+
 }  // namespace
 
 CubeTexelPoint DirectionToCubeFace(const Vec3& d) {
@@ -91,7 +96,9 @@ CubeTexelPoint DirectionToCubeFace(const Vec3& d) {
 
 CubeChain CubeChain::Read(const std::string& path) {
   // The largest chain the limits allow: 16384² RGBA32F faces with their mips, and some slack.
-  const std::string bytes = ReadFileBytes(path, uint64_t(kMaxCubeChainFace) * kMaxCubeChainFace * 6 * 16 * 4 / 3 + (uint64_t(1) << 20));
+  const uint64_t most = uint64_t(kMaxCubeChainFace) * kMaxCubeChainFace * 6 * 16 * 4 / 3 + (uint64_t(1) << 20);
+  const std::string bytes = ReadFileBytes(path, most);
+  if (bytes.size() > most) throw Error("cannot read '" + path + "': larger than " + std::to_string(most) + " bytes, the largest chain this reader takes");
   return Parse(bytes, path);
 }
 
@@ -142,11 +149,11 @@ CubeChain CubeChain::Parse(std::string_view data, const std::string& name) {
     }
   }
   if (const auto o = chain.keyValues_.find("KTXorientation"); o != chain.keyValues_.end() && o->second != "rd")
-    in.Fail("KTXorientation \"" + o->second + "\" is not \"rd\"");
+    in.Fail("KTXorientation " + Quote(o->second) + " is not \"rd\"");
   const auto roughness = chain.keyValues_.find("probebake.roughness");
   if (roughness == chain.keyValues_.end()) in.Fail("no probebake.roughness key: not a probebake roughness chain");
   if (RoughnessLevelCount(roughness->second) != int(levelCount))
-    in.Fail("probebake.roughness \"" + roughness->second + "\" does not describe its " + std::to_string(levelCount) + " levels");
+    in.Fail("probebake.roughness " + Quote(roughness->second) + " does not describe its " + std::to_string(levelCount) + " levels");
 
   // The level index, all of it checked before any texel is decoded.
   const uint64_t align = texelBytes;  // lcm(texel size, 4)
@@ -154,7 +161,7 @@ CubeChain CubeChain::Parse(std::string_view data, const std::string& name) {
   for (uint32_t l = 0; l < levelCount; ++l) {
     const uint64_t entry = kHeaderBytes + kLevelEntryBytes * l;
     const uint64_t offset = in.U64(entry), length = in.U64(entry + 8), uncompressed = in.U64(entry + 16);
-    const uint64_t edge = uint64_t(chain.LevelSize(int(l)));
+    const uint64_t edge = uint64_t(Edge(width, l));
     const uint64_t expected = edge * edge * 6 * texelBytes;
     const std::string level = "level " + std::to_string(l);
     if (length != expected || uncompressed != expected)
@@ -168,7 +175,7 @@ CubeChain CubeChain::Parse(std::string_view data, const std::string& name) {
   }
   for (uint32_t l = 0; l < levelCount; ++l) {
     const uint64_t offset = in.U64(kHeaderBytes + kLevelEntryBytes * l);
-    const size_t values = size_t(chain.LevelSize(int(l))) * size_t(chain.LevelSize(int(l))) * 6 * 4;
+    const size_t values = size_t(Edge(width, l)) * size_t(Edge(width, l)) * 6 * 4;
     std::vector<float> level(values);
     const char* p = in.At(offset);
     for (size_t k = 0; k < values; ++k) {
@@ -181,7 +188,7 @@ CubeChain CubeChain::Parse(std::string_view data, const std::string& name) {
         std::memcpy(&v, p + 4 * k, 4);
       }
       if (!std::isfinite(v)) {
-        const size_t texel = k / 4, perFace = size_t(chain.LevelSize(int(l))) * size_t(chain.LevelSize(int(l)));
+        const size_t texel = k / 4, perFace = size_t(Edge(width, l)) * size_t(Edge(width, l));
         in.Fail("level " + std::to_string(l) + ", face " + std::to_string(texel / perFace) + ", texel " + std::to_string(texel % perFace) +
                 " is not a finite number");
       }
@@ -190,6 +197,12 @@ CubeChain CubeChain::Parse(std::string_view data, const std::string& name) {
     chain.levels_.push_back(std::move(level));
   }
   return chain;
+}
+
+int CubeChain::LevelSize(int level) const {
+  if (level < 0 || level >= Levels())
+    throw Error("level " + std::to_string(level) + " is not in the chain (" + std::to_string(Levels()) + " levels)");
+  return size_ >> level > 0 ? size_ >> level : 1;
 }
 
 double CubeChain::LevelRoughness(int level) const { return Levels() > 1 ? double(level) / double(Levels() - 1) : 0.0; }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "probebake/runtime/error.h"
+#include "quote.h"
 
 namespace probebake::runtime {
 
@@ -66,7 +67,7 @@ class Parser {
     std::vector<std::string_view> sorted(keys.begin(), keys.end());
     std::sort(sorted.begin(), sorted.end());
     for (size_t k = 1; k < sorted.size(); ++k)
-      if (sorted[k] == sorted[k - 1]) Fail("duplicate key \"" + std::string(sorted[k]) + "\" in the object that ends here");
+      if (sorted[k] == sorted[k - 1]) Fail("duplicate key " + Quote(sorted[k]) + " in the object that ends here");
   }
 
   JsonValue Value(int depth) {
@@ -106,7 +107,7 @@ class Parser {
       SkipSpace();
       if (pos_ >= text_.size() || text_[pos_] != '"') Fail("a key string expected");
       std::string key = String();
-      if (v.keys.size() < kLinearKeyCheck && v.Find(key)) Fail("duplicate key \"" + key + "\"");
+      if (v.keys.size() < kLinearKeyCheck && v.Find(key)) Fail("duplicate key " + Quote(key));
       SkipSpace();
       if (!Eat(':')) Fail("':' expected");
       SkipSpace();

@@ -6,6 +6,7 @@
 
 #include "json.h"
 #include "probebake/runtime/error.h"
+#include "quote.h"
 #include "read_bytes.h"
 
 namespace probebake::runtime {
@@ -112,7 +113,7 @@ ProbeSetInfo ReadSet(const Fields& f, const JsonValue& v, const std::string& fie
     const std::string name = field + ".points";
     for (size_t i = 0; i < points.size(); ++i) s.points.push_back(f.VectorAt(points[i], name.c_str(), i));
   } else {
-    f.Fail(field + ".kind", "\"" + kind + "\" is neither \"grid\" nor \"points\"");
+    f.Fail(field + ".kind", Quote(kind) + " is neither \"grid\" nor \"points\"");
   }
   return s;
 }
@@ -133,12 +134,20 @@ std::string ProbeBinaryPath(const std::string& jsonPath) {
 
 ProbeFile ProbeFile::Read(const std::string& jsonPath) {
   const std::string binPath = ProbeBinaryPath(jsonPath);
-  const std::string json = ReadFileBytes(jsonPath, kMaxProbeJsonBytes);
-  const std::string bin = ReadFileBytes(binPath, kMaxProbeCount * kMaxShCoeffs * 3 * 4);
-  return Parse(json, bin, jsonPath, binPath);
+  ProbeFile file = ParseDescription(ReadFileBytes(jsonPath, kMaxProbeJsonBytes), jsonPath);
+  // The binary is read only once the JSON has said how large it must be.
+  const uint64_t bytes = uint64_t(file.probes_.size()) * uint64_t(file.coeffs_) * 3 * 4;
+  file.DecodeBinary(ReadFileBytes(binPath, bytes + 1), jsonPath, binPath);
+  return file;
 }
 
 ProbeFile ProbeFile::Parse(std::string_view json, std::string_view bin, const std::string& jsonName, const std::string& binName) {
+  ProbeFile file = ParseDescription(json, jsonName);
+  file.DecodeBinary(bin, jsonName, binName);
+  return file;
+}
+
+ProbeFile ProbeFile::ParseDescription(std::string_view json, const std::string& jsonName) {
   if (json.size() > kMaxProbeJsonBytes)
     throw Error("cannot read '" + jsonName + "': larger than " + std::to_string(kMaxProbeJsonBytes) + " bytes");
   const JsonValue root = ParseJson(json, jsonName);
@@ -154,7 +163,7 @@ ProbeFile ProbeFile::Parse(std::string_view json, std::string_view bin, const st
   if (file.coeffs_ != 4 && file.coeffs_ != 9 && file.coeffs_ != 16) f.Fail("coeffs", std::to_string(file.coeffs_) + " is not 4, 9 or 16");
   const std::string& convention = f.String(f.Member(root, "convention", "convention"), "convention");
   const auto parsed = ParseConvention(convention);
-  if (!parsed) f.Fail("convention", "unknown preset \"" + convention + "\"");
+  if (!parsed) f.Fail("convention", "unknown preset " + Quote(convention));
   file.convention_ = *parsed;
   const uint64_t probeCount = f.Integer(f.Member(root, "probe_count", "probe_count"), "probe_count", kMaxProbeCount);
 
@@ -216,22 +225,27 @@ ProbeFile ProbeFile::Parse(std::string_view json, std::string_view bin, const st
   const uint64_t bytes = probeCount * uint64_t(file.coeffs_) * 3 * 4;
   if (f.Integer(f.Member(binary, "binary", "bytes"), "binary.bytes", kMaxProbeCount * 16 * 12) != bytes)
     f.Fail("binary.bytes", "is not probe_count x coeffs x 3 x 4 = " + std::to_string(bytes));
+  return file;
+}
+
+void ProbeFile::DecodeBinary(std::string_view bin, const std::string& jsonName, const std::string& binName) {
+  const uint64_t bytes = uint64_t(probes_.size()) * uint64_t(coeffs_) * 3 * 4;
   if (bin.size() != bytes)
-    throw Error("cannot read '" + binName + "': " + std::to_string(bin.size()) + " bytes, " + jsonName + " says " + std::to_string(bytes) +
-                " (" + std::to_string(probeCount) + " probes x " + std::to_string(file.coeffs_) + " coefficients x RGB float32)");
-  file.coefficients_.resize(bytes / 4);
-  for (size_t k = 0; k < file.coefficients_.size(); ++k) {
+    throw Error("cannot read '" + binName + "': " + (bin.size() > bytes ? "more than " + std::to_string(bytes) : std::to_string(bin.size())) +
+                " bytes, " + jsonName + " says " + std::to_string(bytes) + " (" + std::to_string(probes_.size()) + " probes x " +
+                std::to_string(coeffs_) + " coefficients x RGB float32)");
+  coefficients_.resize(bytes / 4);
+  for (size_t k = 0; k < coefficients_.size(); ++k) {
     const uint32_t u = LittleEndianU32(bin.data() + 4 * k);
     float v;
     std::memcpy(&v, &u, 4);
     if (!std::isfinite(v)) {
-      const size_t perProbe = size_t(file.coeffs_) * 3;
+      const size_t perProbe = size_t(coeffs_) * 3;
       throw Error("cannot read '" + binName + "': probe " + std::to_string(k / perProbe) + ", coefficient " +
                   std::to_string(k % perProbe / 3) + " is not a finite number");
     }
-    file.coefficients_[k] = v;
+    coefficients_[k] = v;
   }
-  return file;
 }
 
 ShCoeffs ProbeFile::Stored(size_t index) const {

@@ -16,11 +16,11 @@ std::string ReadFileBytes(const std::string& path, uint64_t maxBytes) {
   for (;;) {
     const size_t n = std::fread(buffer, 1, sizeof buffer, f);
     if (n == 0) break;
-    if (bytes.size() + n > maxBytes) {
-      std::fclose(f);
-      throw Error("cannot read '" + path + "': larger than " + std::to_string(maxBytes) + " bytes, the most this reader takes");
-    }
     bytes.append(buffer, n);
+    if (bytes.size() > maxBytes) {
+      bytes.resize(size_t(maxBytes) + 1);
+      break;
+    }
   }
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);

@@ -1,5 +1,6 @@
 #pragma once
-// Reads a whole file, refusing one larger than `maxBytes` before reading it.
+// Reads a file, but no more than maxBytes + 1 bytes of it: a caller that finds more than maxBytes
+// knows the file is too large without having read (or allocated) all of it.
 #include <cstdint>
 #include <string>
 

@@ -115,6 +115,7 @@ TEST(HostileInput, FuzzFindingsFailCleanly) {
   for (const auto& targetDir : fs::directory_iterator(root)) {
     if (!targetDir.is_directory()) continue;
     const std::string target = targetDir.path().filename().string();
+    if (target.rfind("runtime_", 0) == 0) continue;  // the runtime library's: tests/runtime/fuzz_findings_test.cpp
     const std::string ext = target == "bake_description" ? ".json" : "." + target;
     for (const auto& input : fs::directory_iterator(targetDir.path())) {
       if (input.path().filename() == "README.md") continue;

@@ -348,6 +348,7 @@ TEST(RuntimeProbeFile, BrokenFilesFailWithOneLineNamingTheFile) {
       {"count", [](std::string& j, std::string&) { Replace(j, "\"count\": 12", "\"count\": 13"); }, "sets[0]"},
       {"counts", [](std::string& j, std::string&) { Replace(j, "\"counts\": [\n    4", "\"counts\": [\n    -4"); }, "sets[0].counts"},
       {"kind", [](std::string& j, std::string&) { Replace(j, "\"kind\": \"grid\"", "\"kind\": \"cone\""); }, "sets[0].kind"},
+      {"kind_newline", [](std::string& j, std::string&) { Replace(j, "\"kind\": \"grid\"", "\"kind\": \"gr\\nid\""); }, "\"gr?id\" is neither"},
       {"valid", [](std::string& j, std::string&) { Replace(j, "\"valid\": [\n   true", "\"valid\": [\n   1"); }, "probes.valid[0]"},
       {"missing", [](std::string& j, std::string&) { Replace(j, "\"probe_count\"", "\"probe_total\""); }, "probe_count: missing"},
       {"duplicate", [](std::string& j, std::string&) { Replace(j, "\"coeffs\": 9", "\"coeffs\": 9, \"coeffs\": 9"); }, "duplicate"},
@@ -367,6 +368,14 @@ TEST(RuntimeProbeFile, BrokenFilesFailWithOneLineNamingTheFile) {
     }
   }
   EXPECT_THROW(rt::ProbeFile::Read(dir / "absent.json"), rt::Error);
+  // A broken JSON without its binary: the JSON's fault is reported first.
+  std::ofstream(dir / "alone.json") << "{";
+  try {
+    (void)rt::ProbeFile::Read(dir / "alone.json");
+    ADD_FAILURE() << "alone.json was accepted";
+  } catch (const rt::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("alone.json': invalid JSON"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

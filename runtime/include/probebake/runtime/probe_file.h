@@ -79,6 +79,10 @@ class ProbeFile {
   Rgb Irradiance(size_t set, const Vec3& p, const Vec3& n) const { return EvaluateIrradiance(Sample(set, p), n); }
 
  private:
+  // NAME.json alone (what the binary must hold is then known), and NAME.bin checked against it.
+  static ProbeFile ParseDescription(std::string_view json, const std::string& jsonName);
+  void DecodeBinary(std::string_view bin, const std::string& jsonName, const std::string& binName);
+
   int coeffs_ = 9;
   runtime::Convention convention_ = runtime::Convention::Raw;
   std::vector<ProbeSetInfo> sets_;
