@@ -84,6 +84,12 @@ add_dependencies(probebake_cli probebake_baker)
 # ---- runtime/: the reader engines link (standard library only) -----------------------------------
 add_subdirectory(runtime)
 
+# ---- python/: `import probebake` (pybind11), built only where pybind11 is installed --------------
+option(PROBEBAKE_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
+if(PROBEBAKE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # ---- man pages (scdoc) ---------------------------------------------------------------------------
 find_program(SCDOC scdoc)
 file(GLOB PROBEBAKE_MAN_SOURCES CONFIGURE_DEPENDS man/*.scd)

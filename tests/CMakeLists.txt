@@ -43,6 +43,14 @@ add_test(NAME install_and_consume
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 
+# The Python module (python/), through pytest, where it was built.
+if(PROBEBAKE_PYTHON_MODULE_DIR)
+  add_test(NAME python_module
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROBEBAKE_PYTHON_MODULE_DIR} PROBEBAKE_BINARY=$<TARGET_FILE:probebake_cli>
+      ${PROBEBAKE_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300)
+endif()
+
 # The readers' libFuzzer targets (tests/fuzz), in a clang build of their own so that this g++ build
 # is unchanged: registered only where clang++ and its libFuzzer runtime are installed.
 find_program(PROBEBAKE_CLANGXX NAMES clang++ clang++-14)
