@@ -9,6 +9,8 @@
 #include <probebake/runtime/error.h>
 #include <probebake/runtime/probe_file.h>
 
+#include <cstring>
+
 #include "core/error.h"
 #include "formats/env_map_file.h"
 #include "sh/coeffs.h"
