@@ -31,7 +31,7 @@ add_link_options(${SANITIZE})
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/lib/core/*.cpp ${ROOT}/lib/image/*.cpp ${ROOT}/lib/sphere/*.cpp
      ${ROOT}/lib/scene/*.cpp ${ROOT}/lib/sh/*.cpp ${ROOT}/lib/resample/*.cpp)
 list(APPEND LIB_SOURCES ${ROOT}/lib/bake/probe_set.cpp ${ROOT}/lib/bake/light_model.cpp)  # for the bake description
-set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map_file exr_file file_bytes gltf_files gltf_scene half_float
+set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map_file exr_file file_bytes gltf_files gltf_scene half_float part_file
     image_file input_limits ktx2 oiio_bridge texture)
 list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
 list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
@@ -41,7 +41,7 @@ target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR:
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(readers PRIVATE PROBEBAKE_OIIO_PLUGIN_FILE="libprobebake_oiio.so" PROBEBAKE_PLUGIN_INSTALL_DIR="lib/probebake")
 
-set(TARGETS ktx2 dds exr hdr png gltf glb bake_description)
+set(TARGETS ktx2 dds exr hdr png gltf glb bake_description part)
 foreach(t ${TARGETS})
   set(sources read_file_fuzzer.cpp)
   if(t STREQUAL "hdr" OR t STREQUAL "png")

@@ -96,6 +96,13 @@ def main(binary):
             subprocess.run([binary, "prefilter", os.path.join(ROOT, "examples/courtyard.exr"), "-q", "-o", out] + args, check=True)
             put("runtime_ktx2", name, open(out, "rb").read())
 
+    # merge's part files (formats/part_file.h): shards of a JSON and a text batch.
+    with tempfile.TemporaryDirectory() as d:
+        for name, args in (("sh_json_1of2.part", ["--json", "--shard", "1/2"]), ("sh_text_0of3.part", ["--coeffs", "4", "--shard", "0/3"])):
+            out = os.path.join(d, name)
+            subprocess.run([binary, "sh"] + ["examples/courtyard.exr"] * 3 + ["-q", "-o", out] + args, check=True, cwd=ROOT)
+            put("part", name, open(out, "rb").read())
+
 
 if __name__ == "__main__":
     if len(sys.argv) != 2:

@@ -17,6 +17,7 @@
 #include "formats/input_limits.h"
 #include "formats/ktx2.h"
 #include "formats/oiio_plugin_api.h"
+#include "formats/part_file.h"
 #include "sphere/sampler.h"
 
 namespace {
@@ -37,6 +38,8 @@ constexpr const char* kExtension = ".gltf";
 constexpr const char* kExtension = ".glb";
 #elif defined(PROBEBAKE_FUZZ_BAKE_DESCRIPTION)
 constexpr const char* kExtension = ".json";
+#elif defined(PROBEBAKE_FUZZ_PART)
+constexpr const char* kExtension = ".part";
 #else
 #error "define one PROBEBAKE_FUZZ_<READER>"
 #endif
@@ -68,6 +71,8 @@ void Read(const std::string& path) {
   (void)probebake::LoadGltfScene(path);
 #elif defined(PROBEBAKE_FUZZ_BAKE_DESCRIPTION)
   (void)probebake::ReadBakeDescription(path);
+#elif defined(PROBEBAKE_FUZZ_PART)
+  (void)probebake::ReadPartFile(path);
 #endif
 }
 

@@ -1,12 +1,12 @@
 #!/bin/sh
 # Runs one fuzz target for longer than ctest does: tests/fuzz/run.sh TARGET SECONDS
-# TARGET is one of ktx2 dds exr hdr png gltf glb bake_description runtime_probes runtime_ktx2. Builds tests/fuzz with clang
+# TARGET is one of ktx2 dds exr hdr png gltf glb bake_description part runtime_probes runtime_ktx2. Builds tests/fuzz with clang
 # into build/fuzz (once), then fuzzes with the committed seeds, keeping what it learns in
 # build/fuzz/corpus/TARGET across runs. A finding is written to build/fuzz/findings/; copy it to
 # tests/fuzz/regressions/TARGET/ so that the regression test replays it.
 set -eu
 if [ $# -ne 2 ]; then
-  echo "usage: $0 TARGET SECONDS (TARGET: ktx2 dds exr hdr png gltf glb bake_description runtime_probes runtime_ktx2)" >&2
+  echo "usage: $0 TARGET SECONDS (TARGET: ktx2 dds exr hdr png gltf glb bake_description part runtime_probes runtime_ktx2)" >&2
   exit 2
 fi
 target=$1 seconds=$2

@@ -4,7 +4,7 @@
 # WORK_DIR/findings: copy it to tests/fuzz/regressions/TARGET/ (see tests/fuzz/README.md).
 # Arguments: -DSOURCE_DIR= -DWORK_DIR= -DCLANGXX= -DSECONDS= [-DTARGETS="ktx2;dds;..."]
 if(NOT TARGETS)
-  set(TARGETS ktx2 dds exr hdr png gltf glb bake_description runtime_probes runtime_ktx2)
+  set(TARGETS ktx2 dds exr hdr png gltf glb bake_description part runtime_probes runtime_ktx2)
 endif()
 find_program(CCACHE ccache)
 set(launcher)
