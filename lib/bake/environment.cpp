@@ -14,8 +14,12 @@ Environment::Environment(EnvMap map, double intensity, double yawDegrees, const 
       sinYaw_(std::sin(yawDegrees * kPi / 180.0)), constant_(ambient) {
   const double peakMass = FindPeaks();
   // The sampling copy holds the rest: the map with its peaks black (they have their own table).
+  const double texels = double(map_->Width()) * map_->Height() * map_->FaceCount();
+  const bool reduce = texels > double(kSamplingWidth) * kSamplingHeight;
+  if (reduce) sampling_ = BlockMeanOutsidePeaks(kSamplingWidth, kSamplingHeight);
+  if (sampling_) blockFactor_ = map_->Width() / kSamplingWidth;
   std::optional<EnvMap> rest;
-  if (!peakTexels_.empty()) {
+  if (!sampling_ && !peakTexels_.empty()) {
     rest = *map_;
     const uint32_t faceTexels = uint32_t(map_->Width()) * uint32_t(map_->Height());
     for (uint32_t k : peakTexels_) {
@@ -23,10 +27,12 @@ Environment::Environment(EnvMap map, double intensity, double yawDegrees, const 
       t[0] = t[1] = t[2] = 0.0f;
     }
   }
-  const EnvMap& source = rest ? *rest : *map_;
-  const double texels = double(map_->Width()) * map_->Height() * map_->FaceCount();
-  sampling_ = texels > 32768.0 ? Resample(source, Layout::LatLong, 256, 128) : source;
-  rest.reset();
+  if (!sampling_) {
+    const EnvMap& source = rest ? *rest : *map_;
+    sampling_ = reduce ? Resample(source, Layout::LatLong, kSamplingWidth, kSamplingHeight) : source;
+    if (!reduce) blockFactor_ = 1;  // the copy is the map
+    rest.reset();
+  }
   const EnvMap& s = *sampling_;
   const int w = s.Width(), h = s.Height();
   const SolidAngleTable omega(s.layout, w, h);
@@ -45,7 +51,20 @@ Environment::Environment(EnvMap map, double intensity, double yawDegrees, const 
   peakShare_ = peakTexels_.empty() ? 0.0 : total > 0.0 ? peakMass / (peakMass + total) : 1.0;
   for (double& p : probability) p = total > 0.0 ? p / total : 0.0;
   MarkTexelsNearPeaks();
-  // Vose's construction of the alias table.
+  alias_ = AliasTable(probability);
+  std::vector<double> peakProbability(peakTexels_.size());
+  for (size_t k = 0; k < peakTexels_.size(); ++k) peakProbability[k] = peakCumulative_[k] - (k > 0 ? peakCumulative_[k - 1] : 0.0);
+  peakAlias_ = AliasTable(peakProbability);
+  if (s.layout == Layout::LatLong) {
+    for (int j = 0; j < h; ++j) rowSinCos_.push_back({std::sin(kPi * j / h), std::cos(kPi * j / h)});
+    for (int i = 0; i < w; ++i) columnSinCos_.push_back({std::sin(kTwoPi * (double(i) / w - 0.5)), std::cos(kTwoPi * (double(i) / w - 0.5))});
+    texelTheta_ = kPi / h;
+    texelPhi_ = kTwoPi / w;
+  }
+}
+
+std::vector<Environment::AliasEntry> Environment::AliasTable(const std::vector<double>& probability) {
+  // Vose's construction.
   const size_t n = probability.size();
   std::vector<double> scaled(n);
   std::vector<uint32_t> small, large, alias(n);
@@ -66,14 +85,42 @@ Environment::Environment(EnvMap map, double intensity, double yawDegrees, const 
       small.push_back(lg);
     }
   }
-  if (s.layout == Layout::LatLong) {
-    for (int j = 0; j < h; ++j) rowSinCos_.push_back({std::sin(kPi * j / h), std::cos(kPi * j / h)});
-    for (int i = 0; i < w; ++i) columnSinCos_.push_back({std::sin(kTwoPi * (double(i) / w - 0.5)), std::cos(kTwoPi * (double(i) / w - 0.5))});
-    texelTheta_ = kPi / h;
-    texelPhi_ = kTwoPi / w;
+  std::vector<AliasEntry> table(n);
+  for (size_t k = 0; k < n; ++k) table[k] = {float(probability[k]), float(probability[alias[k]]), float(keep[k]), alias[k]};
+  return table;
+}
+
+std::optional<EnvMap> Environment::BlockMeanOutsidePeaks(int width, int height) const {
+  // A lat-long whose texels are whole blocks of the target's: each target texel is exactly the
+  // mean of its block, each source texel weighted by its row's solid angle (what the exact
+  // footprint mean of a Resample gives, without its general clipping: that took a tenth of a
+  // default probe bake), the peaks' texels counted as black.
+  const EnvMap& m = *map_;
+  if (m.layout != Layout::LatLong || m.Width() % width != 0 || m.Height() % height != 0 || m.Width() / width != m.Height() / height) return std::nullopt;
+  const int f = m.Width() / width;
+  const SolidAngleTable omega(Layout::LatLong, m.Width(), m.Height());
+  EnvMap out = MakeEnvMap(Layout::LatLong, width, height);
+  std::vector<double> sum(size_t(width) * 3);
+  for (int j = 0; j < height; ++j) {
+    std::fill(sum.begin(), sum.end(), 0.0);
+    double rows = 0.0;
+    for (int jj = j * f; jj < (j + 1) * f; ++jj) {
+      const double w = omega.At(0, 0, jj);
+      rows += w;
+      for (int ii = 0; ii < m.Width(); ++ii) {
+        if (!inPeak_.empty() && inPeak_[size_t(jj) * m.Width() + ii]) continue;
+        const float* t = m.faces[0].Texel(ii, jj);
+        double* s = &sum[size_t(ii / f) * 3];
+        for (int c = 0; c < 3; ++c) s[c] += w * t[c];
+      }
+    }
+    const double norm = 1.0 / (rows * f);
+    for (int i = 0; i < width; ++i) {
+      float* t = out.faces[0].Texel(i, j);
+      for (int c = 0; c < 3; ++c) t[c] = float(sum[size_t(i) * 3 + c] * norm);  // alpha stays 1
+    }
   }
-  alias_.resize(n);
-  for (size_t k = 0; k < n; ++k) alias_[k] = {float(probability[k]), float(probability[alias[k]]), float(keep[k]), alias[k]};
+  return out;
 }
 
 double Environment::FindPeaks() {
@@ -156,11 +203,14 @@ void Environment::MarkTexelsNearPeaks() {
 double Environment::PeakPdf(const Vec3& mapDirection) const {
   const EnvMap& m = *map_;
   const TexelPoint p = DirectionToTexelPoint(m.layout, m.Width(), m.Height(), mapDirection);
-  const size_t k = TexelIndex(m, p);
+  return PeakPdfAt(p, TexelJacobian(m.layout, m.Width(), m.Height(), p));
+}
+
+double Environment::PeakPdfAt(const TexelPoint& p, double jacobian) const {
+  const size_t k = TexelIndex(*map_, p);
   if (!inPeak_[k]) return 0.0;
   const size_t at = std::lower_bound(peakSlot_.begin(), peakSlot_.end(), std::pair<uint32_t, uint32_t>(uint32_t(k), 0u))->second;
   const double probability = peakCumulative_[at] - (at > 0 ? peakCumulative_[at - 1] : 0.0);
-  const double jacobian = TexelJacobian(m.layout, m.Width(), m.Height(), p);
   return jacobian > 0.0 ? probability / jacobian : 0.0;
 }
 
@@ -187,11 +237,28 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
   const double u2 = rng.Uniform();
   if (!map_) {  // uniform over the sphere
     const double z = 1.0 - 2.0 * u1, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = kTwoPi * u2;
-    return Sample{{r * std::cos(phi), r * std::sin(phi), z}, 1.0 / kFourPi};
+    return Sample{{r * std::cos(phi), r * std::sin(phi), z}, 1.0 / kFourPi, {}};
   }
-  if (u1 < peakShare_) {  // a peak, from its own table
-    auto sample = DrawPeak(u1 / peakShare_, rng);
-    if (sample) sample->pdf = peakShare_ * sample->pdf + (1.0 - peakShare_) * RestPdf(ToMap(sample->direction));
+  if (u1 < peakShare_) {  // a peak, from its own alias table (DrawPeak's binary search was a tenth of the path tracer)
+    const size_t n = peakAlias_.size();
+    size_t at = std::min(n - 1, size_t(u1 / peakShare_ * double(n)));
+    const AliasEntry& e = peakAlias_[at];
+    const bool aliased = rng.Uniform() >= e.keep;
+    at = aliased ? e.alias : at;
+    TexelPoint p;
+    double jacobian = 0.0;
+    auto sample = PeakTexelSample(at, aliased ? e.aliasProbability : e.probability, rng, &p, &jacobian);
+    if (!sample) return sample;
+    double rest;
+    if (blockFactor_ > 0) {  // the copy's texel under the map's point, without the direction's arctangents
+      const double f = blockFactor_;
+      const EnvMap& s = *sampling_;
+      const TexelPoint q{p.face, p.x / f, p.y / f};
+      rest = alias_[TexelIndex(s, q)].probability / (jacobian * f * f);
+    } else {
+      rest = RestPdf(ToMap(sample->direction));
+    }
+    sample->pdf = peakShare_ * sample->pdf + (1.0 - peakShare_) * rest;
     return sample;
   }
   if (peakShare_ > 0.0) u1 = (u1 - peakShare_) / (1.0 - peakShare_);
@@ -204,7 +271,7 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
   if (probability <= 0.0) return std::nullopt;
   const EnvMap& s = *sampling_;
   const int w = s.Width(), h = s.Height();
-  // One 32-bit division for the row (the table has at most 6 · 256 · 128 entries), none for the face
+  // One 32-bit division for the row (the table has at most 6 · 128 · 64 entries), none for the face
   // of a single-face map: divisions are most of this function's cost otherwise.
   const uint32_t faceTexels = uint32_t(w) * uint32_t(h);
   const int face = s.FaceCount() == 1 ? 0 : int(uint32_t(k) / faceTexels);
@@ -227,13 +294,13 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
     const double jacobian = texelPhi_ * texelTheta_ * sinTheta;  // LatLongJacobian
     if (jacobian <= 0.0) return std::nullopt;
     const Vec3 d{cosPhi * sinTheta, cosTheta, sinPhi * sinTheta};
-    return Sample{FromMap(d), WithPeaks(probability / jacobian, k, d)};
+    return Sample{FromMap(d), WithPeaks(probability / jacobian, k, {face, i + u2, j + u3}, jacobian, d), {}};
   }
   const TexelPoint p{face, i + u2, j + u3};
   const double jacobian = TexelJacobian(s.layout, w, h, p);
   if (jacobian <= 0.0) return std::nullopt;  // beyond a disc map's rim
   const Vec3 d = TexelPointToDirection(s.layout, w, h, p);
-  return Sample{FromMap(d), WithPeaks(probability / jacobian, k, d)};
+  return Sample{FromMap(d), WithPeaks(probability / jacobian, k, p, jacobian, d), {}};
 }
 
 ShCoeffs Environment::Projection(int coeffs) const {
@@ -277,10 +344,18 @@ EnvMap Environment::MeanOutsidePeaks(int texels) const {
     return flat;
   }
   EnvMap mean;
-  if (sampling_->layout == Layout::LatLong && sampling_->Height() % 2 == 0) {
+  if (map_->layout == Layout::LatLong) {
+    // Exact block means of the map itself (a Resample of the whole map took longer than the
+    // bake), at the finest size of whole blocks within the count.
+    int w = map_->Width(), h = map_->Height();
+    while (double(w) * h > 2.0 * texels && w % 2 == 0 && h % 2 == 0) w /= 2, h /= 2;
+    if (auto m = BlockMeanOutsidePeaks(w, h)) mean = std::move(*m);
+  }
+  if (!mean.faces.empty()) {
+    // done
+  } else if (sampling_->layout == Layout::LatLong && sampling_->Height() % 2 == 0) {
     // The sampling copy is already the footprint mean of the map without its peaks: halved in
-    // both directions, each 2 × 2 block weighted by its rows' solid angles, it stays one, at the
-    // cost of a few thousand texels (a Resample of the whole map took longer than the bake).
+    // both directions, each 2 × 2 block weighted by its rows' solid angles, it stays one.
     mean = *sampling_;
     while (double(mean.Width()) * mean.Height() > 2.0 * texels && mean.Height() % 2 == 0 && mean.Width() % 2 == 0) {
       const int w = mean.Width() / 2, h = mean.Height() / 2;
@@ -320,7 +395,10 @@ EnvMap Environment::MeanOutsidePeaks(int texels) const {
 std::optional<Environment::Sample> Environment::DrawPeak(double u, Rng& rng) const {
   if (peakTexels_.empty()) return std::nullopt;
   const size_t at = std::min(peakTexels_.size() - 1, size_t(std::upper_bound(peakCumulative_.begin(), peakCumulative_.end(), u) - peakCumulative_.begin()));
-  const double probability = peakCumulative_[at] - (at > 0 ? peakCumulative_[at - 1] : 0.0);
+  return PeakTexelSample(at, peakCumulative_[at] - (at > 0 ? peakCumulative_[at - 1] : 0.0), rng);
+}
+
+std::optional<Environment::Sample> Environment::PeakTexelSample(size_t at, double probability, Rng& rng, TexelPoint* point, double* pointJacobian) const {
   const EnvMap& m = *map_;
   const int w = m.Width(), h = m.Height();
   const uint32_t k = peakTexels_[at], faceTexels = uint32_t(w) * uint32_t(h);
@@ -329,7 +407,10 @@ std::optional<Environment::Sample> Environment::DrawPeak(double u, Rng& rng) con
   const TexelPoint p{face, i + u2, j + u3};
   const double jacobian = TexelJacobian(m.layout, w, h, p);
   if (!(jacobian > 0.0) || !(probability > 0.0)) return std::nullopt;
-  return Sample{FromMap(TexelPointToDirection(m.layout, w, h, p)), probability / jacobian};
+  if (point) *point = p;
+  if (pointJacobian) *pointJacobian = jacobian;
+  const float* t = m.faces[face].Texel(i, j);
+  return Sample{FromMap(TexelPointToDirection(m.layout, w, h, p)), probability / jacobian, intensity_ * Vec3(t[0], t[1], t[2]) + constant_};
 }
 
 double Environment::RestPdf(const Vec3& mapDirection) const {
@@ -339,10 +420,13 @@ double Environment::RestPdf(const Vec3& mapDirection) const {
   return jacobian > 0.0 ? alias_[TexelIndex(s, p)].probability / jacobian : 0.0;
 }
 
-double Environment::WithPeaks(double restPdf, size_t samplingTexel, const Vec3& mapDirection) const {
+double Environment::WithPeaks(double restPdf, size_t samplingTexel, const TexelPoint& samplingPoint, double samplingJacobian, const Vec3& mapDirection) const {
   if (peakShare_ == 0.0) return restPdf;
   const double rest = (1.0 - peakShare_) * restPdf;
-  return nearPeak_[samplingTexel] ? rest + peakShare_ * PeakPdf(mapDirection) : rest;
+  if (!nearPeak_[samplingTexel]) return rest;
+  if (blockFactor_ == 0) return rest + peakShare_ * PeakPdf(mapDirection);
+  const double f = blockFactor_;  // the map's point under the copy's, as Draw and Pdf know it
+  return rest + peakShare_ * PeakPdfAt({samplingPoint.face, samplingPoint.x * f, samplingPoint.y * f}, samplingJacobian / (f * f));
 }
 
 double Environment::Pdf(const Vec3& d) const {
@@ -352,7 +436,7 @@ double Environment::Pdf(const Vec3& d) const {
   const Vec3 m = ToMap(d);
   const TexelPoint p = DirectionToTexelPoint(s.layout, s.Width(), s.Height(), m);
   const double jacobian = TexelJacobian(s.layout, s.Width(), s.Height(), p);
-  return WithPeaks(jacobian > 0.0 ? alias_[TexelIndex(s, p)].probability / jacobian : 0.0, TexelIndex(s, p), m);
+  return WithPeaks(jacobian > 0.0 ? alias_[TexelIndex(s, p)].probability / jacobian : 0.0, TexelIndex(s, p), p, jacobian, m);
 }
 
 }  // namespace probebake

@@ -4,10 +4,11 @@
 // colour from every direction, blocked by geometry like the sky). Importance-sampled in
 // proportion to luminance × texel solid angle, from two tables: the map's peaks (below), at the
 // map's own resolution, drawn with probability equal to their share of the luminance; the rest,
-// a sampling copy of the map with its peaks black (the copy itself up to 32k texels, else its
-// footprint reduction to a 256×128 lat-long, whose 512 KB table stays in cache: a table of 3 MB
-// left the bake waiting on its misses a quarter of the time), a texel by Walker's alias table
-// (O(1)), then a point uniform in the texel's pixel square. pdf(d) = share · P_peak(texel) / J(d) +
+// a sampling copy of the map with its peaks black (the copy itself up to 8k texels, else its
+// footprint reduction to a 128×64 lat-long, by exact block means where the map's texels tile it,
+// whose 128 KB table stays in cache: tables of 512 KB and 3 MB left the bake waiting on their
+// misses), a texel by Walker's alias table (O(1)), then a point uniform in the texel's pixel
+// square. The peaks' own draws in Draw use an alias table too. pdf(d) = share · P_peak(texel) / J(d) +
 // (1 − share) · P_rest(copy texel) / J_copy(d), J = dω/dA. Radiance is always read from the full
 // map. (A copy of the whole map made a one-texel 30,000-nit sun a sixteenth of a copy texel: a
 // draw found it one time in sixteen, and the surfaces it lit were that noisy.)
@@ -39,6 +40,7 @@ class Environment {
   struct Sample {
     Vec3 direction;
     double pdf = 0;  // per steradian
+    Vec3 radiance{0, 0, 0};  // DrawPeak only: Radiance(direction), the drawn texel's
   };
   // Nullopt when the sample fell where the map has no texels (beyond a disc map's rim). `u` picks
   // the texel; Prefetch(u) first lets the caller hide the table read behind other work (the
@@ -79,12 +81,22 @@ class Environment {
   Vec3 ToMap(const Vec3& d) const { return {cosYaw_ * d.x - sinYaw_ * d.z, d.y, sinYaw_ * d.x + cosYaw_ * d.z}; }
   Vec3 FromMap(const Vec3& d) const { return {cosYaw_ * d.x + sinYaw_ * d.z, d.y, -sinYaw_ * d.x + cosYaw_ * d.z}; }
   static size_t TexelIndex(const EnvMap& m, const TexelPoint& p);
+  // The sampling copy of a larger map: its 128 KB alias table stays in cache (at 256×128 its
+  // 512 KB table missed cache on most draws once the peaks had their own table).
+  static constexpr int kSamplingWidth = 128, kSamplingHeight = 64;
   double FindPeaks();  // returns the peaks' luminance × solid angle
+  // The map outside its peaks reduced to a lat-long of width × height by exact block means, or
+  // nullopt unless the map is a lat-long whose texels tile that one's.
+  std::optional<EnvMap> BlockMeanOutsidePeaks(int width, int height) const;
   void MarkTexelsNearPeaks();
   double PeakPdf(const Vec3& mapDirection) const;  // of DrawPeak
+  double PeakPdfAt(const TexelPoint& mapPoint, double mapJacobian) const;  // the same at a point of the map
+  // A point uniform in the pixel square of the peaks' texel `at`, drawn with `probability` (and,
+  // if asked, that point of the map and its Jacobian).
+  std::optional<Sample> PeakTexelSample(size_t at, double probability, Rng& rng, TexelPoint* point = nullptr, double* pointJacobian = nullptr) const;
   double RestPdf(const Vec3& mapDirection) const;  // of the alias table
   // The density of Draw from the alias table's: plus the peaks' where the texel may overlap one.
-  double WithPeaks(double restPdf, size_t samplingTexel, const Vec3& mapDirection) const;
+  double WithPeaks(double restPdf, size_t samplingTexel, const TexelPoint& samplingPoint, double samplingJacobian, const Vec3& mapDirection) const;
 
   std::optional<EnvMap> map_, sampling_;
   double intensity_ = 1.0, cosYaw_ = 1.0, sinYaw_ = 0.0;
@@ -96,7 +108,9 @@ class Environment {
     float keep;              // take this texel when u < keep, else the alias
     uint32_t alias;
   };
+  static std::vector<AliasEntry> AliasTable(const std::vector<double>& probability);
   std::vector<AliasEntry> alias_;  // per texel of the sampling copy
+  std::vector<AliasEntry> peakAlias_;  // per peak texel, in peakTexels_'s order (Draw's)
   // For a lat-long sampling copy: sin and cos of each row's and column's first edge, so a point
   // inside a texel needs only short Taylor series (its offset is under one texel, π/128).
   std::vector<Vec2> rowSinCos_, columnSinCos_;
@@ -110,6 +124,9 @@ class Environment {
   std::vector<bool> inPeak_;
   std::vector<bool> nearPeak_;  // per texel of the sampling copy
   double peakShare_ = 0.0;      // of Draw's samples taken from the peaks' table
+  // The map's pixel coordinates are the sampling copy's times this (a lat-long reduced by whole
+  // blocks, or 1 for the map itself), so neither pdf needs the other's direction look-up; 0: not so.
+  int blockFactor_ = 0;
 };
 
 }  // namespace probebake

@@ -146,7 +146,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
       for (int j = 0; j < peakDraws; ++j) {
         const double u = (j + peakRng.Uniform()) / peakDraws;
         const auto e = sky.DrawPeak(u, peakRng);
-        draws.push_back(e ? *e : Environment::Sample{{0, 1, 0}, 0.0});
+        draws.push_back(e ? *e : Environment::Sample{{0, 1, 0}, 0.0, {}});
         shadows.Add(at, draws.back().direction, INFINITY);
       }
       world.tracer->Occluded(shadows);
@@ -157,7 +157,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
       for (int j = 0; j < peakDraws; ++j) {
         if (!(draws[j].pdf > 0.0)) continue;
         const double v = shadows.Blocked(j) ? -beta : 1.0 - beta;
-        if (v != 0.0) add(draws[j].direction, v * sky.Radiance(draws[j].direction), 1.0 / (peakDraws * draws[j].pdf), j % 4);
+        if (v != 0.0) add(draws[j].direction, v * draws[j].radiance, 1.0 / (peakDraws * draws[j].pdf), j % 4);
       }
     }
     skyL0 = 0.0;
