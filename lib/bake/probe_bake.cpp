@@ -4,13 +4,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <memory>
 #include <optional>
 #include <limits>
 
 #include "core/error.h"
 #include "sh/projection.h"
-#include "sphere/sampler.h"
+#include "sphere/latlong.h"
 #include "sphere/octahedral.h"
 
 namespace probebake {
@@ -75,16 +74,33 @@ struct SkyView {
   const Environment* sky;
   ShCoeffs rest, peaks;  // P[S°], P[S^peak]
   // S̄°, the rest averaged over texels of an eighth to a half of a ray's cell, for each ray
-  // count baked.
+  // count baked: a lat-long read bilinearly, columns wrapping and rows clamped at the poles (a
+  // look-up per ray, written out here: EnvSampler's took 110 ns, a twentieth of the bake).
   struct Mean {
-    int rays;
-    std::unique_ptr<EnvMap> map;  // held where the sampler refers to it
-    std::unique_ptr<EnvSampler> sampler;
+    int rays = 0, width = 0, height = 0;
+    std::vector<float> rgb;
+    explicit Mean(int n, const EnvMap& map) : rays(n), width(map.Width()), height(map.Height()) {
+      rgb.reserve(size_t(width) * height * 3);
+      for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) rgb.insert(rgb.end(), map.faces[0].Texel(i, j), map.faces[0].Texel(i, j) + 3);
+    }
+    Vec3 At(const Vec3& mapDirection) const {
+      const Vec2 uv = DirectionToLatLong(mapDirection);
+      const double x = uv.x * width - 0.5, y = std::clamp(uv.y * height - 0.5, 0.0, height - 1.0);
+      const double fx = std::floor(x), fy = std::floor(y);
+      const double ax = x - fx, ay = y - fy;
+      const int i0 = fx < 0 ? width - 1 : int(fx), i1 = i0 + 1 == width ? 0 : i0 + 1, j0 = int(fy), j1 = std::min(j0 + 1, height - 1);
+      auto texel = [&](int i, int j) {
+        const float* t = &rgb[(size_t(j) * width + i) * 3];
+        return Vec3(t[0], t[1], t[2]);
+      };
+      return (1 - ay) * ((1 - ax) * texel(i0, j0) + ax * texel(i1, j0)) + ay * ((1 - ax) * texel(i0, j1) + ax * texel(i1, j1));
+    }
   };
   std::vector<Mean> means;
-  const EnvSampler& MeanFor(int rays) const {
+  const Mean& MeanFor(int rays) const {
     for (const Mean& m : means)
-      if (m.rays == rays) return *m.sampler;
+      if (m.rays == rays) return m;
     throw Error("probe bake: no mean sky for " + std::to_string(rays) + " rays");
   }
 };
@@ -97,7 +113,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
   const double weight = kFourPi / n;
   const Environment& sky = *view.sky;
   const int peakDraws = sky.HasPeaks() ? 4 * std::max(1, n / 16) : 0;
-  const EnvSampler& meanSky = view.MeanFor(n);
+  const SkyView::Mean& meanSky = view.MeanFor(n);
   // Each estimate's terms are added to `sh` and, as L_0's luminance, to one of four interleaved
   // groups whose spread is the noise estimate.
   auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces, double& skyL0) {
@@ -123,10 +139,13 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
       escaped += results[k].escaped;
     }
     const double alpha = double(escaped) / n;
+    // The mean sky is needed by every term when 0 < α < 1, by none otherwise (its look-up was a
+    // tenth of the estimator's cost).
+    const bool mixed = alpha > 0.0 && alpha < 1.0;
     for (int k = 0; k < n; ++k) {
       const ProbeRayResult& r = results[k];
-      const Rgba m = meanSky.Bilinear(sky.MapFrame(dirs[k]));
-      const Vec3 rest(m.r, m.g, m.b);
+      Vec3 rest(0, 0, 0);
+      if (mixed) rest = meanSky.At(sky.MapFrame(dirs[k]));
       // Groups of every fourth point along the spiral: each a good set on its own, so their
       // spread measures the bounces' noise, not how finely one group covers the sphere (every
       // fourth point along the curve covers it coarser than the whole set does, and the estimate
@@ -318,10 +337,7 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
     // Every ray count a probe may be baked with: the setting, doubled up to the cap of a target.
     const int most = settings.noiseTarget > 0.0 ? (settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays) : settings.rays;
     for (int n = settings.rays; n == settings.rays || n <= most; n *= 2) {
-      SkyView::Mean& m = view.means.emplace_back();
-      m.rays = n;
-      m.map = std::make_unique<EnvMap>(view.sky->MeanOutsidePeaks(4 * n));
-      m.sampler = std::make_unique<EnvSampler>(*m.map);
+      view.means.emplace_back(n, view.sky->MeanOutsidePeaks(4 * n));
     }
   }
   std::vector<ProbeTask> tasks;
