@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "resample/conservative_remap.h"
+#include "resample/latlong_over_cube.h"
 #include "sphere/sampler.h"
 
 namespace probebake {
@@ -65,8 +66,13 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     }
   });
   RemapSums exact;
-  if (std::find(need.begin(), need.end(), OutputNeed::Exact) != need.end())
-    exact = ConservativeRemap(source, layout, width, height, need, options.edgeTolerance);
+  if (std::find(need.begin(), need.end(), OutputNeed::Exact) != need.end()) {
+    // Lat-long to cube, the common job, by contour integrals: exact, and far faster than cutting
+    // every input texel.
+    exact = source.layout == Layout::LatLong && layout == Layout::Cube && width == height
+                ? LatLongOverCube(source, width)
+                : ConservativeRemap(source, layout, width, height, need, options.edgeTolerance);
+  }
 
   const EnvSampler sampler(source);
   // Rows are independent and each texel's result depends only on its own inputs, so the output

@@ -1,0 +1,248 @@
+#include "resample/latlong_over_cube.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/error.h"
+#include "core/large_buffer.h"
+#include "sphere/cube.h"
+
+namespace probebake {
+namespace {
+
+// ∮ G dφ along one edge, per channel: R, G, B, and 1 (whose G is 1 − cos θ: the solid angle).
+using Integral = std::array<double, 4>;
+
+Integral& operator+=(Integral& a, const Integral& b) {
+  for (int c = 0; c < 4; ++c) a[c] += b[c];
+  return a;
+}
+
+// A cube texel corner: its direction (on the cube, not normalised) and longitude.
+struct Corner {
+  Vec3 d;
+  double phi, cosPhi, sinPhi;
+};
+
+Corner MakeCorner(const Vec3& d) {
+  const double rho = std::hypot(d.x, d.z);
+  if (rho == 0.0) return {d, 0.0, 1.0, 0.0};  // a pole: only meridians leave it
+  return {d, std::atan2(d.z, d.x), d.x / rho, d.z / rho};
+}
+
+class ContourIntegrator {
+ public:
+  explicit ContourIntegrator(const EnvMap& map) : map_(map), w_(map.Width()), h_(map.Height()) {
+    PROBEBAKE_CHECK(map.layout == Layout::LatLong, "lat-long over cube: the source must be a lat-long map");
+    columnStep_ = kTwoPi / w_;
+    for (int k = 0; k <= w_; ++k) {
+      const double phi = kTwoPi * (double(k) / w_ - 0.5);  // CONVENTIONS.md: φ = 2π(u − 0.5)
+      columnCos_.push_back(std::cos(phi));
+      columnSin_.push_back(std::sin(phi));
+    }
+    for (int r = 0; r <= h_; ++r) {
+      const double theta = kPi * r / h_;
+      rowCos_.push_back(r == 0 ? 1.0 : r == h_ ? -1.0 : std::cos(theta));
+      rowCot_.push_back(r == 0 || r == h_ ? 0.0 : std::cos(theta) / std::sin(theta));
+    }
+    // A = P + L cos θ_r per texel and channel, and each column's whole integral: column blocks in
+    // parallel, each column summed down on its own.
+    constant_.resize(size_t(w_) * h_ * 3);
+    columnTotal_.resize(size_t(w_) * 3);
+    const Image& image = map.faces[0];
+    tbb::parallel_for(0, (w_ + 63) / 64, [&](int block) {
+      const int c0 = block * 64, c1 = std::min(w_, c0 + 64);
+      std::vector<double> above(size_t(c1 - c0) * 3, 0.0);
+      for (int r = 0; r < h_; ++r) {
+        const double band = rowCos_[r] - rowCos_[r + 1];
+        for (int c = c0; c < c1; ++c) {
+          const float* l = image.Texel(c, r);
+          double* a = &constant_[(size_t(r) * w_ + c) * 3];
+          double* p = &above[size_t(c - c0) * 3];
+          for (int ch = 0; ch < 3; ++ch) {
+            a[ch] = p[ch] + l[ch] * rowCos_[r];
+            p[ch] += l[ch] * band;
+          }
+        }
+      }
+      for (size_t k = 0; k < above.size(); ++k) columnTotal_[size_t(c0) * 3 + k] = above[k];
+    });
+    cumulative_.assign(size_t(w_ + 1) * 3, 0.0);
+    for (int c = 0; c < w_; ++c)
+      for (int ch = 0; ch < 3; ++ch) cumulative_[size_t(c + 1) * 3 + ch] = cumulative_[size_t(c) * 3 + ch] + columnTotal_[size_t(c) * 3 + ch] * columnStep_;
+  }
+
+  // ∫ G dφ along the great-circle arc p → q (shorter than half a turn).
+  Integral Edge(const Corner& p, const Corner& q) const {
+    Integral total{};
+    const Vec3 n = glm::cross(p.d, q.d);
+    if (n.y == 0.0) return total;  // a meridian (exactly so for the cube's, whose corners are exact)
+    const double delta = std::remainder(q.phi - p.phi, kTwoPi);
+    if (delta == 0.0) return total;
+    // Integrate towards increasing φ, from `from` to `to`.
+    const bool reversed = delta < 0.0;
+    const Corner& from = reversed ? q : p;
+    const double phiStart = from.phi, phiEnd = from.phi + std::abs(delta);
+    const double sy = n.y > 0.0 ? 1.0 : -1.0, ay = std::abs(n.y), rxz = std::hypot(n.x, n.z), length = glm::length(n);
+    // cot θ = g(φ) = −(n_x cos φ + n_z sin φ)/n_y = R cos(φ − φe); F(φ) = ∫ cos θ dφ.
+    auto theta = [&](double c, double s) { return std::atan2(ay, -sy * (n.x * c + n.z * s)); };
+    auto primitive = [&](double c, double s) { return std::asin(std::clamp(sy * (n.z * c - n.x * s) / length, -1.0, 1.0)); };
+    const double phiE = std::atan2(-sy * n.z, -sy * n.x);  // where θ is least; greatest half a turn on
+    const double cosE = std::cos(phiE), sinE = std::sin(phiE);
+    const Integral solid{0.0, 0.0, 0.0, (phiEnd - phiStart) - (primitive(reversed ? p.cosPhi : q.cosPhi, reversed ? p.sinPhi : q.sinPhi) -
+                                                                  primitive(from.cosPhi, from.sinPhi))};
+    // The first extremum of θ after phiStart (φe + mπ).
+    double nextExtremum = phiE + kPi * std::ceil((phiStart - phiE) / kPi);
+    if (nextExtremum <= phiStart) nextExtremum += kPi;
+    const double x0 = w_ * (phiStart / kTwoPi + 0.5);
+    int column = std::clamp(int(std::floor(x0)), 0, w_ - 1);  // unwrapped: may pass w_
+    double phiA = phiStart, cA = from.cosPhi, sA = from.sinPhi, fA = primitive(cA, sA);
+    int rowA = Row(theta(cA, sA));
+    const Corner& to = reversed ? p : q;
+    while (phiA < phiEnd) {
+      // The segment ends at the next column boundary, extremum of θ or the arc's end.
+      const double phiColumn = kTwoPi * (double(column + 1) / w_ - 0.5);
+      double phiB = phiEnd, cB = to.cosPhi, sB = to.sinPhi;
+      bool nextColumn = false;
+      if (phiColumn < phiB && phiColumn <= nextExtremum) {
+        phiB = std::max(phiColumn, phiA);  // (a start on the boundary may round to either side)
+        cB = columnCos_[size_t((column + 1) % w_)];
+        sB = columnSin_[size_t((column + 1) % w_)];
+        nextColumn = true;
+      } else if (nextExtremum < phiB) {
+        phiB = nextExtremum;
+        const double side = std::fmod(std::round((nextExtremum - phiE) / kPi), 2.0) == 0.0 ? 1.0 : -1.0;
+        cB = side * cosE;
+        sB = side * sinE;
+        nextExtremum += kPi;
+      }
+      const double fB = primitive(cB, sB);
+      const int rowB = Row(theta(cB, sB));
+      const int c = column % w_;
+      // Rows crossed between A and B, θ monotone between them.
+      double u = phiA, fu = fA;
+      int r = rowA;
+      const int step = rowB > rowA ? 1 : -1;
+      while (r != rowB) {
+        const int boundary = step > 0 ? r + 1 : r;  // the row boundary crossed leaving row r
+        // R cos(φ − φe) = cot θ_boundary, on the branch where θ moves the way it does here.
+        const double kappa = std::clamp(rowCot_[size_t(boundary)] * ay / rxz, -1.0, 1.0);
+        double phi = phiE + (step > 0 ? 1.0 : -1.0) * std::acos(kappa);
+        phi += kTwoPi * std::round((0.5 * (phiA + phiB) - phi) / kTwoPi);
+        phi = std::clamp(phi, u, phiB);
+        const double fv = primitive(std::cos(phi), std::sin(phi));
+        Piece(r, c, phi - u, fv - fu, total);
+        u = phi, fu = fv;
+        r += step;
+      }
+      Piece(r, c, phiB - u, fB - fu, total);
+      phiA = phiB, cA = cB, sA = sB, fA = fB, rowA = rowB;
+      if (nextColumn) ++column;
+    }
+    total[3] = solid[3];
+    if (reversed)
+      for (double& v : total) v = -v;
+    return total;
+  }
+
+  // ∫ G dφ along the south pole's row from φa, turning by `delta`: G is each column's whole integral.
+  Integral SouthPole(double phiA, double delta) const {
+    Integral result{};
+    for (int ch = 0; ch < 3; ++ch) result[ch] = AlongPole(phiA + delta, ch) - AlongPole(phiA, ch);
+    result[3] = 2.0 * delta;
+    return result;
+  }
+  Integral WholeSouthPole() const {
+    return {cumulative_[size_t(w_) * 3], cumulative_[size_t(w_) * 3 + 1], cumulative_[size_t(w_) * 3 + 2], 2.0 * kTwoPi};
+  }
+
+ private:
+  int Row(double theta) const { return std::clamp(int(theta * h_ / kPi), 0, h_ - 1); }
+
+  // ∫_u^v G dφ in texel (r, c): (P + L cos θ_r)(v − u) − L (F(v) − F(u)).
+  void Piece(int r, int c, double dphi, double dF, Integral& total) const {
+    if (dphi == 0.0 && dF == 0.0) return;
+    const double* a = &constant_[(size_t(r) * w_ + c) * 3];
+    const float* l = map_.faces[0].Texel(c, r);
+    for (int ch = 0; ch < 3; ++ch) total[ch] += a[ch] * dphi - l[ch] * dF;
+  }
+
+  // ∫ of the column totals from φ = −π to φ (unwrapped, any turn).
+  double AlongPole(double phi, int ch) const {
+    const double x = w_ * (phi / kTwoPi + 0.5);
+    const double turns = std::floor(x / w_), xr = x - turns * w_;
+    const int k = std::clamp(int(xr), 0, w_ - 1);
+    return turns * cumulative_[size_t(w_) * 3 + ch] + cumulative_[size_t(k) * 3 + ch] + (xr - k) * columnStep_ * columnTotal_[size_t(k) * 3 + ch];
+  }
+
+  const EnvMap& map_;
+  int w_, h_;
+  double columnStep_;
+  std::vector<double> columnCos_, columnSin_, rowCos_, rowCot_;
+  std::vector<double, LargeBufferAllocator<double>> constant_;  // P + L cos θ_r
+  std::vector<double> columnTotal_, cumulative_;
+};
+
+}  // namespace
+
+RemapSums LatLongOverCube(const EnvMap& latlong, int size) {
+  const ContourIntegrator contour(latlong);
+  const int n = size;
+  RemapSums sums;
+  sums.sum.assign(size_t(6) * n * n * 3, 0.0);
+  sums.weight.assign(size_t(6) * n * n, 0.0);
+  constexpr int kBlockRows = 8;
+  const int blocks = (n + kBlockRows - 1) / kBlockRows;
+  tbb::parallel_for(0, 6 * blocks, [&](int task) {
+    const int face = task / blocks, j0 = task % blocks * kBlockRows, j1 = std::min(n, j0 + kBlockRows);
+    const int rows = j1 - j0;
+    // The corners of rows j0..j1, the edges along them (i → i + 1) and down from them (j → j + 1).
+    std::vector<Corner> corners(size_t(rows + 1) * (n + 1));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = 0; i <= n; ++i) corners[size_t(j - j0) * (n + 1) + i] = MakeCorner(CubeToDirection(CubeFace(face), double(i) / n, double(j) / n));
+    auto corner = [&](int i, int j) -> const Corner& { return corners[size_t(j - j0) * (n + 1) + i]; };
+    std::vector<Integral> across(size_t(rows + 1) * n), down(size_t(rows) * (n + 1));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = 0; i < n; ++i) across[size_t(j - j0) * n + i] = contour.Edge(corner(i, j), corner(i + 1, j));
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i <= n; ++i) down[size_t(j - j0) * (n + 1) + i] = contour.Edge(corner(i, j), corner(i, j + 1));
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i < n; ++i) {
+        // Round the texel: (i, j) → (i + 1, j) → (i + 1, j + 1) → (i, j + 1).
+        Integral s = across[size_t(j - j0) * n + i];
+        s += down[size_t(j - j0) * (n + 1) + i + 1];
+        const Integral& bottom = across[size_t(j + 1 - j0) * n + i];
+        const Integral& left = down[size_t(j - j0) * (n + 1) + i];
+        for (int c = 0; c < 4; ++c) s[c] -= bottom[c] + left[c];
+        if (CubeFace(face) == CubeFace::NegY) {
+          const std::array<const Corner*, 4> round = {&corner(i, j), &corner(i + 1, j), &corner(i + 1, j + 1), &corner(i, j + 1)};
+          const auto atPole = [](const Corner& k) { return k.d.x == 0.0 && k.d.z == 0.0; };
+          for (int k = 0; k < 4; ++k)
+            if (atPole(*round[k])) {
+              // The outline passes the pole: along the pole row from the meridian in to the one out.
+              const Corner& before = *round[(k + 3) % 4];
+              const Corner& after = *round[(k + 1) % 4];
+              s += contour.SouthPole(before.phi, std::remainder(after.phi - before.phi, kTwoPi));
+            }
+          if (n % 2 == 1 && i == n / 2 && j == n / 2) {
+            // The pole inside: the outline winds once round it, closed along the pole row the other way.
+            double winding = 0.0;
+            for (int k = 0; k < 4; ++k) winding += std::remainder(round[(k + 1) % 4]->phi - round[k]->phi, kTwoPi);
+            const Integral whole = contour.WholeSouthPole();
+            for (int c = 0; c < 4; ++c) s[c] -= (winding > 0.0 ? 1.0 : -1.0) * whole[c];
+          }
+        }
+        const size_t o = (size_t(face) * n + j) * n + i;
+        const double orientation = s[3] < 0.0 ? -1.0 : 1.0;
+        for (int c = 0; c < 3; ++c) sums.sum[3 * o + c] = orientation * s[c];
+        sums.weight[o] = orientation * s[3];
+      }
+  });
+  return sums;
+}
+
+}  // namespace probebake
