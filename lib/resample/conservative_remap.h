@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/large_buffer.h"
 #include "sphere/env_map.h"
 
 namespace probebake {
@@ -46,8 +47,9 @@ enum class OutputNeed : uint8_t {
 };
 
 struct RemapSums {
-  std::vector<double> sum;     // Σ L·overlap, three per output texel (R, G, B)
-  std::vector<double> weight;  // Σ overlap per output texel: its solid angle where fully covered
+  using Buffer = std::vector<double, LargeBufferAllocator<double>>;  // image-sized: huge pages fault in faster
+  Buffer sum;     // Σ L·overlap, three per output texel (R, G, B)
+  Buffer weight;  // Σ overlap per output texel: its solid angle where fully covered
 };
 
 // Output texel index: (face · height + y) · width + x.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/error.h"
@@ -17,6 +18,9 @@ namespace {
 // ∮ G dφ along one edge, per channel: R, G, B, and 1 (whose G is 1 − cos θ: the solid angle).
 using Integral = std::array<double, 4>;
 
+// An angle's difference taken the short way round, in [−π, π].
+double ShortTurn(double d) { return d > kPi ? d - kTwoPi : d < -kPi ? d + kTwoPi : d; }
+
 Integral& operator+=(Integral& a, const Integral& b) {
   for (int c = 0; c < 4; ++c) a[c] += b[c];
   return a;
@@ -26,13 +30,8 @@ Integral& operator+=(Integral& a, const Integral& b) {
 struct Corner {
   Vec3 d;
   double phi, cosPhi, sinPhi;
+  int row;  // of the map
 };
-
-Corner MakeCorner(const Vec3& d) {
-  const double rho = std::hypot(d.x, d.z);
-  if (rho == 0.0) return {d, 0.0, 1.0, 0.0};  // a pole: only meridians leave it
-  return {d, std::atan2(d.z, d.x), d.x / rho, d.z / rho};
-}
 
 class ContourIntegrator {
  public:
@@ -47,7 +46,7 @@ class ContourIntegrator {
     for (int r = 0; r <= h_; ++r) {
       const double theta = kPi * r / h_;
       rowCos_.push_back(r == 0 ? 1.0 : r == h_ ? -1.0 : std::cos(theta));
-      rowCot_.push_back(r == 0 || r == h_ ? 0.0 : std::cos(theta) / std::sin(theta));
+      rowCot_.push_back(r == 0 ? HUGE_VAL : r == h_ ? -HUGE_VAL : std::cos(theta) / std::sin(theta));
     }
     // A = P + L cos θ_r per texel and channel, and each column's whole integral: column blocks in
     // parallel, each column summed down on its own.
@@ -81,72 +80,95 @@ class ContourIntegrator {
     Integral total{};
     const Vec3 n = glm::cross(p.d, q.d);
     if (n.y == 0.0) return total;  // a meridian (exactly so for the cube's, whose corners are exact)
-    const double delta = std::remainder(q.phi - p.phi, kTwoPi);
+    const double delta = ShortTurn(q.phi - p.phi);
     if (delta == 0.0) return total;
     // Integrate towards increasing φ, from `from` to `to`.
     const bool reversed = delta < 0.0;
     const Corner& from = reversed ? q : p;
-    const double phiStart = from.phi, phiEnd = from.phi + std::abs(delta);
-    const double sy = n.y > 0.0 ? 1.0 : -1.0, ay = std::abs(n.y), rxz = std::hypot(n.x, n.z), length = glm::length(n);
-    // cot θ = g(φ) = −(n_x cos φ + n_z sin φ)/n_y = R cos(φ − φe); F(φ) = ∫ cos θ dφ.
-    auto theta = [&](double c, double s) { return std::atan2(ay, -sy * (n.x * c + n.z * s)); };
-    auto primitive = [&](double c, double s) { return std::asin(std::clamp(sy * (n.z * c - n.x * s) / length, -1.0, 1.0)); };
-    const double phiE = std::atan2(-sy * n.z, -sy * n.x);  // where θ is least; greatest half a turn on
-    const double cosE = std::cos(phiE), sinE = std::sin(phiE);
-    const Integral solid{0.0, 0.0, 0.0, (phiEnd - phiStart) - (primitive(reversed ? p.cosPhi : q.cosPhi, reversed ? p.sinPhi : q.sinPhi) -
-                                                                  primitive(from.cosPhi, from.sinPhi))};
-    // The first extremum of θ after phiStart (φe + mπ).
-    double nextExtremum = phiE + kPi * std::ceil((phiStart - phiE) / kPi);
-    if (nextExtremum <= phiStart) nextExtremum += kPi;
-    const double x0 = w_ * (phiStart / kTwoPi + 0.5);
-    int column = std::clamp(int(std::floor(x0)), 0, w_ - 1);  // unwrapped: may pass w_
-    double phiA = phiStart, cA = from.cosPhi, sA = from.sinPhi, fA = primitive(cA, sA);
-    int rowA = Row(theta(cA, sA));
     const Corner& to = reversed ? p : q;
+    const double phiStart = from.phi, phiEnd = from.phi + std::abs(delta);
+    const double inverseLength = 1.0 / glm::length(n), ny = n.y;
+    // cot θ = g(φ) = −(n_x cos φ + n_z sin φ)/n_y; F(φ) = ∫ cos θ dφ = asin(h(φ)), h ∝ −g'(φ).
+    auto cot = [&](double c, double s) { return -(n.x * c + n.z * s) / ny; };
+    auto slope = [&](double c, double s) { return (ny > 0.0 ? inverseLength : -inverseLength) * (n.z * c - n.x * s); };
+    auto primitive = [&](double h) { return std::asin(std::clamp(h, -1.0, 1.0)); };
+    const double hStart = slope(from.cosPhi, from.sinPhi), hEnd = slope(to.cosPhi, to.sinPhi);
+    const double fStart = primitive(hStart), fEnd = primitive(hEnd);
+    total[3] = (phiEnd - phiStart) - (fEnd - fStart);
+    // θ is monotone along the arc but for one extremum, where g' (and h) changes sign; φe, where θ
+    // is least, and the rows' crossings need the arc's phase, found only where needed.
+    double phiE = 0.0;
+    bool phase = false;
+    auto extremalPhi = [&]() {
+      if (!phase) phiE = std::atan2(-n.z / ny, -n.x / ny), phase = true;
+      return phiE;
+    };
+    double extremum = std::numeric_limits<double>::infinity(), cosX = 0.0, sinX = 0.0;
+    if ((hStart > 0.0) != (hEnd > 0.0) && hStart != 0.0 && hEnd != 0.0) {
+      // φe or φe + π (θ greatest), whichever lies on the arc.
+      const double e = extremalPhi();
+      extremum = e + kPi * std::ceil((phiStart - e) / kPi);
+      const bool least = std::fmod(std::abs(std::round((extremum - e) / kPi)), 2.0) == 0.0;
+      const double rxz = std::sqrt(n.x * n.x + n.z * n.z), sign = (least ? 1.0 : -1.0) * (ny > 0.0 ? -1.0 : 1.0);
+      cosX = sign * n.x / rxz;
+      sinX = sign * n.z / rxz;
+      if (!(extremum > phiStart && extremum < phiEnd)) extremum = std::numeric_limits<double>::infinity();
+    }
+    int column = std::clamp(int(std::floor(w_ * (phiStart / kTwoPi + 0.5))), 0, w_ - 1);  // unwrapped: may pass w_
+    double phiA = phiStart, fA = fStart;
+    int rowA = from.row;
     while (phiA < phiEnd) {
       // The segment ends at the next column boundary, extremum of θ or the arc's end.
       const double phiColumn = kTwoPi * (double(column + 1) / w_ - 0.5);
-      double phiB = phiEnd, cB = to.cosPhi, sB = to.sinPhi;
+      double phiB = phiEnd, cB = to.cosPhi, sB = to.sinPhi, fB = fEnd;
       bool nextColumn = false;
-      if (phiColumn < phiB && phiColumn <= nextExtremum) {
+      if (phiColumn < phiB && phiColumn <= extremum) {
         phiB = std::max(phiColumn, phiA);  // (a start on the boundary may round to either side)
         cB = columnCos_[size_t((column + 1) % w_)];
         sB = columnSin_[size_t((column + 1) % w_)];
+        fB = primitive(slope(cB, sB));
         nextColumn = true;
-      } else if (nextExtremum < phiB) {
-        phiB = nextExtremum;
-        const double side = std::fmod(std::round((nextExtremum - phiE) / kPi), 2.0) == 0.0 ? 1.0 : -1.0;
-        cB = side * cosE;
-        sB = side * sinE;
-        nextExtremum += kPi;
+      } else if (extremum < phiB) {
+        phiB = extremum;
+        cB = cosX, sB = sinX;
+        fB = primitive(slope(cB, sB));
+        extremum = std::numeric_limits<double>::infinity();
       }
-      const double fB = primitive(cB, sB);
-      const int rowB = Row(theta(cB, sB));
+      // The row at B, walked from A's (θ is monotone between them): row r holds cot θ_r+1 ≤ g ≤ cot θ_r.
+      const double gB = cot(cB, sB);
+      int rowB = rowA;
+      while (rowB + 1 < h_ && gB < rowCot_[size_t(rowB + 1)]) ++rowB;
+      while (rowB > 0 && gB > rowCot_[size_t(rowB)]) --rowB;
       const int c = column % w_;
-      // Rows crossed between A and B, θ monotone between them.
       double u = phiA, fu = fA;
       int r = rowA;
       const int step = rowB > rowA ? 1 : -1;
       while (r != rowB) {
         const int boundary = step > 0 ? r + 1 : r;  // the row boundary crossed leaving row r
         // R cos(φ − φe) = cot θ_boundary, on the branch where θ moves the way it does here.
-        const double kappa = std::clamp(rowCot_[size_t(boundary)] * ay / rxz, -1.0, 1.0);
-        double phi = phiE + (step > 0 ? 1.0 : -1.0) * std::acos(kappa);
+        const double kappa = std::clamp(rowCot_[size_t(boundary)] * std::abs(ny) / std::sqrt(n.x * n.x + n.z * n.z), -1.0, 1.0);
+        double phi = extremalPhi() + (step > 0 ? 1.0 : -1.0) * std::acos(kappa);
         phi += kTwoPi * std::round((0.5 * (phiA + phiB) - phi) / kTwoPi);
         phi = std::clamp(phi, u, phiB);
-        const double fv = primitive(std::cos(phi), std::sin(phi));
+        const double fv = primitive(slope(std::cos(phi), std::sin(phi)));
         Piece(r, c, phi - u, fv - fu, total);
         u = phi, fu = fv;
         r += step;
       }
       Piece(r, c, phiB - u, fB - fu, total);
-      phiA = phiB, cA = cB, sA = sB, fA = fB, rowA = rowB;
+      phiA = phiB, fA = fB, rowA = rowB;
       if (nextColumn) ++column;
     }
-    total[3] = solid[3];
     if (reversed)
       for (double& v : total) v = -v;
     return total;
+  }
+
+  Corner MakeCorner(const Vec3& d) const {
+    const double rho = std::sqrt(d.x * d.x + d.z * d.z);
+    const int row = std::clamp(int(std::acos(std::clamp(d.y / glm::length(d), -1.0, 1.0)) * h_ / kPi), 0, h_ - 1);
+    if (rho == 0.0) return {d, 0.0, 1.0, 0.0, row};  // a pole: only meridians leave it
+    return {d, std::atan2(d.z, d.x), d.x / rho, d.z / rho, row};
   }
 
   // ∫ G dφ along the south pole's row from φa, turning by `delta`: G is each column's whole integral.
@@ -161,8 +183,6 @@ class ContourIntegrator {
   }
 
  private:
-  int Row(double theta) const { return std::clamp(int(theta * h_ / kPi), 0, h_ - 1); }
-
   // ∫_u^v G dφ in texel (r, c): (P + L cos θ_r)(v − u) − L (F(v) − F(u)).
   void Piece(int r, int c, double dphi, double dF, Integral& total) const {
     if (dphi == 0.0 && dF == 0.0) return;
@@ -189,12 +209,11 @@ class ContourIntegrator {
 
 }  // namespace
 
-RemapSums LatLongOverCube(const EnvMap& latlong, int size) {
+void LatLongOverCube(const EnvMap& latlong, EnvMap& cube, std::vector<double>* solidAngles) {
+  PROBEBAKE_CHECK(cube.layout == Layout::Cube && cube.Width() == cube.Height(), "lat-long over cube: the output must be a square cube");
   const ContourIntegrator contour(latlong);
-  const int n = size;
-  RemapSums sums;
-  sums.sum.assign(size_t(6) * n * n * 3, 0.0);
-  sums.weight.assign(size_t(6) * n * n, 0.0);
+  const int n = cube.Width();
+  if (solidAngles) solidAngles->assign(size_t(6) * n * n, 0.0);
   constexpr int kBlockRows = 8;
   const int blocks = (n + kBlockRows - 1) / kBlockRows;
   tbb::parallel_for(0, 6 * blocks, [&](int task) {
@@ -203,7 +222,7 @@ RemapSums LatLongOverCube(const EnvMap& latlong, int size) {
     // The corners of rows j0..j1, the edges along them (i → i + 1) and down from them (j → j + 1).
     std::vector<Corner> corners(size_t(rows + 1) * (n + 1));
     for (int j = j0; j <= j1; ++j)
-      for (int i = 0; i <= n; ++i) corners[size_t(j - j0) * (n + 1) + i] = MakeCorner(CubeToDirection(CubeFace(face), double(i) / n, double(j) / n));
+      for (int i = 0; i <= n; ++i) corners[size_t(j - j0) * (n + 1) + i] = contour.MakeCorner(CubeToDirection(CubeFace(face), double(i) / n, double(j) / n));
     auto corner = [&](int i, int j) -> const Corner& { return corners[size_t(j - j0) * (n + 1) + i]; };
     std::vector<Integral> across(size_t(rows + 1) * n), down(size_t(rows) * (n + 1));
     for (int j = j0; j <= j1; ++j)
@@ -226,23 +245,23 @@ RemapSums LatLongOverCube(const EnvMap& latlong, int size) {
               // The outline passes the pole: along the pole row from the meridian in to the one out.
               const Corner& before = *round[(k + 3) % 4];
               const Corner& after = *round[(k + 1) % 4];
-              s += contour.SouthPole(before.phi, std::remainder(after.phi - before.phi, kTwoPi));
+              s += contour.SouthPole(before.phi, ShortTurn(after.phi - before.phi));
             }
           if (n % 2 == 1 && i == n / 2 && j == n / 2) {
             // The pole inside: the outline winds once round it, closed along the pole row the other way.
             double winding = 0.0;
-            for (int k = 0; k < 4; ++k) winding += std::remainder(round[(k + 1) % 4]->phi - round[k]->phi, kTwoPi);
+            for (int k = 0; k < 4; ++k) winding += ShortTurn(round[(k + 1) % 4]->phi - round[k]->phi);
             const Integral whole = contour.WholeSouthPole();
             for (int c = 0; c < 4; ++c) s[c] -= (winding > 0.0 ? 1.0 : -1.0) * whole[c];
           }
         }
-        const size_t o = (size_t(face) * n + j) * n + i;
-        const double orientation = s[3] < 0.0 ? -1.0 : 1.0;
-        for (int c = 0; c < 3; ++c) sums.sum[3 * o + c] = orientation * s[c];
-        sums.weight[o] = orientation * s[3];
+        // s[3] is the texel's solid angle, signed by the outline's orientation: the mean is s / s[3].
+        float* texel = cube.faces[size_t(face)].Texel(i, j);
+        for (int c = 0; c < 3; ++c) texel[c] = float(s[c] / s[3]);
+        texel[3] = 1.0f;
+        if (solidAngles) (*solidAngles)[(size_t(face) * n + j) * n + i] = std::abs(s[3]);
       }
   });
-  return sums;
 }
 
 }  // namespace probebake

@@ -14,12 +14,15 @@
 // the south pole, where G is a column's whole integral, close their outlines along the pole row.
 //
 // Deterministic: every edge and texel is computed on its own, in parallel, with no reduction.
-#include "resample/conservative_remap.h"
+#include <vector>
+
+#include "sphere/env_map.h"
 
 namespace probebake {
 
-// For texel (face · size + y) · size + x of a size² cube: sum = ∫ L dω over it (R, G, B), weight =
-// its solid angle by the same contour (its exact solid angle to rounding).
-RemapSums LatLongOverCube(const EnvMap& latlong, int size);
+// Writes the exact mean of `latlong` over every texel of `cube` (R, G, B; alpha 1): its ∫ L dω over
+// its solid angle, both by the same contour. With `solidAngles`, also that solid angle of texel
+// (face · N + y) · N + x (its exact solid angle to rounding; for the tests).
+void LatLongOverCube(const EnvMap& latlong, EnvMap& cube, std::vector<double>* solidAngles = nullptr);
 
 }  // namespace probebake

@@ -40,16 +40,18 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
   auto index = [&](int face, int i, int j) { return (size_t(face) * height + j) * width + i; };
 
   // Per output texel: its size over that of the source texels under its centre.
-  std::vector<double> ratio(size_t(rows) * width);
+  std::vector<double, LargeBufferAllocator<double>> ratio(size_t(rows) * width);
   std::vector<OutputNeed> need(ratio.size());
   tbb::parallel_for(0, rows, [&](int r) {
     const int face = r / height, j = r % height;
     for (int i = 0; i < width; ++i) {
       const Vec3 d = TexelPointToDirection(layout, width, height, SamplingCentre(layout, width, height, face, i, j));
-      const TexelPoint sp = DirectionToTexelPoint(source.layout, sw, sh, d);
       // The local ratio of texel sizes, from the Jacobians at one direction: a partial texel at a
-      // disc's rim is no finer than its neighbours.
-      const double jacobianIn = TexelJacobian(source.layout, sw, sh, sp);
+      // disc's rim is no finer than its neighbours. (A lat-long's, (2π/W)(π/H) sin θ, without its
+      // texel coordinates: the commonest source, and a third of this loop's time otherwise.)
+      const double jacobianIn = source.layout == Layout::LatLong
+                                    ? (kTwoPi / sw) * (kPi / sh) * std::sqrt(d.x * d.x + d.z * d.z) / glm::length(d)
+                                    : TexelJacobian(source.layout, sw, sh, DirectionToTexelPoint(source.layout, sw, sh, d));
       const double jacobianOut = TexelJacobian(layout, width, height, SamplingCentre(layout, width, height, face, i, j));
       const double omegaOut = outOmega.At(face, i, j);
       const double rho = jacobianIn > 0.0 ? jacobianOut / jacobianIn : std::numeric_limits<double>::infinity();
@@ -66,12 +68,12 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     }
   });
   RemapSums exact;
+  // Lat-long to cube, the common job, by contour integrals: exact, and far faster than cutting
+  // every input texel. They fill every texel; the magnified ones are overwritten below.
+  const bool contour = source.layout == Layout::LatLong && layout == Layout::Cube && width == height;
   if (std::find(need.begin(), need.end(), OutputNeed::Exact) != need.end()) {
-    // Lat-long to cube, the common job, by contour integrals: exact, and far faster than cutting
-    // every input texel.
-    exact = source.layout == Layout::LatLong && layout == Layout::Cube && width == height
-                ? LatLongOverCube(source, width)
-                : ConservativeRemap(source, layout, width, height, need, options.edgeTolerance);
+    if (contour) LatLongOverCube(source, out);
+    else exact = ConservativeRemap(source, layout, width, height, need, options.edgeTolerance);
   }
 
   const EnvSampler sampler(source);
@@ -83,6 +85,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     for (int i = 0; i < width; ++i) {
       float* texel = image.Texel(i, j);
       const size_t o = index(face, i, j);
+      if (contour && need[o] == OutputNeed::Exact) continue;
       const bool inside = TexelInDomain(layout, width, height, i, j);
       texel[3] = (disc && !inside) ? 0.0f : 1.0f;
       const double omegaOut = outOmega.At(face, i, j);

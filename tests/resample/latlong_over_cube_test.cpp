@@ -36,39 +36,47 @@ TEST(LatLongOverCube, SolidAnglesEnergyAndConstantsAreExactAtEverySize) {
   for (size_t t = 0; t < constant.faces[0].TexelCount(); ++t)
     for (int c = 0; c < 3; ++c) constant.faces[0].Data()[4 * t + c] = 2.5f;
   for (int n : {1, 2, 3, 4, 5, 8, 17, 32, 33}) {
-    const RemapSums sums = LatLongOverCube(map, n), flat = LatLongOverCube(constant, n);
+    EnvMap cube = MakeEnvMap(Layout::Cube, n, n), flat = MakeEnvMap(Layout::Cube, n, n);
+    std::vector<double> omega;
+    LatLongOverCube(map, cube, &omega);
+    LatLongOverCube(constant, flat);
     double total[3] = {0, 0, 0}, worstOmega = 0, worstConstant = 0;
     for (int f = 0; f < 6; ++f)
       for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
-          const size_t o = (size_t(f) * n + j) * n + i;
-          const double omega = CubeTexelSolidAngle(n, i, j);
-          worstOmega = std::max(worstOmega, std::abs(sums.weight[o] / omega - 1.0));
+          const double exact = CubeTexelSolidAngle(n, i, j);
+          worstOmega = std::max(worstOmega, std::abs(omega[(size_t(f) * n + j) * n + i] / exact - 1.0));
           for (int c = 0; c < 3; ++c) {
-            total[c] += sums.sum[3 * o + c];
-            worstConstant = std::max(worstConstant, std::abs(flat.sum[3 * o + c] / omega / 2.5 - 1.0));
+            total[c] += double(cube.faces[f].Texel(i, j)[c]) * exact;
+            worstConstant = std::max(worstConstant, std::abs(flat.faces[f].Texel(i, j)[c] / 2.5 - 1.0));
           }
         }
     EXPECT_LT(worstOmega, 1e-11) << n;
-    EXPECT_LT(worstConstant, 1e-7) << n;  // the map holds 2.5f
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(total[c] / energy.rgb[c], 1.0, 1e-11) << n << " channel " << c;
+    EXPECT_LT(worstConstant, 1e-7) << n;  // float output
+    // The means are floats: their integral is exact to float rounding.
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(total[c] / energy.rgb[c], 1.0, 1e-7) << n << " channel " << c;
   }
 }
 
 TEST(LatLongOverCube, AgreesWithTheClippingRemap) {
+  // The clipping's outlines leave slivers of up to ~3e-6 of an input texel (edgeTolerance) to the
+  // wrong neighbour: its texels are off by that share of the brightest input texel (here the sun).
   const EnvMap map = RandomLatLong(64, 32, 11);
-  double mean = 0;
-  const ChannelIntegral energy = IntegrateSphere(map);
-  for (double e : energy.rgb) mean += e / (3.0 * kFourPi);
+  const double brightest = 30000.0;
   for (int n : {3, 8, 16, 33}) {
-    const RemapSums contour = LatLongOverCube(map, n);
+    EnvMap cube = MakeEnvMap(Layout::Cube, n, n);
+    LatLongOverCube(map, cube);
     const RemapSums clipped = ConservativeRemap(map, Layout::Cube, n, n, std::vector<OutputNeed>(size_t(6) * n * n, OutputNeed::Exact), 3e-6);
     double worst = 0;
-    for (size_t o = 0; o < contour.weight.size(); ++o)
-      for (int c = 0; c < 3; ++c)
-        worst = std::max(worst, std::abs(contour.sum[3 * o + c] - clipped.sum[3 * o + c]) / (mean * contour.weight[o]));
-    std::printf("[figure] 64x32 -> cube %d: contour integrals vs clipping, worst texel difference %.1e of the mean radiance\n", n, worst);
-    EXPECT_LT(worst, 1e-3) << n;
+    for (int f = 0; f < 6; ++f)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const size_t o = (size_t(f) * n + j) * n + i;
+          for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(cube.faces[f].Texel(i, j)[c] - clipped.sum[3 * o + c] / clipped.weight[o]) / brightest);
+        }
+    std::printf("[figure] 64x32 -> cube %d: contour integrals vs clipping, worst texel difference %.1e of the brightest texel\n", n, worst);
+    EXPECT_LT(worst, 1e-6) << n;
   }
 }
 
