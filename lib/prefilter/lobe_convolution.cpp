@@ -110,6 +110,28 @@ struct RadialLobe<LobeModel::Ggx> {
   }
 };
 
+// The same in float, four cosines at a time, for the sums over a block's texels (ConvolveWith).
+typedef float Float4 __attribute__((vector_size(16)));
+template <LobeModel kModel>
+struct FloatLobe {
+  double alpha;
+  Float4 operator()(Float4 c) const {
+    Float4 w;
+    for (int k = 0; k < 4; ++k) w[k] = float(LobeWeightOfCosine(kModel, alpha, c[k]));
+    return w;
+  }
+};
+template <>
+struct FloatLobe<LobeModel::Ggx> {
+  float a2, half, scale;  // α², (1 − α²)/2, α²/π
+  explicit FloatLobe(double alpha) : a2(float(alpha * alpha)), half(float(0.5 * (1.0 - alpha * alpha))), scale(float(alpha * alpha / kPi)) {}
+  Float4 operator()(Float4 c) const {
+    const Float4 zero{0.0f, 0.0f, 0.0f, 0.0f};
+    const Float4 cp = c > zero ? c : zero, d = a2 + half * (1.0f - cp);
+    return scale * cp / (d * d);
+  }
+};
+
 EnvMap CubeTexelTree::Convolve(LobeModel model, double alpha, int size, double tolerance) const {
   switch (model) {
     case LobeModel::Ggx: return ConvolveWith<LobeModel::Ggx>(alpha, size, tolerance);
@@ -170,21 +192,35 @@ EnvMap CubeTexelTree::ConvolveWith(double alpha, int size, double tolerance) con
       cut.push_back(index);
     }
 
-    // Each texel of the block sums the cut, in the cut's order (the texels' directions apart per
-    // axis, so that the loop over them runs in vector registers).
-    std::array<double, kBlock * kBlock> nx, ny, nz, r{}, g{}, bl{}, weight{};
-    for (int t = 0; t < texels; ++t) nx[t] = n[t].x, ny[t] = n[t].y, nz[t] = n[t].z;
-    for (const int index : cut) {
-      const Node& node = nodes_[index];
-      const double dx = node.direction[0], dy = node.direction[1], dz = node.direction[2], omega = node.omega;
-      const double lr = node.radianceOmega[0], lg = node.radianceOmega[1], lb = node.radianceOmega[2];
-      for (int t = 0; t < texels; ++t) {
-        const double wt = w(nx[t] * dx + ny[t] * dy + nz[t] * dz);
-        r[t] += wt * lr;
-        g[t] += wt * lg;
-        bl[t] += wt * lb;
-        weight[t] += wt * omega;
+    // Each texel of the block sums the cut, in the cut's order: the weights in float, the block's
+    // 16 texels as four vectors of four (a partial block repeats its last texel), summed in float
+    // over runs of 64 nodes and the runs in double, so that the sums keep double precision while
+    // the loop runs in SSE registers (GCC does not vectorise the plain loop: it sees control flow).
+    constexpr int kVectors = kBlock * kBlock / 4, kRun = 64;
+    std::array<Float4, kVectors> nx, ny, nz;
+    for (int t = 0; t < 4 * kVectors; ++t) {
+      const Vec3& d = n[std::min(t, texels - 1)];
+      nx[t / 4][t % 4] = float(d.x), ny[t / 4][t % 4] = float(d.y), nz[t / 4][t % 4] = float(d.z);
+    }
+    std::array<double, kBlock * kBlock> r{}, g{}, bl{}, weight{};
+    const FloatLobe<kModel> wf(alpha);
+    for (size_t run = 0; run < cut.size(); run += kRun) {
+      std::array<Float4, kVectors> rf{}, gf{}, bf{}, wsum{};
+      const size_t end = std::min(cut.size(), run + kRun);
+      for (size_t k = run; k < end; ++k) {
+        const Node& node = nodes_[size_t(cut[k])];
+        const float dx = node.direction[0], dy = node.direction[1], dz = node.direction[2], omega = node.omega;
+        const float lr = node.radianceOmega[0], lg = node.radianceOmega[1], lb = node.radianceOmega[2];
+        for (int v = 0; v < kVectors; ++v) {
+          const Float4 wt = wf(nx[v] * dx + ny[v] * dy + nz[v] * dz);
+          rf[v] += wt * lr;
+          gf[v] += wt * lg;
+          bf[v] += wt * lb;
+          wsum[v] += wt * omega;
+        }
       }
+      for (int t = 0; t < 4 * kVectors; ++t)
+        r[t] += rf[t / 4][t % 4], g[t] += gf[t / 4][t % 4], bl[t] += bf[t / 4][t % 4], weight[t] += wsum[t / 4][t % 4];
     }
     int t = 0;
     for (int j = j0; j < j1; ++j)

@@ -18,6 +18,24 @@ namespace {
 // ∮ G dφ along one edge, per channel: R, G, B, and 1 (whose G is 1 − cos θ: the solid angle).
 using Integral = std::array<double, 4>;
 
+// F = asin(h) at a point of an edge (F(φ) = ∫ cos θ dφ), kept as its sine and cosine: the rise of F
+// between two close points is then a short series in the sine of the difference, where two asin
+// would cost twice as long (the edges' inner loop).
+struct Primitive {
+  double h, k;  // sin F, cos F
+  static Primitive At(double h) {
+    h = std::clamp(h, -1.0, 1.0);
+    return {h, std::sqrt(std::max(0.0, (1.0 - h) * (1.0 + h)))};
+  }
+  // F(b) − F(a): asin y, y = sin(F(b) − F(a)), by its series to y⁹ (error < 3e-15 relative below 0.05).
+  static double Rise(const Primitive& a, const Primitive& b) {
+    const double y = b.h * a.k - a.h * b.k;
+    if (std::abs(y) >= 0.05) return std::asin(b.h) - std::asin(a.h);
+    const double y2 = y * y;
+    return y * (1.0 + y2 * (1.0 / 6.0 + y2 * (3.0 / 40.0 + y2 * (5.0 / 112.0 + y2 * (35.0 / 1152.0)))));
+  }
+};
+
 // An angle's difference taken the short way round, in [−π, π].
 double ShortTurn(double d) { return d > kPi ? d - kTwoPi : d < -kPi ? d + kTwoPi : d; }
 
@@ -91,10 +109,10 @@ class ContourIntegrator {
     // cot θ = g(φ) = −(n_x cos φ + n_z sin φ)/n_y; F(φ) = ∫ cos θ dφ = asin(h(φ)), h ∝ −g'(φ).
     auto cot = [&](double c, double s) { return -(n.x * c + n.z * s) / ny; };
     auto slope = [&](double c, double s) { return (ny > 0.0 ? inverseLength : -inverseLength) * (n.z * c - n.x * s); };
-    auto primitive = [&](double h) { return std::asin(std::clamp(h, -1.0, 1.0)); };
-    const double hStart = slope(from.cosPhi, from.sinPhi), hEnd = slope(to.cosPhi, to.sinPhi);
-    const double fStart = primitive(hStart), fEnd = primitive(hEnd);
-    total[3] = (phiEnd - phiStart) - (fEnd - fStart);
+    auto primitive = [&](double c, double s) { return Primitive::At(slope(c, s)); };
+    const Primitive fStart = primitive(from.cosPhi, from.sinPhi), fEnd = primitive(to.cosPhi, to.sinPhi);
+    const double hStart = fStart.h, hEnd = fEnd.h;
+    total[3] = (phiEnd - phiStart) - Primitive::Rise(fStart, fEnd);
     // θ is monotone along the arc but for one extremum, where g' (and h) changes sign; φe, where θ
     // is least, and the rows' crossings need the arc's phase, found only where needed.
     double phiE = 0.0;
@@ -115,23 +133,25 @@ class ContourIntegrator {
       if (!(extremum > phiStart && extremum < phiEnd)) extremum = std::numeric_limits<double>::infinity();
     }
     int column = std::clamp(int(std::floor(w_ * (phiStart / kTwoPi + 0.5))), 0, w_ - 1);  // unwrapped: may pass w_
-    double phiA = phiStart, fA = fStart;
+    double phiA = phiStart;
+    Primitive fA = fStart;
     int rowA = from.row;
     while (phiA < phiEnd) {
       // The segment ends at the next column boundary, extremum of θ or the arc's end.
       const double phiColumn = kTwoPi * (double(column + 1) / w_ - 0.5);
-      double phiB = phiEnd, cB = to.cosPhi, sB = to.sinPhi, fB = fEnd;
+      double phiB = phiEnd, cB = to.cosPhi, sB = to.sinPhi;
+      Primitive fB = fEnd;
       bool nextColumn = false;
       if (phiColumn < phiB && phiColumn <= extremum) {
         phiB = std::max(phiColumn, phiA);  // (a start on the boundary may round to either side)
         cB = columnCos_[size_t((column + 1) % w_)];
         sB = columnSin_[size_t((column + 1) % w_)];
-        fB = primitive(slope(cB, sB));
+        fB = primitive(cB, sB);
         nextColumn = true;
       } else if (extremum < phiB) {
         phiB = extremum;
         cB = cosX, sB = sinX;
-        fB = primitive(slope(cB, sB));
+        fB = primitive(cB, sB);
         extremum = std::numeric_limits<double>::infinity();
       }
       // The row at B, walked from A's (θ is monotone between them): row r holds cot θ_r+1 ≤ g ≤ cot θ_r.
@@ -140,7 +160,8 @@ class ContourIntegrator {
       while (rowB + 1 < h_ && gB < rowCot_[size_t(rowB + 1)]) ++rowB;
       while (rowB > 0 && gB > rowCot_[size_t(rowB)]) --rowB;
       const int c = column % w_;
-      double u = phiA, fu = fA;
+      double u = phiA;
+      Primitive fu = fA;
       int r = rowA;
       const int step = rowB > rowA ? 1 : -1;
       while (r != rowB) {
@@ -150,12 +171,12 @@ class ContourIntegrator {
         double phi = extremalPhi() + (step > 0 ? 1.0 : -1.0) * std::acos(kappa);
         phi += kTwoPi * std::round((0.5 * (phiA + phiB) - phi) / kTwoPi);
         phi = std::clamp(phi, u, phiB);
-        const double fv = primitive(slope(std::cos(phi), std::sin(phi)));
-        Piece(r, c, phi - u, fv - fu, total);
+        const Primitive fv = primitive(std::cos(phi), std::sin(phi));
+        Piece(r, c, phi - u, Primitive::Rise(fu, fv), total);
         u = phi, fu = fv;
         r += step;
       }
-      Piece(r, c, phiB - u, fB - fu, total);
+      Piece(r, c, phiB - u, Primitive::Rise(fu, fB), total);
       phiA = phiB, fA = fB, rowA = rowB;
       if (nextColumn) ++column;
     }
@@ -164,9 +185,13 @@ class ContourIntegrator {
     return total;
   }
 
-  Corner MakeCorner(const Vec3& d) const {
-    const double rho = std::sqrt(d.x * d.x + d.z * d.z);
-    const int row = std::clamp(int(std::acos(std::clamp(d.y / glm::length(d), -1.0, 1.0)) * h_ / kPi), 0, h_ - 1);
+  // `near`: the row of a corner close by, to walk from (−1: none).
+  Corner MakeCorner(const Vec3& d, int near) const {
+    const double rho = std::sqrt(d.x * d.x + d.z * d.z), cosTheta = d.y / glm::length(d);
+    int row = near;
+    if (row < 0) row = std::clamp(int(std::acos(std::clamp(cosTheta, -1.0, 1.0)) * h_ / kPi), 0, h_ - 1);
+    while (row + 1 < h_ && cosTheta < rowCos_[size_t(row + 1)]) ++row;  // row r: cos θ_r+1 ≤ cos θ ≤ cos θ_r
+    while (row > 0 && cosTheta > rowCos_[size_t(row)]) --row;
     if (rho == 0.0) return {d, 0.0, 1.0, 0.0, row};  // a pole: only meridians leave it
     return {d, std::atan2(d.z, d.x), d.x / rho, d.z / rho, row};
   }
@@ -222,7 +247,10 @@ void LatLongOverCube(const EnvMap& latlong, EnvMap& cube, std::vector<double>* s
     // The corners of rows j0..j1, the edges along them (i → i + 1) and down from them (j → j + 1).
     std::vector<Corner> corners(size_t(rows + 1) * (n + 1));
     for (int j = j0; j <= j1; ++j)
-      for (int i = 0; i <= n; ++i) corners[size_t(j - j0) * (n + 1) + i] = contour.MakeCorner(CubeToDirection(CubeFace(face), double(i) / n, double(j) / n));
+      for (int i = 0; i <= n; ++i) {
+        Corner* k = &corners[size_t(j - j0) * (n + 1) + i];
+        *k = contour.MakeCorner(CubeToDirection(CubeFace(face), double(i) / n, double(j) / n), i > 0 ? k[-1].row : -1);
+      }
     auto corner = [&](int i, int j) -> const Corner& { return corners[size_t(j - j0) * (n + 1) + i]; };
     std::vector<Integral> across(size_t(rows + 1) * n), down(size_t(rows) * (n + 1));
     for (int j = j0; j <= j1; ++j)
