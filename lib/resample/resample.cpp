@@ -10,6 +10,7 @@
 
 #include "resample/conservative_remap.h"
 #include "resample/latlong_over_cube.h"
+#include "resample/latlong_over_latlong.h"
 #include "sphere/sampler.h"
 
 namespace probebake {
@@ -68,11 +69,13 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     }
   });
   RemapSums exact;
-  // Lat-long to cube, the common job, by contour integrals: exact, and far faster than cutting
-  // every input texel. They fill every texel; the magnified ones are overwritten below.
-  const bool contour = source.layout == Layout::LatLong && layout == Layout::Cube && width == height;
+  // Lat-long to cube, the common job, by contour integrals, and lat-long to lat-long, separable:
+  // exact, and far faster than cutting every input texel. They fill every texel; the magnified ones
+  // are overwritten below.
+  const bool direct = source.layout == Layout::LatLong && ((layout == Layout::Cube && width == height) || layout == Layout::LatLong);
   if (std::find(need.begin(), need.end(), OutputNeed::Exact) != need.end()) {
-    if (contour) LatLongOverCube(source, out);
+    if (direct && layout == Layout::Cube) LatLongOverCube(source, out);
+    else if (direct) LatLongOverLatLong(source, out);
     else exact = ConservativeRemap(source, layout, width, height, need, options.edgeTolerance);
   }
 
@@ -85,7 +88,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     for (int i = 0; i < width; ++i) {
       float* texel = image.Texel(i, j);
       const size_t o = index(face, i, j);
-      if (contour && need[o] == OutputNeed::Exact) continue;
+      if (direct && need[o] == OutputNeed::Exact) continue;
       const bool inside = TexelInDomain(layout, width, height, i, j);
       texel[3] = (disc && !inside) ? 0.0f : 1.0f;
       const double omegaOut = outOmega.At(face, i, j);
