@@ -66,24 +66,24 @@ class ContourIntegrator {
       rowCos_.push_back(r == 0 ? 1.0 : r == h_ ? -1.0 : std::cos(theta));
       rowCot_.push_back(r == 0 ? HUGE_VAL : r == h_ ? -HUGE_VAL : std::cos(theta) / std::sin(theta));
     }
-    // A = P + L cos θ_r per texel and channel, and each column's whole integral: column blocks in
+    // P, the column's integral above a row, at every kAnchorRows-th row (the rows between add their
+    // few texels when asked: a table of every row would be 24 bytes per texel, and fresh memory
+    // costs more here than those sums), and each column's whole integral: column blocks in
     // parallel, each column summed down on its own.
-    constant_.resize(size_t(w_) * h_ * 3);
+    for (int r = 0; r < h_; ++r) rowBand_.push_back(rowCos_[size_t(r)] - rowCos_[size_t(r) + 1]);
+    anchors_.resize(size_t((h_ + kAnchorRows - 1) / kAnchorRows) * w_ * 3);
     columnTotal_.resize(size_t(w_) * 3);
     const Image& image = map.faces[0];
     tbb::parallel_for(0, (w_ + 63) / 64, [&](int block) {
       const int c0 = block * 64, c1 = std::min(w_, c0 + 64);
       std::vector<double> above(size_t(c1 - c0) * 3, 0.0);
       for (int r = 0; r < h_; ++r) {
-        const double band = rowCos_[r] - rowCos_[r + 1];
+        const double band = rowBand_[size_t(r)];
         for (int c = c0; c < c1; ++c) {
           const float* l = image.Texel(c, r);
-          double* a = &constant_[(size_t(r) * w_ + c) * 3];
           double* p = &above[size_t(c - c0) * 3];
-          for (int ch = 0; ch < 3; ++ch) {
-            a[ch] = p[ch] + l[ch] * rowCos_[r];
-            p[ch] += l[ch] * band;
-          }
+          if (r % kAnchorRows == 0) std::copy(p, p + 3, &anchors_[(size_t(r / kAnchorRows) * w_ + c) * 3]);
+          for (int ch = 0; ch < 3; ++ch) p[ch] += l[ch] * band;
         }
       }
       for (size_t k = 0; k < above.size(); ++k) columnTotal_[size_t(c0) * 3 + k] = above[k];
@@ -105,10 +105,10 @@ class ContourIntegrator {
     const Corner& from = reversed ? q : p;
     const Corner& to = reversed ? p : q;
     const double phiStart = from.phi, phiEnd = from.phi + std::abs(delta);
-    const double inverseLength = 1.0 / glm::length(n), ny = n.y;
+    const double ny = n.y, minusInverseNy = -1.0 / ny, slopeScale = (ny > 0.0 ? 1.0 : -1.0) / glm::length(n);
     // cot θ = g(φ) = −(n_x cos φ + n_z sin φ)/n_y; F(φ) = ∫ cos θ dφ = asin(h(φ)), h ∝ −g'(φ).
-    auto cot = [&](double c, double s) { return -(n.x * c + n.z * s) / ny; };
-    auto slope = [&](double c, double s) { return (ny > 0.0 ? inverseLength : -inverseLength) * (n.z * c - n.x * s); };
+    auto cot = [&](double c, double s) { return (n.x * c + n.z * s) * minusInverseNy; };
+    auto slope = [&](double c, double s) { return slopeScale * (n.z * c - n.x * s); };
     auto primitive = [&](double c, double s) { return Primitive::At(slope(c, s)); };
     const Primitive fStart = primitive(from.cosPhi, from.sinPhi), fEnd = primitive(to.cosPhi, to.sinPhi);
     const double hStart = fStart.h, hEnd = fEnd.h;
@@ -132,20 +132,22 @@ class ContourIntegrator {
       sinX = sign * n.z / rxz;
       if (!(extremum > phiStart && extremum < phiEnd)) extremum = std::numeric_limits<double>::infinity();
     }
-    int column = std::clamp(int(std::floor(w_ * (phiStart / kTwoPi + 0.5))), 0, w_ - 1);  // unwrapped: may pass w_
+    // Unwrapped, below 1.5 w_: the arc ends within half a turn of its start (φ ≥ −π, x ≥ 0).
+    int column = std::min(int(w_ * (phiStart / kTwoPi + 0.5)), w_ - 1);
     double phiA = phiStart;
     Primitive fA = fStart;
     int rowA = from.row;
     while (phiA < phiEnd) {
       // The segment ends at the next column boundary, extremum of θ or the arc's end.
-      const double phiColumn = kTwoPi * (double(column + 1) / w_ - 0.5);
+      const double phiColumn = (column + 1) * columnStep_ - kPi;
+      const int next = column + 1 < w_ ? column + 1 : column + 1 - w_;
       double phiB = phiEnd, cB = to.cosPhi, sB = to.sinPhi;
       Primitive fB = fEnd;
       bool nextColumn = false;
       if (phiColumn < phiB && phiColumn <= extremum) {
         phiB = std::max(phiColumn, phiA);  // (a start on the boundary may round to either side)
-        cB = columnCos_[size_t((column + 1) % w_)];
-        sB = columnSin_[size_t((column + 1) % w_)];
+        cB = columnCos_[size_t(next)];
+        sB = columnSin_[size_t(next)];
         fB = primitive(cB, sB);
         nextColumn = true;
       } else if (extremum < phiB) {
@@ -159,7 +161,7 @@ class ContourIntegrator {
       int rowB = rowA;
       while (rowB + 1 < h_ && gB < rowCot_[size_t(rowB + 1)]) ++rowB;
       while (rowB > 0 && gB > rowCot_[size_t(rowB)]) --rowB;
-      const int c = column % w_;
+      const int c = column < w_ ? column : column - w_;
       double u = phiA;
       Primitive fu = fA;
       int r = rowA;
@@ -211,9 +213,15 @@ class ContourIntegrator {
   // ∫_u^v G dφ in texel (r, c): (P + L cos θ_r)(v − u) − L (F(v) − F(u)).
   void Piece(int r, int c, double dphi, double dF, Integral& total) const {
     if (dphi == 0.0 && dF == 0.0) return;
-    const double* a = &constant_[(size_t(r) * w_ + c) * 3];
-    const float* l = map_.faces[0].Texel(c, r);
-    for (int ch = 0; ch < 3; ++ch) total[ch] += a[ch] * dphi - l[ch] * dF;
+    const double* anchor = &anchors_[(size_t(r / kAnchorRows) * w_ + c) * 3];
+    double p[3] = {anchor[0], anchor[1], anchor[2]};
+    const Image& image = map_.faces[0];
+    for (int k = r - r % kAnchorRows; k < r; ++k) {  // as the constructor sums them
+      const float* l = image.Texel(c, k);
+      for (int ch = 0; ch < 3; ++ch) p[ch] += l[ch] * rowBand_[size_t(k)];
+    }
+    const float* l = image.Texel(c, r);
+    for (int ch = 0; ch < 3; ++ch) total[ch] += (p[ch] + l[ch] * rowCos_[size_t(r)]) * dphi - l[ch] * dF;
   }
 
   // ∫ of the column totals from φ = −π to φ (unwrapped, any turn).
@@ -228,7 +236,9 @@ class ContourIntegrator {
   int w_, h_;
   double columnStep_;
   std::vector<double> columnCos_, columnSin_, rowCos_, rowCot_;
-  std::vector<double, LargeBufferAllocator<double>> constant_;  // P + L cos θ_r
+  static constexpr int kAnchorRows = 4;
+  std::vector<double> rowBand_;                                 // cos θ_r − cos θ_r+1
+  std::vector<double, LargeBufferAllocator<double>> anchors_;  // P at rows 0, kAnchorRows, ...
   std::vector<double> columnTotal_, cumulative_;
 };
 
@@ -239,7 +249,7 @@ void LatLongOverCube(const EnvMap& latlong, EnvMap& cube, std::vector<double>* s
   const ContourIntegrator contour(latlong);
   const int n = cube.Width();
   if (solidAngles) solidAngles->assign(size_t(6) * n * n, 0.0);
-  constexpr int kBlockRows = 8;
+  constexpr int kBlockRows = 16;
   const int blocks = (n + kBlockRows - 1) / kBlockRows;
   tbb::parallel_for(0, 6 * blocks, [&](int task) {
     const int face = task / blocks, j0 = task % blocks * kBlockRows, j1 = std::min(n, j0 + kBlockRows);
