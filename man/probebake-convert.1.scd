@@ -20,7 +20,11 @@ among the output texels in proportion to the exact solid angles of their overlap
 solid-angle integral ∫ L dω of every channel is then conserved to float rounding (below 1e-5 in
 every conversion of the README's corpus, a one-texel 30,000-nit sun included), a one-texel sun
 keeps its energy, and a same-size conversion in the same layout returns the input unchanged. No
-filter is applied beyond the footprint: there is no blur, and no new extrema.
+filter is applied beyond the footprint: there is no blur, and no new extrema. From a lat-long map
+to a cube or to another lat-long size the overlaps are integrated in closed form (contour
+integrals round each cube texel; a separable product for lat-long resizes), as exact and much
+faster; other pairs of layouts clip each input texel's outline, which can take seconds for large
+outputs whose texels' edges curve in the input (a cube to a lat-long, the disc layouts).
 
 Where the output is finer still, each texel is the solid-angle-weighted mean of one (or 2×2)
 bilinear taps, continuous across cube edges and corners, the lat-long seam and poles, the

@@ -92,9 +92,8 @@ void CubeTexelTree::Build(const EnvMap& cube, const SolidAngleTable& omega, int 
                       {float(lOmega.x), float(lOmega.y), float(lOmega.z)}, float(deviation), first, count};
 }
 
-// The lobe's weight as a function of c = n·l. For GGX (the default) the same arithmetic as
-// LobeWeightOfCosine without its branches, so that the loop over a block's texels runs in vector
-// registers (20% faster, the same bytes); the exponent lobes call std::pow.
+// The lobe's weight as a function of c = n·l, for the traversal's tests. For GGX (the default) the
+// same arithmetic as LobeWeightOfCosine without its branches; the exponent lobes call std::pow.
 template <LobeModel kModel>
 struct RadialLobe {
   double alpha;

@@ -22,7 +22,7 @@
 // The set of nodes kept (the cut) is found once per block of 4×4 output texels, for all of them:
 // the test above runs at the block's centre with ρ widened by the block's own angular radius, so
 // it holds at every texel of the block. Each texel then sums the same cut with its own weights,
-// a loop over the texels of the block without branches. The work per output texel is bounded by
+// the block's 16 texels as four SSE vectors of floats, in runs of 64 nodes summed in double. The work per output texel is bounded by
 // the lobe's shape, not by the base's texel count.
 #include <vector>
 

@@ -19,7 +19,7 @@
 namespace probebake {
 
 // τ of lobe_convolution.h: each node kept whole moves a texel by at most this fraction of the
-// map's mean radiance. 1e-3 keeps every level of the corpus within 1% relative RMS of the exact
+// map's mean radiance. This keeps every level of the corpus within 1% relative RMS of the exact
 // convolution (tests/prefilter/prefilter_corpus_test.cpp).
 inline constexpr double kDefaultPrefilterTolerance = 0.004;
 
