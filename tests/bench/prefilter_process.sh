@@ -5,30 +5,43 @@
 # coefficients, as one build step would run them. With BASE_BUILD (another build of the project,
 # e.g. the commit before a change) the default job runs alternately with that build's probebake,
 # and with --tolerance 0.02, and the script prints the medians and the medians of the ratios to the base.
-#   tests/bench/prefilter_process.sh [BUILD_DIR] [RUNS] [BASE_BUILD]
+# With a fourth argument `cpu`, only that alternation runs, each run timed by its CPU time on one
+# thread (user + system, `-j1`, GNU time), which a loaded machine disturbs far less.
+#   tests/bench/prefilter_process.sh [BUILD_DIR] [RUNS] [BASE_BUILD] [cpu]
 set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$here/build}
 runs=${2:-5}
 base=${3:-}
+cpu=${4:-}
 pb="$build/probebake"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$here/tests/bench/timing.sh"
 map="$here/examples/courtyard.exr"
+seconds() {  # command...: its wall time, or with cpu its CPU time at -j1
+  if [ -n "$cpu" ]; then
+    /usr/bin/time -f '%U %S' -o "$work/cpu" "$@" -j1 >/dev/null 2>&1
+    awk '{ print $1 + $2 }' "$work/cpu"
+  else
+    s=$(date +%s.%N); "$@" >/dev/null 2>&1; e=$(date +%s.%N)
+    awk "BEGIN { print $e - $s }"
+  fi
+}
 if [ -n "$base" ]; then
   : > "$work/pairs"
   i=0
   while [ $i -lt "$runs" ]; do
-    s=$(date +%s.%N); "$base/probebake" prefilter "$map" -o "$work/a.ktx2" --irradiance "$work/ai.ktx2" -q; m=$(date +%s.%N)
-    "$pb" prefilter "$map" -o "$work/sky.ktx2" --irradiance "$work/irr.ktx2" -q; e=$(date +%s.%N)
-    "$pb" prefilter "$map" -o "$work/sky.ktx2" --irradiance "$work/irr.ktx2" -q --tolerance 0.02; f=$(date +%s.%N)
-    awk "BEGIN { print $m - $s, $e - $m, ($e - $m) / ($m - $s), $f - $e, ($f - $e) / ($m - $s) }" >> "$work/pairs"
+    a=$(seconds "$base/probebake" prefilter "$map" -o "$work/a.ktx2" --irradiance "$work/ai.ktx2" -q)
+    b=$(seconds "$pb" prefilter "$map" -o "$work/sky.ktx2" --irradiance "$work/irr.ktx2" -q)
+    c=$(seconds "$pb" prefilter "$map" -o "$work/sky.ktx2" --irradiance "$work/irr.ktx2" -q --tolerance 0.02)
+    awk "BEGIN { print $a, $b, $b / $a, $c, $c / $a }" >> "$work/pairs"
     i=$((i + 1))
   done
-  printf 'alternating with %s, %d runs each: base median %.3f s; this build %.3f s (median ratio %.2f), --tolerance 0.02 %.3f s (%.2f)\n' \
-    "$base" "$runs" "$(cut -d' ' -f1 "$work/pairs" | median)" "$(cut -d' ' -f2 "$work/pairs" | median)" "$(cut -d' ' -f3 "$work/pairs" | median)" \
-    "$(cut -d' ' -f4 "$work/pairs" | median)" "$(cut -d' ' -f5 "$work/pairs" | median)"
+  printf 'alternating with %s, %d runs each%s: base median %.3f s; this build %.3f s (median ratio %.2f), --tolerance 0.02 %.3f s (%.2f)\n' \
+    "$base" "$runs" "${cpu:+, CPU seconds at -j1}" "$(cut -d' ' -f1 "$work/pairs" | median)" "$(cut -d' ' -f2 "$work/pairs" | median)" \
+    "$(cut -d' ' -f3 "$work/pairs" | median)" "$(cut -d' ' -f4 "$work/pairs" | median)" "$(cut -d' ' -f5 "$work/pairs" | median)"
+  [ -n "$cpu" ] && exit 0
 fi
 time_runs "prefilter 256² GGX chain + irradiance" "$pb" prefilter "$map" -o "$work/sky.ktx2" --irradiance "$work/irr.ktx2" -q
 time_runs "prefilter 256² GGX chain + irradiance, -j1" "$pb" prefilter "$map" -o "$work/sky.ktx2" --irradiance "$work/irr.ktx2" -q -j1
