@@ -5,7 +5,8 @@
 // angle at least `exactAbove` = 1/4 of the input texel's under its centre), each output texel is the
 // exact mean of the input over its footprint, each input texel taken as constant over its own
 // solid angle: out(T) = Σ_in L_in · Ω(T ∩ T_in) / Ω(T), by conservative remapping
-// (resample/conservative_remap.h). The energy ∫ L dω of every channel is then conserved exactly (to
+// (resample/conservative_remap.h; from a lat-long to a cube or a lat-long in closed form instead:
+// resample/latlong_over_cube.h, resample/latlong_over_latlong.h). The energy ∫ L dω of every channel is then conserved exactly (to
 // float rounding), a same-size conversion in the same layout returns the input unchanged, and a
 // one-texel sun stays where it was, with its energy.
 // Where the output is finer still (magnification), a texel is the solid-angle-weighted mean of
