@@ -6,7 +6,7 @@
 # from GNU time): a loaded machine disturbs that far less than the wall time.
 # Jobs: the shipped 1024×512 lat-long (examples/courtyard.exr) to a 256² cube KTX2 (the default
 # size), to a 64² cube (a strong reduction, also a prefilter chain's level 0), to a 512×256
-# lat-long, and a 256² cube back to a 1024×512 lat-long (partly magnified).
+# lat-long, a 256² cube back to a 1024×512 lat-long (partly magnified), and a 512² mirror ball PNG.
 set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
 a=$1/probebake
@@ -47,3 +47,4 @@ job "courtyard.exr -> 256² cube .ktx2" convert "$in" -o "$work/o1.ktx2" -q
 job "courtyard.exr -> 64² cube .ktx2" convert "$in" -o "$work/o2.ktx2" --size 64 -q
 job "courtyard.exr -> 512×256 lat-long .exr" convert "$in" -o "$work/o3.exr" --size 256 -q
 job "256² cube .ktx2 -> 1024×512 lat-long .exr" convert "$work/cube256.ktx2" -o "$work/o4.exr" --to latlong --size 512 -q
+job "courtyard.exr -> 512² mirror ball .png" convert "$in" -o "$work/o5.png" --to mirrorball --size 512 -q
