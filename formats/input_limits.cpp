@@ -1,8 +1,11 @@
 #include "formats/input_limits.h"
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
@@ -90,5 +93,33 @@ void CheckFileHolds(const std::string& path, uint64_t fileBytes, long double lea
 
 bool AllowOutsideUris() { return gAllowOutsideUris.load(); }
 void SetAllowOutsideUris(bool allow) { gAllowOutsideUris = allow; }
+
+}  // namespace probebake
+
+namespace probebake {
+
+void CheckPngChunks(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;  // the decoder reports what is wrong with opening it
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  unsigned char head[8];
+  if (!in.read(reinterpret_cast<char*>(head), 8) || std::memcmp(head, kSignature, 8) != 0) return;
+  in.seekg(0, std::ios::end);
+  const uint64_t fileBytes = uint64_t(in.tellg());
+  for (uint64_t at = 8; at + 8 <= fileBytes;) {
+    unsigned char chunk[8];
+    in.seekg(std::streamoff(at));
+    if (!in.read(reinterpret_cast<char*>(chunk), 8)) return;
+    const uint64_t length = uint64_t(chunk[0]) << 24 | uint64_t(chunk[1]) << 16 | uint64_t(chunk[2]) << 8 | chunk[3];
+    std::string type(reinterpret_cast<const char*>(chunk + 4), 4);
+    for (char& c : type)
+      if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';
+    if (at + 12 + length > fileBytes)
+      throw Error("cannot read '" + path + "': chunk '" + type + "' at byte " + std::to_string(at) + " claims " + Grouped(length) +
+                  " bytes, past the end of the " + Grouped(fileBytes) + "-byte file");
+    if (type == "IEND") return;
+    at += 12 + length;
+  }
+}
 
 }  // namespace probebake

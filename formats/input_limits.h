@@ -32,6 +32,12 @@ void CheckTexelTotal(const std::string& path, uint64_t texels, const std::string
 // header claims more than the file could hold.
 void CheckFileHolds(const std::string& path, uint64_t fileBytes, long double leastBytes, const std::string& what);
 
+// Walks a PNG's chunks (length, type) up to IEND, reading only their headers, and throws "cannot
+// read 'PATH': chunk 'T' at byte N claims L bytes, past the end of the S-byte file" for one that
+// does not fit: libpng allocates a chunk's claimed length before it reads it (a 324-byte file
+// with a 1.9 GB tEXt chunk took 2 GB). Does nothing for a file that is not a PNG.
+void CheckPngChunks(const std::string& path);
+
 // The most triangles (and three times as many vertices) a glTF scene may store, instanced meshes
 // counted once: 2^26 = 67,108,864 by default (about 6 GB with Embree's robust BVH).
 // `--max-triangles N` or PROBEBAKE_MAX_TRIANGLES changes it.

@@ -190,6 +190,11 @@ std::string Read(const std::string& path, const ImageReadOptions& options, Decod
     return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
   };
   try {
+    try {
+      CheckPngChunks(path);  // before libpng, which allocates what a chunk claims
+    } catch (const Error& e) {
+      return reason(e);
+    }
     CapturedStderr captured;
     auto input = OIIO::ImageInput::open(path);
     if (!input) {

@@ -125,6 +125,10 @@ def png(w, h, rows=None, break_crc=False):
 def png_hdr_cases():
     write("claims_20000x20000.png", png(20000, 20000, rows=4))
     write("broken_crc.png", png(16, 8, break_crc=True))
+    # A tEXt chunk claiming 1.9 GB in a file of a hundred bytes (a fuzzer's find): libpng allocated
+    # the claimed length before reading it, 2 GB for an 8x4 image.
+    good = png(16, 8)
+    write("chunk_claims_1.9GB.png", good[:33] + struct.pack(">I", 1912602648) + b"tEXtSoftware\0probebake" + good[33:])
     write("claims_36000x18000.hdr", b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\nEXPOSURE=1.0\n"
           b"# a header claiming 36000x18000 texels (7.7 GB as floats) in a file of a few bytes\n\n-Y 18000 +X 36000\n")
 
