@@ -202,7 +202,7 @@ EnvMap CubeTexelTree::ConvolveWith(double alpha, int size, double tolerance) con
       nx[t / 4][t % 4] = float(d.x), ny[t / 4][t % 4] = float(d.y), nz[t / 4][t % 4] = float(d.z);
     }
     std::array<double, kBlock * kBlock> r{}, g{}, bl{}, weight{};
-    const FloatLobe<kModel> wf(alpha);
+    const FloatLobe<kModel> wf{alpha};
     for (size_t run = 0; run < cut.size(); run += kRun) {
       std::array<Float4, kVectors> rf{}, gf{}, bf{}, wsum{};
       const size_t end = std::min(cut.size(), run + kRun);
