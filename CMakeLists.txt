@@ -24,6 +24,19 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(embree 3.13 CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
+# Compressed glTF meshes. Debian's CMake configs for both work (draco::draco, meshoptimizer::meshoptimizer),
+# but Debian's libdraco.so exports a copy of tinygltf and stb_image of its own (for its glTF
+# transcoder), whose symbols would stand in for libtinygltf's and free a Model of another layout.
+# The dynamic linker binds each symbol to the first library that defines it, in link-line order,
+# so TinyGLTF and libstb always come before Draco (its static archive does not help: ld takes its
+# copy of tinygltf out of it to supply stbi_* to libtinygltf.so even when libstb is named first).
+find_package(draco 1.5 CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
+pkg_check_modules(STB REQUIRED stb)
+# libstb named (as a full path, which keeps its place in the link line) even though nothing of ours
+# calls it, so that it precedes libdraco.so among the libraries loaded: libtinygltf's stbi_* calls
+# must reach Debian's libstb, not Draco's copy (whose JPEG/PNG support is its own).
+set(PROBEBAKE_STB_FIRST -Wl,--push-state,--no-as-needed ${STB_LINK_LIBRARIES} -Wl,--pop-state)
 # OpenImageIO through pkg-config: its CMake config needs openimageio-tools and names a missing
 # /usr/include/opencv4 (../shared/NOTES.md). OpenColorIO likewise: Debian's CMake config is broken.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
@@ -49,7 +62,8 @@ set_target_properties(probebake_formats PROPERTIES EXPORT_NAME formats)
 target_include_directories(probebake_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
-target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${PROBEBAKE_STB_FIRST} draco::draco meshoptimizer::meshoptimizer
+                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(probebake_formats PRIVATE
   PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"
   PROBEBAKE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/probebake")

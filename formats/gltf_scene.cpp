@@ -17,6 +17,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "formats/gltf_compression.h"
 #include "formats/input_limits.h"
 
 namespace probebake {
@@ -64,7 +65,8 @@ class Loader {
     // glTF's nodes form disjoint strict trees: each node has at most one parent, and a scene
     // lists roots only, each once. Checked here, this also rules out cycles, and a node listed
     // twice (which the walk below would follow 2^depth times).
-    std::vector<int> parent(model_.nodes.size(), -1);
+    std::vector<int>& parent = parent_;
+    parent.assign(model_.nodes.size(), -1);
     for (size_t p = 0; p < model_.nodes.size(); ++p)
       for (int c : model_.nodes[p].children) {
         if (c < 0 || size_t(c) >= model_.nodes.size())
@@ -127,19 +129,72 @@ class Loader {
     const Mat4 world = parent * LocalTransform(node);
     if (node.mesh >= 0) {
       if (size_t(node.mesh) >= model_.meshes.size()) Fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
-      if (counting) ++meshUses_[node.mesh];
-      else PlaceMesh(node.mesh, world, index);
+      const std::vector<Mat4> placements = Placements(node, index, world);
+      if (counting) meshUses_[node.mesh] += int(std::min<size_t>(placements.size(), 2));
+      else
+        for (const Mat4& placement : placements) PlaceMesh(node.mesh, placement, index);
     }
     const auto ext = node.extensions.find("KHR_lights_punctual");
     if (!counting && ext != node.extensions.end() && ext->second.Has("light")) AddLight(ext->second.Get("light").GetNumberAsInt(), world);
     for (int c : node.children) Visit(c, world, depth + 1, counting);
   }
 
+  // Where a node places its mesh: its world transform, or with EXT_mesh_gpu_instancing once per
+  // instance, the node's transform applied after the instance's TRANSLATION · ROTATION · SCALE.
+  std::vector<Mat4> Placements(const tinygltf::Node& node, int index, const Mat4& world) const {
+    const auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+    if (ext == node.extensions.end()) return {world};
+    const std::string where = "node " + std::to_string(index) + ", EXT_mesh_gpu_instancing";
+    if (!ext->second.Has("attributes") || !ext->second.Get("attributes").IsObject()) Fail(where + " has no attributes");
+    const tinygltf::Value& attributes = ext->second.Get("attributes");
+    size_t count = 0;
+    bool first = true;
+    auto attribute = [&](const char* name, int components) -> std::vector<glm::dvec4> {
+      if (!attributes.Has(name)) return {};
+      const tinygltf::Value& a = attributes.Get(name);
+      if (!a.IsInt() && !a.IsNumber()) Fail(where + ": " + name + " is not an accessor index");
+      const View v = Access(a.GetNumberAsInt(), name);
+      if (v.components != components) Fail(where + ": " + name + " is not VEC" + std::to_string(components));
+      const bool floating = v.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+      const bool normalizedSigned = v.normalized && (v.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || v.componentType == TINYGLTF_COMPONENT_TYPE_SHORT);
+      if (!floating && !(components == 4 && normalizedSigned))
+        Fail(where + ": " + name + " is not float" + std::string(components == 4 ? " or normalized signed byte or short" : ""));
+      if (first) count = v.count, first = false;
+      if (v.count != count) Fail(where + ": " + name + " has " + std::to_string(v.count) + " elements, the other attributes " + std::to_string(count));
+      if (count > MaxTriangles()) Fail(where + ": " + std::to_string(count) + " instances, more than the scene's triangle limit");
+      std::vector<glm::dvec4> out(v.count);
+      for (size_t k = 0; k < v.count; ++k)
+        for (int c = 0; c < components; ++c) {
+          out[k][c] = Component(v, k, c);
+          if (!std::isfinite(out[k][c])) Fail(where + ": " + name + " of instance " + std::to_string(k) + " is not finite");
+        }
+      return out;
+    };
+    const std::vector<glm::dvec4> t = attribute("TRANSLATION", 3), r = attribute("ROTATION", 4), s = attribute("SCALE", 3);
+    if (first) Fail(where + " has none of TRANSLATION, ROTATION and SCALE");
+    std::vector<Mat4> out(count);
+    for (size_t k = 0; k < count; ++k) {
+      Mat4 m(1.0);
+      if (!t.empty()) m = glm::translate(m, Vec3(t[k]));
+      if (!r.empty()) {
+        const glm::dquat q(r[k].w, r[k].x, r[k].y, r[k].z);
+        if (!(glm::length(q) > 0.5)) Fail(where + ": ROTATION of instance " + std::to_string(k) + " is not a unit quaternion");
+        m = m * glm::mat4_cast(glm::normalize(q));
+      }
+      if (!s.empty()) m = glm::scale(m, Vec3(s[k]));
+      out[k] = world * m;
+    }
+    return out;
+  }
+
   // A mesh placed once goes into world space; a reused one is stored once in its own space
   // (on its first placement) and each placement is an instance of it.
   void PlaceMesh(int mesh, const Mat4& world, int node) {
-    if (meshUses_[mesh] < 2) {
-      AddMesh(mesh, world);
+    // A skinned or morphed mesh takes its shape from the node that places it (its joints, its
+    // weights): each placement is its own world-space copy.
+    const Deformation deformation = DeformationOf(node, mesh);
+    if (meshUses_[mesh] < 2 || deformation.Present()) {
+      AddMesh(mesh, world, deformation);
       return;
     }
     auto stored = storedMesh_.find(mesh);
@@ -163,6 +218,57 @@ class Loader {
     instance.triangleCount = stored->second.triangleCount;
     instance.toWorld = world;
     out_.scene.instances.push_back(instance);
+  }
+
+  // What shapes a placed mesh at its default pose: its morph target weights (the node's
+  // `weights`, else the mesh's), and its skin's joint matrices (each joint's world transform
+  // times its inverse bind matrix).
+  struct Deformation {
+    std::vector<double> weights;      // one per morph target; empty: none
+    std::vector<Mat4> jointMatrices;  // empty: not skinned
+    bool Present() const { return !weights.empty() || !jointMatrices.empty(); }
+  };
+  Deformation DeformationOf(int nodeIndex, int meshIndex) const {
+    const tinygltf::Node& node = model_.nodes[nodeIndex];
+    const tinygltf::Mesh& mesh = model_.meshes[meshIndex];
+    Deformation d;
+    size_t targets = 0;
+    for (const tinygltf::Primitive& prim : mesh.primitives) targets = std::max(targets, prim.targets.size());
+    const std::vector<double>& weights = !node.weights.empty() ? node.weights : mesh.weights;
+    for (size_t k = 0; k < std::min(targets, weights.size()); ++k)
+      if (weights[k] != 0.0) d.weights = weights;  // all zero: the base shape
+    for (double w : d.weights)
+      if (!std::isfinite(w)) Fail("node " + std::to_string(nodeIndex) + ": a morph target weight is not finite");
+    if (node.skin >= 0) {
+      if (size_t(node.skin) >= model_.skins.size()) Fail("node " + std::to_string(nodeIndex) + " uses skin " + std::to_string(node.skin) + ", which does not exist");
+      const tinygltf::Skin& skin = model_.skins[node.skin];
+      const std::string where = "skin " + std::to_string(node.skin);
+      std::vector<Mat4> inverseBind(skin.joints.size(), Mat4(1.0));
+      if (skin.inverseBindMatrices >= 0) {
+        const View v = Access(skin.inverseBindMatrices, "inverseBindMatrices");
+        if (v.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || v.components != 16 || v.count < skin.joints.size())
+          Fail(where + ": inverseBindMatrices is not one float MAT4 per joint");
+        for (size_t j = 0; j < skin.joints.size(); ++j)
+          for (int c = 0; c < 16; ++c) inverseBind[j][c / 4][c % 4] = Component(v, j, c);  // column-major
+      }
+      for (size_t j = 0; j < skin.joints.size(); ++j) {
+        const int joint = skin.joints[j];
+        if (joint < 0 || size_t(joint) >= model_.nodes.size()) Fail(where + ": joint " + std::to_string(joint) + " does not exist");
+        d.jointMatrices.push_back(WorldOf(joint) * inverseBind[j]);
+      }
+      if (d.jointMatrices.empty()) Fail(where + " has no joints");
+    }
+    return d;
+  }
+  // A node's world transform, whether or not the chosen scene places it (a skin's joints may sit
+  // anywhere in the hierarchy).
+  Mat4 WorldOf(int node) const {
+    Mat4 m(1.0);
+    for (int n = node, depth = 0; n >= 0; n = parent_[n], ++depth) {
+      if (depth > 256) Fail("the node hierarchy above node " + std::to_string(node) + " is deeper than 256 levels (or a cycle)");
+      m = LocalTransform(model_.nodes[n]) * m;
+    }
+    return m;
   }
 
   // The bytes of accessor `a` element by element, bounds-checked against its buffer.
@@ -246,6 +352,9 @@ class Loader {
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { const double x = p[c]; return v.normalized ? x / 255.0 : x; }
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t s; std::memcpy(&s, p + 2 * c, 2); return v.normalized ? s / 65535.0 : s; }
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p + 4 * c, 4); return u; }
+      // Signed (KHR_mesh_quantization): normalized as glTF defines it, max(c / 127, −1).
+      case TINYGLTF_COMPONENT_TYPE_BYTE: { const double x = int8_t(p[c]); return v.normalized ? std::max(x / 127.0, -1.0) : x; }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t s; std::memcpy(&s, p + 2 * c, 2); return v.normalized ? std::max(s / 32767.0, -1.0) : s; }
       default: return 0.0;
     }
   }
@@ -255,12 +364,14 @@ class Loader {
     return name.empty() ? std::to_string(mesh) : "'" + name + "' (" + std::to_string(mesh) + ")";
   }
 
-  // A UV set of a primitive (float, or normalized unsigned byte or short), or none.
+  // A UV set of a primitive (float, or byte or short, signed or not, normalized or not, as
+  // KHR_mesh_quantization allows; a texture transform carries the dequantization), or none.
   std::vector<Vec2> ReadUvs(const tinygltf::Primitive& prim, const char* attribute, size_t vertices, const std::string& where) const {
     const auto it = prim.attributes.find(attribute);
     if (it == prim.attributes.end()) return {};
     const View t = Access(it->second, attribute);
     if (t.count != vertices || t.components != 2) Fail(where + ": " + attribute + " does not match POSITION");
+    if (t.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) Fail(where + ": " + attribute + " is unsigned int (glTF allows float, byte or short)");
     std::vector<Vec2> uvs(t.count);
     for (size_t k = 0; k < t.count; ++k) uvs[k] = {Component(t, k, 0), Component(t, k, 1)};
     return uvs;
@@ -299,8 +410,47 @@ class Loader {
     return out;
   }
 
-  // Adds the mesh's triangle primitives in `world`'s frame; returns their largest |coordinate|.
-  double AddMesh(int meshIndex, const Mat4& world) {
+  // The primitive's positions (in the mesh's space) at its default pose: plus each morph
+  // target's POSITION displacement times its weight, then through the skin's joints (the
+  // weighted sum of the joint matrices JOINTS_n / WEIGHTS_n name), into the world.
+  void Deform(const tinygltf::Primitive& prim, const Deformation& d, std::vector<Vec3>& positions, const std::string& where) const {
+    for (size_t t = 0; t < std::min(d.weights.size(), prim.targets.size()); ++t) {
+      const auto it = prim.targets[t].find("POSITION");
+      if (d.weights[t] == 0.0 || it == prim.targets[t].end()) continue;
+      const View v = Access(it->second, "morph target POSITION");
+      if (v.count != positions.size() || v.components != 3) Fail(where + ": morph target " + std::to_string(t) + " POSITION does not match POSITION");
+      for (size_t k = 0; k < v.count; ++k) positions[k] += d.weights[t] * Vec3{Component(v, k, 0), Component(v, k, 1), Component(v, k, 2)};
+    }
+    if (d.jointMatrices.empty()) return;
+    std::vector<glm::dmat4> skin(positions.size(), glm::dmat4(0.0));
+    bool any = false;
+    for (int set = 0;; ++set) {
+      const auto joints = prim.attributes.find("JOINTS_" + std::to_string(set)), weights = prim.attributes.find("WEIGHTS_" + std::to_string(set));
+      if (joints == prim.attributes.end() || weights == prim.attributes.end()) break;
+      const View j = Access(joints->second, "JOINTS"), w = Access(weights->second, "WEIGHTS");
+      if (j.count != positions.size() || w.count != positions.size() || j.components != 4 || w.components != 4)
+        Fail(where + ": JOINTS_" + std::to_string(set) + " or WEIGHTS_" + std::to_string(set) + " is not VEC4 per vertex");
+      if (j.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && j.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+        Fail(where + ": JOINTS_" + std::to_string(set) + " is not unsigned byte or short");
+      for (size_t k = 0; k < positions.size(); ++k)
+        for (int c = 0; c < 4; ++c) {
+          const double weight = Component(w, k, c);
+          if (weight == 0.0) continue;
+          const size_t joint = size_t(Component(j, k, c));
+          if (joint >= d.jointMatrices.size())
+            Fail(where + ": vertex " + std::to_string(k) + " names joint " + std::to_string(joint) + " of a skin of " + std::to_string(d.jointMatrices.size()));
+          if (!std::isfinite(weight)) Fail(where + ": a skin weight of vertex " + std::to_string(k) + " is not finite");
+          skin[k] += weight * d.jointMatrices[joint];
+        }
+      any = true;
+    }
+    if (!any) Fail(where + ": skinned, but without JOINTS_0 and WEIGHTS_0");
+    for (size_t k = 0; k < positions.size(); ++k) positions[k] = Vec3(skin[k] * glm::dvec4(positions[k], 1.0));
+  }
+
+  // Adds the mesh's triangle primitives in `world`'s frame (a skinned one where its joints put
+  // it); returns their largest |coordinate|.
+  double AddMesh(int meshIndex, const Mat4& world, const Deformation& deformation = {}) {
     const tinygltf::Mesh& mesh = model_.meshes[meshIndex];
     const std::string where = "mesh " + MeshName(meshIndex);
     const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
@@ -317,16 +467,22 @@ class Loader {
         continue;
       }
       const View p = Access(pos->second, "POSITION");
-      if (p.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || p.components != 3) Fail(where + ": POSITION is not float VEC3");
+      // Float, or (KHR_mesh_quantization) byte or short, signed or not, normalized or not: the
+      // node's transform carries the dequantization, so the values are used as they read.
+      if (p.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT || p.components != 3)
+        Fail(where + ": POSITION is not VEC3 of float, byte or short");
       // Embree asserts on non-finite or huge vertices (and aborts the process): refuse them here.
       std::vector<Vec3> positions(p.count);
+      for (size_t k = 0; k < p.count; ++k) positions[k] = {Component(p, k, 0), Component(p, k, 1), Component(p, k, 2)};
+      Deform(prim, deformation, positions, where);
       for (size_t k = 0; k < p.count; ++k) {
-        positions[k] = Vec3(world * glm::dvec4(Component(p, k, 0), Component(p, k, 1), Component(p, k, 2), 1.0));
+        if (deformation.jointMatrices.empty()) positions[k] = Vec3(world * glm::dvec4(positions[k], 1.0));
         const double m = std::max({std::abs(positions[k].x), std::abs(positions[k].y), std::abs(positions[k].z)});
         if (!(m <= kMaxCoordinate))
           Fail(where + ", POSITION accessor " + std::to_string(pos->second) + ": vertex " + std::to_string(k) + " is (" +
                std::to_string(Component(p, k, 0)) + ", " + std::to_string(Component(p, k, 1)) + ", " + std::to_string(Component(p, k, 2)) +
-               "), which its node's transform takes to a coordinate that is not finite or beyond " + kMaxCoordinateText);
+               "), which its node's transform (or skin, or morph targets) takes to a coordinate that is not finite or beyond " +
+               kMaxCoordinateText);
         extent = std::max(extent, m);
       }
       const std::vector<Vec2> uvs = ReadUvs(prim, "TEXCOORD_0", p.count, where), uvs1 = ReadUvs(prim, "TEXCOORD_1", p.count, where);
@@ -402,6 +558,17 @@ class Loader {
     return "material " + (m.name.empty() ? std::to_string(index) : "'" + m.name + "' (" + std::to_string(index) + ")");
   }
 
+  // A textureInfo written inside an extension (which tinygltf leaves as JSON values).
+  tinygltf::TextureInfo TextureInfoOf(const tinygltf::Value& v, const std::string& where) const {
+    if (!v.IsObject() || !v.Has("index") || !(v.Get("index").IsInt() || v.Get("index").IsNumber())) Fail(where + ": a texture without an index");
+    tinygltf::TextureInfo info;
+    info.index = v.Get("index").GetNumberAsInt();
+    if (v.Has("texCoord")) info.texCoord = v.Get("texCoord").GetNumberAsInt();
+    if (v.Has("extensions") && v.Get("extensions").Has("KHR_texture_transform"))
+      info.extensions["KHR_texture_transform"] = v.Get("extensions").Get("KHR_texture_transform");
+    return info;
+  }
+
   // An sRGB texture as a material reads it: its UV set, KHR_texture_transform (whose texCoord
   // overrides the textureInfo's) and its sampler's wrap modes.
   TextureLookup ReadLookup(const tinygltf::TextureInfo& info, const std::string& where) {
@@ -462,6 +629,40 @@ class Loader {
     else if (m.alphaMode == "BLEND") out.alphaMode = AlphaMode::Blend;
     out.alphaCutoff = m.alphaCutoff;
     out.doubleSided = m.doubleSided;
+    if (const auto sg = m.extensions.find("KHR_materials_pbrSpecularGlossiness"); sg != m.extensions.end()) {
+      // Specular-glossiness: its diffuse colour is the Lambertian albedo, in place of the base
+      // colour (specular and glossiness are not read: the bake is Lambertian).
+      const tinygltf::Value& v = sg->second;
+      out.baseColor = {1, 1, 1};
+      out.baseAlpha = 1.0;
+      out.baseColorTexture = {};
+      if (v.Has("diffuseFactor")) {
+        const tinygltf::Value& f = v.Get("diffuseFactor");
+        if (!f.IsArray() || f.ArrayLen() != 4) Fail(MaterialName(m) + ": KHR_materials_pbrSpecularGlossiness diffuseFactor is not four numbers");
+        double c[4];
+        for (int k = 0; k < 4; ++k) {
+          c[k] = f.Get(k).IsNumber() || f.Get(k).IsInt() ? f.Get(k).GetNumberAsDouble() : NAN;
+          if (!(c[k] >= 0 && c[k] <= 1)) Fail(MaterialName(m) + ": KHR_materials_pbrSpecularGlossiness diffuseFactor is not four numbers from 0 to 1");
+        }
+        out.baseColor = {c[0], c[1], c[2]};
+        out.baseAlpha = c[3];
+      }
+      if (v.Has("diffuseTexture")) out.baseColorTexture = ReadLookup(TextureInfoOf(v.Get("diffuseTexture"), MaterialName(m)), MaterialName(m) + " diffuseTexture");
+    }
+    if (const auto tr = m.extensions.find("KHR_materials_transmission"); tr != m.extensions.end()) {
+      // Approximated as alpha: the surface lets through what it transmits, so it becomes BLEND with
+      // its alpha times 1 − transmissionFactor (and BLEND is cut at 0.5: a surface transmitting
+      // more than half passes all light, one transmitting less blocks it). Its texture, and
+      // KHR_materials_volume's refraction and absorption, are not read.
+      const tinygltf::Value& v = tr->second;
+      const double t = v.Has("transmissionFactor") && (v.Get("transmissionFactor").IsNumber() || v.Get("transmissionFactor").IsInt())
+                           ? v.Get("transmissionFactor").GetNumberAsDouble() : v.Has("transmissionFactor") ? NAN : 0.0;
+      if (!(t >= 0 && t <= 1)) Fail(MaterialName(m) + ": KHR_materials_transmission transmissionFactor is not a number from 0 to 1");
+      if (t > 0) {
+        if (out.alphaMode == AlphaMode::Opaque) out.alphaMode = AlphaMode::Blend;
+        out.baseAlpha *= 1.0 - t;
+      }
+    }
     if (m.extensions.count("KHR_materials_unlit")) {
       // Unlit: its base colour is what it shows, whatever lights it. As the bake's nits: base
       // colour 1 is 1 nit of emission, and it reflects nothing (its alpha still cuts it out).
@@ -529,6 +730,7 @@ class Loader {
   int defaultMaterial_ = 0;
   std::map<std::pair<int, bool>, int> textureCache_;
   std::vector<int> roots_;
+  std::vector<int> parent_;  // per node, −1 for a root
   std::vector<int> meshUses_;                                   // placements per mesh
   struct StoredMesh {
     uint32_t firstTriangle, triangleCount;
@@ -548,20 +750,32 @@ struct AssetFolder {
 
 // The asset's JSON (a GLB's JSON chunk), parsed before tinygltf reads it; null when it does not
 // parse, which is left to tinygltf's message.
-nlohmann::json AssetJson(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  if (text.size() >= 20 && text.compare(0, 4, "glTF") == 0) {  // GLB: the JSON chunk follows the 12-byte header
-    uint32_t length = 0;
-    std::memcpy(&length, text.data() + 12, 4);
-    text = text.substr(20, std::min<size_t>(length, text.size() - 20));
-  }
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+bool IsGlb(const std::string& bytes) { return bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0; }
+size_t GlbJsonLength(const std::string& bytes) {  // the JSON chunk follows the 12-byte header
+  uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  return std::min<size_t>(length, bytes.size() - 20);
+}
+nlohmann::json AssetJson(const std::string& bytes) {
+  nlohmann::json j = nlohmann::json::parse(IsGlb(bytes) ? bytes.substr(20, GlbJsonLength(bytes)) : bytes, nullptr, false);
   return j.is_object() ? j : nlohmann::json();
 }
 
+// The asset's bytes with its JSON replaced by `j` (a GLB keeps its other chunks).
+std::string WithJson(const std::string& bytes, const nlohmann::json& j) {
+  std::string text = j.dump();
+  if (!IsGlb(bytes)) return text;
+  text.resize((text.size() + 3) / 4 * 4, ' ');  // chunks are 4-byte aligned, JSON padded with spaces
+  const size_t oldChunk = 20 + (GlbJsonLength(bytes) + 3) / 4 * 4;
+  const std::string rest = oldChunk < bytes.size() ? bytes.substr(oldChunk) : "";
+  auto le32 = [](size_t v) { return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; };
+  return bytes.substr(0, 8) + le32(20 + text.size() + rest.size()) + le32(text.size()) + "JSON" + text + rest;
+}
+
 // The extensions the loader reads; every other one is ignored (when used) or refused (when required).
-constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit",
+constexpr const char* kSupportedExtensions[] = {"EXT_mesh_gpu_instancing", "EXT_meshopt_compression", "KHR_draco_mesh_compression",
+                                                "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit",
+                                                "KHR_materials_pbrSpecularGlossiness", "KHR_materials_transmission", "KHR_mesh_quantization",
                                                 "KHR_texture_transform"};
 
 bool Supported(const std::string& name) {
@@ -572,9 +786,6 @@ bool Supported(const std::string& name) {
 
 // What a user can do about a required extension the loader does not read.
 std::string RequiredExtensionFix(const std::string& name) {
-  if (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression")
-    return "decompress it first, e.g. with `gltf-transform copy IN OUT` (glTF Transform decodes it on reading)";
-  if (name == "KHR_mesh_quantization") return "dequantize it first, e.g. with `gltf-transform dequantize IN OUT`";
   if (name == "KHR_texture_basisu") return "convert its KTX2 textures to PNG first, e.g. with `gltf-transform ktxdecompress IN OUT`";
   return "export the asset without it";
 }
@@ -696,7 +907,9 @@ LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoic
   const std::string ext = fs::path(path).extension().string();
   if (ext != ".glb" && ext != ".gltf") throw Error("cannot read '" + path + "': unknown extension (known: .gltf .glb)");
   AssetFolder asset{fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec), ""};
-  const nlohmann::json json = AssetJson(path);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  nlohmann::json json = AssetJson(bytes);
   LoadedScene out;
   CheckExtensions(path, json, out.warnings);
   CheckUrisStayInside(path, asset.folder, json);
@@ -707,7 +920,15 @@ LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoic
   std::string err, warn;
   bool ok = false;
   try {
-    ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warn, path) : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (PrepareCompressedJson(json)) {  // read from memory, as changed
+      bytes = WithJson(bytes, json);
+      const std::string folder = fs::path(path).parent_path().string();
+      if (bytes.size() > 0xFFFFFFFFu) throw Error("cannot read '" + path + "': larger than 4 GiB");
+      ok = ext == ".glb" ? gltf.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), unsigned(bytes.size()), folder)
+                         : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), folder);
+    } else {
+      ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warn, path) : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    }
   } catch (const std::exception& e) {  // tinygltf's JSON parser throws on numbers such as 1e999
     throw Error("cannot read '" + path + "': " + e.what());
   }
@@ -715,6 +936,7 @@ LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoic
   if (!ok) throw Error("cannot read '" + path + "': " + (err.empty() ? std::string("not a glTF file") : err));
   if (!warn.empty()) out.warnings.push_back("'" + path + "': " + Error::OneLine(warn));
   try {
+    DecodeCompressedGeometry(path, model);
     Loader(path, sceneChoice, model, out).Run();
   } catch (const std::bad_alloc&) {
     throw Error("cannot read '" + path + "': out of memory building the scene");

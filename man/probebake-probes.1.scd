@@ -11,13 +11,19 @@ probebake probes - bake light probes of a glTF scene to spherical harmonics
 # DESCRIPTION
 
 Loads one scene of a glTF 2.0 file (.gltf or .glb; *--scene*): its triangles (lists, strips and
-fans; a mesh that several nodes place is kept once and instanced), base colour (times the COLOR_0
+fans; a mesh that several nodes or EXT_mesh_gpu_instancing instances place is kept once and
+instanced; skinned meshes posed by their joints' node transforms and inverse bind matrices, morph
+target positions blended with the node's or mesh's default *weights*; KHR_mesh_quantization's byte
+and short attributes, KHR_draco_mesh_compression and EXT_meshopt_compression decoded), base colour (times the COLOR_0
 vertex colours) and emission (with their textures, read from TEXCOORD_0 or TEXCOORD_1 as the
 material says, through KHR_texture_transform and the sampler's wrap modes: repeat, clamp-to-edge,
 mirrored-repeat), KHR_materials_emissive_strength, sparse accessors, KHR_materials_unlit (approximated: the base
 colour factor and texture become emission, base colour 1 as 1 nit, and the surface reflects
-nothing; vertex colours do not tint it), alpha masks, double-sidedness and KHR_lights_punctual
-lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
+nothing; vertex colours do not tint it), KHR_materials_pbrSpecularGlossiness (its diffuse factor
+and texture as the base colour), KHR_materials_transmission (approximated as alpha: the material
+becomes BLEND with its alpha times 1 - transmissionFactor, so one transmitting more than half lets
+all light through and one transmitting less blocks it; its texture and KHR_materials_volume are
+not read), alpha masks, double-sidedness and KHR_lights_punctual lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
 the flags below, which override it. Then, for every probe, casts rays with Embree in a spherical
 Fibonacci set turned by a random rotation of the probe's own, follows each into the scene (emission,
 direct light of every light and of the sky by shadow rays, the sky importance-sampled and combined
@@ -43,11 +49,11 @@ A probe whose rays hit back faces more often than the threshold is inside geomet
 is found, it is marked invalid and takes the mean of its valid neighbours.
 
 GLTF EXTENSIONS: the file's *extensionsRequired* is checked before anything else is read. One the
-loader does not read (any but KHR_lights_punctual, KHR_materials_emissive_strength,
-KHR_materials_unlit and KHR_texture_transform) stops the load with a message naming it and the fix: for
-KHR_draco_mesh_compression and EXT_meshopt_compression, decompress the asset first (*gltf-transform
-copy* _in_ _out_ decodes them); for KHR_mesh_quantization, *gltf-transform dequantize*; for
-KHR_texture_basisu, *gltf-transform ktxdecompress*. The extensions in *extensionsUsed* that are
+loader does not read (any but EXT_mesh_gpu_instancing, EXT_meshopt_compression,
+KHR_draco_mesh_compression, KHR_lights_punctual, KHR_materials_emissive_strength,
+KHR_materials_pbrSpecularGlossiness, KHR_materials_transmission, KHR_materials_unlit,
+KHR_mesh_quantization and KHR_texture_transform) stops the load with a message naming it and the
+fix: for KHR_texture_basisu, *gltf-transform ktxdecompress* _in_ _out_. The extensions in *extensionsUsed* that are
 not read are listed in one warning, by name. Points and lines are skipped with a warning; a
 texture reading TEXCOORD_2 or higher is read from TEXCOORD_0, with a warning.
 

@@ -1,6 +1,7 @@
 // glTF features of real assets that the loader reads (issue 12): extensionsRequired and
-// extensionsUsed, UV sets, KHR_texture_transform, wrap modes, COLOR_0, strips and fans, and the
-// choice among several scenes. Each test fails when its feature is ignored.
+// extensionsUsed, UV sets, KHR_texture_transform, wrap modes, COLOR_0, unlit, strips and fans,
+// sparse accessors, the choice among several scenes, GPU instancing, quantized attributes, morph
+// targets, skins, spec-gloss and transmission. Each test fails when its feature is ignored.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,8 +79,8 @@ void WriteQuadrants(const std::string& path) {
   std::ofstream(path, std::ios::binary) << Png(2, 2, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
 }
 
-void ExpectColour(const glm::dvec4& got, const Vec3& want, const std::string& what) {
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-4) << what << " channel " << c;
+void ExpectColour(const glm::dvec4& got, const Vec3& want, const std::string& what, double tolerance = 1e-4) {
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], tolerance) << what << " channel " << c;
 }
 
 std::string LoadError(const std::string& path, const std::string& sceneChoice = "") {
@@ -95,9 +96,7 @@ TEST(GltfFeatures, ARequiredExtensionNotReadStopsTheLoadNamingItAndTheFix) {
   testing::TempDir dir;
   testing::GltfBuffer b;
   Json j = QuadPerMaterial(b, Json::array({Json::object()}));
-  for (const auto& [ext, fix] : {std::pair{"KHR_draco_mesh_compression", "gltf-transform copy"}, {"EXT_meshopt_compression", "gltf-transform copy"},
-                                 {"KHR_mesh_quantization", "gltf-transform dequantize"}, {"KHR_texture_basisu", "gltf-transform ktxdecompress"},
-                                 {"KHR_materials_pbrSpecularGlossiness", "without it"}}) {
+  for (const auto& [ext, fix] : {std::pair{"KHR_texture_basisu", "gltf-transform ktxdecompress"}, {"EXT_texture_webp", "without it"}}) {
     j["extensionsUsed"] = {ext};
     j["extensionsRequired"] = {ext};
     // An image tinygltf could not decode: the check must come first to give its own message.
@@ -311,6 +310,174 @@ TEST(GltfFeatures, SceneChoosesAmongSeveralScenesByIndexOrName) {
   }
   j.erase("scene");
   EXPECT_EQ(LoadGltfScene(Write(dir / "first.gltf", j)).scene.PlacedTriangleCount(), 2u) << "no default scene: the first";
+}
+
+TEST(GltfFeatures, GpuInstancingPlacesEveryInstanceAfterItsNode) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  const Quad q = AddQuad(b);
+  // Three instances of the unit quad: moved 5 along x; turned a quarter turn about z; scaled 2.
+  const std::vector<float> translation = {5, 0, 0, 0, 0, 0, 0, 0, 0};
+  const float h = float(std::sqrt(0.5));
+  const std::vector<float> rotation = {0, 0, 0, 1, 0, 0, h, h, 0, 0, 0, 1};
+  const std::vector<float> scale = {1, 1, 1, 1, 1, 1, 2, 2, 2};
+  const int t = b.Add(translation, kFloat, 3), r = b.Add(rotation, kFloat, 4), sc = b.Add(scale, kFloat, 3);
+  Json j = {{"asset", {{"version", "2.0"}}},
+            {"extensionsUsed", {"EXT_mesh_gpu_instancing"}},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}, {"translation", {0, 10, 0}},
+                        {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", t}, {"ROTATION", r}, {"SCALE", sc}}}}}}}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", q.position}}}, {"indices", q.indices}}}}}}}};
+  b.Into(j);
+  const LoadedScene s = LoadGltfScene(Write(dir / "instanced.gltf", j));
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
+  ASSERT_EQ(s.scene.instances.size(), 3u);
+  EXPECT_EQ(s.scene.TriangleCount(), 2u) << "the mesh is stored once";
+  EXPECT_EQ(s.scene.PlacedTriangleCount(), 6u);
+  // Quad corner (1, 0, 1) through each instance, then the node's translation (0, 10, 0).
+  const std::vector<Vec3> want = {{6, 10, 1}, {0, 11, 1}, {2, 10, 2}};
+  for (size_t k = 0; k < 3; ++k) {
+    const Vec3 got = Vec3(s.scene.instances[k].toWorld * glm::dvec4(1, 0, 1, 1));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[k][c], 1e-6) << "instance " << k << " axis " << c;
+  }
+  Vec3 lo, hi;
+  s.scene.Bounds(lo, hi);
+  EXPECT_NEAR(lo.x, -0.0, 1e-6);
+  EXPECT_NEAR(hi.x, 6.0, 1e-6);
+  EXPECT_NEAR(hi.y, 11.0, 1e-6);
+  // A single instance is placed too (in world space), and mismatched counts are refused.
+  j["accessors"][t]["count"] = 1;
+  const std::string e = LoadError(Write(dir / "mismatch.gltf", j));
+  EXPECT_NE(e.find("has 3 elements, the other attributes 1"), std::string::npos) << e;
+  j["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = {{"TRANSLATION", t}};
+  const LoadedScene one = LoadGltfScene(Write(dir / "one.gltf", j));
+  EXPECT_TRUE(one.scene.instances.empty());
+  Vec3 lo1, hi1;
+  one.scene.Bounds(lo1, hi1);
+  EXPECT_NEAR(lo1.x, 5.0, 1e-6);
+  EXPECT_NEAR(lo1.y, 10.0, 1e-6);
+}
+
+TEST(GltfFeatures, QuantizedPositionsAndUvsAreDequantizedByTheirNodes) {
+  testing::TempDir dir;
+  WriteQuadrants(dir / "quadrants.png");
+  testing::GltfBuffer b;
+  constexpr int kByte = 5120, kShort = 5122;
+  // The unit quad three ways: normalized signed shorts (±32767 is ±1) under a node that scales
+  // by 0.5 and moves by 0.5; unnormalized unsigned bytes (0 or 4) under a node scaling by 0.25;
+  // unnormalized signed bytes (-1 or 1) with a scale and a shift.
+  const std::vector<int16_t> shorts = {-32767, 0, -32767, -32767, 0, 32767, 32767, 0, 32767, 32767, 0, -32767};
+  const std::vector<uint8_t> bytes = {0, 0, 0, 0, 0, 4, 4, 0, 4, 4, 0, 0};
+  const std::vector<int8_t> signedBytes = {-1, 0, -1, -1, 0, 1, 1, 0, 1, 1, 0, -1};
+  // Normalized unsigned byte UVs: 64/255 ≈ 0.25, the red texel; normalized signed byte 95/127 ≈ 0.75, green.
+  const std::vector<uint8_t> uv8 = {64, 64, 64, 64, 64, 64, 64, 64};
+  const std::vector<int8_t> uvSigned = {95, 32, 95, 32, 95, 32, 95, 32};
+  const std::vector<uint16_t> idx = {0, 1, 2, 0, 2, 3};
+  const int ps = b.Add(shorts, kShort, 3, true), pb = b.Add(bytes, kUbyte, 3), psb = b.Add(signedBytes, kByte, 3);
+  const int t8 = b.Add(uv8, kUbyte, 2, true), ts = b.Add(uvSigned, kByte, 2, true), ix = b.Add(idx, kUshort, 1);
+  auto mesh = [&](int position, int uv) {
+    return Json{{"primitives", {{{"attributes", {{"POSITION", position}, {"TEXCOORD_0", uv}}}, {"indices", ix}, {"material", 0}}}}};
+  };
+  Json j = {{"asset", {{"version", "2.0"}}},
+            {"extensionsUsed", {"KHR_mesh_quantization"}},
+            {"extensionsRequired", {"KHR_mesh_quantization"}},
+            {"scenes", {{{"nodes", {0, 1, 2}}}}},
+            {"nodes", {{{"mesh", 0}, {"translation", {0.5, 0, 0.5}}, {"scale", {0.5, 0.5, 0.5}}},
+                       {{"mesh", 1}, {"translation", {2, 0, 0}}, {"scale", {0.25, 0.25, 0.25}}},
+                       {{"mesh", 2}, {"translation", {4.5, 0, 0.5}}, {"scale", {0.5, 0.5, 0.5}}}}},
+            {"meshes", {mesh(ps, t8), mesh(pb, ts), mesh(psb, t8)}},
+            {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
+            {"images", {{{"uri", "quadrants.png"}}}},
+            {"textures", {{{"source", 0}}}}};
+  b.Into(j);
+  const LoadedScene s = LoadGltfScene(Write(dir / "quantized.gltf", j));
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
+  ASSERT_EQ(s.scene.positions.size(), 12u);
+  const std::vector<Vec3> quad = {{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}};
+  for (size_t k = 0; k < 12; ++k) {
+    const Vec3 want = quad[k % 4] + Vec3{2.0 * double(k / 4), 0, 0};
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.scene.positions[k][c], want[c], 1e-4) << "vertex " << k << " axis " << c;
+  }
+  // Within 1% (the UVs are a texel-centre's 0.25 and 0.75 only to 8 bits, and the lookup is bilinear).
+  ExpectColour(s.scene.BaseColor(0, 0.3, 0.3), {1, 0, 0}, "normalized unsigned byte UVs", 0.01);
+  ExpectColour(s.scene.BaseColor(2, 0.3, 0.3), {0, 1, 0}, "normalized signed byte UVs", 0.01);
+}
+
+TEST(GltfFeatures, MorphTargetsTakeTheirDefaultWeights) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  const Quad q = AddQuad(b);
+  const std::vector<float> up = {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
+  const int target = b.Add(up, kFloat, 3);
+  Json j = {{"asset", {{"version", "2.0"}}},
+            {"scenes", {{{"nodes", {0, 1}}}}},
+            {"nodes", {{{"mesh", 0}}, {{"mesh", 0}, {"translation", {5, 0, 0}}, {"weights", {2.0}}}}}};
+  Json prim = {{"attributes", {{"POSITION", q.position}}}, {"indices", q.indices}};
+  prim["targets"] = Json::array({{{"POSITION", target}}});
+  j["meshes"] = Json::array({{{"weights", {0.5}}, {"primitives", Json::array({prim})}}});
+  b.Into(j);
+  const LoadedScene s = LoadGltfScene(Write(dir / "morph.gltf", j));
+  EXPECT_TRUE(s.scene.instances.empty()) << "each placement has its own shape";
+  ASSERT_EQ(s.scene.positions.size(), 8u);
+  for (size_t k = 0; k < 8; ++k) EXPECT_NEAR(s.scene.positions[k].y, k < 4 ? 0.5 : 2.0, 1e-9) << "vertex " << k << ": the mesh's weight, then the node's";
+  EXPECT_NEAR(s.scene.positions[6].x, 6.0, 1e-9);
+}
+
+TEST(GltfFeatures, SkinnedMeshesArePosedByTheirJoints) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  const Quad q = AddQuad(b);
+  // Corners 0, 1 follow joint 0; corner 2 joint 1; corner 3 half of each.
+  const std::vector<uint8_t> joints = {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0};
+  const std::vector<float> weights = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0.5f, 0.5f, 0, 0};
+  // Joint 1's inverse bind matrix undoes a bind pose 1 up: posed 3 up, it moves its vertices 2 up.
+  const std::vector<float> inverseBind = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1};
+  const int jo = b.Add(joints, kUbyte, 4), we = b.Add(weights, kFloat, 4), ib = b.Add(inverseBind, kFloat, 4);
+  Json j = {{"asset", {{"version", "2.0"}}},
+            {"scenes", {{{"nodes", {0, 1}}}}},
+            // The skinned node's own transform is ignored (glTF: joints alone place it).
+            {"nodes", {{{"mesh", 0}, {"skin", 0}, {"translation", {100, 0, 0}}},
+                       {{"translation", {0, 0, 0}}, {"children", {2}}},
+                       {{"translation", {0, 3, 0}}}}},
+            {"skins", {{{"joints", {1, 2}}, {"inverseBindMatrices", ib}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", q.position}, {"JOINTS_0", jo}, {"WEIGHTS_0", we}}}, {"indices", q.indices}}}}}}}};
+  b.Into(j);
+  j["accessors"][ib]["type"] = "MAT4";
+  j["accessors"][ib]["count"] = 2;
+  const LoadedScene s = LoadGltfScene(Write(dir / "skin.gltf", j));
+  ASSERT_EQ(s.scene.positions.size(), 4u);
+  const std::vector<Vec3> want = {{0, 0, 0}, {0, 0, 1}, {1, 2, 1}, {1, 1, 0}};
+  for (size_t k = 0; k < 4; ++k)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.scene.positions[k][c], want[k][c], 1e-9) << "vertex " << k << " axis " << c;
+  // A vertex naming a joint the skin does not have is refused.
+  j["skins"][0]["joints"] = {1};
+  j["accessors"][ib]["count"] = 1;
+  const std::string e = LoadError(Write(dir / "joint.gltf", j));
+  EXPECT_NE(e.find("vertex 2 names joint 1 of a skin of 1"), std::string::npos) << e;
+}
+
+TEST(GltfFeatures, SpecularGlossinessDiffuseIsTheBaseColourAndTransmissionPassesAsAlpha) {
+  testing::TempDir dir;
+  WriteQuadrants(dir / "quadrants.png");
+  testing::GltfBuffer b;
+  const Json specGloss = {{"pbrMetallicRoughness", {{"baseColorFactor", {0.1, 0.1, 0.1, 1}}}},
+                          {"extensions", {{"KHR_materials_pbrSpecularGlossiness", {{"diffuseFactor", {0.5, 0.25, 1.0, 0.8}}}}}}};
+  const Json specGlossTextured = {
+      {"extensions", {{"KHR_materials_pbrSpecularGlossiness", {{"diffuseTexture", {{"index", 0}, {"texCoord", 1}}}}}}}};
+  const Json glass = {{"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.9, 0.9, 1}}}},
+                      {"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", 0.75}}}}}};
+  Json j = QuadPerMaterial(b, {specGloss, specGlossTextured, glass});
+  j["images"] = {{{"uri", "quadrants.png"}}};
+  j["textures"] = {{{"source", 0}}};
+  j["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness", "KHR_materials_transmission"};
+  const LoadedScene s = LoadGltfScene(Write(dir / "materials.gltf", j));
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
+  ExpectColour(s.scene.BaseColor(0, 0.3, 0.3), {0.5, 0.25, 1.0}, "diffuseFactor");
+  EXPECT_NEAR(s.scene.BaseColor(0, 0.3, 0.3).w, 0.8, 1e-9);
+  ExpectColour(s.scene.BaseColor(2, 0.3, 0.3), {0, 1, 0}, "diffuseTexture on TEXCOORD_1");
+  const Material& m = s.scene.materials[2];
+  EXPECT_EQ(m.alphaMode, AlphaMode::Blend) << "transmission passes light as alpha does";
+  EXPECT_NEAR(s.scene.BaseColor(4, 0.3, 0.3).w, 0.25, 1e-9);
 }
 
 }  // namespace

@@ -17,6 +17,13 @@ find_package(OpenEXR 3.1 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(embree 3.13 CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
+find_package(draco 1.5 CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
+pkg_check_modules(STB REQUIRED stb)
+# libstb named (as a full path, which keeps its place in the link line) even though nothing of ours
+# calls it, so that it precedes libdraco.so among the libraries loaded: libtinygltf's stbi_* calls
+# must reach Debian's libstb, not Draco's copy (whose JPEG/PNG support is its own).
+set(PROBEBAKE_STB_FIRST -Wl,--push-state,--no-as-needed ${STB_LINK_LIBRARIES} -Wl,--pop-state)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 
@@ -30,7 +37,7 @@ add_link_options(${SANITIZE})
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/lib/core/*.cpp ${ROOT}/lib/image/*.cpp ${ROOT}/lib/sphere/*.cpp
      ${ROOT}/lib/scene/*.cpp ${ROOT}/lib/sh/*.cpp ${ROOT}/lib/resample/*.cpp)
 list(APPEND LIB_SOURCES ${ROOT}/lib/bake/probe_set.cpp ${ROOT}/lib/bake/light_model.cpp)  # for the bake description
-set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map_file exr_file file_bytes gltf_files gltf_scene half_float
+set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map_file exr_file file_bytes gltf_compression gltf_files gltf_scene half_float
     image_file input_limits ktx2 oiio_bridge texture)
 list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
 list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
@@ -38,7 +45,7 @@ list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
 set_source_files_properties(${ROOT}/formats/half_float.cpp PROPERTIES COMPILE_OPTIONS "-D__builtin_cpu_supports(feature)=false")
 add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
 target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT})
-target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF
+target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${PROBEBAKE_STB_FIRST} draco::draco meshoptimizer::meshoptimizer
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(readers PRIVATE PROBEBAKE_OIIO_PLUGIN_FILE="libprobebake_oiio.so" PROBEBAKE_PLUGIN_INSTALL_DIR="lib/probebake")
 
