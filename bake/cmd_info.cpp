@@ -1,12 +1,16 @@
-// probebake info FILE: what a file holds, as probebake sees it.
+// probebake info FILE: what a file holds, as probebake sees it: an environment map or texture,
+// or a glTF scene (which the light probebake hands to probebake-bake, the one linking tinygltf).
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include "bake/command.h"
+#include "bake/forward.h"
 #include "core/error.h"
 #include "formats/env_map_file.h"
+#include "formats/gltf_scene.h"
 #include "image/sanitize.h"
 #include "sphere/env_map.h"
 
@@ -14,11 +18,85 @@ namespace probebake::cli {
 namespace {
 
 struct InfoFlags {
-  std::string input, from, colorspace;
+  std::string input, from, colorspace, scene;
   CommonFlags common;
 };
 
+bool IsGltfPath(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".gltf" || ext == ".glb";
+}
+
+#ifndef PROBEBAKE_FORWARD_BAKE
+// A probe grid over the bounds for a first bake: cells about an eighth of the longest side
+// (at least 0.5 m), at least one probe along a flat axis; as --grid MIN:MAX:COUNTS.
+std::string SuggestedGrid(const Vec3& lo, const Vec3& hi) {
+  const Vec3 size = hi - lo;
+  const double spacing = std::max({size.x, size.y, size.z, 4.0}) / 8.0;
+  auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return std::string(text);
+  };
+  std::string counts;
+  for (int c = 0; c < 3; ++c) counts += (c ? "," : "") + std::to_string(std::max(1, int(std::ceil(size[c] / spacing - 1e-9)) + 1));
+  return number(lo.x) + "," + number(lo.y) + "," + number(lo.z) + ":" + number(hi.x) + "," + number(hi.y) + "," + number(hi.z) + ":" + counts;
+}
+
+#endif
+
+int RunSceneInfo(const InfoFlags& f) {
+#ifdef PROBEBAKE_FORWARD_BAKE
+  (void)f;
+  return RunInBaker();
+#else
+  const LoadedScene loaded = LoadGltfScene(f.input, f.scene);
+  for (const std::string& w : loaded.warnings) Warn("info", w, f.common);
+  const Scene& s = loaded.scene;
+  Vec3 lo, hi;
+  s.Bounds(lo, hi);
+  size_t texels = 0, textureBytes = 0;
+  for (const MaterialTexture& t : s.textures) {
+    texels += size_t(t.width) * t.height;
+    textureBytes += t.rgba.size() * sizeof(float);
+  }
+  size_t lights[3] = {0, 0, 0};
+  for (const Light& l : s.lights) ++lights[int(l.type)];
+  const std::string grid = SuggestedGrid(lo, hi);
+  if (f.common.json) {
+    nlohmann::json j;
+    j["file"] = f.input;
+    j["bounds"] = {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}};
+    j["triangles"] = s.PlacedTriangleCount();
+    j["stored_triangles"] = s.TriangleCount();
+    j["meshes"] = loaded.meshes;
+    j["placements"] = loaded.placements;
+    j["instances"] = s.instances.size();
+    j["lights"] = {{"directional", lights[0]}, {"point", lights[1]}, {"spot", lights[2]}};
+    j["materials"] = s.materials.size() - 1;  // without the loader's default material
+    j["textures"] = {{"count", s.textures.size()}, {"texels", texels}, {"bytes", textureBytes}};
+    j["extensions"] = nlohmann::json::object();
+    for (const ExtensionUse& e : loaded.extensions) j["extensions"][e.name] = e.treatment;
+    j["suggested_grid"] = grid;
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::cout << "file:        " << f.input << "\n"
+            << "bounds:      " << BoundsText(lo, hi) << "\n"
+            << "triangles:   " << s.PlacedTriangleCount() << " placed (" << s.TriangleCount() << " stored)\n"
+            << "meshes:      " << loaded.meshes << ", placed " << loaded.placements << " times (" << s.instances.size() << " Embree instances)\n"
+            << "lights:      " << s.lights.size() << " (directional " << lights[0] << ", point " << lights[1] << ", spot " << lights[2] << ")\n"
+            << "materials:   " << s.materials.size() - 1 << "\n"
+            << "textures:    " << s.textures.size() << " read by the bake, " << texels << " texels, " << textureBytes / 1024 << " KiB\n";
+  std::cout << "extensions:  " << (loaded.extensions.empty() ? "none" : "") << "\n";
+  for (const ExtensionUse& e : loaded.extensions) std::cout << "  " << e.name << ": " << e.treatment << "\n";
+  std::cout << "suggested:   --grid " << grid << "\n";
+  return 0;
+#endif
+}
+
 int RunInfo(const InfoFlags& f) {
+  if (IsGltfPath(f.input)) return RunSceneInfo(f);
   const auto threadLimit = LimitThreads(f.common.threads);
   EnvReadOptions options;
   options.allowUnrecognised = true;
@@ -102,8 +180,9 @@ int RunInfo(const InfoFlags& f) {
 
 Command RegisterInfo(CLI::App& app) {
   auto flags = std::make_shared<InfoFlags>();
-  CLI::App* sub = app.add_subcommand("info", "Describe an environment map or texture file");
+  CLI::App* sub = app.add_subcommand("info", "Describe an environment map, a texture file or a glTF scene");
   sub->add_option("file", flags->input, "The file to describe")->required();
+  sub->add_option("--scene", flags->scene, "glTF only: which of the file's scenes, by index or name (default: the file's own)");
   sub->add_option("--from", flags->from, "Layout of a square image: mirrorball, angular or octahedral");
   sub->add_option("--colorspace", flags->colorspace, "Colour space of the texels, an OCIO name (default: sRGB for 8/16-bit, linear for float)");
   AddCommonFlags(*sub, flags->common, true);

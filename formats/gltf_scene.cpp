@@ -99,6 +99,7 @@ class Loader {
     for (int n : roots_) Visit(n, Mat4(1.0), 0, true);
     for (int n : roots_) Visit(n, Mat4(1.0), 0, false);
     if (out_.scene.PlacedTriangleCount() == 0) Fail("the scene has no triangles");
+    for (int uses : meshUses_) out_.meshes += uses > 0;
   }
 
  private:
@@ -192,6 +193,7 @@ class Loader {
   void PlaceMesh(int mesh, const Mat4& world, int node) {
     // A skinned or morphed mesh takes its shape from the node that places it (its joints, its
     // weights): each placement is its own world-space copy.
+    ++out_.placements;
     const Deformation deformation = DeformationOf(node, mesh);
     if (meshUses_[mesh] < 2 || deformation.Present()) {
       AddMesh(mesh, world, deformation);
@@ -784,6 +786,12 @@ bool Supported(const std::string& name) {
   return false;
 }
 
+// How a read extension is treated: these two with an approximation (README, probebake-probes(1)).
+const char* Treatment(const std::string& name) {
+  if (!Supported(name)) return "ignored";
+  return name == "KHR_materials_unlit" || name == "KHR_materials_transmission" ? "approximated" : "supported";
+}
+
 // What a user can do about a required extension the loader does not read.
 std::string RequiredExtensionFix(const std::string& name) {
   if (name == "KHR_texture_basisu") return "convert its KTX2 textures to PNG first, e.g. with `gltf-transform ktxdecompress IN OUT`";
@@ -793,7 +801,8 @@ std::string RequiredExtensionFix(const std::string& name) {
 // glTF's extensionsRequired, checked before anything else is read: a required extension the
 // loader does not read stops the load (its data would be misread); the extensions used but not
 // read are listed in one warning.
-void CheckExtensions(const std::string& path, const nlohmann::json& j, std::vector<std::string>& warnings) {
+void CheckExtensions(const std::string& path, const nlohmann::json& j, LoadedScene& out) {
+  std::vector<std::string>& warnings = out.warnings;
   auto names = [&](const char* key) {
     std::vector<std::string> out;
     if (j.contains(key) && j[key].is_array())
@@ -806,8 +815,10 @@ void CheckExtensions(const std::string& path, const nlohmann::json& j, std::vect
       throw Error("cannot read '" + path + "': it requires the glTF extension " + name + ", which probebake does not read; " +
                   RequiredExtensionFix(name));
   std::string ignored;
-  for (const std::string& name : names("extensionsUsed"))
+  for (const std::string& name : names("extensionsUsed")) {
+    out.extensions.push_back({name, Treatment(name)});
     if (!Supported(name)) ignored += (ignored.empty() ? "" : ", ") + name;
+  }
   if (!ignored.empty()) warnings.push_back("'" + path + "': glTF extensions ignored (the bake does not read them): " + ignored);
 }
 
@@ -901,6 +912,10 @@ bool LoadAssetImage(tinygltf::Image* image, const int index, std::string* err, s
 
 }  // namespace
 
+std::string BoundsText(const Vec3& lo, const Vec3& hi) {
+  return "(" + Number(lo.x) + ", " + Number(lo.y) + ", " + Number(lo.z) + ") to (" + Number(hi.x) + ", " + Number(hi.y) + ", " + Number(hi.z) + ")";
+}
+
 LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoice) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error("cannot read '" + path + "': no such file");
@@ -911,7 +926,7 @@ LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoic
   std::string bytes((std::istreambuf_iterator<char>(in)), {});
   nlohmann::json json = AssetJson(bytes);
   LoadedScene out;
-  CheckExtensions(path, json, out.warnings);
+  CheckExtensions(path, json, out);
   CheckUrisStayInside(path, asset.folder, json);
   tinygltf::TinyGLTF gltf;
   gltf.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &ReadAssetFile, nullptr, &asset});

@@ -18,10 +18,22 @@
 
 namespace probebake {
 
+// An extension the asset uses, and how the loader treats it: "supported", "approximated" (read,
+// with a documented approximation) or "ignored".
+struct ExtensionUse {
+  std::string name, treatment;
+};
+
 struct LoadedScene {
   Scene scene;
   std::vector<std::string> warnings;
+  std::vector<ExtensionUse> extensions;  // the file's extensionsUsed, in its order
+  size_t meshes = 0;      // distinct meshes the scene places
+  size_t placements = 0;  // their placements (by nodes and EXT_mesh_gpu_instancing instances)
 };
+
+// "(x0, y0, z0) to (x1, y1, z1)": a box's corners, for messages.
+std::string BoundsText(const Vec3& lo, const Vec3& hi);
 
 // `sceneChoice` names one of the file's scenes by index or name; empty: the file's default scene
 // (`scene`), else the first. An unknown one is a UsageError listing the scenes.

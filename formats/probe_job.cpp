@@ -102,7 +102,7 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
     }
     if (!inside)
       report.warnings.push_back("probe set " + std::to_string(s) + (set.name.empty() ? "" : " ('" + set.name + "')") +
-                                " lies outside the bounds of every surface of '" + spec.scenePath + "'");
+                                " lies outside the bounds of every surface of '" + spec.scenePath + "', " + BoundsText(lo, hi));
   }
   const BakeWorld& world = loaded.World();
 

@@ -1,0 +1,73 @@
+// `probebake info SCENE.gltf`: what a user needs before a bake (issue 12): bounds, triangles,
+// meshes and their placements, lights, materials, textures, the extensions used and how each is
+// treated, and a --grid to start from; and the probes' "outside the bounds" warning gives them.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "bake/gltf_writer.h"
+#include "bake/scene_builders.h"
+#include "test_support.h"
+
+namespace probebake {
+namespace {
+
+using testing::Quote;
+using testing::RunProbebake;
+
+// A closed box from (-1, -1, -1) to (1, 2, 3) with a point light, placed once, plus the same box
+// file's extensionsUsed naming one extension approximated and one ignored.
+std::string BoxScene(const testing::TempDir& dir) {
+  Scene s;
+  testing::AddBox(s, {-1, -1, -1}, {1, 2, 3}, testing::AddMaterial(s, {0.5, 0.5, 0.5}, {0, 0, 0}), true);
+  Light l;
+  l.name = "lamp";
+  l.position = {0, 1, 0};
+  s.lights.push_back(l);
+  nlohmann::json j = nlohmann::json::parse(testing::GltfText(s));
+  j["extensionsUsed"].push_back("KHR_materials_unlit");
+  j["extensionsUsed"].push_back("KHR_materials_sheen");
+  const std::string path = dir / "box.gltf";
+  std::ofstream(path) << j.dump();
+  return path;
+}
+
+TEST(GltfInfoCli, DescribesTheSceneAndSuggestsAGrid) {
+  testing::TempDir dir;
+  const std::string scene = BoxScene(dir);
+  const auto r = RunProbebake("info " + Quote(scene) + " --json -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["bounds"]["min"], nlohmann::json({-1.0, -1.0, -1.0}));
+  EXPECT_EQ(j["bounds"]["max"], nlohmann::json({1.0, 2.0, 3.0}));
+  EXPECT_EQ(j["triangles"], 12);
+  EXPECT_EQ(j["lights"]["point"], 1);
+  EXPECT_EQ(j["materials"], 1);
+  EXPECT_EQ(j["textures"]["count"], 0);
+  EXPECT_EQ(j["extensions"]["KHR_lights_punctual"], "supported");
+  EXPECT_EQ(j["extensions"]["KHR_materials_unlit"], "approximated");
+  EXPECT_EQ(j["extensions"]["KHR_materials_sheen"], "ignored");
+  // Longest side 4 m: cells of 0.5 m, 5, 7 and 9 probes; and --grid takes it as it is.
+  EXPECT_EQ(j["suggested_grid"], "-1,-1,-1:1,2,3:5,7,9");
+  const auto bake = RunProbebake("probes " + Quote(scene) + " --grid " + j["suggested_grid"].get<std::string>() + " --rays 4 -q -o " +
+                                 Quote(dir / "p.json"));
+  EXPECT_EQ(bake.exitCode, 0) << bake.err;
+  const auto text = RunProbebake("info " + Quote(scene));
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("bounds:      (-1, -1, -1) to (1, 2, 3)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("KHR_materials_sheen: ignored"), std::string::npos) << text.out;
+  EXPECT_NE(text.err.find("KHR_materials_sheen"), std::string::npos) << "the loader's warning: " << text.err;
+}
+
+TEST(GltfInfoCli, ProbesOutsideTheSceneAreWarnedWithItsBounds) {
+  testing::TempDir dir;
+  const auto r = RunProbebake("probes " + Quote(BoxScene(dir)) + " --points 50,0,0 --rays 4 -o " + Quote(dir / "p.json"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("lies outside the bounds of every surface of"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(-1, -1, -1) to (1, 2, 3)"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace probebake
