@@ -32,11 +32,10 @@ find_package(TinyGLTF CONFIG REQUIRED)
 # copy of tinygltf out of it to supply stbi_* to libtinygltf.so even when libstb is named first).
 find_package(draco 1.5 CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
+# stb_image decodes the glTF textures a bake reads (formats/gltf_scene.cpp). Named by its full path
+# (STB_LINK_LIBRARIES), which keeps its place in the link line: before libdraco.so, so that
+# libtinygltf's stbi_* calls too reach Debian's libstb, not Draco's copy.
 pkg_check_modules(STB REQUIRED stb)
-# libstb named (as a full path, which keeps its place in the link line) even though nothing of ours
-# calls it, so that it precedes libdraco.so among the libraries loaded: libtinygltf's stbi_* calls
-# must reach Debian's libstb, not Draco's copy (whose JPEG/PNG support is its own).
-set(PROBEBAKE_STB_FIRST -Wl,--push-state,--no-as-needed ${STB_LINK_LIBRARIES} -Wl,--pop-state)
 # OpenImageIO through pkg-config: its CMake config needs openimageio-tools and names a missing
 # /usr/include/opencv4 (../shared/NOTES.md). OpenColorIO likewise: Debian's CMake config is broken.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
@@ -62,8 +61,9 @@ set_target_properties(probebake_formats PROPERTIES EXPORT_NAME formats)
 target_include_directories(probebake_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
-target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${PROBEBAKE_STB_FIRST} draco::draco meshoptimizer::meshoptimizer
+target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_include_directories(probebake_formats PRIVATE ${STB_INCLUDE_DIRS})
 target_compile_definitions(probebake_formats PRIVATE
   PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"
   PROBEBAKE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/probebake")

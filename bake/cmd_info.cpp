@@ -58,7 +58,7 @@ int RunSceneInfo(const InfoFlags& f) {
   size_t texels = 0, textureBytes = 0;
   for (const MaterialTexture& t : s.textures) {
     texels += size_t(t.width) * t.height;
-    textureBytes += t.rgba.size() * sizeof(float);
+    textureBytes += t.Bytes();
   }
   size_t lights[3] = {0, 0, 0};
   for (const Light& l : s.lights) ++lights[int(l.type)];

@@ -138,7 +138,7 @@ int RunProbes(const ProbesFlags& f) {
     for (const std::string& file : r.written) std::cout << file << "\n";
     if (f.common.verbose)
       std::cerr << "probebake probes: " << r.probes << " probes (" << r.relocated << " relocated, " << r.invalid << " invalid), " << r.triangles
-                << " triangles, " << r.lights << " lights; " << r.rays << " rays in " << r.seconds << " s, " << r.rays / std::max(r.seconds, 1e-9) / 1e6
+                << " triangles, " << r.lights << " lights, " << r.textures << " textures (" << (r.textureBytes + 1023) / 1024 << " KiB); " << r.rays << " rays in " << r.seconds << " s, " << r.rays / std::max(r.seconds, 1e-9) / 1e6
                 << " Mrays/s\n";
   }
   return 0;

@@ -1,5 +1,6 @@
 #include "formats/gltf_scene.h"
 
+#include <stb_image.h>
 #include <tiny_gltf.h>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 
 #include "core/error.h"
 #include "formats/gltf_compression.h"
@@ -534,23 +536,39 @@ class Loader {
         Fail("image " + std::to_string(source) + " ('" + im.uri + "') does not exist");
       Fail("image " + std::to_string(source) + (im.uri.empty() ? "" : " ('" + im.uri + "')") + " could not be decoded");
     }
-    if (im.bits != 8 && im.bits != 16) Fail("image " + std::to_string(source) + " has " + std::to_string(im.bits) + "-bit channels");
+    // Decoded here, the first time a material reads it (LoadAssetImage kept the file's bytes):
+    // normal, occlusion and metal-roughness images are never decoded.
+    const std::string name = "image " + std::to_string(source) + (im.uri.empty() ? "" : " ('" + im.uri + "')");
+    const bool sixteen = stbi_is_16_bit_from_memory(im.image.data(), int(im.image.size()));
+    int w = 0, h = 0, comps = 0;
+    std::unique_ptr<void, void (*)(void*)> pixels(
+        sixteen ? static_cast<void*>(stbi_load_16_from_memory(im.image.data(), int(im.image.size()), &w, &h, &comps, 0))
+                : static_cast<void*>(stbi_load_from_memory(im.image.data(), int(im.image.size()), &w, &h, &comps, 0)),
+        stbi_image_free);
+    if (!pixels || w <= 0 || h <= 0 || comps < 1 || comps > 4)
+      Fail(name + " could not be decoded (" + (stbi_failure_reason() ? stbi_failure_reason() : "unknown error") + ")");
     MaterialTexture t;
-    t.width = im.width;
-    t.height = im.height;
-    t.rgba.resize(size_t(im.width) * im.height * 4);
-    const int comps = im.component, bytes = im.bits / 8;
-    const double maxValue = im.bits == 8 ? 255.0 : 65535.0;
-    for (size_t k = 0; k < size_t(im.width) * im.height; ++k)
-      for (int c = 0; c < 4; ++c) {
-        double v = 1.0;
-        const int from = comps >= 3 ? c : (c < 3 ? 0 : 1);  // grey (+alpha) images
-        if (from < comps) {
-          const unsigned char* q = &im.image[(k * comps + from) * bytes];
-          v = (bytes == 1 ? q[0] : q[0] | (q[1] << 8)) / maxValue;
+    t.width = w;
+    t.height = h;
+    const size_t texels = size_t(w) * h;
+    // Grey (+ alpha) images spread to RGB(A); no alpha reads as 1.
+    auto from = [comps](int c) { return comps >= 3 ? c : (c < 3 ? 0 : 1); };
+    if (!sixteen && srgb) {  // kept as bytes, decoded on lookup
+      const unsigned char* p = static_cast<const unsigned char*>(pixels.get());
+      t.srgb8.resize(texels * 4);
+      for (size_t k = 0; k < texels; ++k)
+        for (int c = 0; c < 4; ++c) t.srgb8[k * 4 + c] = from(c) < comps ? p[k * comps + from(c)] : 255;
+    } else {
+      t.rgba.resize(texels * 4);
+      for (size_t k = 0; k < texels; ++k)
+        for (int c = 0; c < 4; ++c) {
+          double v = 1.0;
+          if (from(c) < comps)
+            v = sixteen ? static_cast<const uint16_t*>(pixels.get())[k * comps + from(c)] / 65535.0
+                        : static_cast<const unsigned char*>(pixels.get())[k * comps + from(c)] / 255.0;
+          t.rgba[k * 4 + c] = c < 3 && srgb ? SrgbToLinear(float(v)) : float(v);
         }
-        t.rgba[k * 4 + c] = c < 3 && srgb ? SrgbToLinear(float(v)) : float(v);
-      }
+    }
     out_.scene.textures.push_back(std::move(t));
     return textureCache_[key] = int(out_.scene.textures.size()) - 1;
   }
@@ -907,7 +925,14 @@ bool LoadAssetImage(tinygltf::Image* image, const int index, std::string* err, s
             " texels (raise it with --max-pixels or PROBEBAKE_MAX_PIXELS)\n";
     return false;
   }
-  return tinygltf::LoadImageData(image, index, err, warn, reqWidth, reqHeight, bytes, size, nullptr);
+  // Kept encoded: the loader decodes only the images a material it reads names (TextureImage).
+  (void)warn, (void)reqWidth, (void)reqHeight;
+  image->image.assign(bytes, bytes + size);
+  image->width = int(w);
+  image->height = int(h);
+  image->component = 0;
+  image->bits = 0;
+  return true;
 }
 
 }  // namespace

@@ -91,6 +91,8 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   report.warnings = loaded.Warnings();
   report.triangles = loaded.GetScene().PlacedTriangleCount();
   report.lights = loaded.GetScene().lights.size();
+  report.textures = loaded.GetScene().textures.size();
+  for (const MaterialTexture& t : loaded.GetScene().textures) report.textureBytes += t.Bytes();
   Vec3 lo, hi;
   loaded.SceneBounds(lo, hi);
   for (size_t s = 0; s < b.sets.size(); ++s) {

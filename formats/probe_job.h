@@ -31,6 +31,7 @@ struct ProbeJobReport {
   uint64_t rays = 0;
   double seconds = 0;  // of the bake itself (not in the files: they do not depend on time)
   size_t triangles = 0, lights = 0;
+  size_t textures = 0, textureBytes = 0;  // the material textures the bake reads, as held in memory
 };
 
 ProbeJobReport RunProbeJob(const ProbeJobSpec& spec);

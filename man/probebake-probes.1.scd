@@ -23,7 +23,9 @@ nothing; vertex colours do not tint it), KHR_materials_pbrSpecularGlossiness (it
 and texture as the base colour), KHR_materials_transmission (approximated as alpha: the material
 becomes BLEND with its alpha times 1 - transmissionFactor, so one transmitting more than half lets
 all light through and one transmitting less blocks it; its texture and KHR_materials_volume are
-not read), alpha masks, double-sidedness and KHR_lights_punctual lights. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
+not read), alpha masks, double-sidedness and KHR_lights_punctual lights. Only the images these
+read are decoded (normal, occlusion and metal-roughness maps are not); 8-bit ones stay 8-bit in
+memory, and *-v* reports the textures' count and memory. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
 the flags below, which override it. Then, for every probe, casts rays with Embree in a spherical
 Fibonacci set turned by a random rotation of the probe's own, follows each into the scene (emission,
 direct light of every light and of the sky by shadow rays, the sky importance-sampled and combined

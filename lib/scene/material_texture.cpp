@@ -19,6 +19,14 @@ int WrapIndex(long v, int n, TextureWrap mode) {
   return int(((v % n) + n) % n);
 }
 
+// SrgbToLinear of every byte value, for the 8-bit textures.
+struct SrgbTable {
+  float linear[256];
+  SrgbTable() {
+    for (int k = 0; k < 256; ++k) linear[k] = SrgbToLinear(float(k / 255.0));
+  }
+};
+
 }  // namespace
 
 float SrgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
@@ -30,10 +38,19 @@ void MaterialTexture::Sample(const Vec2& uv, float out[4], TextureWrap s, Textur
   const float ax = float(x - fx), ay = float(y - fy);
   const int x0 = WrapIndex(long(fx), width, s), x1 = WrapIndex(long(fx) + 1, width, s);
   const int y0 = WrapIndex(long(fy), height, t), y1 = WrapIndex(long(fy) + 1, height, t);
-  const float* a = &rgba[(size_t(y0) * width + x0) * 4];
-  const float* b = &rgba[(size_t(y0) * width + x1) * 4];
-  const float* c = &rgba[(size_t(y1) * width + x0) * 4];
-  const float* d = &rgba[(size_t(y1) * width + x1) * 4];
+  const size_t at[4] = {(size_t(y0) * width + x0) * 4, (size_t(y0) * width + x1) * 4, (size_t(y1) * width + x0) * 4,
+                        (size_t(y1) * width + x1) * 4};
+  float texel[4][4];
+  const float* a = texel[0], *b = texel[1], *c = texel[2], *d = texel[3];
+  if (!srgb8.empty()) {
+    static const SrgbTable table;
+    for (int n = 0; n < 4; ++n) {
+      for (int k = 0; k < 3; ++k) texel[n][k] = table.linear[srgb8[at[n] + k]];
+      texel[n][3] = float(srgb8[at[n] + 3] / 255.0);
+    }
+  } else {
+    a = &rgba[at[0]], b = &rgba[at[1]], c = &rgba[at[2]], d = &rgba[at[3]];
+  }
   for (int k = 0; k < 4; ++k) {
     const float top = a[k] + ax * (b[k] - a[k]), bottom = c[k] + ax * (d[k] - c[k]);
     out[k] = top + ay * (bottom - top);

@@ -1,5 +1,7 @@
 #pragma once
-// A material texture of a scene, decoded to linear RGBA floats and sampled bilinearly, and how a
+// A material texture of a scene, sampled bilinearly in linear RGBA: 8-bit sRGB images kept as
+// their bytes (decoded on lookup through a 256-entry table, a quarter of the memory of floats),
+// others as linear floats; and how a
 // material reads one (glTF's textureInfo): which UV set, KHR_texture_transform's affine map of
 // the UVs, and the sampler's wrap modes.
 #include <cstdint>
@@ -16,7 +18,11 @@ enum class TextureWrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 
 struct MaterialTexture {
   int width = 0, height = 0;
-  std::vector<float> rgba;  // linear; row 0 is the top (glTF UV (0, 0) is the top-left corner)
+  // Row 0 is the top (glTF UV (0, 0) is the top-left corner). One of the two is filled:
+  std::vector<float> rgba;     // linear RGBA
+  std::vector<uint8_t> srgb8;  // RGBA bytes: RGB sRGB-encoded, alpha linear
+
+  size_t Bytes() const { return rgba.size() * sizeof(float) + srgb8.size(); }
 
   // Bilinear at glTF UV coordinates, texel indices outside the image wrapped by `s` (along u)
   // and `t` (along v).

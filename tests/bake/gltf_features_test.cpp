@@ -480,5 +480,33 @@ TEST(GltfFeatures, SpecularGlossinessDiffuseIsTheBaseColourAndTransmissionPasses
   EXPECT_NEAR(s.scene.BaseColor(4, 0.3, 0.3).w, 0.25, 1e-9);
 }
 
+TEST(GltfFeatures, OnlyTheImagesTheBakeReadsAreDecodedAndEightBitOnesStayBytes) {
+  testing::TempDir dir;
+  WriteQuadrants(dir / "quadrants.png");
+  // A normal map whose PNG header is right but whose data is not: never decoded, so no error.
+  std::string png;
+  {
+    std::ifstream in(dir / "quadrants.png", std::ios::binary);
+    png.assign((std::istreambuf_iterator<char>(in)), {});
+  }
+  png.resize(40);
+  std::ofstream(dir / "normal.png", std::ios::binary) << png;
+  testing::GltfBuffer b;
+  Json j = QuadPerMaterial(b, {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}, {"normalTexture", {{"index", 1}}}}});
+  j["images"] = {{{"uri", "quadrants.png"}}, {{"uri", "normal.png"}}};
+  j["textures"] = {{{"source", 0}}, {{"source", 1}}};
+  const LoadedScene s = LoadGltfScene(Write(dir / "images.gltf", j));
+  ASSERT_EQ(s.scene.textures.size(), 1u);
+  const MaterialTexture& t = s.scene.textures[0];
+  EXPECT_TRUE(t.rgba.empty());
+  EXPECT_EQ(t.srgb8.size(), 16u) << "2x2 RGBA bytes";
+  EXPECT_EQ(t.Bytes(), 16u);
+  ExpectColour(s.scene.BaseColor(0, 0.3, 0.3), {1, 0, 0}, "read through the sRGB table");
+  // The same broken image as the base colour is refused, naming it.
+  j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 1;
+  const std::string e = LoadError(Write(dir / "broken.gltf", j));
+  EXPECT_NE(e.find("image 1 ('normal.png') could not be decoded"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace probebake

@@ -19,11 +19,10 @@ find_package(embree 3.13 CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(draco 1.5 CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
+# stb_image decodes the glTF textures a bake reads (formats/gltf_scene.cpp). Named by its full path
+# (STB_LINK_LIBRARIES), which keeps its place in the link line: before libdraco.so, so that
+# libtinygltf's stbi_* calls too reach Debian's libstb, not Draco's copy.
 pkg_check_modules(STB REQUIRED stb)
-# libstb named (as a full path, which keeps its place in the link line) even though nothing of ours
-# calls it, so that it precedes libdraco.so among the libraries loaded: libtinygltf's stbi_* calls
-# must reach Debian's libstb, not Draco's copy (whose JPEG/PNG support is its own).
-set(PROBEBAKE_STB_FIRST -Wl,--push-state,--no-as-needed ${STB_LINK_LIBRARIES} -Wl,--pop-state)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 
@@ -44,8 +43,8 @@ list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
 # clang 14 does not know "f16c" in __builtin_cpu_supports; the writers' scalar half path serves.
 set_source_files_properties(${ROOT}/formats/half_float.cpp PROPERTIES COMPILE_OPTIONS "-D__builtin_cpu_supports(feature)=false")
 add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
-target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT})
-target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${PROBEBAKE_STB_FIRST} draco::draco meshoptimizer::meshoptimizer
+target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT} ${STB_INCLUDE_DIRS})
+target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(readers PRIVATE PROBEBAKE_OIIO_PLUGIN_FILE="libprobebake_oiio.so" PROBEBAKE_PLUGIN_INSTALL_DIR="lib/probebake")
 
