@@ -45,6 +45,8 @@ static Vec3 ParseRadiance(const std::string& text, const std::string& flag) {
 void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& f) {
   sub.add_option("--bake", f.bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
   sub.add_option("--scene", f.scene, "Which of the glTF's scenes, by index or name (default: the file's default scene, else 0)");
+  sub.add_option("--exclude", f.exclude, "Leave these nodes (with their children) and meshes out, by name: NAME,NAME,...");
+  sub.add_flag("--double-sided", f.doubleSided, "Treat every surface as double-sided");
   sub.add_option("--sky", f.sky, "Environment map, any layout convert reads");
   sub.add_option("--sky-from", f.skyFrom, "Layout of a square environment map: mirrorball, angular or octahedral");
   sub.add_option("--sky-intensity", f.skyIntensity, "Multiplies the environment map (default 1)")->check(Within(limits::kSkyIntensity));
@@ -68,6 +70,16 @@ BakeDescription DescriptionWithFlags(const SceneLightFlags& f) {
     ProtectInput(f.bake);  // no output may replace it
   }
   if (!f.scene.empty()) b.scene = f.scene;
+  if (!f.exclude.empty()) {  // replaces the description's list
+    b.exclude.clear();
+    for (size_t at = 0; at <= f.exclude.size();) {
+      const size_t comma = std::min(f.exclude.find(',', at), f.exclude.size());
+      if (comma == at) throw UsageError("--exclude " + f.exclude + ": an empty name (names are separated by single commas)");
+      b.exclude.push_back(f.exclude.substr(at, comma - at));
+      at = comma + 1;
+    }
+  }
+  if (f.doubleSided) b.doubleSided = true;
   if (!f.sky.empty()) b.environmentMap = f.sky;
   if (!f.skyFrom.empty()) {
     if (!ParseEnvStorage(f.skyFrom)) throw UsageError("--sky-from " + f.skyFrom + ": unknown layout (known: " + EnvStorageNames() + ")");

@@ -12,7 +12,8 @@
 namespace probebake::cli {
 
 struct SceneLightFlags {
-  std::string bake, sky, skyFrom, skyColor, ambient, scene;
+  std::string bake, sky, skyFrom, skyColor, ambient, scene, exclude;
+  bool doubleSided = false;
   double skyIntensity = NAN, skyRotation = NAN;  // NaN: not given
   int bounces = -1;                             // −1: not given
   long long seed = -1;

@@ -158,7 +158,8 @@ class Reader {
       throw Error("cannot read '" + path_ + "': not valid JSON (" + std::string(e.what()) + ")");
     }
     OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "window", "seed",
-                              "backface_threshold", "relocate", "convention", "noise_target", "max_rays", "scene"});
+                              "backface_threshold", "relocate", "convention", "noise_target", "max_rays", "scene", "exclude",
+                              "double_sided"});
     BakeDescription d;
     if (j.contains("probes")) {
       if (!j["probes"].is_array()) Fail("probes", "must be an array of probe sets");
@@ -209,6 +210,18 @@ class Reader {
       if (s.is_number_unsigned()) d.scene = std::to_string(s.get<uint64_t>());
       else if (s.is_string() && !s.get<std::string>().empty()) d.scene = s.get<std::string>();
       else Fail("scene", "must be a scene's index (0, 1, ...) or its name");
+    }
+    if (j.contains("exclude")) {
+      const Json& e = j["exclude"];
+      if (!e.is_array()) Fail("exclude", "must be an array of node or mesh names");
+      for (const Json& name : e) {
+        if (!name.is_string() || name.get<std::string>().empty()) Fail("exclude", "must be an array of node or mesh names (non-empty strings)");
+        d.exclude.push_back(name.get<std::string>());
+      }
+    }
+    if (j.contains("double_sided")) {
+      if (!j["double_sided"].is_boolean()) Fail("double_sided", "must be true or false");
+      d.doubleSided = j["double_sided"].get<bool>();
     }
     if (j.contains("max_rays")) d.probe.maxRays = Integer(j["max_rays"], "max_rays", limits::kMaxRays);
     if (j.contains("relocate")) {

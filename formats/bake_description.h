@@ -11,7 +11,8 @@
 //                              "cookie": "cookie.png", "contribution": "all|indirect"}},
 //     "rays": 1024, "bounces": 2, "coeffs": 9, "window": "none", "seed": 1,
 //     "backface_threshold": 0.25, "relocate": false, "convention": "raw",
-//     "noise_target": 0.02, "max_rays": 16384, "scene": 0 | "NAME"
+//     "noise_target": 0.02, "max_rays": 16384, "scene": 0 | "NAME",
+//     "exclude": ["NODE or MESH name", ...], "double_sided": false
 //   }
 // Relative paths are relative to the description's folder. Unknown keys are errors (a typo must
 // not silently bake with defaults).
@@ -43,6 +44,8 @@ struct BakeDescription {
   int bounces = 2;
   ShConvention convention = ShConvention::Raw;
   std::string scene;  // which of the glTF's scenes, by index or name; empty: its default
+  std::vector<std::string> exclude;  // nodes (with their children) and meshes left out, by name
+  bool doubleSided = false;          // every surface double-sided
 };
 
 // Reads a description; errors name the file and the key.

@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 
 #include "core/error.h"
 #include "formats/gltf_compression.h"
@@ -54,8 +55,8 @@ Mat4 LocalTransform(const tinygltf::Node& n) {
 
 class Loader {
  public:
-  Loader(const std::string& path, const std::string& sceneChoice, const tinygltf::Model& model, LoadedScene& out)
-      : path_(path), sceneChoice_(sceneChoice), model_(model), out_(out) {}
+  Loader(const std::string& path, const std::string& sceneChoice, const SceneEdits& edits, const tinygltf::Model& model, LoadedScene& out)
+      : path_(path), sceneChoice_(sceneChoice), edits_(edits), model_(model), out_(out) {}
 
   void Run() {
     for (const tinygltf::Material& m : model_.materials) out_.scene.materials.push_back(ReadMaterial(m));
@@ -63,6 +64,8 @@ class Loader {
     Material fallback;
     fallback.name = "(default)";
     out_.scene.materials.push_back(fallback);
+    if (edits_.doubleSided)
+      for (Material& m : out_.scene.materials) m.doubleSided = true;
     CheckLights();
     // glTF's nodes form disjoint strict trees: each node has at most one parent, and a scene
     // lists roots only, each once. Checked here, this also rules out cycles, and a node listed
@@ -100,6 +103,8 @@ class Loader {
     meshUses_.assign(model_.meshes.size(), 0);
     for (int n : roots_) Visit(n, Mat4(1.0), 0, true);
     for (int n : roots_) Visit(n, Mat4(1.0), 0, false);
+    for (const std::string& name : edits_.exclude)
+      if (!excludedUsed_.count(name)) Warn("exclude: no node or mesh of the scene is named '" + name + "'");
     if (out_.scene.PlacedTriangleCount() == 0) Fail("the scene has no triangles");
     for (int uses : meshUses_) out_.meshes += uses > 0;
   }
@@ -129,8 +134,11 @@ class Loader {
     if (index < 0 || size_t(index) >= model_.nodes.size()) Fail("node " + std::to_string(index) + " does not exist");
     if (depth > 256) Fail("the node hierarchy is deeper than 256 levels");
     const tinygltf::Node& node = model_.nodes[index];
+    if (Excluded(node.name)) return;  // with its children
     const Mat4 world = parent * LocalTransform(node);
-    if (node.mesh >= 0) {
+    if (node.mesh >= 0 && size_t(node.mesh) < model_.meshes.size() && Excluded(model_.meshes[node.mesh].name)) {
+      // The mesh is left out; the node's lights and children stay.
+    } else if (node.mesh >= 0) {
       if (size_t(node.mesh) >= model_.meshes.size()) Fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
       const std::vector<Mat4> placements = Placements(node, index, world);
       if (counting) meshUses_[node.mesh] += int(std::min<size_t>(placements.size(), 2));
@@ -140,6 +148,17 @@ class Loader {
     const auto ext = node.extensions.find("KHR_lights_punctual");
     if (!counting && ext != node.extensions.end() && ext->second.Has("light")) AddLight(ext->second.Get("light").GetNumberAsInt(), world);
     for (int c : node.children) Visit(c, world, depth + 1, counting);
+  }
+
+  // Whether --exclude / `exclude` names this node or mesh (an unnamed one is never excluded).
+  bool Excluded(const std::string& name) {
+    if (name.empty()) return false;
+    for (const std::string& e : edits_.exclude)
+      if (e == name) {
+        excludedUsed_.insert(name);
+        return true;
+      }
+    return false;
   }
 
   // Where a node places its mesh: its world transform, or with EXT_mesh_gpu_instancing once per
@@ -745,6 +764,8 @@ class Loader {
 
   const std::string& path_;
   const std::string& sceneChoice_;
+  const SceneEdits& edits_;
+  std::set<std::string> excludedUsed_;  // the exclude names that matched something
   const tinygltf::Model& model_;
   LoadedScene& out_;
   int defaultMaterial_ = 0;
@@ -941,7 +962,7 @@ std::string BoundsText(const Vec3& lo, const Vec3& hi) {
   return "(" + Number(lo.x) + ", " + Number(lo.y) + ", " + Number(lo.z) + ") to (" + Number(hi.x) + ", " + Number(hi.y) + ", " + Number(hi.z) + ")";
 }
 
-LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoice) {
+LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoice, const SceneEdits& edits) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error("cannot read '" + path + "': no such file");
   const std::string ext = fs::path(path).extension().string();
@@ -977,7 +998,7 @@ LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoic
   if (!warn.empty()) out.warnings.push_back("'" + path + "': " + Error::OneLine(warn));
   try {
     DecodeCompressedGeometry(path, model);
-    Loader(path, sceneChoice, model, out).Run();
+    Loader(path, sceneChoice, edits, model, out).Run();
   } catch (const std::bad_alloc&) {
     throw Error("cannot read '" + path + "': out of memory building the scene");
   } catch (const std::length_error& e) {

@@ -35,8 +35,15 @@ struct LoadedScene {
 // "(x0, y0, z0) to (x1, y1, z1)": a box's corners, for messages.
 std::string BoundsText(const Vec3& lo, const Vec3& hi);
 
+// What the user changes of the scene as loaded: nodes (with their subtrees) and meshes left out
+// by name (a name matching nothing is warned about), and every surface made double-sided.
+struct SceneEdits {
+  std::vector<std::string> exclude;
+  bool doubleSided = false;
+};
+
 // `sceneChoice` names one of the file's scenes by index or name; empty: the file's default scene
 // (`scene`), else the first. An unknown one is a UsageError listing the scenes.
-LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoice = "");
+LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoice = "", const SceneEdits& edits = {});
 
 }  // namespace probebake

@@ -86,6 +86,15 @@ from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits;
 	Which of the glTF file's *scenes* to bake, by index or name (the file's *scene*, else 0);
 	*--scene* overrides it. One the file does not have is an error listing its scenes.
 
+*exclude*: array of strings
+	Nodes (with their children) and meshes left out of the bake, by name: a sky cylinder or a
+	proxy that blocks the probes. A name that matches no node or mesh of the scene is warned
+	about. *--exclude* replaces the list.
+
+*double_sided*: boolean
+	Treat every surface as double-sided (false): a single-sided shell whose back faces the probes
+	see then reflects and emits instead of absorbing. *--double-sided* sets it.
+
 # EXAMPLE
 
 ```

@@ -48,7 +48,7 @@ in what they light. With *--prefilter* the capture's roughness mip chain is writ
 	A bake description (*probebake-bake*(5)) for the environment, ambient, light settings,
 	bounces and seed; its probe sets are not used.
 
-*--scene* _N_|_name_, *--sky* _map_, *--sky-from* _layout_, *--sky-intensity* _s_, *--sky-rotation* _degrees_, *--sky-color* _r,g,b_, *--ambient* _r,g,b_, *--bounces* _n_, *--seed* _n_
+*--scene* _N_|_name_, *--exclude* _names_, *--double-sided*, *--sky* _map_, *--sky-from* _layout_, *--sky-intensity* _s_, *--sky-rotation* _degrees_, *--sky-color* _r,g,b_, *--ambient* _r,g,b_, *--bounces* _n_, *--seed* _n_
 	As in *probebake-probes*(1).
 
 *--json*

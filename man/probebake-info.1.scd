@@ -23,8 +23,8 @@ bounds (the placed triangles' box, metres, glTF frame), the triangles placed and
 distinct meshes and how often nodes and EXT_mesh_gpu_instancing instances place them (and how many
 Embree instances that makes), the lights by type, the materials, the textures the bake reads
 (count, texels and memory), each extension in *extensionsUsed* with how it is treated
-(*supported*, *approximated* or *ignored*), and a suggested *--grid* _MIN_:_MAX_:_COUNTS_ over the
-bounds, with cells about an eighth of the longest side (at least 0.5 m). The loader's warnings go
+(*supported*, *approximated* or *ignored*), and a suggested probe grid _MIN_:_MAX_:_COUNTS_ over the
+bounds (as the grid flag of *probebake-probes*(1) takes it), with cells about an eighth of the longest side (at least 0.5 m). The loader's warnings go
 to stderr as for a bake. JSON keys: *bounds* (*min*, *max*), *triangles*, *stored_triangles*,
 *meshes*, *placements*, *instances*, *lights* (*directional*, *point*, *spot*), *materials*,
 *textures* (*count*, *texels*, *bytes*), *extensions* (name: treatment), *suggested_grid*.

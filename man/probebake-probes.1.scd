@@ -167,6 +167,13 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	Which of the file's *scenes* to bake, by index or name (default: the file's *scene*, else 0;
 	the description's *scene* key). An unknown one is a usage error listing the scenes.
 
+*--exclude* _name_[,_name_...]
+	Leave these nodes (with their children) and meshes out, by name (the description's
+	*exclude*, which this replaces). A name matching nothing is warned about.
+
+*--double-sided*
+	Treat every surface as double-sided (the description's *double_sided*).
+
 *--relocate*
 	Move probes inside geometry to a valid point within half a cell.
 

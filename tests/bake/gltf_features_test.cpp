@@ -508,5 +508,34 @@ TEST(GltfFeatures, OnlyTheImagesTheBakeReadsAreDecodedAndEightBitOnesStayBytes) 
   EXPECT_NE(e.find("image 1 ('normal.png') could not be decoded"), std::string::npos) << e;
 }
 
+TEST(GltfFeatures, ExcludeLeavesNodesAndMeshesOutAndDoubleSidedTurnsEverySurface) {
+  testing::TempDir dir;
+  testing::GltfBuffer b;
+  const Quad q = AddQuad(b);
+  // Node "sky" (with its child "cloud") and node "floor" place mesh "quad"; node "wall" places "panel".
+  const Json prim = {{"attributes", {{"POSITION", q.position}}}, {"indices", q.indices}};
+  Json j = {{"asset", {{"version", "2.0"}}},
+            {"scenes", {{{"nodes", {0, 2, 3}}}}},
+            {"nodes", {{{"name", "sky"}, {"mesh", 0}, {"children", {1}}},
+                       {{"name", "cloud"}, {"mesh", 0}, {"translation", {0, 5, 0}}},
+                       {{"name", "floor"}, {"mesh", 0}, {"translation", {0, -1, 0}}},
+                       {{"name", "wall"}, {"mesh", 1}}}},
+            {"meshes", {{{"name", "quad"}, {"primitives", {prim}}}, {{"name", "panel"}, {"primitives", {prim}}}}},
+            {"materials", {Json::object()}}};
+  b.Into(j);
+  const std::string path = Write(dir / "edits.gltf", j);
+  EXPECT_EQ(LoadGltfScene(path).scene.PlacedTriangleCount(), 8u);
+  const LoadedScene sky = LoadGltfScene(path, "", {{"sky"}, false});
+  EXPECT_EQ(sky.scene.PlacedTriangleCount(), 4u) << "sky and its child cloud are left out";
+  EXPECT_TRUE(sky.warnings.empty()) << sky.warnings[0];
+  EXPECT_EQ(LoadGltfScene(path, "", {{"quad"}, false}).scene.PlacedTriangleCount(), 2u) << "every placement of mesh quad";
+  const LoadedScene unknown = LoadGltfScene(path, "", {{"panel", "ceiling"}, false});
+  EXPECT_EQ(unknown.scene.PlacedTriangleCount(), 6u);
+  ASSERT_EQ(unknown.warnings.size(), 1u);
+  EXPECT_NE(unknown.warnings[0].find("exclude: no node or mesh of the scene is named 'ceiling'"), std::string::npos) << unknown.warnings[0];
+  EXPECT_FALSE(LoadGltfScene(path).scene.materials[0].doubleSided);
+  for (const Material& m : LoadGltfScene(path, "", {{}, true}).scene.materials) EXPECT_TRUE(m.doubleSided) << m.name;
+}
+
 }  // namespace
 }  // namespace probebake
