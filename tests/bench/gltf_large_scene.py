@@ -87,7 +87,7 @@ def main():
         wall, mrays, rss, verbose = [], [], [], ""
         for _ in range(runs):
             r = subprocess.run(["/usr/bin/time", "-v", os.path.join(build, "probebake"), "probes", path, "--grid", "-16,1,-16:16,3,16:4,2,4",
-                                "--sky-color", "1,1,1", "--rays", "512", "-v", "-o", os.path.join(folder, "out.json")],
+                                "--sky-color", "1,1,1", "--rays", "4096", "-v", "-o", os.path.join(folder, "out.json")],
                                capture_output=True, text=True)
             if r.returncode:
                 sys.exit(r.stderr)
@@ -96,7 +96,7 @@ def main():
             rss.append(int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", r.stderr).group(1)) / 1024)
             m, s = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (\d+):([0-9.]+)", r.stderr).groups()
             wall.append(int(m) * 60 + float(s))
-        print(f"scene: {triangles} triangles placed, 1024^2 colour texture (+ an unread 1024^2 normal map), 32 probes x 512 rays")
+        print(f"scene: {triangles} triangles placed, 1024^2 colour texture (+ an unread 1024^2 normal map), 32 probes x 4096 rays")
         print(f"last -v line: {verbose}")
         print(f"median of {runs}: wall {statistics.median(wall):.2f} s, {statistics.median(mrays):.2f} Mrays/s (bake only), "
               f"peak RSS {statistics.median(rss):.0f} MiB")
