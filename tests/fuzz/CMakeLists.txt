@@ -18,6 +18,12 @@ find_package(OpenEXR 3.1 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(embree 3.13 CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
+find_package(draco 1.5 CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
+# stb_image decodes the glTF textures a bake reads (formats/gltf_scene.cpp). Named by its full path
+# (STB_LINK_LIBRARIES), which keeps its place in the link line: before libdraco.so, so that
+# libtinygltf's stbi_* calls too reach Debian's libstb, not Draco's copy.
+pkg_check_modules(STB REQUIRED stb)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 
@@ -31,13 +37,13 @@ add_link_options(${SANITIZE})
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/lib/core/*.cpp ${ROOT}/lib/image/*.cpp ${ROOT}/lib/sphere/*.cpp
      ${ROOT}/lib/scene/*.cpp ${ROOT}/lib/sh/*.cpp ${ROOT}/lib/resample/*.cpp)
 list(APPEND LIB_SOURCES ${ROOT}/lib/bake/probe_set.cpp ${ROOT}/lib/bake/light_model.cpp)  # for the bake description
-set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map_file exr_file file_bytes gltf_files gltf_scene half_float part_file
+set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map_file exr_file file_bytes gltf_compression gltf_files gltf_scene half_float part_file
     image_file input_limits ktx2 oiio_bridge texture)
 list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
 list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
 add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
-target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT})
-target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF
+target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT} ${STB_INCLUDE_DIRS})
+target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(readers PRIVATE PROBEBAKE_OIIO_PLUGIN_FILE="libprobebake_oiio.so" PROBEBAKE_PLUGIN_INSTALL_DIR="lib/probebake")
 
