@@ -9,9 +9,13 @@
 #include <optional>
 
 #include "bake/command.h"
+#include "bake/forward.h"
 #include "core/error.h"
 #include "formats/atomic_file.h"
 #include "formats/part_file.h"
+#ifndef PROBEBAKE_FORWARD_BAKE
+#include "formats/probe_job.h"
+#endif
 
 namespace probebake::cli {
 namespace {
@@ -43,6 +47,10 @@ int RunMerge(const MergeFlags& f) {
   std::map<int, size_t> byShard;  // shard -> its part
   for (const std::string& path : f.parts) {
     parts.push_back(ReadPartFile(path));
+#ifdef PROBEBAKE_FORWARD_BAKE
+    // Probe parts are merged by probebake-bake, which links the baker's code (bake/forward.h).
+    if (parts.front().header.command == "probes" && !f.missing) return RunInBaker();
+#endif
     const PartFile& part = parts.back();
     const PartHeader& h = part.header, &first = parts.front().header;
     if (h.command != first.command || h.batch != first.batch || h.shards != first.shards || h.items != first.items)
@@ -77,6 +85,24 @@ int RunMerge(const MergeFlags& f) {
                 " present: an input failed or the run was cut short); rerun shard " + std::to_string(k) + "/" + std::to_string(n));
   }
 
+  if (batch.command == "probes") {
+#ifdef PROBEBAKE_FORWARD_BAKE
+    throw Error("probe parts are merged by probebake-bake");  // not reached: forwarded above
+#else
+    if (f.output.empty()) throw UsageError("merge of probe parts: give the probe file to write, -o NAME.json");
+    std::vector<const PartFile*> shards;
+    for (int k = 0; k < batch.shards; ++k) shards.push_back(&parts[byShard.at(k)]);
+    const ProbeJobReport r = MergeProbeParts(shards, f.output);
+    for (const std::string& w : r.warnings) std::cerr << "probebake merge: warning: " << w << "\n";
+    if (r.invalid)
+      std::cerr << "probebake merge: warning: " << r.invalid << " of " << r.probes
+                << " probes are inside geometry and were filled from their neighbours\n";
+    if (r.missedNoiseTarget)
+      std::cerr << "probebake merge: warning: " << r.missedNoiseTarget << " of " << r.probes
+                << " probes missed the noise target at the most rays (worst noise " << r.worstNoise << "); raise --max-rays\n";
+    return 0;
+#endif
+  }
   std::optional<AtomicFile> outFile;
   std::ofstream outStream;
   if (!f.output.empty()) {
@@ -101,7 +127,7 @@ Command RegisterMerge(CLI::App& app) {
   auto flags = std::make_shared<MergeFlags>();
   CLI::App* sub = app.add_subcommand("merge", "Join the part files of a job split with --shard into its one-process output");
   sub->add_option("part", flags->parts, "Part files, one per shard, in any order")->required();
-  sub->add_option("-o,--output", flags->output, "Write the merged output to this file instead of stdout");
+  sub->add_option("-o,--output", flags->output, "Write the merged output to this file instead of stdout (probe parts: the probe file NAME.json)");
   sub->add_flag("--missing", flags->missing, "Only list the shards not among PARTS, one number per line");
   return {sub, [flags] { return RunMerge(*flags); }};
 }

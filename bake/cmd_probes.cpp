@@ -12,6 +12,7 @@
 #include "bake/command.h"
 #include "bake/forward.h"
 #include "bake/scene_flags.h"
+#include "bake/shard_flag.h"
 #include "core/error.h"
 #include "formats/bake_description.h"
 #ifndef PROBEBAKE_FORWARD_BAKE
@@ -22,7 +23,7 @@ namespace probebake::cli {
 namespace {
 
 struct ProbesFlags {
-  std::string scene, output, preview, points, grid, window, convention, store;
+  std::string scene, output, preview, points, grid, window, convention, store, shard;
   int storeSize = 16, storeSamples = 16;
   double spacing = 0, backfaceThreshold = -1, noiseTarget = -1;  // −1: not given
   int rays = 0, coeffs = 0, maxRays = 0;
@@ -64,6 +65,8 @@ int RunProbes(const ProbesFlags& f) {
   spec.outputPath = f.output;
   spec.previewPath = f.preview;
   spec.ktx2 = f.ktx2;
+  if (!f.shard.empty()) spec.shard = ParseShard(f.shard);
+  spec.descriptionPath = f.lighting.bake;
   if (!f.store.empty()) {
     if (f.store != "cube" && f.store != "octahedral") throw UsageError("--store " + f.store + ": must be cube or octahedral");
     spec.store = *ParseLayout(f.store);
@@ -115,7 +118,8 @@ int RunProbes(const ProbesFlags& f) {
   if (progress) std::fprintf(stderr, "\n");
   for (const std::string& w : r.warnings) Warn("probes", w, f.common);
   WarnHalfClamps("probes", f.common);
-  if (r.invalid) Warn("probes", std::to_string(r.invalid) + " of " + std::to_string(r.probes) + " probes are inside geometry and were filled from their neighbours" +
+  // A shard's invalid probes are filled by merge, which says so.
+  if (r.invalid && !spec.shard) Warn("probes", std::to_string(r.invalid) + " of " + std::to_string(r.probes) + " probes are inside geometry and were filled from their neighbours" +
                                    (b.probe.relocate ? "" : " (--relocate moves them)"), f.common);
   if (r.missedNoiseTarget) {
     char msg[200];
@@ -152,7 +156,7 @@ Command RegisterProbes(CLI::App& app) {
   auto f = std::make_shared<ProbesFlags>();
   CLI::App* sub = app.add_subcommand("probes", "Bake light probes of a glTF scene to SH coefficients");
   sub->add_option("scene", f->scene, "The glTF scene (.gltf or .glb)")->required();
-  sub->add_option("-o,--output", f->output, "The probe file NAME.json (NAME.bin is written beside it)")->required();
+  sub->add_option("-o,--output", f->output, "The probe file NAME.json (NAME.bin is written beside it), or with --shard the part file")->required();
   sub->add_option("--preview", f->preview, "Also write an image of the probes' irradiance (each grid's middle layer, seen from above)");
   sub->add_option("--points", f->points, "Probes at explicit points: \"x,y,z;x,y,z\"");
   sub->add_option("--grid", f->grid, "A probe grid MIN:MAX:COUNTS, e.g. 0,0,0:4,3,5:5,4,6 (or MIN:MAX with --spacing)");
@@ -172,6 +176,7 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--store-samples", f->storeSamples, "Rays per texel of each probe's map")->capture_default_str()->check(Within(limits::kStoreSamples));
   sub->add_flag("--ktx2", f->ktx2, "Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient");
   sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");
+  AddShardFlag(*sub, f->shard, "the probes (probes K, K+N, ... of every set in order)");
   AddCommonFlags(*sub, f->common, true);
   #ifdef PROBEBAKE_FORWARD_BAKE
   return {sub, [f] { (void)f; return RunInBaker(); }};  // f must outlive parsing: CLI11 writes into it

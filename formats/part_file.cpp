@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "core/error.h"
+#include "sh/coeffs.h"
 
 namespace probebake {
 namespace {
@@ -42,6 +43,68 @@ std::string Text(const nlohmann::json& j, const char* key, const std::string& wh
   return it->get<std::string>();
 }
 
+// Doubles as their bit patterns: exact, NaN and Inf included (JSON numbers are neither).
+std::string DoubleBits(const double* v, size_t n) {
+  std::string text;
+  for (size_t i = 0; i < n; ++i) {
+    uint64_t u;
+    std::memcpy(&u, &v[i], 8);
+    text += Hex64(u);
+  }
+  return text;
+}
+
+std::vector<double> ParseDoubleBits(const nlohmann::json& j, const char* key, size_t most, const std::string& where) {
+  const auto it = j.find(key);
+  const std::string how = where + ": \"" + key + "\" must be doubles as 16 hex digits each";
+  PROBEBAKE_CHECK(it != j.end() && it->is_string(), how);
+  const std::string& text = it->get_ref<const std::string&>();
+  PROBEBAKE_CHECK(!text.empty() && text.size() % 16 == 0 && text.size() / 16 <= most &&
+                      text.find_first_not_of("0123456789abcdef") == std::string::npos,
+                  how);
+  std::vector<double> v(text.size() / 16);
+  for (size_t i = 0; i < v.size(); ++i) {
+    const uint64_t u = std::stoull(text.substr(16 * i, 16), nullptr, 16);
+    std::memcpy(&v[i], &u, 8);
+  }
+  return v;
+}
+
+bool Flag(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto it = j.find(key);
+  PROBEBAKE_CHECK(it != j.end() && it->is_boolean(), where + ": \"" + key + "\" must be true or false");
+  return it->get<bool>();
+}
+
+Vec3 ParseVec3Bits(const nlohmann::json& j, const char* key, const std::string& where) {
+  const std::vector<double> v = ParseDoubleBits(j, key, 3, where);
+  PROBEBAKE_CHECK(v.size() == 3, where + ": \"" + key + "\" must be 3 doubles");
+  return {v[0], v[1], v[2]};
+}
+
+double ParseDouble(const nlohmann::json& j, const char* key, const std::string& where) {
+  const std::vector<double> v = ParseDoubleBits(j, key, 1, where);
+  return v[0];
+}
+
+BakedProbe ParseProbe(const nlohmann::json& j, const std::string& where) {
+  BakedProbe p;
+  p.valid = Flag(j, "valid", where);
+  p.relocated = Flag(j, "relocated", where);
+  p.rays = int(Count(j, "rays", uint64_t(std::numeric_limits<int>::max()), where));
+  p.cast = Count(j, "cast", std::numeric_limits<uint64_t>::max(), where);
+  p.position = ParseVec3Bits(j, "position", where);
+  p.requested = ParseVec3Bits(j, "requested", where);
+  p.backFaceFraction = ParseDouble(j, "backface", where);
+  p.noise = ParseDouble(j, "noise", where);
+  const std::vector<double> sh = ParseDoubleBits(j, "sh", 3 * kMaxShCoeffs, where);
+  PROBEBAKE_CHECK(sh.size() % 3 == 0 && IsShCoeffCount(int(sh.size() / 3)), where + ": \"sh\" must hold 4, 9 or 16 RGB coefficients");
+  p.sh.count = int(sh.size() / 3);
+  for (int i = 0; i < p.sh.count; ++i)
+    for (int c = 0; c < 3; ++c) p.sh.c[i][c] = sh[3 * i + c];
+  return p;
+}
+
 }  // namespace
 
 std::string PartHeaderLine(const PartHeader& h) {
@@ -52,12 +115,29 @@ std::string PartHeaderLine(const PartHeader& h) {
   j["shard"] = h.shard;
   j["shards"] = h.shards;
   j["items"] = h.items;
+  if (!h.bake.empty()) j["bake"] = nlohmann::ordered_json::parse(h.bake);
   return j.dump() + "\n";
 }
 
 std::string PartItemLine(const PartItem& item) {
   nlohmann::ordered_json j;
   j["index"] = item.index;
+  if (item.probe) {
+    const BakedProbe& p = *item.probe;
+    j["valid"] = p.valid;
+    j["relocated"] = p.relocated;
+    j["rays"] = p.rays;
+    j["cast"] = p.cast;
+    const double position[3] = {p.position.x, p.position.y, p.position.z}, requested[3] = {p.requested.x, p.requested.y, p.requested.z};
+    j["position"] = DoubleBits(position, 3);
+    j["requested"] = DoubleBits(requested, 3);
+    j["backface"] = DoubleBits(&p.backFaceFraction, 1);
+    j["noise"] = DoubleBits(&p.noise, 1);
+    std::vector<double> sh;
+    for (int i = 0; i < p.sh.count; ++i) sh.insert(sh.end(), p.sh.c[i].begin(), p.sh.c[i].end());
+    j["sh"] = DoubleBits(sh.data(), sh.size());
+    return j.dump() + "\n";
+  }
   j["file"] = item.file;
   j["text"] = item.text;
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
@@ -97,14 +177,22 @@ PartFile ReadPartFile(const std::string& path) {
       PROBEBAKE_CHECK(h.shards >= 1, where + ": \"shards\" must be at least 1");
       h.shard = int(Count(j, "shard", uint64_t(h.shards - 1), where));
       h.items = Count(j, "items", std::numeric_limits<uint32_t>::max(), where);
+      if (h.command == "probes") {
+        PROBEBAKE_CHECK(j.contains("bake") && j["bake"].is_object(), where + ": a \"probes\" part needs its \"bake\" object");
+        h.bake = j["bake"].dump();
+      }
       next = uint64_t(h.shard);
       haveHeader = true;
       continue;
     }
     PartItem item;
     item.index = Count(j, "index", std::numeric_limits<uint64_t>::max(), where);
-    item.file = Text(j, "file", where);
-    item.text = Text(j, "text", where);
+    if (part.header.command == "probes") {
+      item.probe = ParseProbe(j, where);
+    } else {
+      item.file = Text(j, "file", where);
+      item.text = Text(j, "text", where);
+    }
     PROBEBAKE_CHECK(item.index < part.header.items, where + ": item " + std::to_string(item.index) + " is past the batch's " +
                                                         std::to_string(part.header.items) + " items");
     PROBEBAKE_CHECK(item.index % uint64_t(part.header.shards) == uint64_t(part.header.shard),

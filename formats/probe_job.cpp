@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.h"
 #include "bake/capture.h"
@@ -15,6 +17,7 @@
 #include "formats/bake_limits.h"
 #include "formats/bake_world.h"
 #include "formats/env_map_file.h"
+#include "formats/file_bytes.h"
 #include "formats/gltf_scene.h"
 #include "formats/image_file.h"
 #include "formats/probe_file.h"
@@ -48,6 +51,180 @@ std::string SettingsJson(const BakeDescription& b, const std::string& scene) {
   return j.dump();
 }
 
+// What the probe file needs beside the probes, the same for the one-process bake and merge.
+struct ProbeOutputs {
+  std::string scenePath, outputPath, previewPath;
+  bool ktx2 = false;
+  std::vector<ProbeSet> sets;
+  int coeffs = 9;
+  ShConvention convention = ShConvention::Raw;
+  double noiseTarget = 0;
+  std::string settingsJson;
+};
+
+ProbeOutputs OutputsOf(const ProbeJobSpec& spec) {
+  const BakeDescription& b = spec.bake;
+  return {spec.scenePath, spec.outputPath, spec.previewPath, spec.ktx2, b.sets, b.probe.coeffs, b.convention, b.probe.noiseTarget,
+          SettingsJson(b, spec.scenePath)};
+}
+
+// The probe counts of the report, the warning about black probes, and the refusal of a
+// coefficient past float range (it would be stored as Inf), before anything is written.
+void ReviewProbes(const ProbeOutputs& o, const ProbeBakeResult& result, ProbeJobReport& report) {
+  report.rays = result.rays;
+  report.missedNoiseTarget = result.missedNoiseTarget;
+  report.worstNoise = result.worstNoise;
+  // Probes exactly black (L_0 = 0 in every channel) saw no light at all: usually a blocked sky
+  // (a single-sided shell around the scene absorbs from behind) or no light in the scene.
+  std::string blackSets;
+  size_t black = 0;
+  for (size_t s = 0; s < result.sets.size(); ++s) {
+    size_t inSet = 0;
+    for (const BakedProbe& p : result.sets[s]) {
+      ++report.probes;
+      report.invalid += !p.valid;
+      report.relocated += p.relocated;
+      report.filled += p.filled;
+      inSet += p.sh.c[0][0] == 0.0 && p.sh.c[0][1] == 0.0 && p.sh.c[0][2] == 0.0;
+    }
+    if (inSet)
+      blackSets += std::string(blackSets.empty() ? "" : ", ") + "set " + std::to_string(s) +
+                   (o.sets[s].name.empty() ? "" : " ('" + o.sets[s].name + "')") + " " + std::to_string(inSet);
+    black += inSet;
+  }
+  if (black)
+    report.warnings.push_back(std::to_string(black) + " of " + std::to_string(report.probes) + " probes of '" + o.scenePath +
+                              "' are exactly black (L0 = 0: no light reaches them): " + blackSets +
+                              "; is the sky blocked (a single-sided surface around the scene absorbs from behind) or the scene unlit?");
+  for (size_t s = 0; s < result.sets.size(); ++s)
+    for (size_t k = 0; k < result.sets[s].size(); ++k) {
+      const BakedProbe& p = result.sets[s][k];
+      for (int i = 0; i < o.coeffs; ++i)
+        for (int c = 0; c < 3; ++c)
+          if (!std::isfinite(p.sh.c[i][c]) || std::abs(p.sh.c[i][c]) > 3e38)
+            throw Error("cannot bake '" + o.scenePath + "': probe " + std::to_string(k) + " of set " + std::to_string(s) +
+                        " has a coefficient that is not a finite 32-bit float; the environment, the ambient or a light is too bright");
+    }
+}
+
+// The --ktx2 textures, the probe file and the preview, into the open OutputBatch.
+void WriteProbeOutputs(const ProbeOutputs& o, const ProbeBakeResult& result, std::optional<ProbeMapsInfo> maps, ProbeJobReport& report) {
+  ProbeFileContents contents;
+  contents.sets = o.sets;
+  contents.result = &result;
+  contents.coeffs = o.coeffs;
+  contents.convention = o.convention;
+  contents.settingsJson = o.settingsJson;
+  contents.maps = std::move(maps);
+  if (o.ktx2) {
+    contents.textures = ProbeTextureFiles(o.outputPath, o.sets, o.coeffs);
+    WriteProbeTextures(contents.textures, o.sets, result, o.convention);  // before the JSON that names them
+  }
+  report.written = WriteProbeFiles(o.outputPath, contents);
+  if (contents.maps) report.written.push_back(contents.maps->file);
+  for (const ProbeTextureFile& t : contents.textures) report.written.push_back(t.path);
+  if (!o.previewPath.empty()) report.written.push_back(WriteProbePreview(o.previewPath, o.sets, result));
+}
+
+// A part's "bake" object: ProbeOutputs as JSON (finite doubles round-trip exactly as numbers).
+nlohmann::ordered_json BakeObject(const ProbeOutputs& o) {
+  using Json = nlohmann::ordered_json;
+  auto vec = [](const Vec3& v) { return Json::array({v.x, v.y, v.z}); };
+  Json j;
+  j["scene"] = o.scenePath;
+  j["settings"] = o.settingsJson;
+  j["coeffs"] = o.coeffs;
+  j["convention"] = ShConventionName(o.convention);
+  j["noise_target"] = o.noiseTarget;
+  j["ktx2"] = o.ktx2;
+  j["preview"] = o.previewPath;
+  j["sets"] = Json::array();
+  for (const ProbeSet& set : o.sets) {
+    Json js;
+    js["name"] = set.name;
+    if (set.kind == ProbeSet::Kind::Grid) {
+      js["grid"] = {{"min", vec(set.min)}, {"max", vec(set.max)}, {"counts", set.counts}};
+    } else {
+      js["points"] = Json::array();
+      for (const Vec3& q : set.points) js["points"].push_back(vec(q));
+    }
+    j["sets"].push_back(js);
+  }
+  return j;
+}
+
+ProbeOutputs ParseBakeObject(const std::string& text, const std::string& where) {
+  ProbeOutputs o;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    auto vec = [](const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
+    o.scenePath = j.at("scene").get<std::string>();
+    o.settingsJson = j.at("settings").get<std::string>();
+    o.coeffs = j.at("coeffs").get<int>();
+    const auto convention = ParseShConvention(j.at("convention").get<std::string>());
+    if (!convention || !IsShCoeffCount(o.coeffs)) throw Error("unknown convention or coefficient count");
+    o.convention = *convention;
+    o.noiseTarget = j.at("noise_target").get<double>();
+    o.ktx2 = j.at("ktx2").get<bool>();
+    o.previewPath = j.at("preview").get<std::string>();
+    for (const nlohmann::json& js : j.at("sets")) {
+      ProbeSet set;
+      if (js.contains("grid")) {
+        const nlohmann::json& g = js.at("grid");
+        std::array<int, 3> counts;
+        for (int a = 0; a < 3; ++a) counts[a] = g.at("counts").at(a).get<int>();
+        set = ProbeSet::Grid(vec(g.at("min")), vec(g.at("max")), counts);
+      } else {
+        std::vector<Vec3> points;
+        for (const nlohmann::json& q : js.at("points")) points.push_back(vec(q));
+        set = ProbeSet::Points(std::move(points));
+      }
+      set.name = js.at("name").get<std::string>();
+      o.sets.push_back(std::move(set));
+    }
+    if (!nlohmann::json::parse(o.settingsJson).is_object()) throw Error("\"settings\" is not a JSON object");
+  } catch (const std::exception& e) {
+    throw Error(where + ": its \"bake\" object is not one probebake wrote (" + e.what() + ")");
+  }
+  return o;
+}
+
+// A shard's batch: the bytes of every file the bake reads and every setting that shapes the
+// probe file. Threads, -q and -v shape nothing, so shards may differ in them.
+uint64_t BatchId(const ProbeJobSpec& spec, const std::string& bakeObject) {
+  const BakeDescription& b = spec.bake;
+  auto addFile = [](uint64_t hash, const std::string& path) {
+    if (path.empty()) return Fnv1a64("-", hash);
+    const std::vector<uint8_t> bytes = ReadFileBytes(path);
+    hash = Fnv1a64(std::to_string(bytes.size()) + ":", hash);
+    return Fnv1a64(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), hash);
+  };
+  uint64_t hash = Fnv1a64("probes\n" + bakeObject + "\n" + b.environmentLayout + "\n");
+  hash = addFile(hash, spec.scenePath);
+  hash = addFile(hash, spec.descriptionPath);
+  hash = addFile(hash, b.environmentMap);
+  for (const auto& [name, light] : b.lights) hash = addFile(Fnv1a64(name, hash), light.cookiePath);
+  return hash;
+}
+
+void WritePart(const ProbeJobSpec& spec, const Shard& shard, const ProbeBakeResult& result, uint64_t probes) {
+  const std::string bake = BakeObject(OutputsOf(spec)).dump();
+  PartHeader header{"probes", BatchId(spec, bake), shard.index, shard.count, probes, bake};
+  AtomicFile file(spec.outputPath);
+  std::ofstream out(file.TempPath(), std::ios::binary);
+  if (!out) throw Error("cannot write '" + spec.outputPath + "': " + std::strerror(errno));
+  out << PartHeaderLine(header);
+  uint64_t t = 0;
+  for (const auto& set : result.sets)
+    for (const BakedProbe& p : set) {
+      if (shard.Holds(t)) out << PartItemLine({t, "", "", p});
+      ++t;
+    }
+  out.close();
+  if (!out) throw Error("cannot write '" + spec.outputPath + "' (disk full?)");
+  file.Commit();
+}
+
 }  // namespace
 
 uint64_t ProbeBakeMemoryEstimate(uint64_t probes, int coeffs) {
@@ -75,15 +252,24 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
     throw Error(msg);
   }
   if (b.probe.rays < 4) throw UsageError("--rays must be at least 4");
-  if (std::filesystem::path(spec.outputPath).extension() != ".json")
+  const bool sharded = spec.shard.has_value();
+  const Shard shard = spec.shard.value_or(Shard{});
+  if (sharded && spec.store)
+    throw UsageError("--store does not split over shards: bake the probes' maps in one process (without --shard)");
+  if (!sharded && std::filesystem::path(spec.outputPath).extension() != ".json")
     throw UsageError("cannot write '" + spec.outputPath + "': the probe file's name must end in .json");
   ProtectBakeInputs(spec.scenePath, b);
-  // Fail on a missing or read-only folder, or an output that is an input, before baking.
-  for (const std::string& path : {spec.outputPath, ProbeBinaryPath(spec.outputPath)}) const AtomicFile writable(path);
+  // Fail on a missing or read-only folder, or an output that is an input, before baking (a
+  // shard writes only its part: merge writes the rest, maybe elsewhere).
+  if (sharded) {
+    const AtomicFile writable(spec.outputPath);
+  } else {
+    for (const std::string& path : {spec.outputPath, ProbeBinaryPath(spec.outputPath)}) const AtomicFile writable(path);
+  }
   if (!spec.previewPath.empty()) {
     if (!ImageFormatFromPath(spec.previewPath) || IsTextureFormat(*ImageFormatFromPath(spec.previewPath)))
       throw UsageError("cannot write '" + spec.previewPath + "': the preview is an image (.exr .hdr .png .tif .jpg)");
-    const AtomicFile writable(spec.previewPath);
+    if (!sharded) const AtomicFile writable(spec.previewPath);
   }
 
   ProbeJobReport report;
@@ -108,56 +294,35 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
 
   std::atomic<size_t> done{0};
   std::atomic<uint64_t> rays{0};
+  size_t baking = 0;  // the probes this process bakes
+  for (uint64_t t = 0; t < probes; ++t) baking += shard.Holds(t);
   const auto t0 = std::chrono::steady_clock::now();
-  const ProbeBakeResult result = BakeProbes(world, b.sets, b.probe, [&](uint64_t cast) {
+  ProbeBakeResult result = BakeProbeShard(world, b.sets, b.probe, shard, [&](uint64_t cast) {
     const size_t d = ++done;
     const uint64_t r = rays += cast;
-    if (spec.progress) spec.progress(d, probes, r);
+    if (spec.progress) spec.progress(d, baking, r);
   });
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  report.rays = result.rays;
-  report.missedNoiseTarget = result.missedNoiseTarget;
-  report.worstNoise = result.worstNoise;
-  // Probes exactly black (L_0 = 0 in every channel) saw no light at all: usually a blocked sky
-  // (a single-sided shell around the scene absorbs from behind) or no light in the scene.
-  std::string blackSets;
-  size_t black = 0;
-  for (size_t s = 0; s < result.sets.size(); ++s) {
-    size_t inSet = 0;
-    for (const BakedProbe& p : result.sets[s]) {
-      ++report.probes;
-      report.invalid += !p.valid;
-      report.relocated += p.relocated;
-      report.filled += p.filled;
-      inSet += p.sh.c[0][0] == 0.0 && p.sh.c[0][1] == 0.0 && p.sh.c[0][2] == 0.0;
-    }
-    if (inSet)
-      blackSets += std::string(blackSets.empty() ? "" : ", ") + "set " + std::to_string(s) +
-                   (b.sets[s].name.empty() ? "" : " ('" + b.sets[s].name + "')") + " " + std::to_string(inSet);
-    black += inSet;
+  if (sharded) {
+    WritePart(spec, shard, result, probes);
+    report.written = {spec.outputPath};
+    report.rays = result.rays;
+    uint64_t t = 0;
+    for (const auto& set : result.sets)
+      for (const BakedProbe& p : set)
+        if (shard.Holds(t++)) {
+          ++report.probes;
+          report.invalid += !p.valid;
+          report.relocated += p.relocated;
+        }
+    return report;
   }
-  if (black)
-    report.warnings.push_back(std::to_string(black) + " of " + std::to_string(report.probes) + " probes of '" + spec.scenePath +
-                              "' are exactly black (L0 = 0: no light reaches them): " + blackSets +
-                              "; is the sky blocked (a single-sided surface around the scene absorbs from behind) or the scene unlit?");
+  FinishProbeBake(b.sets, b.probe, result);
+  const ProbeOutputs outputs = OutputsOf(spec);
+  ReviewProbes(outputs, result, report);
 
-  OutputBatch outputs;  // every file of the run renamed into place together, at the end
-  // Checked before anything is written: a coefficient past float range would be stored as Inf.
-  for (size_t s = 0; s < result.sets.size(); ++s)
-    for (size_t k = 0; k < result.sets[s].size(); ++k) {
-      const BakedProbe& p = result.sets[s][k];
-      for (int i = 0; i < b.probe.coeffs; ++i)
-        for (int c = 0; c < 3; ++c)
-          if (!std::isfinite(p.sh.c[i][c]) || std::abs(p.sh.c[i][c]) > 3e38)
-            throw Error("cannot bake '" + spec.scenePath + "': probe " + std::to_string(k) + " of set " + std::to_string(s) +
-                        " has a coefficient that is not a finite 32-bit float; the environment, the ambient or a light is too bright");
-    }
-  ProbeFileContents contents;
-  contents.sets = b.sets;
-  contents.result = &result;
-  contents.coeffs = b.probe.coeffs;
-  contents.convention = b.convention;
-  contents.settingsJson = SettingsJson(b, spec.scenePath);
+  OutputBatch batch;  // every file of the run renamed into place together, at the end
+  std::optional<ProbeMapsInfo> maps;
   if (spec.store) {
     // Tiles: octahedral maps on a near-square grid of probes, cube probes one row each (+X −X +Y −Y +Z −Z).
     const int n = spec.storeSize;
@@ -185,17 +350,49 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
     o.exrPixelType = ExrPixelType::Half;
     WriteImage(file.TempPath(), atlas, o, ImageFormat::Exr);
     file.Commit();
-    contents.maps = info;
+    maps = info;
   }
-  if (spec.ktx2) {
-    contents.textures = ProbeTextureFiles(spec.outputPath, b.sets, b.probe.coeffs);
-    WriteProbeTextures(contents.textures, b.sets, result, b.convention);  // before the JSON that names them
+  WriteProbeOutputs(outputs, result, maps, report);
+  batch.Commit();
+  return report;
+}
+
+ProbeJobReport MergeProbeParts(const std::vector<const PartFile*>& shards, const std::string& outputPath) {
+  const PartFile& first = *shards.at(0);
+  ProbeOutputs o = ParseBakeObject(first.header.bake, "'" + first.path + "'");
+  o.outputPath = outputPath;
+  if (std::filesystem::path(outputPath).extension() != ".json")
+    throw UsageError("cannot write '" + outputPath + "': the probe file's name must end in .json");
+  for (const std::string& path : {outputPath, ProbeBinaryPath(outputPath)}) const AtomicFile writable(path);
+  uint64_t total = 0;
+  for (const ProbeSet& set : o.sets) total += set.Count();
+  if (total != first.header.items)
+    throw Error("'" + first.path + "': its sets hold " + std::to_string(total) + " probes, not the " + std::to_string(first.header.items) +
+                " its header counts");
+  ProbeBakeResult result;
+  const uint64_t n = shards.size();
+  uint64_t t = 0;
+  for (const ProbeSet& set : o.sets) {
+    std::vector<BakedProbe>& probes = result.sets.emplace_back();
+    probes.reserve(set.Count());
+    for (size_t k = 0; k < set.Count(); ++k, ++t) {
+      const PartFile& part = *shards[t % n];
+      const PartItem& item = part.items.at(t / n);
+      if (item.index != t || !item.probe || item.probe->sh.count != o.coeffs)
+        throw Error("'" + part.path + "': probe " + std::to_string(item.index) + " is not one of this bake's " + std::to_string(o.coeffs) +
+                    "-coefficient probes in order");
+      probes.push_back(*item.probe);
+    }
   }
-  report.written = WriteProbeFiles(spec.outputPath, contents);
-  if (contents.maps) report.written.push_back(contents.maps->file);
-  for (const ProbeTextureFile& t : contents.textures) report.written.push_back(t.path);
-  if (!spec.previewPath.empty()) report.written.push_back(WriteProbePreview(spec.previewPath, b.sets, result));
-  outputs.Commit();
+  ProbeBakeSettings settings;
+  settings.coeffs = o.coeffs;
+  settings.noiseTarget = o.noiseTarget;
+  FinishProbeBake(o.sets, settings, result);
+  ProbeJobReport report;
+  ReviewProbes(o, result, report);
+  OutputBatch batch;
+  WriteProbeOutputs(o, result, std::nullopt, report);
+  batch.Commit();
   return report;
 }
 

@@ -1,12 +1,16 @@
 #pragma once
 // `probebake probes`: load the scene and what the bake needs beside it (environment map, spot
-// cookies), check the bake will fit, bake every probe set, and write the probe file.
+// cookies), check the bake will fit, bake every probe set, and write the probe file; or, with a
+// shard, bake that shard's probes and write a part file, which `probebake merge` joins with the
+// others' into the same probe file (MergeProbeParts).
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/shard.h"
 #include "formats/bake_description.h"
+#include "formats/part_file.h"
 
 namespace probebake {
 
@@ -19,6 +23,9 @@ struct ProbeJobSpec {
   std::optional<Layout> store;
   int storeSize = 16, storeSamples = 16;
   BakeDescription bake;
+  std::string descriptionPath;  // --bake, if given: its bytes are part of a shard's batch id
+  // Given (--shard, even 0/1): bake only this shard's probes and write a part file to outputPath.
+  std::optional<Shard> shard;
   // Called from worker threads after each probe: probes done, total, rays cast so far.
   std::function<void(size_t done, size_t total, uint64_t rays)> progress;
 };
@@ -34,6 +41,12 @@ struct ProbeJobReport {
 };
 
 ProbeJobReport RunProbeJob(const ProbeJobSpec& spec);
+
+// `merge` of a "probes" batch: shards[k] is shard k's part, the caller having checked that they
+// are one batch's and none is missing or short. Fills invalid probes and writes the probe file
+// at `outputPath` (and the --ktx2 textures and --preview the bake asked for), byte for byte what
+// the one-process bake writes.
+ProbeJobReport MergeProbeParts(const std::vector<const PartFile*>& shards, const std::string& outputPath);
 
 // Bytes a bake of `probes` probes needs while it runs, for the refusal before it starts.
 uint64_t ProbeBakeMemoryEstimate(uint64_t probes, int coeffs);

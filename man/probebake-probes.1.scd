@@ -84,6 +84,23 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 *--store-samples* _n_
 	Rays per texel of each probe's map, 1 to 65536 (default 16).
 
+*--shard* _K/N_ | *auto* | *auto/*_N_
+	Bake only shard _K_ of _N_ (from 0): probes _K_, _K_+_N_, _K_+2_N_, ... of the bake's global
+	order (the sets in order, each in its own order), interleaved so that neighbouring probes,
+	which cost alike, spread over the shards. Each probe is baked from its own random streams, as
+	in the one-process bake. *-o* then names the part file to write (any name), which holds each
+	probe as baked (before invalid probes are filled, which needs neighbours of other shards) and
+	the bake's identity: a hash of the scene file, the description file, the sky map, the cookies
+	and every setting that shapes the probe file. *probebake merge* _parts_ *-o* _name.json_ fills
+	the invalid probes and writes _name.json_, _name.bin_ and the *--ktx2* textures and
+	*--preview* the shards were given, byte for byte what one process writes (*probebake-merge*(1)).
+	Give every shard the same arguments (the same paths too: the scene's path is recorded in the
+	probe file); only *-j*, *-q*, *-v* and *--shard* may differ. *--preview* is then written by
+	merge, at the path as given (relative to merge's folder). *--store* does not split (a usage
+	error with *--shard*). *auto* takes the shard from a Slurm job array (*SLURM_ARRAY_TASK_ID* -
+	*SLURM_ARRAY_TASK_MIN* of *SLURM_ARRAY_TASK_COUNT*), *auto/*_N_ from Slurm or a Kubernetes
+	Indexed Job (*JOB_COMPLETION_INDEX*). A rerun shard writes the same bytes.
+
 *--ktx2*
 	Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient:
 	_name_\__set_\_sh_i_.ktx2, texel (i, j, k) = probe (i, j, k) (*probebake-probes*(5)).
@@ -199,8 +216,13 @@ into place together (*probebake*(1), OUTPUTS).
 probebake probes room.gltf --bake room_bake.json -o room_probes.json --preview room.png
 probebake probes room.gltf --points "0,1.2,0;1,1.2,0" --sky sky.exr -o probes.json
 probebake probes level.glb --grid -10,0,-10:10,4,10 --spacing 1 --relocate --convention unity -o level.json
+
+# The same bake as 8 shards on the cores of one machine (or a farm), then merged:
+parallel probebake probes level.glb --grid -10,0,-10:10,4,10 --spacing 1 --relocate --convention unity \
+  -j1 --shard {}/8 -o parts/{}.part ::: $(seq 0 7)
+probebake merge parts/*.part -o level.json
 ```
 
 # SEE ALSO
 
-*probebake*(1), *probebake-bake*(5), *probebake-probes*(5), *probebake-sh*(1)
+*probebake*(1), *probebake-bake*(5), *probebake-probes*(5), *probebake-merge*(1), *probebake-sh*(1)

@@ -38,6 +38,7 @@ double BackFaceFraction(const BakeWorld& world, const Vec3& p, int rays, Rng& rn
 
 struct ProbeTask {
   size_t set, index;
+  uint64_t id;  // in the bake's global order: its random streams' id
 };
 
 // What the probe sees, L(d) = V(d) S(d) + (1 − V(d)) H(d) with V the visibility of the sky S and
@@ -324,8 +325,8 @@ ProbeDirectionSet ProbeDirections(int n, Rng& rng) {
   return out;
 }
 
-ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
-                           const std::function<void(uint64_t)>& onProbeDone) {
+ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
+                               const Shard& shard, const std::function<void(uint64_t)>& onProbeDone) {
   BakeWorld world = given;
   for (BakeLight& l : world.lights) l.Prepare();
   std::optional<EmitterSampler> emitters;
@@ -340,37 +341,53 @@ ProbeBakeResult BakeProbes(const BakeWorld& given, const std::vector<ProbeSet>& 
       view.means.emplace_back(n, view.sky->MeanOutsidePeaks(4 * n));
     }
   }
-  std::vector<ProbeTask> tasks;
+  std::vector<ProbeTask> tasks;  // the shard's probes; probe t of the bake is its id
   ProbeBakeResult result;
+  size_t t = 0;
   for (size_t s = 0; s < sets.size(); ++s) {
     result.sets.emplace_back(sets[s].Count());
-    for (size_t k = 0; k < sets[s].Count(); ++k) tasks.push_back({s, k});
+    for (size_t k = 0; k < sets[s].Count(); ++k, ++t)
+      if (shard.Holds(t)) tasks.push_back({s, k, t});
   }
-  std::atomic<uint64_t> rays{0};
-  tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
+  tbb::parallel_for(size_t(0), tasks.size(), [&](size_t i) {
+    const ProbeTask& task = tasks[i];
     uint64_t cast = 0;
-    BakedProbe probe = BakeOne(world, view, sets[tasks[t].set], tasks[t].index, t, settings, cast);
+    BakedProbe probe = BakeOne(world, view, sets[task.set], task.index, task.id, settings, cast);
     if (settings.noiseTarget > 0.0) {
       const int most = settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays;
       ProbeBakeSettings more = settings;
       while (probe.noise > settings.noiseTarget && more.rays * 2 <= most) {
         more.rays *= 2;
-        probe = BakeOne(world, view, sets[tasks[t].set], tasks[t].index, t, more, cast);
+        probe = BakeOne(world, view, sets[task.set], task.index, task.id, more, cast);
       }
     }
-    result.sets[tasks[t].set][tasks[t].index] = probe;
-    rays += cast;
+    probe.cast = cast;
+    result.sets[task.set][task.index] = probe;
     if (onProbeDone) onProbeDone(cast);
   });
+  for (const auto& set : result.sets)
+    for (const BakedProbe& p : set) result.rays += p.cast;
+  return result;
+}
+
+void FinishProbeBake(const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings, ProbeBakeResult& result) {
   for (size_t s = 0; s < sets.size(); ++s) FillInvalid(sets[s], result.sets[s]);
-  result.rays = rays;
-  if (settings.noiseTarget > 0.0)
-    for (const auto& set : result.sets)
-      for (const BakedProbe& p : set) {
-        if (!p.valid) continue;  // inside geometry: its rays measure nothing a consumer sees
-        result.missedNoiseTarget += p.noise > settings.noiseTarget;
-        result.worstNoise = std::max(result.worstNoise, p.noise);
-      }
+  result.rays = 0;
+  result.missedNoiseTarget = 0;
+  result.worstNoise = 0;
+  for (const auto& set : result.sets)
+    for (const BakedProbe& p : set) {
+      result.rays += p.cast;
+      if (settings.noiseTarget <= 0.0 || !p.valid) continue;  // inside geometry: its rays measure nothing a consumer sees
+      result.missedNoiseTarget += p.noise > settings.noiseTarget;
+      result.worstNoise = std::max(result.worstNoise, p.noise);
+    }
+}
+
+ProbeBakeResult BakeProbes(const BakeWorld& world, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
+                           const std::function<void(uint64_t)>& onProbeDone) {
+  ProbeBakeResult result = BakeProbeShard(world, sets, settings, Shard{}, onProbeDone);
+  FinishProbeBake(sets, settings, result);
   return result;
 }
 

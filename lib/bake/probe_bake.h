@@ -24,6 +24,7 @@
 
 #include "bake/integrator.h"
 #include "bake/probe_set.h"
+#include "core/shard.h"
 #include "sh/coeffs.h"
 #include "sh/window.h"
 
@@ -54,6 +55,7 @@ struct BakedProbe {
   // fourth stratum).
   double noise = 0;
   int rays = 0;      // rays it was baked with (more than the setting under a noise target)
+  uint64_t cast = 0;  // rays traced for it, relocation tests and shadow rays included (0: not baked)
   ShCoeffs sh;
 };
 
@@ -67,8 +69,20 @@ struct ProbeBakeResult {
 };
 
 // `onProbeDone` is called after each probe from the worker threads (for progress).
+// BakeProbes = BakeProbeShard of the whole bake, then FinishProbeBake.
 ProbeBakeResult BakeProbes(const BakeWorld& world, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
                            const std::function<void(uint64_t rays)>& onProbeDone = {});
+
+// The probes of one shard (`probes --shard K/N`): probe t of the bake's global order (sets in
+// order, each in its own order) when shard.Holds(t), each from its own random streams, so exactly
+// as the whole bake bakes it; the others stay default (cast 0). Nothing that needs neighbours is
+// done: the result is what FinishProbeBake takes, once every shard's probes are in one result.
+ProbeBakeResult BakeProbeShard(const BakeWorld& world, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
+                               const Shard& shard, const std::function<void(uint64_t rays)>& onProbeDone = {});
+
+// The steps after every probe is baked: invalid probes filled from their neighbours, the rays
+// cast summed, and the noise target's tallies.
+void FinishProbeBake(const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings, ProbeBakeResult& result);
 
 // The probe-ray directions of one probe: N points of a spherical Fibonacci set, turned by a
 // random rotation from `rng`, in the order of a curve over the sphere (so that neighbours in the
