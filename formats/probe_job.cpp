@@ -18,6 +18,7 @@
 #include "formats/bake_world.h"
 #include "formats/env_map_file.h"
 #include "formats/file_bytes.h"
+#include "formats/gltf_files.h"
 #include "formats/gltf_scene.h"
 #include "formats/image_file.h"
 #include "formats/probe_file.h"
@@ -189,8 +190,8 @@ ProbeOutputs ParseBakeObject(const std::string& text, const std::string& where) 
   return o;
 }
 
-// A shard's batch: the bytes of every file the bake reads and every setting that shapes the
-// probe file. Threads, -q and -v shape nothing, so shards may differ in them.
+// A shard's batch: the bytes of every file the bake reads (the glTF with its buffers and images,
+// the description, the sky, the cookies) and every setting that shapes the probe file. Threads, -q and -v shape nothing, so shards may differ in them.
 uint64_t BatchId(const ProbeJobSpec& spec, const std::string& bakeObject) {
   const BakeDescription& b = spec.bake;
   auto addFile = [](uint64_t hash, const std::string& path) {
@@ -200,7 +201,7 @@ uint64_t BatchId(const ProbeJobSpec& spec, const std::string& bakeObject) {
     return Fnv1a64(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), hash);
   };
   uint64_t hash = Fnv1a64("probes\n" + bakeObject + "\n" + b.environmentLayout + "\n");
-  hash = addFile(hash, spec.scenePath);
+  for (const std::string& file : GltfAssetFiles(spec.scenePath)) hash = addFile(hash, file);
   hash = addFile(hash, spec.descriptionPath);
   hash = addFile(hash, b.environmentMap);
   for (const auto& [name, light] : b.lights) hash = addFile(Fnv1a64(name, hash), light.cookiePath);

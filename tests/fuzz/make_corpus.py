@@ -96,12 +96,16 @@ def main(binary):
             subprocess.run([binary, "prefilter", os.path.join(ROOT, "examples/courtyard.exr"), "-q", "-o", out] + args, check=True)
             put("runtime_ktx2", name, open(out, "rb").read())
 
-    # merge's part files (formats/part_file.h): shards of a JSON and a text batch.
+    # merge's part files (formats/part_file.h): shards of a JSON and a text batch, and of a probe bake.
     with tempfile.TemporaryDirectory() as d:
         for name, args in (("sh_json_1of2.part", ["--json", "--shard", "1/2"]), ("sh_text_0of3.part", ["--coeffs", "4", "--shard", "0/3"])):
             out = os.path.join(d, name)
             subprocess.run([binary, "sh"] + ["examples/courtyard.exr"] * 3 + ["-q", "-o", out] + args, check=True, cwd=ROOT)
             put("part", name, open(out, "rb").read())
+        out = os.path.join(d, "probes_1of2.part")
+        subprocess.run([binary, "probes", "examples/room.gltf", "--sky-color", "1,1,1", "--rays", "8", "--grid", "-0.85,0.3,-1.32:0.85,1.1,1.32:2,2,2",
+                        "--points", "0,1.5,0;1,1,1", "-q", "--shard", "1/2", "-o", out], check=True, cwd=ROOT)
+        put("part", "probes_1of2.part", open(out, "rb").read())
 
 
 if __name__ == "__main__":
