@@ -173,7 +173,10 @@ ProbeOutputs ParseBakeObject(const std::string& text, const std::string& where) 
       if (js.contains("grid")) {
         const nlohmann::json& g = js.at("grid");
         std::array<int, 3> counts;
-        for (int a = 0; a < 3; ++a) counts[a] = g.at("counts").at(a).get<int>();
+        for (int a = 0; a < 3; ++a) {
+          counts[a] = g.at("counts").at(a).get<int>();
+          if (counts[a] < 1) throw Error("a grid's counts must be at least 1");
+        }
         set = ProbeSet::Grid(vec(g.at("min")), vec(g.at("max")), counts);
       } else {
         std::vector<Vec3> points;
