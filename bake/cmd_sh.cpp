@@ -195,7 +195,7 @@ int RunSh(const ShFlags& f) {
     if (!outStream) throw Error("cannot write '" + f.output + "': " + std::strerror(errno));
   }
   std::ostream& out = f.output.empty() ? std::cout : outStream;
-  if (!f.shard.empty()) out << PartHeaderLine({"sh", BatchId(f, files), shard.index, shard.count, files.size()});
+  if (!f.shard.empty()) out << PartHeaderLine({"sh", BatchId(f, files), shard.index, shard.count, files.size(), ""});
   std::vector<std::optional<std::string>> ready(chosen.size());
   size_t nextToPrint = 0;
   std::mutex printing;
@@ -213,7 +213,7 @@ int RunSh(const ShFlags& f) {
       if (!f.common.quiet)
         for (const std::string& w : r.warnings) errors += "probebake sh: warning: " + w + "\n";
       text = f.common.json ? FormatJson(r, spec) : FormatText(r, spec);
-      if (!f.shard.empty()) text = PartItemLine({k, files[k], text});
+      if (!f.shard.empty()) text = PartItemLine({k, files[k], text, std::nullopt});
     } catch (const std::exception& e) {
       errors += "probebake sh: error: " + NameOutputsNotTemporaries(e.what()) + "\n";
       ++failed;
