@@ -10,6 +10,7 @@
 
 #include "bake/command.h"
 #include "bake/forward.h"
+#include "bake/text_output.h"
 #include "core/error.h"
 #include "formats/atomic_file.h"
 #include "formats/part_file.h"
@@ -103,21 +104,10 @@ int RunMerge(const MergeFlags& f) {
     return 0;
 #endif
   }
-  std::optional<AtomicFile> outFile;
-  std::ofstream outStream;
-  if (!f.output.empty()) {
-    outFile.emplace(f.output);
-    outStream.open(outFile->TempPath(), std::ios::binary);
-    if (!outStream) throw Error("cannot write '" + f.output + "': " + std::strerror(errno));
-  }
-  std::ostream& out = f.output.empty() ? std::cout : outStream;
+  TextOutput output(f.output);
   const uint64_t n = uint64_t(batch.shards);
-  for (uint64_t i = 0; i < batch.items; ++i) out << parts[byShard.at(int(i % n))].items[i / n].text;
-  if (outFile) {
-    outStream.close();
-    if (!outStream) throw Error("cannot write '" + f.output + "' (disk full?)");
-    outFile->Commit();
-  }
+  for (uint64_t i = 0; i < batch.items; ++i) output.Stream() << parts[byShard.at(int(i % n))].items[i / n].text;
+  output.Commit();
   return 0;
 }
 

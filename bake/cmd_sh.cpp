@@ -17,6 +17,7 @@
 
 #include "bake/command.h"
 #include "bake/shard_flag.h"
+#include "bake/text_output.h"
 #include "core/error.h"
 #include "formats/atomic_file.h"
 #include "formats/part_file.h"
@@ -187,14 +188,8 @@ int RunSh(const ShFlags& f) {
     throw UsageError("--reconstruct " + f.reconstruct + ": with several inputs the name needs {} (the input's name), e.g. {}_sh.exr");
 
   // Results go to stdout (or -o) in input order as soon as every earlier file is done.
-  std::optional<AtomicFile> outFile;
-  std::ofstream outStream;
-  if (!f.output.empty()) {
-    outFile.emplace(f.output);
-    outStream.open(outFile->TempPath(), std::ios::binary);
-    if (!outStream) throw Error("cannot write '" + f.output + "': " + std::strerror(errno));
-  }
-  std::ostream& out = f.output.empty() ? std::cout : outStream;
+  TextOutput output(f.output);
+  std::ostream& out = output.Stream();
   if (!f.shard.empty()) out << PartHeaderLine({"sh", BatchId(f, files), shard.index, shard.count, files.size(), ""});
   std::vector<std::optional<std::string>> ready(chosen.size());
   size_t nextToPrint = 0;
@@ -233,11 +228,7 @@ int RunSh(const ShFlags& f) {
   });
   if (progress) std::cerr << "\n";
   WarnHalfClamps("sh", f.common);
-  if (outFile) {
-    outStream.close();
-    if (!outStream) throw Error("cannot write '" + f.output + "' (disk full?)");
-    outFile->Commit();
-  }
+  output.Commit();
   if (failed > 0) {
     // One file's error is already its one line; a batch also says how many failed.
     if (chosen.size() > 1) std::cerr << "probebake sh: " << failed << " of " << chosen.size() << " files failed\n";

@@ -38,8 +38,8 @@ std::string Quote(const std::string& s) {
   return q + "'";
 }
 
-static std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
+std::string FileText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -52,8 +52,8 @@ CommandResult Run(const std::string& commandLine) {
   const int status = std::system(full.c_str());
   CommandResult r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
+  r.out = FileText(out);
+  r.err = FileText(err);
   return r;
 }
 

@@ -40,6 +40,8 @@ bool SharedAvailable();
 CommandResult RunTexcheck(const std::string& tool, const std::string& file, const std::string& args = "");
 
 std::string Quote(const std::string& s);
+// The whole of a file's bytes ("" when it cannot be read).
+std::string FileText(const std::filesystem::path& path);
 
 // The real corpus that accuracy tests sweep (tests/corpus/README.md): the 18 Poly Haven HDRIs of
 // npm @pmndrs/assets (512×256 half DWAB, decoded into the build tree by .ci/deps), the three

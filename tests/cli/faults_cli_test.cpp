@@ -39,11 +39,6 @@ using testing::WriteConstantExr;
 const std::string kBinary = Quote(PROBEBAKE_BINARY);
 const std::string kExample = testing::SourcePath("examples/courtyard.exr");
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 void WriteText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 std::vector<std::string> Temporaries(const TempDir& dir) {
@@ -64,21 +59,21 @@ TEST(CliFaults, AFullDiskFailsAndKeepsThePreviousFile) {
   for (const char* ext : {"png", "exr", "hdr", "ktx2", "dds"}) {
     const std::string out = dir / (std::string("sky.") + ext);
     ASSERT_EQ(RunProbebake("convert " + Quote(kExample) + " -o " + Quote(out) + " --size 8 -q").exitCode, 0) << ext;
-    const std::string before = Slurp(out);
+    const std::string before = testing::FileText(out);
     const auto r = RunOnFullDisk("convert " + Quote(kExample) + " -o " + Quote(out) + " --size 64 -q");
     EXPECT_EQ(r.exitCode, 1) << ext << ": " << r.err;
     EXPECT_NE(r.err.find("'" + out + "'"), std::string::npos) << ext << ": the message names the output: " << r.err;
     EXPECT_EQ(r.err.find(".probebake-"), std::string::npos) << ext << ": not the temporary: " << r.err;
-    EXPECT_EQ(Slurp(out), before) << ext << ": the previous file must survive";
+    EXPECT_EQ(testing::FileText(out), before) << ext << ": the previous file must survive";
     EXPECT_TRUE(Temporaries(dir).empty()) << ext;
   }
   // A chain of PNG faces (prefilter), the whole set kept.
   const std::string chain = dir / "chain.png";
   ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(chain) + " --size 4 --samples 4 -q").exitCode, 0);
-  const std::string face = dir / "chain_L0_px.png", before = Slurp(face);
+  const std::string face = dir / "chain_L0_px.png", before = testing::FileText(face);
   const auto r = RunOnFullDisk("prefilter " + Quote(kExample) + " -o " + Quote(chain) + " --size 64 --samples 4 -q");
   EXPECT_EQ(r.exitCode, 1) << r.err;
-  EXPECT_EQ(Slurp(face), before);
+  EXPECT_EQ(testing::FileText(face), before);
   EXPECT_TRUE(Temporaries(dir).empty());
 }
 
@@ -100,7 +95,7 @@ TEST(CliFaults, SymlinksAreFollowedAndFifosRefused) {
   auto r = RunProbebake("convert " + Quote(kExample) + " -o " + Quote(link) + " --size 8 -q");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(fs::is_symlink(link)) << "the link itself must stay";
-  EXPECT_NE(Slurp(target), "old") << "the link's target is replaced";
+  EXPECT_NE(testing::FileText(target), "old") << "the link's target is replaced";
   EXPECT_EQ(ReadExr(target).image.Width(), 16);
   EXPECT_TRUE(Temporaries(dir).empty());
 
@@ -151,7 +146,7 @@ TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
   TempDir dir;
   const std::string map = dir / "map.exr";
   fs::copy_file(kExample, map);
-  const std::string original = Slurp(map);
+  const std::string original = testing::FileText(map);
   fs::create_symlink("map.exr", dir / "alias.exr");
   fs::create_hard_link(map, dir / "hard.exr");
   for (const std::string& args : {"convert " + Quote(map) + " -o " + Quote(map),
@@ -162,7 +157,7 @@ TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
                                   "sh " + Quote(map) + " -o " + Quote(map)}) {
     const auto r = RunProbebake(args + " -q");
     EXPECT_NE(r.exitCode, 0) << args;
-    EXPECT_EQ(Slurp(map), original) << args;
+    EXPECT_EQ(testing::FileText(map), original) << args;
     EXPECT_NE(r.err.find("it is the input"), std::string::npos) << args << ": " << r.err;
   }
   // Two outputs of one run that are the same file.
@@ -173,11 +168,11 @@ TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
   EXPECT_FALSE(fs::exists(dir / "c.ktx2"));
   // The scene's own buffer, the bake description.
   const std::string scene = SceneWithExternalBuffer(dir, "buf7.bin");
-  const std::string buffer = Slurp(dir / "buf7.bin");
+  const std::string buffer = testing::FileText(dir / "buf7.bin");
   auto r = RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --rays 16 -o " + Quote(dir / "buf7.json") + " -q");
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("it is the input"), std::string::npos) << r.err;
-  EXPECT_EQ(Slurp(dir / "buf7.bin"), buffer);
+  EXPECT_EQ(testing::FileText(dir / "buf7.bin"), buffer);
   const std::string bake = dir / "d.json";
   WriteText(bake, R"({"probes": [{"points": [[0, 0, 0]]}], "rays": 16})");
   r = RunProbebake("probes " + Quote(scene) + " --bake " + Quote(bake) + " -o " + Quote(bake) + " -q");
@@ -185,7 +180,7 @@ TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
   EXPECT_NE(r.err.find("it is the input"), std::string::npos) << r.err;
   r = RunProbebake("capture " + Quote(scene) + " --sky " + Quote(map) + " --at 0,0,0 --size 4 --samples 1 -o " + Quote(map));
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_EQ(Slurp(map), original);
+  EXPECT_EQ(testing::FileText(map), original);
   // The scene still bakes when the outputs are elsewhere.
   r = RunProbebake("probes " + Quote(scene) + " --bake " + Quote(bake) + " -o " + Quote(dir / "probes.json") + " -q");
   EXPECT_EQ(r.exitCode, 0) << r.err;
@@ -264,7 +259,7 @@ TEST(CliFaults, StaleTemporariesOfAKilledWriterAreRemoved) {
   EXPECT_FALSE(fs::exists(dir / temps[0])) << "the dead writer's temporary is removed";
   EXPECT_TRUE(fs::exists(dir / live)) << "a live writer's temporary stays";
   EXPECT_TRUE(fs::exists(dir / other)) << "another output's temporary stays";
-  EXPECT_NE(Slurp(out).find("coefficients"), std::string::npos);
+  EXPECT_NE(testing::FileText(out).find("coefficients"), std::string::npos);
 }
 
 TEST(CliFaults, TexelsAboveTheLargestHalfAreClampedWithAWarning) {

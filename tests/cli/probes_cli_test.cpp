@@ -25,13 +25,8 @@ using testing::Quote;
 using testing::RunProbebake;
 using testing::TempDir;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 std::vector<float> ReadBin(const std::string& path) {
-  const std::string bytes = Slurp(path);
+  const std::string bytes = testing::FileText(path);
   std::vector<float> v(bytes.size() / 4);
   std::memcpy(v.data(), bytes.data(), v.size() * 4);
   return v;
@@ -51,7 +46,7 @@ TEST(CliProbes, FurnaceThroughTheFiles) {
   const std::string scene = FurnaceScene(dir), out = dir / "furnace.json";
   const auto r = RunProbebake("probes " + Quote(scene) + " --points \"0,0,0;0.5,0.2,-0.3\" --bounces 1 --rays 256 -o " + Quote(out) + " -q");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto j = nlohmann::json::parse(Slurp(out));
+  const auto j = nlohmann::json::parse(testing::FileText(out));
   EXPECT_EQ(j["format"], "probebake-probes");
   EXPECT_EQ(j["format_version"], 1);
   EXPECT_EQ(j["probe_count"], 2);
@@ -75,15 +70,15 @@ TEST(CliProbes, ExampleRoomBakeIsDeterministicAndFollowsTheDescription) {
   ASSERT_EQ(RunProbebake(args + " -j1 -o " + Quote(dir / "a.json")).exitCode, 0);
   const auto r = RunProbebake(args + " -j2 -o " + Quote(dir / "b.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(Slurp(dir / "a.bin"), Slurp(dir / "b.bin"));
-  std::string a = Slurp(dir / "a.json"), b = Slurp(dir / "b.json");
+  EXPECT_EQ(testing::FileText(dir / "a.bin"), testing::FileText(dir / "b.bin"));
+  std::string a = testing::FileText(dir / "a.json"), b = testing::FileText(dir / "b.json");
   // The files name their own binary: the only difference allowed.
   for (std::string* s : {&a, &b}) {
     const size_t at = s->find("\"file\": \"");
     s->erase(at, s->find('"', at + 9) - at);
   }
   EXPECT_EQ(a, b);
-  const auto j = nlohmann::json::parse(Slurp(dir / "a.json"));
+  const auto j = nlohmann::json::parse(testing::FileText(dir / "a.json"));
   EXPECT_EQ(j["probe_count"], 5 * 4 * 6);
   EXPECT_EQ(j["sets"][0]["counts"], nlohmann::json::array({5, 4, 6}));
   EXPECT_EQ(j["settings"]["rays"], 128);  // the flag overrode the description
@@ -98,7 +93,7 @@ TEST(CliProbes, ExampleRoomBakeIsDeterministicAndFollowsTheDescription) {
   EXPECT_GT(relocated, 0u);
   // A different seed changes the bits.
   ASSERT_EQ(RunProbebake(args + " --seed 2 -o " + Quote(dir / "c.json")).exitCode, 0);
-  EXPECT_NE(Slurp(dir / "a.bin"), Slurp(dir / "c.bin"));
+  EXPECT_NE(testing::FileText(dir / "a.bin"), testing::FileText(dir / "c.bin"));
 }
 
 float HalfToFloat(uint16_t h) {
@@ -113,7 +108,7 @@ TEST(CliProbes, Ktx2TexturesHoldTheGridCoefficients) {
   const auto r = RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --bake " +
                               Quote(testing::SourcePath("examples/room_bake.json")) + " --rays 64 --ktx2 -q -o " + Quote(out));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto j = nlohmann::json::parse(Slurp(out));
+  const auto j = nlohmann::json::parse(testing::FileText(out));
   ASSERT_EQ(j["textures"].size(), 9u);
   const std::vector<float> bin = ReadBin(dir / "room.bin");
   for (int c : {0, 4, 8}) {
@@ -122,7 +117,7 @@ TEST(CliProbes, Ktx2TexturesHoldTheGridCoefficients) {
     const auto check = testing::RunTexcheck("ktx2_check.mjs", tex);
     EXPECT_EQ(check.exitCode, 0) << check.out;
     // Level 0's bytes (offset at byte 80 of the file): texel (i, j, k) is probe (i, j, k) of the 5×4×6 grid.
-    const std::string bytes = Slurp(tex);
+    const std::string bytes = testing::FileText(tex);
     uint64_t offset;
     std::memcpy(&offset, bytes.data() + 80, 8);
     for (const auto& [i, jj, k] : {std::array<int, 3>{0, 0, 0}, {4, 3, 5}, {2, 1, 3}}) {
@@ -146,8 +141,8 @@ TEST(CliProbes, NoiseTargetChoosesTheRaysPerProbe) {
                            Quote(testing::SourcePath("examples/room_bake.json")) + " --rays 64 --noise-target 0.05 --max-rays 1024 -q";
   ASSERT_EQ(RunProbebake(args + " -j1 -o " + Quote(dir / "a.json")).exitCode, 0);
   ASSERT_EQ(RunProbebake(args + " -j2 -o " + Quote(dir / "b.json")).exitCode, 0);
-  EXPECT_EQ(Slurp(dir / "a.bin"), Slurp(dir / "b.bin"));
-  const auto j = nlohmann::json::parse(Slurp(dir / "a.json"));
+  EXPECT_EQ(testing::FileText(dir / "a.bin"), testing::FileText(dir / "b.bin"));
+  const auto j = nlohmann::json::parse(testing::FileText(dir / "a.json"));
   std::set<int> used;
   for (size_t k = 0; k < j["probes"]["rays"].size(); ++k) {
     const int rays = j["probes"]["rays"][k];
@@ -174,12 +169,12 @@ TEST(CliProbes, MissedNoiseTargetIsReported) {
   const std::string count = std::to_string(valid) + " of " + std::to_string(probes);
   EXPECT_NE(tight.err.find(count + " probes missed --noise-target 0.0001 at --max-rays 128 (worst noise "), std::string::npos) << tight.err;
   EXPECT_EQ(report["noise_target_missed"], valid);
-  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "a.json"))["noise_target_missed"], valid);
+  EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "a.json"))["noise_target_missed"], valid);
   const auto loose = RunProbebake(args + " --noise-target 5 -o " + Quote(dir / "b.json"));
   ASSERT_EQ(loose.exitCode, 0) << loose.err;
   EXPECT_EQ(loose.err.find("missed"), std::string::npos) << loose.err;
   EXPECT_EQ(nlohmann::json::parse(loose.out)["noise_target_missed"], 0);
-  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "b.json"))["noise_target_missed"], 0);
+  EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "b.json"))["noise_target_missed"], 0);
 }
 
 TEST(CliProbes, SquareSkyNeedsItsLayout) {
@@ -206,7 +201,7 @@ TEST(CliProbes, StoresASmallMapPerProbe) {
     const auto r = RunProbebake("probes " + Quote(scene) + " --points \"0,0,0;0.3,0,0;0,0.3,0\" --bounces 1 --rays 64 --store " + layout +
                                 " --store-size " + (layout == "cube" ? "4" : "8") + " --store-samples 64 -q -o " + Quote(out));
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const auto j = nlohmann::json::parse(Slurp(out));
+    const auto j = nlohmann::json::parse(testing::FileText(out));
     EXPECT_EQ(j["maps"]["layout"], layout);
     const auto atlas = ReadExr(dir / (layout + "_maps.exr"));
     EXPECT_EQ(atlas.image.Width(), layout == "cube" ? 24 : 16);   // 6 faces × 4, or 2 columns × 8
@@ -243,7 +238,7 @@ TEST(CliProbes, ConventionPresetsAndSixteenCoefficients) {
   const std::vector<float> bin = ReadBin(dir / "g.bin");
   ASSERT_EQ(bin.size(), 16u * 3);
   EXPECT_NEAR(bin[0], 2 * std::sqrt(kPi) * 2 / kPi, 1e-5);  // godot stores L_i / π
-  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "g.json"))["convention"], "godot");
+  EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "g.json"))["convention"], "godot");
 }
 
 TEST(CliProbes, BlackProbesAreCountedInAWarning) {

@@ -20,13 +20,6 @@ using testing::Quote;
 using testing::RunProbebake;
 using testing::TempDir;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Eleven maps of different content (a prime count, so no shard count divides it) and their list.
 class ShardBatch : public ::testing::Test {
  protected:
@@ -69,13 +62,13 @@ TEST_F(ShardBatch, MergedShardsEqualTheOneProcessRun) {
     const std::string whole = dir / "whole.out";
     const auto one = RunProbebake("sh @" + Quote(dir / "maps.txt") + " " + args + " -o " + Quote(whole));
     ASSERT_EQ(one.exitCode, 0) << one.err;
-    ASSERT_FALSE(ReadAll(whole).empty());
+    ASSERT_FALSE(testing::FileText(whole).empty());
     for (int n : {1, 3, 7, 13}) {  // 13: more shards than maps, so one shard is empty
       const auto parts = RunShards(n, args, "n" + std::to_string(n));
       const std::string merged = dir / "merged.out";
       const auto m = RunProbebake("merge" + Joined(parts) + " -o " + Quote(merged));
       ASSERT_EQ(m.exitCode, 0) << m.err;
-      EXPECT_EQ(ReadAll(merged), ReadAll(whole)) << args << ", " << n << " shards";
+      EXPECT_EQ(testing::FileText(merged), testing::FileText(whole)) << args << ", " << n << " shards";
     }
   }
 }
@@ -85,7 +78,7 @@ TEST_F(ShardBatch, AShardRerunOrRunOnOneThreadWritesTheSameBytes) {
   const std::string run = "sh @" + Quote(dir / "maps.txt") + " --json --shard 1/3 -o ";
   ASSERT_EQ(RunProbebake(run + Quote(a)).exitCode, 0);
   ASSERT_EQ(RunProbebake(run + Quote(b) + " -j1").exitCode, 0);
-  EXPECT_EQ(ReadAll(a), ReadAll(b));
+  EXPECT_EQ(testing::FileText(a), testing::FileText(b));
 }
 
 TEST_F(ShardBatch, MissingRepeatedForeignAndShortPartsAreRefusedByName) {
@@ -130,7 +123,7 @@ TEST_F(ShardBatch, MissingRepeatedForeignAndShortPartsAreRefusedByName) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("maps.txt"), std::string::npos) << r.err;
   const std::string cut = dir / "cut.part";
-  const std::string text = ReadAll(sorted[1]);
+  const std::string text = testing::FileText(sorted[1]);
   std::ofstream(cut, std::ios::binary) << text.substr(0, text.size() - 20);
   r = RunProbebake("merge " + Quote(sorted[0]) + " " + Quote(cut) + " " + Quote(sorted[2]));
   EXPECT_EQ(r.exitCode, 1);
@@ -144,10 +137,10 @@ TEST_F(ShardBatch, AutoTakesTheShardFromSlurmOrKubernetes) {
   // A Slurm array --array=1-4: task IDs start at 1.
   auto r = testing::Run("env SLURM_ARRAY_TASK_ID=3 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_COUNT=4 " + sh + "--shard auto -o " + Quote(slurm));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(ReadAll(slurm), ReadAll(want));
+  EXPECT_EQ(testing::FileText(slurm), testing::FileText(want));
   r = testing::Run("env -u SLURM_ARRAY_TASK_ID JOB_COMPLETION_INDEX=2 " + sh + "--shard auto/4 -o " + Quote(k8s));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(ReadAll(k8s), ReadAll(want));
+  EXPECT_EQ(testing::FileText(k8s), testing::FileText(want));
   r = testing::Run("env -u SLURM_ARRAY_TASK_ID JOB_COMPLETION_INDEX=2 " + sh + "--shard auto");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("auto/N"), std::string::npos) << r.err;
@@ -166,8 +159,8 @@ TEST_F(ShardBatch, TheGnuParallelExampleGivesTheOneProcessResult) {
   r = testing::Run("find " + Quote(dir.Path().string()) + " -name '*.exr' | sort | " + Quote(PROBEBAKE_BINARY) + " sh - --json -q -o " +
                    Quote(whole));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const std::string text = ReadAll(merged);
-  EXPECT_EQ(text, ReadAll(whole));
+  const std::string text = testing::FileText(merged);
+  EXPECT_EQ(text, testing::FileText(whole));
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 11);
 }
 

@@ -22,17 +22,10 @@ using testing::Quote;
 using testing::RunProbebake;
 using testing::TempDir;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Every file of a folder, by name.
 std::map<std::string, std::string> Files(const fs::path& folder) {
   std::map<std::string, std::string> files;
-  for (const auto& e : fs::directory_iterator(folder)) files[e.path().filename().string()] = ReadAll(e.path().string());
+  for (const auto& e : fs::directory_iterator(folder)) files[e.path().filename().string()] = testing::FileText(e.path().string());
   return files;
 }
 
@@ -113,8 +106,8 @@ TEST_F(ShardProbes, AShardHoldsRawProbesAndARerunWritesTheSameBytes) {
   const std::string a = dir / "a.part", b = dir / "b.part";
   ASSERT_EQ(RunProbebake(roomAndPoints + " --shard 2/3 -o " + Quote(a)).exitCode, 0);
   ASSERT_EQ(RunProbebake(roomAndPoints + " --shard 2/3 -j1 -o " + Quote(b)).exitCode, 0);
-  const std::string text = ReadAll(a);
-  EXPECT_EQ(text, ReadAll(b));
+  const std::string text = testing::FileText(a);
+  EXPECT_EQ(text, testing::FileText(b));
   EXPECT_EQ(text.rfind("{\"probebake_part\":1,\"command\":\"probes\"", 0), 0u) << text.substr(0, 200);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + (124 - 2 + 2) / 3);  // header, probes 2, 5, ... of 124
   EXPECT_NE(text.find("\"valid\":false"), std::string::npos);  // the raw result: invalid, not yet filled
@@ -143,7 +136,7 @@ TEST_F(ShardProbes, ForeignMissingAndRefusedPartsAreNamed) {
 
   // A part cut short: merge names it and the shard to rerun.
   const std::string cut = dir / "cut.part";
-  const std::string text = ReadAll(parts[1]);
+  const std::string text = testing::FileText(parts[1]);
   std::ofstream(cut, std::ios::binary) << text.substr(0, text.rfind('\n', text.size() - 2) + 1);
   r = RunProbebake("merge " + Quote(parts[0]) + " " + Quote(cut) + " " + Quote(parts[2]) + " -o " + Quote(out));
   EXPECT_EQ(r.exitCode, 1);
@@ -178,9 +171,9 @@ TEST_F(ShardProbes, TheGnuParallelExampleGivesTheOneProcessBake) {
   r = RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --bake " + Quote(testing::SourcePath("examples/room_bake.json")) +
                    " " + flags + " -q -o " + Quote(whole));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_TRUE(ReadAll(merged) == ReadAll(whole));
-  EXPECT_TRUE(ReadAll(dir / "parallel/room.bin") == ReadAll(dir / "whole/room.bin"));
-  EXPECT_EQ(ReadAll(dir / "whole/room.bin").size(), (120u + 2u) * 9 * 3 * 4);
+  EXPECT_TRUE(testing::FileText(merged) == testing::FileText(whole));
+  EXPECT_TRUE(testing::FileText(dir / "parallel/room.bin") == testing::FileText(dir / "whole/room.bin"));
+  EXPECT_EQ(testing::FileText(dir / "whole/room.bin").size(), (120u + 2u) * 9 * 3 * 4);
 }
 
 }  // namespace

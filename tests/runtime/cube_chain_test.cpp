@@ -29,11 +29,6 @@ std::string Chain(const TempDir& dir, const std::string& name, const std::string
   return out;
 }
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 TEST(RuntimeCubeChain, ReadsTheBakersChainTexelForTexel) {
   TempDir dir;
   for (const char* format : {"rgba16f", "rgba32f"}) {
@@ -104,7 +99,7 @@ TEST(RuntimeCubeChain, FaceAxesFollowTheConventionsTable) {
 
 TEST(RuntimeCubeChain, BrokenChainsFailWithOneLineNamingTheFile) {
   TempDir dir;
-  const std::string good = Slurp(Chain(dir, "good.ktx2", "--size 8"));
+  const std::string good = testing::FileText(Chain(dir, "good.ktx2", "--size 8"));
   const std::string latlong = dir / "latlong.ktx2";
   ASSERT_EQ(testing::RunProbebake("convert " + Quote(testing::SourcePath("examples/courtyard.exr")) + " --to latlong --size 8 -q -o " +
                                   Quote(latlong)).exitCode, 0);
@@ -127,7 +122,7 @@ TEST(RuntimeCubeChain, BrokenChainsFailWithOneLineNamingTheFile) {
       {"faces", put(good, 36, 1), "faceCount"},
       {"offset", put(good, 80, 4), "starts inside"},
       {"overlap", good.substr(0, 80 + 24) + good.substr(80, 8) + good.substr(80 + 32), "overlaps"},  // level 1 at level 0's offset
-      {"latlong", Slurp(latlong), "faceCount"},
+      {"latlong", testing::FileText(latlong), "faceCount"},
   };
   for (const Case& c : cases) {
     const std::string path = dir / (std::string(c.name) + ".ktx2");

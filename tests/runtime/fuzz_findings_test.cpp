@@ -18,11 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 namespace rt = probebake::runtime;
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 TEST(RuntimeFuzzFindings, FailCleanly) {
   int replayed = 0;
   for (const char* target : {"runtime_probes", "runtime_ktx2"}) {
@@ -31,7 +26,7 @@ TEST(RuntimeFuzzFindings, FailCleanly) {
     for (const auto& input : fs::directory_iterator(dir)) {
       SCOPED_TRACE(input.path().string());
       testing::TempDir tmp;
-      const std::string bytes = Slurp(input.path());
+      const std::string bytes = testing::FileText(input.path());
       std::string name;
       if (std::string(target) == "runtime_probes") {  // NAME.json, a NUL byte, NAME.bin
         const size_t nul = bytes.find('\0');

@@ -249,11 +249,6 @@ TEST(RuntimeProbeFile, InvalidProbesAreWeightedOut) {
   EXPECT_EQ(file.ProbeIndex(0, 3, 0, 2), 11u);
 }
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 TEST(RuntimeProbeFile, CliBakesInEveryPresetGiveTheSameLight) {
   // The example room without relocation (3 of its 120 grid probes fall inside geometry and are
   // filled) in raw, unity and ext-ibl with 16 coefficients: the bake is the same, so the runtime's
@@ -267,8 +262,8 @@ TEST(RuntimeProbeFile, CliBakesInEveryPresetGiveTheSameLight) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
   }
   const rt::ProbeFile raw = rt::ProbeFile::Read(dir / "raw.json");
-  const auto json = nlohmann::json::parse(Slurp(dir / "raw.json"));
-  const std::string bin = Slurp(dir / "raw.bin");
+  const auto json = nlohmann::json::parse(testing::FileText(dir / "raw.json"));
+  const std::string bin = testing::FileText(dir / "raw.bin");
   ASSERT_EQ(raw.ProbeCount(), 120u);
   size_t invalid = 0;
   for (size_t p = 0; p < 120; ++p) {
@@ -314,7 +309,7 @@ std::string BrokenFile(const TempDir& dir, const std::string& name, const std::f
   contents.result = &bake.result;
   const std::string path = dir / (name + ".json");
   WriteProbeFiles(path, contents);
-  std::string json = Slurp(path), bin = Slurp(dir / (name + ".bin"));
+  std::string json = testing::FileText(path), bin = testing::FileText(dir / (name + ".bin"));
   edit(json, bin);
   std::ofstream(path, std::ios::binary) << json;
   std::ofstream(dir / (name + ".bin"), std::ios::binary) << bin;
