@@ -4,6 +4,7 @@
 // with an exit code, never a signal, and at most one line on stderr, which names the file.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,9 +17,24 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Quote;
 
-// 6 GB of address space (the OpenImageIO plugin maps ~2 GB of libraries) and 60 s.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PROBEBAKE_UNDER_ASAN 1
+#endif
+#endif
+
+// 6 GB of address space (the OpenImageIO plugin maps ~2 GB of libraries) and 60 s. Under ASan
+// (tests/sanitize/run.sh), whose shadow memory needs terabytes of address space, ASan's own caps
+// instead: no allocation above 6 GB (it fails as bad_alloc would), and an abort past 6 GB resident.
 testing::CommandResult RunBounded(const std::string& arguments) {
-  return testing::Run("ulimit -v 6000000; exec timeout -s KILL 60 " + Quote(PROBEBAKE_BINARY) + " " + arguments);
+#ifdef PROBEBAKE_UNDER_ASAN
+  const char* options = std::getenv("ASAN_OPTIONS");
+  const std::string limit = "ASAN_OPTIONS=" + Quote(std::string(options ? options : "") +
+                                                    ":max_allocation_size_mb=6000:hard_rss_limit_mb=6000:allocator_may_return_null=1") + " ";
+#else
+  const std::string limit = "ulimit -v 6000000; ";
+#endif
+  return testing::Run(limit + "exec timeout -s KILL 60 " + Quote(PROBEBAKE_BINARY) + " " + arguments);
 }
 
 std::string Substitute(std::string text, const std::string& file, const std::string& dir) {

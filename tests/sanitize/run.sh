@@ -2,8 +2,11 @@
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, built with clang in a
 # build folder of its own (default build-sanitize): every unit test, every CLI test (they run the
 # sanitized binaries), the hostile files of tests/hostile and the fuzzers' regression files, which
-# the CLI tests replay. Usage: tests/sanitize/run.sh [BUILD_DIR] [ctest arguments...]
-# The libFuzzer step (fuzz_readers) is left out: it is a sanitized build of its own.
+# the CLI tests replay. Run `sh .ci/deps` first (the corpus and the npm readers it puts in build/
+# serve this build too). Usage: tests/sanitize/run.sh [BUILD_DIR] [ctest arguments...]
+# Left out: the libFuzzer step (fuzz_readers), a sanitized build of its own; install_and_consume and
+# python_module, which load the sanitized libraries into hosts built without the sanitizer runtimes
+# (a consumer built by plain CMake, the system python3) and so cannot link or import them.
 set -eu
 cd "$(dirname "$0")/../.."
 build=${1:-build-sanitize}
@@ -19,8 +22,12 @@ command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=cca
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_COMPILER="$clangxx" -DPROBEBAKE_SANITIZE=ON -DPROBEBAKE_BUILD_BENCHMARKS=OFF $launcher >/dev/null
 cmake --build "$build" -j2
+# The corpus and the npm readers the tests use are where .ci/deps put them, beside the main build.
+for shared in corpus texcheck; do
+  if [ -d "build/$shared" ] && [ "$build" != build ] && [ ! -e "$build/$shared" ]; then ln -s "$PWD/build/$shared" "$build/$shared"; fi
+done
 # Leaks are reported too (a leak is a bug); allocator_may_return_null lets the size-bomb tests see
 # std::bad_alloc as the g++ build does instead of ASan aborting on a huge request.
 ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:detect_leaks=1:abort_on_error=0} \
 UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-  ctest --test-dir "$build" --output-on-failure -j2 -E '^fuzz_readers$' "$@"
+  ctest --test-dir "$build" --output-on-failure -j2 -E '^(fuzz_readers|install_and_consume|python_module)$' "$@"
