@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 
+#include "cli/shard_runs.h"
 #include "test_support.h"
 
 namespace probebake {
@@ -33,26 +33,8 @@ class ShardBatch : public ::testing::Test {
     list << testing::SourcePath("examples/courtyard.exr") << "\n";
   }
 
-  // Runs shards 0..n-1 of `sh @maps.txt ARGS` as separate processes; returns the part paths, in
-  // a shuffled order (merge must not depend on it).
-  std::vector<std::string> RunShards(int n, const std::string& args, const std::string& tag) {
-    std::vector<std::string> parts;
-    for (int k = 0; k < n; ++k) {
-      const std::string part = dir / (tag + "." + std::to_string(k) + ".part");
-      const auto r = RunProbebake("sh @" + Quote(dir / "maps.txt") + " " + args + " --shard " + std::to_string(k) + "/" +
-                                  std::to_string(n) + " -o " + Quote(part));
-      EXPECT_EQ(r.exitCode, 0) << r.err;
-      parts.push_back(part);
-    }
-    std::shuffle(parts.begin(), parts.end(), std::mt19937(n));
-    return parts;
-  }
-
-  static std::string Joined(const std::vector<std::string>& parts) {
-    std::string text;
-    for (const std::string& p : parts) text.append(" ").append(Quote(p));  // not " " + Quote(p): a g++ 12 -Wrestrict false positive
-    return text;
-  }
+  // `sh @maps.txt ARGS`.
+  std::string ShBatch(const std::string& args) const { return "sh @" + Quote(dir / "maps.txt") + " " + args; }
 
   TempDir dir;
 };
@@ -64,9 +46,9 @@ TEST_F(ShardBatch, MergedShardsEqualTheOneProcessRun) {
     ASSERT_EQ(one.exitCode, 0) << one.err;
     ASSERT_FALSE(testing::FileText(whole).empty());
     for (int n : {1, 3, 7, 13}) {  // 13: more shards than maps, so one shard is empty
-      const auto parts = RunShards(n, args, "n" + std::to_string(n));
+      const auto parts = testing::RunShards(ShBatch(args), n, dir, "n" + std::to_string(n));
       const std::string merged = dir / "merged.out";
-      const auto m = RunProbebake("merge" + Joined(parts) + " -o " + Quote(merged));
+      const auto m = RunProbebake("merge" + testing::JoinedPaths(parts) + " -o " + Quote(merged));
       ASSERT_EQ(m.exitCode, 0) << m.err;
       EXPECT_EQ(testing::FileText(merged), testing::FileText(whole)) << args << ", " << n << " shards";
     }
@@ -82,7 +64,7 @@ TEST_F(ShardBatch, AShardRerunOrRunOnOneThreadWritesTheSameBytes) {
 }
 
 TEST_F(ShardBatch, MissingRepeatedForeignAndShortPartsAreRefusedByName) {
-  const auto parts = RunShards(3, "--json", "p");
+  const auto parts = testing::RunShards(ShBatch("--json"), 3, dir, "p");
   std::vector<std::string> sorted = parts;
   std::sort(sorted.begin(), sorted.end());  // p.0, p.1, p.2
 
@@ -96,7 +78,7 @@ TEST_F(ShardBatch, MissingRepeatedForeignAndShortPartsAreRefusedByName) {
 
   const std::string copy = dir / "copy.part";
   fs::copy_file(sorted[1], copy);
-  r = RunProbebake("merge" + Joined(sorted) + " " + Quote(copy));
+  r = RunProbebake("merge" + testing::JoinedPaths(sorted) + " " + Quote(copy));
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("are both shard 1 of 3"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(copy), std::string::npos) << r.err;

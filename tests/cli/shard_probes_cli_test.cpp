@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <random>
 #include <sstream>
 
+#include "cli/shard_runs.h"
 #include "test_support.h"
 
 namespace probebake {
@@ -36,26 +36,6 @@ class ShardProbes : public ::testing::Test {
   const std::string room = "probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --bake " +
                            Quote(testing::SourcePath("examples/room_bake.json")) + " --rays 32 -q";
   const std::string roomAndPoints = room + " --points '-0.85,0.3,-1.32;0.5,2,0.3;0.85,0.3,1.32;1.5,2.5,-2'";
-
-  // Runs shards 0..n-1 as separate processes; returns the parts in a shuffled order (merge must
-  // not depend on it).
-  std::vector<std::string> RunShards(const std::string& args, int n, const std::string& tag) {
-    std::vector<std::string> parts;
-    for (int k = 0; k < n; ++k) {
-      const std::string part = dir / (tag + "." + std::to_string(k) + ".part");
-      const auto r = RunProbebake(args + " --shard " + std::to_string(k) + "/" + std::to_string(n) + " -o " + Quote(part));
-      EXPECT_EQ(r.exitCode, 0) << r.err;
-      parts.push_back(part);
-    }
-    std::shuffle(parts.begin(), parts.end(), std::mt19937(n));
-    return parts;
-  }
-
-  static std::string Joined(const std::vector<std::string>& parts) {
-    std::string text;
-    for (const std::string& p : parts) text.append(" ").append(Quote(p));
-    return text;
-  }
 
   TempDir dir;
 };
@@ -88,8 +68,8 @@ TEST_F(ShardProbes, MergedShardsEqualTheOneProcessBake) {
       const fs::path merged = dir / ("merged" + std::to_string(c) + "_" + std::to_string(n));
       fs::create_directories(merged);
       const std::string tag = "c" + std::to_string(c) + "n" + std::to_string(n);
-      const auto parts = RunShards(cases[c].args + " --preview " + Quote((merged / "room.png").string()), n, tag);
-      const auto m = RunProbebake("merge" + Joined(parts) + " -o " + Quote((merged / "room.json").string()));
+      const auto parts = testing::RunShards(cases[c].args + " --preview " + Quote((merged / "room.png").string()), n, dir, tag);
+      const auto m = RunProbebake("merge" + testing::JoinedPaths(parts) + " -o " + Quote((merged / "room.json").string()));
       ASSERT_EQ(m.exitCode, 0) << m.err;
       const auto got = Files(merged);
       EXPECT_EQ(got.size(), want.size()) << n << " shards";
@@ -114,7 +94,7 @@ TEST_F(ShardProbes, AShardHoldsRawProbesAndARerunWritesTheSameBytes) {
 }
 
 TEST_F(ShardProbes, ForeignMissingAndRefusedPartsAreNamed) {
-  auto parts = RunShards(roomAndPoints, 3, "p");
+  auto parts = testing::RunShards(roomAndPoints, 3, dir, "p");
   std::sort(parts.begin(), parts.end());
   const std::string out = dir / "out.json";
 
@@ -144,10 +124,10 @@ TEST_F(ShardProbes, ForeignMissingAndRefusedPartsAreNamed) {
   EXPECT_NE(r.err.find("rerun shard 1/3"), std::string::npos) << r.err;
 
   // Probe parts merge to a probe file only; --store does not split.
-  r = RunProbebake("merge" + Joined(parts));
+  r = RunProbebake("merge" + testing::JoinedPaths(parts));
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("-o NAME.json"), std::string::npos) << r.err;
-  r = RunProbebake("merge" + Joined(parts) + " -o " + Quote(dir / "out.txt"));
+  r = RunProbebake("merge" + testing::JoinedPaths(parts) + " -o " + Quote(dir / "out.txt"));
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find(".json"), std::string::npos) << r.err;
   r = RunProbebake(room + " --store cube --shard 0/2 -o " + Quote(dir / "s.part"));
