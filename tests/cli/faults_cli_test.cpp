@@ -17,6 +17,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <thread>
 
@@ -187,21 +188,33 @@ TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
   EXPECT_TRUE(Temporaries(dir).empty());
 }
 
+// Runs `command` (IN standing for its input) twice at once, from constant w×h inputs of radiance 1
+// and 2, for `rounds` rounds; after each, `outputValues` reads the first texel of every output file,
+// and all of them must come from the same run.
+void ExpectOneRunsOutputs(const TempDir& dir, int w, int h, const std::string& command, int rounds,
+                          const std::function<std::set<float>()>& outputValues) {
+  const std::string one = dir / "one.exr", two = dir / "two.exr";
+  WriteConstantExr(one, w, h, 1.0f, false);
+  WriteConstantExr(two, w, h, 2.0f, false);
+  auto run = [&](const std::string& input) {
+    std::string c = command;
+    c.replace(c.find("IN"), 2, Quote(input));
+    return kBinary + " " + c;
+  };
+  for (int round = 0; round < rounds; ++round) {
+    ASSERT_EQ(Shell(run(one) + " & " + run(two) + " & wait").exitCode, 0);
+    ASSERT_EQ(outputValues().size(), 1u) << "round " << round << ": outputs of both runs";
+  }
+}
+
 TEST(CliFaults, ConcurrentWritersOfOneSetLeaveOneRunsSet) {
-  // Two runs writing the same six faces at once, from inputs of different constant radiance:
-  // every face must come from the same run.
+  // Two runs writing the same six faces at once: every face must come from the same run.
   TempDir dir;
-  const std::string one = dir / "one.exr", two = dir / "two.exr", out = dir / "sky.exr";
-  WriteConstantExr(one, 16, 8, 1.0f, false);
-  WriteConstantExr(two, 16, 8, 2.0f, false);
-  const std::string a = kBinary + " convert " + Quote(one) + " -o " + Quote(out) + " --to faces --size 2 -q";
-  const std::string b = kBinary + " convert " + Quote(two) + " -o " + Quote(out) + " --to faces --size 2 -q";
-  for (int round = 0; round < 6; ++round) {
-    ASSERT_EQ(Shell(a + " & " + b + " & wait").exitCode, 0);
+  ExpectOneRunsOutputs(dir, 16, 8, "convert IN -o " + Quote(dir / "sky.exr") + " --to faces --size 2 -q", 6, [&] {
     std::set<float> seen;
     for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"}) seen.insert(ReadExr(dir / (std::string("sky_") + f + ".exr")).image.Data()[0]);
-    ASSERT_EQ(seen.size(), 1u) << "round " << round << ": faces of both runs";
-  }
+    return seen;
+  });
   EXPECT_TRUE(Temporaries(dir).empty());
 }
 
@@ -209,18 +222,12 @@ TEST(CliFaults, ConcurrentPrefiltersLeaveOneRunsChain) {
   // Each level used to be committed on its own: 3 of 10 such rounds mixed the two runs
   // (tests/bench/concurrent_writers.sh BINARY 16 10 on the starting commit).
   TempDir dir;
-  const std::string one = dir / "one.exr", two = dir / "two.exr", out = dir / "chain.exr";
-  WriteConstantExr(one, 128, 64, 1.0f, false);
-  WriteConstantExr(two, 128, 64, 2.0f, false);
-  const std::string a = kBinary + " prefilter " + Quote(one) + " -o " + Quote(out) + " --size 16 --samples 1 -q";
-  const std::string b = kBinary + " prefilter " + Quote(two) + " -o " + Quote(out) + " --size 16 --samples 1 -q";
-  for (int round = 0; round < 10; ++round) {
-    ASSERT_EQ(Shell(a + " & " + b + " & wait").exitCode, 0);
+  ExpectOneRunsOutputs(dir, 128, 64, "prefilter IN -o " + Quote(dir / "chain.exr") + " --size 16 --samples 1 -q", 10, [&] {
     std::set<float> seen;
     for (const auto& e : fs::directory_iterator(dir.Path()))
       if (e.path().filename().string().rfind("chain_L", 0) == 0) seen.insert(std::round(ReadExr(e.path()).image.Data()[0]));
-    ASSERT_EQ(seen.size(), 1u) << "round " << round << ": levels or faces of both runs";
-  }
+    return seen;
+  });
 }
 
 TEST(CliFaults, StaleTemporariesOfAKilledWriterAreRemoved) {

@@ -5,11 +5,11 @@
 #include <unistd.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "core/error.h"
+#include "fuzz_contract.h"
 #include "formats/bake_description.h"
 #include "formats/dds.h"
 #include "formats/gltf_scene.h"
@@ -93,23 +93,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = InputPath();
-  {
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) std::abort();
-    if (size && std::fwrite(data, 1, size, f) != size) std::abort();
-    std::fclose(f);
-  }
-  try {
-    Read(path);
-  } catch (const probebake::Error& e) {
-    const std::string what = e.what();
-    if (what.find(path) == std::string::npos || what.find('\n') != std::string::npos) {
-      std::fprintf(stderr, "error message breaks the contract (one line naming the file): %s\n", what.c_str());
-      __builtin_trap();
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "reader threw something other than probebake::Error: %s\n", e.what());
-    __builtin_trap();
-  }
+  probebake::fuzz::WriteInput(path, data, size);
+  probebake::fuzz::KeepsTheErrorContract<probebake::Error>(path, [] { Read(path); });
   return 0;
 }

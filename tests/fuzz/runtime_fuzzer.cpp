@@ -18,16 +18,11 @@
 #include <probebake/runtime/error.h>
 #include <probebake/runtime/probe_file.h>
 
+#include "fuzz_contract.h"
+
 namespace {
 
 namespace rt = probebake::runtime;
-
-void Write(const std::string& path, const uint8_t* data, size_t size) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) std::abort();
-  if (size && std::fwrite(data, 1, size, f) != size) std::abort();
-  std::fclose(f);
-}
 
 void RequireFinite(const rt::Rgb& v, const char* what) {
   if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
@@ -74,22 +69,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 #if defined(PROBEBAKE_FUZZ_RUNTIME_PROBES)
   const void* nul = size ? std::memchr(data, 0, size) : nullptr;
   const size_t jsonSize = nul ? size_t(static_cast<const uint8_t*>(nul) - data) : size;
-  Write(base + ".json", data, jsonSize);
-  Write(base + ".bin", data + jsonSize + (nul ? 1 : 0), size - jsonSize - (nul ? 1 : 0));
+  probebake::fuzz::WriteInput(base + ".json", data, jsonSize);
+  probebake::fuzz::WriteInput(base + ".bin", data + jsonSize + (nul ? 1 : 0), size - jsonSize - (nul ? 1 : 0));
 #else
-  Write(base + ".ktx2", data, size);
+  probebake::fuzz::WriteInput(base + ".ktx2", data, size);
 #endif
-  try {
-    Use(base);
-  } catch (const rt::Error& e) {
-    const std::string what = e.what();
-    if (what.find(base) == std::string::npos || what.find('\n') != std::string::npos) {
-      std::fprintf(stderr, "error message breaks the contract (one line naming the file): %s\n", what.c_str());
-      __builtin_trap();
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "the runtime threw something other than runtime::Error: %s\n", e.what());
-    __builtin_trap();
-  }
+  probebake::fuzz::KeepsTheErrorContract<rt::Error>(base, [] { Use(base); });
   return 0;
 }
