@@ -93,7 +93,7 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
     j["textures"] = Json::array();
     for (const ProbeTextureFile& t : c.textures)
       j["textures"].push_back({{"set", t.set}, {"coefficient", t.coefficient}, {"file", std::filesystem::path(t.path).filename().string()},
-                               {"format", "KTX2 3D RGBA16F, texel (i, j, k) = probe (i, j, k), RGB = the coefficient, A = 1"}});
+                               {"format", "KTX2 3D RGBA16F, texel (i, j, k) = probe (i, j, k), RGB = the coefficient, A = 1 if the probe is valid, else 0"}});
   }
   j["binary"] = {{"file", std::filesystem::path(binPath).filename().string()},
                  {"type", "float32"},

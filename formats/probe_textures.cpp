@@ -39,7 +39,7 @@ void WriteProbeTextures(const std::vector<ProbeTextureFile>& files, const std::v
           const ShCoeffs stored = ToConvention(b.sh, convention);
           float* texel = slice.Texel(i, j);
           for (int c = 0; c < 3; ++c) texel[c] = float(stored.c[f.coefficient][c]);
-          texel[3] = 1.0f;
+          texel[3] = b.valid ? 1.0f : 0.0f;  // lets a shader weight invalid probes out as the runtime does
         }
       t.levels[0].push_back(std::move(slice));
     }

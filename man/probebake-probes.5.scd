@@ -65,8 +65,12 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 
 For each grid set (named by its *name*, else its index) and coefficient I: a 3D KTX2 texture,
 RGBA16F, nx x ny x nz texels, KTXorientation "rdi"; texel (i, j, k) holds probe (i, j, k)'s
-coefficient I as RGB (in the file's convention) and A = 1. A shader reads coefficient I at point p
-with one trilinear fetch at ((p - min)/(max - min)(n - 1) + 0.5)/n.
+coefficient I as RGB (in the file's convention) and A = 1 if the probe is valid, 0 if it is
+invalid (inside geometry; its RGB is what the bake filled it with, from its neighbours). A shader
+reads coefficient I at point p with one trilinear fetch at ((p - min)/(max - min)(n - 1) + 0.5)/n,
+or, to weight invalid probes out as *probebake-runtime*(3) does, fetches the 8 texels around p and
+divides by the sum of their weights times A (the installed GLSL, _share/probebake/shaders/_, does
+that).
 
 # SEE ALSO
 

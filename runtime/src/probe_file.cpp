@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include "grid_taps.h"
 #include "json.h"
 #include "probebake/runtime/error.h"
 #include "quote.h"
@@ -295,46 +296,14 @@ ShCoeffs ProbeFile::Sample(size_t set, const Vec3& p) const {
     }
     return Raw(s.first + best);
   }
-  // The cell and the fractions along each axis; p clamped into the box.
-  int lo[3];
-  double frac[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = 0;
-    frac[a] = 0;
-    const int n = s.counts[a];
-    const double extent = s.max[a] - s.min[a];
-    if (n == 1 || !(extent > 0)) continue;
-    double g = (p[a] - s.min[a]) / extent * double(n - 1);
-    g = g < 0 ? 0 : g > double(n - 1) ? double(n - 1) : g;
-    lo[a] = int(g);
-    if (lo[a] > n - 2) lo[a] = n - 2;
-    frac[a] = g - lo[a];
-  }
-  double weight[8];
-  size_t index[8];
-  double validSum = 0;
-  for (int corner = 0; corner < 8; ++corner) {
-    int ijk[3];
-    double w = 1;
-    for (int a = 0; a < 3; ++a) {
-      const int up = (corner >> a) & 1;
-      ijk[a] = up && s.counts[a] > 1 ? lo[a] + 1 : lo[a];  // a one-probe axis has no upper neighbour (and frac 0)
-      w *= up ? frac[a] : 1.0 - frac[a];
-    }
-    weight[corner] = w;
-    index[corner] = s.first + size_t(ijk[0]) + size_t(s.counts[0]) * (size_t(ijk[1]) + size_t(s.counts[1]) * size_t(ijk[2]));
-    if (w > 0 && probes_[index[corner]].valid) validSum += w;
-  }
+  const auto taps = GridTaps(s, p, [&](int i, int j, int k) { return probes_[ProbeIndex(set, i, j, k)].valid; });
   ShCoeffs stored;
   stored.count = coeffs_;
-  for (int corner = 0; corner < 8; ++corner) {
-    if (weight[corner] == 0) continue;
-    double w = weight[corner];
-    if (validSum > 0) w = probes_[index[corner]].valid ? w / validSum : 0.0;
-    if (w == 0) continue;
-    const float* c = coefficients_.data() + index[corner] * size_t(coeffs_) * 3;
+  for (const GridTap& tap : taps) {
+    if (tap.weight == 0) continue;
+    const float* c = coefficients_.data() + ProbeIndex(set, tap.i, tap.j, tap.k) * size_t(coeffs_) * 3;
     for (int i = 0; i < coeffs_; ++i)
-      for (int ch = 0; ch < 3; ++ch) stored.c[i][ch] += w * double(c[3 * i + ch]);
+      for (int ch = 0; ch < 3; ++ch) stored.c[i][ch] += tap.weight * double(c[3 * i + ch]);
   }
   // The presets are linear, per coefficient: blending the stored values and then undoing the
   // preset is the same as blending raw ones.
