@@ -42,7 +42,7 @@ gtest_discover_tests(probebake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
 add_test(NAME install_and_consume
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -DPYTHON=${PROBEBAKE_PYTHON_INTERPRETER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 
@@ -53,6 +53,8 @@ if(PROBEBAKE_PYTHON_MODULE_DIR)
       ${PROBEBAKE_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300)
 endif()
+
+add_subdirectory(browser)
 
 # The readers' libFuzzer targets (tests/fuzz), in a clang build of their own so that this g++ build
 # is unchanged: registered only where clang++ and its libFuzzer runtime are installed.
