@@ -1,0 +1,123 @@
+// The viewer (examples/viewer) in headless Chromium on a bake of the example room, served by
+// examples/viewer/serve.sh: pixels of the lit scene at points spread over the image must match the
+// C++ runtime's irradiance there (albedo · E/π · exposure, sRGB-encoded, as the page documents),
+// within a tolerance that a wrong sign (the normal negated) or axis (the grid mirrored in x) breaks
+// at most points; the chain on spheres must render too; any console or page error fails.
+//   node viewer_test.mjs --modules NODE_MODULES --source SOURCE_DIR --data DIR --reference BROWSER_REFERENCE
+//        [--width 320 --height 200] [--screenshots DIR]
+import {execFileSync, spawn} from 'node:child_process';
+import path from 'node:path';
+import {launch} from './browser.mjs';
+
+const args = Object.fromEntries(process.argv.slice(2).reduce((a, v, i, all) => (i % 2 ? a : [...a, [v.replace(/^--/, ''), all[i + 1]]]), []));
+const width = Number(args.width || 320), height = Number(args.height || 200);
+const started = Date.now();
+const failures = [];
+
+// examples/viewer/serve.sh on a free port; resolves to [address, process].
+function serve(serveArgs) {
+  const child = spawn('sh', [path.join(args.source, 'examples/viewer/serve.sh'), ...serveArgs, '--port', '0'], {stdio: ['ignore', 'pipe', 'inherit']});
+  return new Promise((resolve, reject) => {
+    let out = '';
+    child.stdout.on('data', (d) => {
+      out += d;
+      if (out.includes('\n')) resolve([out.split('\n')[0].trim(), child]);
+    });
+    child.on('exit', (code) => reject(new Error(`serve.sh exited with ${code}`)));
+  });
+}
+
+async function open(browser, address, errors) {
+  const page = await browser.newPage();
+  page.on('console', (m) => m.type() === 'error' && errors.push('console: ' + m.text()));
+  page.on('pageerror', (e) => errors.push('page error: ' + e.message));
+  page.on('requestfailed', (r) => errors.push('request failed: ' + r.url()));
+  page.on('response', (r) => r.status() >= 400 && errors.push(`HTTP ${r.status()}: ${r.url()}`));
+  await page.setViewport({width, height});
+  await page.goto(address, {waitUntil: 'load'});
+  await page.waitForFunction('window.viewer !== undefined', {timeout: 90000});
+  const error = await page.evaluate(() => window.viewer.error);
+  if (error) throw new Error('the viewer failed: ' + error);
+  return page;
+}
+
+const encode = (v) => {  // linear → 8-bit sRGB, as the viewer's encodeSrgb and the canvas store it
+  const c = Math.min(Math.max(v, 0), 1);
+  return 255 * (c <= 0.0031308 ? 12.92 * c : 1.055 * c ** (1 / 2.4) - 0.055);
+};
+// The pixel may be off by the 8-bit rounding and the half-float texels (2^-11, some 3e-3 over a
+// blend after the viewer's float math), taken through the sRGB curve.
+const within = (pixel, v) => pixel >= Math.floor(encode(v * (1 - 3e-3) - 1e-4)) - 1 && pixel <= Math.ceil(encode(v * (1 + 3e-3) + 1e-4)) + 1;
+
+const browser = await launch(args.modules, {width, height});
+const servers = [];
+const errors = [];
+try {
+  const [address, server] = await serve([path.join(args.data, 'room.json')]);
+  servers.push(server);
+  const page = await open(browser, address + '&bare=1', errors);
+  await page.screenshot({path: path.join(args.screenshots || args.data, 'viewer_room.png')});
+  const exposure = await page.evaluate(() => window.viewer.exposure);
+  const {rgba} = await page.evaluate(() => window.viewer.pixels());
+  // Points on a grid over the image, kept where the pixel and its neighbours 2 px away see the
+  // same lit (not emissive) surface with the same normal: away from edges.
+  const candidates = [];
+  for (let gy = 0; gy < 12; ++gy)
+    for (let gx = 0; gx < 16; ++gx) candidates.push([Math.round((gx + 0.5) * width / 16), Math.round((gy + 0.5) * height / 12)]);
+  const picks = await page.evaluate((c) => c.map(([x, y]) => [[x, y], [x - 2, y], [x + 2, y], [x, y - 2], [x, y + 2]].map(([u, v]) => window.viewer.pick(u + 0.5, v + 0.5))), candidates);
+  const samples = [];
+  picks.forEach((around, k) => {
+    const [s] = around;
+    if (!s || s.emissive.some((e) => e > 0) || s.metallic > 0) return;
+    if (!around.every((o) => o && o.object === s.object && o.n.reduce((d, v, a) => d + v * s.n[a], 0) > 0.999)) return;
+    samples.push({...s, x: candidates[k][0], y: candidates[k][1]});
+  });
+  const lines = (f) => samples.map((s) => f(s).join(' ')).join('\n') + '\n';
+  const irradiance = (input) => execFileSync(args.reference, ['irradiance', path.join(args.data, 'room.json')], {input, encoding: 'utf8'})
+    .trim().split('\n').map((l) => l.split(' ').map(Number));
+  const right = irradiance(lines((s) => [...s.p, ...s.n]));
+  const wrongSign = irradiance(lines((s) => [...s.p, ...s.n.map((v) => -v)]));  // the normal's sign
+  const wrongAxis = irradiance(lines((s) => [-s.p[0], s.p[1], s.p[2], ...s.n]));  // the grid mirrored in x (its box is centred on x = 0)
+  let good = 0, informative = 0, caughtSign = 0, caughtAxis = 0;
+  samples.forEach((s, k) => {
+    const at = 4 * ((height - 1 - s.y) * width + s.x);  // readPixels rows run bottom to top
+    const pixel = [0, 1, 2].map((ch) => rgba[at + ch]);
+    const value = (e) => [0, 1, 2].map((ch) => s.albedo[ch] * e[ch] / Math.PI * exposure);
+    const want = value(right[k]);
+    const ok = [0, 1, 2].every((ch) => within(pixel[ch], want[ch]));
+    good += ok;
+    if (!ok) console.log(`  pixel (${s.x}, ${s.y}) ${s.name}: ${pixel} but the runtime gives ${want.map((v) => encode(v).toFixed(1))}`);
+    if (want.some((v) => v > 0.002 && v < 0.98)) {  // neither black nor clipped: a wrong value would show
+      informative++;
+      caughtSign += ![0, 1, 2].every((ch) => within(pixel[ch], value(wrongSign[k])[ch]));
+      caughtAxis += ![0, 1, 2].every((ch) => within(pixel[ch], value(wrongAxis[k])[ch]));
+    }
+  });
+  console.log(`room: ${samples.length} pixels checked, ${good} match the runtime; of ${informative} unclipped, ` +
+              `a wrong sign is caught at ${caughtSign}, a wrong axis at ${caughtAxis}; exposure ${exposure.toPrecision(4)}`);
+  if (samples.length < 40) failures.push(`only ${samples.length} usable pixels`);
+  if (good !== samples.length) failures.push(`${samples.length - good} pixels differ from the runtime`);
+  if (caughtSign < informative / 2 || caughtAxis < informative / 2) failures.push('the tolerance does not catch a wrong sign or axis');
+
+  const [chainAddress, chainServer] = await serve(['--mode', 'chain', '--chain', path.join(args.data, 'courtyard_ggx.ktx2')]);
+  servers.push(chainServer);
+  const chainPage = await open(browser, chainAddress + '&bare=1', errors);
+  await chainPage.screenshot({path: path.join(args.screenshots || args.data, 'viewer_chain.png')});
+  const chain = await chainPage.evaluate(() => window.viewer.pixels());
+  const distinct = new Set();
+  for (let i = 0; i < chain.rgba.length; i += 4 * 97) distinct.add(chain.rgba.slice(i, i + 3).join());
+  console.log(`chain: ${distinct.size} distinct colours among sampled pixels`);
+  if (distinct.size < 20) failures.push('the chain view is (nearly) blank');
+} catch (e) {
+  failures.push(String(e.stack || e));
+} finally {
+  await browser.close();
+  for (const s of servers) s.kill('SIGINT');
+}
+failures.push(...errors);
+console.log(`browser time ${((Date.now() - started) / 1000).toFixed(1)} s`);
+if (failures.length) {
+  console.error('FAILED:\n  ' + failures.join('\n  '));
+  process.exit(1);
+}
+console.log('the viewer shows what the runtime computes');
