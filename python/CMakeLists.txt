@@ -16,5 +16,8 @@ set_target_properties(probebake_python PROPERTIES OUTPUT_NAME probebake LIBRARY_
 target_include_directories(probebake_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(probebake_python PRIVATE probebake_runtime probebake_formats probebake)
 add_dependencies(probebake_python ${PROBEBAKE_OIIO_PLUGIN_NAME})
+# Installed where Debian's python3 looks under a prefix (/usr/lib/python3/dist-packages, or
+# PREFIX/lib/python3/dist-packages on PYTHONPATH).
+install(TARGETS probebake_python LIBRARY DESTINATION lib/python3/dist-packages)
 set(PROBEBAKE_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(PROBEBAKE_PYTHON_INTERPRETER ${Python_EXECUTABLE} PARENT_SCOPE)
