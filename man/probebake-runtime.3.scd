@@ -8,12 +8,15 @@ probebake-runtime - read probe files and roughness chains in an engine or tool (
 
 ```
 #include <probebake/runtime/probe_file.h>
+#include <probebake/runtime/probe_textures.h>
 #include <probebake/runtime/cube_chain.h>
 #include <probebake/runtime/sh.h>
 
-find_package(probebake CONFIG REQUIRED)
+find_package(probebake CONFIG REQUIRED COMPONENTS runtime)
 target_link_libraries(game PRIVATE probebake::runtime)
 ```
+
+GLSL: _share/probebake/shaders/probebake_probes.glsl_
 
 # DESCRIPTION
 
@@ -59,6 +62,55 @@ undone.
 *Irradiance*(_set_, _p_, _n_) = sum of A_l L_i Y_i(n) with A_0 = pi, A_1 = 2pi/3, A_2 = pi/4, A_3 =
 0, the irradiance (lux) on a surface of normal _n_; a Lambertian surface of albedo rho leaves
 rho E/pi nits.
+
+# PROBE TEXTURES
+
+*ProbeTextures::Read*(_"NAME.json"_) reads the 3D KTX2 textures *probebake probes --ktx2* wrote
+beside a probe file (its *textures*; see *probebake-probes*(5)), one RGBA16F texture of nx x ny x
+nz texels per grid set and coefficient, RGB the coefficient in the file's preset, A 1 for a valid
+probe and 0 for an invalid one. _NAME.json_ and _NAME.bin_ give the boxes and the preset. Each
+texture is checked as a chain is (header, level index, key/value data), and must have one level,
+faceCount 1, KTXorientation "rdi", the grid's counts, finite texels and A 0 or 1; the file names
+must be plain names beside the JSON, every coefficient of a set must have its texture, and A must
+say what the JSON's *valid* says. *ProbeTextures::ParseTexture* reads one texture from memory.
+
+*Stored*(_set_, _i_, _j_, _k_) and *Valid*(...) give a texel; *Sample*, *Radiance* and *Irradiance*
+are *ProbeFile*'s, by the same rule (trilinear, invalid probes weighted out), on the half-float
+texels: they agree with the probe file to 2^-11 of the largest coefficients.
+
+# SHADERS
+
+_share/probebake/shaders/probebake_probes.glsl_ (GLSL ES 3.00 for WebGL 2, and GLSL 3.30 and
+later; paste it after the *#version* line and *precision highp float;*) evaluates the same things
+on a GPU. Upload the C coefficient textures of one grid as one *sampler3D* of nx x ny x (nz C)
+texels, coefficient c in slices c nz to c nz + nz - 1 (WebGL 2 cannot index an array of samplers
+by a loop variable); the functions use *texelFetch* only. The grid is a struct *PbGrid* { *boxMin*,
+*boxMax*, *counts* (ivec3), *coeffs*, *convention* (*PB_RAW* 0, *PB_THREE* 1, *PB_FILAMENT* 2,
+*PB_UNITY* 3, *PB_GODOT* 4, *PB_BABYLON* 5, *PB_EXT_IBL* 6, as the file's *convention* says) }.
+
+*pbIrradiance*(_sh_, _grid_, _p_, _n_)
+	E(n) at p, lux: the 8 texels around p, trilinear, invalid probes (A = 0) weighted out as above,
+	the preset undone per coefficient (*pbConventionFactor*).
+
+*pbRadiance*(_sh_, _grid_, _p_, _d_), *pbShCoefficient*(_sh_, _grid_, _p_, _i_)
+	L(d) at p, nits; one raw coefficient L_i at p.
+
+*pbChainLevel*(_r_, _N_), *pbSampleChain*(_chain_, _d_, _r_, _N_)
+	The level r(N - 1) of roughness r in a chain of N levels, and *textureLod* of the cube there.
+	Upload the faces +X -X +Y -Y +Z -Z with their rows as stored (KTX2 "rd" is the GL cube rule; no
+	flip). With *NEAREST_MIPMAP_LINEAR* it gives *CubeChain::Sample*'s value; with
+	*LINEAR_MIPMAP_LINEAR* a seamless filtered one.
+
+Each function is tested against this library in headless Chromium (ctest *browser_shaders*: the
+example room in all 7 presets with 16 coefficients, and a chain); the viewer in
+_examples/viewer/_ of the source tree uses them.
+
+# PACKAGE
+
+*find_package(probebake CONFIG COMPONENTS runtime)* loads *probebake::runtime* alone and looks up
+none of the baker's dependencies (Embree, OpenEXR, TBB, glm, tinygltf, draco, meshoptimizer,
+nlohmann-json); *COMPONENTS baker*, or no components, loads the baker's libraries with them. The
+Python module (*import probebake*) installs into _PREFIX/lib/python3/dist-packages_.
 
 # SPHERICAL HARMONICS
 
