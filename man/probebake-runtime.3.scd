@@ -16,7 +16,7 @@ find_package(probebake CONFIG REQUIRED COMPONENTS runtime)
 target_link_libraries(game PRIVATE probebake::runtime)
 ```
 
-GLSL: _share/probebake/shaders/probebake_probes.glsl_
+GLSL and WGSL: _share/probebake/shaders/probebake_probes.glsl_, _probebake_probes.wgsl_
 
 # DESCRIPTION
 
@@ -101,9 +101,14 @@ by a loop variable); the functions use *texelFetch* only. The grid is a struct *
 	flip). With *NEAREST_MIPMAP_LINEAR* it gives *CubeChain::Sample*'s value; with
 	*LINEAR_MIPMAP_LINEAR* a seamless filtered one.
 
-Each function is tested against this library in headless Chromium (ctest *browser_shaders*: the
-example room in all 7 presets with 16 coefficients, and a chain); the viewer in
-_examples/viewer/_ of the source tree uses them.
+_probebake_probes.wgsl_ has the same functions for WebGPU (*PbGrid* as a uniform: boxMin at byte 0,
+boxMax 16, counts 32, coeffs 44, convention 48, 64 bytes; the stacked texture a *texture_3d<f32>*
+of *rgba16float*; *pbSampleChain* takes the *texture_cube<f32>* and a *sampler*, mipmapFilter
+"linear" and nearest min/mag filters for *CubeChain::Sample*'s value).
+
+Each function, in both languages, is tested against this library in headless Chromium (ctest
+*browser_shaders*: the example room in all 7 presets with 16 coefficients, and a chain); the
+viewer in _examples/viewer/_ of the source tree uses the GLSL.
 
 # PACKAGE
 

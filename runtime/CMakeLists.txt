@@ -13,5 +13,5 @@ target_include_directories(probebake_runtime PUBLIC
 install(TARGETS probebake_runtime EXPORT probebakeRuntimeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT probebakeRuntimeTargets NAMESPACE probebake:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/probebake)
 install(DIRECTORY include/probebake/runtime DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake)
-# The GLSL that evaluates the --ktx2 probe textures and samples roughness chains on the GPU.
-install(FILES shaders/probebake_probes.glsl DESTINATION ${CMAKE_INSTALL_DATADIR}/probebake/shaders)
+# The GLSL and WGSL that evaluate the --ktx2 probe textures and sample roughness chains on the GPU.
+install(FILES shaders/probebake_probes.glsl shaders/probebake_probes.wgsl DESTINATION ${CMAKE_INSTALL_DATADIR}/probebake/shaders)

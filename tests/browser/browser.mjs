@@ -14,7 +14,9 @@ export async function launch(modulesDir, {width = 64, height = 64} = {}) {
   const browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
-    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-sandbox'],
+    // WebGL 2 and WebGPU on SwiftShader; WebGPU needs a secure origin, which the intercepted one is made.
+    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-sandbox', '--enable-unsafe-webgpu',
+           '--use-webgpu-adapter=swiftshader', '--enable-features=Vulkan', '--unsafely-treat-insecure-origin-as-secure=http://probebake.test'],
     defaultViewport: {width, height},
   });
   return browser;

@@ -1,4 +1,4 @@
-// The GLSL of runtime/shaders against the C++ runtime: probe bakes in every preset (16
+// The GLSL (WebGL 2) and WGSL (WebGPU) of runtime/shaders against the C++ runtime: probe bakes in every preset (16
 // coefficients) and a roughness chain, evaluated at the same points by browser_reference (C++) and
 // by the shaders in headless Chromium; every GPU value must be within the tolerance of the CPU's,
 // and for each kind of mistake (a wrong sign, axis, preset or face order, whose values
@@ -51,14 +51,15 @@ try {
                                         test: path.join(source, 'tests/browser'), data}, errors);
   await page.goto('http://probebake.test/test/shader_page.html');
   await page.waitForFunction('window.gpuReady === true || window.gpuFailed', {timeout: 60000});
+  for (const lang of ['glsl', 'wgsl'])
   for (const preset of ['raw', 'three', 'filament', 'unity', 'godot', 'babylon', 'ext-ibl']) {
     const ref = reference('probes', path.join(data, `${preset}.json`), '48', '7');
     const samples = ref.samples;
     for (const mode of ['irradiance', 'radiance']) {
-      const gpu = await page.evaluate((url, s, m) => window.gpu.evaluateProbes(url, s, m), `/data/${preset}.json`,
+      const gpu = await page.evaluate((l, url, s, m) => window.gpu[l].evaluateProbes(url, s, m), lang, `/data/${preset}.json`,
                                       samples.map(({p, n}) => ({p, n})), mode);
       const wrongs = mode === 'irradiance' ? ['wrong_sign', 'wrong_axis', ...(preset === 'raw' || preset === 'three' ? [] : ['wrong_preset'])] : [];
-      compare(`${preset} ${mode}`, samples, gpu, mode, (s, ch) => probeTolerance(s[`${mode}_terms`], ch), wrongs);
+      compare(`${lang} ${preset} ${mode}`, samples, gpu, mode, (s, ch) => probeTolerance(s[`${mode}_terms`], ch), wrongs);
       if (mode === 'irradiance') {  // the half-float textures against the float32 probe file, for the record
         const rel = Math.max(...samples.map((s, k) => Math.max(...[0, 1, 2].map((ch) => Math.abs(gpu[k][ch] - s.file_irradiance[ch]) / (s.irradiance_terms[ch] + 1e-9)))));
         console.log(`  against the probe file (float32): at most ${rel.toExponential(2)} of the terms' size`);
@@ -66,9 +67,11 @@ try {
     }
   }
   const chain = reference('chain', path.join(data, 'sky_ggx.ktx2'), '96', '11');
-  const gpu = await page.evaluate((url, s) => window.gpu.evaluateChain(url, s), '/data/sky_ggx.ktx2',
-                                  chain.samples.map(({d, roughness}) => ({d, roughness})));
-  compare(`chain ${chain.size}² × ${chain.levels} levels`, chain.samples, gpu, 'value', chainTolerance, ['wrong_face', 'wrong_flip']);
+  for (const lang of ['glsl', 'wgsl']) {
+    const gpu = await page.evaluate((l, url, s) => window.gpu[l].evaluateChain(url, s), lang, '/data/sky_ggx.ktx2',
+                                    chain.samples.map(({d, roughness}) => ({d, roughness})));
+    compare(`${lang} chain ${chain.size}² × ${chain.levels} levels`, chain.samples, gpu, 'value', chainTolerance, ['wrong_face', 'wrong_flip']);
+  }
 } catch (e) {
   failures.push(String(e.stack || e));
 } finally {
@@ -80,4 +83,4 @@ if (failures.length) {
   console.error('FAILED:\n  ' + failures.join('\n  '));
   process.exit(1);
 }
-console.log('all GLSL functions agree with the C++ runtime');
+console.log('all GLSL and WGSL functions agree with the C++ runtime');

@@ -71,9 +71,11 @@ execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/runtime
 if(result EQUAL 0)
   message(FATAL_ERROR "COMPONENTS baker configured with the baker's dependencies hidden: the runtime-only check proves nothing")
 endif()
-if(NOT EXISTS ${WORK_DIR}/prefix/share/probebake/shaders/probebake_probes.glsl)
-  message(FATAL_ERROR "the GLSL is not installed in share/probebake/shaders")
-endif()
+foreach(shader probebake_probes.glsl probebake_probes.wgsl)
+  if(NOT EXISTS ${WORK_DIR}/prefix/share/probebake/shaders/${shader})
+    message(FATAL_ERROR "${shader} is not installed in share/probebake/shaders")
+  endif()
+endforeach()
 # The installed Python module (lib/python3/dist-packages under the prefix) imports from there and
 # reads the probe file the installed binary wrote.
 if(PYTHON)
