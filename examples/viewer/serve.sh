@@ -7,7 +7,8 @@
 # (Python's http.server, on 127.0.0.1; --port 0 picks a free one) serves only a folder of links
 # to what the page reads: the viewer, the GLSL (runtime/shaders), three.js (examples/viewer/
 # node_modules after `npm install` there, or the copy .ci/deps puts in build/texcheck; $THREE_DIR
-# overrides), the bake's folder, the scene's folder and the chain's folder. Ctrl-C stops it.
+# overrides), the bake's folder, the scene's folder and the chain's folder. Ctrl-C (or SIGTERM)
+# stops it and removes the folder of links.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 source=$(cd "$here/../.." && pwd)
@@ -30,7 +31,7 @@ for t in "$here/node_modules/three" "$source/build/texcheck/node_modules/three";
 done
 [ -n "$three" ] || { echo "serve.sh: three.js not found: run 'npm install' in $here (or sh .ci/deps), or set THREE_DIR" >&2; exit 1; }
 exec python3 - "$here" "$source/runtime/shaders" "$three" "$probes" "$chain" "$mode" "$port" "$query" <<'PY'
-import functools, http.server, json, os, sys, tempfile, urllib.parse
+import functools, http.server, json, os, signal, sys, tempfile, urllib.parse
 viewer, shaders, three, probes, chain, mode, port, query = sys.argv[1:]
 root = tempfile.mkdtemp(prefix="probebake-view-")
 links = {"viewer": viewer, "shaders": shaders, "three": three}
@@ -62,6 +63,10 @@ if chain:
     args["chain"] = "/chain/" + os.path.basename(chain)
 for name, target in links.items():
     os.symlink(target, os.path.join(root, name))
+def stop(signum, frame):  # SIGINT (even where a background job ignores it), SIGTERM, SIGHUP: clean up
+    raise KeyboardInterrupt
+for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+    signal.signal(s, stop)
 class Handler(http.server.SimpleHTTPRequestHandler):
     extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map, ".js": "text/javascript", ".glsl": "text/plain"}
     def log_message(self, *a):

@@ -112,7 +112,7 @@ try {
   failures.push(String(e.stack || e));
 } finally {
   await browser.close();
-  for (const s of servers) s.kill('SIGINT');
+  for (const s of servers) s.kill('SIGTERM');
 }
 failures.push(...errors);
 console.log(`browser time ${((Date.now() - started) / 1000).toFixed(1)} s`);
