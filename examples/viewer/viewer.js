@@ -9,7 +9,8 @@
 //   scene=URL      the glTF (serve.sh serves the one NAME.json's settings.scene names)
 //   chain=URL      a KTX2 chain from `prefilter` or `capture --prefilter`, for metallic surfaces / mode=chain
 //   mode=scene|chain, spheres=0|1 (default 1), exposure=NUMBER (default: from the probes),
-//   camera=x,y,z,tx,ty,tz, bare=1 (no text: screenshots)
+//   camera=x,y,z,tx,ty,tz, bare=1 (no text: screenshots), filter=nearest (the chain's texels
+//   unfiltered, linear between levels: what the C++ runtime's CubeChain::Sample gives; for tests)
 // Output: linear radiance (nits) × exposure, clamped, sRGB-encoded; no tone curve, so that a
 // pixel can be checked against the C++ runtime (tests/browser/viewer_test.mjs).
 import * as THREE from 'three';
@@ -140,8 +141,9 @@ function chainTexture(c) {
   texture.type = type;
   texture.format = THREE.RGBAFormat;
   texture.generateMipmaps = false;
-  texture.minFilter = THREE.LinearMipmapLinearFilter;
-  texture.magFilter = THREE.LinearFilter;
+  const nearest = params.get('filter') === 'nearest';
+  texture.minFilter = nearest ? THREE.NearestMipmapLinearFilter : THREE.LinearMipmapLinearFilter;
+  texture.magFilter = nearest ? THREE.NearestFilter : THREE.LinearFilter;
   texture.flipY = false;
   texture.needsUpdate = true;
   return texture;
@@ -252,6 +254,8 @@ async function showChain() {
     const r = n > 1 ? k / (n - 1) : 0;
     const s = new THREE.Mesh(ball, material(chainShader, {...common, roughness: {value: r}, background: {value: false}}));
     s.position.set((k - (n - 1) / 2) * 1.05, 0, 0);
+    s.userData.chainSphere = {roughness: r};
+    pickable.push(s);
     scene.add(s);
   }
   info.textContent = `${url}: ${chain.size}² × ${n} levels, roughness 0 … 1 left to right`;
@@ -259,14 +263,20 @@ async function showChain() {
   return setCamera([[0, 0.25, 0.62 * width], [0, 0, 0]]);
 }
 
-// For tests and scripts: the surface under a pixel, as the shader sees it.
+// For tests and scripts: the surface under a pixel, as the shader sees it (the vertex normals
+// interpolated, facing the camera): {p, n, albedo, emissive, metallic, name} on the scene, or
+// {d (the reflected direction), roughness} on a chain's sphere.
 function pick(x, y) {
   const ray = new THREE.Raycaster();
   ray.setFromCamera(new THREE.Vector2((x / window.innerWidth) * 2 - 1, 1 - (y / window.innerHeight) * 2), camera);
   const hit = ray.intersectObjects(scene.children, true)[0];
   if (!hit || !pickable.includes(hit.object)) return null;
-  const n = hit.face.normal.clone().transformDirection(hit.object.matrixWorld);
+  const n = hit.normal.clone().transformDirection(hit.object.matrixWorld);
   if (n.dot(ray.ray.direction) > 0) n.negate();
+  if (hit.object.userData.chainSphere) {
+    const d = ray.ray.direction.clone().addScaledVector(n, -2 * ray.ray.direction.dot(n));
+    return {d: d.toArray(), roughness: hit.object.userData.chainSphere.roughness, object: hit.object.uuid};
+  }
   return {p: hit.point.toArray(), n: n.toArray(), object: hit.object.uuid, ...hit.object.userData.surface};
 }
 

@@ -3,6 +3,8 @@
 //   browser_reference probes NAME.json COUNT SEED   irradiance and radiance at COUNT random points
 //   browser_reference chain NAME.ktx2 COUNT SEED    the chain at COUNT directions and roughnesses
 //   browser_reference irradiance NAME.json          stdin lines "px py pz nx ny nz" -> "r g b" (set 0)
+//   browser_reference chainat NAME.ktx2 MARGIN      stdin lines "dx dy dz roughness" -> "r g b lo(rgb) hi(rgb) clear"
+//                                                   (clear: MARGIN texels from every texel edge)
 // Each sample also carries the value a wrong sign, axis or face order would give, so that the
 // tests can show their tolerance rejects those.
 #include <probebake/runtime/cube_chain.h>
@@ -88,6 +90,20 @@ int Probes(const std::string& json, int count, unsigned seed) {
   return 0;
 }
 
+// Whether d is `margin` texels from every texel edge in the two levels around r and clear of the
+// cube's edges, where a GPU's rounding may pick the neighbouring texel.
+bool ClearOfTexelEdges(const rt::CubeChain& chain, const rt::Vec3& d, double r, double margin) {
+  const double level = chain.RoughnessToLevel(r);
+  const int lo = int(level), hi = lo + 1 < chain.Levels() ? lo + 1 : lo;
+  const rt::CubeTexelPoint c = rt::DirectionToCubeFace(d);
+  bool clear = std::abs(c.s - 0.5) < 0.48 && std::abs(c.t - 0.5) < 0.48;
+  for (int l : {lo, hi}) {
+    const int n = chain.LevelSize(l);
+    for (double u : {c.s * n, c.t * n}) clear = clear && std::abs(u - std::floor(u) - 0.5) < 0.5 - margin;
+  }
+  return clear;
+}
+
 int Chain(const std::string& path, int count, unsigned seed) {
   const rt::CubeChain chain = rt::CubeChain::Read(path);
   std::mt19937 rng(seed);
@@ -98,15 +114,7 @@ int Chain(const std::string& path, int count, unsigned seed) {
     const double r = std::uniform_real_distribution<double>(0, 1)(rng);
     const double level = chain.RoughnessToLevel(r);
     const int lo = int(level), hi = lo + 1 < chain.Levels() ? lo + 1 : lo;
-    // Keep directions a tenth of a texel from every texel edge in both levels and clear of the
-    // cube's edges, where the GPU's rounding may pick the neighbour.
-    const rt::CubeTexelPoint c = rt::DirectionToCubeFace(d);
-    bool clear = std::abs(c.s - 0.5) < 0.48 && std::abs(c.t - 0.5) < 0.48;
-    for (int l : {lo, hi}) {
-      const int n = chain.LevelSize(l);
-      for (double u : {c.s * n, c.t * n}) clear = clear && std::abs(u - std::floor(u) - 0.5) < 0.4;
-    }
-    if (!clear) continue;
+    if (!ClearOfTexelEdges(chain, d, r, 0.1)) continue;
     std::printf("  {");
     Print("d", d);
     std::printf("\"roughness\": %.9g, ", r);
@@ -118,6 +126,20 @@ int Chain(const std::string& path, int count, unsigned seed) {
     std::printf("}%s\n", ++written < count ? "," : "");
   }
   std::printf("]}\n");
+  return 0;
+}
+
+int ChainAt(const std::string& path, double margin) {
+  const rt::CubeChain chain = rt::CubeChain::Read(path);
+  double d[3], r;
+  while (std::cin >> d[0] >> d[1] >> d[2] >> r) {
+    const rt::Vec3 v{d[0], d[1], d[2]};
+    const double level = chain.RoughnessToLevel(r);
+    const int lo = int(level), hi = lo + 1 < chain.Levels() ? lo + 1 : lo;
+    const rt::Rgb s = chain.Sample(v, r), a = chain.SampleLevel(v, lo), b = chain.SampleLevel(v, hi);
+    std::printf("%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %d\n", s[0], s[1], s[2], a[0], a[1], a[2], b[0], b[1], b[2],
+                ClearOfTexelEdges(chain, v, r, margin) ? 1 : 0);
+  }
   return 0;
 }
 
@@ -139,7 +161,8 @@ int main(int argc, char** argv) {
     if (mode == "probes" && argc == 5) return Probes(argv[2], std::stoi(argv[3]), unsigned(std::stoul(argv[4])));
     if (mode == "chain" && argc == 5) return Chain(argv[2], std::stoi(argv[3]), unsigned(std::stoul(argv[4])));
     if (mode == "irradiance" && argc == 3) return Irradiance(argv[2]);
-    std::fprintf(stderr, "usage: browser_reference probes|chain FILE COUNT SEED | irradiance NAME.json\n");
+    if (mode == "chainat" && argc == 4) return ChainAt(argv[2], std::stod(argv[3]));
+    std::fprintf(stderr, "usage: browser_reference probes|chain FILE COUNT SEED | irradiance NAME.json | chainat NAME.ktx2 MARGIN\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "browser_reference: %s\n", e.what());

@@ -2,7 +2,8 @@
 // examples/viewer/serve.sh: pixels of the lit scene at points spread over the image must match the
 // C++ runtime's irradiance there (albedo · E/π · exposure, sRGB-encoded, as the page documents),
 // within a tolerance that a wrong sign (the normal negated) or axis (the grid mirrored in x) breaks
-// at most points; the chain on spheres must render too; any console or page error fails.
+// at most points; the chain on its spheres likewise (against CubeChain::Sample at the reflected
+// direction, which +X/−X swapped or rows flipped break); any console or page error fails.
 //   node viewer_test.mjs --modules NODE_MODULES --source SOURCE_DIR --data DIR --reference BROWSER_REFERENCE
 //        [--width 320 --height 200] [--screenshots DIR]
 import {execFileSync, spawn} from 'node:child_process';
@@ -103,11 +104,48 @@ try {
   servers.push(chainServer);
   const chainPage = await open(browser, chainAddress + '&bare=1', errors);
   await chainPage.screenshot({path: path.join(args.screenshots || args.data, 'viewer_chain.png')});
-  const chain = await chainPage.evaluate(() => window.viewer.pixels());
-  const distinct = new Set();
-  for (let i = 0; i < chain.rgba.length; i += 4 * 97) distinct.add(chain.rgba.slice(i, i + 3).join());
-  console.log(`chain: ${distinct.size} distinct colours among sampled pixels`);
-  if (distinct.size < 20) failures.push('the chain view is (nearly) blank');
+  await chainPage.close();
+  // The chain on its spheres, with its texels unfiltered (filter=nearest, linear between levels:
+  // CubeChain::Sample's rule): pixels on the spheres against the runtime at the reflected
+  // direction the page's raycast gives, where that direction is 0.2 texel from texel edges (a
+  // mirror doubles the small difference between the raycast's normal and the rasteriser's).
+  const nearest = await open(browser, chainAddress + '&bare=1&filter=nearest', errors);
+  const chainExposure = await nearest.evaluate(() => window.viewer.exposure);
+  const chainPixels = (await nearest.evaluate(() => window.viewer.pixels())).rgba;
+  const onSpheres = [];
+  for (let y = 1; y < height; y += 3)
+    for (let x = 1; x < width; x += 3) onSpheres.push([x, y]);
+  const hits = (await nearest.evaluate((c) => c.map(([x, y]) => window.viewer.pick(x + 0.5, y + 0.5)), onSpheres))
+    .map((h, k) => h && {...h, x: onSpheres[k][0], y: onSpheres[k][1]}).filter(Boolean);
+  const chainAt = (f) => execFileSync(args.reference, ['chainat', path.join(args.data, 'courtyard_ggx.ktx2'), '0.2'],
+                                      {input: hits.map((h) => [...f(h.d), h.roughness].join(' ')).join('\n') + '\n', encoding: 'utf8'})
+    .trim().split('\n').map((l) => l.split(' ').map(Number));
+  const chainRight = chainAt((d) => d), chainFace = chainAt((d) => [-d[0], d[1], d[2]]), chainFlip = chainAt((d) => [d[0], -d[1], d[2]]);
+  // Half texels, the GPU's level fraction (1/128 of the two levels' difference) and 8-bit rounding.
+  const chainWithin = (pixel, r, ch) => {
+    const v = r[ch] * chainExposure, spread = (2e-3 * Math.max(Math.abs(r[3 + ch]), Math.abs(r[6 + ch])) + Math.abs(r[6 + ch] - r[3 + ch]) / 128) * chainExposure;
+    return pixel >= Math.floor(encode(v - spread - 1e-4)) - 1 && pixel <= Math.ceil(encode(v + spread + 1e-4)) + 1;
+  };
+  let checked = 0, matching = 0, chainInformative = 0, caughtFace = 0, caughtFlip = 0;
+  hits.forEach((h, k) => {
+    if (!chainRight[k][9]) return;  // near a texel edge
+    checked++;
+    const at = 4 * ((height - 1 - h.y) * width + h.x);
+    const pixel = [0, 1, 2].map((ch) => chainPixels[at + ch]);
+    const ok = [0, 1, 2].every((ch) => chainWithin(pixel[ch], chainRight[k], ch));
+    matching += ok;
+    if (!ok) console.log(`  chain pixel (${h.x}, ${h.y}) r ${h.roughness}: ${pixel} but the runtime gives ${chainRight[k].slice(0, 3).map((v) => encode(v * chainExposure).toFixed(1))}`);
+    if (chainRight[k].slice(0, 3).some((v) => v * chainExposure > 0.002 && v * chainExposure < 0.98)) {
+      chainInformative++;
+      caughtFace += ![0, 1, 2].every((ch) => chainWithin(pixel[ch], chainFace[k], ch));
+      caughtFlip += ![0, 1, 2].every((ch) => chainWithin(pixel[ch], chainFlip[k], ch));
+    }
+  });
+  console.log(`chain: ${checked} sphere pixels checked, ${matching} match the runtime; of ${chainInformative} unclipped, ` +
+              `+X/-X swapped is caught at ${caughtFace}, rows flipped at ${caughtFlip}`);
+  if (checked < 40) failures.push(`only ${checked} usable chain pixels`);
+  if (matching !== checked) failures.push(`${checked - matching} chain pixels differ from the runtime`);
+  if (caughtFace < chainInformative / 2 || caughtFlip < chainInformative / 2) failures.push('the tolerance does not catch a wrong face order');
 } catch (e) {
   failures.push(String(e.stack || e));
 } finally {
