@@ -32,6 +32,15 @@ def probe_file(binary, args):
         return open(out, "rb").read(), open(os.path.join(d, "p.bin"), "rb").read()
 
 
+def texture_of(binary, args):
+    """The first --ktx2 texture (coefficient 0 of the grid) of the same bake."""
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "p.json")
+        subprocess.run([binary, "probes", os.path.join(ROOT, "examples/room.gltf"), "--sky", os.path.join(ROOT, "examples/courtyard.exr"),
+                        "--rays", "16", "-q", "-o", out] + args, check=True)
+        return open(os.path.join(d, json.loads(open(out, "rb").read())["textures"][0]["file"]), "rb").read()
+
+
 def four_coefficients(json_bytes, bin_bytes):
     """The same file cut to 4 coefficients (the library writes 4; the CLI only 9 or 16)."""
     j = json.loads(json_bytes)
@@ -87,6 +96,8 @@ def main(binary):
                        ("points_ext-ibl_9", ["--points", "0,1.5,0;1,1,1;-1,0.5,2", "--convention", "ext-ibl"])):
         j, b = probe_file(binary, args)
         put("runtime_probes", name + ".runtime_probes", j + b"\0" + b)
+        if name == "grid_unity_16_ktx2":  # a 2×2×2 probe texture with invalid probes (A = 0)
+            put("runtime_ktx2", "probe_texture_2x2x2.ktx2", texture_of(binary, args))
         if name == "grid_raw_9":
             j4, b4 = four_coefficients(j, b)
             put("runtime_probes", "grid_raw_4.runtime_probes", j4 + b"\0" + b4)

@@ -2,7 +2,9 @@
 //   PROBEBAKE_FUZZ_RUNTIME_PROBES  the probe file. An input is NAME.json, one NUL byte, NAME.bin
 //                                  (valid JSON holds no NUL, so the first one splits them); both are
 //                                  written beside each other and read with ProbeFile::Read.
-//   PROBEBAKE_FUZZ_RUNTIME_KTX2    the roughness chain, read with CubeChain::Read.
+//   PROBEBAKE_FUZZ_RUNTIME_KTX2    the roughness chain, read with CubeChain::Read, and the same bytes
+//                                  as a probe texture of --ktx2 (ProbeTextures::ParseTexture, with
+//                                  the grid counts its header claims, when they are small).
 // Besides crashes (ASan/UBSan), the target enforces the runtime's contract: a read may fail only
 // with runtime::Error, on one line, naming the file; what it accepts samples to finite values.
 #include <unistd.h>
@@ -17,6 +19,7 @@
 #include <probebake/runtime/cube_chain.h>
 #include <probebake/runtime/error.h>
 #include <probebake/runtime/probe_file.h>
+#include <probebake/runtime/probe_textures.h>
 
 namespace {
 
@@ -53,10 +56,30 @@ void Use(const std::string& base) {
   }
 }
 #elif defined(PROBEBAKE_FUZZ_RUNTIME_KTX2)
-void Use(const std::string& base) {
+void UseAsChain(const std::string& base) {
   const rt::CubeChain chain = rt::CubeChain::Read(base + ".ktx2");
   for (const rt::Vec3& d : kDirections)
     for (double r : {0.0, 0.3, 1.0, 7.0}) RequireFinite(chain.Sample(d, r), "the chain's sample");
+}
+
+// The header's width, height and depth as the grid's counts (a texture that disagrees with the
+// grid is refused before anything else), where they multiply to at most 2^16 probes.
+void UseAsProbeTexture(const uint8_t* data, size_t size, const std::string& base) {
+  if (size < 32) return;
+  uint32_t dims[3];
+  std::memcpy(dims, data + 20, 12);
+  if (dims[0] == 0 || dims[1] == 0 || dims[2] == 0 || uint64_t(dims[0]) * dims[1] * dims[2] > (uint64_t(1) << 16)) return;
+  try {
+    const std::vector<float> rgba = rt::ProbeTextures::ParseTexture(
+        std::string_view(reinterpret_cast<const char*>(data), size), base + ".ktx2", {int(dims[0]), int(dims[1]), int(dims[2])});
+    for (size_t t = 0; t < rgba.size(); t += 4) RequireFinite({rgba[t], rgba[t + 1], rgba[t + 2]}, "a probe texture's texel");
+  } catch (const rt::Error& e) {
+    const std::string what = e.what();
+    if (what.find(base) == std::string::npos || what.find('\n') != std::string::npos) {
+      std::fprintf(stderr, "error message breaks the contract (one line naming the file): %s\n", what.c_str());
+      __builtin_trap();
+    }
+  }
 }
 #else
 #error "define PROBEBAKE_FUZZ_RUNTIME_PROBES or PROBEBAKE_FUZZ_RUNTIME_KTX2"
@@ -78,9 +101,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Write(base + ".bin", data + jsonSize + (nul ? 1 : 0), size - jsonSize - (nul ? 1 : 0));
 #else
   Write(base + ".ktx2", data, size);
+  UseAsProbeTexture(data, size, base);
 #endif
   try {
+#if defined(PROBEBAKE_FUZZ_RUNTIME_PROBES)
     Use(base);
+#else
+    UseAsChain(base);
+#endif
   } catch (const rt::Error& e) {
     const std::string what = e.what();
     if (what.find(base) == std::string::npos || what.find('\n') != std::string::npos) {
