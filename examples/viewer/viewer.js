@@ -168,7 +168,7 @@ async function showScene() {
   const grid = grids[0];
   const shared = gridUniforms(grid);
   const chain = params.get('chain') ? await loadChain(params.get('chain')) : null;
-  const chainUniforms = {hasChain: {value: !!chain}, chain: {value: chain ? chainTexture(chain) : new THREE.CubeTexture()},
+  const chainUniforms = {hasChain: {value: !!chain}, chain: {value: chain ? chainTexture(chain) : null},
                          chainLevels: {value: chain ? chain.levelCount : 1}};
 
   // Exposure: a white surface lit by the probes' mean radiance (L_0 · Y_0, the preset undone) at 0.5.
