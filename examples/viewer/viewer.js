@@ -222,7 +222,6 @@ async function showScene() {
             const r = new THREE.Mesh(ring, new THREE.MeshBasicMaterial({color: mark}));
             r.position.copy(sphere.position);
             r.lookAt(camera.position);
-            sphere.userData.ring = r;
             scene.add(r);
           }
           if (json.probes.relocated[p]) {
