@@ -1,4 +1,4 @@
-# Benchmarks: built with the project, never run by ctest. Run them by hand:
+# Benchmarks: built with the project, never run by ctest (but frontier_tiny below). Run them by hand:
 #   build/tests/bench/probebake_bench            (kernels, Google Benchmark)
 #   tests/bench/convert_process.sh build/probebake   (whole process, median of runs)
 find_package(benchmark CONFIG REQUIRED)
@@ -30,3 +30,10 @@ probebake_corpus_tool(probe_accuracy probe_accuracy.cpp ${PROJECT_SOURCE_DIR}/te
 # The runtime library (runtime/): build/tests/bench/runtime_bench
 add_executable(runtime_bench runtime_bench.cpp)
 target_link_libraries(runtime_bench PRIVATE probebake_runtime probebake_formats probebake benchmark::benchmark_main)
+
+# The error measures of tests/bench/frontier.sh (README "Speed against accuracy").
+add_executable(frontier_measure frontier_measure.cpp)
+target_include_directories(frontier_measure PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(frontier_measure PRIVATE probebake_formats probebake TBB::tbb nlohmann_json::nlohmann_json)
+# Its tiny mode as a test, so the script cannot rot (one 64×32 map, no peers: seconds).
+add_test(NAME frontier_tiny COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/frontier_check.sh ${CMAKE_BINARY_DIR})

@@ -1,0 +1,251 @@
+#!/bin/sh
+# Speed against accuracy (README "Speed against accuracy", issue 14): every method's quality knob
+# swept on a subset of the real corpus, each point's whole-process time (median of RUNS runs, all
+# the points of one map and method run round-robin, ours and the peers' alternating, so load drift
+# hits them alike) and its error against an exact reference, written as a CSV of every point and
+# error(log)-against-time(log) charts (SVG, matplotlib), with each peer comparison as a ratio.
+#   tests/bench/frontier.sh BUILD_DIR [OUT_DIR]      (OUT_DIR: BUILD_DIR/frontier)
+# Errors are the relative RMS of the accuracy figures (lib/prefilter/chain_error.h: solid-angle
+# weighted, over R, G and B), computed by BUILD_DIR/tests/bench/frontier_measure:
+#   convert      against the exact footprint mean (Resample with exactAbove = 0)
+#   sh           against the exact projection of the texel-constant map (Gauss–Legendre in each texel)
+#   prefilter    against `prefilter --reference` for ours; for a peer, against the exact convolution
+#                at that peer's own roughness or exponent per level; a chain's point is its worst level
+#   irradiance   against the exact cosine convolution of a 128² exact cube
+# Every tool reads the same input: the map with negatives clamped, through Radiance RGBE (cmft reads
+# .hdr) and back to a float EXR, so no tool is handed more precision than another.
+# Environment:
+#   FRONTIER_MODE=tiny   one small map, two points per curve, no peers (the ctest; seconds)
+#   FRONTIER_RUNS=N      runs per point (default 3; tiny 1)
+#   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (sun30k is always made)
+#   OLD_PROBEBAKE=PATH   another build's probebake as a baseline curve (e.g. /work/main/build/probebake)
+#   CMGEN=PATH           Filament's cmgen (Debian: libfilament-tools); found on PATH if unset
+#   CMFT=PATH            cmft's cmftRelease binary (github dariomanesku/cmft, built by hand)
+#   GOOGLE_SH=PATH       a driver built against google/spherical-harmonics (see frontier_google_sh.cpp)
+# A peer that is not found is skipped with a message naming its variable.
+set -eu
+here=$(cd "$(dirname "$0")/../.." && pwd)
+build=$(cd "${1:?usage: frontier.sh BUILD_DIR [OUT_DIR]}" && pwd)
+out=${2:-$build/frontier}
+mode=${FRONTIER_MODE:-full}
+pb=$build/probebake
+fm=$build/tests/bench/frontier_measure
+[ -x "$pb" ] && [ -x "$fm" ] || { echo "frontier.sh: $pb or $fm is missing: build the project first" >&2; exit 1; }
+if [ "$mode" = tiny ]; then runs=${FRONTIER_RUNS:-1}; else runs=${FRONTIER_RUNS:-3}; fi
+mkdir -p "$out"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+. "$here/tests/bench/timing.sh"
+csv=$out/frontier.csv
+echo "method,tool,setting,map,level,parameter,seconds,kernel_seconds,error" > "$csv"
+
+# --- peers -------------------------------------------------------------------------------------
+old=${OLD_PROBEBAKE:-}
+cmgen=${CMGEN:-$(command -v cmgen || true)}
+cmft=${CMFT:-}
+gsh=${GOOGLE_SH:-}
+if [ "$mode" = tiny ]; then old=; cmgen=; cmft=; gsh=; fi
+for peer in "cmgen:$cmgen:CMGEN=/path/to/cmgen (Debian package libfilament-tools)" \
+            "cmft:$cmft:CMFT=/path/to/cmftRelease (github dariomanesku/cmft, built by hand)" \
+            "google-sh:$gsh:GOOGLE_SH=/path/to/driver (tests/bench/frontier_google_sh.cpp built against a checkout)"; do
+  name=${peer%%:*}; rest=${peer#*:}; path=${rest%%:*}; how=${rest#*:}
+  if [ -z "$path" ] || [ ! -x "$path" ]; then
+    [ "$mode" = tiny ] || echo "frontier.sh: $name not found, skipped: set $how" >&2
+  fi
+done
+[ -n "$cmgen" ] && [ ! -x "$cmgen" ] && cmgen=
+[ -n "$cmft" ] && [ ! -x "$cmft" ] && cmft=
+[ -n "$gsh" ] && [ ! -x "$gsh" ] && gsh=
+
+# --- inputs ------------------------------------------------------------------------------------
+corpus=$build/corpus/hdri
+shared=${PROBEBAKE_SHARED_DIR:-$here/../shared/data}
+if [ "$mode" = tiny ]; then
+  maps=${FRONTIER_MAPS:-$corpus/studio.exr}
+else
+  maps=${FRONTIER_MAPS:-"$here/examples/courtyard.exr $shared/sunset.exr $corpus/studio.exr $corpus/forest.exr"}
+fi
+# prep NAME SOURCE: $work/NAME.exr (float, clamped, through RGBE) and $work/NAME.hdr
+prep() {
+  if [ "$mode" = tiny ]; then
+    "$pb" convert "$2" --negative zero --size 32 -o "$work/$1.raw.hdr" -q
+  else
+    "$pb" convert "$2" --negative zero -o "$work/$1.raw.hdr" -q
+  fi
+  "$pb" convert "$work/$1.raw.hdr" --format float -o "$work/$1.exr" -q
+  "$pb" convert "$work/$1.exr" -o "$work/$1.hdr" -q
+}
+names=
+for m in $maps; do
+  [ -f "$m" ] || { echo "frontier.sh: $m not found, skipped" >&2; continue; }
+  n=$(basename "$m" .exr)
+  case " $names " in *" $n "*) n=$n-$(echo "$m" | cksum | cut -c1-4) ;; esac
+  prep "$n" "$m"
+  names="$names $n"
+done
+if [ "$mode" != tiny ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
+  "$fm" with-sun "$here/examples/courtyard.exr" 700 140 30000 "$work/sun30k.src.exr"
+  prep sun30k "$work/sun30k.src.exr"
+  names="$names sun30k"
+fi
+[ -n "$names" ] || { echo "frontier.sh: no input map found" >&2; exit 1; }
+
+# --- jobs --------------------------------------------------------------------------------------
+# A job is one line of $work/jobs, fields separated by the unit separator (037): METHOD TOOL SETTING PARAMETERS COMMAND MEASURE. COMMAND is timed
+# (sh -c); MEASURE prints "LEVEL ERROR" lines; PARAMETERS is a comma list, one value per level
+# (roughness, α or exponent), or empty. A COMMAND that prints "kernel_seconds=S" reports a kernel time.
+sep=$(printf '\037')  # not whitespace: empty fields stay fields
+job() { printf "%s$sep%s$sep%s$sep%s$sep%s$sep%s\n" "$1" "$2" "$3" "$4" "$5" "$6" >> "$work/jobs"; }
+
+# run_jobs MAP: every job RUNS times, round-robin, then its errors, into the CSV.
+run_jobs() {
+  map=$1
+  rep=0
+  while [ $rep -lt "$runs" ]; do
+    k=0
+    while IFS=$sep read -r method tool setting params cmd measure; do
+      k=$((k + 1))
+      s=$(date +%s.%N)
+      if ! sh -c "$cmd" < /dev/null > "$work/job$k.out" 2> "$work/job$k.err"; then
+        echo "frontier.sh: $tool $method $setting failed on $map: $(head -c 300 "$work/job$k.err")" >&2
+        echo fail >> "$work/job$k.times"
+        continue
+      fi
+      e=$(date +%s.%N)
+      awk "BEGIN { print $e - $s }" >> "$work/job$k.times"
+      sed -n 's/.*kernel_seconds=\([0-9.e+-]*\).*/\1/p' "$work/job$k.out" >> "$work/job$k.kernel"
+    done < "$work/jobs"
+    rep=$((rep + 1))
+  done
+  k=0
+  while IFS=$sep read -r method tool setting params cmd measure; do
+    k=$((k + 1))
+    if grep -q fail "$work/job$k.times"; then rm -f "$work/job$k".*; continue; fi
+    t=$(median < "$work/job$k.times")
+    kt=
+    [ -s "$work/job$k.kernel" ] && kt=$(median < "$work/job$k.kernel")
+    if sh -c "$measure" < /dev/null > "$work/job$k.errors" 2> "$work/job$k.err"; then
+      while read -r level error; do
+        p=$(echo "$params" | cut -d, -f$((level + 1)))
+        echo "$method,$tool,$setting,$map,$level,$p,$t,$kt,$error" >> "$csv"
+      done < "$work/job$k.errors"
+    else
+      echo "frontier.sh: measuring $tool $method $setting on $map failed: $(head -c 300 "$work/job$k.err")" >&2
+    fi
+    rm -f "$work/job$k".*
+  done < "$work/jobs"
+  : > "$work/jobs"
+}
+
+# Our chains' per-level roughness r_k = k/(N − 1) (CONVENTIONS.md), N = levels down to 4² faces.
+our_roughness() {  # SIZE
+  n=0; s=$1; while [ "$s" -ge 4 ]; do n=$((n + 1)); s=$((s / 2)); done
+  awk -v n=$n 'BEGIN { for (k = 0; k < n; ++k) printf "%s%.6g", (k ? "," : ""), (n > 1 ? k / (n - 1) : 0) }'
+}
+
+# chain: level 0's face edge; irr: the irradiance map's; irrbase: the cube its reference convolves
+# (the irradiance jobs' level 0, from which ours takes its SH or its 64² brute-force base)
+if [ "$mode" = tiny ]; then chain=16; irr=8; irrbase=16; else chain=128; irr=32; irrbase=128; fi
+: > "$work/jobs"
+for n in $names; do
+  in=$work/$n.exr
+  w=$work/$n
+  size=$("$pb" info "$in" --json | sed -n 's/.*"height": *\([0-9]*\).*/\1/p' | head -1)
+  cube=$((size / 2))  # the default size: the input's texel count
+  # Each peer is handed the map in its own lat-long frame, so that it sees every texel in our
+  # direction (whole columns moved: exact). cmgen (mirroring on, its default) turns the map a
+  # quarter turn about +Y against CONVENTIONS.md; cmft mirrors it (NOTES.md: centre +Z, u = 0.25
+  # is −X). Checked by the error of each one's plain conversion (convert-cube rows).
+  if [ -n "$cmgen" ]; then "$fm" reframe "$in" "$w.cmgen.exr" $((size / 2)); fi
+  if [ -n "$cmft" ]; then
+    "$fm" reframe "$in" "$w.cmft.exr" $((size / 2)) mirror
+    "$pb" convert "$w.cmft.exr" -o "$w.cmft.hdr" -q
+  fi
+  [ -n "$gsh" ] && "$fm" raw "$in" "$w.raw"
+
+  # convert: lat-long → cube, cube → lat-long, → mirror ball
+  job convert-cube probebake rgba32f "" "'$pb' convert '$in' -o '$w.cube32.ktx2' --format rgba32f -q" "'$fm' resample '$w.cube32.ktx2' '$in'"
+  job convert-cube probebake rgba16f "" "'$pb' convert '$in' -o '$w.cube16.ktx2' -q" "'$fm' resample '$w.cube16.ktx2' '$in'"
+  [ -n "$old" ] && job convert-cube probebake-old rgba32f "" "'$old' convert '$in' -o '$w.cubeold.ktx2' --format rgba32f -q" "'$fm' resample '$w.cubeold.ktx2' '$in'"
+  [ -n "$cmgen" ] && job convert-cube cmgen extract "" "'$cmgen' --size=$cube --extract='$w.cmgen_x' -f exr -q '$w.cmgen.exr'" \
+    "cd '$w.cmgen_x/$n.cmgen' && for f in px nx py ny pz nz; do ln -sf \$f.exr face_\$f.exr; done && '$fm' resample face_px.exr '$in'"
+  [ -n "$cmft" ] && job convert-cube cmft none "" "'$cmft' --input '$w.cmft.hdr' --filter none --dstFaceSize $cube --outputNum 1 --output0 '$w.cmft_cube' --output0params dds,rgba32f,cubemap --silent" \
+    "'$fm' resample '$w.cmft_cube.dds' '$in'"
+  job convert-latlong probebake float "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format float -o '$w.back.exr' -q" "'$fm' resample '$w.back.exr' '$w.cube32.ktx2'"
+  job convert-mirrorball probebake float "" "'$pb' convert '$in' --to mirrorball --size $size --format float -o '$w.ball.exr' -q" "'$fm' resample '$w.ball.exr' '$in' mirrorball"
+  run_jobs "$n"
+
+  # sh: 9 and 16 coefficients against the exact projection
+  for c in 9 16; do
+    "$fm" sh-exact "$in" $c > "$w.shref$c"
+    job sh$c probebake default "" "'$pb' sh '$in' --coeffs $c --json -o '$w.sh$c.json' -q" "'$fm' sh-error '$w.sh$c.json' '$w.shref$c'"
+    [ -n "$gsh" ] && job sh$c google-sh default "" "'$gsh' '$w.raw' $c '$w.gsh$c.grid'" "'$fm' sh-grid-error '$w.gsh$c.grid' '$w.shref$c'"
+  done
+  # cmgen: 9 coefficients in Filament's stored form (--sh-shader), projected from a cube of --size
+  if [ -n "$cmgen" ]; then
+    for s in 64 $cube; do
+      job sh9 cmgen "size $s" "" "'$cmgen' --size=$s --sh=3 --sh-shader --sh-window=no --sh-output='$w.cmgen_sh$s.txt' -q '$w.cmgen.exr'" \
+        "sed 's/[(),;]/ /g; s|//.*||' '$w.cmgen_sh$s.txt' > '$w.cmgen_sh$s.rgb' && '$fm' sh-error-filament '$w.cmgen_sh$s.rgb' '$w.shref9'"
+    done
+  fi
+  run_jobs "$n"
+
+  # prefilter: GGX and Phong chains, the convolution's tolerance and the sampler's samples
+  if [ "$mode" = tiny ]; then
+    settings="default|--samples 32"
+  else
+    settings="--tolerance 0.05|--tolerance 0.02|default|--tolerance 0.001|--samples 16|--samples 64|--samples 256|--samples 1024"
+  fi
+  for model in ggx phong; do
+    "$pb" prefilter "$in" --model $model --size $chain --reference --format rgba32f -o "$w.ref_$model.ktx2" -q
+    r=$(our_roughness $chain)
+    echo "$settings" | tr '|' '\n' > "$work/settings"
+    i=0
+    while read -r s; do
+      i=$((i + 1))
+      flags=$s; [ "$s" = default ] && flags=
+      job prefilter-$model probebake "$s" "$r" "'$pb' prefilter '$in' --model $model --size $chain --format rgba32f $flags -o '$w.$model$i.ktx2' -q" \
+        "'$fm' levels '$w.$model$i.ktx2' '$w.ref_$model.ktx2'"
+    done < "$work/settings"
+    # cmgen's GGX chain (levels down to 16², lod k/(L − 1) → perceptual roughness 1 − √(1 − lod),
+    # α = its square), at its sample counts
+    if [ "$model" = ggx ] && [ -n "$cmgen" ]; then
+      levels=0; s=$chain; while [ "$s" -ge 16 ]; do levels=$((levels + 1)); s=$((s / 2)); done
+      alphas=$(awk -v n=$levels 'BEGIN { for (k = 0; k < n; ++k) { r = 1 - sqrt(1 - k / (n - 1)); printf "%s%.9g", (k ? "," : ""), r * r } }')
+      files=; k=0; while [ $k -lt $levels ]; do files="$files '$w.cmgen_ldN/$n.cmgen/m${k}_px.exr'"; k=$((k + 1)); done
+      for N in 64 256 1024; do
+        job prefilter-ggx cmgen "--ibl-samples $N" "$alphas" "'$cmgen' --size=$chain --ibl-ld='$w.cmgen_ld$N' --ibl-samples=$N -f exr -q '$w.cmgen.exr'" \
+          "'$fm' lobe ggx $alphas '$in' $(echo "$files" | sed "s/cmgen_ldN/cmgen_ld$N/g")"
+      done
+    fi
+    # cmft's Phong chain (--excludeBase: level 0 is its resampled input; mip m has the exponent
+    # 2^(10 (1 − m/(M − 1)) + 1), its defaults' scale and bias), from a source of 128² or 64² faces
+    if [ "$model" = phong ] && [ -n "$cmft" ]; then
+      mips=$(echo "$r" | tr ',' '\n' | wc -l)
+      alphas=$(awk -v n=$mips 'BEGIN { for (m = 0; m < n; ++m) { s = 2 ^ (10 * (1 - m / (n - 1 - 1e-7)) + 1); printf "%s%.9g", (m ? "," : ""), (m ? sqrt(2 / (s + 2)) : 0) } }')
+      for src in $chain $((chain / 2)); do
+        job prefilter-phong cmft "srcFaceSize $src" "$alphas" "'$cmft' --input '$w.cmft.hdr' --filter radiance --srcFaceSize $src --dstFaceSize $chain --excludeBase true --mipCount $mips --glossScale 10 --glossBias 1 --lightingModel phong --edgeFixup none --numCpuProcessingThreads 3 --useOpenCL false --outputNum 1 --output0 '$w.cmft_rad$src' --output0params dds,rgba32f,cubemap --silent" \
+          "'$fm' lobe phong $alphas '$in' '$w.cmft_rad$src.dds'"
+      done
+    fi
+    run_jobs "$n"
+  done
+
+  # irradiance E/π: 9 SH coefficients and brute force, against the exact cosine convolution
+  for method in sh brute; do
+    job irradiance probebake $method "" "'$pb' prefilter '$in' --size $irrbase --levels 1 --format rgba32f -o '$w.irrchain.ktx2' --irradiance '$w.irr_$method.ktx2' --irradiance-size $irr --irradiance-method $method -q" \
+      "'$fm' lobe phong 0.816496580927726 '$in' --base $irrbase '$w.irr_$method.ktx2'"
+  done
+  [ -n "$cmft" ] && job irradiance cmft sh "" "'$cmft' --input '$w.cmft.hdr' --filter irradiance --dstFaceSize $irr --outputNum 1 --output0 '$w.cmft_irr' --output0params dds,rgba32f,cubemap --silent" \
+    "'$fm' lobe phong 0.816496580927726 '$in' --base $irrbase '$w.cmft_irr.dds'"
+  run_jobs "$n"
+  rm -rf "$w".* "$w".*
+done
+
+echo "frontier.sh: $(($(wc -l < "$csv") - 1)) points in $csv"
+py=${PYTHON:-/usr/bin/python3}  # Debian's, with python3-matplotlib
+if "$py" -c 'import matplotlib' 2>/dev/null; then
+  "$py" "$here/tests/bench/frontier_plot.py" "$csv" "$out"
+else
+  echo "frontier.sh: no matplotlib (Debian: python3-matplotlib): charts skipped" >&2
+fi

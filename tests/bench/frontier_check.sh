@@ -1,0 +1,49 @@
+#!/bin/sh
+# The ctest of tests/bench/frontier.sh (so the script cannot rot): runs it in its tiny mode (one
+# small map, two points per curve, no peers) and checks the CSV: every method's rows are there,
+# every error is finite, ours are within the project's own bounds, and frontier_measure's exact
+# convolution (what peers are measured against) agrees with `prefilter --reference`.
+#   tests/bench/frontier_check.sh BUILD_DIR
+set -eu
+here=$(cd "$(dirname "$0")/../.." && pwd)
+build=$(cd "$1" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+FRONTIER_MODE=tiny sh "$here/tests/bench/frontier.sh" "$build" "$work/out" > "$work/log" 2>&1 || { cat "$work/log"; exit 1; }
+csv=$work/out/frontier.csv
+fail() { echo "frontier_check: $*" >&2; cat "$csv" >&2; exit 1; }
+# method setting rows: a chain of 16² has 3 levels (16, 8, 4)
+for want in "convert-cube rgba32f 1" "convert-cube rgba16f 1" "convert-latlong float 1" "convert-mirrorball float 1" \
+            "sh9 default 1" "sh16 default 1" "prefilter-ggx default 3" "prefilter-ggx --samples 32 3" \
+            "prefilter-phong default 3" "prefilter-phong --samples 32 3" "irradiance sh 1" "irradiance brute 1"; do
+  set -- $want
+  method=$1; rows=$(eval echo \${$#}); setting=$(echo "$want" | cut -d' ' -f2- | sed 's/ [0-9]*$//')
+  got=$(awk -F, -v m="$method" -v s="$setting" '$1 == m && $2 == "probebake" && $3 == s' "$csv" | wc -l)
+  [ "$got" -eq "$rows" ] || fail "$method '$setting': $got rows, expected $rows"
+done
+# every error and time finite and non-negative
+awk -F, 'NR > 1 && !($9 + 0 >= 0 && $9 + 0 < 1e30 && $7 + 0 > 0) { print; bad = 1 } END { exit bad }' "$csv" || fail "an error or time is not finite"
+# ours within the project's bounds: the exact conversions to float rounding, sh to 5e-3 (on this
+# 64×32 map its Euler–Maclaurin weights, meant for point-sampled smooth maps, differ from the
+# texel-constant exact projection by 2e-3 at 9 coefficients, 3.5e-3 at 16; O(h²)), the
+# default chain's levels within 1% (README "Roughness mip chains"), brute irradiance within 1% (here
+# its 64² base is magnified from the tiny 16² level 0, so it is not exact)
+bound() {  # method setting bound
+  awk -F, -v m="$1" -v s="$2" -v b="$3" '$1 == m && $3 == s && $9 + 0 > b { print; bad = 1 } END { exit bad }' "$csv" || fail "$1 $2 above $3"
+}
+bound convert-cube rgba32f 1e-5
+bound convert-cube rgba16f 1e-3
+bound sh9 default 5e-3
+bound sh16 default 5e-3
+bound prefilter-ggx default 0.01
+bound prefilter-phong default 0.01
+bound irradiance brute 0.01
+# the samplers are less accurate than the default convolution on the roughest level
+awk -F, '$1 == "prefilter-ggx" && $5 == 2 { e[$3] = $9 } END { exit !(e["--samples 32"] > e["default"]) }' "$csv" ||
+  fail "the sampler's error is not above the default convolution's"
+# frontier_measure lobe at our roughness (α = r²: 0, 0.25, 1) against `prefilter --reference`
+"$build/probebake" convert "$build/corpus/hdri/studio.exr" --negative zero --size 32 --format float -o "$work/in.exr" -q
+"$build/probebake" prefilter "$work/in.exr" --size 16 --reference --format rgba32f -o "$work/ref.ktx2" -q
+"$build/tests/bench/frontier_measure" lobe ggx 0,0.25,1 "$work/in.exr" "$work/ref.ktx2" > "$work/lobe"
+awk '{ if (!($2 + 0 < 1e-5)) bad = 1 } END { exit bad || NR != 3 }' "$work/lobe" || { cat "$work/lobe"; fail "frontier_measure lobe differs from prefilter --reference"; }
+echo "frontier_check: $(($(wc -l < "$csv") - 1)) rows, all checks passed"
