@@ -9,15 +9,17 @@
 # weighted, over R, G and B), computed by BUILD_DIR/tests/bench/frontier_measure:
 #   convert      against the exact footprint mean (Resample with exactAbove = 0)
 #   sh           against the exact projection of the texel-constant map (Gauss–Legendre in each texel)
-#   prefilter    against `prefilter --reference` for ours; for a peer, against the exact convolution
-#                at that peer's own roughness or exponent per level; a chain's point is its worst level
+#   prefilter    against the exact convolution of the exact 128² level 0 at each tool's own roughness or
+#                exponent per level (for ours the same sums as `prefilter --reference`), on a grid of
+#                ~32² texels a face; a chain's point is its worst level
 #   irradiance   against the exact cosine convolution of a 128² exact cube
 # Every tool reads the same input: the map with negatives clamped, through Radiance RGBE (cmft reads
 # .hdr) and back to a float EXR, so no tool is handed more precision than another.
 # Environment:
 #   FRONTIER_MODE=tiny   one small map, two points per curve, no peers (the ctest; seconds)
 #   FRONTIER_RUNS=N      runs per point (default 3; tiny 1)
-#   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (sun30k is always made)
+#   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (courtyard, sunset, studio,
+#                        forest and sun30k, the courtyard with a one-texel 30,000-nit sun)
 #   OLD_PROBEBAKE=PATH   another build's probebake as a baseline curve (e.g. /work/main/build/probebake)
 #   CMGEN=PATH           Filament's cmgen (Debian: libfilament-tools); found on PATH if unset
 #   CMFT=PATH            cmft's cmftRelease binary (github dariomanesku/cmft, built by hand)
@@ -83,7 +85,7 @@ for m in $maps; do
   prep "$n" "$m"
   names="$names $n"
 done
-if [ "$mode" != tiny ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
+if [ "$mode" != tiny ] && [ -z "${FRONTIER_MAPS:-}" ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
   "$fm" with-sun "$here/examples/courtyard.exr" 700 140 30000 "$work/sun30k.src.exr"
   prep sun30k "$work/sun30k.src.exr"
   names="$names sun30k"
@@ -172,7 +174,7 @@ for n in $names; do
   [ -n "$cmft" ] && job convert-cube cmft none "" "'$cmft' --input '$w.cmft.hdr' --filter none --dstFaceSize $cube --outputNum 1 --output0 '$w.cmft_cube' --output0params dds,rgba32f,cubemap --silent" \
     "'$fm' resample '$w.cmft_cube.dds' '$in'"
   job convert-latlong probebake float "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format float -o '$w.back.exr' -q" "'$fm' resample '$w.back.exr' '$w.cube32.ktx2'"
-  job convert-mirrorball probebake float "" "'$pb' convert '$in' --to mirrorball --size $size --format float -o '$w.ball.exr' -q" "'$fm' resample '$w.ball.exr' '$in' mirrorball"
+  job convert-mirrorball probebake float "" "'$pb' convert '$in' --to mirrorball --size $cube --format float -o '$w.ball.exr' -q" "'$fm' resample '$w.ball.exr' '$in' mirrorball"
   run_jobs "$n"
 
   # sh: 9 and 16 coefficients against the exact projection
@@ -194,28 +196,33 @@ for n in $names; do
   if [ "$mode" = tiny ]; then
     settings="default|--samples 32"
   else
-    settings="--tolerance 0.05|--tolerance 0.02|default|--tolerance 0.001|--samples 16|--samples 64|--samples 256|--samples 1024"
+    settings="--tolerance 0.05|--tolerance 0.02|default|--tolerance 0.001|--samples 16|--samples 64|--samples 256"
   fi
   for model in ggx phong; do
-    "$pb" prefilter "$in" --model $model --size $chain --reference --format rgba32f -o "$w.ref_$model.ktx2" -q
+    # the reference, once per map and lobe: frontier_measure's exact convolution, the same sums as
+    # `prefilter --reference` (bit-identical; frontier_check.sh asserts it) on a grid of ~32² texels
+    # a face (the exact reference at 128² takes minutes for Phong)
     r=$(our_roughness $chain)
+    alphas=$(echo "$r" | tr ',' '\n' | awk '{ printf "%s%.9g", (NR > 1 ? "," : ""), $1 * $1 }')
+    "$fm" lobe-ref $model $alphas "$in" $chain "$w.ref_$model"
     echo "$settings" | tr '|' '\n' > "$work/settings"
     i=0
     while read -r s; do
       i=$((i + 1))
       flags=$s; [ "$s" = default ] && flags=
       job prefilter-$model probebake "$s" "$r" "'$pb' prefilter '$in' --model $model --size $chain --format rgba32f $flags -o '$w.$model$i.ktx2' -q" \
-        "'$fm' levels '$w.$model$i.ktx2' '$w.ref_$model.ktx2'"
+        "'$fm' lobe-error '$w.ref_$model' '$w.$model$i.ktx2'"
     done < "$work/settings"
     # cmgen's GGX chain (levels down to 16², lod k/(L − 1) → perceptual roughness 1 − √(1 − lod),
     # α = its square), at its sample counts
     if [ "$model" = ggx ] && [ -n "$cmgen" ]; then
       levels=0; s=$chain; while [ "$s" -ge 16 ]; do levels=$((levels + 1)); s=$((s / 2)); done
       alphas=$(awk -v n=$levels 'BEGIN { for (k = 0; k < n; ++k) { r = 1 - sqrt(1 - k / (n - 1)); printf "%s%.9g", (k ? "," : ""), r * r } }')
+      "$fm" lobe-ref ggx $alphas "$in" $chain "$w.ref_cmgen"
       files=; k=0; while [ $k -lt $levels ]; do files="$files '$w.cmgen_ldN/$n.cmgen/m${k}_px.exr'"; k=$((k + 1)); done
       for N in 64 256 1024; do
         job prefilter-ggx cmgen "--ibl-samples $N" "$alphas" "'$cmgen' --size=$chain --ibl-ld='$w.cmgen_ld$N' --ibl-samples=$N -f exr -q '$w.cmgen.exr'" \
-          "'$fm' lobe ggx $alphas '$in' $(echo "$files" | sed "s/cmgen_ldN/cmgen_ld$N/g")"
+          "'$fm' lobe-error '$w.ref_cmgen' $(echo "$files" | sed "s/cmgen_ldN/cmgen_ld$N/g")"
       done
     fi
     # cmft's Phong chain (--excludeBase: level 0 is its resampled input; mip m has the exponent
@@ -223,24 +230,59 @@ for n in $names; do
     if [ "$model" = phong ] && [ -n "$cmft" ]; then
       mips=$(echo "$r" | tr ',' '\n' | wc -l)
       alphas=$(awk -v n=$mips 'BEGIN { for (m = 0; m < n; ++m) { s = 2 ^ (10 * (1 - m / (n - 1 - 1e-7)) + 1); printf "%s%.9g", (m ? "," : ""), (m ? sqrt(2 / (s + 2)) : 0) } }')
+      "$fm" lobe-ref phong $alphas "$in" $chain "$w.ref_cmft"
       for src in $chain $((chain / 2)); do
         job prefilter-phong cmft "srcFaceSize $src" "$alphas" "'$cmft' --input '$w.cmft.hdr' --filter radiance --srcFaceSize $src --dstFaceSize $chain --excludeBase true --mipCount $mips --glossScale 10 --glossBias 1 --lightingModel phong --edgeFixup none --numCpuProcessingThreads 3 --useOpenCL false --outputNum 1 --output0 '$w.cmft_rad$src' --output0params dds,rgba32f,cubemap --silent" \
-          "'$fm' lobe phong $alphas '$in' '$w.cmft_rad$src.dds'"
+          "'$fm' lobe-error '$w.ref_cmft' '$w.cmft_rad$src.dds'"
       done
     fi
     run_jobs "$n"
   done
 
   # irradiance E/π: 9 SH coefficients and brute force, against the exact cosine convolution
+  "$fm" lobe-ref phong 0.816496580927726 "$in" $irr "$w.ref_irr" $irrbase
   for method in sh brute; do
     job irradiance probebake $method "" "'$pb' prefilter '$in' --size $irrbase --levels 1 --format rgba32f -o '$w.irrchain.ktx2' --irradiance '$w.irr_$method.ktx2' --irradiance-size $irr --irradiance-method $method -q" \
-      "'$fm' lobe phong 0.816496580927726 '$in' --base $irrbase '$w.irr_$method.ktx2'"
+      "'$fm' lobe-error '$w.ref_irr' '$w.irr_$method.ktx2'"
   done
   [ -n "$cmft" ] && job irradiance cmft sh "" "'$cmft' --input '$w.cmft.hdr' --filter irradiance --dstFaceSize $irr --outputNum 1 --output0 '$w.cmft_irr' --output0params dds,rgba32f,cubemap --silent" \
-    "'$fm' lobe phong 0.816496580927726 '$in' --base $irrbase '$w.cmft_irr.dds'"
+    "'$fm' lobe-error '$w.ref_irr' '$w.cmft_irr.dds'"
   run_jobs "$n"
   rm -rf "$w".* "$w".*
 done
+
+# --- stability: inputs where methods fail (README "Speed against accuracy") ---------------------
+# stability-ringing: the most negative radiance of the SH reconstruction as a fraction of its peak
+# (sh --json "minimum" / "peak", on 100,000 directions), per window, for a pure sun (5° disc of
+# 1000 nits over 1) and a grazing sun (0.5° disc of 1e5 nits 1° above the horizon over 1).
+# stability-fireflies: the brightest texel of a GGX chain relative to the exact convolution
+# (frontier_measure lobe-peak), per level, for the 0.5° 1e5-nit sun 30° up: the default
+# convolution, the filtered sampler and the plain (unfiltered) importance sampler.
+if [ "$mode" = tiny ]; then sun=32; fchain=16; else sun=256; fchain=64; fi
+"$fm" sun-map "$work/puresun.exr" $sun 30 5 1000 1
+"$fm" sun-map "$work/grazing.exr" $sun 1 0.5 100000 1
+"$fm" sun-map "$work/firefly.exr" $sun 30 0.5 100000 1
+ratio="python3 -c 'import json, sys; j = json.loads(open(sys.argv[1]).readline()); print(0, max(0.0, -j[\"minimum\"] / j[\"peak\"]))'"
+for case in puresun grazing; do
+  for c in 9 16; do
+    for win in none hann auto; do
+      job stability-ringing-$case probebake "$c coeffs window $win" "" "'$pb' sh '$work/$case.exr' --coeffs $c --window $win --json -o '$work/$case$c$win.json' -q" \
+        "$ratio '$work/$case$c$win.json'"
+    done
+  done
+  run_jobs $case
+done
+r=$(our_roughness $fchain)
+alphas=$(echo "$r" | tr ',' '\n' | awk '{ printf "%s%.9g", (NR > 1 ? "," : ""), $1 * $1 }')
+"$fm" lobe-ref ggx $alphas "$work/firefly.exr" $fchain "$work/firefly.ref"
+i=0
+for s in default "--samples 64" "--samples 64 --unfiltered"; do
+  i=$((i + 1))
+  flags=$s; [ "$s" = default ] && flags=
+  job stability-fireflies probebake "$s" "$r" "'$pb' prefilter '$work/firefly.exr' --size $fchain --format rgba32f $flags -o '$work/firefly$i.ktx2' -q" \
+    "'$fm' lobe-peak '$work/firefly.ref' '$work/firefly$i.ktx2'"
+done
+run_jobs firefly
 
 echo "frontier.sh: $(($(wc -l < "$csv") - 1)) points in $csv"
 py=${PYTHON:-/usr/bin/python3}  # Debian's, with python3-matplotlib

@@ -15,7 +15,9 @@ fail() { echo "frontier_check: $*" >&2; cat "$csv" >&2; exit 1; }
 # method setting rows: a chain of 16² has 3 levels (16, 8, 4)
 for want in "convert-cube rgba32f 1" "convert-cube rgba16f 1" "convert-latlong float 1" "convert-mirrorball float 1" \
             "sh9 default 1" "sh16 default 1" "prefilter-ggx default 3" "prefilter-ggx --samples 32 3" \
-            "prefilter-phong default 3" "prefilter-phong --samples 32 3" "irradiance sh 1" "irradiance brute 1"; do
+            "prefilter-phong default 3" "prefilter-phong --samples 32 3" "irradiance sh 1" "irradiance brute 1" \
+            "stability-ringing-puresun 9 coeffs window none 1" "stability-ringing-grazing 16 coeffs window auto 1" \
+            "stability-fireflies default 3" "stability-fireflies --samples 64 --unfiltered 3"; do
   set -- $want
   method=$1; rows=$(eval echo \${$#}); setting=$(echo "$want" | cut -d' ' -f2- | sed 's/ [0-9]*$//')
   got=$(awk -F, -v m="$method" -v s="$setting" '$1 == m && $2 == "probebake" && $3 == s' "$csv" | wc -l)
@@ -41,6 +43,13 @@ bound irradiance brute 0.01
 # the samplers are less accurate than the default convolution on the roughest level
 awk -F, '$1 == "prefilter-ggx" && $5 == 2 { e[$3] = $9 } END { exit !(e["--samples 32"] > e["default"]) }' "$csv" ||
   fail "the sampler's error is not above the default convolution's"
+# the failure cases fail where the README says, and the defaults hold: unwindowed SH rings below
+# zero, the auto window does not; the unfiltered sampler's brightest texel is above the filtered
+# one's, and the default convolution keeps every texel within 5% of the exact one (no speckles)
+awk -F, '$1 ~ /^stability-ringing/ && $3 ~ /window none/ && !($9 > 0.01) { bad = 1 } $1 ~ /^stability-ringing/ && $3 ~ /window auto/ && $9 != 0 { bad = 1 } END { exit bad }' "$csv" ||
+  fail "SH ringing: window none should ring below zero, auto not at all"
+awk -F, '$1 == "stability-fireflies" { p[$3 "/" $5] = $9 } END { for (l = 1; l <= 2; ++l) if (!(p["--samples 64 --unfiltered/" l] > p["--samples 64/" l] && p["default/" l] < 1.05)) exit 1 }' "$csv" ||
+  fail "fireflies: unfiltered above filtered, and the default within 5%"
 # frontier_measure lobe at our roughness (α = r²: 0, 0.25, 1) against `prefilter --reference`
 "$build/probebake" convert "$build/corpus/hdri/studio.exr" --negative zero --size 32 --format float -o "$work/in.exr" -q
 "$build/probebake" prefilter "$work/in.exr" --size 16 --reference --format rgba32f -o "$work/ref.ktx2" -q

@@ -15,6 +15,10 @@
 //       footprint mean at that level's size). Irradiance E/π is the Phong lobe of exponent 1
 //       (α = √(2/3)): the normalised cosine convolution. Levels wider than 32 texels are compared on a
 //       grid of about 32² texels a face (OnReferenceGrid) to bound the O(texels²) reference.
+//   frontier_measure lobe-ref MODEL ALPHAS SOURCE SIZE OUT [BASE]
+//   frontier_measure lobe-error REF GOT...
+//       The same in two steps: the reference of a chain of SIZE² level 0 (base BASE²) saved to
+//       OUT, then any number of chains measured against it.
 //   frontier_measure sh-exact MAP COEFFS
 //       The exact projection of a lat-long map, each texel constant over its footprint: Gauss–
 //       Legendre in θ and φ inside every texel, summed in double. Prints one line "r g b" per
@@ -36,6 +40,13 @@
 //   frontier_measure raw MAP OUT
 //       MAP (negatives clamped) as "W H\n" and W·H·3 little-endian floats, rows top first: the
 //       input of a peer driver that has no image reader.
+//   frontier_measure sun-map OUT HEIGHT ELEVATION RADIUS NITS BACKGROUND
+//       A 2·HEIGHT × HEIGHT float lat-long of BACKGROUND nits with a disc of NITS nits, RADIUS
+//       degrees wide, ELEVATION degrees above the horizon towards +X (the stability cases: a pure
+//       sun, a grazing sun); texels are covered by the disc in proportion (8×8 samples each).
+//   frontier_measure lobe-peak REF GOT...
+//       Per level, the brightest texel of GOT relative to REF's (luminance, on REF's grid, texels
+//       of REF above 1e-3 of its mean): fireflies show as ratios far above 1.
 //   frontier_measure sh-grid-error GRID REF
 //       A reconstruction sampled by another tool on a lat-long grid ("W H" then W·H lines "r g b",
 //       texel centres, CONVENTIONS.md's lat-long) against REF's reconstruction at the same texels:
@@ -64,6 +75,7 @@
 #include "resample/resample.h"
 #include "sh/basis.h"
 #include "sh/coeffs.h"
+#include "image/sanitize.h"
 #include "sh/convention.h"
 
 namespace probebake {
@@ -157,6 +169,9 @@ EnvMap LobeReference(const EnvMap& base, int size, int stride, LobeModel model, 
         texels.push_back({TexelPointToDirection(base.layout, base.Width(), base.Height(), {f, i + 0.5, j + 0.5}),
                           omega.At(f, i, j), {v[0], v[1], v[2]}});
       }
+  // Phong's weight c^s is below 1e-14 of its peak for c < cMin: those texels are skipped (a sharp
+  // lobe then costs its footprint, not the sphere; the sums move by less than 1e-12).
+  const double cMin = model == LobeModel::Phong ? std::exp(std::log(1e-14) / PhongExponent(alpha)) : 0.0;
   EnvMap out = MakeEnvMap(Layout::Cube, size, size);
   tbb::parallel_for(0, 6 * size, [&](int row) {
     const int f = row / size, j = row % size;
@@ -165,7 +180,9 @@ EnvMap LobeReference(const EnvMap& base, int size, int stride, LobeModel model, 
       const Vec3 n = TexelPointToDirection(Layout::Cube, size, size, {f, i + 0.5, j + 0.5});
       double sum[3] = {0, 0, 0}, weight = 0;
       for (const Texel& t : texels) {
-        const double w = LobeWeightOfCosine(model, alpha, glm::dot(n, t.d)) * t.omega;
+        const double c = glm::dot(n, t.d);
+        if (c < cMin) continue;
+        const double w = LobeWeightOfCosine(model, alpha, c) * t.omega;
         if (w == 0) continue;
         weight += w;
         for (int c = 0; c < 3; ++c) sum[c] += w * t.rgb[c];
@@ -177,6 +194,46 @@ EnvMap LobeReference(const EnvMap& base, int size, int stride, LobeModel model, 
   return out;
 }
 
+// The reference of a chain: level k of `size` >> k faces, the exact footprint mean at α = 0, else
+// LobeReference on the grid of stride max(1, edge/32).
+struct ChainReference {
+  std::vector<EnvMap> levels;
+  std::vector<int> strides;
+};
+
+ChainReference MakeChainReference(const std::string& modelName, const std::string& alphaList, const std::string& sourcePath,
+                                  int size, int baseSize) {
+  const std::optional<LobeModel> model = ParseLobeModel(modelName);
+  PROBEBAKE_CHECK(model.has_value(), "unknown lobe model '" + modelName + "'");
+  std::vector<double> alphas;
+  std::stringstream list(alphaList);
+  for (std::string a; std::getline(list, a, ',');) alphas.push_back(std::atof(a.c_str()));
+  const EnvMap source = ReadSource(sourcePath);
+  const EnvMap base = Resample(source, Layout::Cube, baseSize > 0 ? baseSize : size, baseSize > 0 ? baseSize : size);
+  ChainReference ref;
+  for (size_t k = 0; k < alphas.size(); ++k) {
+    const int edge = std::max(1, size >> k);
+    if (alphas[k] <= 0) {
+      ResampleOptions exact;
+      exact.exactAbove = 0;
+      ref.levels.push_back(Resample(source, Layout::Cube, edge, edge, exact));
+      ref.strides.push_back(1);
+    } else {
+      ref.strides.push_back(std::max(1, edge / 32));
+      ref.levels.push_back(LobeReference(base, edge, ref.strides.back(), *model, alphas[k]));
+    }
+  }
+  return ref;
+}
+
+void PrintChainErrors(const ChainReference& ref, const std::vector<std::string>& gotPaths) {
+  std::vector<EnvMap> got;
+  for (const std::string& p : gotPaths)
+    for (EnvMap& level : ReadLevels(p)) got.push_back(std::move(level));
+  PROBEBAKE_CHECK(got.size() <= ref.levels.size(), "more levels in '" + gotPaths[0] + "' than roughness values");
+  for (size_t k = 0; k < got.size(); ++k) std::printf("%zu %.9g\n", k, RelativeRmsDifference(got[k], ref.levels[k], ref.strides[k]));
+}
+
 int Lobe(const std::string& modelName, const std::string& alphaList, const std::string& sourcePath,
          std::vector<std::string> gotPaths) {
   int baseSize = 0;
@@ -184,30 +241,72 @@ int Lobe(const std::string& modelName, const std::string& alphaList, const std::
     baseSize = std::atoi(gotPaths[1].c_str());
     gotPaths.erase(gotPaths.begin(), gotPaths.begin() + 2);
   }
-  const std::optional<LobeModel> model = ParseLobeModel(modelName);
-  PROBEBAKE_CHECK(model.has_value(), "unknown lobe model '" + modelName + "'");
-  std::vector<double> alphas;
-  std::stringstream list(alphaList);
-  for (std::string a; std::getline(list, a, ',');) alphas.push_back(std::atof(a.c_str()));
+  const int size = ReadLevels(gotPaths[0])[0].Width();
+  PrintChainErrors(MakeChainReference(modelName, alphaList, sourcePath, size, baseSize), gotPaths);
+  return 0;
+}
+
+// lobe-ref saves a ChainReference (level count, then per level its edge, stride and RGBA floats)
+// for lobe-error: one reference for every setting of a tool on a map.
+int LobeRef(const std::string& modelName, const std::string& alphaList, const std::string& sourcePath, int size, int baseSize,
+            const std::string& outPath) {
+  const ChainReference ref = MakeChainReference(modelName, alphaList, sourcePath, size, baseSize);
+  std::ofstream out(outPath, std::ios::binary);
+  const int count = int(ref.levels.size());
+  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  for (int k = 0; k < count; ++k) {
+    const int head[2] = {ref.levels[k].Width(), ref.strides[k]};
+    out.write(reinterpret_cast<const char*>(head), sizeof head);
+    for (const Image& face : ref.levels[k].faces) out.write(reinterpret_cast<const char*>(face.Data()), std::streamsize(face.TexelCount() * 16));
+  }
+  PROBEBAKE_CHECK(bool(out), "cannot write '" + outPath + "'");
+  return 0;
+}
+
+ChainReference ReadChainReference(const std::string& refPath) {
+  std::ifstream in(refPath, std::ios::binary);
+  int count = 0;
+  PROBEBAKE_CHECK(bool(in.read(reinterpret_cast<char*>(&count), sizeof count)) && count > 0 && count <= 16, "'" + refPath + "' is not a lobe-ref file");
+  ChainReference ref;
+  for (int k = 0; k < count; ++k) {
+    int head[2] = {0, 0};
+    PROBEBAKE_CHECK(bool(in.read(reinterpret_cast<char*>(head), sizeof head)) && head[0] > 0 && head[0] <= 4096, "'" + refPath + "' is truncated");
+    ref.levels.push_back(MakeEnvMap(Layout::Cube, head[0], head[0]));
+    ref.strides.push_back(head[1]);
+    for (Image& face : ref.levels.back().faces)
+      PROBEBAKE_CHECK(bool(in.read(reinterpret_cast<char*>(face.Data()), std::streamsize(face.TexelCount() * 16))), "'" + refPath + "' is truncated");
+  }
+  return ref;
+}
+
+int LobeError(const std::string& refPath, const std::vector<std::string>& gotPaths) {
+  PrintChainErrors(ReadChainReference(refPath), gotPaths);
+  return 0;
+}
+
+int LobePeak(const std::string& refPath, const std::vector<std::string>& gotPaths) {
+  const ChainReference ref = ReadChainReference(refPath);
   std::vector<EnvMap> got;
   for (const std::string& p : gotPaths)
     for (EnvMap& level : ReadLevels(p)) got.push_back(std::move(level));
-  PROBEBAKE_CHECK(got.size() <= alphas.size(), "fewer roughness values than levels in '" + gotPaths[0] + "'");
-  const EnvMap source = ReadSource(sourcePath);
-  if (baseSize <= 0) baseSize = got[0].Width();
-  const EnvMap base = Resample(source, Layout::Cube, baseSize, baseSize);
-  for (size_t k = 0; k < got.size(); ++k) {
-    const int size = got[k].Width();
-    const int stride = std::max(1, size / 32);
-    EnvMap want;
-    if (alphas[k] <= 0) {
-      ResampleOptions exact;
-      exact.exactAbove = 0;
-      want = Resample(source, Layout::Cube, size, size, exact);
-    } else {
-      want = LobeReference(base, size, stride, *model, alphas[k]);
-    }
-    std::printf("%zu %.9g\n", k, RelativeRmsDifference(got[k], want, alphas[k] <= 0 ? 1 : stride));
+  for (size_t k = 0; k < got.size() && k < ref.levels.size(); ++k) {
+    const EnvMap& want = ref.levels[k];
+    double mean = 0;
+    int count = 0;
+    for (int f = 0; f < 6; ++f)
+      for (int j = 0; j < want.Height(); ++j)
+        for (int i = 0; i < want.Width(); ++i)
+          if (OnReferenceGrid(want.Width(), ref.strides[k], i, j)) mean += Luminance(want.faces[f].Texel(i, j)), ++count;
+    mean /= std::max(count, 1);
+    double peak = 0;
+    for (int f = 0; f < 6; ++f)
+      for (int j = 0; j < want.Height(); ++j)
+        for (int i = 0; i < want.Width(); ++i) {
+          if (!OnReferenceGrid(want.Width(), ref.strides[k], i, j)) continue;
+          const double w = Luminance(want.faces[f].Texel(i, j));
+          if (w > 1e-3 * mean) peak = std::max(peak, Luminance(got[k].faces[f].Texel(i, j)) / w);
+        }
+    std::printf("%zu %.9g\n", k, peak);
   }
   return 0;
 }
@@ -350,11 +449,34 @@ int Raw(const std::string& mapPath, const std::string& outPath) {
   return 0;
 }
 
+int SunMap(const std::string& outPath, int height, double elevationDeg, double radiusDeg, float nits, float background) {
+  EnvMap map = MakeEnvMap(Layout::LatLong, 2 * height, height);
+  const double e = elevationDeg * kPi / 180, cosRadius = std::cos(radiusDeg * kPi / 180);
+  const Vec3 sun(std::cos(e), std::sin(e), 0.0);
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < 2 * height; ++i) {
+      int inside = 0;
+      for (int a = 0; a < 8; ++a)
+        for (int b = 0; b < 8; ++b)
+          inside += glm::dot(TexelPointToDirection(Layout::LatLong, 2 * height, height, {0, i + (a + 0.5) / 8, j + (b + 0.5) / 8}), sun) >= cosRadius;
+      float* t = map.faces[0].Texel(i, j);
+      t[0] = t[1] = t[2] = background + (nits - background) * float(inside) / 64.0f;
+    }
+  EnvWriteOptions options;
+  options.exrPixelType = ExrPixelType::Float;
+  WriteEnvMap(outPath, std::move(map), options);
+  return 0;
+}
+
+int LobePeak(const std::string& refPath, const std::vector<std::string>& gotPaths);
+
 int Usage() {
   std::fprintf(stderr,
-               "usage: frontier_measure levels GOT REF | resample GOT SOURCE [LAYOUT] | lobe MODEL ALPHAS SOURCE GOT... |\n"
+               "usage: frontier_measure levels GOT REF | resample GOT SOURCE [LAYOUT] | lobe MODEL ALPHAS SOURCE [--base N] GOT... |\n"
+               "       lobe-ref MODEL ALPHAS SOURCE SIZE OUT [BASE] | lobe-error REF GOT... |\n"
                "       sh-exact MAP COEFFS | sh-error GOT REF | sh-grid-error GRID REF |\n"
-               "       sh-error-filament GOT REF | raw MAP OUT | reframe MAP OUT ROLL [mirror] | with-sun SOURCE COLUMN ROW NITS OUT\n");
+               "       sh-error-filament GOT REF | raw MAP OUT | reframe MAP OUT ROLL [mirror] | with-sun SOURCE COLUMN ROW NITS OUT |\n"
+               "       sun-map OUT HEIGHT ELEVATION RADIUS NITS BACKGROUND | lobe-peak REF GOT...\n");
   return 2;
 }
 
@@ -363,6 +485,12 @@ int Main(int argc, char** argv) {
   if (a.size() == 3 && a[0] == "levels") return Levels(a[1], a[2]);
   if ((a.size() == 3 || a.size() == 4) && a[0] == "resample") return ResampleError(a[1], a[2], a.size() == 4 ? a[3] : "");
   if (a.size() >= 5 && a[0] == "lobe") return Lobe(a[1], a[2], a[3], {a.begin() + 4, a.end()});
+  if ((a.size() == 6 || a.size() == 7) && a[0] == "lobe-ref")
+    return LobeRef(a[1], a[2], a[3], std::atoi(a[4].c_str()), a.size() == 7 ? std::atoi(a[6].c_str()) : 0, a[5]);
+  if (a.size() >= 3 && a[0] == "lobe-error") return LobeError(a[1], {a.begin() + 2, a.end()});
+  if (a.size() >= 3 && a[0] == "lobe-peak") return LobePeak(a[1], {a.begin() + 2, a.end()});
+  if (a.size() == 7 && a[0] == "sun-map")
+    return SunMap(a[1], std::atoi(a[2].c_str()), std::atof(a[3].c_str()), std::atof(a[4].c_str()), float(std::atof(a[5].c_str())), float(std::atof(a[6].c_str())));
   if (a.size() == 3 && a[0] == "sh-exact") return ShExact(a[1], std::atoi(a[2].c_str()));
   if (a.size() == 3 && a[0] == "sh-error") return ShError(a[1], a[2]);
   if (a.size() == 3 && a[0] == "sh-error-filament") return ShError(a[1], a[2], true);

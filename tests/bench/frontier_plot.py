@@ -4,7 +4,7 @@
     python3 tests/bench/frontier_plot.py frontier.csv OUT_DIR
 
 For each method, one SVG: error (log) against whole-process time (log), one curve per tool, a
-point per setting at its median over the maps (error: a chain's worst level, r > 0). Then
+point per setting at its median over the maps (error: a chain's worst level). Then
 OUT_DIR/comparisons.csv: for every peer point on every map, the fastest of our points on that map
 whose error is at most the peer's, and the time ratio peer / ours (empty where none of ours
 reaches the peer's error), and a summary per method printed on stdout.
@@ -25,15 +25,35 @@ FLOOR = 1e-9  # an error of 0 (bit-identical to the reference) is drawn here, so
 
 
 def points(rows):
-    """{(method, tool, setting, map): (seconds, error)}; a chain's error is its worst level > 0."""
+    """{(method, tool, setting, map): (seconds, error)}; a chain's error is its worst level."""
     by = defaultdict(list)
     for r in rows:
         by[(r["method"], r["tool"], r["setting"], r["map"])].append(r)
     out = {}
     for key, rs in by.items():
-        levels = [r for r in rs if int(r["level"]) > 0] or rs
-        out[key] = (float(rs[0]["seconds"]), max(float(r["error"]) for r in levels))
+        out[key] = (float(rs[0]["seconds"]), max(float(r["error"]) for r in rs))
     return out
+
+
+def stability(rows, out_dir):
+    """One bar chart per stability case: the failure measure per setting (and level)."""
+    cases = sorted({r["method"] for r in rows if r["method"].startswith("stability")})
+    for case in cases:
+        rs = [r for r in rows if r["method"] == case]
+        labels = [r["setting"] + (f", level {r['level']}" if r["parameter"] else "") for r in rs]
+        values = [float(r["error"]) for r in rs]
+        fig, ax = plt.subplots(figsize=(6.4, 0.3 * len(rs) + 1.2))
+        ax.barh(range(len(rs)), values)
+        ax.set_yticks(range(len(rs)), labels, fontsize=7)
+        if case.endswith("fireflies"):
+            ax.set_xscale("log")
+            ax.set_xlabel("brightest texel / exact convolution")
+        else:
+            ax.set_xlabel("most negative radiance / peak of the reconstruction")
+        ax.set_title(case)
+        fig.tight_layout()
+        fig.savefig(f"{out_dir}/frontier_{case}.svg")
+        plt.close(fig)
 
 
 def main():
@@ -41,7 +61,8 @@ def main():
     with open(src) as f:
         rows = list(csv.DictReader(f))
     pts = points(rows)
-    methods = sorted({k[0] for k in pts})
+    methods = sorted({k[0] for k in pts if not k[0].startswith("stability")})
+    stability(rows, out_dir)
     for method in methods:
         fig, ax = plt.subplots(figsize=(6.4, 4.4))
         tools = sorted({k[1] for k in pts if k[0] == method}, key=lambda t: (t != OURS, t))
@@ -96,8 +117,8 @@ def main():
             ratios = [float(c["ratio"]) for c in pc if c["ratio"]]
             unmatched = len(pc) - len(ratios)
             if ratios:
-                print(f"{method} vs {peer}: {len(pc)} points, ours at <= its error "
-                      f"{statistics.median(ratios):.3g}x faster (median; min {min(ratios):.3g}, max {max(ratios):.3g})"
+                print(f"{method} vs {peer}: {len(pc)} points; its time / the time of our fastest point at <= its error: "
+                      f"median {statistics.median(ratios):.3g} (min {min(ratios):.3g}, max {max(ratios):.3g})"
                       + (f", {unmatched} points where none of ours reaches its error" if unmatched else ""))
             else:
                 print(f"{method} vs {peer}: none of our points reaches its error on any map")
