@@ -4,7 +4,9 @@
     python3 tests/bench/frontier_plot.py frontier.csv OUT_DIR
 
 For each method, one SVG: error (log) against whole-process time (log), one curve per tool, a
-point per setting at its median over the maps (error: a chain's worst level). Then
+point per setting at its median over the maps (error: a chain's worst level above 0; a tool's
+settings of different knobs, such as our convolution's tolerance and our sampler's samples, are
+separate curves). Then
 OUT_DIR/comparisons.csv: for every peer point on every map, the fastest of our points on that map
 whose error is at most the peer's, and the time ratio peer / ours (empty where none of ours
 reaches the peer's error), and a summary per method printed on stdout.
@@ -24,14 +26,21 @@ OURS = "probebake"
 FLOOR = 1e-9  # an error of 0 (bit-identical to the reference) is drawn here, so log axes can show it
 
 
+def knob(setting):
+    """The curve a setting belongs to: the sampler's sample counts apart from the rest."""
+    return "--samples" if setting.startswith("--samples") else ""
+
+
 def points(rows):
-    """{(method, tool, setting, map): (seconds, error)}; a chain's error is its worst level."""
+    """{(method, tool, setting, map): (seconds, error)}; a chain's error is its worst filtered level
+    (level > 0: level 0 is the plain conversion, measured on its own as convert-cube)."""
     by = defaultdict(list)
     for r in rows:
         by[(r["method"], r["tool"], r["setting"], r["map"])].append(r)
     out = {}
     for key, rs in by.items():
-        out[key] = (float(rs[0]["seconds"]), max(float(r["error"]) for r in rs))
+        levels = [r for r in rs if int(r["level"]) > 0] or rs
+        out[key] = (float(rs[0]["seconds"]), max(float(r["error"]) for r in levels))
     return out
 
 
@@ -65,9 +74,9 @@ def main():
     stability(rows, out_dir)
     for method in methods:
         fig, ax = plt.subplots(figsize=(6.4, 4.4))
-        tools = sorted({k[1] for k in pts if k[0] == method}, key=lambda t: (t != OURS, t))
-        for tool in tools:
-            settings = sorted({k[2] for k in pts if k[0] == method and k[1] == tool})
+        curves = sorted({(tool, knob(s)) for (m, tool, s, _) in pts if m == method}, key=lambda c: (c[0] != OURS, c))
+        for tool, family in curves:
+            settings = sorted({k[2] for k in pts if k[0] == method and k[1] == tool and knob(k[2]) == family})
             curve = []
             for s in settings:
                 vals = [v for k, v in pts.items() if k[:3] == (method, tool, s)]
@@ -78,7 +87,8 @@ def main():
             curve.sort()
             if not curve:
                 continue
-            ax.plot([c[0] for c in curve], [c[1] for c in curve], "o-" if tool == OURS else "s--", label=tool)
+            ax.plot([c[0] for c in curve], [c[1] for c in curve], "o-" if tool == OURS else "s--",
+                    label=tool + (f" {family}" if family else ""))
             for t, e, s in curve:
                 ax.annotate(s, (t, e), fontsize=6, xytext=(3, 3), textcoords="offset points")
         ax.set_xscale("log")
@@ -122,7 +132,28 @@ def main():
                       + (f", {unmatched} points where none of ours reaches its error" if unmatched else ""))
             else:
                 print(f"{method} vs {peer}: none of our points reaches its error on any map")
-    print(f"frontier_plot: charts and comparisons.csv in {out_dir}")
+    # The README's tables: per method, every tool and setting's median time and error over the
+    # maps, and per peer setting the ratio to our fastest point at an error at most its own.
+    with open(f"{out_dir}/summary.md", "w") as f:
+        for method in methods:
+            f.write(f"\n{method}\n\n| tool | setting | maps | time (median) | error (median, worst) |\n|---|---|---|---|---|\n")
+            keys = sorted({k[1:3] for k in pts if k[0] == method}, key=lambda k: (not k[0].startswith(OURS), k))
+            for tool, setting in keys:
+                vals = [v for k, v in pts.items() if k[:3] == (method, tool, setting)]
+                f.write(f"| {tool} | {setting} | {len(vals)} | {statistics.median(v[0] for v in vals):.3g} s | "
+                        f"{statistics.median(v[1] for v in vals):.2g}, {max(v[1] for v in vals):.2g} |\n")
+            cs = [c for c in comparisons if c["method"] == method]
+            if not cs:
+                continue
+            f.write("\n| peer, setting | maps | ours at <= its error, on each map | peer time / ours: median (min-max) |\n|---|---|---|---|\n")
+            for peer, setting in sorted({(c["peer"], c["peer_setting"]) for c in cs}):
+                pc = [c for c in cs if (c["peer"], c["peer_setting"]) == (peer, setting)]
+                ratios = [float(c["ratio"]) for c in pc if c["ratio"]]
+                ours = ", ".join(sorted({c["ours_setting"] for c in pc if c["ours_setting"]})) or "none"
+                r = f"{statistics.median(ratios):.2g} ({min(ratios):.2g}-{max(ratios):.2g})" if ratios else "no point of ours reaches its error"
+                miss = len(pc) - len(ratios)
+                f.write(f"| {peer} {setting} | {len(pc)} | {ours} | {r}{f'; none on {miss} maps' if ratios and miss else ''} |\n")
+    print(f"frontier_plot: charts, comparisons.csv and summary.md in {out_dir}")
 
 
 if __name__ == "__main__":
