@@ -22,8 +22,13 @@
 #                        forest and sun30k, the courtyard with a one-texel 30,000-nit sun)
 #   OLD_PROBEBAKE=PATH   another build's probebake as a baseline curve (e.g. /work/main/build/probebake)
 #   CMGEN=PATH           Filament's cmgen (Debian: libfilament-tools); found on PATH if unset
-#   CMFT=PATH            cmft's cmftRelease binary (github dariomanesku/cmft, built by hand)
-#   GOOGLE_SH=PATH       a driver built against google/spherical-harmonics (see frontier_google_sh.cpp)
+#   CMFT=PATH            cmft's cmftRelease binary (dariomanesku/cmft, built by hand)
+#   GOOGLE_SH=PATH       a driver built by hand against google/spherical-harmonics: `PATH IN COEFFS GRID`
+#                        reads IN (frontier_measure raw: "W H\n", then W·H·3 floats, rows top
+#                        first), projects it with ProjectEnvironment at order 1, 2 or 3 for COEFFS
+#                        4, 9 or 16, prints "kernel_seconds=S" (the projection alone) and writes
+#                        GRID: "128 64\n", then "r g b" per texel of a 128×64 lat-long, rows top
+#                        first, its reconstruction (EvalSHSum) at ImageXToPhi/ImageYToTheta of each
 # A peer that is not found is skipped with a message naming its variable.
 set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -48,8 +53,8 @@ cmft=${CMFT:-}
 gsh=${GOOGLE_SH:-}
 if [ "$mode" = tiny ]; then old=; cmgen=; cmft=; gsh=; fi
 for peer in "cmgen:$cmgen:CMGEN=/path/to/cmgen (Debian package libfilament-tools)" \
-            "cmft:$cmft:CMFT=/path/to/cmftRelease (github dariomanesku/cmft, built by hand)" \
-            "google-sh:$gsh:GOOGLE_SH=/path/to/driver (tests/bench/frontier_google_sh.cpp built against a checkout)"; do
+            "cmft:$cmft:CMFT=/path/to/cmftRelease (dariomanesku/cmft, built by hand)" \
+            "google-sh:$gsh:GOOGLE_SH=/path/to/driver (a driver of google/spherical-harmonics, see this script's header)"; do
   name=${peer%%:*}; rest=${peer#*:}; path=${rest%%:*}; how=${rest#*:}
   if [ -z "$path" ] || [ ! -x "$path" ]; then
     [ "$mode" = tiny ] || echo "frontier.sh: $name not found, skipped: set $how" >&2
