@@ -35,5 +35,5 @@ target_link_libraries(runtime_bench PRIVATE probebake_runtime probebake_formats 
 add_executable(frontier_measure frontier_measure.cpp)
 target_include_directories(frontier_measure PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(frontier_measure PRIVATE probebake_formats probebake TBB::tbb nlohmann_json::nlohmann_json)
-# Its tiny mode as a test, so the script cannot rot (one 64×32 map, no peers: seconds).
+# Its tiny mode as a test, so the script cannot rot (one 64×32 map, no peers: ~12 s of CPU).
 add_test(NAME frontier_tiny COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/frontier_check.sh ${CMAKE_BINARY_DIR})
