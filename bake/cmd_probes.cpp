@@ -26,7 +26,10 @@ struct ProbesFlags {
   std::string scene, output, preview, points, grid, window, convention, store, shard;
   int storeSize = 16, storeSamples = 16;
   double spacing = 0, backfaceThreshold = -1, noiseTarget = -1;  // −1: not given
-  int rays = 0, coeffs = 0, maxRays = 0;
+  double error = 0, minSpacing = 0;  // 0: not given
+  bool adaptive = false;
+  int rays = 0, maxRays = 0;
+  std::string coeffs;
   bool relocate = false, ktx2 = false;
   SceneLightFlags lighting;
   CommonFlags common;
@@ -81,9 +84,13 @@ int RunProbes(const ProbesFlags& f) {
   if (f.rays) b.probe.rays = f.rays;
   if (f.noiseTarget >= 0) b.probe.noiseTarget = f.noiseTarget;
   if (f.maxRays) b.probe.maxRays = f.maxRays;
-  if (f.coeffs) {
-    if (f.coeffs != 9 && f.coeffs != 16) throw UsageError("--coeffs " + std::to_string(f.coeffs) + ": must be 9 or 16");
-    b.probe.coeffs = f.coeffs;
+  if (f.coeffs == "auto") {
+    spec.autoCoeffs = true;
+    if (f.error > 0) spec.coeffsError = f.error;
+    b.probe.coeffs = 16;
+  } else if (!f.coeffs.empty()) {
+    if (f.coeffs != "9" && f.coeffs != "16") throw UsageError("--coeffs " + f.coeffs + ": must be 9, 16 or auto");
+    b.probe.coeffs = std::stoi(f.coeffs);
   }
   if (!f.window.empty()) {
     const auto w = ParseShWindow(f.window);
@@ -96,6 +103,22 @@ int RunProbes(const ProbesFlags& f) {
     b.convention = *c;
   }
   if (f.backfaceThreshold >= 0) b.probe.backFaceThreshold = f.backfaceThreshold;
+  if (f.error > 0 && !f.adaptive && !spec.autoCoeffs) throw UsageError("--error is the target of --adaptive and --coeffs auto: give one of them too");
+  if (f.minSpacing > 0 && !f.adaptive) throw UsageError("--min-spacing is a limit of --adaptive: give it too");
+  if (f.adaptive) {
+    // Every grid becomes the coarse level of an adaptive set (the description's keep their own
+    // targets unless these flags are given).
+    bool any = false;
+    for (ProbeSet& set : b.sets) {
+      if (set.kind != ProbeSet::Kind::Grid) continue;
+      if (set.counts[0] < 2 || set.counts[1] < 2 || set.counts[2] < 2)
+        throw UsageError("--adaptive needs grids of at least 2 probes along every axis (their cells are the coarse level)");
+      if (f.error > 0 || set.adaptiveError <= 0) set.adaptiveError = f.error > 0 ? f.error : 0.05;
+      if (f.minSpacing > 0) set.adaptiveMinSpacing = f.minSpacing;
+      any = true;
+    }
+    if (!any) throw UsageError("--adaptive needs a grid: give --grid or a bake description with one");
+  }
   if (f.relocate) b.probe.relocate = true;
 
   // Progress for a person at a terminal: probes done, rays per second, time left.
@@ -127,9 +150,43 @@ int RunProbes(const ProbesFlags& f) {
                   r.probes, b.probe.noiseTarget, b.probe.maxRays > 0 ? b.probe.maxRays : 16 * b.probe.rays, r.worstNoise);
     Warn("probes", msg, f.common);
   }
+  for (const AdaptiveSummary& a : r.adaptive) {
+    std::string levels;
+    for (size_t l = 0; l < a.cellsAtLevel.size(); ++l) levels += (l ? ", " : "") + std::to_string(a.cellsAtLevel[l]) + " at level " + std::to_string(l);
+    char msg[512];
+    std::snprintf(msg, sizeof msg,
+                  "probebake probes: set %zu%s adaptive: error target %g, worst tested error %.4g; cells %s (%zu at the finest level, untested); "
+                  "%zu probes baked and %zu test probes, %zu stored in blocks, %.1f KiB at runtime\n",
+                  a.set, a.name.empty() ? "" : (" ('" + a.name + "')").c_str(), a.error, a.worstTestError, levels.c_str(), a.untestedAtMaxLevel, a.baked,
+                  a.tests, a.stored, a.runtimeBytes / 1024.0);
+    if (!f.common.quiet) std::fputs(msg, stderr);
+  }
+  if (spec.autoCoeffs && !f.common.quiet) {
+    std::string sets;
+    for (size_t s = 0; s < r.coefficientChoices.size(); ++s) {
+      const CoefficientChoice& c = r.coefficientChoices[s];
+      char part[200];
+      std::snprintf(part, sizeof part, "%sset %zu needs %d (band 2 adds %.3g, band 3 %.3g beyond noise %.3g)", s ? "; " : "", s, c.coeffs, c.band2, c.band3, c.noise);
+      sets += part;
+    }
+    std::fprintf(stderr, "probebake probes: --coeffs auto: %d coefficients for error %g: %s\n", r.coeffs, spec.coeffsError, sets.c_str());
+  }
   if (f.common.json) {
     nlohmann::json j;
     j["written"] = r.written;
+    j["coeffs"] = r.coeffs;
+    if (spec.autoCoeffs) {
+      j["coeffs_auto"] = nlohmann::json::array();
+      for (const CoefficientChoice& c : r.coefficientChoices)
+        j["coeffs_auto"].push_back({{"coeffs", c.coeffs}, {"band2_p95", c.band2}, {"band3_p95", c.band3}, {"noise_median", c.noise}});
+    }
+    if (!r.adaptive.empty()) {
+      j["adaptive"] = nlohmann::json::array();
+      for (const AdaptiveSummary& a : r.adaptive)
+        j["adaptive"].push_back({{"set", a.set}, {"name", a.name}, {"error_target", a.error}, {"worst_test_error", a.worstTestError},
+                                 {"max_level", a.maxLevel}, {"cells_at_level", a.cellsAtLevel}, {"untested_at_max_level", a.untestedAtMaxLevel},
+                                 {"probes_baked", a.baked}, {"test_probes", a.tests}, {"probes_stored", a.stored}, {"runtime_bytes", a.runtimeBytes}});
+    }
     j["probes"] = r.probes;
     j["invalid"] = r.invalid;
     j["relocated"] = r.relocated;
@@ -166,7 +223,7 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--noise-target", f->noiseTarget, "Bake again with twice the rays any probe whose relative noise of L0 exceeds this")
       ->check(Within(limits::kNoiseTarget));
   sub->add_option("--max-rays", f->maxRays, "Most rays per probe under --noise-target (default 16 x --rays)")->check(Within(limits::kMaxRays));
-  sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9 or 16 (default 9)");
+  sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9, 16 or auto (4, 9 or 16 from --error; default 9)");
   sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");
   sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");
   sub->add_option("--backface-threshold", f->backfaceThreshold, "Back-face hit fraction above which a probe is inside geometry (default 0.25)")
@@ -175,6 +232,9 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--store-size", f->storeSize, "Face edge (cube) or side (octahedral) of each probe's map")->capture_default_str()->check(Within(limits::kStoreSize));
   sub->add_option("--store-samples", f->storeSamples, "Rays per texel of each probe's map")->capture_default_str()->check(Within(limits::kStoreSamples));
   sub->add_flag("--ktx2", f->ktx2, "Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient");
+  sub->add_flag("--adaptive", f->adaptive, "Place probes where the lighting needs them: each grid is the coarse level, refined where interpolation misses --error");
+  sub->add_option("--error", f->error, "The error target of --adaptive and --coeffs auto (default 0.05)")->check(Between(1e-6, 10));
+  sub->add_option("--min-spacing", f->minSpacing, "Smallest probe spacing --adaptive refines to (default: the grid's spacing / 9)")->check(Between(1e-9, 1e18));
   sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");
   AddShardFlag(*sub, f->shard, "the probes (probes K, K+N, ... of every set in order)");
   AddCommonFlags(*sub, f->common, true);

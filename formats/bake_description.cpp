@@ -87,7 +87,7 @@ class Reader {
     if (j.contains("grid")) {
       const Json& g = j["grid"];
       const std::string gw = where + ".grid";
-      OnlyKeys(g, gw, {"min", "max", "counts", "spacing"});
+      OnlyKeys(g, gw, {"min", "max", "counts", "spacing", "adaptive"});
       if (!g.contains("min") || !g.contains("max")) Fail(gw, "needs 'min' and 'max'");
       const Vec3 lo = Position(g["min"], gw + ".min"), hi = Position(g["max"], gw + ".max");
       for (int a = 0; a < 3; ++a)
@@ -105,6 +105,7 @@ class Reader {
           if ((hi[a] - lo[a]) / spacing > double(1 << 20)) Fail(gw + ".spacing", "gives more than 2^20 probes along an axis");
         s = ProbeSet::GridWithSpacing(lo, hi, spacing);
       }
+      if (g.contains("adaptive")) Adaptive(g["adaptive"], gw + ".adaptive", s);
     } else {
       const Json& p = j["points"];
       if (!p.is_array() || p.empty()) Fail(where + ".points", "must be a non-empty array of [x, y, z]");
@@ -114,6 +115,20 @@ class Reader {
     }
     if (j.contains("name")) s.name = String(j["name"], where + ".name");
     return s;
+  }
+
+  // "adaptive": {"error": E, "min_spacing": S}: the grid is the coarse level of an adaptive set.
+  void Adaptive(const Json& j, const std::string& where, ProbeSet& s) const {
+    OnlyKeys(j, where, {"error", "min_spacing"});
+    if (!j.contains("error")) Fail(where, "needs 'error' (the largest relative interpolation error, e.g. 0.05)");
+    s.adaptiveError = Number(j["error"], where + ".error");
+    if (!(s.adaptiveError > 0 && s.adaptiveError <= 10)) Fail(where + ".error", "must be above 0 and at most 10");
+    if (j.contains("min_spacing")) {
+      s.adaptiveMinSpacing = Number(j["min_spacing"], where + ".min_spacing");
+      if (!(s.adaptiveMinSpacing > 0)) Fail(where + ".min_spacing", "must be positive");
+    }
+    for (int a = 0; a < 3; ++a)
+      if (s.counts[a] < 2) Fail(where, "needs a grid of at least 2 probes along every axis (its cells are the coarse level)");
   }
 
   LightOverride Light(const Json& j, const std::string& where) const {

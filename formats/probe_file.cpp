@@ -17,6 +17,40 @@ std::string ProbeBinaryPath(const std::string& jsonPath) {
   return (p.parent_path() / (p.stem().string() + ".bin")).string();
 }
 
+namespace {
+
+// An adaptive set's entry (probebake-probes(5)): the indirection grid and what the placement did.
+nlohmann::json AdaptiveSetJson(const AdaptiveProbeSet& a) {
+  using Json = nlohmann::json;
+  auto vec = [](const Vec3& v) { return Json::array({v.x, v.y, v.z}); };
+  Json j;
+  j["kind"] = "adaptive";
+  j["min"] = vec(a.min);
+  j["max"] = vec(a.max);
+  j["cells"] = a.cells;
+  j["cell_size"] = vec(a.CellSize());
+  j["max_level"] = a.maxLevel;
+  j["cell_order"] = "i fastest, then j, then k";
+  j["block"] = "a cell at level L holds (3^L + 1)^3 probes over the cell, spacing cell_size / 3^L, corners included, i fastest, then j, then k";
+  j["cell_level"] = a.level;
+  Json firsts = Json::array();
+  for (uint32_t f : a.first) firsts.push_back(f);
+  j["cell_first"] = firsts;
+  Json atLevel = Json::array();
+  for (int l = 0; l <= a.maxLevel; ++l) atLevel.push_back(a.cellsAtLevel[l]);
+  j["placement"] = {{"error_target", a.error},
+                    {"error_measure", "largest relative difference of irradiance over 14 normals, less 3x the probes' noise"},
+                    {"worst_test_error", a.worstTestError},
+                    {"cells_at_level", atLevel},
+                    {"untested_at_max_level", a.untestedAtMaxLevel},
+                    {"probes_baked", a.baked},
+                    {"test_probes", a.tests},
+                    {"rays_cast", a.rays}};
+  return j;
+}
+
+}  // namespace
+
 std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const ProbeFileContents& c) {
   const std::filesystem::path p(jsonPath);
   if (p.extension() != ".json") throw UsageError("cannot write '" + jsonPath + "': the probe file's name must end in .json");
@@ -45,7 +79,10 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
     js["name"] = set.name;
     js["first"] = first;
     js["count"] = set.Count();
-    if (set.kind == ProbeSet::Kind::Grid) {
+    if (const auto a = c.adaptive.find(s); a != c.adaptive.end()) {
+      js["count"] = a->second->probes.size();
+      js.update(AdaptiveSetJson(*a->second));
+    } else if (set.kind == ProbeSet::Kind::Grid) {
       js["kind"] = "grid";
       js["min"] = vec(set.min);
       js["max"] = vec(set.max);
@@ -58,8 +95,8 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
       for (const Vec3& q : set.points) js["points"].push_back(vec(q));
     }
     sets.push_back(js);
-    first += set.Count();
-    total += set.Count();
+    first += js["count"].get<size_t>();
+    total += js["count"].get<size_t>();
   }
   j["sets"] = sets;
   j["probe_count"] = total;
@@ -83,6 +120,7 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
     }
   j["probes"] = probes;
   j["settings"] = Json::parse(c.settingsJson);
+  if (!c.coeffsAutoJson.empty()) j["coeffs_auto"] = Json::parse(c.coeffsAutoJson);
   j["rays_cast"] = c.result->rays;
   j["noise_target_missed"] = c.result->missedNoiseTarget;
   if (c.maps) {

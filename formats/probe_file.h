@@ -4,10 +4,12 @@
 // each in CONVENTIONS.md grid order: i fastest, then j, then k), then coefficient, then RGB, the
 // coefficients in the chosen convention. Both are written to temporaries and renamed into place
 // only when both are complete. Nothing in them depends on time or threads: same inputs, same bytes.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "bake/adaptive_placement.h"
 #include "bake/probe_bake.h"
 #include "formats/probe_textures.h"
 #include "sh/convention.h"
@@ -28,6 +30,10 @@ struct ProbeFileContents {
   std::string settingsJson = "{}";  // the bake's settings, a JSON object, recorded as they were
   std::vector<ProbeTextureFile> textures;  // --ktx2 files, listed in the JSON
   std::optional<ProbeMapsInfo> maps;       // --store
+  // Sets placed adaptively, by set index: their blocks are the set's probes (result->sets[s]),
+  // written as kind "adaptive" with the indirection grid.
+  std::map<size_t, const AdaptiveProbeSet*> adaptive;
+  std::string coeffsAutoJson;  // --coeffs auto: what it measured, a JSON object (empty: not chosen)
 };
 
 // NAME.bin beside NAME.json.

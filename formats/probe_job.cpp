@@ -10,8 +10,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "core/error.h"
+#include "bake/adaptive_placement.h"
 #include "bake/capture.h"
 #include "formats/atomic_file.h"
 #include "formats/bake_limits.h"
@@ -61,12 +63,14 @@ struct ProbeOutputs {
   ShConvention convention = ShConvention::Raw;
   double noiseTarget = 0;
   std::string settingsJson;
+  std::string coeffsAutoJson;  // --coeffs auto's figures
+  std::map<size_t, const AdaptiveProbeSet*> adaptive;  // the sets placed adaptively (sets[s] then lists their block probes)
 };
 
 ProbeOutputs OutputsOf(const ProbeJobSpec& spec) {
   const BakeDescription& b = spec.bake;
   return {spec.scenePath, spec.outputPath, spec.previewPath, spec.ktx2, b.sets, b.probe.coeffs, b.convention, b.probe.noiseTarget,
-          SettingsJson(b, spec.scenePath)};
+          SettingsJson(b, spec.scenePath), "", {}};
 }
 
 // The probe counts of the report, the warning about black probes, and the refusal of a
@@ -117,6 +121,8 @@ void WriteProbeOutputs(const ProbeOutputs& o, const ProbeBakeResult& result, std
   contents.convention = o.convention;
   contents.settingsJson = o.settingsJson;
   contents.maps = std::move(maps);
+  contents.adaptive = o.adaptive;
+  contents.coeffsAutoJson = o.coeffsAutoJson;
   if (o.ktx2) {
     contents.textures = ProbeTextureFiles(o.outputPath, o.sets, o.coeffs);
     WriteProbeTextures(contents.textures, o.sets, result, o.convention);  // before the JSON that names them
@@ -257,6 +263,20 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   }
   if (b.probe.rays < 4) throw UsageError("--rays must be at least 4");
   const bool sharded = spec.shard.has_value();
+  // The sets placed adaptively are baked after the others, round by round; the others' bake
+  // sees them as empty point lists.
+  std::vector<ProbeSet> regular = b.sets;
+  std::vector<size_t> adaptive;
+  for (size_t s = 0; s < b.sets.size(); ++s)
+    if (b.sets[s].adaptiveError > 0) {
+      adaptive.push_back(s);
+      regular[s] = ProbeSet::Points({});
+    }
+  if (sharded && spec.autoCoeffs)
+    throw UsageError("--coeffs auto does not split over shards (it looks at every probe of a set): bake in one process, without --shard");
+  if (spec.autoCoeffs && b.probe.coeffs != 16) throw UsageError("--coeffs auto chooses from probes baked with 16 coefficients");
+  if (sharded && !adaptive.empty())
+    throw UsageError("adaptive placement does not split over shards (each round depends on the last): bake it in one process, without --shard");
   const Shard shard = spec.shard.value_or(Shard{});
   if (sharded && spec.store)
     throw UsageError("--store does not split over shards: bake the probes' maps in one process (without --shard)");
@@ -303,11 +323,26 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   size_t baking = 0;  // the probes this process bakes
   for (uint64_t t = 0; t < probes; ++t) baking += shard.Holds(t);
   const auto t0 = std::chrono::steady_clock::now();
-  ProbeBakeResult result = BakeProbeShard(world, b.sets, b.probe, shard, [&](uint64_t cast) {
+  auto onProbeDone = [&](uint64_t cast) {
     const size_t d = ++done;
     const uint64_t r = rays += cast;
-    if (spec.progress) spec.progress(d, baking, r);
-  });
+    if (spec.progress) spec.progress(d, std::max(d, baking), r);  // an adaptive set's count is known only at its end
+  };
+  ProbeBakeResult result = BakeProbeShard(world, regular, b.probe, shard, onProbeDone);
+  std::map<size_t, AdaptiveProbeSet> placed;
+  if (!sharded) {
+    FinishProbeBake(regular, b.probe, result);
+    for (size_t s : adaptive) {
+      const ProbeSet& set = b.sets[s];
+      AdaptiveProbeSet& a = placed[s] = BakeAdaptiveProbes(world, set, set.adaptiveError, set.adaptiveMinSpacing, b.probe, onProbeDone);
+      result.sets[s] = a.probes;
+      result.rays += a.rays;
+      AdaptiveSummary summary{s, set.name, a.error, a.worstTestError, a.maxLevel, {}, a.untestedAtMaxLevel, a.baked, a.tests, a.probes.size(), 0};
+      for (int l = 0; l <= a.maxLevel; ++l) summary.cellsAtLevel.push_back(a.cellsAtLevel[l]);
+      summary.runtimeBytes = a.probes.size() * size_t(b.probe.coeffs) * 3 * 4 + a.level.size() * 8;
+      report.adaptive.push_back(summary);
+    }
+  }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (sharded) {
     WritePart(spec, shard, result, probes);
@@ -323,8 +358,37 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
         }
     return report;
   }
-  FinishProbeBake(b.sets, b.probe, result);
-  const ProbeOutputs outputs = OutputsOf(spec);
+  ProbeOutputs outputs = OutputsOf(spec);
+  report.coeffs = b.probe.coeffs;
+  if (spec.autoCoeffs) {
+    // Per set what it needs; the file holds one count for every probe (NAME.bin's shape), the largest.
+    nlohmann::ordered_json choices = nlohmann::ordered_json::array();
+    int chosen = 4;
+    for (size_t s = 0; s < result.sets.size(); ++s) {
+      const CoefficientChoice c = ChooseCoefficients(result.sets[s], spec.coeffsError);
+      report.coefficientChoices.push_back(c);
+      chosen = std::max(chosen, c.coeffs);
+      choices.push_back({{"set", s}, {"coeffs", c.coeffs}, {"band2_p95", c.band2}, {"band3_p95", c.band3}, {"noise_median", c.noise}});
+    }
+    for (auto& set : result.sets)
+      for (BakedProbe& p : set) {
+        for (int i = chosen; i < p.sh.count; ++i) p.sh.c[i] = {0, 0, 0};
+        p.sh.count = chosen;
+      }
+    outputs.coeffs = report.coeffs = chosen;
+    outputs.coeffsAutoJson = nlohmann::ordered_json{
+        {"error_target", spec.coeffsError},
+        {"measure", "per set, the 95th percentile over valid probes of band l's RMS radiance relative to the mean, less 3 sqrt(2l+1) x the probe's noise"},
+        {"coeffs", chosen},
+        {"sets", choices}}.dump();
+  }
+  for (auto& [s, a] : placed) {
+    std::vector<Vec3> positions;
+    for (const BakedProbe& p : a.probes) positions.push_back(p.position);
+    outputs.sets[s] = ProbeSet::Points(std::move(positions));
+    outputs.sets[s].name = b.sets[s].name;
+    outputs.adaptive[s] = &a;
+  }
   ReviewProbes(outputs, result, report);
 
   OutputBatch batch;  // every file of the run renamed into place together, at the end

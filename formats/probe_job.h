@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bake/coefficient_choice.h"
 #include "core/shard.h"
 #include "formats/bake_description.h"
 #include "formats/part_file.h"
@@ -26,8 +27,22 @@ struct ProbeJobSpec {
   std::string descriptionPath;  // --bake, if given: its bytes are part of a shard's batch id
   // Given (--shard, even 0/1): bake only this shard's probes and write a part file to outputPath.
   std::optional<Shard> shard;
+  // --coeffs auto: bake with 16 and keep 4, 9 or 16 for the error target (bake/coefficient_choice.h).
+  bool autoCoeffs = false;
+  double coeffsError = 0.05;
   // Called from worker threads after each probe: probes done, total, rays cast so far.
   std::function<void(size_t done, size_t total, uint64_t rays)> progress;
+};
+
+// What the adaptive placement of one set did (the file's "placement" object says the same).
+struct AdaptiveSummary {
+  size_t set = 0;
+  std::string name;
+  double error = 0, worstTestError = 0;
+  int maxLevel = 0;
+  std::vector<size_t> cellsAtLevel;
+  size_t untestedAtMaxLevel = 0, baked = 0, tests = 0, stored = 0;
+  size_t runtimeBytes = 0;  // the blocks' float32 coefficients and the indirection grid (level + first, 8 bytes a cell)
 };
 
 struct ProbeJobReport {
@@ -39,6 +54,9 @@ struct ProbeJobReport {
   double seconds = 0;  // of the bake itself (not in the files: they do not depend on time)
   size_t triangles = 0, lights = 0;
   size_t textures = 0, textureBytes = 0;  // the material textures the bake reads, as held in memory
+  std::vector<AdaptiveSummary> adaptive;
+  int coeffs = 0;  // the coefficients written
+  std::vector<CoefficientChoice> coefficientChoices;  // --coeffs auto: per set
 };
 
 ProbeJobReport RunProbeJob(const ProbeJobSpec& spec);

@@ -25,6 +25,10 @@ from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits;
 	*grid*: {*min*: [x,y,z], *max*: [x,y,z], *counts*: [nx,ny,nz]} or {..., *spacing*: d}: probe
 	(i, j, k) at min + (i, j, k)(max - min)/(n - 1) (a count of 1 puts it at the centre), stored i
 	fastest, then j, then k. With *spacing*, the counts keep neighbours at most d apart.
+	With *adaptive*: {*error*: e, *min_spacing*: d} (a grid of at least 2 probes along each axis)
+	the grid is the coarse level of an adaptive set, refined where interpolation misses e (above 0,
+	at most 10), down to spacing d (default: the grid's / 9); see *probebake-probes*(1),
+	ADAPTIVE PLACEMENT.
 
 	*points*: [[x,y,z], ...]: explicit positions.
 

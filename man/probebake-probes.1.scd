@@ -50,6 +50,25 @@ A probe whose rays hit back faces more often than the threshold is inside geomet
 *--relocate* it moves to the nearest valid point within half a grid cell; otherwise, or when none
 is found, it is marked invalid and takes the mean of its valid neighbours.
 
+ADAPTIVE PLACEMENT: with *--adaptive* every grid is the coarse level of an adaptive set, refined
+only where its interpolation misses an error target. Each of the grid's cells is a cell of an
+indirection grid and holds one block of probes at its own level L: (3^L + 1)^3 probes over the
+cell (its 8 corners at level 0, a 4 x 4 x 4 brick at level 1, 10 x 10 x 10 at level 2). Level by
+level, each cell still refining bakes its block, then test probes at the centres of the block's
+sub-cells and of their faces; a test's error is the largest difference, over 14 normals, between
+the irradiance of the block's trilinear interpolation and of the test probe, relative to the test
+probe's mean irradiance, less 3 times the noise both carry (the probes' own noise estimates), so
+noise alone does not subdivide. A cell whose worst test exceeds *--error*, or whose block has
+probes inside geometry beside valid ones, goes one level down, until the spacing would fall below
+*--min-spacing*. Probes inside geometry are not relocated: the sampler weighs them out. The
+placement is deterministic: each round's new probes are baked in lattice order with the round's
+own seed, so the same bytes for any *--threads*. It is reported on stderr (and in *--json* as
+*adaptive*): the cells at each level, the worst error a test reached, the probes baked, the test
+probes, the probes stored and the runtime memory; the probe file keeps the same figures
+(*probebake-probes*(5), "placement"). Cells at the finest level are not tested again (counted as
+untested). *--adaptive* does not split over *--shard* (each round depends on the last): it is
+refused.
+
 GLTF EXTENSIONS: the file's *extensionsRequired* is checked before anything else is read. One the
 loader does not read (any but EXT_mesh_gpu_instancing, EXT_meshopt_compression,
 KHR_draco_mesh_compression, KHR_lights_punctual, KHR_materials_emissive_strength,
@@ -192,7 +211,20 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	Treat every surface as double-sided (the description's *double_sided*).
 
 *--relocate*
-	Move probes inside geometry to a valid point within half a cell.
+	Move probes inside geometry to a valid point within half a cell (not in adaptive sets).
+
+*--adaptive*
+	Place probes where the lighting needs them: every grid (of at least 2 probes along each
+	axis) becomes the coarse level of an adaptive set (see ADAPTIVE PLACEMENT). A bake
+	description's grid does the same with its *adaptive* key (*probebake-bake*(5)).
+
+*--error* _e_
+	The target of *--adaptive*: the largest relative interpolation error of irradiance,
+	1e-6 to 10 (default 0.05; replaces a description grid's own).
+
+*--min-spacing* _d_
+	The smallest probe spacing *--adaptive* refines to (default: the grid's smallest spacing / 9,
+	two levels; at most three levels, spacing / 27).
 
 *--json*
 	Print a JSON summary on stdout: files written, probe counts, rays, seconds, rays per second.

@@ -29,9 +29,24 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 	Probes in all sets.
 
 *sets*
-	Per set: *name*, *kind* (*grid* or *points*), *first* and *count* (its probes' range in the
+	Per set: *name*, *kind* (*grid*, *points* or *adaptive*), *first* and *count* (its probes' range in the
 	binary), and for a grid *min*, *max*, *counts*, *spacing* and *order*, for a list *points*.
 	Between grid probes, interpolate the coefficients trilinearly.
+
+*sets* (adaptive, from *probes --adaptive*)
+	*kind* is *adaptive*: *min*, *max* (the box), *cells* ([nx, ny, nz], the indirection grid),
+	*cell_size*, *max_level*, *cell_level* and *cell_first* (per cell, i fastest, then j, then k:
+	its level L and the offset of its block's first probe from the set's *first*), and
+	*placement*: *error_target*, *error_measure*, *worst_test_error* (the largest error of a test
+	of a cell that stopped above the finest level), *cells_at_level*, *untested_at_max_level*,
+	*probes_baked*, *test_probes* (baked to decide, not stored) and *rays_cast*. The set's
+	probes are the cells' blocks, cell after cell: a cell at level L holds (3^L + 1)^3 probes
+	over the cell, spacing cell_size / 3^L, corners included, i fastest, then j, then k (a
+	level-1 block is a 4 x 4 x 4 brick; probes on a face two cells share are stored in both).
+	To sample at p: clamp p into the box, find its cell (the one indirection fetch: level and
+	first), and blend the 8 probes of the block around p trilinearly, giving invalid probes
+	weight 0 and renormalising the others (unless all 8 are invalid). The runtime library's
+	*ProbeFile::Sample* does this.
 
 *probes*
 	Arrays with one entry per probe, in binary order: *position* (final: after relocation),

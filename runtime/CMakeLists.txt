@@ -1,6 +1,6 @@
 # The runtime library: what an engine or tool links to read probebake's outputs (probe files,
 # roughness chains) and evaluate them. C++17 and the standard library only.
-add_library(probebake_runtime STATIC src/cube_chain.cpp src/json.cpp src/probe_file.cpp src/read_bytes.cpp src/sh.cpp)
+add_library(probebake_runtime STATIC src/adaptive_set.cpp src/cube_chain.cpp src/json.cpp src/probe_file.cpp src/read_bytes.cpp src/sh.cpp)
 add_library(probebake::runtime ALIAS probebake_runtime)
 set_target_properties(probebake_runtime PROPERTIES EXPORT_NAME runtime)
 target_compile_features(probebake_runtime PUBLIC cxx_std_17)

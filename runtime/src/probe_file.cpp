@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include "adaptive_set_reader.h"
 #include "json.h"
 #include "probebake/runtime/error.h"
 #include "quote.h"
@@ -74,6 +75,7 @@ class Fields {
   double NumberAt(const JsonValue& v, const char* field, size_t index) const {
     return v.type == JsonValue::Type::Number ? v.number : Number(v, Name(field, index));
   }
+  const std::string& File() const { return file_; }
   static std::string Name(const char* field, size_t index) { return std::string(field) + "[" + std::to_string(index) + "]"; }
 
  private:
@@ -112,8 +114,11 @@ ProbeSetInfo ReadSet(const Fields& f, const JsonValue& v, const std::string& fie
     const auto& points = f.Array(f.Member(v, field, "points"), field + ".points", s.count);
     const std::string name = field + ".points";
     for (size_t i = 0; i < points.size(); ++i) s.points.push_back(f.VectorAt(points[i], name.c_str(), i));
+  } else if (kind == "adaptive") {
+    s.kind = ProbeSetInfo::Kind::Adaptive;
+    s.adaptive = ReadAdaptiveIndirection(v, field, f.File(), s.count);
   } else {
-    f.Fail(field + ".kind", Quote(kind) + " is neither \"grid\" nor \"points\"");
+    f.Fail(field + ".kind", Quote(kind) + " is not \"grid\", \"points\" or \"adaptive\"");
   }
   return s;
 }
@@ -263,7 +268,7 @@ ShCoeffs ProbeFile::Raw(size_t index) const { return ToRaw(Stored(index), conven
 size_t ProbeFile::ProbeIndex(size_t set, int i, int j, int k) const {
   if (set >= sets_.size()) throw Error("set " + std::to_string(set) + " is out of range (" + std::to_string(sets_.size()) + " sets)");
   const ProbeSetInfo& s = sets_[set];
-  if (s.kind == ProbeSetInfo::Kind::Points) {
+  if (s.kind != ProbeSetInfo::Kind::Grid) {  // a point list, or an adaptive set's blocks in order
     if (i < 0 || size_t(i) >= s.count || j != 0 || k != 0) throw Error("probe " + std::to_string(i) + " is out of set " + std::to_string(set));
     return s.first + size_t(i);
   }
@@ -279,6 +284,7 @@ ShCoeffs ProbeFile::Sample(size_t set, const Vec3& p) const {
   ShCoeffs out;
   out.count = coeffs_;
   if (s.count == 0) return out;
+  if (s.kind == ProbeSetInfo::Kind::Adaptive) return SampleAdaptiveSet(*this, s, p);
   if (s.kind == ProbeSetInfo::Kind::Points) {
     size_t best = 0;
     double bestDistance = std::numeric_limits<double>::infinity();

@@ -30,3 +30,8 @@ probebake_corpus_tool(probe_accuracy probe_accuracy.cpp ${PROJECT_SOURCE_DIR}/te
 # The runtime library (runtime/): build/tests/bench/runtime_bench
 add_executable(runtime_bench runtime_bench.cpp)
 target_link_libraries(runtime_bench PRIVATE probebake_runtime probebake_formats probebake benchmark::benchmark_main)
+
+# Interpolation error against probe count, uniform grids against adaptive placement (README
+# "Probe bake", "Adaptive placement"): tests/bench/adaptive_frontier.sh build
+probebake_corpus_tool(adaptive_frontier adaptive_frontier.cpp ${PROJECT_SOURCE_DIR}/tests/bake/scene_builders.cpp
+                      ${PROJECT_SOURCE_DIR}/tests/bake/real_scenes.cpp ${PROJECT_SOURCE_DIR}/tests/bake/example_room.cpp)

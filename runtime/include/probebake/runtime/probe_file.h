@@ -12,7 +12,7 @@
 // weight 1). Probes marked invalid (inside geometry) get weight 0 and the weights of the valid ones
 // are renormalised to sum to 1; only when all of the (up to) 8 are invalid are their coefficients
 // used with the plain trilinear weights — those are what the bake filled them with, the mean of
-// their valid neighbours. A point list has no cells: Sample gives the nearest valid probe
+// their valid neighbours. An adaptive set is sampled as adaptive_set.h says. A point list has no cells: Sample gives the nearest valid probe
 // (the nearest probe of all if none is valid), ties to the lower index.
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "probebake/runtime/adaptive_set.h"
 #include "probebake/runtime/sh.h"
 
 namespace probebake::runtime {
@@ -29,7 +30,7 @@ inline constexpr uint64_t kMaxProbeJsonBytes = uint64_t(256) << 20;
 inline constexpr uint64_t kMaxProbeCount = uint64_t(1) << 24;
 
 struct ProbeSetInfo {
-  enum class Kind { Grid, Points } kind = Kind::Points;
+  enum class Kind { Grid, Points, Adaptive } kind = Kind::Points;
   std::string name;
   size_t first = 0, count = 0;  // the set's probes in the binary
   // Grid only: the box, probes per axis, and the distance between neighbours (0 for one probe).
@@ -37,6 +38,7 @@ struct ProbeSetInfo {
   std::array<int, 3> counts{1, 1, 1};
   Vec3 spacing{0, 0, 0};
   std::vector<Vec3> points;  // point list only, as requested (the final positions are in ProbeInfo)
+  AdaptiveIndirection adaptive;  // adaptive only (adaptive_set.h): its probes are the cells' blocks
 };
 
 struct ProbeInfo {
@@ -69,7 +71,7 @@ class ProbeFile {
   // Probe `index` (over all sets, binary order): as stored (in the preset), and undone to raw.
   ShCoeffs Stored(size_t index) const;
   ShCoeffs Raw(size_t index) const;
-  // The grid's probe (i, j, k), or index `i` of a point list (j = k = 0).
+  // The grid's probe (i, j, k), or index `i` of a point list or an adaptive set (j = k = 0).
   size_t ProbeIndex(size_t set, int i, int j, int k) const;
 
   // Raw coefficients at point p by the rule above. Throws Error for a non-finite p or a bad set.

@@ -1,0 +1,151 @@
+// Adaptive probe placement (lib/bake/adaptive_placement.h) on small analytic scenes.
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+
+#include <cstring>
+
+#include "bake/adaptive_placement.h"
+#include "core/error.h"
+#include "scene_builders.h"
+#include "trace/ray_tracer.h"
+
+namespace probebake {
+namespace {
+
+using testing::AddMaterial;
+using testing::AddQuad;
+
+struct Lit {
+  Scene scene;
+  Environment sky{Vec3{1.0, 1.2, 1.5}, {0, 0, 0}};
+  std::vector<BakeLight> lights;
+
+  AdaptiveProbeSet Bake(const ProbeSet& coarse, double error, double minSpacing, int rays = 256) const {
+    const RayTracer tracer(scene);
+    BakeWorld w;
+    w.tracer = &tracer;
+    w.environment = &sky;
+    w.lights = lights;
+    w.epsilon = 1e-5;
+    ProbeBakeSettings s;
+    s.rays = rays;
+    return BakeAdaptiveProbes(w, coarse, error, minSpacing, s);
+  }
+};
+
+// A black ground at y = 0 under a dim sky and a sun of 20 lux straight down, and high above
+// (y = 20) a black sheet over x < 0 only: the probes at x < 0 are in its shadow, those at x > 0
+// in the sun, a step at x = 0. Away from it the lighting changes slowly (the sky a shadowed probe
+// sees, past the sheet's edge, grows smoothly with its distance from the edge).
+Lit HalfShadowed() {
+  Lit lit;
+  lit.sky = Environment(Vec3{0.3, 0.3, 0.3}, {0, 0, 0});
+  const int black = AddMaterial(lit.scene, {0, 0, 0}, {0, 0, 0}, true);
+  AddQuad(lit.scene, {-200, 0, 200}, {200, 0, 200}, {200, 0, -200}, {-200, 0, -200}, black);
+  AddQuad(lit.scene, {-200, 20, -200}, {0, 20, -200}, {0, 20, 200}, {-200, 20, 200}, black);
+  BakeLight sun;
+  sun.light.type = LightType::Directional;
+  sun.light.intensity = 20.0;
+  sun.light.direction = {0, -1, 0};
+  lit.lights.push_back(sun);
+  return lit;
+}
+
+TEST(AdaptivePlacement, ConstantLightingNeedsOnlyTheCoarseGrid) {
+  // Nothing but a small quad far below: every probe sees the same sky, exactly (a clear view is
+  // the sky's own projection), so every test matches its interpolation and no cell refines.
+  Lit lit;
+  AddQuad(lit.scene, {-1, -500, 1}, {1, -500, 1}, {1, -500, -1}, {-1, -500, -1}, AddMaterial(lit.scene, {0.5, 0.5, 0.5}));
+  const ProbeSet coarse = ProbeSet::Grid({-2, 0, -2}, {2, 2, 2}, {3, 2, 3});
+  const AdaptiveProbeSet a = lit.Bake(coarse, 0.02, 0.0);
+  EXPECT_EQ(a.maxLevel, 2);
+  EXPECT_EQ(a.cellsAtLevel[0], 4u);
+  EXPECT_EQ(a.probes.size(), 4u * 8u);
+  EXPECT_EQ(a.baked, coarse.Count());
+  EXPECT_GT(a.tests, 0u);
+  EXPECT_LE(a.worstTestError, 0.02);
+}
+
+TEST(AdaptivePlacement, AShadowEdgeIsSubdividedAlongItAndNotElsewhere) {
+  const Lit lit = HalfShadowed();
+  // Cells of 1 m along x from −4 to 4, one layer 1.0–1.5 m high; one level of subdivision.
+  const ProbeSet coarse = ProbeSet::Grid({-4, 1.0, -0.5}, {4, 1.5, 0.5}, {9, 2, 2});
+  const AdaptiveProbeSet a = lit.Bake(coarse, 0.05, 0.15);
+  ASSERT_EQ(a.maxLevel, 1);
+  std::string levels;
+  for (int i = 0; i < 8; ++i) levels += char('0' + a.level[a.CellIndex(i, 0, 0)]);
+  std::printf("[figure] half-shadowed strip, cell levels along x from -4 m: %s (%zu probes baked, %zu tests)\n", levels.c_str(), a.baked, a.tests);
+  // The cell holding the step refines (the corners at x = 0 lie on the sheet's edge: in the sun or
+  // not, the step is in cell [−1, 0] or [0, 1]) ...
+  EXPECT_EQ(std::max(a.level[a.CellIndex(3, 0, 0)], a.level[a.CellIndex(4, 0, 0)]), 1) << levels;
+  // ... and those 2 m or more away from it (under the roof, in the open) do not.
+  for (int i : {0, 1, 6, 7}) EXPECT_EQ(a.level[a.CellIndex(i, 0, 0)], 0) << i << " " << levels;
+  EXPECT_LE(a.worstTestError, 0.05);
+}
+
+TEST(AdaptivePlacement, SameBytesForAnyThreadCount) {
+  const Lit lit = HalfShadowed();
+  const ProbeSet coarse = ProbeSet::Grid({-2, 1.0, -0.5}, {2, 1.5, 0.5}, {5, 2, 2});
+  auto bake = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return lit.Bake(coarse, 0.05, 0.15, 64);
+  };
+  const AdaptiveProbeSet one = bake(1), two = bake(2);
+  ASSERT_EQ(one.probes.size(), two.probes.size());
+  EXPECT_EQ(one.level, two.level);
+  EXPECT_EQ(one.first, two.first);
+  for (size_t p = 0; p < one.probes.size(); ++p) {
+    EXPECT_EQ(std::memcmp(one.probes[p].sh.c.data(), two.probes[p].sh.c.data(), sizeof(one.probes[p].sh.c)), 0) << p;
+    EXPECT_EQ(one.probes[p].position, two.probes[p].position) << p;
+  }
+}
+
+TEST(AdaptivePlacement, SamplingReturnsTheBlockProbesAtTheirPositionsAndBlendsBetween) {
+  const Lit lit = HalfShadowed();
+  const ProbeSet coarse = ProbeSet::Grid({-2, 1.0, -0.5}, {2, 1.5, 0.5}, {5, 2, 2});
+  const AdaptiveProbeSet a = lit.Bake(coarse, 0.05, 0.15, 64);
+  ASSERT_GT(a.cellsAtLevel[1], 0u);
+  for (size_t c = 0; c < a.level.size(); ++c) {
+    const int side = AdaptiveBlockSide(a.level[c]);
+    const BakedProbe* block = a.probes.data() + a.first[c];
+    // A probe inside the cell's block (not on a face another block shares) comes back exactly.
+    for (size_t q = 0; q < size_t(side) * side * side; ++q) {
+      const int i = int(q % side), j = int(q / side % side), k = int(q / (size_t(side) * side));
+      const bool interior = i > 0 && j > 0 && k > 0 && i < side - 1 && j < side - 1 && k < side - 1;
+      if (!interior || !block[q].valid) continue;
+      const ShCoeffs got = SampleAdaptive(a, block[q].position);
+      for (int n = 0; n < got.count; ++n)
+        for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(got.c[n][ch], block[q].sh.c[n][ch], 1e-9 * (1 + std::abs(block[q].sh.c[n][ch]))) << c << " " << q;
+    }
+  }
+  // Half way between two neighbours of a level-0 cell: their mean.
+  for (size_t c = 0; c < a.level.size(); ++c) {
+    if (a.level[c] != 0) continue;
+    const BakedProbe* block = a.probes.data() + a.first[c];
+    if (!block[0].valid || !block[1].valid) continue;
+    const ShCoeffs got = SampleAdaptive(a, 0.5 * (block[0].position + block[1].position));
+    EXPECT_NEAR(got.c[0][1], 0.5 * (block[0].sh.c[0][1] + block[1].sh.c[0][1]), 1e-9);
+    return;
+  }
+  ADD_FAILURE() << "no level-0 cell with two valid probes";
+}
+
+TEST(AdaptivePlacement, RefusesWhatItCannotPlace) {
+  const Lit lit = HalfShadowed();
+  EXPECT_THROW(lit.Bake(ProbeSet::Grid({0, 1, 0}, {1, 1, 1}, {2, 1, 2}), 0.05, 0), UsageError);
+  EXPECT_THROW(lit.Bake(ProbeSet::Points({{0, 1, 0}}), 0.05, 0), UsageError);
+  EXPECT_THROW(lit.Bake(ProbeSet::Grid({0, 1, 0}, {1, 2, 1}, {2, 2, 2}), 0.0, 0), UsageError);
+}
+
+TEST(AdaptivePlacement, IrradianceErrorIsRelativeToTheWantedLevel) {
+  ShCoeffs want, got;
+  want.c[0] = {1, 1, 1};
+  got.c[0] = {1.1, 1.1, 1.1};
+  EXPECT_NEAR(IrradianceRelativeError(got, want), 0.1, 1e-12);
+  EXPECT_EQ(IrradianceRelativeError(want, want), 0.0);
+  EXPECT_EQ(IrradianceRelativeError(ShCoeffs{}, ShCoeffs{}), 0.0);
+}
+
+}  // namespace
+}  // namespace probebake

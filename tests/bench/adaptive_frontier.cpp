@@ -1,0 +1,118 @@
+// Interpolation error against probe count: uniform grids of growing density against adaptive
+// placement (lib/bake/adaptive_placement.h), on the example room (tests/bake/example_room.h:
+// a window, a lamp panel and a spot) and on the larger flat of tests/bake/real_scenes.h (lit
+// only through an opening and a doorway), under a uniform sky.
+// The reference: probes baked at random points of the volume with REFERENCE_RAYS rays (those
+// whose rays hit back faces, inside furniture, are left out). The error at a point is the
+// placement's own measure (IrradianceRelativeError: the largest difference of irradiance over
+// 14 normals relative to the reference's mean), of the set's interpolation (SampleAdaptive; a
+// uniform grid is sampled as an adaptive set whose every cell is at level 0: plain trilinear,
+// invalid probes weighed out). Per bake: probes stored (what a runtime holds), probes baked in
+// all (with the adaptive tests), the median, 95th percentile and worst error over the points,
+// the bake's seconds and the runtime's bytes (float32 RGB coefficients and the indirection).
+// CSV on stdout; tests/bench/adaptive_frontier.sh runs it and draws the chart.
+//   build/tests/bench/adaptive_frontier [POINTS [REFERENCE_RAYS [RAYS]]]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bake/adaptive_placement.h"
+#include "bake/example_room.h"
+#include "bake/probe_accuracy.h"
+#include "bake/real_scenes.h"
+
+using namespace probebake;
+
+namespace {
+
+double Quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5))];
+}
+
+// A uniform grid as an adaptive set all at level 0 (each cell its 8 corners).
+AdaptiveProbeSet UniformAsAdaptive(const ProbeSet& grid, const std::vector<BakedProbe>& probes) {
+  AdaptiveProbeSet a;
+  a.min = grid.min;
+  a.max = grid.max;
+  for (int k = 0; k < 3; ++k) a.cells[k] = grid.counts[k] - 1;
+  for (int k = 0; k < a.cells[2]; ++k)
+    for (int j = 0; j < a.cells[1]; ++j)
+      for (int i = 0; i < a.cells[0]; ++i) {
+        a.level.push_back(0);
+        a.first.push_back(uint32_t(a.probes.size()));
+        for (int c = 0; c < 8; ++c)
+          a.probes.push_back(probes[size_t(i + (c & 1)) + size_t(grid.counts[0]) * (size_t(j + (c >> 1 & 1)) + size_t(grid.counts[1]) * size_t(k + (c >> 2 & 1)))]);
+      }
+  return a;
+}
+
+struct Scenario {
+  std::string name;
+  Scene scene;
+  Vec3 lo, hi;
+  double coarse;  // the adaptive sets' coarse spacing
+  std::vector<double> uniform;  // the uniform grids' spacings
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int points = argc > 1 ? std::atoi(argv[1]) : 200;
+  const int referenceRays = argc > 2 ? std::atoi(argv[2]) : 8192;
+  const int rays = argc > 3 ? std::atoi(argv[3]) : 1024;
+  std::vector<Scenario> scenarios;
+  scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, 1.2, {1.2, 0.9, 0.6, 0.45, 0.3, 0.2}});
+  scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, 1.2, {1.2, 0.9, 0.6, 0.45, 0.3, 0.2}});
+  std::printf("scene,placement,target,probes_stored,probes_baked,median_error,p95_error,worst_error,seconds,runtime_bytes\n");
+  for (Scenario& sc : scenarios) {
+    const testing::SkyWorld w(std::move(sc.scene), Environment(Vec3{1.0, 1.1, 1.3}, {0, 0, 0}));
+    // The reference points, in the volume, out of the furniture.
+    std::mt19937_64 rng(11);
+    std::vector<Vec3> at;
+    for (int n = 0; n < points; ++n) {
+      Vec3 p;
+      for (int k = 0; k < 3; ++k) p[k] = std::uniform_real_distribution<double>(sc.lo[k], sc.hi[k])(rng);
+      at.push_back(p);
+    }
+    ProbeBakeSettings ref;
+    ref.rays = referenceRays;
+    ref.seed = 77;
+    const auto reference = BakeProbes(w.world, {ProbeSet::Points(at)}, ref).sets[0];
+    ProbeBakeSettings s;
+    s.rays = rays;
+    auto report = [&](const std::string& placement, double target, const AdaptiveProbeSet& a, size_t baked, double seconds) {
+      std::vector<double> errors;
+      for (size_t n = 0; n < at.size(); ++n)
+        if (reference[n].valid && reference[n].backFaceFraction == 0) errors.push_back(IrradianceRelativeError(SampleAdaptive(a, at[n]), reference[n].sh));
+      size_t stored = 0;  // distinct positions: what a grid of the same probes would hold
+      std::vector<std::array<double, 3>> unique;
+      for (const BakedProbe& p : a.probes) unique.push_back({p.requested.x, p.requested.y, p.requested.z});
+      std::sort(unique.begin(), unique.end());
+      stored = size_t(std::unique(unique.begin(), unique.end()) - unique.begin());
+      const size_t bytes = placement == "uniform" ? stored * size_t(s.coeffs) * 12 : a.probes.size() * size_t(s.coeffs) * 12 + a.level.size() * 8;
+      std::printf("%s,%s,%g,%zu,%zu,%.4f,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target, stored, baked, Quantile(errors, 0.5),
+                  Quantile(errors, 0.95), Quantile(errors, 1.0), seconds, bytes);
+      std::fflush(stdout);
+    };
+    for (double spacing : sc.uniform) {
+      const ProbeSet grid = ProbeSet::GridWithSpacing(sc.lo, sc.hi, spacing);
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto probes = BakeProbes(w.world, {grid}, s).sets[0];
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      report("uniform", spacing, UniformAsAdaptive(grid, probes), grid.Count(), seconds);
+    }
+    const ProbeSet coarse = ProbeSet::GridWithSpacing(sc.lo, sc.hi, sc.coarse);
+    for (double error : {0.2, 0.1, 0.05}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const AdaptiveProbeSet a = BakeAdaptiveProbes(w.world, coarse, error, 0.0, s);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      report("adaptive", error, a, a.baked + a.tests, seconds);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,81 @@
+// `probebake probes --adaptive` as a user runs it: the example room's adaptive set through the
+// files, read back by the runtime library; the same bytes for -j1 and -j2; the report on stderr
+// and in --json; and the flags it refuses.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <probebake/runtime/probe_file.h>
+
+#include "test_support.h"
+
+namespace probebake {
+namespace {
+
+using testing::Quote;
+using testing::RunProbebake;
+using testing::TempDir;
+
+std::string RoomArgs() {
+  // Cells of 1.7 × 2.4 × 2.2 m; a 0.5 m minimum spacing allows one level (0.57 m).
+  return "probes " + Quote(testing::SourcePath("examples/room.gltf")) +
+         " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:3,2,3 --adaptive --error 0.1 --min-spacing 0.5 --rays 64";
+}
+
+TEST(CliAdaptiveProbes, TheRoomThroughTheFilesAndTheRuntime) {
+  TempDir dir;
+  const auto one = RunProbebake(RoomArgs() + " -j1 --json -o " + Quote(dir / "a.json"));
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const auto two = RunProbebake(RoomArgs() + " -j2 -o " + Quote(dir / "b.json"));
+  ASSERT_EQ(two.exitCode, 0) << two.err;
+  EXPECT_EQ(testing::FileText(dir / "a.bin"), testing::FileText(dir / "b.bin"));
+  EXPECT_NE(two.err.find("adaptive: error target 0.1"), std::string::npos) << two.err;
+
+  const auto report = nlohmann::json::parse(one.out);
+  ASSERT_EQ(report["adaptive"].size(), 1u);
+  const auto& a = report["adaptive"][0];
+  EXPECT_EQ(a["max_level"], 1);
+  EXPECT_EQ(a["cells_at_level"][0].get<size_t>() + a["cells_at_level"][1].get<size_t>(), 2u * 1u * 2u);
+  EXPECT_LE(a["worst_test_error"].get<double>(), 0.1);
+  EXPECT_GT(a["test_probes"].get<size_t>(), 0u);
+
+  const auto file = nlohmann::json::parse(testing::FileText(dir / "a.json"));
+  const auto& set = file["sets"][0];
+  EXPECT_EQ(set["kind"], "adaptive");
+  EXPECT_EQ(set["placement"]["error_target"], 0.1);
+  EXPECT_EQ(set["placement"]["cells_at_level"], a["cells_at_level"]);
+  EXPECT_EQ(set["count"], a["probes_stored"]);
+
+  const runtime::ProbeFile read = runtime::ProbeFile::Read(dir / "a.json");
+  ASSERT_EQ(read.Sets().size(), 1u);
+  EXPECT_EQ(read.Sets()[0].kind, runtime::ProbeSetInfo::Kind::Adaptive);
+  EXPECT_EQ(read.Sets()[0].count, set["count"].get<size_t>());
+  // At a stored probe that is valid and inside its cell's block, the sample is that probe.
+  const auto levels = set["cell_level"].get<std::vector<int>>();
+  const auto firsts = set["cell_first"].get<std::vector<size_t>>();
+  for (size_t c = 0; c < levels.size(); ++c) {
+    if (levels[c] != 1) continue;
+    const size_t probe = firsts[c] + 1 + 4 * (1 + 4 * 1);  // (1, 1, 1) of the 4 × 4 × 4 brick
+    if (!read.Probes()[probe].valid) continue;
+    const runtime::ShCoeffs got = read.Sample(0, read.Probes()[probe].position), want = read.Raw(probe);
+    for (int i = 0; i < 9; ++i)
+      for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(got.c[i][ch], want.c[i][ch], 1e-5 * (1 + std::abs(want.c[i][ch])));
+  }
+}
+
+TEST(CliAdaptiveProbes, RefusesWhatItCannotDo) {
+  TempDir dir;
+  const std::string room = "probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --rays 16 -o " + Quote(dir / "x.json");
+  auto refused = [&](const std::string& flags, const std::string& words) {
+    const auto r = RunProbebake(room + " " + flags);
+    EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << flags << ": " << r.err;
+  };
+  refused("--grid -1,1,-1:1,2,1:2,2,2 --adaptive --shard 0/2", "does not split over shards");
+  refused("--grid -1,1,-1:1,2,1:2,2,2 --error 0.1", "give one of them too");
+  refused("--points 0,1,0 --adaptive", "needs a grid");
+  refused("--grid -1,1,-1:1,1,1:2,1,2 --adaptive", "at least 2 probes along every axis");
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
+}
+
+}  // namespace
+}  // namespace probebake
