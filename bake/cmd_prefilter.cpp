@@ -1,6 +1,8 @@
 // probebake prefilter IN -o OUT: roughness mip chains, irradiance maps and the DFG table.
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "bake/command.h"
@@ -12,7 +14,9 @@ namespace {
 
 struct PrefilterFlags {
   std::string input, output, model = "ggx", format, from, colorspace, irradiance, irradianceMethod = "sh", brdfLut, gltf;
-  int size = 256, levels = 0, samples = 0, irradianceSize = 32, brdfLutSize = 128;
+  std::string size = "256", levels = "0";  // or auto
+  int samples = 0, irradianceSize = 32, brdfLutSize = 128;
+  double error = 0;  // 0: not given
   double tolerance = kDefaultPrefilterTolerance;
   bool reference = false, unfiltered = false;
   CommonFlags common;
@@ -26,8 +30,19 @@ int RunPrefilterCommand(const PrefilterFlags& f) {
   const auto model = ParseLobeModel(f.model);
   if (!model) throw UsageError("--model " + f.model + ": unknown (known: ggx, phong, blinn)");
   spec.chain.model = *model;
-  spec.chain.size = f.size;
-  spec.chain.levels = f.levels;
+  // A whole number, or auto (chosen from the map for --error, prefilter/chain_auto.h).
+  auto number = [](const std::string& text, const char* flag) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end || v < 0 || v > 1 << 20) throw UsageError(std::string(flag) + " " + text + ": a whole number or auto");
+    return int(v);
+  };
+  spec.autoSize = f.size == "auto";
+  spec.autoLevels = f.levels == "auto";
+  if (!spec.autoSize) spec.chain.size = number(f.size, "--size");
+  if (!spec.autoLevels) spec.chain.levels = number(f.levels, "--levels");
+  if (f.error > 0 && !spec.autoSize && !spec.autoLevels) throw UsageError("--error is the target of --size auto and --levels auto: give one of them");
+  if (f.error > 0) spec.autoError = f.error;
   spec.chain.samples = f.samples;
   spec.chain.tolerance = f.tolerance;
   spec.chain.filteredImportance = !f.unfiltered;
@@ -57,10 +72,20 @@ int RunPrefilterCommand(const PrefilterFlags& f) {
   const PrefilterReport r = RunPrefilter(spec);
   for (const std::string& w : r.warnings) Warn("prefilter", w, f.common);
   WarnHalfClamps("prefilter", f.common);
+  if (r.sizeChoice && !f.common.quiet)
+    std::fprintf(stderr, "probebake prefilter: --size auto: %d (level 0 upsampled to the map's own %d differs by %.4g, at half the size %.4g; target %g)\n",
+                 r.size, r.sizeChoice->resolution, r.sizeChoice->error, r.sizeChoice->coarserError, spec.autoError);
+  if (r.levelsChoice && !f.common.quiet)
+    std::fprintf(stderr, "probebake prefilter: --levels auto: %d (blending adjacent levels reproduces the full chain within %.4g, one level fewer %.4g or more; target %g)\n",
+                 r.levels, r.levelsChoice->error, r.levelsChoice->fewerError, spec.autoError);
   if (f.common.json) {
     nlohmann::json j;
     j["written"] = r.written;
     j["levels"] = r.levels;
+    j["size"] = r.size;
+    if (r.sizeChoice) j["auto_size"] = {{"size", r.size}, {"error", r.sizeChoice->error}, {"resolution", r.sizeChoice->resolution}, {"coarser_error", r.sizeChoice->coarserError}, {"target", spec.autoError}};
+    if (r.levelsChoice)
+      j["auto_levels"] = {{"levels", r.levels}, {"error", r.levelsChoice->error}, {"fewer_error", r.levelsChoice->fewerError}, {"target", spec.autoError}};
     j["model"] = f.model;
     j["seconds"] = r.seconds;
     if (!f.gltf.empty()) j["gltf_intensity"] = r.gltfIntensity;
@@ -80,8 +105,9 @@ Command RegisterPrefilter(CLI::App& app) {
   sub->add_option("input", f->input, "Environment map (any layout convert reads)")->required();
   sub->add_option("-o,--output", f->output, "The chain: .ktx2/.dds cube with every level, or .exr/.hdr/.png per level and face")->required();
   sub->add_option("--model", f->model, "Lobe: ggx, phong, blinn")->capture_default_str();
-  sub->add_option("--size", f->size, "Face edge of level 0")->capture_default_str();
-  sub->add_option("--levels", f->levels, "Levels (0: down to 4x4 faces)")->capture_default_str();
+  sub->add_option("--size", f->size, "Face edge of level 0, or auto (from the map's content for --error)")->capture_default_str();
+  sub->add_option("--levels", f->levels, "Levels (0: down to 4x4 faces), or auto (from the map's content for --error)")->capture_default_str();
+  sub->add_option("--error", f->error, "The target of --size auto and --levels auto, relative RMS (default 0.01)")->check(Between(1e-6, 0.999));
   sub->add_option("--samples", f->samples, "Sum N filtered importance samples per texel instead of the convolution (0: the convolution)")->capture_default_str();
   sub->add_option("--tolerance", f->tolerance, "Error per texel-group of the convolution, as a fraction of the map's mean radiance (larger: faster)")->capture_default_str();
   sub->add_flag("--reference", f->reference, "Exact convolution over every texel (slow: small sizes, tests)");

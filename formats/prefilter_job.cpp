@@ -43,10 +43,12 @@ std::map<std::string, std::string> ChainMetadata(const PrefilterOptions& o, int 
 }  // namespace
 
 std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap> chain, const PrefilterOptions& options,
-                                    bool reference, std::optional<PixelFormat> textureFormat, std::optional<ExrPixelType> exrPixelType) {
+                                    bool reference, std::optional<PixelFormat> textureFormat, std::optional<ExrPixelType> exrPixelType,
+                                    const std::map<std::string, std::string>& moreMetadata) {
   const auto format = ImageFormatFromPath(path);
   if (!format) throw UsageError("cannot write '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
-  const auto metadata = ChainMetadata(options, int(chain.size()), reference);
+  auto metadata = ChainMetadata(options, int(chain.size()), reference);
+  metadata.insert(moreMetadata.begin(), moreMetadata.end());
   std::vector<std::string> written;
   if (IsTextureFormat(*format)) {
     Texture tex;
@@ -108,11 +110,12 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
   if (spec.textureFormat && !IsTextureFormat(*format)) throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
   if (spec.exrPixelType && *format != ImageFormat::Exr) throw UsageError("--format half|float applies to .exr outputs only");
-  if (spec.chain.size < 4 || spec.chain.size > 8192) throw UsageError("--size must be between 4 and 8192");
+  if (!spec.autoSize && (spec.chain.size < 4 || spec.chain.size > 8192)) throw UsageError("--size must be between 4 and 8192");
+  if ((spec.autoSize || spec.autoLevels) && !(spec.autoError > 0 && spec.autoError < 1)) throw UsageError("--error must be above 0 and below 1");
   if (spec.chain.samples < 0 || spec.chain.samples > (1 << 20)) throw UsageError("--samples must be between 1 and 1048576 (0: the convolution)");
   if (!spec.chain.filteredImportance && spec.chain.samples == 0) throw UsageError("--unfiltered applies to --samples N (the importance sampler)");
   if (!(spec.chain.tolerance >= 1e-6 && spec.chain.tolerance <= 0.1)) throw UsageError("--tolerance must be between 1e-6 and 0.1");
-  if (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size)
+  if (!spec.autoSize && (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size))
     throw UsageError("--levels " + std::to_string(spec.chain.levels) + " does not fit a " + std::to_string(spec.chain.size) + " face");
   ProtectInput(spec.input);  // no output may replace it (formats/atomic_file.h)
   { const AtomicFile writable(spec.output); }  // a missing folder fails now, not after the work
@@ -131,7 +134,7 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   if (!spec.gltfOutput.empty()) {
     const std::string ext = std::filesystem::path(spec.gltfOutput).extension().string();
     if (ext != ".gltf" && ext != ".GLTF") throw UsageError("cannot write '" + spec.gltfOutput + "': --gltf writes a .gltf file");
-    if (spec.chain.size & (spec.chain.size - 1))
+    if (!spec.autoSize && (spec.chain.size & (spec.chain.size - 1)))
       throw UsageError("--gltf needs a power-of-two --size (EXT_lights_image_based images are powers of two), not " +
                        std::to_string(spec.chain.size));
     const AtomicFile writable(spec.gltfOutput);
@@ -144,13 +147,35 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   report.warnings = in.warnings;
   SanitizeTexels(in.map.faces, in.files.size() == 1 ? in.files[0] : spec.input, NanPolicy::Zero, report.warnings);
 
+  // The automatic choices, from the map, before the chain is made with them.
+  PrefilterOptions options = spec.chain;
+  std::map<std::string, std::string> autoMetadata;
+  char text[256];
+  if (spec.autoSize) {
+    report.sizeChoice = AutoChainSize(in.map, spec.autoError);
+    options.size = report.sizeChoice->size;
+    std::snprintf(text, sizeof text, "%d: level 0 upsampled to the map's own %d differs by %.4g (relative RMS; at half the size %.4g), target %g",
+                  options.size, report.sizeChoice->resolution, report.sizeChoice->error, report.sizeChoice->coarserError, spec.autoError);
+    autoMetadata["probebake.auto_size"] = text;
+    if (options.levels > 14 || (1 << std::max(0, options.levels - 1)) > options.size)
+      throw UsageError("--levels " + std::to_string(options.levels) + " does not fit the " + std::to_string(options.size) + " face --size auto chose for '" +
+                       spec.input + "'");
+  }
+  if (spec.autoLevels) {
+    report.levelsChoice = AutoChainLevels(in.map, options, spec.autoError);
+    options.levels = report.levelsChoice->levels;
+    std::snprintf(text, sizeof text, "%d: blending adjacent levels reproduces the %d-level chain within %.4g (relative RMS; one level fewer: %.4g or more), target %g",
+                  options.levels, DefaultLevelCount(options.size), report.levelsChoice->error, report.levelsChoice->fewerError, spec.autoError);
+    autoMetadata["probebake.auto_levels"] = text;
+  }
+  report.size = options.size;
   std::vector<EnvMap> chain;
   if (spec.reference) {
-    PrefilterOptions base = spec.chain;
+    PrefilterOptions base = options;
     base.levels = 1;  // level 0 only: the reference convolves it
-    chain = PrefilterChainReference(PrefilterChain(in.map, base)[0], spec.chain);
+    chain = PrefilterChainReference(PrefilterChain(in.map, base)[0], options);
   } else {
-    chain = PrefilterChain(in.map, spec.chain);
+    chain = PrefilterChain(in.map, options);
   }
   report.levels = int(chain.size());
 
@@ -166,7 +191,7 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     gltfWritten = gltf.written;
     report.gltfIntensity = gltf.intensity;
   }
-  report.written = WriteChain(spec.output, std::move(chain), spec.chain, spec.reference, spec.textureFormat, spec.exrPixelType);
+  report.written = WriteChain(spec.output, std::move(chain), options, spec.reference, spec.textureFormat, spec.exrPixelType, autoMetadata);
   report.written.insert(report.written.end(), gltfWritten.begin(), gltfWritten.end());
   if (!spec.irradianceOutput.empty()) {
     const auto f = ImageFormatFromPath(spec.irradianceOutput);

@@ -39,7 +39,7 @@ nlohmann::json AdaptiveSetJson(const AdaptiveProbeSet& a) {
   Json atLevel = Json::array();
   for (int l = 0; l <= a.maxLevel; ++l) atLevel.push_back(a.cellsAtLevel[l]);
   j["placement"] = {{"error_target", a.error},
-                    {"error_measure", "largest relative difference of irradiance over 14 normals, less 3x the probes' noise"},
+                    {"error_measure", "RMS difference of irradiance over 14 normals relative to the mean, less 3x the noise both carry"},
                     {"worst_test_error", a.worstTestError},
                     {"cells_at_level", atLevel},
                     {"untested_at_max_level", a.untestedAtMaxLevel},

@@ -55,11 +55,11 @@ only where its interpolation misses an error target. Each of the grid's cells is
 indirection grid and holds one block of probes at its own level L: (3^L + 1)^3 probes over the
 cell (its 8 corners at level 0, a 4 x 4 x 4 brick at level 1, 10 x 10 x 10 at level 2). Level by
 level, each cell still refining bakes its block, then test probes at the centres of the block's
-sub-cells and of their faces; a test's error is the largest difference, over 14 normals, between
+sub-cells and of their faces; a test's error is the RMS difference, over 14 normals, between
 the irradiance of the block's trilinear interpolation and of the test probe, relative to the test
 probe's mean irradiance, less 3 times the noise both carry (the probes' own noise estimates), so
-noise alone does not subdivide. A cell whose worst test exceeds *--error*, or whose block has
-probes inside geometry beside valid ones, goes one level down, until the spacing would fall below
+noise alone does not subdivide. A cell whose worst test exceeds *--error*, or a coarse cell whose block
+has probes inside geometry beside valid ones, goes one level down, until the spacing would fall below
 *--min-spacing*. Probes inside geometry are not relocated: the sampler weighs them out. The
 placement is deterministic: each round's new probes are baked in lattice order with the round's
 own seed, so the same bytes for any *--threads*. It is reported on stderr (and in *--json* as

@@ -12,6 +12,11 @@
 namespace probebake {
 namespace {
 
+// The relative noise of irradiance at a normal per unit relative noise σ of L_0, each coefficient
+// carrying about L_0's variance (σ L_00)²: Var E(n) = (σ L_00)² Σ_l Â_l² (2l + 1)/4π
+// = (σ L_00)² π (1/4 + 1/3 + 5/64), against the mean irradiance √π L_00 / 2.
+const double kIrradianceNoise = 2.0 * std::sqrt(1.0 / 4 + 1.0 / 3 + 5.0 / 64);
+
 using Key = std::array<int64_t, 3>;  // a point of the finest lattice, cell / (2 · 3^maxLevel)
 
 int Pow3(int l) {
@@ -166,12 +171,14 @@ class Placement {
           ValidWeights(block.data(), index, weight);
           double noise2 = test.noise * test.noise;
           for (int q = 0; q < 8; ++q) noise2 += weight[q] * weight[q] * block[index[q]].noise * block[index[q]].noise;
-          const double e = IrradianceRelativeError(BlendAdaptiveBlock(block.data(), side, t), test.sh) - 3.0 * std::sqrt(noise2);
+          const double e = IrradianceRelativeError(BlendAdaptiveBlock(block.data(), side, t), test.sh) - 3.0 * kIrradianceNoise * std::sqrt(noise2);
           worst = std::max(worst, e);
         });
         size_t valid = 0;
         for (const BakedProbe& p : block) valid += p.valid;
-        const bool partlyInside = valid > 0 && valid < block.size();
+        // Geometry cutting through a coarse cell refines it once: the next level's probes lie closer
+        // to the surface on its valid side. Below that only the lighting's error refines.
+        const bool partlyInside = level == 0 && valid > 0 && valid < block.size();
         if (worst > out_.error || partlyInside) {
           next.push_back(c);
         } else {
@@ -327,7 +334,7 @@ double IrradianceRelativeError(const ShCoeffs& got, const ShCoeffs& want) {
     lumGot[i] = a * Luminance(got.c[i]);
     lumWant[i] = a * Luminance(want.c[i]);
   }
-  double level = 0, worst = 0;
+  double level = 0, squares = 0;
   for (const auto& y : n.y) {
     double eg = 0, ew = 0;
     for (int i = 0; i < count; ++i) {
@@ -335,10 +342,10 @@ double IrradianceRelativeError(const ShCoeffs& got, const ShCoeffs& want) {
       ew += lumWant[i] * y[i];
     }
     level += std::max(ew, 0.0) / double(n.y.size());
-    worst = std::max(worst, std::abs(eg - ew));
+    squares += (eg - ew) * (eg - ew) / double(n.y.size());
   }
-  if (level > 0) return worst / level;
-  return worst > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+  if (level > 0) return std::sqrt(squares) / level;
+  return squares > 0 ? std::numeric_limits<double>::infinity() : 0.0;
 }
 
 }  // namespace probebake

@@ -11,11 +11,11 @@
 //
 // Placement, level by level from 0: every cell still refining bakes its block at level L, then
 // test probes at the centres of the block's sub-cells and of their faces. A test's error is the
-// largest difference, over 14 normals (the 6 axes and the 8 diagonals), between the irradiance
+// RMS difference, over 14 normals (the 6 axes and the 8 diagonals), between the irradiance
 // (luminance) of the block's interpolation and of the test probe itself, relative to the test
 // probe's mean irradiance over those normals (the local level), less 3× the noise the two carry
-// (the probes' own estimates of L_0's relative noise; the interpolation's is Σ w_k² σ_k²), so
-// noise alone does not subdivide. A cell whose worst test error exceeds the target E, or whose
+// (from the probes' own estimates σ of L_0's relative noise: the interpolation's is Σ w_k² σ_k²,
+// and irradiance at a normal carries 1.63 σ), so noise alone does not subdivide. A cell whose worst test error exceeds the target E, or whose
 // block has probes inside geometry next to valid ones, goes to level L + 1, until the level whose
 // spacing would fall below the minimum spacing.
 //
@@ -76,7 +76,7 @@ ShCoeffs BlendAdaptiveBlock(const BakedProbe* block, int side, const double t[3]
 // The coefficients at p (clamped into the volume): its cell's block, blended.
 ShCoeffs SampleAdaptive(const AdaptiveProbeSet& set, const Vec3& p);
 
-// The error measure of the placement: the largest difference of irradiance luminance over the 14
+// The error measure of the placement: the RMS difference of irradiance luminance over the 14
 // normals, relative to `want`'s mean over them (0 when both are black).
 double IrradianceRelativeError(const ShCoeffs& got, const ShCoeffs& want);
 

@@ -4,7 +4,7 @@
 // only through an opening and a doorway), under a uniform sky.
 // The reference: probes baked at random points of the volume with REFERENCE_RAYS rays (those
 // whose rays hit back faces, inside furniture, are left out). The error at a point is the
-// placement's own measure (IrradianceRelativeError: the largest difference of irradiance over
+// placement's own measure (IrradianceRelativeError: the RMS difference of irradiance over
 // 14 normals relative to the reference's mean), of the set's interpolation (SampleAdaptive; a
 // uniform grid is sampled as an adaptive set whose every cell is at level 0: plain trilinear,
 // invalid probes weighed out). Per bake: probes stored (what a runtime holds), probes baked in
@@ -55,9 +55,14 @@ struct Scenario {
   std::string name;
   Scene scene;
   Vec3 lo, hi;
-  double coarse;  // the adaptive sets' coarse spacing
   std::vector<double> uniform;  // the uniform grids' spacings
 };
+
+// The adaptive bakes: coarse spacing, smallest spacing, error target.
+struct AdaptiveRun {
+  double coarse, minSpacing, error;
+};
+const AdaptiveRun kAdaptiveRuns[] = {{1.2, 0.09, 0.2}, {1.2, 0.09, 0.1}, {0.6, 0.15, 0.2}, {0.6, 0.15, 0.1}};
 
 }  // namespace
 
@@ -66,8 +71,8 @@ int main(int argc, char** argv) {
   const int referenceRays = argc > 2 ? std::atoi(argv[2]) : 8192;
   const int rays = argc > 3 ? std::atoi(argv[3]) : 1024;
   std::vector<Scenario> scenarios;
-  scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, 1.2, {1.2, 0.9, 0.6, 0.45, 0.3, 0.2}});
-  scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, 1.2, {1.2, 0.9, 0.6, 0.45, 0.3, 0.2}});
+  scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, {1.2, 0.6, 0.4, 0.3, 0.2}});
+  scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, {1.2, 0.6, 0.4, 0.3, 0.2}});
   std::printf("scene,placement,target,probes_stored,probes_baked,median_error,p95_error,worst_error,seconds,runtime_bytes\n");
   for (Scenario& sc : scenarios) {
     const testing::SkyWorld w(std::move(sc.scene), Environment(Vec3{1.0, 1.1, 1.3}, {0, 0, 0}));
@@ -106,12 +111,17 @@ int main(int argc, char** argv) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       report("uniform", spacing, UniformAsAdaptive(grid, probes), grid.Count(), seconds);
     }
-    const ProbeSet coarse = ProbeSet::GridWithSpacing(sc.lo, sc.hi, sc.coarse);
-    for (double error : {0.2, 0.1, 0.05}) {
+    for (const AdaptiveRun& run : kAdaptiveRuns) {
+      const ProbeSet coarse = ProbeSet::GridWithSpacing(sc.lo, sc.hi, run.coarse);
+      const double error = run.error;
       const auto t0 = std::chrono::steady_clock::now();
-      const AdaptiveProbeSet a = BakeAdaptiveProbes(w.world, coarse, error, 0.0, s);
+      const AdaptiveProbeSet a = BakeAdaptiveProbes(w.world, coarse, error, run.minSpacing, s);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      report("adaptive", error, a, a.baked + a.tests, seconds);
+      report("adaptive " + std::to_string(run.coarse).substr(0, 3) + " m to " + std::to_string(run.minSpacing).substr(0, 4) + " m", error, a,
+             a.baked + a.tests, seconds);
+      std::fprintf(stderr, "%s, adaptive %g: cells at levels 0..%d:", sc.name.c_str(), error, a.maxLevel);
+      for (int l = 0; l <= a.maxLevel; ++l) std::fprintf(stderr, " %zu", a.cellsAtLevel[l]);
+      std::fprintf(stderr, "; worst test error %.3f\n", a.worstTestError);
     }
   }
   return 0;

@@ -17,7 +17,7 @@ out = sys.argv[1]
 rows = list(csv.DictReader(open(out + "/adaptive_frontier.csv")))
 for scene in sorted({r["scene"] for r in rows}):
     rs = [r for r in rows if r["scene"] == scene]
-    W, H, L, B, T, R = 640, 420, 70, 50, 30, 20
+    W, H, L, B, T, R = 760, 460, 70, 50, 30, 20
     xs = [float(r["probes_stored"]) for r in rs]
     ys = [float(r[k]) for r in rs for k in ("worst_error", "p95_error")]
     x0, x1 = math.log10(min(xs)) - 0.1, math.log10(max(xs)) + 0.1
@@ -40,8 +40,12 @@ for scene in sorted({r["scene"] for r in rows}):
             v = m * 10 ** e
             if y0 <= math.log10(v) <= y1:
                 svg.append(f'<line x1="{L-4}" y1="{py(v):.1f}" x2="{L}" y2="{py(v):.1f}" stroke="black"/><text x="{L-6}" y="{py(v)+4:.1f}" text-anchor="end">{v:g}</text>')
-    styles = [("uniform", "worst_error", "#1f77b4", ""), ("uniform", "p95_error", "#1f77b4", "4 3"),
-              ("adaptive", "worst_error", "#d62728", ""), ("adaptive", "p95_error", "#d62728", "4 3")]
+    palette = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"]
+    placements = sorted({r["placement"] for r in rs}, key=lambda p: (p != "uniform", p))
+    styles = []
+    for i, p in enumerate(placements):
+        pts = sorted(r["target"] for r in rs if r["placement"] == p)
+        styles += [(p, "worst_error", palette[i % 5], ""), (p, "p95_error", palette[i % 5], "4 3")]
     for n, (placement, key, colour, dash) in enumerate(styles):
         pts = sorted((float(r["probes_stored"]), float(r[key])) for r in rs if r["placement"] == placement)
         if not pts:
@@ -50,7 +54,7 @@ for scene in sorted({r["scene"] for r in rows}):
         svg.append(f'<polyline points="{path}" fill="none" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/>')
         svg += [f'<circle cx="{px(x):.1f}" cy="{py(y):.1f}" r="3" fill="{colour}"/>' for x, y in pts]
         ly = T + 14 + 16 * n
-        svg.append(f'<line x1="{W-210}" y1="{ly}" x2="{W-180}" y2="{ly}" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/><text x="{W-175}" y="{ly+4}">{placement}, {key.replace("_error", "").replace("p95", "95th percentile")}</text>')
+        svg.append(f'<line x1="{W-290}" y1="{ly}" x2="{W-260}" y2="{ly}" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/><text x="{W-255}" y="{ly+4}">{placement}, {key.replace("_error", "").replace("p95", "p95")}</text>')
     svg.append("</svg>")
     open(f"{out}/adaptive_frontier_{scene}.svg", "w").write("\n".join(svg) + "\n")
 PY

@@ -79,3 +79,35 @@ TEST(CliAdaptiveProbes, RefusesWhatItCannotDo) {
 
 }  // namespace
 }  // namespace probebake
+
+namespace probebake {
+namespace {
+
+TEST(CliCoeffsAuto, TheFileSaysWhichCountAndWhy) {
+  TempDir dir;
+  const auto r = RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:2,2,2 --rays 64 --coeffs auto --error 0.05 --json -o " +
+                              Quote(dir / "a.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("--coeffs auto:"), std::string::npos) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  const auto file = nlohmann::json::parse(testing::FileText(dir / "a.json"));
+  const int coeffs = file["coeffs"];
+  EXPECT_TRUE(coeffs == 4 || coeffs == 9 || coeffs == 16);
+  EXPECT_EQ(report["coeffs"], coeffs);
+  EXPECT_EQ(file["coeffs_auto"]["coeffs"], coeffs);
+  EXPECT_EQ(file["coeffs_auto"]["error_target"], 0.05);
+  ASSERT_EQ(file["coeffs_auto"]["sets"].size(), 1u);
+  const double band2 = file["coeffs_auto"]["sets"][0]["band2_p95"], band3 = file["coeffs_auto"]["sets"][0]["band3_p95"];
+  EXPECT_EQ(coeffs, band3 > 0.05 ? 16 : band2 > 0.05 ? 9 : 4);
+  EXPECT_EQ(testing::FileText(dir / "a.bin").size(), size_t(8 * coeffs * 3 * 4));
+  EXPECT_EQ(runtime::ProbeFile::Read(dir / "a.json").Coeffs(), coeffs);
+  // A target no band reaches keeps 4.
+  const auto loose = RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) +
+                                  " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:2,2,2 --rays 64 --coeffs auto --error 9 -q -o " + Quote(dir / "b.json"));
+  ASSERT_EQ(loose.exitCode, 0) << loose.err;
+  EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "b.json"))["coeffs"], 4);
+  EXPECT_EQ(RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --points 0,1,0 --coeffs 5 -o " + Quote(dir / "c.json")).exitCode, 2);
+}
+
+}  // namespace
+}  // namespace probebake
