@@ -6,7 +6,7 @@ probebake prefilter - roughness mip chains, irradiance maps and the split-sum DF
 
 # SYNOPSIS
 
-*probebake prefilter* _input_ *-o* _output_ [*--model* ggx|phong|blinn] [*--size* _n_] [*--levels* _n_] [*--tolerance* _t_] [*--samples* _n_] [*--irradiance* _file_] [*--brdf-lut* _file_] [*--gltf* _file_.gltf]
+*probebake prefilter* _input_ *-o* _output_ [*--model* ggx|phong|blinn] [*--size* _n_|auto] [*--levels* _n_|auto] [*--error* _e_] [*--tolerance* _t_] [*--samples* _n_] [*--irradiance* _file_] [*--brdf-lut* _file_] [*--gltf* _file_.gltf]
 
 # DESCRIPTION
 
@@ -39,11 +39,22 @@ into a JSON sidecar _output_.json for DDS.
 *--model* _ggx|phong|blinn_
 	The lobe (default ggx).
 
-*--size* _n_
-	Face edge of level 0, 4 to 8192 (default 256).
+*--size* _n_|*auto*
+	Face edge of level 0, 4 to 8192 (default 256). *auto*: the smallest power of two whose
+	level 0, upsampled to the map's own resolution (a lat-long's width / 4, a cube's face), is
+	within *--error* of level 0 made at that resolution.
 
-*--levels* _n_
-	Number of levels, 0 to 14 (default 0: down to 4x4 faces).
+*--levels* _n_|*auto*
+	Number of levels, 0 to 14 (default 0: down to 4x4 faces). *auto*: the fewest levels for
+	which blending the two levels around each roughness linearly (lod = r (N - 1), as trilinear
+	mip filtering does) reproduces every level of the full chain within *--error*.
+
+*--error* _e_
+	The target of *--size auto* and *--levels auto*: the solid-angle-weighted relative RMS
+	difference, above 0 and below 1 (default 0.01). The choices are printed on stderr (with the
+	error reached and the error one step coarser), in *--json* (*auto_size*, *auto_levels*) and
+	kept in the KTX2 key/value data (*probebake.auto_size*, *probebake.auto_levels*; DDS: the
+	sidecar).
 
 *--tolerance* _t_
 	How far a group of texels that counts as one may move a texel of the result, as a fraction

@@ -183,8 +183,12 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 *--max-rays* _n_
 	The most rays per probe under *--noise-target*, 4 to 16777216 (default 16 x *--rays*).
 
-*--coeffs* _9|16_
-	SH coefficients per probe (default 9).
+*--coeffs* _9|16|auto_
+	SH coefficients per probe (default 9). *auto*: bake with 16 and keep 4, 9 or 16: band l is
+	kept when the 95th percentile over a set's valid probes of its RMS radiance relative to the
+	mean, less 3 sqrt(2l+1) times the probe's noise, exceeds *--error* (default 0.05). The file
+	holds one count for every probe (the largest a set needs); its *coeffs_auto* object, stderr
+	and *--json* give each set's count and figures. Refused with *--shard*.
 
 *--window* _w_
 	Window against ringing: *none* (default), *hann*, *lanczos*, *auto* (see *probebake-sh*(1)).
@@ -219,8 +223,8 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	description's grid does the same with its *adaptive* key (*probebake-bake*(5)).
 
 *--error* _e_
-	The target of *--adaptive*: the largest relative interpolation error of irradiance,
-	1e-6 to 10 (default 0.05; replaces a description grid's own).
+	The target of *--adaptive* (the relative interpolation error of irradiance; replaces a
+	description grid's own) and of *--coeffs auto*, 1e-6 to 10 (default 0.05).
 
 *--min-spacing* _d_
 	The smallest probe spacing *--adaptive* refines to (default: the grid's smallest spacing / 9,

@@ -22,7 +22,7 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 	What wrote it.
 
 *coeffs*, *convention*, *basis*, *frame*, *units*
-	How to read the coefficients: 9 or 16, the preset, the SH basis (real, orthonormal, no
+	How to read the coefficients: 4, 9 or 16, the preset, the SH basis (real, orthonormal, no
 	Condon-Shortley phase, polar axis +Z), the glTF frame (+Y up), metres and nits.
 
 *probe_count*
@@ -57,6 +57,11 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 *settings*
 	The bake's settings as used: scene, rays, bounces, coeffs, window, seed, backface_threshold,
 	relocate, environment, ambient.
+
+*coeffs_auto* (with *--coeffs auto*)
+	*error_target*, *measure*, *coeffs* (the count kept, the largest any set needs) and per set
+	*coeffs*, *band2_p95*, *band3_p95* (what bands 2 and 3 add beyond their noise, 95th
+	percentile over the valid probes) and *noise_median*.
 
 *rays_cast*
 	Rays traced in all.
