@@ -343,7 +343,7 @@ TEST(RuntimeProbeFile, BrokenFilesFailWithOneLineNamingTheFile) {
       {"count", [](std::string& j, std::string&) { Replace(j, "\"count\": 12", "\"count\": 13"); }, "sets[0]"},
       {"counts", [](std::string& j, std::string&) { Replace(j, "\"counts\": [\n    4", "\"counts\": [\n    -4"); }, "sets[0].counts"},
       {"kind", [](std::string& j, std::string&) { Replace(j, "\"kind\": \"grid\"", "\"kind\": \"cone\""); }, "sets[0].kind"},
-      {"kind_newline", [](std::string& j, std::string&) { Replace(j, "\"kind\": \"grid\"", "\"kind\": \"gr\\nid\""); }, "\"gr?id\" is neither"},
+      {"kind_newline", [](std::string& j, std::string&) { Replace(j, "\"kind\": \"grid\"", "\"kind\": \"gr\\nid\""); }, "\"gr?id\" is not \"grid\", \"points\" or \"adaptive\""},
       {"valid", [](std::string& j, std::string&) { Replace(j, "\"valid\": [\n   true", "\"valid\": [\n   1"); }, "probes.valid[0]"},
       {"missing", [](std::string& j, std::string&) { Replace(j, "\"probe_count\"", "\"probe_total\""); }, "probe_count: missing"},
       {"duplicate", [](std::string& j, std::string&) { Replace(j, "\"coeffs\": 9", "\"coeffs\": 9, \"coeffs\": 9"); }, "duplicate"},
