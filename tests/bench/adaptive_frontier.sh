@@ -44,7 +44,6 @@ for scene in sorted({r["scene"] for r in rows}):
     placements = sorted({r["placement"] for r in rs}, key=lambda p: (p != "uniform", p))
     styles = []
     for i, p in enumerate(placements):
-        pts = sorted(r["target"] for r in rs if r["placement"] == p)
         styles += [(p, "worst_error", palette[i % 5], ""), (p, "p95_error", palette[i % 5], "4 3")]
     for n, (placement, key, colour, dash) in enumerate(styles):
         pts = sorted((float(r["probes_stored"]), float(r[key])) for r in rs if r["placement"] == placement)
@@ -54,7 +53,7 @@ for scene in sorted({r["scene"] for r in rows}):
         svg.append(f'<polyline points="{path}" fill="none" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/>')
         svg += [f'<circle cx="{px(x):.1f}" cy="{py(y):.1f}" r="3" fill="{colour}"/>' for x, y in pts]
         ly = T + 14 + 16 * n
-        svg.append(f'<line x1="{W-290}" y1="{ly}" x2="{W-260}" y2="{ly}" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/><text x="{W-255}" y="{ly+4}">{placement}, {key.replace("_error", "").replace("p95", "p95")}</text>')
+        svg.append(f'<line x1="{W-290}" y1="{ly}" x2="{W-260}" y2="{ly}" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/><text x="{W-255}" y="{ly+4}">{placement}, {key.replace("_error", "")}</text>')
     svg.append("</svg>")
     open(f"{out}/adaptive_frontier_{scene}.svg", "w").write("\n".join(svg) + "\n")
 PY
