@@ -37,3 +37,8 @@ target_include_directories(frontier_measure PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(frontier_measure PRIVATE probebake_formats probebake TBB::tbb nlohmann_json::nlohmann_json)
 # Its tiny mode as a test, so the script cannot rot (one 64×32 map, no peers: ~12 s of CPU).
 add_test(NAME frontier_tiny COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/frontier_check.sh ${CMAKE_BINARY_DIR})
+
+# Interpolation error against probe count, uniform grids against adaptive placement (README
+# "Probe bake", "Adaptive placement"): tests/bench/adaptive_frontier.sh build
+probebake_corpus_tool(adaptive_frontier adaptive_frontier.cpp ${PROJECT_SOURCE_DIR}/tests/bake/scene_builders.cpp
+                      ${PROJECT_SOURCE_DIR}/tests/bake/real_scenes.cpp ${PROJECT_SOURCE_DIR}/tests/bake/example_room.cpp)
