@@ -96,7 +96,13 @@ int RunSceneInfo(const InfoFlags& f) {
 }
 
 int RunInfo(const InfoFlags& f) {
-  if (IsGltfPath(f.input)) return RunSceneInfo(f);
+  // Flags of the other kind of file are refused rather than ignored.
+  if (IsGltfPath(f.input)) {
+    for (const auto& [flag, value] : {std::pair{"--from", &f.from}, std::pair{"--colorspace", &f.colorspace}})
+      if (!value->empty()) throw UsageError(std::string(flag) + " describes an image; '" + f.input + "' is a glTF scene");
+    return RunSceneInfo(f);
+  }
+  if (!f.scene.empty()) throw UsageError("--scene chooses among a glTF file's scenes; '" + f.input + "' is not a glTF file (.gltf .glb)");
   const auto threadLimit = LimitThreads(f.common.threads);
   EnvReadOptions options;
   options.allowUnrecognised = true;

@@ -133,6 +133,10 @@ int RunProbes(const ProbesFlags& f) {
     j["probes"] = r.probes;
     j["invalid"] = r.invalid;
     j["relocated"] = r.relocated;
+    j["inside_geometry"] = nlohmann::json::array();  // the meshes most back-face hits of invalid probes are on
+    for (const InsideGeometryCulprit& c : r.culprits)
+      j["inside_geometry"].push_back({{"probes", c.probes}, {"mesh", c.source.mesh}, {"mesh_index", c.source.meshIndex},
+                                      {"node", c.source.node}, {"node_index", c.source.nodeIndex}});
     j["noise_target_missed"] = r.missedNoiseTarget;
     j["rays"] = r.rays;
     j["seconds"] = r.seconds;

@@ -53,7 +53,7 @@ void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson) {
   sub.add_option_function<uint64_t>("--max-pixels", [](const uint64_t& n) { SetMaxPixels(n); },
                                     "Most texels one input file may decode to, over faces and mips (default 2^27 = " +
                                         std::to_string(kDefaultMaxPixels) + ", or $PROBEBAKE_MAX_PIXELS)")
-      ->check(CLI::PositiveNumber);
+      ->check(Between(1, 1.8e19));
 }
 
 std::shared_ptr<void> LimitThreads(int threads) {

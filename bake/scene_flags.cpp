@@ -45,7 +45,9 @@ static Vec3 ParseRadiance(const std::string& text, const std::string& flag) {
 void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& f) {
   sub.add_option("--bake", f.bake, "Bake description (JSON, see probebake-bake(5)); flags override it");
   sub.add_option("--scene", f.scene, "Which of the glTF's scenes, by index or name (default: the file's default scene, else 0)");
-  sub.add_option("--exclude", f.exclude, "Leave these nodes (with their children) and meshes out, by name: NAME,NAME,...");
+  sub.add_option_function<std::string>(
+      "--exclude", [&f](const std::string& names) { f.exclude = names, f.excludeGiven = true; },
+      "Leave these nodes (with their children) and meshes out, by name: NAME,NAME,...");
   sub.add_flag("--double-sided", f.doubleSided, "Treat every surface as double-sided");
   sub.add_option("--sky", f.sky, "Environment map, any layout convert reads");
   sub.add_option("--sky-from", f.skyFrom, "Layout of a square environment map: mirrorball, angular or octahedral");
@@ -58,7 +60,7 @@ void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& f) {
   sub.add_option_function<uint64_t>("--max-triangles", [](const uint64_t& n) { SetMaxTriangles(n); },
                                     "Most triangles the scene may store (default 2^26 = " + std::to_string(kDefaultMaxTriangles) +
                                         ", or $PROBEBAKE_MAX_TRIANGLES)")
-      ->check(CLI::PositiveNumber);
+      ->check(Between(1, 1.8e19));
   sub.add_flag_function("--allow-outside-uris", [](int64_t) { SetAllowOutsideUris(true); },
                         "Let the glTF's buffer and image URIs name files outside its folder");
 }
@@ -70,11 +72,11 @@ BakeDescription DescriptionWithFlags(const SceneLightFlags& f) {
     ProtectInput(f.bake);  // no output may replace it
   }
   if (!f.scene.empty()) b.scene = f.scene;
-  if (!f.exclude.empty()) {  // replaces the description's list
+  if (f.excludeGiven) {  // replaces the description's list
     b.exclude.clear();
     for (size_t at = 0; at <= f.exclude.size();) {
       const size_t comma = std::min(f.exclude.find(',', at), f.exclude.size());
-      if (comma == at) throw UsageError("--exclude " + f.exclude + ": an empty name (names are separated by single commas)");
+      if (comma == at) throw UsageError("--exclude '" + f.exclude + "': an empty name (names are separated by single commas)");
       b.exclude.push_back(f.exclude.substr(at, comma - at));
       at = comma + 1;
     }

@@ -13,6 +13,7 @@ namespace probebake::cli {
 
 struct SceneLightFlags {
   std::string bake, sky, skyFrom, skyColor, ambient, scene, exclude;
+  bool excludeGiven = false;  // --exclude, even with an empty list (refused)
   bool doubleSided = false;
   double skyIntensity = NAN, skyRotation = NAN;  // NaN: not given
   int bounces = -1;                             // −1: not given

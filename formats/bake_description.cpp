@@ -186,8 +186,8 @@ class Reader {
     if (j.contains("rays")) d.probe.rays = Integer(j["rays"], "rays", limits::kRays);
     if (j.contains("bounces")) d.bounces = Integer(j["bounces"], "bounces", limits::kBounces);
     if (j.contains("coeffs")) {
-      d.probe.coeffs = Integer(j["coeffs"], "coeffs", 9, 16);
-      if (d.probe.coeffs != 9 && d.probe.coeffs != 16) Fail("coeffs", "must be 9 or 16");
+      if (!j["coeffs"].is_number_integer() || (j["coeffs"] != 9 && j["coeffs"] != 16)) Fail("coeffs", "must be 9 or 16");
+      d.probe.coeffs = j["coeffs"].get<int>();
     }
     if (j.contains("window")) {
       const auto w = ParseShWindow(String(j["window"], "window"));

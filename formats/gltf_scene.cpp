@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -215,6 +216,7 @@ class Loader {
     // A skinned or morphed mesh takes its shape from the node that places it (its joints, its
     // weights): each placement is its own world-space copy.
     ++out_.placements;
+    placing_ = SourceOf(mesh, node);
     const Deformation deformation = DeformationOf(node, mesh);
     if (meshUses_[mesh] < 2 || deformation.Present()) {
       AddMesh(mesh, world, deformation);
@@ -240,7 +242,15 @@ class Loader {
     instance.firstTriangle = stored->second.firstTriangle;
     instance.triangleCount = stored->second.triangleCount;
     instance.toWorld = world;
+    instance.source = placing_;
     out_.scene.instances.push_back(instance);
+  }
+
+  // The scene's TriangleSource for `mesh` placed by `node`, added the first time.
+  int32_t SourceOf(int mesh, int node) {
+    const auto [at, added] = sourceIndex_.emplace(std::make_pair(mesh, node), int32_t(out_.scene.sources.size()));
+    if (added) out_.scene.sources.push_back({model_.meshes[mesh].name, model_.nodes[node].name, mesh, node});
+    return at->second;
   }
 
   // What shapes a placed mesh at its default pose: its morph target weights (the node's
@@ -471,6 +481,29 @@ class Loader {
     for (size_t k = 0; k < positions.size(); ++k) positions[k] = Vec3(skin[k] * glm::dvec4(positions[k], 1.0));
   }
 
+  // Each morph target's displacement of attribute `name` (a UV set or COLOR_0) times its weight,
+  // added to `values` (from the attribute's default, UV (0, 0) or white, when the primitive has
+  // none): `components` are the element sizes allowed; a VEC3 colour displaces RGB only.
+  template <class T>
+  void MorphAttribute(const tinygltf::Primitive& prim, const Deformation& d, const char* name, std::initializer_list<int> components,
+                      size_t vertices, std::vector<T>& values, const T& fill, const std::string& where) const {
+    for (size_t t = 0; t < std::min(d.weights.size(), prim.targets.size()); ++t) {
+      const auto it = prim.targets[t].find(name);
+      if (d.weights[t] == 0.0 || it == prim.targets[t].end()) continue;
+      const std::string what = "morph target " + std::to_string(t) + " " + name;
+      const View v = Access(it->second, what.c_str());
+      if (v.count != vertices || std::find(components.begin(), components.end(), v.components) == components.end())
+        Fail(where + ": " + what + " does not match POSITION (or is not " + (components.size() == 1 ? "VEC2" : "VEC3 or VEC4") + ")");
+      if (values.empty()) values.assign(vertices, fill);
+      for (size_t k = 0; k < v.count; ++k)
+        for (int c = 0; c < v.components && c < int(fill.length()); ++c) {
+          const double x = double(values[k][c]) + d.weights[t] * Component(v, k, c);
+          if (!std::isfinite(x)) Fail(where + ": " + what + " takes vertex " + std::to_string(k) + " to a value that is not finite");
+          values[k][c] = typename T::value_type(x);
+        }
+    }
+  }
+
   // Adds the mesh's triangle primitives in `world`'s frame (a skinned one where its joints put
   // it); returns their largest |coordinate|.
   double AddMesh(int meshIndex, const Mat4& world, const Deformation& deformation = {}) {
@@ -508,8 +541,11 @@ class Loader {
                kMaxCoordinateText);
         extent = std::max(extent, m);
       }
-      const std::vector<Vec2> uvs = ReadUvs(prim, "TEXCOORD_0", p.count, where), uvs1 = ReadUvs(prim, "TEXCOORD_1", p.count, where);
-      const std::vector<glm::vec4> colors = ReadColors(prim, p.count, where);
+      std::vector<Vec2> uvs = ReadUvs(prim, "TEXCOORD_0", p.count, where), uvs1 = ReadUvs(prim, "TEXCOORD_1", p.count, where);
+      std::vector<glm::vec4> colors = ReadColors(prim, p.count, where);
+      MorphAttribute(prim, deformation, "TEXCOORD_0", {2}, p.count, uvs, Vec2{0, 0}, where);
+      MorphAttribute(prim, deformation, "TEXCOORD_1", {2}, p.count, uvs1, Vec2{0, 0}, where);
+      MorphAttribute(prim, deformation, "COLOR_0", {3, 4}, p.count, colors, glm::vec4(1.0f), where);
       // The vertices in the primitive's order: its indices, or the vertices themselves.
       std::vector<uint32_t> order;
       if (prim.indices >= 0) {
@@ -538,6 +574,7 @@ class Loader {
         for (size_t k = 0; k < indices.size(); k += 3) std::swap(indices[k + 1], indices[k + 2]);
       const int material = prim.material >= 0 && size_t(prim.material) < model_.materials.size() ? prim.material : defaultMaterial_;
       out_.scene.AddMesh(positions, uvs, indices, material, uvs1, colors);
+      out_.scene.triangleSource.resize(out_.scene.TriangleCount(), placing_);
     }
     return extent;
   }
@@ -608,11 +645,11 @@ class Loader {
     return info;
   }
 
-  // An sRGB texture as a material reads it: its UV set, KHR_texture_transform (whose texCoord
-  // overrides the textureInfo's) and its sampler's wrap modes.
-  TextureLookup ReadLookup(const tinygltf::TextureInfo& info, const std::string& where) {
+  // A texture as a material reads it (sRGB colour, or linear data): its UV set,
+  // KHR_texture_transform (whose texCoord overrides the textureInfo's) and its sampler's wrap modes.
+  TextureLookup ReadLookup(const tinygltf::TextureInfo& info, const std::string& where, bool srgb = true) {
     TextureLookup l;
-    l.texture = TextureImage(info.index, true);
+    l.texture = TextureImage(info.index, srgb);
     int texCoord = info.texCoord;
     if (const auto ext = info.extensions.find("KHR_texture_transform"); ext != info.extensions.end()) {
       const tinygltf::Value& t = ext->second;
@@ -690,16 +727,19 @@ class Loader {
     }
     if (const auto tr = m.extensions.find("KHR_materials_transmission"); tr != m.extensions.end()) {
       // Approximated as alpha: the surface lets through what it transmits, so it becomes BLEND with
-      // its alpha times 1 − transmissionFactor (and BLEND is cut at 0.5: a surface transmitting
-      // more than half passes all light, one transmitting less blocks it). Its texture, and
-      // KHR_materials_volume's refraction and absorption, are not read.
+      // its alpha times 1 − transmissionFactor × transmissionTexture's R (linear; and BLEND is cut
+      // at 0.5: a surface transmitting more than half passes all light, one transmitting less
+      // blocks it). KHR_materials_volume's refraction and absorption are not read.
       const tinygltf::Value& v = tr->second;
       const double t = v.Has("transmissionFactor") && (v.Get("transmissionFactor").IsNumber() || v.Get("transmissionFactor").IsInt())
                            ? v.Get("transmissionFactor").GetNumberAsDouble() : v.Has("transmissionFactor") ? NAN : 0.0;
       if (!(t >= 0 && t <= 1)) Fail(MaterialName(m) + ": KHR_materials_transmission transmissionFactor is not a number from 0 to 1");
       if (t > 0) {
         if (out.alphaMode == AlphaMode::Opaque) out.alphaMode = AlphaMode::Blend;
-        out.baseAlpha *= 1.0 - t;
+        out.transmission = t;
+        if (v.Has("transmissionTexture"))
+          out.transmissionTexture = ReadLookup(TextureInfoOf(v.Get("transmissionTexture"), MaterialName(m)),
+                                               MaterialName(m) + " transmissionTexture", false);
       }
     }
     if (m.extensions.count("KHR_materials_unlit")) {
@@ -778,6 +818,8 @@ class Loader {
     double extent;  // largest |coordinate| of its vertices
   };
   std::map<int, StoredMesh> storedMesh_;  // reused mesh → where it is stored
+  std::map<std::pair<int, int>, int32_t> sourceIndex_;  // (mesh, node) → its Scene::sources entry
+  int32_t placing_ = -1;  // the source of the placement being added
   mutable std::deque<std::vector<unsigned char>> dense_;  // sparse accessors made dense (stable addresses)
 };
 

@@ -2,15 +2,15 @@
 // glTF 2.0 scenes (.gltf and .glb, through tinygltf) as a probe bake needs them: one scene's node
 // hierarchy as world-space triangles (lists, strips and fans; points and lines are skipped with a
 // warning), a mesh used by several nodes or EXT_mesh_gpu_instancing instances stored once and
-// instanced, skins at the rest pose their joints' nodes give and morph targets at their default
-// weights, sparse accessors, KHR_mesh_quantization, Draco and meshopt compression (decoded by
+// instanced, skins at the rest pose their joints' nodes give and morph targets (POSITION, UVs,
+// COLOR_0) at their default weights, sparse accessors, KHR_mesh_quantization, Draco and meshopt compression (decoded by
 // formats/gltf_compression), base colour (times COLOR_0; spec-gloss's diffuse) and emission with
 // their sRGB textures (either UV set, KHR_texture_transform, the sampler's wrap modes),
 // KHR_materials_emissive_strength, KHR_materials_unlit (as emission), KHR_materials_transmission
-// (as alpha), alpha mode and double-sidedness, and KHR_lights_punctual lights placed by their nodes.
+// with its texture (as alpha), alpha mode and double-sidedness, and KHR_lights_punctual lights placed by their nodes.
 // extensionsRequired is checked first: one not read stops the load; extensions used but not read
-// are listed in a warning. Normals, tangents, cameras and metallic-roughness are not read: the
-// bake is Lambertian.
+// are listed in a warning. Each placed triangle keeps its mesh and node (Scene::sources) for
+// messages. Normals, tangents, cameras and metallic-roughness are not read: the bake is Lambertian.
 #include <string>
 #include <vector>
 

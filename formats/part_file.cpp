@@ -105,6 +105,26 @@ BakedProbe ParseProbe(const nlohmann::json& j, const std::string& where) {
   return p;
 }
 
+// "backface_source", when present: the probe's index into the scene's sources, and their names.
+void ParseBackFaceSource(const nlohmann::json& j, const std::string& where, BakedProbe& p, TriangleSource& source) {
+  const auto it = j.find("backface_source");
+  if (it == j.end()) return;
+  const std::string w = where + ": \"backface_source\"";
+  PROBEBAKE_CHECK(it->is_object(), w + " must be an object");
+  const uint64_t most = uint64_t(std::numeric_limits<int32_t>::max());
+  p.backFaceSource = int32_t(Count(*it, "index", most, w));
+  source.mesh = Text(*it, "mesh", w);
+  source.node = Text(*it, "node", w);
+  auto index = [&](const char* key) {  // −1: not known
+    const auto k = it->find(key);
+    PROBEBAKE_CHECK(k != it->end() && k->is_number_integer() && k->get<int64_t>() >= -1 && k->get<int64_t>() <= int64_t(most),
+                    w + ": \"" + key + "\" must be an integer from -1");
+    return int(k->get<int64_t>());
+  };
+  source.meshIndex = index("mesh_index");
+  source.nodeIndex = index("node_index");
+}
+
 }  // namespace
 
 std::string PartHeaderLine(const PartHeader& h) {
@@ -119,7 +139,7 @@ std::string PartHeaderLine(const PartHeader& h) {
   return j.dump() + "\n";
 }
 
-std::string PartItemLine(const PartItem& item) {
+std::string PartItemLine(const PartItem& item, const TriangleSource& backFaceSource) {
   nlohmann::ordered_json j;
   j["index"] = item.index;
   if (item.probe) {
@@ -136,7 +156,11 @@ std::string PartItemLine(const PartItem& item) {
     std::vector<double> sh;
     for (int i = 0; i < p.sh.count; ++i) sh.insert(sh.end(), p.sh.c[i].begin(), p.sh.c[i].end());
     j["sh"] = DoubleBits(sh.data(), sh.size());
-    return j.dump() + "\n";
+    if (p.backFaceSource >= 0) {
+      const TriangleSource& s = backFaceSource;
+      j["backface_source"] = {{"index", p.backFaceSource}, {"mesh", s.mesh}, {"mesh_index", s.meshIndex}, {"node", s.node}, {"node_index", s.nodeIndex}};
+    }
+    return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   }
   j["file"] = item.file;
   j["text"] = item.text;
@@ -189,6 +213,12 @@ PartFile ReadPartFile(const std::string& path) {
     item.index = Count(j, "index", std::numeric_limits<uint64_t>::max(), where);
     if (part.header.command == "probes") {
       item.probe = ParseProbe(j, where);
+      TriangleSource source;
+      ParseBackFaceSource(j, where, *item.probe, source);
+      if (const int32_t at = item.probe->backFaceSource; at >= 0) {
+        if (size_t(at) >= part.sources.size()) part.sources.resize(size_t(at) + 1);
+        part.sources[size_t(at)] = source;
+      }
     } else {
       item.file = Text(j, "file", where);
       item.text = Text(j, "text", where);

@@ -8,6 +8,9 @@
 // what the one-process run prints for item I. probes: probe I of the bake as BakeProbeShard left it,
 //   {"index":I,"valid":b,"relocated":b,"rays":R,"cast":C,"position":X,"requested":X,
 //    "backface":D,"noise":D,"sh":S}
+// and, when more than half of its back-face hits were on one mesh (BakedProbe::backFaceSource),
+//   "backface_source":{"index":I,"mesh":"...","mesh_index":M,"node":"...","node_index":N}
+// so that merge can name the meshes that put probes inside geometry without the scene.
 // every double as its 64-bit pattern in 16 hex digits (so exact, NaN and Inf included): D one,
 // X three (x y z), S the coefficients' (coefficient-major, then RGB).
 #include <cstdint>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "bake/probe_bake.h"
+#include "scene/scene.h"
 
 namespace probebake {
 
@@ -37,10 +41,13 @@ struct PartFile {
   std::string path;
   PartHeader header;
   std::vector<PartItem> items;
+  // "probes": the names its items give for their backface_source indices (unnamed where none does).
+  std::vector<TriangleSource> sources;
 };
 
 std::string PartHeaderLine(const PartHeader& header);
-std::string PartItemLine(const PartItem& item);  // of either command, by whether it holds a probe
+// Of either command, by whether it holds a probe; `backFaceSource` names the probe's backFaceSource.
+std::string PartItemLine(const PartItem& item, const TriangleSource& backFaceSource = {});
 
 // Reads and checks a part file: the header, and items that belong to its shard, in increasing
 // order, below `items`. Errors name the file and the line.

@@ -21,6 +21,7 @@
 #include "formats/gltf_files.h"
 #include "formats/gltf_scene.h"
 #include "formats/image_file.h"
+#include "formats/inside_geometry.h"
 #include "formats/probe_file.h"
 #include "formats/probe_preview.h"
 #include "formats/probe_textures.h"
@@ -49,6 +50,8 @@ std::string SettingsJson(const BakeDescription& b, const std::string& scene) {
     j["environment"] = {{"color", {b.environmentColor.x, b.environmentColor.y, b.environmentColor.z}}};
   }
   j["ambient"] = {b.ambient.x, b.ambient.y, b.ambient.z};
+  if (!b.exclude.empty()) j["exclude"] = b.exclude;  // they change the scene: part of a shard's batch
+  if (b.doubleSided) j["double_sided"] = true;
   return j.dump();
 }
 
@@ -61,15 +64,20 @@ struct ProbeOutputs {
   ShConvention convention = ShConvention::Raw;
   double noiseTarget = 0;
   std::string settingsJson;
+  std::vector<TriangleSource> sources;  // the scene's, for the names of what puts probes inside geometry
 };
 
 ProbeOutputs OutputsOf(const ProbeJobSpec& spec) {
   const BakeDescription& b = spec.bake;
   return {spec.scenePath, spec.outputPath, spec.previewPath, spec.ktx2, b.sets, b.probe.coeffs, b.convention, b.probe.noiseTarget,
-          SettingsJson(b, spec.scenePath)};
+          SettingsJson(b, spec.scenePath), {}};
 }
 
-// The probe counts of the report, the warning about black probes, and the refusal of a
+// The meshes named in a warning each, at most (the rest are in --json's "inside_geometry").
+constexpr size_t kCulpritsWarned = 5;
+
+// The probe counts of the report, the warnings about black probes and about the meshes that put
+// probes inside geometry, and the refusal of a
 // coefficient past float range (it would be stored as Inf), before anything is written.
 void ReviewProbes(const ProbeOutputs& o, const ProbeBakeResult& result, ProbeJobReport& report) {
   report.rays = result.rays;
@@ -93,6 +101,9 @@ void ReviewProbes(const ProbeOutputs& o, const ProbeBakeResult& result, ProbeJob
                    (o.sets[s].name.empty() ? "" : " ('" + o.sets[s].name + "')") + " " + std::to_string(inSet);
     black += inSet;
   }
+  report.culprits = InsideGeometryCulprits(result, o.sources);
+  for (size_t k = 0; k < report.culprits.size() && k < kCulpritsWarned; ++k)
+    report.warnings.push_back(CulpritWarning(report.culprits[k], report.invalid));
   if (black)
     report.warnings.push_back(std::to_string(black) + " of " + std::to_string(report.probes) + " probes of '" + o.scenePath +
                               "' are exactly black (L0 = 0: no light reaches them): " + blackSets +
@@ -211,7 +222,8 @@ uint64_t BatchId(const ProbeJobSpec& spec, const std::string& bakeObject) {
   return hash;
 }
 
-void WritePart(const ProbeJobSpec& spec, const Shard& shard, const ProbeBakeResult& result, uint64_t probes) {
+void WritePart(const ProbeJobSpec& spec, const Shard& shard, const ProbeBakeResult& result, uint64_t probes,
+               const std::vector<TriangleSource>& sources) {
   const std::string bake = BakeObject(OutputsOf(spec)).dump();
   PartHeader header{"probes", BatchId(spec, bake), shard.index, shard.count, probes, bake};
   AtomicFile file(spec.outputPath);
@@ -221,7 +233,10 @@ void WritePart(const ProbeJobSpec& spec, const Shard& shard, const ProbeBakeResu
   uint64_t t = 0;
   for (const auto& set : result.sets)
     for (const BakedProbe& p : set) {
-      if (shard.Holds(t)) out << PartItemLine({t, "", "", p});
+      if (shard.Holds(t)) {
+        const bool named = p.backFaceSource >= 0 && size_t(p.backFaceSource) < sources.size();
+        out << PartItemLine({t, "", "", p}, named ? sources[size_t(p.backFaceSource)] : TriangleSource{});
+      }
       ++t;
     }
   out.close();
@@ -310,7 +325,7 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   });
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (sharded) {
-    WritePart(spec, shard, result, probes);
+    WritePart(spec, shard, result, probes, loaded.GetScene().sources);
     report.written = {spec.outputPath};
     report.rays = result.rays;
     uint64_t t = 0;
@@ -324,7 +339,8 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
     return report;
   }
   FinishProbeBake(b.sets, b.probe, result);
-  const ProbeOutputs outputs = OutputsOf(spec);
+  ProbeOutputs outputs = OutputsOf(spec);
+  outputs.sources = loaded.GetScene().sources;
   ReviewProbes(outputs, result, report);
 
   OutputBatch batch;  // every file of the run renamed into place together, at the end
@@ -388,6 +404,10 @@ ProbeJobReport MergeProbeParts(const std::vector<const PartFile*>& shards, const
         throw Error("'" + part.path + "': probe " + std::to_string(item.index) + " is not one of this bake's " + std::to_string(o.coeffs) +
                     "-coefficient probes in order");
       probes.push_back(*item.probe);
+      if (const int32_t source = item.probe->backFaceSource; source >= 0) {
+        if (size_t(source) >= o.sources.size()) o.sources.resize(size_t(source) + 1);
+        o.sources[size_t(source)] = part.sources.at(size_t(source));
+      }
     }
   }
   ProbeBakeSettings settings;

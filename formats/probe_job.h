@@ -10,6 +10,7 @@
 
 #include "core/shard.h"
 #include "formats/bake_description.h"
+#include "formats/inside_geometry.h"
 #include "formats/part_file.h"
 
 namespace probebake {
@@ -39,6 +40,7 @@ struct ProbeJobReport {
   double seconds = 0;  // of the bake itself (not in the files: they do not depend on time)
   size_t triangles = 0, lights = 0;
   size_t textures = 0, textureBytes = 0;  // the material textures the bake reads, as held in memory
+  std::vector<InsideGeometryCulprit> culprits;  // the meshes most back-face hits of invalid probes are on
 };
 
 ProbeJobReport RunProbeJob(const ProbeJobSpec& spec);

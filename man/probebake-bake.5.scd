@@ -89,7 +89,8 @@ from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits;
 *exclude*: array of strings
 	Nodes (with their children) and meshes left out of the bake, by name: a sky cylinder or a
 	proxy that blocks the probes. A name that matches no node or mesh of the scene is warned
-	about. *--exclude* replaces the list.
+	about. *--exclude* replaces the list. The probe file's *settings* record it (and
+	*double_sided*) when given, and shards baked with different lists are different batches.
 
 *double_sided*: boolean
 	Treat every surface as double-sided (false): a single-sided shell whose back faces the probes

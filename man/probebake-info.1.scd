@@ -32,11 +32,12 @@ to stderr as for a bake. JSON keys: *bounds* (*min*, *max*), *triangles*, *store
 # OPTIONS
 
 *--from* _layout_
-	The layout of a square image: *mirrorball*, *angular* or *octahedral*.
+	The layout of a square image: *mirrorball*, *angular* or *octahedral*. Refused for a glTF
+	scene, as is *--colorspace*.
 
 *--scene* _N_|_NAME_
 	glTF only: which of the file's scenes to describe, by index or name (default: the file's
-	*scene*, else 0).
+	*scene*, else 0). Refused for any other file.
 
 *--colorspace* _name_
 	The OpenColorIO colour space of the texels (default *sRGB* for 8/16-bit, *linear* for float).

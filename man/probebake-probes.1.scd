@@ -13,7 +13,8 @@ probebake probes - bake light probes of a glTF scene to spherical harmonics
 Loads one scene of a glTF 2.0 file (.gltf or .glb; *--scene*): its triangles (lists, strips and
 fans; a mesh that several nodes or EXT_mesh_gpu_instancing instances place is kept once and
 instanced; skinned meshes posed by their joints' node transforms and inverse bind matrices, morph
-target positions blended with the node's or mesh's default *weights*; KHR_mesh_quantization's byte
+targets' POSITION, TEXCOORD_0, TEXCOORD_1 and COLOR_0 blended with the node's or mesh's default
+*weights*; KHR_mesh_quantization's byte
 and short attributes, KHR_draco_mesh_compression and EXT_meshopt_compression decoded), base colour (times the COLOR_0
 vertex colours) and emission (with their textures, read from TEXCOORD_0 or TEXCOORD_1 as the
 material says, through KHR_texture_transform and the sampler's wrap modes: repeat, clamp-to-edge,
@@ -21,9 +22,9 @@ mirrored-repeat), KHR_materials_emissive_strength, sparse accessors, KHR_materia
 colour factor and texture become emission, base colour 1 as 1 nit, and the surface reflects
 nothing; vertex colours do not tint it), KHR_materials_pbrSpecularGlossiness (its diffuse factor
 and texture as the base colour), KHR_materials_transmission (approximated as alpha: the material
-becomes BLEND with its alpha times 1 - transmissionFactor, so one transmitting more than half lets
-all light through and one transmitting less blocks it; its texture and KHR_materials_volume are
-not read), alpha masks, double-sidedness and KHR_lights_punctual lights. Only the images these
+becomes BLEND with its alpha times 1 - transmissionFactor x the R channel of its
+transmissionTexture, so where it transmits more than half it lets all light through and where it
+transmits less it blocks it; KHR_materials_volume is not read and is listed as ignored), alpha masks, double-sidedness and KHR_lights_punctual lights. Only the images these
 read are decoded (normal, occlusion and metal-roughness maps are not); 8-bit ones stay 8-bit in
 memory, and *-v* reports the textures' count and memory. Adds what glTF lacks from a bake description (*probebake-bake*(5)) and
 the flags below, which override it. Then, for every probe, casts rays with Embree in a spherical
@@ -48,7 +49,13 @@ the usual cause.
 
 A probe whose rays hit back faces more often than the threshold is inside geometry. With
 *--relocate* it moves to the nearest valid point within half a grid cell; otherwise, or when none
-is found, it is marked invalid and takes the mean of its valid neighbours.
+is found, it is marked invalid and takes the mean of its valid neighbours. When more than half of
+an invalid probe's back-face hits fall on one mesh as one node places it, that mesh is its
+culprit: each culprit (up to five, most probes first) gets one warning naming the mesh and node
+(name and index), how many of the invalid probes it holds, and the fixes: *--exclude* _node_ (or
+the description's *exclude*) when it is a single-sided shell around the scene such as a sky dome,
+or *--double-sided*. *--json* lists every culprit as *inside_geometry*; with *--shard* the parts
+carry each probe's culprit and *probebake merge* warns.
 
 GLTF EXTENSIONS: the file's *extensionsRequired* is checked before anything else is read. One the
 loader does not read (any but EXT_mesh_gpu_instancing, EXT_meshopt_compression,
@@ -195,7 +202,9 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	Move probes inside geometry to a valid point within half a cell.
 
 *--json*
-	Print a JSON summary on stdout: files written, probe counts, rays, seconds, rays per second.
+	Print a JSON summary on stdout: files written, probe counts, rays, seconds, rays per second,
+	and *inside_geometry*: for each culprit mesh (above), *probes*, *mesh*, *mesh_index*, *node*,
+	*node_index* (an unnamed one's name is empty).
 
 *--max-pixels* _N_
 	Most texels one input file may decode to, over its faces and mip levels (default 2^27 =

@@ -138,6 +138,7 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       }
       const SurfacePoint s = Shade(tracer, hit, path.origin, d);
       if (depth == 0) r.backFace = s.backFace;
+      if (depth == 0 && s.backFace) r.backFaceSource = scene.SourceOf(hit.instance, hit.triangle);
       if (s.absorbs) continue;
       if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
         double weight = 1.0;
@@ -241,6 +242,20 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
   ProbeRayResult result;
   TraceProbeRays(world, origin, {&direction, 1}, {&rng, 1}, {&result, 1});
   return result;
+}
+
+int32_t MajorityBackFaceSource(std::span<const ProbeRayResult> results) {
+  // Boyer and Moore's vote: the one candidate that can hold a majority, then its count.
+  int32_t candidate = -1;
+  size_t votes = 0, backFaces = 0, held = 0;
+  for (const ProbeRayResult& r : results) {
+    if (!r.backFace) continue;
+    ++backFaces;
+    if (votes == 0) candidate = r.backFaceSource;
+    votes = r.backFaceSource == candidate ? votes + 1 : votes - 1;
+  }
+  for (const ProbeRayResult& r : results) held += r.backFace && r.backFaceSource == candidate;
+  return 2 * held > backFaces ? candidate : -1;
 }
 
 }  // namespace probebake

@@ -36,6 +36,7 @@ struct BakeWorld {
 struct ProbeRayResult {
   Vec3 radiance{0, 0, 0};
   bool backFace = false;
+  int32_t backFaceSource = -1;  // that back face's Scene::SourceOf (−1: none, or not known)
   bool escaped = false;  // the first ray left the scene
   uint32_t rays = 0;     // rays cast (intersections and shadow rays), for the rays/s figures
 };
@@ -46,6 +47,10 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
 // Embree gets their rays in packets (RayTracer's batch calls) and each stage's code stays in cache.
 void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
                     std::span<ProbeRayResult> results);
+
+// The backFaceSource of more than half of the results that hit a back face, or −1 when none
+// has such a majority (or none hit one).
+int32_t MajorityBackFaceSource(std::span<const ProbeRayResult> results);
 
 // A direction on the hemisphere about n with density cos θ / π.
 Vec3 CosineSampleHemisphere(const Vec3& n, Rng& rng);

@@ -117,6 +117,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
   const SkyView::Mean& meanSky = view.MeanFor(n);
   // Each estimate's terms are added to `sh` and, as L_0's luminance, to one of four interleaved
   // groups whose spread is the noise estimate.
+  int32_t backFaceSource = -1;  // of the last gather: the majority of its back-face hits' sources
   auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces, double& skyL0) {
     ShAccumulator acc(settings.coeffs);
     auto add = [&](const Vec3& d, const Vec3& radiance, double w, int group) {
@@ -139,6 +140,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
       backFaces += results[k].backFace;
       escaped += results[k].escaped;
     }
+    backFaceSource = MajorityBackFaceSource(results);
     const double alpha = double(escaped) / n;
     // The mean sky is needed by every term when 0 < α < 1, by none otherwise (its look-up was a
     // tenth of the estimator's cost).
@@ -241,6 +243,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
   probe.noise = mean > 0 ? std::sqrt(var / 4.0) / mean : 0.0;
   probe.sh = settings.window == ShWindow::None ? sh : ApplyShWindow(sh, settings.window).sh;
   probe.rays = n;
+  probe.backFaceSource = backFaceSource;
   return probe;
 }
 

@@ -50,6 +50,9 @@ struct BakedProbe {
   bool relocated = false;
   bool filled = false;  // invalid, coefficients taken from neighbours
   double backFaceFraction = 0;
+  // The Scene source (mesh and node) of more than half its first hits on back faces, if one is;
+  // −1 otherwise: what to name when it is inside geometry.
+  int32_t backFaceSource = -1;
   // Relative standard error of L_0's luminance: the spread of the estimate over 4 interleaved
   // groups of the rays (every fourth point along the spiral) and of the peaks' draws (every
   // fourth stratum).

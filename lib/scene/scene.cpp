@@ -50,6 +50,15 @@ glm::dvec4 Scene::BaseColor(uint32_t t, double u, double v) const {
     textures[l.texture].Sample(l.Transform(Uv(t, u, v, l.texCoord)), texel, l.wrapS, l.wrapT);
     c *= glm::dvec4(texel[0], texel[1], texel[2], texel[3]);
   }
+  if (m.transmission > 0.0) {
+    double transmitted = m.transmission;
+    if (const TextureLookup& l = m.transmissionTexture; l.Present()) {
+      float texel[4];
+      textures[l.texture].Sample(l.Transform(Uv(t, u, v, l.texCoord)), texel, l.wrapS, l.wrapT);
+      transmitted *= texel[0];
+    }
+    c.w *= 1.0 - transmitted;
+  }
   return c;
 }
 
@@ -62,6 +71,11 @@ Vec3 Scene::Emission(uint32_t t, double u, double v) const {
     e *= Vec3(texel[0], texel[1], texel[2]);
   }
   return e;
+}
+
+int32_t Scene::SourceOf(int32_t instance, uint32_t triangle) const {
+  if (instance >= 0) return size_t(instance) < instances.size() ? instances[size_t(instance)].source : -1;
+  return triangle < triangleSource.size() ? triangleSource[triangle] : -1;
 }
 
 std::vector<bool> Scene::InstancedTriangles() const {

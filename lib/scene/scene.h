@@ -32,6 +32,9 @@ struct Material {
   TextureLookup emissiveTexture;
   AlphaMode alphaMode = AlphaMode::Opaque;
   double alphaCutoff = 0.5;
+  // KHR_materials_transmission as alpha: alpha × (1 − transmission × the texture's R).
+  double transmission = 0.0;
+  TextureLookup transmissionTexture;  // linear
   bool doubleSided = false;
 };
 
@@ -54,8 +57,16 @@ struct Light {
 struct MeshInstance {
   uint32_t firstTriangle = 0, triangleCount = 0;
   Mat4 toWorld{1.0};
+  int32_t source = -1;  // into Scene::sources: the mesh and node it places (−1: unknown)
   // What turns its normals into the world: the inverse transpose of toWorld's linear part.
   glm::dmat3 NormalToWorld() const { return glm::transpose(glm::inverse(glm::dmat3(toWorld))); }
+};
+
+// Where placed triangles come from, for messages a user can act on: the glTF mesh, and the node
+// that places it (names may be empty; indices −1 when the scene was not loaded from a file).
+struct TriangleSource {
+  std::string mesh, node;
+  int meshIndex = -1, nodeIndex = -1;
 };
 
 struct Scene {
@@ -69,6 +80,8 @@ struct Scene {
   std::vector<MaterialTexture> textures;
   std::vector<Light> lights;
   std::vector<MeshInstance> instances;  // may share triangles; the rest are in world space
+  std::vector<TriangleSource> sources;
+  std::vector<int32_t> triangleSource;  // per stored triangle, into sources; empty: none known
 
   size_t TriangleCount() const { return triangleMaterial.size(); }  // stored, each once
   // A stored triangle's unit normal in its own space, on the side glTF calls front (its corners
@@ -85,6 +98,8 @@ struct Scene {
   glm::dvec4 BaseColor(uint32_t t, double u, double v) const;
   Vec3 Emission(uint32_t t, double u, double v) const;
   void Bounds(Vec3& lo, Vec3& hi) const;  // of the placed triangles
+  // The source of what a ray hit (RayHit's instance and triangle), or −1 when not known.
+  int32_t SourceOf(int32_t instance, uint32_t triangle) const;
   // Per stored triangle: whether it belongs to some instance's range (and so is not itself placed).
   std::vector<bool> InstancedTriangles() const;
 };

@@ -11,6 +11,7 @@
 
 #include "bake/gltf_writer.h"
 #include "bake/scene_builders.h"
+#include "cli/shard_runs.h"
 #include "test_support.h"
 
 namespace probebake {
@@ -110,6 +111,77 @@ TEST(GltfCli, ExcludeAndDoubleSidedFromFlagsAndDescription) {
   const auto bad = RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --bake " + Quote(dir / "bad.json") + " -o " + Quote(out));
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.err.find("exclude"), std::string::npos) << bad.err;
+}
+
+// A city of one building under a single-sided sky box facing outward ("Sky": seen from inside,
+// back faces everywhere), and a closed crate ("Crate") with a probe inside it; or, without the
+// sky, the same building and crate under the open sky.
+std::string CityScene(const testing::TempDir& dir, bool sky) {
+  Scene s;
+  testing::AddBox(s, {-2, 0, -2}, {2, 6, 2}, testing::AddMaterial(s, {0.5, 0.5, 0.5}), false);
+  s.materials.back().name = "Building";
+  testing::AddBox(s, {8, 0, 8}, {9, 1, 9}, testing::AddMaterial(s, {0.5, 0.5, 0.5}), false);
+  s.materials.back().name = "Crate";
+  if (sky) {
+    testing::AddBox(s, {-50, -1, -50}, {50, 50, 50}, testing::AddMaterial(s, {0.8, 0.8, 1.0}), false);
+    s.materials.back().name = "Sky";
+  }
+  const std::string path = dir / (sky ? "city.gltf" : "open.gltf");
+  testing::WriteGltf(path, s);
+  return path;
+}
+
+// Four probes in the streets and one inside the crate.
+constexpr const char* kCityProbes = " --points \"5,1,0;-5,1,0;0,1,5;0,1,-5;8.5,0.5,8.5\" --rays 64 --sky-color 1,1,1";
+
+TEST(GltfCli, TheMeshThatPutsProbesInsideGeometryIsNamedWithItsFix) {
+  testing::TempDir dir;
+  const std::string city = CityScene(dir, true);
+  const auto r = RunProbebake("probes " + Quote(city) + kCityProbes + " --json -o " + Quote(dir / "p.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("5 of 5 probes are inside geometry"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("4 of the 5 probes inside geometry have most (over half) of their back-face hits on mesh 'Sky' (2), placed by "
+                       "node 'Sky' (2)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--exclude Sky (the description's \"exclude\"), or make every surface double-sided with --double-sided"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("1 of the 5 probes inside geometry have most (over half) of their back-face hits on mesh 'Crate' (1)"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("mesh 'Building'"), std::string::npos) << "the building's back faces are seen by no probe: " << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["inside_geometry"].size(), 2u) << j.dump();
+  EXPECT_EQ(j["inside_geometry"][0]["node"], "Sky");
+  EXPECT_EQ(j["inside_geometry"][0]["probes"], 4);
+  EXPECT_EQ(j["inside_geometry"][1]["mesh"], "Crate");
+  EXPECT_EQ(j["inside_geometry"][1]["node_index"], 1);
+
+  // The fix it names: the sky is left out, and only the crate's probe is still inside.
+  const auto fixed = RunProbebake("probes " + Quote(city) + kCityProbes + " --exclude Sky -o " + Quote(dir / "q.json"));
+  ASSERT_EQ(fixed.exitCode, 0) << fixed.err;
+  EXPECT_NE(fixed.err.find("1 of 5 probes are inside geometry"), std::string::npos) << fixed.err;
+  EXPECT_EQ(fixed.err.find("'Sky'"), std::string::npos) << fixed.err;
+
+  // Split over shards, merge names the same meshes, from the parts alone.
+  const auto parts = testing::RunShards("probes " + Quote(city) + kCityProbes, 2, dir, "city");
+  const auto merged = RunProbebake("merge" + testing::JoinedPaths(parts) + " -o " + Quote(dir / "m.json"));
+  ASSERT_EQ(merged.exitCode, 0) << merged.err;
+  EXPECT_NE(merged.err.find("probebake merge: warning: 4 of the 5 probes inside geometry have most (over half) of their back-face hits on "
+                            "mesh 'Sky' (2), placed by node 'Sky' (2)"),
+            std::string::npos)
+      << merged.err;
+  EXPECT_NE(merged.err.find("1 of the 5 probes inside geometry"), std::string::npos) << merged.err;
+}
+
+TEST(GltfCli, NoMeshIsNamedWhenNoProbeIsInsideGeometry) {
+  testing::TempDir dir;
+  const auto r = RunProbebake("probes " + Quote(CityScene(dir, false)) + " --points \"5,1,0;-5,1,0\" --rays 64 --sky-color 1,1,1 --json -o " +
+                              Quote(dir / "p.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("inside geometry"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("back-face hits"), std::string::npos) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["inside_geometry"].size(), 0u);
 }
 
 }  // namespace

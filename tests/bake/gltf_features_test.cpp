@@ -423,6 +423,45 @@ TEST(GltfFeatures, MorphTargetsTakeTheirDefaultWeights) {
   EXPECT_NEAR(s.scene.positions[6].x, 6.0, 1e-9);
 }
 
+TEST(GltfFeatures, MorphTargetsMoveUvsAndVertexColoursByTheirWeights) {
+  testing::TempDir dir;
+  WriteQuadrants(dir / "quadrants.png");
+  testing::GltfBuffer b;
+  const Quad q = AddQuad(b);  // TEXCOORD_0 (0.25, 0.25): red; TEXCOORD_1 (0.75, 0.25): green
+  const std::vector<float> white = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+  std::vector<float> right, down, tint;  // per corner: UV + (1, 0), UV + (0, 1), colour + (−1, 0, −2)
+  for (int k = 0; k < 4; ++k) right.insert(right.end(), {1, 0}), down.insert(down.end(), {0, 1}), tint.insert(tint.end(), {-1, 0, -2});
+  const int colour = b.Add(white, kFloat, 4), toRight = b.Add(right, kFloat, 2), toDown = b.Add(down, kFloat, 2), toTint = b.Add(tint, kFloat, 3);
+  // At weight 0.5: primitive 0 reads TEXCOORD_0 at (0.75, 0.25), green; primitive 1 reads
+  // TEXCOORD_1 at (0.75, 0.75), white, times COLOR_0 (0.5, 1, 0).
+  Json p0 = {{"attributes", {{"POSITION", q.position}, {"TEXCOORD_0", q.uv0}}}, {"indices", q.indices}, {"material", 0}};
+  p0["targets"] = Json::array({{{"TEXCOORD_0", toRight}}});
+  Json p1 = {{"attributes", {{"POSITION", q.position}, {"TEXCOORD_1", q.uv1}, {"COLOR_0", colour}}}, {"indices", q.indices}, {"material", 1}};
+  p1["targets"] = Json::array({{{"TEXCOORD_1", toDown}, {"COLOR_0", toTint}}});
+  Json j = {{"asset", {{"version", "2.0"}}},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"meshes", {{{"weights", {0.5}}, {"primitives", {p0, p1}}}}},
+            {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}},
+                           {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", 1}}}}}}}},
+            {"images", {{{"uri", "quadrants.png"}}}},
+            {"textures", {{{"source", 0}}}}};
+  b.Into(j);
+  const LoadedScene s = LoadGltfScene(Write(dir / "morph_uv.gltf", j));
+  ExpectColour(s.scene.BaseColor(0, 0.3, 0.3), {0, 1, 0}, "TEXCOORD_0 moved by its target");
+  ExpectColour(s.scene.BaseColor(2, 0.3, 0.3), {0.5, 1, 0}, "TEXCOORD_1 and COLOR_0 moved by theirs");
+  // At weight 0 the base attributes are read.
+  j["meshes"][0]["weights"] = {0.0};
+  const LoadedScene base = LoadGltfScene(Write(dir / "base.gltf", j));
+  ExpectColour(base.scene.BaseColor(0, 0.3, 0.3), {1, 0, 0}, "TEXCOORD_0");
+  ExpectColour(base.scene.BaseColor(2, 0.3, 0.3), {0, 1, 0}, "TEXCOORD_1, white COLOR_0");
+  // A target that does not match the primitive is refused, naming it.
+  j["meshes"][0]["weights"] = {1.0};
+  j["meshes"][0]["primitives"][1]["targets"][0]["COLOR_0"] = toRight;
+  const std::string e = LoadError(Write(dir / "bad.gltf", j));
+  EXPECT_NE(e.find("morph target 0 COLOR_0 does not match POSITION (or is not VEC3 or VEC4)"), std::string::npos) << e;
+}
+
 TEST(GltfFeatures, SkinnedMeshesArePosedByTheirJoints) {
   testing::TempDir dir;
   testing::GltfBuffer b;
@@ -478,6 +517,34 @@ TEST(GltfFeatures, SpecularGlossinessDiffuseIsTheBaseColourAndTransmissionPasses
   const Material& m = s.scene.materials[2];
   EXPECT_EQ(m.alphaMode, AlphaMode::Blend) << "transmission passes light as alpha does";
   EXPECT_NEAR(s.scene.BaseColor(4, 0.3, 0.3).w, 0.25, 1e-9);
+}
+
+TEST(GltfFeatures, TransmissionTextureScalesTheTransmissionFactorAndVolumeIsListedAsIgnored) {
+  testing::TempDir dir;
+  WriteQuadrants(dir / "quadrants.png");
+  // R = 128: linear data, 0.502 (as sRGB colour it would decode to 0.216).
+  std::ofstream(dir / "grey.png", std::ios::binary) << Png(1, 1, {128, 0, 0});
+  testing::GltfBuffer b;
+  auto glass = [](int texture, int texCoord) {
+    return Json{{"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", 0.8}, {"transmissionTexture", {{"index", texture}, {"texCoord", texCoord}}}}},
+                                {"KHR_materials_volume", {{"thicknessFactor", 0.1}}}}}};
+  };
+  // Quad UVs: set 0 at the red quadrant (R 1), set 1 at the green one (R 0).
+  Json j = QuadPerMaterial(b, {glass(0, 0), glass(0, 1), glass(1, 0)});
+  j["images"] = {{{"uri", "quadrants.png"}}, {{"uri", "grey.png"}}};
+  j["textures"] = {{{"source", 0}}, {{"source", 1}}};
+  j["extensionsUsed"] = {"KHR_materials_transmission", "KHR_materials_volume"};
+  const LoadedScene s = LoadGltfScene(Write(dir / "glass.gltf", j));
+  EXPECT_NEAR(s.scene.BaseColor(0, 0.3, 0.3).w, 1 - 0.8, 1e-6) << "R 1: the whole factor";
+  EXPECT_NEAR(s.scene.BaseColor(2, 0.3, 0.3).w, 1.0, 1e-6) << "R 0: opaque";
+  EXPECT_NEAR(s.scene.BaseColor(4, 0.3, 0.3).w, 1 - 0.8 * 128 / 255.0, 1e-6) << "R read as linear data";
+  for (const Material& m : s.scene.materials) EXPECT_TRUE(m.name == "(default)" || m.alphaMode == AlphaMode::Blend) << m.name;
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("glTF extensions ignored (the bake does not read them): KHR_materials_volume"), std::string::npos) << s.warnings[0];
+  ASSERT_EQ(s.extensions.size(), 2u);
+  EXPECT_EQ(s.extensions[0].treatment, "approximated");
+  EXPECT_EQ(s.extensions[1].name, "KHR_materials_volume");
+  EXPECT_EQ(s.extensions[1].treatment, "ignored");
 }
 
 TEST(GltfFeatures, OnlyTheImagesTheBakeReadsAreDecodedAndEightBitOnesStayBytes) {

@@ -258,6 +258,35 @@ TEST(CliProbes, BlackProbesAreCountedInAWarning) {
   EXPECT_EQ(lit.err.find("exactly black"), std::string::npos) << lit.err;
 }
 
+// Found by going through every flag of `probes` and `info` with 0, negative, NaN, huge and
+// wrong-type values (issue 12): these were taken as "not given", or answered with a page of digits.
+TEST(CliProbes, FlagsThatFellBackToDefaultsOrRambledAreRefusedInOneLine) {
+  TempDir dir;
+  const std::string scene = FurnaceScene(dir), out = dir / "p.json";
+  const std::string probes = "probes " + Quote(scene) + " --points 0,0,0 --rays 16 -o " + Quote(out) + " ";
+  struct Case {
+    std::string args, expect;
+  };
+  for (const Case& c : {Case{probes + "--exclude ''", "--exclude '': an empty name"},
+                        Case{probes + "--max-triangles 0", "--max-triangles: 0 must be between 1 and"},
+                        Case{probes + "--max-pixels 0", "--max-pixels: 0 must be between 1 and"},
+                        Case{probes + "--max-triangles -5", "--max-triangles: -5 must be between 1 and"},
+                        Case{"info " + Quote(scene) + " --from mirrorball", "--from describes an image; '" + scene + "' is a glTF scene"},
+                        Case{"info " + Quote(scene) + " --colorspace sRGB", "--colorspace describes an image"},
+                        Case{"info " + Quote(testing::SourcePath("examples/courtyard.exr")) + " --scene 1", "--scene chooses among a glTF file's scenes"}}) {
+    const auto r = RunProbebake(c.args);
+    EXPECT_EQ(r.exitCode, 2) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_LT(r.err.size(), 300u) << c.args << ": one line: " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+  // The description's coeffs: 10 is neither 9 nor 16, whatever range it falls in.
+  std::ofstream(dir / "coeffs.json") << R"({"probes": [{"points": [[0, 0, 0]]}], "coeffs": 10})";
+  const auto r = RunProbebake("probes " + Quote(scene) + " --bake " + Quote(dir / "coeffs.json") + " -o " + Quote(out));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("coeffs: must be 9 or 16"), std::string::npos) << r.err;
+}
+
 TEST(CliProbes, BadScenesAndFlags) {
   TempDir dir;
   const std::string scene = FurnaceScene(dir);
