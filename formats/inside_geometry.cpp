@@ -30,10 +30,11 @@ std::string SourceText(const TriangleSource& s) {
 
 std::string CulpritWarning(const InsideGeometryCulprit& c, size_t invalid) {
   const std::string& name = !c.source.node.empty() ? c.source.node : c.source.mesh;
-  const std::string exclude = name.empty() ? "name its node and --exclude it" : "--exclude " + name + " (the description's \"exclude\")";
+  const std::string exclude = name.empty() ? "by giving its node a name and --exclude that name"
+                                            : "with --exclude " + name + " (the description's \"exclude\")";
   return std::to_string(c.probes) + " of the " + std::to_string(invalid) +
          " probes inside geometry have most (over half) of their back-face hits on " + SourceText(c.source) +
-         ": if it is a single-sided surface around them (a sky dome, a backdrop), leave it out with " + exclude +
+         ": if it is a single-sided surface around them (a sky dome, a backdrop), leave it out " + exclude +
          ", or make every surface double-sided with --double-sided";
 }
 
