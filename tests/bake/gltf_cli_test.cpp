@@ -64,6 +64,30 @@ TEST(GltfCli, DescribesTheSceneAndSuggestsAGrid) {
   EXPECT_NE(text.err.find("KHR_materials_sheen"), std::string::npos) << "the loader's warning: " << text.err;
 }
 
+TEST(GltfCli, TheTexturesTheBakeReadsAndTheirMemoryAreReported) {
+  testing::TempDir dir;
+  // The box's material reads a 2×2 base-colour PNG (16 bytes as 8-bit RGBA) and names a normal
+  // map whose header is right and whose data is cut off: never decoded, not counted.
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(BoxScene(dir)));
+  const std::string png = testing::Png(2, 2, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
+  std::ofstream(dir / "colour.png", std::ios::binary) << png;
+  std::ofstream(dir / "normal.png", std::ios::binary) << png.substr(0, 40);
+  j["images"] = {{{"uri", "colour.png"}}, {{"uri", "normal.png"}}};
+  j["textures"] = {{{"source", 0}}, {{"source", 1}}};
+  j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  j["materials"][0]["normalTexture"] = {{"index", 1}};
+  const std::string scene = dir / "textured.gltf";
+  std::ofstream(scene) << j.dump();
+  const auto info = RunProbebake("info " + Quote(scene) + " --json -q");
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  const nlohmann::json described = nlohmann::json::parse(info.out);
+  EXPECT_EQ(described["textures"]["count"], 1);
+  EXPECT_EQ(described["textures"]["bytes"], 16);
+  const auto bake = RunProbebake("probes " + Quote(scene) + " --points 0,0.5,1 --rays 4 -v -o " + Quote(dir / "p.json"));
+  ASSERT_EQ(bake.exitCode, 0) << bake.err;
+  EXPECT_NE(bake.err.find(", 1 textures (1 KiB);"), std::string::npos) << bake.err;
+}
+
 TEST(GltfCli, ProbesOutsideTheSceneAreWarnedWithItsBounds) {
   testing::TempDir dir;
   const auto r = RunProbebake("probes " + Quote(BoxScene(dir)) + " --points 50,0,0 --rays 4 -o " + Quote(dir / "p.json"));

@@ -50,33 +50,10 @@ std::string Write(const std::string& path, const Json& j) {
   return path;
 }
 
-// An 8-bit RGB PNG of `rgb` (rows top first), its image data in stored (uncompressed) deflate
-// blocks: what the loader's PNG decoder reads, without an encoder in the unit tests.
-std::string Png(int width, int height, const std::vector<uint8_t>& rgb) {
-  auto crc = [](const std::string& bytes) {
-    uint32_t c = 0xFFFFFFFFu;
-    for (unsigned char b : bytes) {
-      c ^= b;
-      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    }
-    return ~c;
-  };
-  auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
-  auto chunk = [&](const std::string& type, const std::string& data) { return be32(uint32_t(data.size())) + type + data + be32(crc(type + data)); };
-  std::string raw;  // filter byte 0 (none) before each row
-  for (int y = 0; y < height; ++y) raw += '\0' + std::string(rgb.begin() + 3 * width * y, rgb.begin() + 3 * width * (y + 1));
-  uint32_t a = 1, b = 0;
-  for (unsigned char c : raw) a = (a + c) % 65521, b = (b + a) % 65521;
-  const uint16_t n = uint16_t(raw.size());  // one stored block: the tests' images are tiny
-  const std::string zlib = std::string{0x78, 0x01, 0x01, char(n), char(n >> 8), char(~n), char(uint16_t(~n) >> 8)} + raw + be32(b << 16 | a);
-  const std::string ihdr = be32(width) + be32(height) + std::string{8, 2, 0, 0, 0};
-  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", zlib) + chunk("IEND", "");
-}
-
 // A 2×2 texture: red, green on the top row (v < 0.5), blue, white below (sRGB 0 and 255 decode
 // to exactly 0 and 1).
 void WriteQuadrants(const std::string& path) {
-  std::ofstream(path, std::ios::binary) << Png(2, 2, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
+  std::ofstream(path, std::ios::binary) << testing::Png(2, 2, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
 }
 
 void ExpectColour(const glm::dvec4& got, const Vec3& want, const std::string& what, double tolerance = 1e-4) {
@@ -523,7 +500,7 @@ TEST(GltfFeatures, TransmissionTextureScalesTheTransmissionFactorAndVolumeIsList
   testing::TempDir dir;
   WriteQuadrants(dir / "quadrants.png");
   // R = 128: linear data, 0.502 (as sRGB colour it would decode to 0.216).
-  std::ofstream(dir / "grey.png", std::ios::binary) << Png(1, 1, {128, 0, 0});
+  std::ofstream(dir / "grey.png", std::ios::binary) << testing::Png(1, 1, {128, 0, 0});
   testing::GltfBuffer b;
   auto glass = [](int texture, int texCoord) {
     return Json{{"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", 0.8}, {"transmissionTexture", {{"index", texture}, {"texCoord", texCoord}}}}},

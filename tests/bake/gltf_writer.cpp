@@ -153,4 +153,25 @@ void GltfBuffer::Into(nlohmann::json& j) const {
   j["accessors"] = accessors_;
 }
 
+std::string Png(int width, int height, const std::vector<uint8_t>& rgb) {
+  auto crc = [](const std::string& bytes) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (unsigned char b : bytes) {
+      c ^= b;
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return ~c;
+  };
+  auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+  auto chunk = [&](const std::string& type, const std::string& data) { return be32(uint32_t(data.size())) + type + data + be32(crc(type + data)); };
+  std::string raw;  // filter byte 0 (none) before each row
+  for (int y = 0; y < height; ++y) raw += '\0' + std::string(rgb.begin() + 3 * width * y, rgb.begin() + 3 * width * (y + 1));
+  uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) a = (a + c) % 65521, b = (b + a) % 65521;
+  const uint16_t n = uint16_t(raw.size());  // one stored block: the tests' images are tiny
+  const std::string zlib = std::string{0x78, 0x01, 0x01, char(n), char(n >> 8), char(~n), char(uint16_t(~n) >> 8)} + raw + be32(b << 16 | a);
+  const std::string ihdr = be32(width) + be32(height) + std::string{8, 2, 0, 0, 0};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", zlib) + chunk("IEND", "");
+}
+
 }  // namespace probebake::testing

@@ -34,4 +34,8 @@ class GltfBuffer {
   nlohmann::json views_ = nlohmann::json::array(), accessors_ = nlohmann::json::array();
 };
 
+// An 8-bit RGB PNG of `rgb` (rows top first), its image data in stored (uncompressed) deflate
+// blocks: what the loader's PNG decoder reads, without an encoder in the unit tests.
+std::string Png(int width, int height, const std::vector<uint8_t>& rgb);
+
 }  // namespace probebake::testing
