@@ -11,6 +11,7 @@
 #include "bake/coefficient_choice.h"
 #include "core/shard.h"
 #include "formats/bake_description.h"
+#include "formats/inside_geometry.h"
 #include "formats/part_file.h"
 
 namespace probebake {
@@ -57,6 +58,7 @@ struct ProbeJobReport {
   std::vector<AdaptiveSummary> adaptive;
   int coeffs = 0;  // the coefficients written
   std::vector<CoefficientChoice> coefficientChoices;  // --coeffs auto: per set
+  std::vector<InsideGeometryCulprit> culprits;  // the meshes most back-face hits of invalid probes are on
 };
 
 ProbeJobReport RunProbeJob(const ProbeJobSpec& spec);
