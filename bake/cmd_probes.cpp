@@ -26,7 +26,7 @@ struct ProbesFlags {
   std::string scene, output, preview, points, grid, window, convention, store, shard;
   int storeSize = 16, storeSamples = 16;
   double spacing = 0, backfaceThreshold = -1, noiseTarget = -1;  // −1: not given
-  int rays = 0, coeffs = 0, maxRays = 0;
+  int rays = 0, coeffs = 0, maxRays = 0, cacheRays = -1;  // −1: not given
   bool relocate = false, ktx2 = false;
   SceneLightFlags lighting;
   CommonFlags common;
@@ -81,6 +81,7 @@ int RunProbes(const ProbesFlags& f) {
   if (f.rays) b.probe.rays = f.rays;
   if (f.noiseTarget >= 0) b.probe.noiseTarget = f.noiseTarget;
   if (f.maxRays) b.probe.maxRays = f.maxRays;
+  if (f.cacheRays >= 0) b.probe.cacheRays = f.cacheRays;
   if (f.coeffs) {
     if (f.coeffs != 9 && f.coeffs != 16) throw UsageError("--coeffs " + std::to_string(f.coeffs) + ": must be 9 or 16");
     b.probe.coeffs = f.coeffs;
@@ -166,6 +167,8 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--noise-target", f->noiseTarget, "Bake again with twice the rays any probe whose relative noise of L0 exceeds this")
       ->check(Within(limits::kNoiseTarget));
   sub->add_option("--max-rays", f->maxRays, "Most rays per probe under --noise-target (default 16 x --rays)")->check(Within(limits::kMaxRays));
+  sub->add_option("--cache-rays", f->cacheRays, "Paths gathered per cell of a surface cache shared by all probes (0, the default: none)")
+      ->check(Within(limits::kCacheRays));
   sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9 or 16 (default 9)");
   sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");
   sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");

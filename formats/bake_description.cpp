@@ -158,7 +158,7 @@ class Reader {
       throw Error("cannot read '" + path_ + "': not valid JSON (" + std::string(e.what()) + ")");
     }
     OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "window", "seed",
-                              "backface_threshold", "relocate", "convention", "noise_target", "max_rays", "scene", "exclude",
+                              "backface_threshold", "relocate", "convention", "noise_target", "max_rays", "cache_rays", "scene", "exclude",
                               "double_sided"});
     BakeDescription d;
     if (j.contains("probes")) {
@@ -224,6 +224,7 @@ class Reader {
       d.doubleSided = j["double_sided"].get<bool>();
     }
     if (j.contains("max_rays")) d.probe.maxRays = Integer(j["max_rays"], "max_rays", limits::kMaxRays);
+    if (j.contains("cache_rays")) d.probe.cacheRays = Integer(j["cache_rays"], "cache_rays", limits::kCacheRays);
     if (j.contains("relocate")) {
       if (!j["relocate"].is_boolean()) Fail("relocate", "must be true or false");
       d.probe.relocate = j["relocate"].get<bool>();

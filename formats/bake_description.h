@@ -11,7 +11,7 @@
 //                              "cookie": "cookie.png", "contribution": "all|indirect"}},
 //     "rays": 1024, "bounces": 2, "coeffs": 9, "window": "none", "seed": 1,
 //     "backface_threshold": 0.25, "relocate": false, "convention": "raw",
-//     "noise_target": 0.02, "max_rays": 16384, "scene": 0 | "NAME",
+//     "noise_target": 0.02, "max_rays": 16384, "cache_rays": 0, "scene": 0 | "NAME",
 //     "exclude": ["NODE or MESH name", ...], "double_sided": false
 //   }
 // Relative paths are relative to the description's folder. Unknown keys are errors (a typo must

@@ -19,6 +19,7 @@ struct SettingLimit {
 namespace limits {
 inline constexpr SettingLimit kRays{"rays", "--rays", 4, 1 << 24};
 inline constexpr SettingLimit kMaxRays{"max_rays", "--max-rays", 4, 1 << 24};
+inline constexpr SettingLimit kCacheRays{"cache_rays", "--cache-rays", 0, 65536};
 inline constexpr SettingLimit kBounces{"bounces", "--bounces", 0, 64};
 inline constexpr SettingLimit kBackfaceThreshold{"backface_threshold", "--backface-threshold", 0, 1};
 inline constexpr SettingLimit kNoiseTarget{"noise_target", "--noise-target", 0, 1000};

@@ -43,6 +43,7 @@ std::string SettingsJson(const BakeDescription& b, const std::string& scene) {
   j["relocate"] = b.probe.relocate;
   j["noise_target"] = b.probe.noiseTarget;
   j["max_rays"] = b.probe.maxRays > 0 ? b.probe.maxRays : 16 * b.probe.rays;
+  j["cache_rays"] = b.probe.cacheRays;
   if (!b.environmentMap.empty()) {
     j["environment"] = {{"map", b.environmentMap}, {"intensity", b.environmentIntensity}, {"rotation", b.environmentRotation}};
   } else {

@@ -16,7 +16,7 @@ and add probe sets.
 The ranges below are the command line's too (a flag out of range exits 2, a key out of range
 exits 1 naming the file and the key). Positions (points, grid corners) are finite numbers
 from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits; *rays* and
-*max_rays* 4 to 16777216; *bounces* 0 to 64; *backface_threshold* 0 to 1; *noise_target* 0 to
+*max_rays* 4 to 16777216; *cache_rays* 0 to 65536; *bounces* 0 to 64; *backface_threshold* 0 to 1; *noise_target* 0 to
 1000; *seed* 0 to 9.2e18; *intensity* 0 to 1e9; *rotation* -1e6 to 1e6.
 
 *probes*: array
@@ -60,6 +60,10 @@ from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits;
 
 *max_rays*: integer
 	The most rays per probe under *noise_target* (16 x rays).
+
+*cache_rays*: integer
+	Paths gathered per cell of the surface cache shared by every probe, 0 to 65536 (0: no
+	cache). See *--cache-rays* in *probebake-probes*(1).
 
 *bounces*: integer
 	Diffuse reflections between emitter and probe (2).

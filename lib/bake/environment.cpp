@@ -232,6 +232,15 @@ Vec3 Environment::Radiance(const Vec3& d) const {
   return intensity_ * Vec3(t[0], t[1], t[2]) + constant_;
 }
 
+Vec3 Environment::RadianceOutsidePeaks(const Vec3& d) const {
+  if (!map_) return constant_;
+  const TexelPoint p = DirectionToTexelPoint(map_->layout, map_->Width(), map_->Height(), ToMap(d));
+  if (!inPeak_.empty() && inPeak_[TexelIndex(*map_, p)]) return {0, 0, 0};
+  const int i = std::clamp(int(p.x), 0, map_->Width() - 1), j = std::clamp(int(p.y), 0, map_->Height() - 1);
+  const float* t = map_->faces[p.face].Texel(i, j);
+  return intensity_ * Vec3(t[0], t[1], t[2]) + constant_;
+}
+
 std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const {
   if (black_) return std::nullopt;
   const double u2 = rng.Uniform();

@@ -35,6 +35,8 @@ class Environment {
   Environment(const Vec3& color, const Vec3& ambient);
 
   Vec3 Radiance(const Vec3& unitDirection) const;
+  // Radiance outside the peaks (below), 0 inside them.
+  Vec3 RadianceOutsidePeaks(const Vec3& unitDirection) const;
   bool IsBlack() const { return black_; }
 
   struct Sample {

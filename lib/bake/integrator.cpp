@@ -5,14 +5,6 @@
 #include "core/error.h"
 
 namespace probebake {
-namespace {
-
-struct SurfacePoint {
-  Vec3 position, normal;  // the normal faces the incoming ray
-  Vec3 albedo, emission;
-  bool backFace;
-  bool absorbs;  // a single-sided back face
-};
 
 SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origin, const Vec3& dir) {
   const Scene& scene = tracer.GetScene();
@@ -28,6 +20,8 @@ SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origi
   s.albedo = glm::clamp(s.albedo, 0.0, 1.0);
   return s;
 }
+
+namespace {
 
 double PowerHeuristic(double a, double b) { return a == 0.0 && b == 0.0 ? 1.0 : a * a / (a * a + b * b); }
 
@@ -132,6 +126,10 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       ++r.rays;
       if (!hit.hit) {
         if (depth == 0) r.escaped = true;
+        if (depth == 0 && world.fromSurfaceCache) {
+          r.radiance += path.beta * env.RadianceOutsidePeaks(d);
+          continue;
+        }
         const double weight = depth == 0 ? 1.0 : PowerHeuristic(path.bsdfPdf, env.Pdf(d));
         r.radiance += path.beta * env.Radiance(d) * weight;
         continue;
@@ -139,7 +137,7 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       const SurfacePoint s = Shade(tracer, hit, path.origin, d);
       if (depth == 0) r.backFace = s.backFace;
       if (s.absorbs) continue;
-      if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
+      if ((s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) && !(depth == 0 && world.fromSurfaceCache)) {
         double weight = 1.0;
         if (depth > 0 && world.emitters) {  // this emitter could also have been drawn at the last vertex
           // The power heuristic of the bounce's pdf b against the light's a·t²/cos, scaled by cos

@@ -31,7 +31,21 @@ struct BakeWorld {
   // Paths traced together (TraceProbeRays): their state stays in cache between the stages. Any
   // value gives the same results; 1 casts the same rays path by path (the benchmark's baseline).
   size_t wavePaths = 256;
+  // The paths start on a surface, for the surface cache (surface_cache.h): what their first ray
+  // hits emits, and the sky's peaks where it escapes, are left out (the probe's own rays add
+  // those at the surface by next-event estimation), so they bring back the light the cache holds.
+  bool fromSurfaceCache = false;
 };
+
+// What a ray's hit looks like to the integrator: the normal facing the incoming ray, the clamped
+// base colour, the emission.
+struct SurfacePoint {
+  Vec3 position, normal;
+  Vec3 albedo, emission;
+  bool backFace;
+  bool absorbs;  // a single-sided back face
+};
+SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origin, const Vec3& dir);
 
 struct ProbeRayResult {
   Vec3 radiance{0, 0, 0};

@@ -7,6 +7,7 @@
 #include <optional>
 #include <limits>
 
+#include "bake/surface_cache.h"
 #include "core/error.h"
 #include "sh/projection.h"
 #include "sphere/latlong.h"
@@ -106,7 +107,7 @@ struct SkyView {
   }
 };
 
-BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& set, size_t index, uint64_t probeId,
+BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCache& cache, const ProbeSet& set, size_t index, uint64_t probeId,
                    const ProbeBakeSettings& settings, uint64_t& cast) {
   BakedProbe probe;
   probe.requested = probe.position = set.Position(index);
@@ -117,6 +118,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
   const SkyView::Mean& meanSky = view.MeanFor(n);
   // Each estimate's terms are added to `sh` and, as L_0's luminance, to one of four interleaved
   // groups whose spread is the noise estimate.
+  double cacheVariance = 0;  // of the estimate of ∫ L dω's luminance, from the cache's cells
   auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces, double& skyL0) {
     ShAccumulator acc(settings.coeffs);
     auto add = [&](const Vec3& d, const Vec3& radiance, double w, int group) {
@@ -131,7 +133,14 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
     const StreamSeeds pathSeeds(settings.seed, probeId);
     for (int k = 0; k < n; ++k) rngs.emplace_back(pathSeeds(uint64_t(k) + 1));
     std::vector<ProbeRayResult> results(n);
-    TraceProbeRays(world, at, dirs, rngs, results);
+    if (cache.Empty()) {
+      TraceProbeRays(world, at, dirs, rngs, results);
+    } else {
+      std::vector<int32_t> cellOf;
+      std::vector<double> cellWeight;
+      cache.TraceProbeRays(world, at, dirs, rngs, results, cellOf, cellWeight);
+      cacheVariance = cache.CacheVariance(cellOf, cellWeight, weight);
+    }
     backFaces = 0;
     int escaped = 0;
     for (int k = 0; k < n; ++k) {
@@ -238,7 +247,8 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const ProbeSet& 
   double mean = 0, var = 0;
   for (double g : groups) mean += (skyL0 + 4.0 * g) / 4.0;
   for (double g : groups) var += (skyL0 + 4.0 * g - mean) * (skyL0 + 4.0 * g - mean) / 3.0;
-  probe.noise = mean > 0 ? std::sqrt(var / 4.0) / mean : 0.0;
+  // The cache's error is shared by all the groups, so their spread misses it: added apart.
+  probe.noise = mean > 0 ? std::sqrt(var / 4.0 + cacheVariance) / mean : 0.0;
   probe.sh = settings.window == ShWindow::None ? sh : ApplyShWindow(sh, settings.window).sh;
   probe.rays = n;
   return probe;
@@ -341,6 +351,7 @@ ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSe
       view.means.emplace_back(n, view.sky->MeanOutsidePeaks(4 * n));
     }
   }
+  const SurfaceCache cache(world, sets, settings.rays, settings.cacheRays, settings.seed, shard);
   std::vector<ProbeTask> tasks;  // the shard's probes; probe t of the bake is its id
   ProbeBakeResult result;
   size_t t = 0;
@@ -352,19 +363,21 @@ ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSe
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t i) {
     const ProbeTask& task = tasks[i];
     uint64_t cast = 0;
-    BakedProbe probe = BakeOne(world, view, sets[task.set], task.index, task.id, settings, cast);
+    BakedProbe probe = BakeOne(world, view, cache, sets[task.set], task.index, task.id, settings, cast);
     if (settings.noiseTarget > 0.0) {
       const int most = settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays;
       ProbeBakeSettings more = settings;
       while (probe.noise > settings.noiseTarget && more.rays * 2 <= most) {
         more.rays *= 2;
-        probe = BakeOne(world, view, sets[task.set], task.index, task.id, more, cast);
+        probe = BakeOne(world, view, cache, sets[task.set], task.index, task.id, more, cast);
       }
     }
     probe.cast = cast;
     result.sets[task.set][task.index] = probe;
     if (onProbeDone) onProbeDone(cast);
   });
+  result.rays = result.cacheRays = cache.RaysCast();
+  result.cacheCells = cache.Cells();
   for (const auto& set : result.sets)
     for (const BakedProbe& p : set) result.rays += p.cast;
   return result;
@@ -372,7 +385,7 @@ ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSe
 
 void FinishProbeBake(const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings, ProbeBakeResult& result) {
   for (size_t s = 0; s < sets.size(); ++s) FillInvalid(sets[s], result.sets[s]);
-  result.rays = 0;
+  result.rays = result.cacheRays;
   result.missedNoiseTarget = 0;
   result.worstNoise = 0;
   for (const auto& set : result.sets)

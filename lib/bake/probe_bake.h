@@ -42,6 +42,11 @@ struct ProbeBakeSettings {
   // it are counted in ProbeBakeResult.
   double noiseTarget = 0.0;
   int maxRays = 0;  // 0: 16 × rays
+  // Paths gathered per cell of the shared surface cache (surface_cache.h) that gives the light a
+  // probe ray's first hit receives from the sky outside its peaks and from other surfaces; 0 (the
+  // default): no cache, every probe ray a path of its own. Off by default because it costs more
+  // than it saves where many probes see many small cells (the example room: 1.5× the time).
+  int cacheRays = 0;
 };
 
 struct BakedProbe {
@@ -62,6 +67,8 @@ struct BakedProbe {
 struct ProbeBakeResult {
   std::vector<std::vector<BakedProbe>> sets;
   uint64_t rays = 0;
+  size_t cacheCells = 0;     // cells of the surface cache gathered
+  uint64_t cacheRays = 0;    // rays the cache cast (in `rays` too)
   // Under a noise target: the valid probes still above it at maxRays, and the largest noise of any
   // valid probe (0 without a target).
   size_t missedNoiseTarget = 0;

@@ -1,14 +1,17 @@
 // The probe bake's accuracy at default settings over the whole corpus (testing::CorpusMaps(): 18
 // Poly Haven HDRIs, the three maps of ../shared/data and the 30,000-nit one-texel sun) on both
 // scenes of tests/bake/real_scenes.h (an open city block, a room lit through an opening and a
-// doorway), against a reference of 65,536 rays per probe (64× the default; the argument changes
-// it), the estimator that ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts checks
-// against the plain sum of the rays.
+// doorway), against a reference of 65,536 rays per probe (64× the default; the first argument
+// changes it) traced as paths without the surface cache (independent of the cache's bias), the
+// estimator that ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts checks against
+// the plain sum of the rays. The second argument sets the cache's gather rays (default: the
+// setting's default; 0 measures the bake without the cache).
 // Per map and scene: the median and worst over 6 probes × 4 seeds of the RMS coefficient error
 // relative to |L_0| (9 coefficients), of the bake and of the plain sum Σ L(d_k) Y(d_k) 4π/N of the
 // same 1024 rays (the estimator before the sky's projection); then the corpus-wide median and
-// worst, and the noise estimate against the true error of L_0. About a minute on 2 idle cores:
-//   build/tests/bench/probe_accuracy [REFERENCE_RAYS]
+// worst, and the noise estimate against the true error of L_0. A few minutes on 2 idle cores:
+//   build/tests/bench/probe_accuracy [REFERENCE_RAYS [CACHE_RAYS [MAPS]]]
+// (MAPS: a comma-separated list of corpus names to restrict the sweep to.)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -33,12 +36,15 @@ double Worst(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_
 
 int main(int argc, char** argv) {
   const int referenceRays = argc > 1 ? std::atoi(argv[1]) : 65536;
+  const int cacheRays = argc > 2 ? std::atoi(argv[2]) : ProbeBakeSettings{}.cacheRays;
+  const std::string only = argc > 3 ? "," + std::string(argv[3]) + "," : "";
   const int seeds = 4;
   std::vector<double> all[2], plainAll[2];
   double noise2 = 0, error2 = 0;
   int noiseCount = 0;
   std::printf("%-28s %-5s %9s %9s %9s %9s\n", "map", "scene", "median", "worst", "plain med", "plain wst");
   for (const testing::CorpusMap& c : testing::CorpusMaps()) {
+    if (!only.empty() && only.find("," + c.name + ",") == std::string::npos) continue;
     const EnvMap map = testing::ReadCorpusMap(c);
     for (int scene = 0; scene < 2; ++scene) {
       const testing::SkyWorld w(scene == 0 ? testing::CityBlock() : testing::WindowedFlat(), Environment(map, 1.0, 0.0, {0, 0, 0}));
@@ -47,9 +53,11 @@ int main(int argc, char** argv) {
       ProbeBakeSettings s;
       s.rays = referenceRays;
       s.seed = 99;
+      s.cacheRays = 0;
       const auto reference = BakeProbes(w.world, {set}, s).sets[0];
       std::vector<double> errors, plain;
       s.rays = 1024;
+      s.cacheRays = cacheRays;
       for (int seed = 1; seed <= seeds; ++seed) {
         s.seed = uint64_t(seed);
         const auto got = BakeProbes(w.world, {set}, s).sets[0];
