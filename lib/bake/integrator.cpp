@@ -107,6 +107,7 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
   for (uint32_t k = 0; k < n; ++k) {
     w.paths[k].origin = origin;
     w.paths[k].direction = directions[k];
+    if (world.fromSurfaceCache) w.paths[k].bsdfPdf = std::max(0.0, glm::dot(world.surfaceNormal, directions[k])) * kInvPi;
     w.active[k] = k;
     results[k] = ProbeRayResult{};
   }
@@ -137,9 +138,9 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       const SurfacePoint s = Shade(tracer, hit, path.origin, d);
       if (depth == 0) r.backFace = s.backFace;
       if (s.absorbs) continue;
-      if ((s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) && !(depth == 0 && world.fromSurfaceCache)) {
+      if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
         double weight = 1.0;
-        if (depth > 0 && world.emitters) {  // this emitter could also have been drawn at the last vertex
+        if ((depth > 0 || world.fromSurfaceCache) && world.emitters) {  // this emitter could also have been drawn at the last vertex
           // The power heuristic of the bounce's pdf b against the light's a·t²/cos, scaled by cos
           // to need one division: (b cos)² / ((b cos)² + (a t²)²).
           const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));

@@ -31,10 +31,12 @@ struct BakeWorld {
   // Paths traced together (TraceProbeRays): their state stays in cache between the stages. Any
   // value gives the same results; 1 casts the same rays path by path (the benchmark's baseline).
   size_t wavePaths = 256;
-  // The paths start on a surface, for the surface cache (surface_cache.h): what their first ray
-  // hits emits, and the sky's peaks where it escapes, are left out (the probe's own rays add
-  // those at the surface by next-event estimation), so they bring back the light the cache holds.
+  // The paths start on a surface of this normal, for the surface cache (surface_cache.h), their
+  // first rays cosine-distributed: where the first ray escapes, the sky's peaks are left out
+  // (the probe's rays add them at the surface by next-event estimation), and an emitter it hits
+  // is weighed by the power heuristic against the cache's own emitter draws at the surface.
   bool fromSurfaceCache = false;
+  Vec3 surfaceNormal{0, 0, 0};
 };
 
 // What a ray's hit looks like to the integrator: the normal facing the incoming ray, the clamped

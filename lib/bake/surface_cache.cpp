@@ -103,8 +103,11 @@ SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& 
   gatherWorld.bounces = world.bounces - 1;
   gatherWorld.fromSurfaceCache = true;
   std::vector<uint64_t> cellCast(gatherAt.size(), 0);
+  const Scene& scene = tracer.GetScene();
   tbb::parallel_for(size_t(0), gatherAt.size(), [&](size_t c) {
     const Landing& l = *gatherAt[c];
+    BakeWorld cellWorld = gatherWorld;
+    cellWorld.surfaceNormal = l.normal;
     const Key& key = l.key;
     const uint64_t id = MixBits(MixBits(MixBits(uint64_t(key.level) * 8 + uint64_t(key.face)) ^ uint64_t(key.x)) ^ uint64_t(key.y)) ^ uint64_t(key.z);
     const StreamSeeds streams(seed ^ 0xcac4e5eedull, id);
@@ -114,13 +117,41 @@ SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& 
     rngs.reserve(dirs.size());
     for (size_t g = 0; g < dirs.size(); ++g) rngs.emplace_back(streams(g + 1));
     std::vector<ProbeRayResult> results(dirs.size());
-    probebake::TraceProbeRays(gatherWorld, l.position + world.epsilon * l.normal, dirs, rngs, results);
+    const Vec3 origin = l.position + world.epsilon * l.normal;
+    probebake::TraceProbeRays(cellWorld, origin, dirs, rngs, results);
+    // The emitters' direct light at the cell: a draw per gather ray, combined with the gather
+    // rays' hits of the same emitters by the power heuristic (as the integrator's vertices do).
+    std::vector<Vec3> emitted(dirs.size(), Vec3(0, 0, 0));
+    if (world.emitters && !world.emitters->Empty()) {
+      RayBatch shadows;
+      std::vector<uint32_t> of;
+      for (size_t g = 0; g < dirs.size(); ++g) {
+        const EmitterSampler::Sample e = world.emitters->Draw(rngs[g]);
+        Vec3 toLight = e.position - l.position;
+        const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
+        toLight *= 1.0 / dist;
+        const double cs = glm::dot(l.normal, toLight), cosSigned = -glm::dot(e.normal, toLight);
+        const double cosLight = e.material->doubleSided ? std::abs(cosSigned) : cosSigned;
+        if (!(cs > 0.0 && cosLight > 0.0 && dist > world.epsilon)) continue;
+        const double light = e.pdfArea * dist2, bsdf = cosLight * cs * kInvPi;
+        // E's estimate is π × the mean of L; this draw adds cs·Le·cosL/(pdf d²) × its weight to E.
+        emitted[g] = scene.Emission(e.triangle, e.u, e.v) * (cs * light * cosLight / (light * light + bsdf * bsdf) / kPi);
+        shadows.Add(origin, toLight, dist * (1.0 - 1e-4));
+        of.push_back(uint32_t(g));
+      }
+      tracer.Occluded(shadows);
+      for (size_t q = 0; q < of.size(); ++q) {
+        ++results[of[q]].rays;
+        if (shadows.Blocked(q)) emitted[of[q]] = Vec3(0, 0, 0);
+      }
+    }
     // E = ∫ L cos dω ≈ π × the mean of L over cosine-distributed directions.
     Vec3 sum(0, 0, 0);
     double lum = 0, lum2 = 0;
-    for (const ProbeRayResult& r : results) {
-      sum += r.radiance;
-      const double y = kPi * Luminance(r.radiance);
+    for (size_t g = 0; g < results.size(); ++g) {
+      const ProbeRayResult& r = results[g];
+      sum += r.radiance + emitted[g];
+      const double y = kPi * Luminance(r.radiance + emitted[g]);
       lum += y;
       lum2 += y * y;
       cellCast[c] += r.rays;
@@ -141,7 +172,6 @@ int32_t SurfaceCache::Find(const Key& key) const {
 void SurfaceCache::TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
                                   std::span<ProbeRayResult> results, std::vector<int32_t>& cellOf, std::vector<double>& cellWeight) const {
   const RayTracer& tracer = *world.tracer;
-  const Scene& scene = tracer.GetScene();
   const Environment& env = *world.environment;
   const size_t n = directions.size();
   cellOf.assign(n, -1);
@@ -188,18 +218,6 @@ void SurfaceCache::TraceProbeRays(const BakeWorld& world, const Vec3& origin, st
       if (!(c > 0.0) || !(a.illuminance.x > 0 || a.illuminance.y > 0 || a.illuminance.z > 0)) continue;
       shadows.Add(offset, a.towardLight, std::isinf(a.distance) ? INFINITY : a.distance * (1.0 - 1e-6));
       pending.push_back({uint32_t(k), reflect * a.illuminance * c});
-    }
-    if (world.emitters && !world.emitters->Empty()) {
-      const EmitterSampler::Sample e = world.emitters->Draw(rng);
-      Vec3 toLight = e.position - s.position;
-      const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
-      toLight *= 1.0 / dist;
-      const double c = glm::dot(s.normal, toLight), cosSigned = -glm::dot(e.normal, toLight);
-      const double cosLight = e.material->doubleSided ? std::abs(cosSigned) : cosSigned;
-      if (c > 0.0 && cosLight > 0.0 && dist > world.epsilon && e.pdfArea > 0.0) {
-        shadows.Add(offset, toLight, dist * (1.0 - 1e-4));
-        pending.push_back({uint32_t(k), reflect * scene.Emission(e.triangle, e.u, e.v) * (c * cosLight / (e.pdfArea * dist2))});
-      }
     }
     // The peaks: kPeakDraws draws stratified over them (a studio's lamps, a sun partly hidden).
     for (int j = 0; j < kPeakDraws && env.HasPeaks(); ++j) {

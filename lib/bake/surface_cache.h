@@ -1,12 +1,16 @@
 #pragma once
 // A cache of the light that reaches the scene's surfaces where the probes look, shared by every
 // probe of a bake (final gathering). A probe ray's first hit x takes
-//   H(x) = Le(x) + ρ/π [E_direct,lights+emitters+peaks(x) + E_cache(cell of x)],
-// the direct light of the punctual lights, the emitters and the sky's peaks by next-event
-// estimation at x itself (sharp shadows), and the rest, the sky outside its peaks and the light
-// of other surfaces (up to bounces − 1 more reflections), from the cache: E_cache of a cell is
-// gathered once at a point of it by `gatherRays` paths, cosine-distributed, so each probe's
-// bounce noise becomes one well-converged estimate that every probe seeing the cell shares.
+//   H(x) = Le(x) + ρ/π [E_direct,lights+peaks(x) + E_cache(cell of x)],
+// the direct light of the punctual lights and the sky's peaks by next-event estimation at x
+// itself (sharp shadows), and the rest, the sky outside its peaks, the emissive surfaces and the
+// light of other surfaces (up to bounces − 1 more reflections), from the cache: E_cache of a
+// cell is gathered once at a point of it by `gatherRays` paths, cosine-distributed, with an
+// emitter draw each combined with their hits by the power heuristic, so each probe's bounce
+// noise becomes one well-converged estimate that every probe seeing the cell shares. (Emitters
+// drawn at x alone, without the bounce to weigh them against, gave a furnace's first bounce
+// 5% low at 4096 rays and 23% high at 16,384: the draws near a box's edges have no finite
+// variance.)
 //
 // Cells are cubes on the surfaces (one per dominant axis of the facing normal), of a size that
 // grows with the distance from the probe, a power of two near kCellAngle × the hit distance, so a

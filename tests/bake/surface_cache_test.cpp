@@ -44,7 +44,7 @@ TEST(SurfaceCache, FurnaceGivesTheGeometricSeriesOfBounces) {
     SkyWorld w(Scene(scene), Environment(), b);
     w.world.epsilon = 1e-5;
     ProbeBakeSettings s;
-    s.rays = 4096;
+    s.rays = 16384;
     s.cacheRays = 32;
     const ProbeBakeResult r = BakeProbes(w.world, {ProbeSet::Points({{0.1, -0.2, 0.3}})}, s);
     const BakedProbe& p = r.sets[0][0];
