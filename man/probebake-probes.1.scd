@@ -167,13 +167,14 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 *--cache-rays* _n_
 	Light that a probe ray's first hit receives from the sky outside its peaks and from other
 	surfaces taken from a cache shared by every probe, each of its cells gathered once with _n_
-	paths, instead of a path per probe ray (final gathering); the direct light of the lights,
-	the emissive surfaces and the sky's peaks is still sampled at each hit. Cells are a quarter
-	of their distance from the probe across, so the cache's bias is the irradiance's change
-	within that; its noise is in each probe's noise estimate. 0 to 65536 (default 0: no cache).
-	In a room lit through an opening it halves the error at 1024 rays (README, "Probe bake");
-	where many probes see many small cells it costs more than it saves (the example room: about
-	1.5x the time at 16).
+	paths, instead of a path per probe ray (final gathering); the direct light of the punctual
+	lights and of the sky's peaks is still sampled at each hit (the emissive surfaces' light is
+	in the cache). Cells are a quarter of their distance from the probe across, so the cache's
+	bias is the irradiance's change within that; its noise is in each probe's noise estimate.
+	The same bytes for any thread count and shard. 0 to 65536 (default 0: no cache). At 64, in
+	a room lit through an opening, the corpus median error at 1024 rays fell from 9.8% to 3.4%
+	(README, "Probe bake"); where many probes see many small cells it costs far more than it
+	saves (the example room: about 4x the time at 16).
 
 *--coeffs* _9|16_
 	SH coefficients per probe (default 9).

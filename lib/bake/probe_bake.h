@@ -45,7 +45,7 @@ struct ProbeBakeSettings {
   // Paths gathered per cell of the shared surface cache (surface_cache.h) that gives the light a
   // probe ray's first hit receives from the sky outside its peaks and from other surfaces; 0 (the
   // default): no cache, every probe ray a path of its own. Off by default because it costs more
-  // than it saves where many probes see many small cells (the example room: 1.5× the time).
+  // than it saves where many probes see many small cells (the example room: 4× the time at 16).
   int cacheRays = 0;
 };
 
