@@ -28,7 +28,7 @@ struct ProbesFlags {
   double spacing = 0, backfaceThreshold = -1, noiseTarget = -1;  // −1: not given
   double error = 0, minSpacing = 0;  // 0: not given
   bool adaptive = false;
-  int rays = 0, maxRays = 0;
+  int rays = 0, maxRays = 0, cacheRays = -1;  // cacheRays −1: not given
   std::string coeffs;
   bool relocate = false, ktx2 = false;
   SceneLightFlags lighting;
@@ -84,6 +84,7 @@ int RunProbes(const ProbesFlags& f) {
   if (f.rays) b.probe.rays = f.rays;
   if (f.noiseTarget >= 0) b.probe.noiseTarget = f.noiseTarget;
   if (f.maxRays) b.probe.maxRays = f.maxRays;
+  if (f.cacheRays >= 0) b.probe.cacheRays = f.cacheRays;
   if (f.coeffs == "auto") {
     spec.autoCoeffs = true;
     if (f.error > 0) spec.coeffsError = f.error;
@@ -227,6 +228,8 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--noise-target", f->noiseTarget, "Bake again with twice the rays any probe whose relative noise of L0 exceeds this")
       ->check(Within(limits::kNoiseTarget));
   sub->add_option("--max-rays", f->maxRays, "Most rays per probe under --noise-target (default 16 x --rays)")->check(Within(limits::kMaxRays));
+  sub->add_option("--cache-rays", f->cacheRays, "Paths gathered per cell of a surface cache shared by all probes (0, the default: none)")
+      ->check(Within(limits::kCacheRays));
   sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9, 16 or auto (4, 9 or 16 from --error; default 9)");
   sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");
   sub->add_option("--convention", f->convention, "Coefficients as stored for: raw (default), three, filament, unity, godot, babylon, ext-ibl");

@@ -190,6 +190,18 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 *--max-rays* _n_
 	The most rays per probe under *--noise-target*, 4 to 16777216 (default 16 x *--rays*).
 
+*--cache-rays* _n_
+	Light that a probe ray's first hit receives from the sky outside its peaks and from other
+	surfaces taken from a cache shared by every probe, each of its cells gathered once with _n_
+	paths, instead of a path per probe ray (final gathering); the direct light of the punctual
+	lights and of the sky's peaks is still sampled at each hit (the emissive surfaces' light is
+	in the cache). Cells are a quarter of their distance from the probe across, so the cache's
+	bias is the irradiance's change within that; its noise is in each probe's noise estimate.
+	The same bytes for any thread count and shard. 0 to 65536 (default 0: no cache). At 64, in
+	a room lit through an opening, the corpus median error at 1024 rays fell from 9.8% to 3.4%
+	(README, "Probe bake"); where many probes see many small cells it costs far more than it
+	saves (the example room: about 4x the time at 16).
+
 *--coeffs* _9|16|auto_
 	SH coefficients per probe (default 9). *auto*: bake with 16 and keep 4, 9 or 16: band l is
 	kept when the 95th percentile over a set's valid probes of its RMS radiance relative to the

@@ -5,14 +5,6 @@
 #include "core/error.h"
 
 namespace probebake {
-namespace {
-
-struct SurfacePoint {
-  Vec3 position, normal;  // the normal faces the incoming ray
-  Vec3 albedo, emission;
-  bool backFace;
-  bool absorbs;  // a single-sided back face
-};
 
 SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origin, const Vec3& dir) {
   const Scene& scene = tracer.GetScene();
@@ -28,6 +20,8 @@ SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origi
   s.albedo = glm::clamp(s.albedo, 0.0, 1.0);
   return s;
 }
+
+namespace {
 
 double PowerHeuristic(double a, double b) { return a == 0.0 && b == 0.0 ? 1.0 : a * a / (a * a + b * b); }
 
@@ -113,6 +107,7 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
   for (uint32_t k = 0; k < n; ++k) {
     w.paths[k].origin = origin;
     w.paths[k].direction = directions[k];
+    if (world.fromSurfaceCache) w.paths[k].bsdfPdf = std::max(0.0, glm::dot(world.surfaceNormal, directions[k])) * kInvPi;
     w.active[k] = k;
     results[k] = ProbeRayResult{};
   }
@@ -132,6 +127,10 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       ++r.rays;
       if (!hit.hit) {
         if (depth == 0) r.escaped = true;
+        if (depth == 0 && world.fromSurfaceCache) {
+          r.radiance += path.beta * env.RadianceOutsidePeaks(d);
+          continue;
+        }
         const double weight = depth == 0 ? 1.0 : PowerHeuristic(path.bsdfPdf, env.Pdf(d));
         r.radiance += path.beta * env.Radiance(d) * weight;
         continue;
@@ -142,7 +141,7 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
       if (s.absorbs) continue;
       if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
         double weight = 1.0;
-        if (depth > 0 && world.emitters) {  // this emitter could also have been drawn at the last vertex
+        if ((depth > 0 || world.fromSurfaceCache) && world.emitters) {  // this emitter could also have been drawn at the last vertex
           // The power heuristic of the bounce's pdf b against the light's a·t²/cos, scaled by cos
           // to need one division: (b cos)² / ((b cos)² + (a t²)²).
           const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));

@@ -7,7 +7,9 @@
 // (probe_bake.cpp derives it):
 //   L_i = α P_i[S°] + Σ_k (V_k − α) S̄°(d_k) Y_i(d_k) 4π/N + Σ_{k hit} H_k Y_i(d_k) 4π/N
 //       + β P_i[S^peak] + Σ_j (V_j − β) S(e_j) Y_i(e_j) / (M q(e_j)),
-// V_k = 1 where ray k escaped, H_k the radiance the path tracer brings back from its hit, S̄° the
+// V_k = 1 where ray k escaped, H_k the radiance the path tracer brings back from its hit (or,
+// with cacheRays > 0, the hit's emission and direct light plus the shared surface cache's
+// light, surface_cache.h), S̄° the
 // rest of the sky averaged over cells finer than a ray's (Environment::MeanOutsidePeaks), e_j
 // M = N/4 shadow rays drawn over the peaks alone with density q, α and β the fractions of rays
 // and of peak draws that were clear. A probe with a clear view of the sky (α = β = 1) is the map's
@@ -42,6 +44,11 @@ struct ProbeBakeSettings {
   // it are counted in ProbeBakeResult.
   double noiseTarget = 0.0;
   int maxRays = 0;  // 0: 16 × rays
+  // Paths gathered per cell of the shared surface cache (surface_cache.h) that gives the light a
+  // probe ray's first hit receives from the sky outside its peaks and from other surfaces; 0 (the
+  // default): no cache, every probe ray a path of its own. Off by default because it costs more
+  // than it saves where many probes see many small cells (the example room: 4× the time at 16).
+  int cacheRays = 0;
 };
 
 struct BakedProbe {
@@ -65,6 +72,8 @@ struct BakedProbe {
 struct ProbeBakeResult {
   std::vector<std::vector<BakedProbe>> sets;
   uint64_t rays = 0;
+  size_t cacheCells = 0;     // cells of the surface cache gathered
+  uint64_t cacheRays = 0;    // rays the cache cast (in `rays` too)
   // Under a noise target: the valid probes still above it at maxRays, and the largest noise of any
   // valid probe (0 without a target).
   size_t missedNoiseTarget = 0;
