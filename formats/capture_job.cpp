@@ -37,14 +37,14 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
         throw Error("cannot capture '" + spec.scenePath + "': the radiance is not a finite 32-bit float; the environment, the ambient or a light is too bright");
 
   EnvWriteOptions write;
-  write.storage = spec.to ? *spec.to : (IsTextureFormat(*format) ? EnvStorage::Cube : EnvStorage::LatLong);
+  write.storage = OutputStorage(*format, spec.to);
   write.metadata = {{"probebake.capture", "radiance at (" + std::to_string(spec.at.x) + ", " + std::to_string(spec.at.y) + ", " +
                                               std::to_string(spec.at.z) + "), nits; " + std::to_string(spec.samples) + " rays per texel"}};
   const Layout layout = StorageLayout(write.storage);
   EnvMap out = cube;
   if (layout != Layout::Cube) {
     int w, h;
-    OutputDimensions(layout, layout == Layout::LatLong ? spec.size * 2 : spec.size * 4, w, h);
+    LayoutDimensions(layout, layout == Layout::LatLong ? spec.size * 2 : spec.size * 4, w, h);
     out = Resample(cube, layout, w, h);
   }
   OutputBatch outputs;  // the capture and its chain renamed into place together

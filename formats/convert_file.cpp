@@ -9,14 +9,9 @@
 
 namespace probebake {
 
-void OutputDimensions(Layout layout, int size, int& width, int& height) {
-  width = layout == Layout::LatLong ? 2 * size : size;
-  height = size;
-}
-
 int DefaultOutputSize(const EnvMap& input, Layout output) {
   const double texels = double(input.Width()) * input.Height() * input.FaceCount();
-  const double perUnit = output == Layout::Cube ? 6.0 : (output == Layout::LatLong ? 2.0 : 1.0);
+  const double perUnit = double(Traits(output).faces * Traits(output).aspect);  // texels per size²
   const double size = std::sqrt(texels / perUnit);
   return std::max(2, int(std::exp2(std::round(std::log2(size)))));
 }
@@ -29,7 +24,7 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
     // Readable inputs, but not outputs anyone bakes to: say so rather than guess.
     throw UsageError("cannot write '" + spec.output + "': outputs are .exr, .hdr, .png, .ktx2 or .dds");
   }
-  report.outputStorage = spec.to ? *spec.to : (IsTextureFormat(*outFormat) ? EnvStorage::Cube : EnvStorage::LatLong);
+  report.outputStorage = OutputStorage(*outFormat, spec.to);
   if (IsTextureFormat(*outFormat) && IsAtlas(report.outputStorage))
     throw UsageError("cannot write '" + spec.output + "': a KTX2 / DDS file holds a cube or one 2-D map, not an atlas");
   if (!IsTextureFormat(*outFormat) && report.outputStorage == EnvStorage::Cube)
@@ -58,7 +53,7 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   const int size = spec.size > 0 ? spec.size : DefaultOutputSize(map, outLayout);
   if (size < 2) throw UsageError("--size must be at least 2");
   if (size > 32768) throw UsageError("--size " + std::to_string(size) + " is larger than 32768");
-  OutputDimensions(outLayout, size, report.outputWidth, report.outputHeight);
+  LayoutDimensions(outLayout, size, report.outputWidth, report.outputHeight);
   const auto t2 = Clock::now();
   EnvMap out = Resample(map, outLayout, report.outputWidth, report.outputHeight, spec.resample);
   const auto t3 = Clock::now();

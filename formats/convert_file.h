@@ -39,9 +39,6 @@ struct ConvertReport {
 // The output size for a layout when the user gives none: the same texel count as the input,
 // rounded to the nearest power of two of the layout's size parameter (face edge; lat-long height).
 int DefaultOutputSize(const EnvMap& input, Layout output);
-// Width and height of a layout for a size parameter: a cube face or square map is N×N, a
-// lat-long N high and 2N wide.
-void OutputDimensions(Layout layout, int size, int& width, int& height);
 
 ConvertReport ConvertFile(const ConvertSpec& spec);
 

@@ -13,34 +13,41 @@ namespace probebake {
 namespace fs = std::filesystem;
 namespace {
 
-struct StorageName {
+// The storages' table: how each is named and which layout and atlas it holds. A new layout adds
+// its row here too (and its recognition below if a file's shape can tell it).
+struct StorageTraits {
   EnvStorage storage;
   const char* name;
+  Layout layout;
+  std::optional<CubeAtlas> atlas;
 };
-constexpr StorageName kStorageNames[] = {
-    {EnvStorage::LatLong, "latlong"}, {EnvStorage::MirrorBall, "mirrorball"}, {EnvStorage::Angular, "angular"},
-    {EnvStorage::Octahedral, "octahedral"}, {EnvStorage::Cube, "cube"},       {EnvStorage::HCross, "hcross"},
-    {EnvStorage::VCross, "vcross"},   {EnvStorage::HStrip, "hstrip"},         {EnvStorage::VStrip, "vstrip"},
-    {EnvStorage::Faces, "faces"},
+constexpr StorageTraits kStorages[] = {
+    {EnvStorage::LatLong, "latlong", Layout::LatLong, std::nullopt},
+    {EnvStorage::MirrorBall, "mirrorball", Layout::MirrorBall, std::nullopt},
+    {EnvStorage::Angular, "angular", Layout::Angular, std::nullopt},
+    {EnvStorage::Octahedral, "octahedral", Layout::Octahedral, std::nullopt},
+    {EnvStorage::Cube, "cube", Layout::Cube, std::nullopt},
+    {EnvStorage::HCross, "hcross", Layout::Cube, CubeAtlas::HCross},
+    {EnvStorage::VCross, "vcross", Layout::Cube, CubeAtlas::VCross},
+    {EnvStorage::HStrip, "hstrip", Layout::Cube, CubeAtlas::HStrip},
+    {EnvStorage::VStrip, "vstrip", Layout::Cube, CubeAtlas::VStrip},
+    {EnvStorage::Faces, "faces", Layout::Cube, std::nullopt},
 };
 
-std::optional<CubeAtlas> AtlasOf(EnvStorage s) {
-  switch (s) {
-    case EnvStorage::HCross: return CubeAtlas::HCross;
-    case EnvStorage::VCross: return CubeAtlas::VCross;
-    case EnvStorage::HStrip: return CubeAtlas::HStrip;
-    case EnvStorage::VStrip: return CubeAtlas::VStrip;
-    default: return std::nullopt;
-  }
+constexpr bool StoragesInEnumOrder() {
+  for (size_t k = 0; k < std::size(kStorages); ++k)
+    if (size_t(kStorages[k].storage) != k) return false;
+  return true;
 }
+static_assert(StoragesInEnumOrder(), "kStorages must list the storages in enum order: StorageTraitsOf indexes it");
+
+const StorageTraits& StorageTraitsOf(EnvStorage s) { return kStorages[size_t(s)]; }
+
+std::optional<CubeAtlas> AtlasOf(EnvStorage s) { return StorageTraitsOf(s).atlas; }
 
 EnvStorage StorageOfAtlas(CubeAtlas a) {
-  switch (a) {
-    case CubeAtlas::HCross: return EnvStorage::HCross;
-    case CubeAtlas::VCross: return EnvStorage::VCross;
-    case CubeAtlas::HStrip: return EnvStorage::HStrip;
-    case CubeAtlas::VStrip: return EnvStorage::VStrip;
-  }
+  for (const StorageTraits& s : kStorages)
+    if (s.atlas == a) return s.storage;
   return EnvStorage::HCross;
 }
 
@@ -89,32 +96,24 @@ namespace {
 LoadedEnvMap ReadEnvMapFile(const std::string& path, const EnvReadOptions& options);  // below ReadEnvMap, which wraps it
 }  // namespace
 
-const char* EnvStorageName(EnvStorage storage) {
-  for (const auto& s : kStorageNames)
-    if (s.storage == storage) return s.name;
-  return "?";
-}
+const char* EnvStorageName(EnvStorage storage) { return StorageTraitsOf(storage).name; }
 
 std::optional<EnvStorage> ParseEnvStorage(const std::string& name) {
-  for (const auto& s : kStorageNames)
+  for (const auto& s : kStorages)
     if (name == s.name) return s.storage;
   return std::nullopt;
 }
 
 std::string EnvStorageNames() {
   std::string s;
-  for (const auto& n : kStorageNames) s += (s.empty() ? "" : ", ") + std::string(n.name);
+  for (const auto& n : kStorages) s += (s.empty() ? "" : ", ") + std::string(n.name);
   return s;
 }
 
-Layout StorageLayout(EnvStorage storage) {
-  switch (storage) {
-    case EnvStorage::LatLong: return Layout::LatLong;
-    case EnvStorage::MirrorBall: return Layout::MirrorBall;
-    case EnvStorage::Angular: return Layout::Angular;
-    case EnvStorage::Octahedral: return Layout::Octahedral;
-    default: return Layout::Cube;
-  }
+Layout StorageLayout(EnvStorage storage) { return StorageTraitsOf(storage).layout; }
+
+EnvStorage OutputStorage(ImageFormat format, std::optional<EnvStorage> to) {
+  return to ? *to : (IsTextureFormat(format) ? EnvStorage::Cube : EnvStorage::LatLong);
 }
 
 bool IsAtlas(EnvStorage storage) { return AtlasOf(storage).has_value(); }
@@ -215,7 +214,7 @@ LoadedEnvMap ReadEnvMapFile(const std::string& path, const EnvReadOptions& optio
     return out;
   }
   out.map.layout = StorageLayout(*storage);
-  if (out.map.layout == Layout::LatLong) {
+  if (!Traits(out.map.layout).square) {
     if (w != 2 * h) out.warnings.push_back("'" + path + "' is " + SizeText(w, h) + ", not 2:1; reading it as lat-long anyway");
   } else if (w != h) {
     throw Error("cannot read '" + path + "': a " + std::string(EnvStorageName(*storage)) + " map must be square, this is " + SizeText(w, h));
@@ -242,7 +241,7 @@ Texture MakeTexture(EnvMap map, const EnvWriteOptions& options) {
     previous.layout = map.layout;
     previous.faces = tex.levels.back();
     // A 1-texel-wide level of a non-square layout cannot be resampled as that layout: box it.
-    if (map.layout != Layout::LatLong && w != h) break;
+    if (Traits(map.layout).square && w != h) break;
     tex.levels.push_back(Resample(previous, map.layout, w, h).faces);
   }
   return tex;

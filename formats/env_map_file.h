@@ -30,6 +30,9 @@ std::optional<EnvStorage> ParseEnvStorage(const std::string& name);
 std::string EnvStorageNames();  // for messages and --help
 Layout StorageLayout(EnvStorage storage);
 bool IsAtlas(EnvStorage storage);  // hcross, vcross, hstrip, vstrip
+// What an output file holds when the user names no layout (`to`): the extension decides, a cube
+// for .ktx2 and .dds, a lat-long otherwise.
+EnvStorage OutputStorage(ImageFormat format, std::optional<EnvStorage> to);
 
 struct EnvReadOptions {
   std::optional<EnvStorage> from;

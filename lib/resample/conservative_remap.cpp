@@ -146,8 +146,8 @@ class Remapper {
   Remapper(const EnvMap& source, Layout layout, int width, int height, const std::vector<OutputNeed>& need, double tolerance)
       : source_(source), in_(source.layout), sw_(source.Width()), sh_(source.Height()), out_(layout), ow_(width),
         oh_(height), need_(need), tolerance_(tolerance), inOmega_(source.layout, sw_, sh_) {
-    const bool gnomonicIn = in_ == Layout::Cube || in_ == Layout::Octahedral;
-    gnomonicOut_ = out_ == Layout::Cube || out_ == Layout::Octahedral;
+    const bool gnomonicIn = Traits(in_).straightEdges;
+    gnomonicOut_ = Traits(out_).straightEdges;
     straight_ = (gnomonicIn && gnomonicOut_) || (in_ == Layout::LatLong && out_ == Layout::LatLong);
     anyFar_ = std::find(need.begin(), need.end(), OutputNeed::Far) != need.end();
     if (in_ == Layout::LatLong) {
@@ -166,8 +166,7 @@ class Remapper {
     // The disc layouts' charts curve fast near the rim, where chords are costly and the maps
     // least reliable (CONVENTIONS.md): their edges get 10× the sliver.
     if (IsDiscLayout(in_) || IsDiscLayout(out_)) tolerance_ *= 10.0;
-    if (out_ == Layout::MirrorBall) potential_ = MirrorBallPotential;
-    if (out_ == Layout::Angular) potential_ = AngularPotential;
+    potential_ = Traits(out_).discPotential;
   }
 
   struct Piece {
@@ -197,7 +196,7 @@ class Remapper {
         x = int(std::floor(x0 - margin));
         y = int(std::floor(y0 - margin));
         whole = x == int(std::floor(x1 + margin)) && y == int(std::floor(y1 + margin)) && y >= 0 && y < oh_ &&
-                (out_ == Layout::LatLong || (x >= 0 && x < ow_));
+                (Traits(out_).wrapsAround || (x >= 0 && x < ow_));
       }
       if (!whole) {
         CutTexel(face, i, j, s, local, pieces);
@@ -205,8 +204,8 @@ class Remapper {
       }
       const double omegaIn = inOmega_.At(face, i, j);
       if (!(omegaIn > 0.0)) continue;
-      const int f = out_ == Layout::Cube ? chart % 8 : 0;
-      const uint32_t o = OutputIndex(f, out_ == Layout::LatLong ? ((x % ow_) + ow_) % ow_ : x, y);
+      const int f = Traits(out_).faces > 1 ? chart % 8 : 0;
+      const uint32_t o = OutputIndex(f, Traits(out_).wrapsAround ? ((x % ow_) + ow_) % ow_ : x, y);
       if (need_[o] == OutputNeed::Exact) pieces.push_back({o, uint32_t(i), omegaIn});
     }
   }
@@ -621,7 +620,7 @@ class Remapper {
       }
       return true;
     }
-    ClipToGrid(s.chart, ow_, oh_, out_ == Layout::LatLong, s, [&](int x, int y, const Polygon2& cell) {
+    ClipToGrid(s.chart, ow_, oh_, Traits(out_).wrapsAround, s, [&](int x, int y, const Polygon2& cell) {
       local.push_back({OutputIndex(face, x, y), 0, PieceSolidAngle(face, cell, s)});
     });
     return true;

@@ -1,22 +1,16 @@
 #pragma once
 // An environment map in one of the sphere layouts, and the layout-generic operations every
 // algorithm uses: texel → direction, direction → texel, exact texel solid angle, point Jacobian.
-// Pixel coordinates are continuous: texel (i, j) covers [i, i+1) × [j, j+1), its centre is at
-// (i + 0.5, j + 0.5), row 0 is the top of the stored image.
-#include <optional>
+// Pixel coordinates are continuous (TexelPoint, sphere/layout.h); each operation reads the
+// layout's row of the traits table.
 #include <string>
 #include <vector>
 
 #include "core/math.h"
 #include "image/image.h"
+#include "sphere/layout.h"
 
 namespace probebake {
-
-enum class Layout : uint8_t { LatLong, MirrorBall, Angular, Octahedral, Cube };
-
-const char* LayoutName(Layout layout);                       // "latlong", "mirrorball", ...
-std::optional<Layout> ParseLayout(const std::string& name);  // accepts LayoutName's spellings
-bool IsDiscLayout(Layout layout);                            // mirror ball and angular map
 
 struct EnvMap {
   Layout layout = Layout::LatLong;
@@ -27,19 +21,11 @@ struct EnvMap {
   int FaceCount() const { return int(faces.size()); }
 };
 
-// A point of a map in continuous pixel coordinates.
-struct TexelPoint {
-  int face = 0;
-  double x = 0, y = 0;
-};
-
 Vec3 TexelPointToDirection(Layout layout, int width, int height, const TexelPoint& p);  // normalised
 // The same direction, not normalised for the cube (the point on the face): for consumers that are
 // scale-free, such as DirectionToTexelPoint into a lat-long or cube map. The normalisation is
 // most of the cost of a cube texel's direction.
 Vec3 TexelPointToRay(Layout layout, int width, int height, const TexelPoint& p);
-// Whether DirectionToTexelPoint of this layout accepts a direction of any length.
-inline bool IsScaleFreeLookup(Layout layout) { return layout == Layout::LatLong || layout == Layout::Cube; }
 TexelPoint DirectionToTexelPoint(Layout layout, int width, int height, const Vec3& d);
 // Exact solid angle of texel (i, j) of `face`; over the whole map the texels sum to 4π.
 double TexelSolidAngle(Layout layout, int width, int height, int face, int i, int j);

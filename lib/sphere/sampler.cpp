@@ -12,7 +12,7 @@ namespace probebake {
 EnvSampler::EnvSampler(const EnvMap& map) : map_(map), width_(map.Width()), height_(map.Height()) {
   // The border filling and the lookups index every face by the first face's size, and a cube's
   // borders by its side: anything else would read past the faces.
-  const int expected = map.layout == Layout::Cube ? 6 : 1;
+  const int expected = Traits(map.layout).faces;
   PROBEBAKE_CHECK(map.FaceCount() == expected && width_ >= 1 && height_ >= 1,
                   std::string("a ") + LayoutName(map.layout) + " map needs " + std::to_string(expected) +
                       " non-empty face(s), this one has " + std::to_string(map.FaceCount()));
