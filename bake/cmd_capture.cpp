@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "bake/command.h"
+#include "bake/enum_flags.h"
 #include "bake/forward.h"
 #include "bake/scene_flags.h"
 #include "core/error.h"
@@ -34,13 +35,8 @@ int RunCaptureCommand(const CaptureFlags& f) {
   CheckPosition(spec.at, "--at " + f.at);
   spec.size = f.size;
   spec.samples = f.samples;
-  if (!f.to.empty()) {
-    spec.to = ParseEnvStorage(f.to);
-    if (!spec.to) throw UsageError("--to " + f.to + ": unknown layout (known: " + EnvStorageNames() + ")");
-  }
-  const auto model = ParseLobeModel(f.model);
-  if (!model) throw UsageError("--model " + f.model + ": unknown (known: ggx, phong, blinn)");
-  spec.prefilter.model = *model;
+  spec.to = OptionalLayoutFlag("--to", f.to);
+  spec.prefilter.model = ModelFlag(f.model);
   spec.prefilter.samples = f.prefilterSamples;
   const CaptureReport r = RunCapture(spec);
   for (const std::string& w : r.warnings) Warn("capture", w, f.common);

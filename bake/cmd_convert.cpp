@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "bake/command.h"
+#include "bake/enum_flags.h"
 #include "core/error.h"
 #include "formats/convert_file.h"
 
@@ -26,31 +27,17 @@ int RunConvert(const ConvertFlags& f) {
   ConvertSpec spec;
   spec.input = f.input;
   spec.output = f.output;
-  if (!f.from.empty()) {
-    spec.read.from = ParseEnvStorage(f.from);
-    if (!spec.read.from) throw UsageError("--from " + f.from + ": unknown layout (known: " + EnvStorageNames() + ")");
-  }
-  if (!f.to.empty()) {
-    spec.to = ParseEnvStorage(f.to);
-    if (!spec.to) throw UsageError("--to " + f.to + ": unknown layout (known: " + EnvStorageNames() + ")");
-  }
-  if (!f.format.empty()) {
-    if (f.format == "half") spec.exrPixelType = ExrPixelType::Half;
-    else if (f.format == "float") spec.exrPixelType = ExrPixelType::Float;
-    else if (auto pf = ParsePixelFormat(f.format)) spec.textureFormat = *pf;
-    else throw UsageError("--format " + f.format + ": unknown (EXR: half, float; KTX2/DDS: " + PixelFormatNames() + ")");
-  }
+  spec.read.from = OptionalLayoutFlag("--from", f.from);
+  spec.to = OptionalLayoutFlag("--to", f.to);
+  const FormatChoice format = FormatFlag(f.format);
+  spec.exrPixelType = format.exr;
+  spec.textureFormat = format.texture;
   spec.read.colorspace = f.inputColorspace;
   spec.outputColorspace = f.colorspace;
   spec.size = f.size;
   spec.mipLevels = f.mips;
-  if (f.nan == "zero") spec.nan = NanPolicy::Zero;
-  else if (f.nan == "fail") spec.nan = NanPolicy::Fail;
-  else throw UsageError("--nan " + f.nan + ": must be zero or fail");
-  if (f.negative == "keep") spec.negative = NegativePolicy::Keep;
-  else if (f.negative == "zero") spec.negative = NegativePolicy::Zero;
-  else if (f.negative == "fail") spec.negative = NegativePolicy::Fail;
-  else throw UsageError("--negative " + f.negative + ": must be keep, zero or fail");
+  spec.nan = NanFlag(f.nan);
+  spec.negative = NegativeFlag(f.negative);
 
   const ConvertReport r = ConvertFile(spec);
   for (const std::string& w : r.warnings) Warn("convert", w, f.common);

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "bake/command.h"
+#include "bake/enum_flags.h"
 #include "bake/forward.h"
 #include "core/error.h"
 #include "formats/env_map_file.h"
@@ -101,10 +102,7 @@ int RunInfo(const InfoFlags& f) {
   EnvReadOptions options;
   options.allowUnrecognised = true;
   options.colorspace = f.colorspace;
-  if (!f.from.empty()) {
-    options.from = ParseEnvStorage(f.from);
-    if (!options.from) throw UsageError("--from " + f.from + ": unknown layout (known: " + EnvStorageNames() + ")");
-  }
+  options.from = OptionalLayoutFlag("--from", f.from);
   const LoadedEnvMap m = ReadEnvMap(f.input, options);
   for (const std::string& w : m.warnings) Warn("info", w, f.common);
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "bake/command.h"
+#include "bake/enum_flags.h"
 #include "core/error.h"
 #include "formats/prefilter_job.h"
 
@@ -23,25 +24,17 @@ int RunPrefilterCommand(const PrefilterFlags& f) {
   PrefilterSpec spec;
   spec.input = f.input;
   spec.output = f.output;
-  const auto model = ParseLobeModel(f.model);
-  if (!model) throw UsageError("--model " + f.model + ": unknown (known: ggx, phong, blinn)");
-  spec.chain.model = *model;
+  spec.chain.model = ModelFlag(f.model);
   spec.chain.size = f.size;
   spec.chain.levels = f.levels;
   spec.chain.samples = f.samples;
   spec.chain.tolerance = f.tolerance;
   spec.chain.filteredImportance = !f.unfiltered;
   spec.reference = f.reference;
-  if (!f.format.empty()) {
-    if (f.format == "half") spec.exrPixelType = ExrPixelType::Half;
-    else if (f.format == "float") spec.exrPixelType = ExrPixelType::Float;
-    else if (auto pf = ParsePixelFormat(f.format)) spec.textureFormat = *pf;
-    else throw UsageError("--format " + f.format + ": unknown (EXR: half, float; KTX2/DDS: " + PixelFormatNames() + ")");
-  }
-  if (!f.from.empty()) {
-    spec.read.from = ParseEnvStorage(f.from);
-    if (!spec.read.from) throw UsageError("--from " + f.from + ": unknown layout (known: " + EnvStorageNames() + ")");
-  }
+  const FormatChoice format = FormatFlag(f.format);
+  spec.exrPixelType = format.exr;
+  spec.textureFormat = format.texture;
+  spec.read.from = OptionalLayoutFlag("--from", f.from);
   spec.read.colorspace = f.colorspace;
   spec.irradianceOutput = f.irradiance;
   if (f.irradianceMethod == "sh") spec.irradianceMethod = IrradianceMethod::Sh9;

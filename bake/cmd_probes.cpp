@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bake/command.h"
+#include "bake/enum_flags.h"
 #include "bake/forward.h"
 #include "bake/scene_flags.h"
 #include "bake/shard_flag.h"
@@ -81,20 +82,9 @@ int RunProbes(const ProbesFlags& f) {
   if (f.rays) b.probe.rays = f.rays;
   if (f.noiseTarget >= 0) b.probe.noiseTarget = f.noiseTarget;
   if (f.maxRays) b.probe.maxRays = f.maxRays;
-  if (f.coeffs) {
-    if (f.coeffs != 9 && f.coeffs != 16) throw UsageError("--coeffs " + std::to_string(f.coeffs) + ": must be 9 or 16");
-    b.probe.coeffs = f.coeffs;
-  }
-  if (!f.window.empty()) {
-    const auto w = ParseShWindow(f.window);
-    if (!w) throw UsageError("--window " + f.window + ": unknown (known: none, hann, lanczos, auto)");
-    b.probe.window = *w;
-  }
-  if (!f.convention.empty()) {
-    const auto c = ParseShConvention(f.convention);
-    if (!c) throw UsageError("--convention " + f.convention + ": unknown (known: " + ShConventionNames() + ")");
-    b.convention = *c;
-  }
+  if (f.coeffs) b.probe.coeffs = CoeffsFlag(f.coeffs, {9, 16});
+  if (!f.window.empty()) b.probe.window = WindowFlag(f.window);
+  if (!f.convention.empty()) b.convention = ConventionFlag(f.convention);
   if (f.backfaceThreshold >= 0) b.probe.backFaceThreshold = f.backfaceThreshold;
   if (f.relocate) b.probe.relocate = true;
 

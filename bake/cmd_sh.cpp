@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "bake/command.h"
+#include "bake/enum_flags.h"
 #include "bake/shard_flag.h"
 #include "bake/text_output.h"
 #include "core/error.h"
@@ -155,28 +156,15 @@ uint64_t BatchId(const ShFlags& f, const std::vector<std::string>& files) {
 int RunSh(const ShFlags& f) {
   const auto threadLimit = LimitThreads(f.common.threads);
   ShSpec spec;
-  spec.coeffs = f.coeffs;
-  if (!IsShCoeffCount(f.coeffs)) throw UsageError("--coeffs " + std::to_string(f.coeffs) + ": must be 4, 9 or 16");
-  const auto window = ParseShWindow(f.window);
-  if (!window) throw UsageError("--window " + f.window + ": unknown (known: none, hann, lanczos, auto)");
-  spec.window = *window;
-  const auto convention = ParseShConvention(f.convention);
-  if (!convention) throw UsageError("--convention " + f.convention + ": unknown (known: " + ShConventionNames() + ")");
-  spec.convention = *convention;
+  spec.coeffs = CoeffsFlag(f.coeffs, {4, 9, 16});
+  spec.window = WindowFlag(f.window);
+  spec.convention = ConventionFlag(f.convention);
   spec.irradiance = f.irradiance;
   if (!f.rotate.empty()) spec.rotation = ParseRotation(f.rotate);
-  if (f.nan == "zero") spec.nan = NanPolicy::Zero;
-  else if (f.nan == "fail") spec.nan = NanPolicy::Fail;
-  else throw UsageError("--nan " + f.nan + ": must be zero or fail");
-  if (!f.from.empty()) {
-    spec.read.from = ParseEnvStorage(f.from);
-    if (!spec.read.from) throw UsageError("--from " + f.from + ": unknown layout (known: " + EnvStorageNames() + ")");
-  }
+  spec.nan = NanFlag(f.nan);
+  spec.read.from = OptionalLayoutFlag("--from", f.from);
   spec.read.colorspace = f.colorspace;
-  if (!f.reconstructLayout.empty()) {
-    spec.reconstructStorage = ParseEnvStorage(f.reconstructLayout);
-    if (!spec.reconstructStorage) throw UsageError("--reconstruct-layout " + f.reconstructLayout + ": unknown layout (known: " + EnvStorageNames() + ")");
-  }
+  spec.reconstructStorage = OptionalLayoutFlag("--reconstruct-layout", f.reconstructLayout);
   spec.reconstructSize = f.reconstructSize;
 
   const Shard shard = f.shard.empty() ? Shard{} : ParseShard(f.shard);

@@ -31,7 +31,6 @@ EnvMap Reconstruct(const ShCoeffs& sh, Layout layout, int width, int height) {
 }  // namespace
 
 ShFileResult ProjectShFile(const std::string& path, const ShSpec& spec) {
-  PROBEBAKE_CHECK(IsShCoeffCount(spec.coeffs), "--coeffs must be 4, 9 or 16");
   ShFileResult r;
   r.file = path;
   LoadedEnvMap loaded = ReadEnvMap(path, spec.read);
@@ -52,12 +51,11 @@ ShFileResult ProjectShFile(const std::string& path, const ShSpec& spec) {
   if (!spec.reconstructPath.empty()) {
     const auto format = ImageFormatFromPath(spec.reconstructPath);
     if (!format) throw UsageError("cannot write '" + spec.reconstructPath + "': unknown extension");
-    const EnvStorage storage =
-        spec.reconstructStorage ? *spec.reconstructStorage : (IsTextureFormat(*format) ? EnvStorage::Cube : EnvStorage::LatLong);
+    const EnvStorage storage = OutputStorage(*format, spec.reconstructStorage);
     const Layout layout = StorageLayout(storage);
-    const int size = spec.reconstructSize > 0 ? spec.reconstructSize : (layout == Layout::LatLong ? 256 : layout == Layout::Cube ? 128 : 256);
+    const int size = spec.reconstructSize > 0 ? spec.reconstructSize : (layout == Layout::Cube ? 128 : 256);
     int w, h;
-    OutputDimensions(layout, size, w, h);
+    LayoutDimensions(layout, size, w, h);
     EnvMap image = Reconstruct(spec.irradiance ? RadianceToIrradiance(r.radiance) : r.radiance, layout, w, h);
     EnvWriteOptions write;
     write.storage = storage;
