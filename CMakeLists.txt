@@ -10,6 +10,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 # No -ffast-math, ever: HDR input holds NaN and Inf and the code must see them. No -march=native.
 add_compile_options(-Wall -Wextra)
+# Stricter warnings on the project's own targets (lib/, formats/, bake/) through one interface
+# target. Opt-in for now: the files of the branches in flight still warn under -Wshadow (the list
+# is in the redesign report); once they are clean this becomes the default.
+option(PROBEBAKE_STRICT_WARNINGS "Add -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wmissing-declarations" OFF)
+option(PROBEBAKE_WERROR "Turn the project's warnings into errors" OFF)
+add_library(probebake_warnings INTERFACE)
+if(PROBEBAKE_STRICT_WARNINGS)
+  target_compile_options(probebake_warnings INTERFACE -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wmissing-declarations)
+endif()
+if(PROBEBAKE_WERROR)
+  target_compile_options(probebake_warnings INTERFACE -Werror)
+endif()
 add_compile_definitions(PROBEBAKE_VERSION="${PROJECT_VERSION}")
 
 option(PROBEBAKE_BUILD_TESTS "Build the tests" ON)
@@ -56,7 +68,7 @@ add_library(probebake::probebake ALIAS probebake)
 target_include_directories(probebake PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
-target_link_libraries(probebake PUBLIC glm::glm PRIVATE TBB::tbb embree)
+target_link_libraries(probebake PUBLIC glm::glm PRIVATE TBB::tbb embree $<BUILD_INTERFACE:probebake_warnings>)
 target_compile_definitions(probebake PUBLIC GLM_FORCE_XYZW_ONLY)
 
 # ---- formats/: readers and writers -------------------------------------------------------------
@@ -70,7 +82,7 @@ target_include_directories(probebake_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
 target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
-                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:probebake_warnings>)
 target_include_directories(probebake_formats PRIVATE ${STB_INCLUDE_DIRS})
 target_compile_definitions(probebake_formats PRIVATE
   PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"
@@ -91,7 +103,7 @@ foreach(cli probebake_cli probebake_baker)
   add_executable(${cli} ${PROBEBAKE_CLI_SOURCES})
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${cli} PRIVATE probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+  target_link_libraries(${cli} PRIVATE probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
   target_compile_definitions(${cli} PRIVATE PROBEBAKE_LIBEXEC_INSTALL_DIR="${CMAKE_INSTALL_LIBEXECDIR}/probebake")
   add_dependencies(${cli} ${PROBEBAKE_OIIO_PLUGIN_NAME})
 endforeach()
