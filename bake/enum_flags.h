@@ -30,9 +30,9 @@ struct FormatChoice {
 };
 FormatChoice FormatFlag(const std::string& value);
 
-LobeModel ModelFlag(const std::string& value);           // --model ggx|phong|blinn
-ShWindow WindowFlag(const std::string& value);           // --window none|hann|lanczos|auto
-ShConvention ConventionFlag(const std::string& value);   // --convention raw|three|...
+LobeModel ModelFlag(const std::string& value);          // --model ggx|phong|blinn
+ShWindow WindowFlag(const std::string& value);          // --window none|hann|lanczos|auto
+ShConvention ConventionFlag(const std::string& value);  // --convention raw|three|...
 // --coeffs: one of the counts `allowed` lists ("must be 4, 9 or 16").
 int CoeffsFlag(int value, std::initializer_list<int> allowed);
 

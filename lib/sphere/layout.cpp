@@ -11,6 +11,8 @@ namespace probebake {
 // One row per layout, in enum order; the mappings are the formulas of each layout's own file.
 // Columns: layout, name, aliases, faces, aspect, square, disc, wrapsAround, straightEdges,
 // rowSolidAngle, scaleFreeLookup, unitRays, toRay, toTexel, texelSolidAngle, jacobian, discPotential.
+// One row per line group reads better than what ColumnLimit 0 makes of the lambdas:
+// clang-format off
 constexpr LayoutTraits kLayoutTraits[] = {
     {Layout::LatLong, "latlong", {"equirect", "equirectangular"}, 1, 2, false, false, true, false, true, true, true,
      [](int w, int h, const TexelPoint& p) { return LatLongToDirection({p.x / w, p.y / h}); },
@@ -58,6 +60,7 @@ constexpr LayoutTraits kLayoutTraits[] = {
      [](int w, int, const TexelPoint& p) { return CubeJacobian(w, p.x, p.y); },
      nullptr},
 };
+// clang-format on
 constexpr int kLayoutCount = int(sizeof kLayoutTraits / sizeof kLayoutTraits[0]);
 
 namespace {
