@@ -816,10 +816,10 @@ class Remapper {
       winding += std::remainder(std::atan2(first.y, first.x) - previous, kTwoPi);
       if (std::abs(winding) > kPi && meanZ < 0.0) {
         // −Z inside: the chart curve, then once round outside the rim the other way.
-        const Vec2 start = s.chart[0];
-        const Vec2 ab = PixelToDisc(ow_, oh_, start.x, start.y);
+        const Vec2 chartStart = s.chart[0];
+        const Vec2 ab = PixelToDisc(ow_, oh_, chartStart.x, chartStart.y);
         const double psi = std::atan2(ab.y, ab.x), turn = winding > 0 ? -kTwoPi : kTwoPi;
-        s.chart.push_back(start);
+        s.chart.push_back(chartStart);
         OutsideArc(psi, psi + turn, s.chart);
       }
     }

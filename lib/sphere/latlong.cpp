@@ -8,9 +8,9 @@ Vec2 DirectionToLatLong(const Vec3& d) {
   // acos(y) written as atan2(|xz|, y): the same angle for a unit d, better conditioned at the
   // poles, and scale-free, so d need not be normalised. FastAtan2 is good to 3e-9 rad.
   // Products by 1/2π and 1/π: a division on this hot path costs as much as the rest of it.
-  constexpr double kInvTwoPi = 1.0 / kTwoPi, kInvPi = 1.0 / kPi;
+  constexpr double kInvTwoPi = 1.0 / kTwoPi, kOneOverPi = 1.0 / kPi;  // not core/math.h's kInvPi: the same bits are not guaranteed
   const double u = 0.5 + FastAtan2(d.z, d.x) * kInvTwoPi;
-  const double v = FastAtan2(std::sqrt(d.x * d.x + d.z * d.z), d.y) * kInvPi;
+  const double v = FastAtan2(std::sqrt(d.x * d.x + d.z * d.z), d.y) * kOneOverPi;
   return {u, v};
 }
 
