@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bake/command.h"
+#include "bake/enum_flags.h"
 #include "bake/forward.h"
 #include "bake/scene_flags.h"
 #include "bake/shard_flag.h"
@@ -93,16 +94,8 @@ int RunProbes(const ProbesFlags& f) {
     if (f.coeffs != "9" && f.coeffs != "16") throw UsageError("--coeffs " + f.coeffs + ": must be 9, 16 or auto");
     b.probe.coeffs = std::stoi(f.coeffs);
   }
-  if (!f.window.empty()) {
-    const auto w = ParseShWindow(f.window);
-    if (!w) throw UsageError("--window " + f.window + ": unknown (known: none, hann, lanczos, auto)");
-    b.probe.window = *w;
-  }
-  if (!f.convention.empty()) {
-    const auto c = ParseShConvention(f.convention);
-    if (!c) throw UsageError("--convention " + f.convention + ": unknown (known: " + ShConventionNames() + ")");
-    b.convention = *c;
-  }
+  if (!f.window.empty()) b.probe.window = WindowFlag(f.window);
+  if (!f.convention.empty()) b.convention = ConventionFlag(f.convention);
   if (f.backfaceThreshold >= 0) b.probe.backFaceThreshold = f.backfaceThreshold;
   if (f.error > 0 && !f.adaptive && !spec.autoCoeffs) throw UsageError("--error is the target of --adaptive and --coeffs auto: give one of them too");
   if (f.minSpacing > 0 && !f.adaptive) throw UsageError("--min-spacing is a limit of --adaptive: give it too");
