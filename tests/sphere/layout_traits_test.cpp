@@ -40,7 +40,9 @@ TEST(LayoutTraits, ShapeAndFacesAreWhatMakeEnvMapBuilds) {
     EXPECT_EQ(t.square, t.aspect == 1) << t.name;
     const EnvMap map = MakeEnvMap(l, w, h);
     EXPECT_EQ(map.FaceCount(), t.faces) << t.name;
-    if (t.square) EXPECT_THROW(MakeEnvMap(l, 8, 4), Error) << t.name;
+    if (t.square) {
+      EXPECT_THROW(MakeEnvMap(l, 8, 4), Error) << t.name;
+    }
   }
 }
 
