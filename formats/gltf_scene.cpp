@@ -368,7 +368,7 @@ class Loader {
     if (bv.byteStride && (bv.byteStride < elem || bv.byteStride > 252))
       Fail("buffer view " + std::to_string(a.bufferView) + " has byteStride " + std::to_string(bv.byteStride) + " (must be " +
            std::to_string(elem) + " to 252 for " + name + ")");
-    auto fits = [](uint64_t offset, uint64_t length, uint64_t size) { return offset <= size && length <= size - offset; };
+    auto fits = [](uint64_t offset, uint64_t length, uint64_t total) { return offset <= total && length <= total - offset; };
     if (!fits(bv.byteOffset, bv.byteLength, b.data.size()))
       Fail("buffer view " + std::to_string(a.bufferView) + " reaches past the end of buffer " + std::to_string(bv.buffer) + " (" +
            std::to_string(b.data.size()) + " bytes): the buffer is missing or truncated");
@@ -885,11 +885,11 @@ std::string RequiredExtensionFix(const std::string& name) {
 void CheckExtensions(const std::string& path, const nlohmann::json& j, LoadedScene& out) {
   std::vector<std::string>& warnings = out.warnings;
   auto names = [&](const char* key) {
-    std::vector<std::string> out;
+    std::vector<std::string> listed;
     if (j.contains(key) && j[key].is_array())
       for (const nlohmann::json& e : j[key])
-        if (e.is_string()) out.push_back(e.get<std::string>());
-    return out;
+        if (e.is_string()) listed.push_back(e.get<std::string>());
+    return listed;
   };
   for (const std::string& name : names("extensionsRequired"))
     if (!Supported(name))

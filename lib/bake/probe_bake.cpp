@@ -127,8 +127,8 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
       groupL0[group] += w * (0.2126 * radiance.x + 0.7152 * radiance.y + 0.0722 * radiance.z);
     };
     Rng dirRng(StreamSeed(settings.seed, probeId, 0x5eedull));
-    const ProbeDirectionSet set = ProbeDirections(n, dirRng);
-    const std::vector<Vec3>& dirs = set.directions;
+    const ProbeDirectionSet directionSet = ProbeDirections(n, dirRng);
+    const std::vector<Vec3>& dirs = directionSet.directions;
     std::vector<Rng> rngs;
     rngs.reserve(n);
     const StreamSeeds pathSeeds(settings.seed, probeId);
@@ -162,7 +162,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
       // spread measures the bounces' noise, not how finely one group covers the sphere (every
       // fourth point along the curve covers it coarser than the whole set does, and the estimate
       // came out at 1.75× the true error at 4096 rays, against 1.3× for these).
-      const int group = int(set.spiralIndex[k] % 4);
+      const int group = int(directionSet.spiralIndex[k] % 4);
       if (r.escaped) {
         if (alpha < 1.0) add(dirs[k], (1.0 - alpha) * rest, weight, group);
       } else {

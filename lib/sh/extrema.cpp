@@ -94,8 +94,8 @@ ShExtrema FindShExtrema(const ShCoeffs& sh) {
       out.minimum = v;
       out.minimumAt = d;
     }
-    auto luminance = [&](const Vec3& d) {
-      const ShRgb c = EvaluateSh(sh, d);
+    auto luminance = [&](const Vec3& dir) {
+      const ShRgb c = EvaluateSh(sh, dir);
       return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
     };
     const Vec3 p = Climb(luminance, dirs[highs[s].k]);
