@@ -8,7 +8,9 @@
 
 #include "bake/probe_bake.h"
 #include "example_room.h"
+#include "point_bake.h"
 #include "scene_builders.h"
+#include "sh/basis.h"
 #include "sh/projection.h"
 
 namespace probebake {
@@ -17,26 +19,9 @@ namespace {
 using testing::AddBox;
 using testing::AddMaterial;
 using testing::AddQuad;
+using sh_constants::kY00;
 
-const double kY0 = 0.5 / std::sqrt(kPi);
-
-struct World {
-  Scene scene;
-  Environment environment;
-  std::vector<BakeLight> lights;
-  int bounces = 2;
-
-  std::vector<BakedProbe> Bake(const std::vector<Vec3>& points, ProbeBakeSettings settings = {}) const {
-    const RayTracer tracer(scene);
-    BakeWorld w;
-    w.tracer = &tracer;
-    w.lights = lights;
-    w.environment = &environment;
-    w.bounces = bounces;
-    w.epsilon = 1e-5;
-    return BakeProbes(w, {ProbeSet::Points(points)}, settings).sets[0];
-  }
-};
+using World = testing::PointBake;
 
 double Lum(const ShRgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
@@ -96,7 +81,7 @@ TEST(ProbeBake, PointLightOverADiffusePlane) {
   ProbeBakeSettings s;
   s.rays = 8192;
   const BakedProbe p = w.Bake({{0, h, 0}}, s)[0];
-  const double want = kY0 * rho * intensity / (2 * h * h);
+  const double want = kY00 * rho * intensity / (2 * h * h);
   std::printf("[figure] point light over a plane: L_0 %.5f, closed form %.5f\n", p.sh.c[0][0], want);
   EXPECT_NEAR(p.sh.c[0][0], want, 0.01 * want);
 }
@@ -150,7 +135,7 @@ TEST(ProbeBake, SpotConeEdge) {
   for (size_t k = 0; k < points.size(); ++k) {
     const double c = std::cos(angles[k] * kPi / 180), c20 = std::cos(20 * kPi / 180), c30 = std::cos(30 * kPi / 180);
     const double t = std::clamp((c - c30) / (c20 - c30), 0.0, 1.0);
-    EXPECT_NEAR(probes[k].sh.c[0][0], kY0 * 100 / 16 * t * t, 1e-9) << angles[k];
+    EXPECT_NEAR(probes[k].sh.c[0][0], kY00 * 100 / 16 * t * t, 1e-9) << angles[k];
   }
 }
 
@@ -178,9 +163,9 @@ TEST(ProbeBake, SpotCookieIsProjectedAlongTheLightsFrame) {
   ProbeBakeSettings s;
   s.rays = 16;
   const auto probes = w.Bake({4.0 * Vec3{std::sin(a), -std::cos(a), 0}, 4.0 * Vec3{-std::sin(a), -std::cos(a), 0}}, s);
-  EXPECT_NEAR(probes[0].sh.c[0][0], kY0 * 100 / 16, 1e-9);
-  EXPECT_NEAR(probes[0].sh.c[0][1], kY0 * 100 / 16 * 0.5, 1e-9);
-  EXPECT_NEAR(probes[0].sh.c[0][2], kY0 * 100 / 16 * 0.25, 1e-9);
+  EXPECT_NEAR(probes[0].sh.c[0][0], kY00 * 100 / 16, 1e-9);
+  EXPECT_NEAR(probes[0].sh.c[0][1], kY00 * 100 / 16 * 0.5, 1e-9);
+  EXPECT_NEAR(probes[0].sh.c[0][2], kY00 * 100 / 16 * 0.25, 1e-9);
   EXPECT_NEAR(probes[1].sh.c[0][0], 0.0, 1e-12);
 }
 
@@ -193,7 +178,7 @@ TEST(ProbeBake, EmissiveQuad) {
   ProbeBakeSettings s;
   s.rays = 16384;
   const BakedProbe p = w.Bake({{0, 0, 0}}, s)[0];
-  const double want = kY0 * le * 4 * std::asin(a * a / (a * a + d * d));
+  const double want = kY00 * le * 4 * std::asin(a * a / (a * a + d * d));
   std::printf("[figure] emissive quad: L_0 %.5f, closed form %.5f\n", p.sh.c[0][0], want);
   EXPECT_NEAR(p.sh.c[0][0], want, 0.01 * want);
 }

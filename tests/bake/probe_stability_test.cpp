@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "bake/probe_bake.h"
+#include "point_bake.h"
 #include "scene_builders.h"
+#include "sh/basis.h"
 
 namespace probebake {
 namespace {
@@ -13,20 +15,13 @@ namespace {
 using testing::AddBox;
 using testing::AddMaterial;
 using testing::AddQuad;
-
-const double kY0 = 0.5 / std::sqrt(kPi);
+using sh_constants::kY00;
 
 std::vector<BakedProbe> Bake(const Scene& scene, const std::vector<Vec3>& points, int bounces) {
-  const RayTracer tracer(scene);
-  const Environment black;
-  BakeWorld w;
-  w.tracer = &tracer;
-  w.environment = &black;
-  w.bounces = bounces;
-  w.epsilon = 1e-5;
+  testing::PointBake bake{scene, Environment(), {}, bounces};  // no sky
   ProbeBakeSettings s;
   s.rays = 1024;
-  return BakeProbes(w, {ProbeSet::Points(points)}, s).sets[0];
+  return bake.Bake(points, s);
 }
 
 TEST(ProbeStability, NoLightLeaksThroughAThinWall) {
@@ -63,7 +58,7 @@ TEST(ProbeStability, EmitterCloseToAProbe) {
     AddQuad(scene, {-s, -s, h}, {s, -s, h}, {s, s, h}, {-s, s, h}, AddMaterial(scene, {0, 0, 0}, {le, le, le}, true));
     const double omega = 4 * std::asin(s * s / (s * s + h * h));
     const BakedProbe probe = Bake(scene, {{0, 0, 0}}, 1)[0];
-    EXPECT_NEAR(probe.sh.c[0][0], le * kY0 * omega, 0.02 * le * kY0 * omega) << "h = " << h;
+    EXPECT_NEAR(probe.sh.c[0][0], le * kY00 * omega, 0.02 * le * kY00 * omega) << "h = " << h;
   }
 }
 
