@@ -95,6 +95,12 @@ target_link_libraries(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE probebake_formats pr
 target_include_directories(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(${PROBEBAKE_OIIO_PLUGIN_NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# ---- bake/jobs/: one job per command (a spec in, files out), called by the command line and tests -
+file(GLOB PROBEBAKE_JOBS_SOURCES CONFIGURE_DEPENDS bake/jobs/*.cpp)
+add_library(probebake_jobs STATIC ${PROBEBAKE_JOBS_SOURCES})
+target_include_directories(probebake_jobs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(probebake_jobs PUBLIC probebake_formats probebake PRIVATE nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
+
 # ---- bake/: the command line -------------------------------------------------------------------
 file(GLOB PROBEBAKE_CLI_SOURCES CONFIGURE_DEPENDS bake/*.cpp)
 # Two executables from the same sources (bake/forward.h): `probebake`, which runs every command
@@ -103,7 +109,7 @@ foreach(cli probebake_cli probebake_baker)
   add_executable(${cli} ${PROBEBAKE_CLI_SOURCES})
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${cli} PRIVATE probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
+  target_link_libraries(${cli} PRIVATE probebake_jobs probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
   target_compile_definitions(${cli} PRIVATE PROBEBAKE_LIBEXEC_INSTALL_DIR="${CMAKE_INSTALL_LIBEXECDIR}/probebake")
   add_dependencies(${cli} ${PROBEBAKE_OIIO_PLUGIN_NAME})
 endforeach()

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "formats/bake_description.h"
 #ifndef PROBEBAKE_FORWARD_BAKE
-#include "formats/capture_job.h"
+#include "bake/jobs/capture_job.h"
 #endif
 
 namespace probebake::cli {

@@ -7,7 +7,7 @@
 #include "bake/command.h"
 #include "bake/enum_flags.h"
 #include "core/error.h"
-#include "formats/convert_file.h"
+#include "bake/jobs/convert_job.h"
 
 namespace probebake::cli {
 namespace {

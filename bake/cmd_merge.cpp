@@ -15,7 +15,7 @@
 #include "formats/atomic_file.h"
 #include "formats/part_file.h"
 #ifndef PROBEBAKE_FORWARD_BAKE
-#include "formats/probe_job.h"
+#include "bake/jobs/probe_job.h"
 #endif
 
 namespace probebake::cli {

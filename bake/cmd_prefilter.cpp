@@ -8,7 +8,7 @@
 #include "bake/command.h"
 #include "bake/enum_flags.h"
 #include "core/error.h"
-#include "formats/prefilter_job.h"
+#include "bake/jobs/prefilter_job.h"
 
 namespace probebake::cli {
 namespace {

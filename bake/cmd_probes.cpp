@@ -17,7 +17,7 @@
 #include "core/error.h"
 #include "formats/bake_description.h"
 #ifndef PROBEBAKE_FORWARD_BAKE
-#include "formats/probe_job.h"
+#include "bake/jobs/probe_job.h"
 #endif
 
 namespace probebake::cli {

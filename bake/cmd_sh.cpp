@@ -22,7 +22,7 @@
 #include "core/error.h"
 #include "formats/atomic_file.h"
 #include "formats/part_file.h"
-#include "formats/sh_file.h"
+#include "bake/jobs/sh_job.h"
 
 namespace probebake::cli {
 namespace {

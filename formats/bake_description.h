@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "bake/light_model.h"
-#include "bake/probe_bake.h"
+#include "transport/light_model.h"
+#include "transport/probe_bake.h"
 #include "sh/convention.h"
 
 namespace probebake {

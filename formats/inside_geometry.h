@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 #include "scene/scene.h"
 
 namespace probebake {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "bake/adaptive_placement.h"
-#include "bake/probe_bake.h"
+#include "transport/adaptive_placement.h"
+#include "transport/probe_bake.h"
 #include "formats/probe_textures.h"
 #include "sh/convention.h"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 #include "sh/convention.h"
 
 namespace probebake {

@@ -1,11 +1,11 @@
-// Adaptive probe placement (lib/bake/adaptive_placement.h) on small analytic scenes.
+// Adaptive probe placement (lib/transport/adaptive_placement.h) on small analytic scenes.
 #include <gtest/gtest.h>
 
 #include <tbb/global_control.h>
 
 #include <cstring>
 
-#include "bake/adaptive_placement.h"
+#include "transport/adaptive_placement.h"
 #include "core/error.h"
 #include "scene_builders.h"
 #include "trace/ray_tracer.h"

@@ -1,7 +1,7 @@
-// --coeffs auto's choice (lib/bake/coefficient_choice.h) on probes whose bands are known.
+// --coeffs auto's choice (lib/transport/coefficient_choice.h) on probes whose bands are known.
 #include <gtest/gtest.h>
 
-#include "bake/coefficient_choice.h"
+#include "transport/coefficient_choice.h"
 
 namespace probebake {
 namespace {

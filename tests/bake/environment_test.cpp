@@ -2,7 +2,7 @@
 // and radiance / pdf averages to the map's integral (an unbiased estimator).
 #include <gtest/gtest.h>
 
-#include "bake/environment.h"
+#include "transport/environment.h"
 #include "formats/env_map_file.h"
 #include "image/sanitize.h"
 #include "resample/resample.h"

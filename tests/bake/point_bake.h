@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 #include "trace/ray_tracer.h"
 
 namespace probebake::testing {

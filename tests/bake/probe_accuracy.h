@@ -4,7 +4,7 @@
 #include <cmath>
 #include <memory>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 #include "sh/projection.h"
 
 namespace probebake::testing {

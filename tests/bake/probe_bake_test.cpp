@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 #include "example_room.h"
 #include "point_bake.h"
 #include "scene_builders.h"

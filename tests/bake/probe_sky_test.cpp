@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 #include "probe_accuracy.h"
 #include "real_scenes.h"
 #include "scene_builders.h"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 #include "point_bake.h"
 #include "scene_builders.h"
 #include "sh/basis.h"

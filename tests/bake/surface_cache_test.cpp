@@ -1,4 +1,4 @@
-// The shared surface cache (lib/bake/surface_cache.h, ProbeBakeSettings::cacheRays): exact where
+// The shared surface cache (lib/transport/surface_cache.h, ProbeBakeSettings::cacheRays): exact where
 // the irradiance is uniform, the same bits for any thread count and shard, and nearer a
 // path-traced reference than the probes' own paths in a room lit through an opening, with a
 // noise estimate that still tracks the true error.
@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bake/probe_bake.h"
-#include "bake/surface_cache.h"
+#include "transport/probe_bake.h"
+#include "transport/surface_cache.h"
 #include "probe_accuracy.h"
 #include "real_scenes.h"
 #include "scene_builders.h"

@@ -1,5 +1,5 @@
 // Interpolation error against probe count: uniform grids of growing density against adaptive
-// placement (lib/bake/adaptive_placement.h), on the example room (tests/bake/example_room.h:
+// placement (lib/transport/adaptive_placement.h), on the example room (tests/bake/example_room.h:
 // a window, a lamp panel and a spot) and on the larger flat of tests/bake/real_scenes.h (lit
 // only through an opening and a doorway), under a uniform sky.
 // The reference: probes baked at random points of the volume with REFERENCE_RAYS rays (those
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "bake/adaptive_placement.h"
+#include "transport/adaptive_placement.h"
 #include "bake/example_room.h"
 #include "bake/probe_accuracy.h"
 #include "bake/real_scenes.h"

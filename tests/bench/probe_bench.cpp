@@ -12,7 +12,7 @@
 #include <limits>
 #include <memory>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 #include "formats/bake_description.h"
 #include "formats/env_map_file.h"
 #include "formats/gltf_scene.h"

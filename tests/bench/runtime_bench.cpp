@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <random>
 
-#include "bake/probe_set.h"
+#include "transport/probe_set.h"
 #include "formats/ktx2.h"
 #include "formats/probe_file.h"
 

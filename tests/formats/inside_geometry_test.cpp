@@ -3,7 +3,7 @@
 // meshes.
 #include <gtest/gtest.h>
 
-#include "bake/integrator.h"
+#include "transport/integrator.h"
 #include "formats/inside_geometry.h"
 
 namespace probebake {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <random>
 
-#include "formats/convert_file.h"
+#include "bake/jobs/convert_job.h"
 #include "formats/env_map_file.h"
 #include "image/sanitize.h"
 #include "resample/resample.h"
@@ -150,7 +150,7 @@ TEST(Resample, BitIdenticalForAnyThreadCount) {
 
 // ---- The real corpus at the default size: energy drift per conversion and round-trip error ----
 //
-// `probebake convert map.exr -o cube.ktx2` keeps the texel count (formats/convert_file.h): a
+// `probebake convert map.exr -o cube.ktx2` keeps the texel count (bake/jobs/convert_job.h): a
 // 1024×512 map gives a 256² cube, a 512×256 one a 128² cube. Every cube texel there is at least a
 // quarter of a lat-long texel, so the cube is the exact footprint mean and the energy drift is
 // rounding. Back to the lat-long, the polar rows are finer than the cube's texels (magnified,

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "bake/adaptive_placement.h"
+#include "transport/adaptive_placement.h"
 #include "formats/probe_file.h"
 #include "test_support.h"
 

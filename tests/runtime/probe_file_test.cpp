@@ -14,7 +14,7 @@
 #include <fstream>
 #include <random>
 
-#include "bake/probe_set.h"
+#include "transport/probe_set.h"
 #include "formats/probe_file.h"
 #include "sh/coeffs.h"
 #include "sh/convention.h"

@@ -5,7 +5,7 @@
 // are traced together, in waves. Punctual
 // lights are invisible to rays, as they are to engines' reflection probes: they show only in what
 // they light.
-#include "bake/integrator.h"
+#include "transport/integrator.h"
 #include "sphere/env_map.h"
 
 namespace probebake {

@@ -1,4 +1,4 @@
-#include "bake/capture.h"
+#include "transport/capture.h"
 
 #include <tbb/parallel_for.h>
 

@@ -1,4 +1,4 @@
-#include "formats/probe_job.h"
+#include "bake/jobs/probe_job.h"
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -13,11 +13,11 @@
 #include <map>
 
 #include "core/error.h"
-#include "bake/adaptive_placement.h"
-#include "bake/capture.h"
+#include "transport/adaptive_placement.h"
+#include "transport/capture.h"
 #include "formats/atomic_file.h"
 #include "formats/bake_limits.h"
-#include "formats/bake_world.h"
+#include "bake/jobs/bake_world.h"
 #include "formats/env_map_file.h"
 #include "formats/file_bytes.h"
 #include "formats/gltf_files.h"

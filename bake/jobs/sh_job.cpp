@@ -1,10 +1,10 @@
-#include "formats/sh_file.h"
+#include "bake/jobs/sh_job.h"
 
 #include <tbb/parallel_for.h>
 
 #include "core/error.h"
 #include "formats/atomic_file.h"
-#include "formats/convert_file.h"
+#include "bake/jobs/convert_job.h"
 #include "formats/image_file.h"
 #include "sh/projection.h"
 

@@ -1,4 +1,4 @@
-#include "bake/probe_set.h"
+#include "transport/probe_set.h"
 
 #include <cmath>
 

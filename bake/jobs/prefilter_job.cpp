@@ -1,4 +1,4 @@
-#include "formats/prefilter_job.h"
+#include "bake/jobs/prefilter_job.h"
 
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>

@@ -1,4 +1,4 @@
-#include "bake/coefficient_choice.h"
+#include "transport/coefficient_choice.h"
 
 #include <algorithm>
 #include <cmath>

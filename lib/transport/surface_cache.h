@@ -28,8 +28,8 @@
 #include <span>
 #include <vector>
 
-#include "bake/integrator.h"
-#include "bake/probe_set.h"
+#include "transport/integrator.h"
+#include "transport/probe_set.h"
 #include "core/shard.h"
 
 namespace probebake {

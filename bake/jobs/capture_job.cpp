@@ -1,14 +1,14 @@
-#include "formats/capture_job.h"
+#include "bake/jobs/capture_job.h"
 
 #include <chrono>
 #include <cmath>
 
-#include "bake/capture.h"
+#include "transport/capture.h"
 #include "core/error.h"
 #include "formats/atomic_file.h"
 #include "formats/bake_limits.h"
-#include "formats/bake_world.h"
-#include "formats/convert_file.h"
+#include "bake/jobs/bake_world.h"
+#include "bake/jobs/convert_job.h"
 #include "formats/image_file.h"
 #include "resample/resample.h"
 

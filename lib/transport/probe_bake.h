@@ -24,8 +24,8 @@
 #include <functional>
 #include <vector>
 
-#include "bake/integrator.h"
-#include "bake/probe_set.h"
+#include "transport/integrator.h"
+#include "transport/probe_set.h"
 #include "core/shard.h"
 #include "sh/coeffs.h"
 #include "sh/window.h"

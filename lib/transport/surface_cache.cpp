@@ -1,11 +1,11 @@
-#include "bake/surface_cache.h"
+#include "transport/surface_cache.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 
 namespace probebake {
 namespace {

@@ -1,4 +1,4 @@
-#include "bake/environment.h"
+#include "transport/environment.h"
 
 #include <algorithm>
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "formats/bake_description.h"
-#include "formats/prefilter_job.h"
+#include "bake/jobs/prefilter_job.h"
 
 namespace probebake {
 

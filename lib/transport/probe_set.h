@@ -16,7 +16,7 @@ struct ProbeSet {
   Vec3 min{0, 0, 0}, max{0, 0, 0};
   std::array<int, 3> counts{1, 1, 1};
   std::vector<Vec3> points;
-  // A grid placed adaptively (bake/adaptive_placement.h) when adaptiveError > 0: the target, and
+  // A grid placed adaptively (transport/adaptive_placement.h) when adaptiveError > 0: the target, and
   // the smallest spacing it may refine to (0: two levels below the grid).
   double adaptiveError = 0, adaptiveMinSpacing = 0;
 

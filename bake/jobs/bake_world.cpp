@@ -1,4 +1,4 @@
-#include "formats/bake_world.h"
+#include "bake/jobs/bake_world.h"
 
 #include <algorithm>
 #include <cmath>

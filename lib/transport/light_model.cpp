@@ -1,4 +1,4 @@
-#include "bake/light_model.h"
+#include "transport/light_model.h"
 
 #include <algorithm>
 

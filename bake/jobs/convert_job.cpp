@@ -1,4 +1,4 @@
-#include "formats/convert_file.h"
+#include "bake/jobs/convert_job.h"
 
 #include <chrono>
 #include <cmath>

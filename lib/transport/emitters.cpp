@@ -1,4 +1,4 @@
-#include "bake/emitters.h"
+#include "transport/emitters.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "bake/integrator.h"
+#include "transport/integrator.h"
 
 #include <algorithm>
 

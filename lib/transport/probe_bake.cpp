@@ -1,4 +1,4 @@
-#include "bake/probe_bake.h"
+#include "transport/probe_bake.h"
 
 #include <glm/mat3x3.hpp>
 #include <tbb/parallel_for.h>
@@ -7,7 +7,7 @@
 #include <optional>
 #include <limits>
 
-#include "bake/surface_cache.h"
+#include "transport/surface_cache.h"
 #include "core/error.h"
 #include "sh/projection.h"
 #include "sphere/latlong.h"

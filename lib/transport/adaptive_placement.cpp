@@ -1,4 +1,4 @@
-#include "bake/adaptive_placement.h"
+#include "transport/adaptive_placement.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bake/coefficient_choice.h"
+#include "transport/coefficient_choice.h"
 #include "core/shard.h"
 #include "formats/bake_description.h"
 #include "formats/inside_geometry.h"
@@ -28,7 +28,7 @@ struct ProbeJobSpec {
   std::string descriptionPath;  // --bake, if given: its bytes are part of a shard's batch id
   // Given (--shard, even 0/1): bake only this shard's probes and write a part file to outputPath.
   std::optional<Shard> shard;
-  // --coeffs auto: bake with 16 and keep 4, 9 or 16 for the error target (bake/coefficient_choice.h).
+  // --coeffs auto: bake with 16 and keep 4, 9 or 16 for the error target (transport/coefficient_choice.h).
   bool autoCoeffs = false;
   double coeffsError = 0.05;
   // Called from worker threads after each probe: probes done, total, rays cast so far.

@@ -13,9 +13,9 @@
 #include <span>
 #include <vector>
 
-#include "bake/emitters.h"
-#include "bake/environment.h"
-#include "bake/light_model.h"
+#include "transport/emitters.h"
+#include "transport/environment.h"
+#include "transport/light_model.h"
 #include "core/random.h"
 #include "trace/ray_tracer.h"
 

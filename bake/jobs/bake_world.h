@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "bake/integrator.h"
+#include "transport/integrator.h"
 #include "formats/bake_description.h"
 #include "formats/gltf_scene.h"
 

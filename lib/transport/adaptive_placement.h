@@ -30,8 +30,8 @@
 #include <functional>
 #include <vector>
 
-#include "bake/probe_bake.h"
-#include "bake/probe_set.h"
+#include "transport/probe_bake.h"
+#include "transport/probe_set.h"
 
 namespace probebake {
 
