@@ -263,6 +263,8 @@ AtomicFile::~AtomicFile() {
   if (fd_ >= 0) close(fd_);
 }
 
+void CheckWritable(const std::string& finalPath) { const AtomicFile probe(finalPath); }
+
 void AtomicFile::RenameIntoPlace() {
   RefuseInput(finalPath_, targetPath_);  // inputs registered after this file was opened
   // mkstemps creates the file 0600: an output replacing a file keeps that file's permissions,

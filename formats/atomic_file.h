@@ -62,6 +62,11 @@ class OutputBatch {
   std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
+// Fails now, as the output's AtomicFile would at the end of the run (missing or read-only folder,
+// a device or folder, one of the run's inputs), so that a job refuses before its work, not after.
+// Leaves nothing behind.
+void CheckWritable(const std::string& finalPath);
+
 // Marks a file the run reads: an output that is the same file (device and inode) is refused.
 // Missing files are ignored.
 void ProtectInput(const std::string& path);

@@ -20,11 +20,11 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
   if (!WithinLimit(spec.size, limits::kCaptureSize)) throw UsageError("--size " + LimitText(limits::kCaptureSize));
   if (!WithinLimit(spec.samples, limits::kCaptureSamples)) throw UsageError("--samples " + LimitText(limits::kCaptureSamples));
   ProtectBakeInputs(spec.scenePath, spec.bake);
-  { const AtomicFile writable(spec.output); }
+  CheckWritable(spec.output);
   if (!spec.prefilterOutput.empty()) {
     if (!ImageFormatFromPath(spec.prefilterOutput))
       throw UsageError("cannot write '" + spec.prefilterOutput + "': unknown extension (known: " + KnownExtensions() + ")");
-    const AtomicFile writable(spec.prefilterOutput);
+    CheckWritable(spec.prefilterOutput);
   }
   CaptureReport report;
   const auto t0 = std::chrono::steady_clock::now();

@@ -118,17 +118,17 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   if (!spec.autoSize && (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size))
     throw UsageError("--levels " + std::to_string(spec.chain.levels) + " does not fit a " + std::to_string(spec.chain.size) + " face");
   ProtectInput(spec.input);  // no output may replace it (formats/atomic_file.h)
-  { const AtomicFile writable(spec.output); }  // a missing folder fails now, not after the work
+  CheckWritable(spec.output);  // a missing folder fails now, not after the work
   if (!spec.irradianceOutput.empty()) {
     if (!ImageFormatFromPath(spec.irradianceOutput))
       throw UsageError("cannot write '" + spec.irradianceOutput + "': unknown extension (known: " + KnownExtensions() + ")");
-    const AtomicFile writable(spec.irradianceOutput);
+    CheckWritable(spec.irradianceOutput);
   }
   if (!spec.brdfLutOutput.empty()) {
     const auto f = ImageFormatFromPath(spec.brdfLutOutput);
     if (!f || (*f != ImageFormat::Exr && *f != ImageFormat::Ktx2))
       throw UsageError("cannot write '" + spec.brdfLutOutput + "': the DFG table is written as .exr or .ktx2");
-    const AtomicFile writable(spec.brdfLutOutput);
+    CheckWritable(spec.brdfLutOutput);
   }
 
   if (!spec.gltfOutput.empty()) {
@@ -137,7 +137,7 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     if (!spec.autoSize && (spec.chain.size & (spec.chain.size - 1)))
       throw UsageError("--gltf needs a power-of-two --size (EXT_lights_image_based images are powers of two), not " +
                        std::to_string(spec.chain.size));
-    const AtomicFile writable(spec.gltfOutput);
+    CheckWritable(spec.gltfOutput);
   }
 
   PrefilterReport report;

@@ -301,15 +301,12 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   ProtectBakeInputs(spec.scenePath, b);
   // Fail on a missing or read-only folder, or an output that is an input, before baking (a
   // shard writes only its part: merge writes the rest, maybe elsewhere).
-  if (sharded) {
-    const AtomicFile writable(spec.outputPath);
-  } else {
-    for (const std::string& path : {spec.outputPath, ProbeBinaryPath(spec.outputPath)}) const AtomicFile writable(path);
-  }
+  CheckWritable(spec.outputPath);
+  if (!sharded) CheckWritable(ProbeBinaryPath(spec.outputPath));
   if (!spec.previewPath.empty()) {
     if (!ImageFormatFromPath(spec.previewPath) || IsTextureFormat(*ImageFormatFromPath(spec.previewPath)))
       throw UsageError("cannot write '" + spec.previewPath + "': the preview is an image (.exr .hdr .png .tif .jpg)");
-    if (!sharded) const AtomicFile writable(spec.previewPath);
+    if (!sharded) CheckWritable(spec.previewPath);
   }
 
   ProbeJobReport report;
@@ -450,7 +447,7 @@ ProbeJobReport MergeProbeParts(const std::vector<const PartFile*>& shards, const
   o.outputPath = outputPath;
   if (std::filesystem::path(outputPath).extension() != ".json")
     throw UsageError("cannot write '" + outputPath + "': the probe file's name must end in .json");
-  for (const std::string& path : {outputPath, ProbeBinaryPath(outputPath)}) const AtomicFile writable(path);
+  for (const std::string& path : {outputPath, ProbeBinaryPath(outputPath)}) CheckWritable(path);
   uint64_t total = 0;
   for (const ProbeSet& set : o.sets) total += set.Count();
   if (total != first.header.items)
