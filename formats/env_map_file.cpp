@@ -6,6 +6,7 @@
 #include "formats/atomic_file.h"
 #include "formats/dds.h"
 #include "formats/ktx2.h"
+#include "formats/texture_file.h"
 #include "resample/resample.h"
 #include "sphere/cube.h"
 
@@ -268,28 +269,24 @@ std::vector<std::string> WriteEnvMap(const std::string& path, EnvMap map, const 
     return names;
   }
 
-  AtomicFile file(path);
   if (IsTextureFormat(*format)) {
     if (options.storage != EnvStorage::Cube && map.layout == Layout::Cube)
       throw Error("cannot write '" + path + "': KTX2 / DDS hold a cube or one 2-D map, not a " +
                   EnvStorageName(options.storage) + " atlas");
-    const Texture tex = MakeTexture(std::move(map), options);
-    if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
-    else WriteDds(file.TempPath(), tex);
-  } else {
-    if (options.storage == EnvStorage::Cube)
-      throw Error("cannot write '" + path + "': a cube texture needs .ktx2 or .dds; for one image use --to hcross, vcross, hstrip or vstrip, or --to faces");
-    if (const auto atlas = AtlasOf(options.storage)) {
-      CubeFaces faces;
-      for (int f = 0; f < 6; ++f) faces[f] = std::move(map.faces[f]);
-      imageOptions.alpha = true;  // the empty cells
-      WriteImage(file.TempPath(), PackCubeAtlas(faces, *atlas), imageOptions, format);
-    } else {
-      imageOptions.alpha = IsDiscLayout(map.layout);  // alpha 0 outside the disc
-      WriteImage(file.TempPath(), map.faces[0], imageOptions, format);
-    }
+    WriteTextureFile(path, MakeTexture(std::move(map), options));
+    return {path};
   }
-  file.Commit();
+  if (options.storage == EnvStorage::Cube)
+    throw Error("cannot write '" + path + "': a cube texture needs .ktx2 or .dds; for one image use --to hcross, vcross, hstrip or vstrip, or --to faces");
+  if (const auto atlas = AtlasOf(options.storage)) {
+    CubeFaces faces;
+    for (int f = 0; f < 6; ++f) faces[f] = std::move(map.faces[f]);
+    imageOptions.alpha = true;  // the empty cells
+    WriteTextureFile(path, SingleImageTexture(PackCubeAtlas(faces, *atlas), options.metadata), imageOptions);
+  } else {
+    imageOptions.alpha = IsDiscLayout(map.layout);  // alpha 0 outside the disc
+    WriteTextureFile(path, SingleImageTexture(std::move(map.faces[0]), options.metadata), imageOptions);
+  }
   return {path};
 }
 

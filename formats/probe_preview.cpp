@@ -3,8 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/image_file.h"
+#include "formats/texture_file.h"
 #include "sh/coeffs.h"
 
 namespace probebake {
@@ -67,11 +66,9 @@ std::string WriteProbePreview(const std::string& path, const std::vector<ProbeSe
         t[3] = 1.0f;
       }
   }
-  AtomicFile file(path);
   ImageWriteOptions options;
   options.alpha = true;
-  WriteImage(file.TempPath(), image, options, ImageFormatFromPath(path));
-  file.Commit();
+  WriteTextureFile(path, SingleImageTexture(std::move(image)), options);
   return path;
 }
 

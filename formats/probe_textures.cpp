@@ -2,9 +2,7 @@
 
 #include <filesystem>
 
-#include "formats/atomic_file.h"
-#include "formats/ktx2.h"
-#include "formats/texture.h"
+#include "formats/texture_file.h"
 
 namespace probebake {
 
@@ -45,9 +43,7 @@ void WriteProbeTextures(const std::vector<ProbeTextureFile>& files, const std::v
     }
     t.metadata["probebake.probes"] = "coefficient " + std::to_string(f.coefficient) + " of set '" + set.name + "', convention " +
                                      ShConventionName(convention) + "; texel (i, j, k) = probe (i, j, k)";
-    AtomicFile out(f.path);
-    WriteKtx2(out.TempPath(), t);
-    out.Commit();
+    WriteTextureFile(f.path, t);
   }
 }
 

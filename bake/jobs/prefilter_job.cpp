@@ -10,10 +10,9 @@
 
 #include "core/error.h"
 #include "formats/atomic_file.h"
-#include "formats/dds.h"
 #include "formats/gltf_ibl.h"
 #include "formats/image_file.h"
-#include "formats/ktx2.h"
+#include "formats/texture_file.h"
 #include "image/sanitize.h"
 #include "prefilter/dfg.h"
 #include "resample/resample.h"
@@ -58,9 +57,7 @@ std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap>
     tex.metadata = metadata;
     const size_t levels = chain.size();
     for (EnvMap& level : chain) tex.levels.push_back(std::move(level.faces));
-    AtomicFile file(path);
-    if (*format == ImageFormat::Ktx2) WriteKtx2(file.TempPath(), tex);
-    else WriteDds(file.TempPath(), tex);
+    WriteTextureFile(path, tex);
     written.push_back(path);
     if (*format == ImageFormat::Dds) {
       // DDS has no key/value data: a sidecar says what the levels are.
@@ -75,7 +72,6 @@ std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap>
       side.Commit();
       written.push_back(sidecar);
     }
-    file.Commit();
     return written;
   }
   const std::filesystem::path p(path);
@@ -203,25 +199,14 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
   }
   if (!spec.brdfLutOutput.empty()) {
     const Image lut = DfgTable(spec.brdfLutSize, 1024);
-    const auto f = ImageFormatFromPath(spec.brdfLutOutput);
-    AtomicFile file(spec.brdfLutOutput);
-    if (*f == ImageFormat::Ktx2) {
-      Texture t;
-      // RG16F, or RG32F when --format asks for 32-bit floats.
-      t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f || *spec.textureFormat == PixelFormat::Rg32f)
-                     ? PixelFormat::Rg32f
-                     : PixelFormat::Rg16f;
-      t.width = t.height = spec.brdfLutSize;
-      t.levels = {{lut}};
-      t.metadata = {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}};
-      WriteKtx2(file.TempPath(), t);
-    } else {
-      ImageWriteOptions o;
-      o.exrPixelType = ExrPixelType::Float;
-      o.metadata = {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}};
-      WriteImage(file.TempPath(), lut, o, ImageFormat::Exr);
-    }
-    file.Commit();
+    Texture t = SingleImageTexture(lut, {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}});
+    // KTX2: RG16F, or RG32F when --format asks for 32-bit floats; EXR: 32-bit floats.
+    t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f || *spec.textureFormat == PixelFormat::Rg32f)
+                   ? PixelFormat::Rg32f
+                   : PixelFormat::Rg16f;
+    ImageWriteOptions exr;
+    exr.exrPixelType = ExrPixelType::Float;
+    WriteTextureFile(spec.brdfLutOutput, t, exr);
     report.written.push_back(spec.brdfLutOutput);
   }
   outputs.Commit();

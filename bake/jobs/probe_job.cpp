@@ -27,6 +27,7 @@
 #include "formats/probe_file.h"
 #include "formats/probe_preview.h"
 #include "formats/probe_textures.h"
+#include "formats/texture_file.h"
 #include "image/sanitize.h"
 #include "trace/ray_tracer.h"
 
@@ -429,11 +430,9 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
     info.size = n;
     info.arrangement = cube ? "probe p in row p: its six faces +X -X +Y -Y +Z -Z left to right, each size x size"
                             : "probe p at column p % " + std::to_string(cols) + ", row p / " + std::to_string(cols) + ", each size x size";
-    AtomicFile file(info.file);
     ImageWriteOptions o;
     o.exrPixelType = ExrPixelType::Half;
-    WriteImage(file.TempPath(), atlas, o, ImageFormat::Exr);
-    file.Commit();
+    WriteTextureFile(info.file, SingleImageTexture(std::move(atlas)), o);
     maps = info;
   }
   WriteProbeOutputs(outputs, result, maps, report);
