@@ -101,7 +101,11 @@ Image DfgTable(int size, int samples) {
   return lut;
 }
 
-PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
+namespace {
+
+// Every check that needs no input, so that a bad spec or an output that cannot be written fails
+// now, not after the work.
+void CheckPrefilterSpec(const PrefilterSpec& spec) {
   const auto format = ImageFormatFromPath(spec.output);
   if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
   if (spec.textureFormat && !IsTextureFormat(*format)) throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
@@ -135,20 +139,30 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
                        std::to_string(spec.chain.size));
     CheckWritable(spec.gltfOutput);
   }
+}
 
-  PrefilterReport report;
-  const auto t0 = std::chrono::steady_clock::now();
+// The map, its texels made finite (NaN and Inf to 0), and no output may replace its files.
+LoadedEnvMap ReadPrefilterInput(const PrefilterSpec& spec, PrefilterReport& report) {
   LoadedEnvMap in = ReadEnvMap(spec.input, spec.read);
   for (const std::string& f : in.files) ProtectInput(f);
   report.warnings = in.warnings;
   SanitizeTexels(in.map.faces, in.files.size() == 1 ? in.files[0] : spec.input, NanPolicy::Zero, report.warnings);
+  return in;
+}
 
-  // The automatic choices, from the map, before the chain is made with them.
+// The chain's options with --size auto and --levels auto chosen from the map, and the metadata
+// that records the choices.
+struct ChainShape {
+  PrefilterOptions options;
+  std::map<std::string, std::string> autoMetadata;
+};
+
+ChainShape ChooseChainShape(const PrefilterSpec& spec, const EnvMap& map, PrefilterReport& report) {
   PrefilterOptions options = spec.chain;
   std::map<std::string, std::string> autoMetadata;
   char text[256];
   if (spec.autoSize) {
-    report.sizeChoice = AutoChainSize(in.map, spec.autoError);
+    report.sizeChoice = AutoChainSize(map, spec.autoError);
     options.size = report.sizeChoice->size;
     std::snprintf(text, sizeof text, "%d: level 0 upsampled to the map's own %d differs by %.4g (relative RMS; at half the size %.4g), target %g",
                   options.size, report.sizeChoice->resolution, report.sizeChoice->error, report.sizeChoice->coarserError, spec.autoError);
@@ -158,21 +172,56 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
                        spec.input + "'");
   }
   if (spec.autoLevels) {
-    report.levelsChoice = AutoChainLevels(in.map, options, spec.autoError);
+    report.levelsChoice = AutoChainLevels(map, options, spec.autoError);
     options.levels = report.levelsChoice->levels;
     std::snprintf(text, sizeof text, "%d: blending adjacent levels reproduces the %d-level chain within %.4g (relative RMS; one level fewer: %.4g or more), target %g",
                   options.levels, DefaultLevelCount(options.size), report.levelsChoice->error, report.levelsChoice->fewerError, spec.autoError);
     autoMetadata["probebake.auto_levels"] = text;
   }
-  report.size = options.size;
-  std::vector<EnvMap> chain;
-  if (spec.reference) {
-    PrefilterOptions base = options;
-    base.levels = 1;  // level 0 only: the reference convolves it
-    chain = PrefilterChainReference(PrefilterChain(in.map, base)[0], options);
-  } else {
-    chain = PrefilterChain(in.map, options);
-  }
+  return {options, autoMetadata};
+}
+
+std::vector<EnvMap> BuildChain(const EnvMap& map, const PrefilterOptions& options, bool reference) {
+  if (!reference) return PrefilterChain(map, options);
+  PrefilterOptions base = options;
+  base.levels = 1;  // level 0 only: the reference convolves it
+  return PrefilterChainReference(PrefilterChain(map, base)[0], options);
+}
+
+// --irradiance: a cube texture for .ktx2 / .dds, six face images otherwise.
+std::vector<std::string> WriteIrradiance(const PrefilterSpec& spec, EnvMap irradiance) {
+  const auto f = ImageFormatFromPath(spec.irradianceOutput);
+  EnvWriteOptions write;
+  write.storage = IsTextureFormat(*f) ? EnvStorage::Cube : EnvStorage::Faces;
+  write.metadata = {{"probebake.irradiance", "E(n)/pi: the radiance of a white Lambertian surface, " +
+                                                 std::string(spec.irradianceMethod == IrradianceMethod::Sh9 ? "through 9 SH coefficients" : "by brute force")}};
+  return WriteEnvMap(spec.irradianceOutput, std::move(irradiance), write);
+}
+
+// --brdf-lut: the DFG table, RG16F (RG32F when --format asks for 32-bit floats) as KTX2, or
+// 32-bit float EXR.
+void WriteDfgTable(const PrefilterSpec& spec) {
+  const Image lut = DfgTable(spec.brdfLutSize, 1024);
+  Texture t = SingleImageTexture(lut, {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}});
+  t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f || *spec.textureFormat == PixelFormat::Rg32f)
+                 ? PixelFormat::Rg32f
+                 : PixelFormat::Rg16f;
+  ImageWriteOptions exr;
+  exr.exrPixelType = ExrPixelType::Float;
+  WriteTextureFile(spec.brdfLutOutput, t, exr);
+}
+
+}  // namespace
+
+PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
+  CheckPrefilterSpec(spec);
+  PrefilterReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  const LoadedEnvMap in = ReadPrefilterInput(spec, report);
+  // The automatic choices, from the map, before the chain is made with them.
+  const ChainShape shape = ChooseChainShape(spec, in.map, report);
+  report.size = shape.options.size;
+  std::vector<EnvMap> chain = BuildChain(in.map, shape.options, spec.reference);
   report.levels = int(chain.size());
 
   // What needs the chain first, so that writing it can take it apart.
@@ -187,26 +236,12 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     gltfWritten = gltf.written;
     report.gltfIntensity = gltf.intensity;
   }
-  report.written = WriteChain(spec.output, std::move(chain), options, spec.reference, spec.textureFormat, spec.exrPixelType, autoMetadata);
+  report.written = WriteChain(spec.output, std::move(chain), shape.options, spec.reference, spec.textureFormat, spec.exrPixelType, shape.autoMetadata);
   report.written.insert(report.written.end(), gltfWritten.begin(), gltfWritten.end());
-  if (!spec.irradianceOutput.empty()) {
-    const auto f = ImageFormatFromPath(spec.irradianceOutput);
-    EnvWriteOptions write;
-    write.storage = IsTextureFormat(*f) ? EnvStorage::Cube : EnvStorage::Faces;
-    write.metadata = {{"probebake.irradiance", "E(n)/pi: the radiance of a white Lambertian surface, " +
-                                                   std::string(spec.irradianceMethod == IrradianceMethod::Sh9 ? "through 9 SH coefficients" : "by brute force")}};
-    for (const std::string& w : WriteEnvMap(spec.irradianceOutput, std::move(irradiance), write)) report.written.push_back(w);
-  }
+  if (!spec.irradianceOutput.empty())
+    for (const std::string& w : WriteIrradiance(spec, std::move(irradiance))) report.written.push_back(w);
   if (!spec.brdfLutOutput.empty()) {
-    const Image lut = DfgTable(spec.brdfLutSize, 1024);
-    Texture t = SingleImageTexture(lut, {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}});
-    // KTX2: RG16F, or RG32F when --format asks for 32-bit floats; EXR: 32-bit floats.
-    t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f || *spec.textureFormat == PixelFormat::Rg32f)
-                   ? PixelFormat::Rg32f
-                   : PixelFormat::Rg16f;
-    ImageWriteOptions exr;
-    exr.exrPixelType = ExrPixelType::Float;
-    WriteTextureFile(spec.brdfLutOutput, t, exr);
+    WriteDfgTable(spec);
     report.written.push_back(spec.brdfLutOutput);
   }
   outputs.Commit();
