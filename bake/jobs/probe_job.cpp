@@ -252,18 +252,17 @@ void WritePart(const ProbeJobSpec& spec, const Shard& shard, const ProbeBakeResu
   file.Commit();
 }
 
-}  // namespace
-
-uint64_t ProbeBakeMemoryEstimate(uint64_t probes, int coeffs) {
-  // The baked probe records, the binary's coefficients and the JSON's per-probe lines.
-  return probes * (sizeof(BakedProbe) + uint64_t(coeffs) * 12 + 160);
+// The probes of every set.
+uint64_t ProbeCount(const std::vector<ProbeSet>& sets) {
+  uint64_t probes = 0;
+  for (const ProbeSet& s : sets) probes += s.Count();
+  return probes;
 }
 
-ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
+// A bake that would take more than half of this machine's memory is refused before it starts;
+// --store's settings are checked with its share.
+void CheckProbeMemory(const ProbeJobSpec& spec, uint64_t probes) {
   const BakeDescription& b = spec.bake;
-  if (b.sets.empty()) throw UsageError("no probes to bake: give --points, --grid, or a bake description with \"probes\"");
-  uint64_t probes = 0;
-  for (const ProbeSet& s : b.sets) probes += s.Count();
   uint64_t need = ProbeBakeMemoryEstimate(probes, b.probe.coeffs);
   if (spec.store) need += probes * uint64_t(spec.storeSize) * spec.storeSize * (*spec.store == Layout::Cube ? 6 : 1) * 16 * 2;
   if (spec.store && (*spec.store != Layout::Cube && *spec.store != Layout::Octahedral)) throw UsageError("--store must be cube or octahedral");
@@ -278,10 +277,16 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
                   (unsigned long long)probes, need / 1e9, have / 1e9);
     throw Error(msg);
   }
-  if (b.probe.rays < 4) throw UsageError("--rays must be at least 4");
-  const bool sharded = spec.shard.has_value();
-  // The sets placed adaptively are baked after the others, round by round; the others' bake
-  // sees them as empty point lists.
+}
+
+// The sets placed adaptively are baked after the others, round by round; the others' bake
+// sees them as empty point lists.
+struct AdaptiveSplit {
+  std::vector<ProbeSet> regular;
+  std::vector<size_t> adaptive;  // the indices of the adaptive sets
+};
+
+AdaptiveSplit SplitAdaptiveSets(const BakeDescription& b) {
   std::vector<ProbeSet> regular = b.sets;
   std::vector<size_t> adaptive;
   for (size_t s = 0; s < b.sets.size(); ++s)
@@ -289,12 +294,18 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
       adaptive.push_back(s);
       regular[s] = ProbeSet::Points({});
     }
+  return {std::move(regular), std::move(adaptive)};
+}
+
+// What a shard cannot do, and the outputs: each must be writable before baking.
+void CheckProbeOutputs(const ProbeJobSpec& spec, bool anyAdaptive) {
+  const BakeDescription& b = spec.bake;
+  const bool sharded = spec.shard.has_value();
   if (sharded && spec.autoCoeffs)
     throw UsageError("--coeffs auto does not split over shards (it looks at every probe of a set): bake in one process, without --shard");
   if (spec.autoCoeffs && b.probe.coeffs != 16) throw UsageError("--coeffs auto chooses from probes baked with 16 coefficients");
-  if (sharded && !adaptive.empty())
+  if (sharded && anyAdaptive)
     throw UsageError("adaptive placement does not split over shards (each round depends on the last): bake it in one process, without --shard");
-  const Shard shard = spec.shard.value_or(Shard{});
   if (sharded && spec.store)
     throw UsageError("--store does not split over shards: bake the probes' maps in one process (without --shard)");
   if (!sharded && std::filesystem::path(spec.outputPath).extension() != ".json")
@@ -309,10 +320,11 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
       throw UsageError("cannot write '" + spec.previewPath + "': the preview is an image (.exr .hdr .png .tif .jpg)");
     if (!sharded) CheckWritable(spec.previewPath);
   }
+}
 
-  ProbeJobReport report;
-  const LoadedBakeWorld loaded(spec.scenePath, b);
-  report.warnings = loaded.Warnings();
+// The scene's counts for the report, and a warning for each set outside every surface's bounds.
+void DescribeScene(const ProbeJobSpec& spec, const LoadedBakeWorld& loaded, ProbeJobReport& report) {
+  const BakeDescription& b = spec.bake;
   report.triangles = loaded.GetScene().PlacedTriangleCount();
   report.lights = loaded.GetScene().lights.size();
   report.textures = loaded.GetScene().textures.size();
@@ -330,6 +342,114 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
       report.warnings.push_back("probe set " + std::to_string(s) + (set.name.empty() ? "" : " ('" + set.name + "')") +
                                 " lies outside the bounds of every surface of '" + spec.scenePath + "', " + BoundsText(lo, hi));
   }
+}
+
+// The adaptive sets, each placed and baked round by round into result.sets[s].
+std::map<size_t, AdaptiveProbeSet> BakeAdaptiveSets(const BakeWorld& world, const BakeDescription& b, const std::vector<size_t>& adaptive,
+                                                    const std::function<void(uint64_t)>& onProbeDone, ProbeBakeResult& result,
+                                                    ProbeJobReport& report) {
+  std::map<size_t, AdaptiveProbeSet> placed;
+  for (size_t s : adaptive) {
+    const ProbeSet& set = b.sets[s];
+    AdaptiveProbeSet& a = placed[s] = BakeAdaptiveProbes(world, set, set.adaptiveError, set.adaptiveMinSpacing, b.probe, onProbeDone);
+    result.sets[s] = a.probes;
+    result.rays += a.rays;
+    AdaptiveSummary summary{s, set.name, a.error, a.worstTestError, a.maxLevel, {}, a.untestedAtMaxLevel, a.baked, a.tests, a.probes.size(), 0};
+    for (int l = 0; l <= a.maxLevel; ++l) summary.cellsAtLevel.push_back(a.cellsAtLevel[l]);
+    summary.runtimeBytes = a.probes.size() * size_t(b.probe.coeffs) * 3 * 4 + a.level.size() * 8;
+    report.adaptive.push_back(summary);
+  }
+  return placed;
+}
+
+// A shard's report counts only the probes it baked.
+void CountShardProbes(const ProbeBakeResult& result, const Shard& shard, ProbeJobReport& report) {
+  uint64_t t = 0;
+  for (const auto& set : result.sets)
+    for (const BakedProbe& p : set)
+      if (shard.Holds(t++)) {
+        ++report.probes;
+        report.invalid += !p.valid;
+        report.relocated += p.relocated;
+      }
+}
+
+// --coeffs auto: per set the coefficients its probes need; every probe keeps the largest count.
+void KeepChosenCoefficients(const ProbeJobSpec& spec, ProbeBakeResult& result, ProbeOutputs& outputs, ProbeJobReport& report) {
+  // Per set what it needs; the file holds one count for every probe (NAME.bin's shape), the largest.
+  nlohmann::ordered_json choices = nlohmann::ordered_json::array();
+  int chosen = 4;
+  for (size_t s = 0; s < result.sets.size(); ++s) {
+    const CoefficientChoice c = ChooseCoefficients(result.sets[s], spec.coeffsError);
+    report.coefficientChoices.push_back(c);
+    chosen = std::max(chosen, c.coeffs);
+    choices.push_back({{"set", s}, {"coeffs", c.coeffs}, {"band2_p95", c.band2}, {"band3_p95", c.band3}, {"noise_median", c.noise}});
+  }
+  for (auto& set : result.sets)
+    for (BakedProbe& p : set) {
+      for (int i = chosen; i < p.sh.count; ++i) p.sh.c[i] = {0, 0, 0};
+      p.sh.count = chosen;
+    }
+  outputs.coeffs = report.coeffs = chosen;
+  outputs.coeffsAutoJson = nlohmann::ordered_json{
+      {"error_target", spec.coeffsError},
+      {"measure", "per set, the 95th percentile over valid probes of band l's RMS radiance relative to the mean, less 3 sqrt(2l+1) x the probe's noise"},
+      {"coeffs", chosen},
+      {"sets", choices}}.dump();
+}
+
+// --store: every probe's small environment map, tiled into NAME_maps.exr.
+ProbeMapsInfo WriteProbeMaps(const ProbeJobSpec& spec, const BakeWorld& world, const ProbeBakeResult& result, size_t probeCount) {
+  const BakeDescription& b = spec.bake;
+  // Tiles: octahedral maps on a near-square grid of probes, cube probes one row each (+X −X +Y −Y +Z −Z).
+  const int n = spec.storeSize;
+  const bool cube = *spec.store == Layout::Cube;
+  const int cols = cube ? 1 : int(std::ceil(std::sqrt(double(probeCount))));
+  const int rows = cube ? int(probeCount) : int((probeCount + cols - 1) / cols);
+  Image atlas((cube ? 6 : cols) * n, rows * n);
+  size_t p = 0;
+  for (const auto& set : result.sets)
+    for (const BakedProbe& probe : set) {
+      const EnvMap m = CaptureMap(world, probe.position, *spec.store, n, n, spec.storeSamples, StreamSeed(b.probe.seed, p, 0x6d617073ull));
+      for (int f = 0; f < m.FaceCount(); ++f)
+        atlas.Paste(m.faces[f], cube ? f * n : int(p % cols) * n, (cube ? int(p) : int(p / cols)) * n);
+      ++p;
+    }
+  const std::filesystem::path out(spec.outputPath);
+  ProbeMapsInfo info;
+  info.file = (out.parent_path() / (out.stem().string() + "_maps.exr")).string();
+  info.layout = LayoutName(*spec.store);
+  info.size = n;
+  info.arrangement = cube ? "probe p in row p: its six faces +X -X +Y -Y +Z -Z left to right, each size x size"
+                          : "probe p at column p % " + std::to_string(cols) + ", row p / " + std::to_string(cols) + ", each size x size";
+  ImageWriteOptions o;
+  o.exrPixelType = ExrPixelType::Half;
+  WriteTextureFile(info.file, SingleImageTexture(std::move(atlas)), o);
+  return info;
+}
+
+}  // namespace
+
+uint64_t ProbeBakeMemoryEstimate(uint64_t probes, int coeffs) {
+  // The baked probe records, the binary's coefficients and the JSON's per-probe lines.
+  return probes * (sizeof(BakedProbe) + uint64_t(coeffs) * 12 + 160);
+}
+
+ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
+  const BakeDescription& b = spec.bake;
+  if (b.sets.empty()) throw UsageError("no probes to bake: give --points, --grid, or a bake description with \"probes\"");
+  const uint64_t probes = ProbeCount(b.sets);
+  CheckProbeMemory(spec, probes);
+  if (b.probe.rays < 4) throw UsageError("--rays must be at least 4");
+  const bool sharded = spec.shard.has_value();
+  const auto [regular, adaptive] = SplitAdaptiveSets(b);
+  CheckProbeOutputs(spec, !adaptive.empty());
+  const Shard shard = spec.shard.value_or(Shard{});
+
+  ProbeJobReport report;
+  const LoadedBakeWorld loaded(spec.scenePath, b);
+  report.warnings = loaded.Warnings();
+  DescribeScene(spec, loaded, report);
   const BakeWorld& world = loaded.World();
 
   std::atomic<size_t> done{0};
@@ -346,57 +466,20 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
   std::map<size_t, AdaptiveProbeSet> placed;
   if (!sharded) {
     FinishProbeBake(regular, b.probe, result);
-    for (size_t s : adaptive) {
-      const ProbeSet& set = b.sets[s];
-      AdaptiveProbeSet& a = placed[s] = BakeAdaptiveProbes(world, set, set.adaptiveError, set.adaptiveMinSpacing, b.probe, onProbeDone);
-      result.sets[s] = a.probes;
-      result.rays += a.rays;
-      AdaptiveSummary summary{s, set.name, a.error, a.worstTestError, a.maxLevel, {}, a.untestedAtMaxLevel, a.baked, a.tests, a.probes.size(), 0};
-      for (int l = 0; l <= a.maxLevel; ++l) summary.cellsAtLevel.push_back(a.cellsAtLevel[l]);
-      summary.runtimeBytes = a.probes.size() * size_t(b.probe.coeffs) * 3 * 4 + a.level.size() * 8;
-      report.adaptive.push_back(summary);
-    }
+    placed = BakeAdaptiveSets(world, b, adaptive, onProbeDone, result, report);
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (sharded) {
     WritePart(spec, shard, result, probes, loaded.GetScene().sources);
     report.written = {spec.outputPath};
     report.rays = result.rays;
-    uint64_t t = 0;
-    for (const auto& set : result.sets)
-      for (const BakedProbe& p : set)
-        if (shard.Holds(t++)) {
-          ++report.probes;
-          report.invalid += !p.valid;
-          report.relocated += p.relocated;
-        }
+    CountShardProbes(result, shard, report);
     return report;
   }
   ProbeOutputs outputs = OutputsOf(spec);
   outputs.sources = loaded.GetScene().sources;
   report.coeffs = b.probe.coeffs;
-  if (spec.autoCoeffs) {
-    // Per set what it needs; the file holds one count for every probe (NAME.bin's shape), the largest.
-    nlohmann::ordered_json choices = nlohmann::ordered_json::array();
-    int chosen = 4;
-    for (size_t s = 0; s < result.sets.size(); ++s) {
-      const CoefficientChoice c = ChooseCoefficients(result.sets[s], spec.coeffsError);
-      report.coefficientChoices.push_back(c);
-      chosen = std::max(chosen, c.coeffs);
-      choices.push_back({{"set", s}, {"coeffs", c.coeffs}, {"band2_p95", c.band2}, {"band3_p95", c.band3}, {"noise_median", c.noise}});
-    }
-    for (auto& set : result.sets)
-      for (BakedProbe& p : set) {
-        for (int i = chosen; i < p.sh.count; ++i) p.sh.c[i] = {0, 0, 0};
-        p.sh.count = chosen;
-      }
-    outputs.coeffs = report.coeffs = chosen;
-    outputs.coeffsAutoJson = nlohmann::ordered_json{
-        {"error_target", spec.coeffsError},
-        {"measure", "per set, the 95th percentile over valid probes of band l's RMS radiance relative to the mean, less 3 sqrt(2l+1) x the probe's noise"},
-        {"coeffs", chosen},
-        {"sets", choices}}.dump();
-  }
+  if (spec.autoCoeffs) KeepChosenCoefficients(spec, result, outputs, report);
   for (auto& [s, a] : placed) {
     std::vector<Vec3> positions;
     for (const BakedProbe& p : a.probes) positions.push_back(p.position);
@@ -408,33 +491,7 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
 
   OutputBatch batch;  // every file of the run renamed into place together, at the end
   std::optional<ProbeMapsInfo> maps;
-  if (spec.store) {
-    // Tiles: octahedral maps on a near-square grid of probes, cube probes one row each (+X −X +Y −Y +Z −Z).
-    const int n = spec.storeSize;
-    const bool cube = *spec.store == Layout::Cube;
-    const int cols = cube ? 1 : int(std::ceil(std::sqrt(double(report.probes))));
-    const int rows = cube ? int(report.probes) : int((report.probes + cols - 1) / cols);
-    Image atlas((cube ? 6 : cols) * n, rows * n);
-    size_t p = 0;
-    for (const auto& set : result.sets)
-      for (const BakedProbe& probe : set) {
-        const EnvMap m = CaptureMap(world, probe.position, *spec.store, n, n, spec.storeSamples, StreamSeed(b.probe.seed, p, 0x6d617073ull));
-        for (int f = 0; f < m.FaceCount(); ++f)
-          atlas.Paste(m.faces[f], cube ? f * n : int(p % cols) * n, (cube ? int(p) : int(p / cols)) * n);
-        ++p;
-      }
-    const std::filesystem::path out(spec.outputPath);
-    ProbeMapsInfo info;
-    info.file = (out.parent_path() / (out.stem().string() + "_maps.exr")).string();
-    info.layout = LayoutName(*spec.store);
-    info.size = n;
-    info.arrangement = cube ? "probe p in row p: its six faces +X -X +Y -Y +Z -Z left to right, each size x size"
-                            : "probe p at column p % " + std::to_string(cols) + ", row p / " + std::to_string(cols) + ", each size x size";
-    ImageWriteOptions o;
-    o.exrPixelType = ExrPixelType::Half;
-    WriteTextureFile(info.file, SingleImageTexture(std::move(atlas)), o);
-    maps = info;
-  }
+  if (spec.store) maps = WriteProbeMaps(spec, world, result, report.probes);
   WriteProbeOutputs(outputs, result, maps, report);
   batch.Commit();
   return report;
