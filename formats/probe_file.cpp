@@ -51,27 +51,16 @@ nlohmann::json AdaptiveSetJson(const AdaptiveProbeSet& a) {
 
 }  // namespace
 
-std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const ProbeFileContents& c) {
-  const std::filesystem::path p(jsonPath);
-  if (p.extension() != ".json") throw UsageError("cannot write '" + jsonPath + "': the probe file's name must end in .json");
-  const std::string binPath = ProbeBinaryPath(jsonPath);
-  AtomicFile jsonFile(jsonPath), binFile(binPath);
+namespace {
 
-  using Json = nlohmann::json;
-  auto vec = [](const Vec3& v) { return Json::array({v.x, v.y, v.z}); };
-  Json j;
-  j["format"] = "probebake-probes";
-  j["format_version"] = kProbeFileFormatVersion;
-  j["generator"] = std::string("probebake ") + PROBEBAKE_VERSION;
-  j["coeffs"] = c.coeffs;
-  j["convention"] = ShConventionName(c.convention);
-  j["basis"] = "real SH, orthonormal, no Condon-Shortley phase, coefficient i = l(l+1)+m, polar axis +Z (probebake CONVENTIONS.md)";
-  j["frame"] = "glTF: right-handed, +Y up";
-  j["units"] = {{"length", "m"},
-                {"coefficients", c.convention == ShConvention::Raw || c.convention == ShConvention::Three
-                                     ? "radiance projection L_i = integral of L Y_i, L in nits (cd/m^2)"
-                                     : std::string("the '") + ShConventionName(c.convention) + "' preset of the radiance projection"}};
-  size_t total = 0, first = 0;
+using Json = nlohmann::json;
+
+Json Vec3Json(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
+
+// "sets": each set's kind and shape, its first probe and count; `total` the probes of them all.
+Json SetsJson(const ProbeFileContents& c, size_t& total) {
+  size_t first = 0;
+  total = 0;
   Json sets = Json::array();
   for (size_t s = 0; s < c.sets.size(); ++s) {
     const ProbeSet& set = c.sets[s];
@@ -84,22 +73,25 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
       js.update(AdaptiveSetJson(*a->second));
     } else if (set.kind == ProbeSet::Kind::Grid) {
       js["kind"] = "grid";
-      js["min"] = vec(set.min);
-      js["max"] = vec(set.max);
+      js["min"] = Vec3Json(set.min);
+      js["max"] = Vec3Json(set.max);
       js["counts"] = set.counts;
-      js["spacing"] = vec(set.Spacing());
+      js["spacing"] = Vec3Json(set.Spacing());
       js["order"] = "i fastest, then j, then k";
     } else {
       js["kind"] = "points";
       js["points"] = Json::array();
-      for (const Vec3& q : set.points) js["points"].push_back(vec(q));
+      for (const Vec3& q : set.points) js["points"].push_back(Vec3Json(q));
     }
     sets.push_back(js);
     first += js["count"].get<size_t>();
     total += js["count"].get<size_t>();
   }
-  j["sets"] = sets;
-  j["probe_count"] = total;
+  return sets;
+}
+
+// "probes": per probe, in file order, its position and what the bake found there.
+Json ProbesJson(const ProbeBakeResult& result) {
   Json probes;
   probes["position"] = Json::array();
   probes["valid"] = Json::array();
@@ -108,9 +100,9 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
   probes["backface_fraction"] = Json::array();
   probes["noise"] = Json::array();
   probes["rays"] = Json::array();
-  for (const auto& set : c.result->sets)
+  for (const auto& set : result.sets)
     for (const BakedProbe& b : set) {
-      probes["position"].push_back(vec(b.position));
+      probes["position"].push_back(Vec3Json(b.position));
       probes["valid"].push_back(b.valid);
       probes["relocated"].push_back(b.relocated);
       probes["filled"].push_back(b.filled);
@@ -118,11 +110,11 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
       probes["noise"].push_back(b.noise);
       probes["rays"].push_back(b.rays);
     }
-  j["probes"] = probes;
-  j["settings"] = Json::parse(c.settingsJson);
-  if (!c.coeffsAutoJson.empty()) j["coeffs_auto"] = Json::parse(c.coeffsAutoJson);
-  j["rays_cast"] = c.result->rays;
-  j["noise_target_missed"] = c.result->missedNoiseTarget;
+  return probes;
+}
+
+// The files beside the JSON: --store's maps, the --ktx2 textures and NAME.bin.
+void DescribeFiles(const ProbeFileContents& c, const std::string& binPath, size_t total, Json& j) {
   if (c.maps) {
     j["maps"] = {{"file", std::filesystem::path(c.maps->file).filename().string()}, {"layout", c.maps->layout}, {"size", c.maps->size},
                  {"arrangement", c.maps->arrangement}, {"units", "radiance in nits"}};
@@ -139,22 +131,56 @@ std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const Prob
                  {"layout", "probe-major, then coefficient, then RGB"},
                  {"shape", {total, c.coeffs, 3}},
                  {"bytes", total * size_t(c.coeffs) * 3 * 4}};
+}
 
-  {
-    ByteWriter bin(binFile.TempPath());
-    for (const auto& set : c.result->sets)
-      for (const BakedProbe& b : set) {
-        const ShCoeffs stored = ToConvention(b.sh, c.convention);
-        for (int i = 0; i < c.coeffs; ++i)
-          for (int ch = 0; ch < 3; ++ch) {
-            const float v = float(stored.c[i][ch]);
-            uint32_t u;
-            std::memcpy(&u, &v, 4);
-            bin.U32(u);
-          }
-      }
-    bin.Finish();
-  }
+// NAME.bin: every probe's coefficients in the file's convention, float32 little-endian.
+void WriteCoefficients(const std::string& path, const ProbeFileContents& c) {
+  ByteWriter bin(path);
+  for (const auto& set : c.result->sets)
+    for (const BakedProbe& b : set) {
+      const ShCoeffs stored = ToConvention(b.sh, c.convention);
+      for (int i = 0; i < c.coeffs; ++i)
+        for (int ch = 0; ch < 3; ++ch) {
+          const float v = float(stored.c[i][ch]);
+          uint32_t u;
+          std::memcpy(&u, &v, 4);
+          bin.U32(u);
+        }
+    }
+  bin.Finish();
+}
+
+}  // namespace
+
+std::vector<std::string> WriteProbeFiles(const std::string& jsonPath, const ProbeFileContents& c) {
+  const std::filesystem::path p(jsonPath);
+  if (p.extension() != ".json") throw UsageError("cannot write '" + jsonPath + "': the probe file's name must end in .json");
+  const std::string binPath = ProbeBinaryPath(jsonPath);
+  AtomicFile jsonFile(jsonPath), binFile(binPath);
+
+  Json j;
+  j["format"] = "probebake-probes";
+  j["format_version"] = kProbeFileFormatVersion;
+  j["generator"] = std::string("probebake ") + PROBEBAKE_VERSION;
+  j["coeffs"] = c.coeffs;
+  j["convention"] = ShConventionName(c.convention);
+  j["basis"] = "real SH, orthonormal, no Condon-Shortley phase, coefficient i = l(l+1)+m, polar axis +Z (probebake CONVENTIONS.md)";
+  j["frame"] = "glTF: right-handed, +Y up";
+  j["units"] = {{"length", "m"},
+                {"coefficients", c.convention == ShConvention::Raw || c.convention == ShConvention::Three
+                                     ? "radiance projection L_i = integral of L Y_i, L in nits (cd/m^2)"
+                                     : std::string("the '") + ShConventionName(c.convention) + "' preset of the radiance projection"}};
+  size_t total = 0;
+  j["sets"] = SetsJson(c, total);
+  j["probe_count"] = total;
+  j["probes"] = ProbesJson(*c.result);
+  j["settings"] = Json::parse(c.settingsJson);
+  if (!c.coeffsAutoJson.empty()) j["coeffs_auto"] = Json::parse(c.coeffsAutoJson);
+  j["rays_cast"] = c.result->rays;
+  j["noise_target_missed"] = c.result->missedNoiseTarget;
+  DescribeFiles(c, binPath, total, j);
+
+  WriteCoefficients(binFile.TempPath(), c);
   {
     std::ofstream out(jsonFile.TempPath(), std::ios::binary);
     out << j.dump(1, ' ') << "\n";
