@@ -86,9 +86,9 @@ int RunProbes(const ProbesFlags& f) {
   if (f.noiseTarget >= 0) b.probe.noiseTarget = f.noiseTarget;
   if (f.maxRays) b.probe.maxRays = f.maxRays;
   if (f.cacheRays >= 0) b.probe.cacheRays = f.cacheRays;
-  if (f.coeffs == "auto") {
+  if (f.coeffs == "auto" || (f.coeffs.empty() && b.autoCoeffs)) {  // the flag, or the description's "coeffs": "auto"
     spec.autoCoeffs = true;
-    if (f.error > 0) spec.coeffsError = f.error;
+    spec.coeffsError = f.error > 0 ? f.error : b.coeffsError;
     b.probe.coeffs = 16;
   } else if (!f.coeffs.empty()) {
     if (f.coeffs != "9" && f.coeffs != "16") throw UsageError("--coeffs " + f.coeffs + ": must be 9, 16 or auto");
@@ -146,13 +146,14 @@ int RunProbes(const ProbesFlags& f) {
   }
   for (const AdaptiveSummary& a : r.adaptive) {
     std::string levels;
-    for (size_t l = 0; l < a.cellsAtLevel.size(); ++l) levels += (l ? ", " : "") + std::to_string(a.cellsAtLevel[l]) + " at level " + std::to_string(l);
-    char msg[512];
+    for (size_t l = 0; l < a.bricksAtLevel.size(); ++l) levels += (l ? ", " : "") + std::to_string(a.bricksAtLevel[l]) + " at level " + std::to_string(l);
+    char msg[1024];
     std::snprintf(msg, sizeof msg,
-                  "probebake probes: set %zu%s adaptive: error target %g, worst tested error %.4g; cells %s (%zu at the finest level, untested); "
-                  "%zu probes baked and %zu test probes, %zu stored in blocks, %.1f KiB at runtime\n",
+                  "probebake probes: set %zu%s adaptive: error target %g, worst tested error %.4g; bricks %s (%zu at the finest level, untested); "
+                  "%zu probes in bricks and %zu baked only as tests, %zu stored (shared face probes repeated), %zu stitched to coarser bricks; "
+                  "%zu indirection cells; %.1f KiB at runtime\n",
                   a.set, a.name.empty() ? "" : (" ('" + a.name + "')").c_str(), a.error, a.worstTestError, levels.c_str(), a.untestedAtMaxLevel, a.baked,
-                  a.tests, a.stored, a.runtimeBytes / 1024.0);
+                  a.tests, a.stored, a.stitched, a.indirectionCells, a.runtimeBytes / 1024.0);
     if (!f.common.quiet) std::fputs(msg, stderr);
   }
   if (spec.autoCoeffs && !f.common.quiet) {
@@ -178,8 +179,9 @@ int RunProbes(const ProbesFlags& f) {
       j["adaptive"] = nlohmann::json::array();
       for (const AdaptiveSummary& a : r.adaptive)
         j["adaptive"].push_back({{"set", a.set}, {"name", a.name}, {"error_target", a.error}, {"worst_test_error", a.worstTestError},
-                                 {"max_level", a.maxLevel}, {"cells_at_level", a.cellsAtLevel}, {"untested_at_max_level", a.untestedAtMaxLevel},
-                                 {"probes_baked", a.baked}, {"test_probes", a.tests}, {"probes_stored", a.stored}, {"runtime_bytes", a.runtimeBytes}});
+                                 {"max_level", a.maxLevel}, {"bricks_at_level", a.bricksAtLevel}, {"untested_at_max_level", a.untestedAtMaxLevel},
+                                 {"probes_baked", a.baked}, {"test_probes", a.tests}, {"probes_stored", a.stored}, {"stitched", a.stitched},
+                                 {"indirection_cells", a.indirectionCells}, {"runtime_bytes", a.runtimeBytes}});
     }
     j["probes"] = r.probes;
     j["invalid"] = r.invalid;

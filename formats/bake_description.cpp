@@ -172,7 +172,7 @@ class Reader {
     } catch (const Json::exception& e) {  // parse errors, and out_of_range for numbers such as 1e999
       throw Error("cannot read '" + path_ + "': not valid JSON (" + std::string(e.what()) + ")");
     }
-    OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "window", "seed",
+    OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "coeffs_error", "window", "seed",
                               "backface_threshold", "relocate", "convention", "noise_target", "max_rays", "cache_rays", "scene", "exclude",
                               "double_sided"});
     BakeDescription d;
@@ -201,8 +201,19 @@ class Reader {
     if (j.contains("rays")) d.probe.rays = Integer(j["rays"], "rays", limits::kRays);
     if (j.contains("bounces")) d.bounces = Integer(j["bounces"], "bounces", limits::kBounces);
     if (j.contains("coeffs")) {
-      if (!j["coeffs"].is_number_integer() || (j["coeffs"] != 9 && j["coeffs"] != 16)) Fail("coeffs", "must be 9 or 16");
-      d.probe.coeffs = j["coeffs"].get<int>();
+      if (j["coeffs"] == "auto") {
+        d.autoCoeffs = true;
+        d.probe.coeffs = 16;
+      } else if (!j["coeffs"].is_number_integer() || (j["coeffs"] != 9 && j["coeffs"] != 16)) {
+        Fail("coeffs", "must be 9, 16 or \"auto\"");
+      } else {
+        d.probe.coeffs = j["coeffs"].get<int>();
+      }
+    }
+    if (j.contains("coeffs_error")) {
+      if (!d.autoCoeffs) Fail("coeffs_error", "is the target of \"coeffs\": \"auto\": give that too");
+      d.coeffsError = Number(j["coeffs_error"], "coeffs_error");
+      if (!(d.coeffsError > 0 && d.coeffsError <= 10)) Fail("coeffs_error", "must be above 0 and at most 10");
     }
     if (j.contains("window")) {
       const auto w = ParseShWindow(String(j["window"], "window"));

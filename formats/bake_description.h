@@ -9,7 +9,7 @@
 //     "lights": {"NAME or *": {"falloff": "inverse-square|linear|none|range",
 //                              "spot_falloff": "gltf" | {"cosine_power": p},
 //                              "cookie": "cookie.png", "contribution": "all|indirect"}},
-//     "rays": 1024, "bounces": 2, "coeffs": 9, "window": "none", "seed": 1,
+//     "rays": 1024, "bounces": 2, "coeffs": 9 | "auto", "coeffs_error": 0.05, "window": "none", "seed": 1,
 //     "backface_threshold": 0.25, "relocate": false, "convention": "raw",
 //     "noise_target": 0.02, "max_rays": 16384, "cache_rays": 0, "scene": 0 | "NAME",
 //     "exclude": ["NODE or MESH name", ...], "double_sided": false
@@ -41,6 +41,9 @@ struct BakeDescription {
   Vec3 ambient{0, 0, 0};
   std::map<std::string, LightOverride> lights;  // by light name; "*" applies to the rest
   ProbeBakeSettings probe;
+  // "coeffs": "auto": bake with 16 and keep 4, 9 or 16 for the target "coeffs_error" (as --coeffs auto).
+  bool autoCoeffs = false;
+  double coeffsError = 0.05;
   int bounces = 2;
   ShConvention convention = ShConvention::Raw;
   std::string scene;  // which of the glTF's scenes, by index or name; empty: its default

@@ -30,21 +30,26 @@ nlohmann::json AdaptiveSetJson(const AdaptiveProbeSet& a) {
   j["cells"] = a.cells;
   j["cell_size"] = vec(a.CellSize());
   j["max_level"] = a.maxLevel;
+  j["subdivision"] = a.subdivision;
+  j["indirection"] = a.IndirectionCells();
   j["cell_order"] = "i fastest, then j, then k";
-  j["block"] = "a cell at level L holds (3^L + 1)^3 probes over the cell, spacing cell_size / 3^L, corners included, i fastest, then j, then k";
+  j["brick"] =
+      "level 0: a coarse cell's 2 x 2 x 2 corners; level L >= 1: 4 x 4 x 4 probes, spacing cell_size / 3^L, over the aligned cube of edge "
+      "cell_size / 3^(L-1) holding the indirection cell; i fastest, then j, then k";
   j["cell_level"] = a.level;
   Json firsts = Json::array();
   for (uint32_t f : a.first) firsts.push_back(f);
   j["cell_first"] = firsts;
   Json atLevel = Json::array();
-  for (int l = 0; l <= a.maxLevel; ++l) atLevel.push_back(a.cellsAtLevel[l]);
+  for (int l = 0; l <= a.maxLevel; ++l) atLevel.push_back(a.bricksAtLevel[l]);
   j["placement"] = {{"error_target", a.error},
                     {"error_measure", "RMS difference of irradiance over 14 normals relative to the mean, less 3x the noise both carry"},
                     {"worst_test_error", a.worstTestError},
-                    {"cells_at_level", atLevel},
+                    {"bricks_at_level", atLevel},
                     {"untested_at_max_level", a.untestedAtMaxLevel},
                     {"probes_baked", a.baked},
                     {"test_probes", a.tests},
+                    {"stitched", a.stitched},
                     {"rays_cast", a.rays}};
   return j;
 }

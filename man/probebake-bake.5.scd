@@ -72,8 +72,13 @@ from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits;
 *bounces*: integer
 	Diffuse reflections between emitter and probe (2).
 
-*coeffs*: 9 or 16
-	SH coefficients (9).
+*coeffs*: 9, 16 or "auto"
+	SH coefficients (9). With *"auto"* the probes are baked with 16 and the file keeps 4, 9 or
+	16, what the sets need for the target *coeffs_error*, as *--coeffs auto* does
+	(*probebake-probes*(1)); the flags *--coeffs* and *--error* override both keys.
+
+*coeffs_error*: number
+	The error target of *"coeffs": "auto"* (above 0, at most 10; 0.05). Only with it.
 
 *window*: string
 	*none*, *hann*, *lanczos* or *auto* (none).

@@ -58,21 +58,32 @@ or *--double-sided*. *--json* lists every culprit as *inside_geometry*; with *--
 carry each probe's culprit and *probebake merge* warns.
 
 ADAPTIVE PLACEMENT: with *--adaptive* every grid is the coarse level of an adaptive set, refined
-only where its interpolation misses an error target. Each of the grid's cells is a cell of an
-indirection grid and holds one block of probes at its own level L: (3^L + 1)^3 probes over the
-cell (its 8 corners at level 0, a 4 x 4 x 4 brick at level 1, 10 x 10 x 10 at level 2). Level by
-level, each cell still refining bakes its block, then test probes at the centres of the block's
-sub-cells and of their faces; a test's error is the RMS difference, over 14 normals, between
-the irradiance of the block's trilinear interpolation and of the test probe, relative to the test
-probe's mean irradiance, less 3 times the noise both carry (the probes' own noise estimates), so
-noise alone does not subdivide. A cell whose worst test exceeds *--error*, or a coarse cell whose block
-has probes inside geometry beside valid ones, goes one level down, until the spacing would fall below
-*--min-spacing*. Probes inside geometry are not relocated: the sampler weighs them out. The
-placement is deterministic: each round's new probes are baked in lattice order with the round's
-own seed, so the same bytes for any *--threads*. It is reported on stderr (and in *--json* as
-*adaptive*): the cells at each level, the worst error a test reached, the probes baked, the test
-probes, the probes stored and the runtime memory; the probe file keeps the same figures
-(*probebake-probes*(5), "placement"). Cells at the finest level are not tested again (counted as
+only where its interpolation misses an error target, and only there: the set is a sparse tree of
+bricks. A brick at level 0 is a coarse cell's 8 corners; at level L >= 1 it is 4 x 4 x 4 probes
+(as Unity's Adaptive Probe Volumes store them), spacing cell / 3^L, over a cube of edge
+cell / 3^(L - 1): level 1 covers the coarse cell, level 2 one of its 27 sub-cells, level 3 one of
+theirs. Level by level, every brick still refining is baked, then each of its sub-cells (the cubes
+between its probes) is tested at its centre and at the 8 points of the next level's lattice inside
+it (at a third and two thirds along each axis; when the sub-cell refines they are its brick's
+probes, so those tests are not wasted). A test's error is the RMS difference, over 14 normals,
+between the irradiance of the brick's trilinear interpolation and of the test probe, relative to
+the test probe's mean irradiance, less 3 times the noise both carry (the probes' own noise
+estimates), so noise alone does not subdivide. A sub-cell whose worst test exceeds *--error*, or a
+coarse cell whose corners are partly inside geometry, becomes a brick of the next level, until the
+spacing would fall below *--min-spacing*. Then the face probes of each brick beside a coarser
+brick test that brick's face (its own tests lie inside its sub-cells): a coarser sub-cell they
+find off by more than *--error* refines too, round after round until none does. A runtime
+samples the set with one indirection fetch: an
+indirection grid at the finest level used names, per cell, the finest brick over it. Where a brick
+meets a coarser one, its face probes take the coarser brick's interpolation (counted as
+_stitched_), so the lighting is continuous across level changes. Probes inside geometry are not
+relocated: the sampler weighs them out. The placement is deterministic: each round's new probes
+are baked in lattice order with the round's own seed, so the same bytes for any *--threads*. It
+is reported on stderr (and in *--json* as *adaptive*): the bricks at each level, the worst error a
+test of an unrefined sub-cell reaches on the final set, the probes the bricks hold, the probes
+baked only as tests, the probes stored (shared face probes repeated), the stitched probes, the
+indirection cells and the runtime memory; the probe file keeps the same figures
+(*probebake-probes*(5), "placement"). Bricks at the finest level are not tested again (counted as
 untested). *--adaptive* does not split over *--shard* (each round depends on the last): it is
 refused.
 
@@ -207,7 +218,8 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	kept when the 95th percentile over a set's valid probes of its RMS radiance relative to the
 	mean, less 3 sqrt(2l+1) times the probe's noise, exceeds *--error* (default 0.05). The file
 	holds one count for every probe (the largest a set needs); its *coeffs_auto* object, stderr
-	and *--json* give each set's count and figures. Refused with *--shard*.
+	and *--json* give each set's count and figures. Refused with *--shard*. A bake description asks for
+	the same with *"coeffs": "auto"* and *"coeffs_error"* (*probebake-bake*(5)); the flags override it.
 
 *--window* _w_
 	Window against ringing: *none* (default), *hann*, *lanczos*, *auto* (see *probebake-sh*(1)).
@@ -248,6 +260,7 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 *--min-spacing* _d_
 	The smallest probe spacing *--adaptive* refines to (default: the grid's smallest spacing / 9,
 	two levels; at most three levels, spacing / 27).
+
 
 *--json*
 	Print a JSON summary on stdout: files written, probe counts, rays, seconds, rays per second,

@@ -34,19 +34,32 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 	Between grid probes, interpolate the coefficients trilinearly.
 
 *sets* (adaptive, from *probes --adaptive*)
-	*kind* is *adaptive*: *min*, *max* (the box), *cells* ([nx, ny, nz], the indirection grid),
-	*cell_size*, *max_level*, *cell_level* and *cell_first* (per cell, i fastest, then j, then k:
-	its level L and the offset of its block's first probe from the set's *first*), and
-	*placement*: *error_target*, *error_measure*, *worst_test_error* (the largest error of a test
-	of a cell that stopped above the finest level), *cells_at_level*, *untested_at_max_level*,
-	*probes_baked*, *test_probes* (baked to decide, not stored) and *rays_cast*. The set's
-	probes are the cells' blocks, cell after cell: a cell at level L holds (3^L + 1)^3 probes
-	over the cell, spacing cell_size / 3^L, corners included, i fastest, then j, then k (a
-	level-1 block is a 4 x 4 x 4 brick; probes on a face two cells share are stored in both).
-	To sample at p: clamp p into the box, find its cell (the one indirection fetch: level and
-	first), and blend the 8 probes of the block around p trilinearly, giving invalid probes
-	weight 0 and renormalising the others (unless all 8 are invalid). The runtime library's
-	*ProbeFile::Sample* does this.
+	*kind* is *adaptive*: a sparse tree of bricks over the coarse cells of a box. *min*, *max*
+	(the box), *cells* ([nx, ny, nz], the coarse cells), *cell_size* (a coarse cell's edges),
+	*max_level* (the finest level allowed, at most 3), *subdivision* (s: indirection cells per
+	coarse cell along each axis, 3^(L - 1) for the finest level L used, 1 when no brick is above
+	level 1), *indirection* ([s nx, s ny, s nz]), and *cell_level* and *cell_first*: per
+	indirection cell, i fastest, then j, then k, the level L of the finest brick over it and the
+	offset of that brick's first probe from the set's *first*. A brick at level 0 is a coarse
+	cell's 2 x 2 x 2 corners; at level L >= 1 it is 4 x 4 x 4 probes, spacing cell_size / 3^L,
+	over a cube of edge cell_size / 3^(L - 1) (level 1: the whole coarse cell; level 2: one of its 27
+	sub-cells), i fastest, then j, then k, faces included. The
+	set's probes are the bricks, each once, one after the other (probes on a face two bricks share
+	are stored in both). *placement*: *error_target*, *error_measure*, *worst_test_error* (the
+	largest error, on the final set, of a test of a sub-cell that was not refined),
+	*bricks_at_level*, *untested_at_max_level* (bricks at the finest level), *probes_baked*
+	(distinct probes the bricks hold), *test_probes* (baked only to decide), *stitched* (face
+	probes set to a coarser neighbour's interpolation) and *rays_cast*.
+
+	To sample at p (one indirection fetch): clamp p into the box; g = (p - min) / (max - min) x
+	indirection; the cell c = floor(g) (the last cell on the box's upper faces); read level L
+	and first; a brick at L covers n = s (L <= 1) or s / 3^(L - 1) cells per axis, starting at
+	o = floor(c / n) x n; t = (g - o) / n x (side - 1), side 2 at level 0, 4 above; blend the 8
+	brick probes around t trilinearly, giving invalid probes weight 0 and renormalising the
+	others (unless all 8 are invalid). Where a brick meets a coarser one its face probes hold
+	the coarser brick's interpolation, so the field is continuous across level changes (except
+	where an invalid probe drops out of a blend). The runtime library's *ProbeFile::Sample* does
+	this.
 
 *probes*
 	Arrays with one entry per probe, in binary order: *position* (final: after relocation),

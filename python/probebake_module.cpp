@@ -136,13 +136,27 @@ py::dict ReadProbes(const std::string& path) {
   for (const runtime::ProbeSetInfo& set : file.Sets()) {
     py::dict d;
     d["name"] = set.name;
-    d["kind"] = set.kind == runtime::ProbeSetInfo::Kind::Grid ? "grid" : "points";
+    d["kind"] = set.kind == runtime::ProbeSetInfo::Kind::Grid ? "grid" : set.kind == runtime::ProbeSetInfo::Kind::Adaptive ? "adaptive" : "points";
     d["first"] = set.first;
     d["count"] = set.count;
     if (set.kind == runtime::ProbeSetInfo::Kind::Grid) {
       d["min"] = set.min;
       d["max"] = set.max;
       d["counts"] = set.counts;
+    }
+    if (set.kind == runtime::ProbeSetInfo::Kind::Adaptive) {  // the indirection grid (probebake-probes(5), "Adaptive sets")
+      const runtime::AdaptiveIndirection& a = set.adaptive;
+      d["min"] = a.min;
+      d["max"] = a.max;
+      d["cells"] = a.cells;
+      d["subdivision"] = a.subdivision;
+      d["max_level"] = a.maxLevel;
+      py::array_t<uint8_t> level(py::ssize_t(a.level.size()));
+      py::array_t<uint32_t> first(py::ssize_t(a.first.size()));
+      std::memcpy(level.mutable_data(), a.level.data(), a.level.size());
+      std::memcpy(first.mutable_data(), a.first.data(), a.first.size() * sizeof(uint32_t));
+      d["cell_level"] = level;  // per indirection cell, i fastest, then j, then k
+      d["cell_first"] = first;
     }
     sets.append(d);
   }
@@ -156,6 +170,24 @@ py::dict ReadProbes(const std::string& path) {
   out["valid"] = valid;
   out["filled"] = filled;
   out["relocated"] = relocated;
+  return out;
+}
+
+// The raw coefficients of set `set` at (N, 3) points, by the runtime's sampler (a grid's
+// trilinear blend, an adaptive set's brick blend after one indirection fetch): (N, coeffs, 3).
+Array SampleProbes(const std::string& path, size_t set, const py::array_t<double, py::array::c_style | py::array::forcecast>& points) {
+  const runtime::ProbeFile file = runtime::ProbeFile::Read(path);
+  if (set >= file.Sets().size()) throw py::value_error("set " + std::to_string(set) + ": the file has " + std::to_string(file.Sets().size()) + " sets");
+  if (points.ndim() != 2 || points.shape(1) != 3) throw py::value_error("points must be an (N, 3) array");
+  const py::ssize_t n = points.shape(0), c = file.Coeffs();
+  Array out({n, c, py::ssize_t(3)});
+  auto o = out.mutable_unchecked<3>();
+  auto q = points.unchecked<2>();
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const runtime::ShCoeffs s = file.Sample(set, {q(k, 0), q(k, 1), q(k, 2)});
+    for (py::ssize_t i = 0; i < c; ++i)
+      for (int ch = 0; ch < 3; ++ch) o(k, i, ch) = s.c[size_t(i)][ch];
+  }
   return out;
 }
 
@@ -201,5 +233,7 @@ PYBIND11_MODULE(probebake, m) {
   m.def("rotate_sh", &RotateShArray, py::arg("coeffs"), py::arg("rotation"),
         "Coefficients of the map turned by the 3x3 rotation R: g(d) = f(R^T d).");
   m.def("read_probes", &ReadProbes, py::arg("path"), "A probe file (NAME.json + NAME.bin) read by the runtime library.");
+  m.def("sample_probes", &SampleProbes, py::arg("path"), py::arg("set"), py::arg("points"),
+        "Raw coefficients (N, coeffs, 3) of a set of a probe file at (N, 3) points, as the runtime samples them (grids and adaptive sets).");
   m.def("read_env_map", &ReadEnvMapFile, py::arg("path"), "An environment map: {'layout': str, 'faces': [(H, W, 4) float32]}.");
 }

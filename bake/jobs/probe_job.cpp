@@ -353,8 +353,9 @@ ProbeJobReport RunProbeJob(const ProbeJobSpec& spec) {
       AdaptiveProbeSet& a = placed[s] = BakeAdaptiveProbes(world, set, set.adaptiveError, set.adaptiveMinSpacing, b.probe, onProbeDone);
       result.sets[s] = a.probes;
       result.rays += a.rays;
-      AdaptiveSummary summary{s, set.name, a.error, a.worstTestError, a.maxLevel, {}, a.untestedAtMaxLevel, a.baked, a.tests, a.probes.size(), 0};
-      for (int l = 0; l <= a.maxLevel; ++l) summary.cellsAtLevel.push_back(a.cellsAtLevel[l]);
+      AdaptiveSummary summary{s, set.name, a.error, a.worstTestError, a.maxLevel, {}, a.untestedAtMaxLevel, a.baked, a.tests, a.probes.size(), a.stitched,
+                              a.level.size(), 0};
+      for (int l = 0; l <= a.maxLevel; ++l) summary.bricksAtLevel.push_back(a.bricksAtLevel[l]);
       summary.runtimeBytes = a.probes.size() * size_t(b.probe.coeffs) * 3 * 4 + a.level.size() * 8;
       report.adaptive.push_back(summary);
     }

@@ -41,9 +41,10 @@ struct AdaptiveSummary {
   std::string name;
   double error = 0, worstTestError = 0;
   int maxLevel = 0;
-  std::vector<size_t> cellsAtLevel;
-  size_t untestedAtMaxLevel = 0, baked = 0, tests = 0, stored = 0;
-  size_t runtimeBytes = 0;  // the blocks' float32 coefficients and the indirection grid (level + first, 8 bytes a cell)
+  std::vector<size_t> bricksAtLevel;
+  size_t untestedAtMaxLevel = 0, baked = 0, tests = 0, stored = 0, stitched = 0;
+  size_t indirectionCells = 0;
+  size_t runtimeBytes = 0;  // the bricks' float32 coefficients and the indirection grid (level + first, 8 bytes a cell)
 };
 
 struct ProbeJobReport {

@@ -64,8 +64,11 @@ async function fetchBytes(url) {
 
 // NAME.json and, for each grid set with textures, its C coefficient textures stacked along z into
 // one RGBA16F array of nx × ny × (nz · C) texels (coefficient c in slices c·nz …), as
-// probebake_probes.glsl reads them. Returns {json, grids: [{set, min, max, counts, coeffs,
-// convention, width, height, depth, data (Uint16Array)}]}.
+// probebake_probes.glsl reads them; for each adaptive set (probebake-probes(5), "Adaptive
+// sets"), its indirection grid and its probes' stored coefficients from NAME.bin. Returns {json,
+// grids: [{set, min, max, counts, coeffs, convention, width, height, depth, data (Uint16Array)}],
+// adaptive: [{set, min, max, cells, subdivision, indirection, level (Uint8Array), first
+// (Uint32Array), coeffs, convention, count, stored (Float32Array, count × coeffs × 3), valid}]}.
 export async function loadProbeFile(jsonUrl) {
   const r = await fetch(jsonUrl);
   if (!r.ok) fail(jsonUrl, `HTTP ${r.status}`);
@@ -94,7 +97,32 @@ export async function loadProbeFile(jsonUrl) {
     grids.push({set: s, min: set.min, max: set.max, counts: set.counts, coeffs: json.coeffs, convention,
                 width: nx, height: ny, depth: nz * json.coeffs, data});
   }
-  return {json, grids};
+  const adaptive = [];
+  let binary = null;
+  for (let s = 0; s < json.sets.length; ++s) {
+    const set = json.sets[s];
+    if (set.kind !== 'adaptive') continue;
+    if (!binary) {
+      const url = new URL(jsonUrl.replace(/\.json$/, '.bin'), globalThis.location?.href).href;
+      const bytes = await fetchBytes(url);
+      if (bytes.byteLength !== json.probe_count * json.coeffs * 12) fail(url, `${bytes.byteLength} bytes, not ${json.probe_count} probes x ${json.coeffs} coefficients x 12`);
+      binary = new Float32Array(bytes);
+    }
+    const n = [0, 1, 2].map((a) => set.cells[a] * set.subdivision);
+    const cellCount = n[0] * n[1] * n[2];
+    if (!Array.isArray(set.cell_level) || set.cell_level.length !== cellCount || set.cell_first.length !== cellCount)
+      fail(jsonUrl, `set ${s}: cell_level and cell_first must hold the ${cellCount} indirection cells`);
+    for (let c = 0; c < cellCount; ++c) {
+      const side = set.cell_level[c] === 0 ? 2 : 4;
+      if (!(set.cell_first[c] + side ** 3 <= set.count)) fail(jsonUrl, `set ${s}: cell ${c}'s brick ends past the set's ${set.count} probes`);
+    }
+    const per = json.coeffs * 3;
+    adaptive.push({set: s, min: set.min, max: set.max, cells: set.cells, subdivision: set.subdivision, indirection: n,
+                   level: Uint8Array.from(set.cell_level), first: Uint32Array.from(set.cell_first), coeffs: json.coeffs, convention,
+                   count: set.count, stored: binary.subarray(set.first * per, (set.first + set.count) * per),
+                   valid: json.probes.valid.slice(set.first, set.first + set.count)});
+  }
+  return {json, grids, adaptive};
 }
 
 // A roughness chain: a KTX2 cube with its levels, faces +X −X +Y −Y +Z −Z, and the roughness of

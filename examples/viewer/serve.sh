@@ -1,7 +1,8 @@
 #!/bin/sh
 # Serves a bake to the viewer on this machine and prints the address to open:
 #   examples/viewer/serve.sh NAME.json [--chain CHAIN.ktx2] [--mode scene|chain] [--port N] [--query 'k=v&...']
-# NAME.json is a probe file from `probebake probes --ktx2` (its textures beside it); the glTF is
+# NAME.json is a probe file from `probebake probes --ktx2` (its textures beside it) or with an
+# adaptive set (`probes --adaptive`, its NAME.bin beside it); the glTF is
 # the one its settings.scene names. --chain adds a roughness chain (from `prefilter` or `capture
 # --prefilter`) for metallic surfaces, or, with --mode chain, shows it on spheres. The server
 # (Python's http.server, on 127.0.0.1; --port 0 picks a free one) serves only a folder of links
@@ -19,7 +20,7 @@ while [ $# -gt 0 ]; do
     --mode) mode=$2; shift 2 ;;
     --port) port=$2; shift 2 ;;
     --query) query=$2; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     -*) echo "serve.sh: unknown option '$1'" >&2; exit 2 ;;
     *) [ -z "$probes" ] || { echo "serve.sh: one probe file, not '$1' too" >&2; exit 2; }; probes=$1; shift ;;
   esac
@@ -46,8 +47,8 @@ if probes:
         scene = description["settings"]["scene"]
     except (OSError, ValueError, KeyError, TypeError) as e:
         fail(f"cannot read '{probes}': {e if isinstance(e, (OSError, ValueError)) else 'no settings.scene'}")
-    if not description.get("textures"):
-        fail(f"'{probes}' has no --ktx2 textures: bake it with probes --ktx2")
+    if not description.get("textures") and not any(s.get("kind") == "adaptive" for s in description.get("sets", [])):
+        fail(f"'{probes}' has no --ktx2 textures and no adaptive set: bake it with probes --ktx2 (or --adaptive)")
     if not os.path.isabs(scene) and not os.path.exists(scene):
         scene = os.path.join(os.path.dirname(os.path.abspath(probes)), scene)
     if not os.path.isfile(scene):

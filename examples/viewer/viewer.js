@@ -1,11 +1,13 @@
 // The probebake viewer: a glTF scene lit per pixel by its baked probes (trilinear SH from the
-// --ktx2 textures, the GLSL of runtime/shaders/probebake_probes.glsl), reflective (metallic)
+// --ktx2 textures, the GLSL of runtime/shaders/probebake_probes.glsl; or an adaptive set's bricks
+// after one indirection fetch, probebake-probes(5) "Adaptive sets"), reflective (metallic)
 // surfaces lit from a roughness chain, and the probes shown as spheres, invalid ones ringed red and
 // relocated ones ringed yellow with a line from their grid position. Or, with mode=chain, a
 // roughness chain on a row of mirror spheres, roughness 0 to 1.
 //
 // URL parameters (serve.sh writes them):
-//   probes=URL     NAME.json of `probebake probes --ktx2` (its first grid set with textures lights the scene)
+//   probes=URL     NAME.json of `probebake probes --ktx2` (its first grid set with textures, or its first
+//                  adaptive set, whichever comes first, lights the scene; an adaptive set needs no --ktx2)
 //   scene=URL      the glTF (serve.sh serves the one NAME.json's settings.scene names)
 //   chain=URL      a KTX2 chain from `prefilter` or `capture --prefilter`, for metallic surfaces / mode=chain
 //   mode=scene|chain, spheres=0|1 (default 1), exposure=NUMBER (default: from the probes),
@@ -96,6 +98,83 @@ const probeShader = fragmentPrefix + `
     outColor = vec4(encodeSrgb(e / PB_PI * exposure), 1.0);
   }`;
 
+// An adaptive set: the indirection grid as a 3-D texture (per cell: r = its brick's level, g = its
+// first probe) and the probes' stored coefficients as a 2-D texture (texel probe · coeffs + i, rows
+// of 4096; a = 1 for a valid probe), sampled by the runtime's rule (ProbeFile::Sample).
+const adaptiveLibrary = `
+  uniform highp sampler3D cells;
+  uniform highp sampler2D bricks;
+  uniform vec3 boxMin;
+  uniform vec3 boxMax;
+  uniform ivec3 cellCounts;
+  uniform int subdivision;
+  uniform int coeffs;
+  uniform int convention;
+  vec4 brickTexel(int k) { return texelFetch(bricks, ivec2(k % 4096, k / 4096), 0); }
+  // Irradiance at p on normal n: the 8 brick probes around p, trilinear, invalid ones weighed out
+  // (unless all 8 are), then E(n) = sum of A_l L_i Y_i(n) with the preset undone.
+  vec3 adaptiveIrradiance(vec3 p, vec3 n) {
+    vec3 g = clamp((p - boxMin) / (boxMax - boxMin) * vec3(cellCounts), vec3(0.0), vec3(cellCounts));
+    ivec3 c = min(ivec3(g), cellCounts - 1);
+    vec4 entry = texelFetch(cells, c, 0);
+    int level = int(entry.r + 0.5), first = int(entry.g + 0.5);
+    int side = level == 0 ? 2 : 4;
+    int span = subdivision / (level <= 1 ? 1 : level == 2 ? 3 : 9);
+    vec3 t = (g - vec3(c / span * span)) / float(span) * float(side - 1);
+    ivec3 lo = min(ivec3(t), ivec3(side - 2));
+    vec3 f = t - vec3(lo);
+    int index[8];
+    float weight[8];
+    float valid = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      ivec3 o = ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+      ivec3 q = lo + o;
+      index[k] = first + q.x + side * (q.y + side * q.z);
+      vec3 w = mix(1.0 - f, f, vec3(o));
+      weight[k] = w.x * w.y * w.z;
+      if (weight[k] > 0.0 && brickTexel(index[k] * coeffs).a > 0.5) valid += weight[k];
+    }
+    if (valid > 0.0)
+      for (int k = 0; k < 8; ++k) weight[k] = brickTexel(index[k] * coeffs).a > 0.5 ? weight[k] / valid : 0.0;
+    vec3 e = vec3(0.0);
+    for (int i = 0; i < 16; ++i) {
+      if (i >= coeffs) break;
+      float fi = pbConventionFactor(convention, i);
+      float a = pbCosineLobe(pbShBand(i));
+      if (fi == 0.0 || a == 0.0) continue;
+      vec3 l = vec3(0.0);
+      for (int k = 0; k < 8; ++k)
+        if (weight[k] > 0.0) l += weight[k] * brickTexel(index[k] * coeffs + i).rgb;
+      e += l * (a / fi * pbShBasis(i, n));
+    }
+    return e;
+  }`;
+
+const adaptiveSurfaceShader = surfaceShader.replace('uniform highp sampler3D sh;\n  uniform PbGrid grid;', adaptiveLibrary)
+  .replace('pbIrradiance(sh, grid, vWorldPos, n)', 'adaptiveIrradiance(vWorldPos, n)');
+
+// An adaptive set's probes as one instanced mesh of balls, each lit by the set at its centre.
+const instancedVertexShader = `
+  out vec3 vWorldPos;
+  out vec3 vWorldNormal;
+  out vec2 vUv;
+  out vec3 vCentre;
+  void main() {
+    mat4 m = modelMatrix * instanceMatrix;
+    vec4 w = m * vec4(position, 1.0);
+    vWorldPos = w.xyz;
+    vCentre = (m * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
+    vWorldNormal = normalize(mat3(m) * normal);
+    vUv = uv;
+    gl_Position = projectionMatrix * viewMatrix * w;
+  }`;
+const adaptiveProbeShader = fragmentPrefix + adaptiveLibrary + `
+  in vec3 vCentre;
+  void main() {
+    vec3 e = max(adaptiveIrradiance(vCentre, facingNormal()), 0.0);
+    outColor = vec4(encodeSrgb(e / PB_PI * exposure), 1.0);
+  }`;
+
 // A mirror ball (or the background) showing the chain at one roughness.
 const chainShader = fragmentPrefix + `
   uniform highp samplerCube chain;
@@ -132,6 +211,37 @@ function gridUniforms(grid) {
   };
 }
 
+// The adaptive set's two textures and uniform values.
+function adaptiveUniforms(set) {
+  const [nx, ny, nz] = set.indirection;
+  const cellData = new Float32Array(4 * nx * ny * nz);
+  for (let c = 0; c < nx * ny * nz; ++c) {
+    cellData[4 * c] = set.level[c];
+    cellData[4 * c + 1] = set.first[c];
+  }
+  const cells = new THREE.Data3DTexture(cellData, nx, ny, nz);
+  const texels = set.count * set.coeffs, rows = Math.max(1, Math.ceil(texels / 4096));
+  const brickData = new Float32Array(4 * 4096 * rows);
+  for (let k = 0; k < texels; ++k) {
+    for (let ch = 0; ch < 3; ++ch) brickData[4 * k + ch] = set.stored[3 * k + ch];
+    brickData[4 * k + 3] = set.valid[Math.floor(k / set.coeffs)] ? 1 : 0;
+  }
+  const bricks = new THREE.DataTexture(brickData, 4096, rows, THREE.RGBAFormat, THREE.FloatType);
+  for (const t of [cells, bricks]) {
+    t.type = THREE.FloatType;
+    t.format = THREE.RGBAFormat;
+    t.minFilter = t.magFilter = THREE.NearestFilter;
+    t.unpackAlignment = 1;
+    t.needsUpdate = true;
+  }
+  return {
+    cells: {value: cells}, bricks: {value: bricks},
+    boxMin: {value: new THREE.Vector3(...set.min)}, boxMax: {value: new THREE.Vector3(...set.max)},
+    cellCounts: {value: new THREE.Vector3(nx, ny, nz)}, subdivision: {value: set.subdivision},
+    coeffs: {value: set.coeffs}, convention: {value: set.convention},
+  };
+}
+
 // The chain as a THREE.CubeTexture of DataTextures with every level (no mipmaps generated).
 function chainTexture(c) {
   const type = c.half ? THREE.HalfFloatType : THREE.FloatType;
@@ -163,22 +273,31 @@ const pickable = [];
 async function showScene() {
   const probesUrl = params.get('probes');
   if (!probesUrl) throw new Error('no probes= in the address: serve a bake with serve.sh NAME.json');
-  const {json, grids} = await loadProbeFile(probesUrl);
-  if (grids.length === 0) throw new Error(`cannot read '${probesUrl}': no grid set with --ktx2 textures (bake with probes --ktx2)`);
-  const grid = grids[0];
-  const shared = gridUniforms(grid);
+  const {json, grids, adaptive} = await loadProbeFile(probesUrl);
+  // The first set that can light the scene: a grid with textures or an adaptive set.
+  const lit = [...grids.map((g) => ({kind: 'grid', set: g.set, g})), ...adaptive.map((a) => ({kind: 'adaptive', set: a.set, a}))]
+    .sort((x, y) => x.set - y.set)[0];
+  if (!lit) throw new Error(`cannot read '${probesUrl}': no grid set with --ktx2 textures (bake with probes --ktx2) and no adaptive set`);
+  const grid = lit.kind === 'grid' ? lit.g : null, field = lit.kind === 'adaptive' ? lit.a : null;
+  const shared = grid ? gridUniforms(grid) : adaptiveUniforms(field);
   const chain = params.get('chain') ? await loadChain(params.get('chain')) : null;
   const chainUniforms = {hasChain: {value: !!chain}, chain: {value: chain ? chainTexture(chain) : null},
                          chainLevels: {value: chain ? chain.levelCount : 1}};
 
   // Exposure: a white surface lit by the probes' mean radiance (L_0 · Y_0, the preset undone) at 0.5.
-  const f0 = [1, 1, 1 / Math.PI, 1 / Math.PI, 1 / Math.PI, 1, Math.PI][grid.convention];  // factor of coefficient 0 per preset
+  const convention = grid ? grid.convention : field.convention;
+  const f0 = [1, 1, 1 / Math.PI, 1 / Math.PI, 1 / Math.PI, 1, Math.PI][convention];  // factor of coefficient 0 per preset
   let mean = 0, count = 0;
-  for (let t = 0; t < grid.width * grid.height * (grid.depth / grid.coeffs); ++t) {
-    if (halfToFloat(grid.data[4 * t + 3]) !== 1) continue;
-    const rgb = [0, 1, 2].map((ch) => halfToFloat(grid.data[4 * t + ch]) / f0 * 0.28209479177387814);
+  const addMean = (rgb) => {
     mean += 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
     count++;
+  };
+  if (grid) {
+    for (let t = 0; t < grid.width * grid.height * (grid.depth / grid.coeffs); ++t)
+      if (halfToFloat(grid.data[4 * t + 3]) === 1) addMean([0, 1, 2].map((ch) => halfToFloat(grid.data[4 * t + ch]) / f0 * 0.28209479177387814));
+  } else {
+    for (let q = 0; q < field.count; ++q)
+      if (field.valid[q]) addMean([0, 1, 2].map((ch) => field.stored[q * field.coeffs * 3 + ch] / f0 * 0.28209479177387814));
   }
   exposure.value = Number(params.get('exposure')) || 0.5 / Math.max(mean / Math.max(count, 1), 1e-6);
 
@@ -194,7 +313,7 @@ async function showScene() {
     const m = o.material;
     const emissive = m.emissive ? m.emissive.clone().multiplyScalar(m.emissiveIntensity ?? 1) : new THREE.Color(0, 0, 0);
     o.userData.surface = {albedo: m.color.toArray(), emissive: emissive.toArray(), metallic: m.metalness ?? 0, name: m.name};
-    o.material = material(surfaceShader, {
+    o.material = material(grid ? surfaceShader : adaptiveSurfaceShader, {
       ...shared, ...chainUniforms, exposure,
       baseColor: {value: m.color.clone()}, emissive: {value: emissive}, metallic: {value: m.metalness ?? 0},
       roughness: {value: m.roughness ?? 1}, hasMap: {value: !!m.map}, map: {value: m.map},
@@ -203,7 +322,31 @@ async function showScene() {
   });
   scene.add(gltf.scene);
 
-  if (params.get('spheres') !== '0') {
+  if (params.get('spheres') !== '0' && field) {
+    // Each distinct probe position once (bricks repeat the probes on the faces they share).
+    const set = json.sets[field.set];
+    const seen = new Map();
+    for (let q = 0; q < field.count; ++q) {
+      const p = set.first + q, key = json.probes.position[p].join(',');
+      if (!seen.has(key)) seen.set(key, p);
+    }
+    const size = [0, 1, 2].map((a) => (set.max[a] - set.min[a]) / (set.cells[a] * 3 ** Math.max(0, set.max_level)));
+    const radius = Math.min(0.3 * Math.min(...size), 0.12);
+    const ball = new THREE.SphereGeometry(radius, 16, 12), ring = new THREE.TorusGeometry(radius * 1.8, radius * 0.3, 6, 24);
+    const balls = new THREE.InstancedMesh(ball, new THREE.ShaderMaterial({glslVersion: THREE.GLSL3, vertexShader: instancedVertexShader,
+                                                                        fragmentShader: adaptiveProbeShader, uniforms: {...shared, exposure}}), seen.size);
+    let n = 0;
+    for (const p of seen.values()) {
+      balls.setMatrixAt(n++, new THREE.Matrix4().makeTranslation(...json.probes.position[p]));
+      if (!json.probes.valid[p]) {
+        const r = new THREE.Mesh(ring, new THREE.MeshBasicMaterial({color: 0xff2020}));
+        r.position.set(...json.probes.position[p]);
+        r.lookAt(camera.position);
+        scene.add(r);
+      }
+    }
+    scene.add(balls);
+  } else if (params.get('spheres') !== '0') {
     const set = json.sets[grid.set];
     const spacing = Math.min(...[0, 1, 2].map((a) => (set.counts[a] > 1 ? (set.max[a] - set.min[a]) / (set.counts[a] - 1) : Infinity)));
     const radius = Math.min(0.08 * (Number.isFinite(spacing) ? spacing : 1), 0.12);
@@ -231,9 +374,10 @@ async function showScene() {
         }
   }
   const invalid = json.probes.valid.filter((v) => !v).length, relocated = json.probes.relocated.filter((v) => v).length;
+  const levels = field ? `, adaptive set ${field.set}: bricks at levels 0.. ${json.sets[field.set].placement.bricks_at_level.join(' ')}` : '';
   info.textContent = `${json.probe_count} probes (${invalid} invalid: red, ${relocated} relocated: yellow), ` +
-                     `${json.coeffs} coefficients, ${json.convention}; exposure ${exposure.value.toPrecision(3)}`;
-  const set = json.sets[grid.set];
+                     `${json.coeffs} coefficients, ${json.convention}${levels}; exposure ${exposure.value.toPrecision(3)}`;
+  const set = json.sets[lit.set];
   const centre = [0, 1, 2].map((a) => (set.min[a] + set.max[a]) / 2), depth = set.max[2] - set.min[2];
   return setCamera([[centre[0], centre[1], centre[2] + 0.48 * depth], [centre[0], centre[1] - 0.1 * depth, set.min[2]]]);
 }

@@ -134,106 +134,240 @@ class Placement {
   }
 
   AdaptiveProbeSet Run() {
-    const size_t cellCount = size_t(out_.cells[0]) * out_.cells[1] * out_.cells[2];
-    out_.level.assign(cellCount, 0);
-    std::vector<std::vector<BakedProbe>> blocks(cellCount);
-    std::vector<size_t> refining(cellCount);
-    for (size_t c = 0; c < cellCount; ++c) refining[c] = c;
-    for (int level = 0; !refining.empty(); ++level) {
-      // The blocks of the cells still refining, at this level.
-      std::set<Key> wanted;
-      for (size_t c : refining) ForBlock(c, level, [&](const Key& k) { wanted.insert(k); });
-      Bake(wanted);
-      for (size_t c : refining) {
-        out_.level[c] = uint8_t(level);
-        std::vector<BakedProbe>& block = blocks[c];
-        block.clear();
-        ForBlock(c, level, [&](const Key& k) { block.push_back(baked_.at(k)); });
-        FillBlock(block, AdaptiveBlockSide(level), baked_);
-      }
-      if (level == out_.maxLevel) break;
-      // Their tests: a cell refines if one of them misses the target, or if its block is partly
-      // inside geometry (its valid side then gets probes closer to the surface).
-      std::set<Key> tests;
-      for (size_t c : refining) ForTests(c, level, [&](const Key& k, const double*) { tests.insert(k); });
-      Bake(tests, true);
-      std::vector<size_t> next;
-      for (size_t c : refining) {
-        const std::vector<BakedProbe>& block = blocks[c];
-        const int side = AdaptiveBlockSide(level);
-        double worst = 0;
-        ForTests(c, level, [&](const Key& k, const double* t) {
-          const BakedProbe& test = baked_.at(k);
-          if (!test.valid) return;  // inside geometry: nothing a consumer sees
-          size_t index[8];
-          double weight[8];
-          BlockCorners(side, t, index, weight);
-          ValidWeights(block.data(), index, weight);
-          double noise2 = test.noise * test.noise;
-          for (int q = 0; q < 8; ++q) noise2 += weight[q] * weight[q] * block[index[q]].noise * block[index[q]].noise;
-          const double e = IrradianceRelativeError(BlendAdaptiveBlock(block.data(), side, t), test.sh) - 3.0 * kIrradianceNoise * std::sqrt(noise2);
-          worst = std::max(worst, e);
-        });
-        size_t valid = 0;
-        for (const BakedProbe& p : block) valid += p.valid;
-        // Geometry cutting through a coarse cell refines it once: the next level's probes lie closer
-        // to the surface on its valid side. Below that only the lighting's error refines.
-        const bool partlyInside = level == 0 && valid > 0 && valid < block.size();
-        if (worst > out_.error || partlyInside) {
-          next.push_back(c);
-        } else {
-          out_.worstTestError = std::max(out_.worstTestError, worst);
+    std::vector<size_t> refining;
+    for (int k = 0; k < out_.cells[2]; ++k)
+      for (int j = 0; j < out_.cells[1]; ++j)
+        for (int i = 0; i < out_.cells[0]; ++i) {
+          refining.push_back(regions_.size());
+          regions_.push_back({0, {i * lattice_, j * lattice_, k * lattice_}, {}});
         }
-      }
-      refining = std::move(next);
+    std::vector<PassedTest> passed;
+    while (!refining.empty()) {
+      while (!refining.empty()) refining = Round(refining, passed);
+      // A finer brick's face probes beside a coarser brick test that brick's face, which its own
+      // tests (inside its sub-cells) do not see: the coarser sub-cell they miss refines too.
+      refining = Balance();
     }
-    for (size_t c = 0; c < cellCount; ++c) {
-      out_.first.push_back(uint32_t(out_.probes.size()));
-      out_.probes.insert(out_.probes.end(), blocks[c].begin(), blocks[c].end());
-      ++out_.cellsAtLevel[out_.level[c]];
-      out_.untestedAtMaxLevel += out_.level[c] == out_.maxLevel;
-    }
+    Assemble();
+    Stitch();
+    for (const PassedTest& t : passed)
+      out_.worstTestError = std::max(out_.worstTestError, IrradianceRelativeError(SampleAdaptive(out_, PositionOf(t.key)), baked_.at(t.key).sh) - t.allowance);
     for (const auto& [key, p] : baked_) out_.rays += p.cast;
-    out_.baked = baked_.size() - out_.tests;
     return std::move(out_);
   }
 
  private:
-  // The lattice point of cell c at block-lattice coordinates m (in units of cell / 3^level) + half/2.
-  Key KeyOf(size_t c, const int ijk[3], int level, const int twice[3]) const {
-    const size_t cell[3] = {c % out_.cells[0], c / out_.cells[0] % out_.cells[1], c / (size_t(out_.cells[0]) * out_.cells[1])};
-    const int64_t step = lattice_ / Pow3(level);  // lattice points per block spacing (even)
-    Key k;
-    for (int a = 0; a < 3; ++a) k[a] = int64_t(cell[a]) * lattice_ + int64_t(ijk[a]) * step + twice[a] * (step / 2);
-    return k;
+  // A cube of the tree: at level 0 a coarse cell, at level L ≥ 1 a cube of edge cell / 3^(L−1);
+  // `origin` is its lowest corner on the finest lattice.
+  struct Region {
+    int level = 0;
+    Key origin{};
+    std::vector<BakedProbe> brick;
+  };
+  struct Test {
+    Key key;
+    double t[3];  // brick-lattice coordinates
+  };
+  struct PassedTest {
+    Key key;
+    double allowance;  // the noise allowance of its test
+  };
+
+  // 3× the noise of the difference between `test` and the blend of `brick` at t.
+  static double Allowance(const std::vector<BakedProbe>& brick, int side, const double t[3], const BakedProbe& test) {
+    size_t index[8];
+    double weight[8];
+    BlockCorners(side, t, index, weight);
+    ValidWeights(brick.data(), index, weight);
+    double noise2 = test.noise * test.noise;
+    for (int q = 0; q < 8; ++q) noise2 += weight[q] * weight[q] * brick[index[q]].noise * brick[index[q]].noise;
+    return 3.0 * kIrradianceNoise * std::sqrt(noise2);
   }
+
+  // One round: bakes the bricks of `refining` (of any levels), then tests the sub-cells of those
+  // above the finest level; returns the regions born of the sub-cells that miss the target, or
+  // (at level 0) whose corners are partly inside geometry (the next level's probes then lie
+  // closer to the surface on its valid side).
+  std::vector<size_t> Round(const std::vector<size_t>& refining, std::vector<PassedTest>& passed) {
+    std::set<Key> wanted;
+    for (size_t r : refining) ForBrick(regions_[r], [&](const Key& k) { wanted.insert(k); });
+    Bake(wanted);
+    for (size_t r : refining) {
+      Region& region = regions_[r];
+      ForBrick(region, [&](const Key& k) { region.brick.push_back(baked_.at(k)); });
+      FillBlock(region.brick, AdaptiveBrickSide(region.level), baked_);
+    }
+    std::set<Key> tests;
+    for (size_t r : refining)
+      if (regions_[r].level < out_.maxLevel)
+        ForSubCells(regions_[r], [&](const Key&, const std::vector<Test>& ts) {
+          for (const Test& t : ts) tests.insert(t.key);
+        });
+    Bake(tests);
+    std::vector<Region> born;  // appended after the loop: regions_ must not move under ForSubCells
+    for (size_t r : refining) {
+      if (regions_[r].level == out_.maxLevel) continue;
+      size_t valid = 0;
+      for (const BakedProbe& p : regions_[r].brick) valid += p.valid;
+      const bool partlyInside = regions_[r].level == 0 && valid > 0 && valid < regions_[r].brick.size();
+      ForSubCells(regions_[r], [&](const Key& subOrigin, const std::vector<Test>& ts) {
+        const Region& region = regions_[r];
+        const int side = AdaptiveBrickSide(region.level);
+        double worst = 0;
+        std::vector<PassedTest> mine;
+        for (const Test& t : ts) {
+          const BakedProbe& test = baked_.at(t.key);
+          if (!test.valid) continue;  // inside geometry: nothing a consumer sees
+          const double allowance = Allowance(region.brick, side, t.t, test);
+          worst = std::max(worst, IrradianceRelativeError(BlendAdaptiveBlock(region.brick.data(), side, t.t), test.sh) - allowance);
+          mine.push_back({t.key, allowance});
+        }
+        if (worst > out_.error || partlyInside) {
+          born.push_back({region.level + 1, subOrigin, {}});
+        } else {
+          passed.insert(passed.end(), mine.begin(), mine.end());
+        }
+      });
+    }
+    std::vector<size_t> next;
+    for (Region& b : born) {
+      next.push_back(regions_.size());
+      regions_.push_back(std::move(b));
+    }
+    return next;
+  }
+
+  // The regions by level, coarse first (a region is never finer than one made after it at a
+  // coarser level and inside it: Balance refines only sub-cells no region covers yet).
+  std::vector<size_t> ByLevel() const {
+    std::vector<size_t> order(regions_.size());
+    for (size_t r = 0; r < order.size(); ++r) order[r] = r;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return regions_[a].level < regions_[b].level; });
+    return order;
+  }
+
+  // The indirection grid at the finest level used: per cell the finest region over it.
+  void Owners() {
+    int finest = 0;
+    for (const Region& r : regions_) finest = std::max(finest, r.level);
+    out_.subdivision = finest <= 1 ? 1 : Pow3(finest - 1);
+    cellKeys_ = lattice_ / out_.subdivision;
+    const auto n = out_.IndirectionCells();
+    owner_.assign(size_t(n[0]) * n[1] * n[2], 0);
+    for (size_t r : ByLevel()) {  // coarse to fine: finer regions overwrite
+      const Region& region = regions_[r];
+      const int64_t span = Size(region.level) / cellKeys_;
+      const int64_t c0[3] = {region.origin[0] / cellKeys_, region.origin[1] / cellKeys_, region.origin[2] / cellKeys_};
+      for (int64_t k = c0[2]; k < c0[2] + span; ++k)
+        for (int64_t j = c0[1]; j < c0[1] + span; ++j)
+          for (int64_t i = c0[0]; i < c0[0] + span; ++i) owner_[out_.IndirectionIndex(int(i), int(j), int(k))] = r;
+    }
+  }
+
+  // Calls f(probe key, its brick position q, the coarsest region touching it) for each face probe
+  // of region r that a coarser region touches.
   template <class F>
-  void ForBlock(size_t c, int level, F&& f) const {
-    const int side = AdaptiveBlockSide(level), none[3] = {0, 0, 0};
+  void ForCoarserNeighbours(size_t r, F&& f) const {
+    const Region& region = regions_[r];
+    if (region.level == 0) return;  // nothing is coarser
+    const auto n = out_.IndirectionCells();
+    const int side = AdaptiveBrickSide(region.level);
+    size_t q = 0;
+    ForBrick(region, [&](const Key& key) {
+      const int i = int(q % side), j = int(q / side % side), k = int(q / (size_t(side) * side));
+      const size_t at = q++;
+      if (i > 0 && j > 0 && k > 0 && i < side - 1 && j < side - 1 && k < side - 1) return;
+      // The indirection cells whose closure holds the probe.
+      std::vector<int64_t> around[3];
+      for (int a = 0; a < 3; ++a) {
+        const int64_t m = key[a] / cellKeys_;
+        if (key[a] % cellKeys_ == 0 && m > 0) around[a].push_back(m - 1);
+        if (m < n[a]) around[a].push_back(m);
+      }
+      size_t coarsest = r;
+      std::array<int64_t, 3> cell{};
+      for (int64_t ck : around[2])
+        for (int64_t cj : around[1])
+          for (int64_t ci : around[0]) {
+            const size_t o = owner_[out_.IndirectionIndex(int(ci), int(cj), int(ck))];
+            if (regions_[o].level < regions_[coarsest].level) {
+              coarsest = o;
+              cell = {ci, cj, ck};
+            }
+          }
+      if (coarsest != r) f(key, at, coarsest, cell);
+    });
+  }
+
+  // The sub-cells of coarser regions whose face a finer brick's baked face probes find off by
+  // more than the target: each becomes a region of the next level.
+  std::vector<size_t> Balance() {
+    Owners();
+    std::set<std::pair<size_t, Key>> marked;
+    for (size_t r = 0; r < regions_.size(); ++r)
+      ForCoarserNeighbours(r, [&](const Key& key, size_t, size_t o, const std::array<int64_t, 3>& cell) {
+        const BakedProbe& probe = baked_.at(key);
+        if (!probe.valid) return;
+        const Region& c = regions_[o];
+        const int side = AdaptiveBrickSide(c.level);
+        double t[3];
+        for (int a = 0; a < 3; ++a) t[a] = double(key[a] - c.origin[a]) / double(Spacing(c.level));
+        const double e = IrradianceRelativeError(BlendAdaptiveBlock(c.brick.data(), side, t), probe.sh) - Allowance(c.brick, side, t, probe);
+        if (e <= out_.error) return;
+        // The sub-cell of o holding the indirection cell beside the probe.
+        Key sub;
+        const int64_t s = Spacing(c.level);
+        for (int a = 0; a < 3; ++a) sub[a] = c.origin[a] + (cell[a] * cellKeys_ - c.origin[a]) / s * s;
+        marked.insert({o, sub});
+      });
+    std::vector<size_t> next;
+    for (const auto& [o, sub] : marked) {
+      next.push_back(regions_.size());
+      regions_.push_back({regions_[o].level + 1, sub, {}});
+    }
+    return next;
+  }
+
+  // Finest-lattice points between a brick's probes at `level`.
+  int64_t Spacing(int level) const { return level == 0 ? lattice_ : lattice_ / Pow3(level); }
+  int64_t Size(int level) const { return Spacing(level) * (AdaptiveBrickSide(level) - 1); }
+
+  template <class F>
+  void ForBrick(const Region& r, F&& f) const {
+    const int side = AdaptiveBrickSide(r.level);
+    const int64_t s = Spacing(r.level);
     for (int k = 0; k < side; ++k)
       for (int j = 0; j < side; ++j)
-        for (int i = 0; i < side; ++i) {
-          const int ijk[3] = {i, j, k};
-          f(KeyOf(c, ijk, level, none));
-        }
+        for (int i = 0; i < side; ++i) f(Key{r.origin[0] + i * s, r.origin[1] + j * s, r.origin[2] + k * s});
   }
-  // The centres of the block's sub-cells and of their faces, with their block-lattice coordinates.
+  // Each sub-cell of r's brick (its lowest corner) with its tests: its centre and the 8 points of
+  // the next level's lattice inside it.
   template <class F>
-  void ForTests(size_t c, int level, F&& f) const {
-    const int n = Pow3(level);
-    for (int k = 0; k <= n; ++k)
-      for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i)
-          for (int centre = 0; centre < 4; ++centre) {  // 0: the sub-cell's centre; 1 + a: its face normal to axis a
-            const int ijk[3] = {i, j, k};
-            int half[3] = {1, 1, 1};
-            if (centre > 0) half[centre - 1] = 0;
-            bool inside = true;
-            for (int a = 0; a < 3; ++a) inside &= half[a] ? ijk[a] < n : true;
-            if (!inside) continue;
-            const double t[3] = {ijk[0] + 0.5 * half[0], ijk[1] + 0.5 * half[1], ijk[2] + 0.5 * half[2]};
-            f(KeyOf(c, ijk, level, half), t);
+  void ForSubCells(const Region& r, F&& f) const {
+    const int n = AdaptiveBrickSide(r.level) - 1;
+    const int64_t s = Spacing(r.level);
+    std::vector<Test> tests;
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const Key sub{r.origin[0] + i * s, r.origin[1] + j * s, r.origin[2] + k * s};
+          tests.clear();
+          auto add = [&](const int64_t offset[3]) {
+            Test t;
+            for (int a = 0; a < 3; ++a) {
+              t.key[a] = sub[a] + offset[a];
+              t.t[a] = double(t.key[a] - r.origin[a]) / double(s);
+            }
+            tests.push_back(t);
+          };
+          const int64_t centre[3] = {s / 2, s / 2, s / 2};
+          add(centre);
+          for (int c = 0; c < 8; ++c) {
+            const int64_t third[3] = {(1 + (c & 1)) * s / 3, (1 + (c >> 1 & 1)) * s / 3, (1 + (c >> 2 & 1)) * s / 3};
+            add(third);
           }
+          f(sub, tests);
+        }
   }
 
   Vec3 PositionOf(const Key& k) const {
@@ -244,7 +378,7 @@ class Placement {
   }
 
   // Bakes the points of `keys` not baked yet, as one point list in lattice order.
-  void Bake(const std::set<Key>& keys, bool tests = false) {
+  void Bake(const std::set<Key>& keys) {
     std::vector<Key> fresh;
     for (const Key& k : keys)
       if (!baked_.count(k)) fresh.push_back(k);
@@ -256,21 +390,64 @@ class Placement {
     round.relocate = false;
     const ProbeBakeResult r = BakeProbeShard(world_, {ProbeSet::Points(std::move(points))}, round, Shard{}, onProbeDone_);
     for (size_t q = 0; q < fresh.size(); ++q) baked_.emplace(fresh[q], r.sets[0][q]);
-    if (tests) out_.tests += fresh.size();
+  }
+
+  // The indirection grid and the bricks some cell names, in the order they were made.
+  void Assemble() {
+    Owners();
+    std::vector<char> named(regions_.size(), 0);
+    for (size_t r : owner_) named[r] = 1;
+    firstOf_.assign(regions_.size(), 0);
+    std::set<Key> held;
+    for (size_t r = 0; r < regions_.size(); ++r) {
+      if (!named[r]) continue;
+      firstOf_[r] = uint32_t(out_.probes.size());
+      out_.probes.insert(out_.probes.end(), regions_[r].brick.begin(), regions_[r].brick.end());
+      ForBrick(regions_[r], [&](const Key& k) { held.insert(k); });
+      ++out_.bricksAtLevel[regions_[r].level];
+      out_.untestedAtMaxLevel += regions_[r].level == out_.maxLevel;
+    }
+    for (size_t r : owner_) {
+      out_.level.push_back(uint8_t(regions_[r].level));
+      out_.first.push_back(firstOf_[r]);
+    }
+    out_.baked = held.size();
+    out_.tests = baked_.size() - held.size();
+  }
+
+  // Face probes touching a coarser brick take its interpolation, coarse bricks first.
+  void Stitch() {
+    std::vector<char> named(regions_.size(), 0);
+    for (size_t r : owner_) named[r] = 1;
+    for (size_t r : ByLevel()) {
+      if (!named[r]) continue;
+      BakedProbe* brick = out_.probes.data() + firstOf_[r];
+      ForCoarserNeighbours(r, [&](const Key& key, size_t q, size_t o, const std::array<int64_t, 3>&) {
+        const Region& c = regions_[o];
+        double t[3];
+        for (int a = 0; a < 3; ++a) t[a] = double(key[a] - c.origin[a]) / double(Spacing(c.level));
+        brick[q].sh = BlendAdaptiveBlock(out_.probes.data() + firstOf_[o], AdaptiveBrickSide(c.level), t);
+        ++out_.stitched;
+      });
+    }
   }
 
   const BakeWorld& world_;
   const ProbeBakeSettings& settings_;
   const std::function<void(uint64_t)>& onProbeDone_;
   AdaptiveProbeSet out_;
-  int64_t lattice_ = 2;
+  int64_t lattice_ = 2;    // finest-lattice points per coarse cell
+  int64_t cellKeys_ = 2;   // finest-lattice points per indirection cell
   int rounds_ = 0;
   std::map<Key, BakedProbe> baked_;
+  std::vector<Region> regions_;   // in the order they were made
+  std::vector<size_t> owner_;     // per indirection cell: its region
+  std::vector<uint32_t> firstOf_; // per region: its brick's first probe in out_.probes
 };
 
 }  // namespace
 
-int AdaptiveBlockSide(int level) { return Pow3(level) + 1; }
+int AdaptiveBrickSide(int level) { return level == 0 ? 2 : 4; }
 
 int AdaptiveMaxLevel(const ProbeSet& coarse, double minSpacing) {
   if (minSpacing <= 0) return 2;
@@ -280,6 +457,13 @@ int AdaptiveMaxLevel(const ProbeSet& coarse, double minSpacing) {
   while (level < kMaxAdaptiveLevel && finest / Pow3(level + 1) >= minSpacing * (1 - 1e-9)) ++level;
   return level;
 }
+
+size_t AdaptiveProbeSet::IndirectionIndex(int i, int j, int k) const {
+  const auto n = IndirectionCells();
+  return size_t(i) + size_t(n[0]) * (size_t(j) + size_t(n[1]) * size_t(k));
+}
+
+int AdaptiveProbeSet::BrickSpan(int brickLevel) const { return subdivision / Pow3(std::max(brickLevel, 1) - 1); }
 
 Vec3 AdaptiveProbeSet::CellSize() const {
   Vec3 s;
@@ -295,34 +479,35 @@ AdaptiveProbeSet BakeAdaptiveProbes(const BakeWorld& world, const ProbeSet& coar
   return Placement(world, coarse, error, minSpacing, settings, onProbeDone).Run();
 }
 
-ShCoeffs BlendAdaptiveBlock(const BakedProbe* block, int side, const double t[3]) {
+ShCoeffs BlendAdaptiveBlock(const BakedProbe* brick, int side, const double t[3]) {
   size_t index[8];
   double weight[8];
   BlockCorners(side, t, index, weight);
-  ValidWeights(block, index, weight);
+  ValidWeights(brick, index, weight);
   ShCoeffs out;
-  out.count = block[0].sh.count;
+  out.count = brick[0].sh.count;
   for (int c = 0; c < 8; ++c) {
     if (weight[c] == 0) continue;
     for (int i = 0; i < out.count; ++i)
-      for (int ch = 0; ch < 3; ++ch) out.c[i][ch] += weight[c] * block[index[c]].sh.c[i][ch];
+      for (int ch = 0; ch < 3; ++ch) out.c[i][ch] += weight[c] * brick[index[c]].sh.c[i][ch];
   }
   return out;
 }
 
 ShCoeffs SampleAdaptive(const AdaptiveProbeSet& set, const Vec3& p) {
+  const auto n = set.IndirectionCells();
   int cell[3];
-  double local[3];
+  double g[3];
   for (int a = 0; a < 3; ++a) {
     const double extent = set.max[a] - set.min[a];
-    const double g = extent > 0 ? std::clamp((p[a] - set.min[a]) / extent * set.cells[a], 0.0, double(set.cells[a])) : 0.0;
-    cell[a] = std::min(int(g), set.cells[a] - 1);
-    local[a] = g - cell[a];
+    g[a] = extent > 0 ? std::clamp((p[a] - set.min[a]) / extent * n[a], 0.0, double(n[a])) : 0.0;
+    cell[a] = std::min(int(g[a]), n[a] - 1);
   }
-  const size_t c = set.CellIndex(cell[0], cell[1], cell[2]);
-  const int level = set.level[c];
-  const double t[3] = {local[0] * Pow3(level), local[1] * Pow3(level), local[2] * Pow3(level)};
-  return BlendAdaptiveBlock(set.probes.data() + set.first[c], AdaptiveBlockSide(level), t);
+  const size_t c = set.IndirectionIndex(cell[0], cell[1], cell[2]);
+  const int level = set.level[c], side = AdaptiveBrickSide(level), span = set.BrickSpan(level);
+  double t[3];
+  for (int a = 0; a < 3; ++a) t[a] = (g[a] - double(cell[a] / span * span)) / span * (side - 1);
+  return BlendAdaptiveBlock(set.probes.data() + set.first[c], side, t);
 }
 
 double IrradianceRelativeError(const ShCoeffs& got, const ShCoeffs& want) {

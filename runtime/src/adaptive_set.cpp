@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "adaptive_set_reader.h"
 #include "probebake/runtime/error.h"
@@ -56,19 +57,23 @@ class AdaptiveFields {
 
 }  // namespace
 
-int AdaptiveIndirection::BlockSide(int level) { return Pow3(level) + 1; }
+int AdaptiveIndirection::BrickSide(int level) { return level == 0 ? 2 : 4; }
+
+int AdaptiveIndirection::BrickSpan(int brickLevel) const { return subdivision / Pow3(std::max(brickLevel, 1) - 1); }
 
 size_t AdaptiveIndirection::Locate(const Vec3& p, double t[3]) const {
+  const auto n = Cells();
   int cell[3];
+  double g[3];
   for (int a = 0; a < 3; ++a) {
     const double extent = max[a] - min[a];
-    double g = extent > 0 ? (p[a] - min[a]) / extent * cells[a] : 0.0;
-    g = g < 0 ? 0 : g > cells[a] ? double(cells[a]) : g;
-    cell[a] = std::min(int(g), cells[a] - 1);
-    t[a] = g - cell[a];
+    g[a] = extent > 0 ? (p[a] - min[a]) / extent * n[a] : 0.0;
+    g[a] = g[a] < 0 ? 0 : g[a] > n[a] ? double(n[a]) : g[a];
+    cell[a] = std::min(int(g[a]), n[a] - 1);
   }
-  const size_t c = size_t(cell[0]) + size_t(cells[0]) * (size_t(cell[1]) + size_t(cells[1]) * size_t(cell[2]));
-  for (int a = 0; a < 3; ++a) t[a] *= Pow3(level[c]);
+  const size_t c = size_t(cell[0]) + size_t(n[0]) * (size_t(cell[1]) + size_t(n[1]) * size_t(cell[2]));
+  const int span = BrickSpan(level[c]), side = BrickSide(level[c]);
+  for (int a = 0; a < 3; ++a) t[a] = (g[a] - double(cell[a] / span * span)) / span * (side - 1);
   return c;
 }
 
@@ -77,30 +82,41 @@ AdaptiveIndirection ReadAdaptiveIndirection(const JsonValue& v, const std::strin
   AdaptiveIndirection a;
   a.min = f.Vector(v, "min");
   a.max = f.Vector(v, "max");
+  a.maxLevel = int(f.Integer(f.Member(v, "max_level"), "max_level", kMaxAdaptiveLevel));
+  const int finestSubdivision = a.maxLevel <= 1 ? 1 : Pow3(a.maxLevel - 1);
+  a.subdivision = int(f.Integer(f.Member(v, "subdivision"), "subdivision", uint64_t(finestSubdivision)));
+  if (a.subdivision < 1 || finestSubdivision % a.subdivision != 0)
+    f.Fail("subdivision", "a power of 3 up to 3^(max_level - 1) expected, it is " + std::to_string(a.subdivision));
   const auto& cells = f.Array(v, "cells", 3);
   uint64_t cellCount = 1;
   for (int k = 0; k < 3; ++k) {
     a.cells[k] = int(f.Integer(cells[k], "cells", uint64_t(1) << 20));
     if (a.cells[k] < 1) f.Fail("cells", "at least 1 cell per axis");
     if (!(a.max[k] > a.min[k])) f.Fail("max", "not above min on axis " + std::to_string(k));
-    cellCount *= uint64_t(a.cells[k]);
-    if (cellCount > count) f.Fail("cells", "more cells than the set's " + std::to_string(count) + " probes");
+    cellCount *= uint64_t(a.cells[k]) * uint64_t(a.subdivision);
+    if (cellCount > (uint64_t(1) << 26)) f.Fail("cells", "more than 2^26 indirection cells");
   }
-  a.maxLevel = int(f.Integer(f.Member(v, "max_level"), "max_level", kMaxAdaptiveLevel));
   const auto& levels = f.Array(v, "cell_level", size_t(cellCount));
   const auto& firsts = f.Array(v, "cell_first", size_t(cellCount));
-  uint64_t next = 0;
+  std::map<uint64_t, int> bricks;  // first probe -> level
   for (size_t c = 0; c < levels.size(); ++c) {
     const int level = int(f.Integer(levels[c], "cell_level", uint64_t(a.maxLevel)));
+    if (level >= 2 && a.subdivision % Pow3(level - 1) != 0)
+      f.Fail("cell_level", "cell " + std::to_string(c) + "'s level " + std::to_string(level) + " is finer than the subdivision");
     const uint64_t first = f.Integer(firsts[c], "cell_first", count);
-    if (first != next) f.Fail("cell_first", "cell " + std::to_string(c) + "'s block does not follow the one before it");
-    const uint64_t side = uint64_t(AdaptiveIndirection::BlockSide(level));
-    next += side * side * side;
-    if (next > count) f.Fail("cell_level", "the blocks hold more than the set's " + std::to_string(count) + " probes");
+    if (const auto [it, fresh] = bricks.emplace(first, level); !fresh && it->second != level)
+      f.Fail("cell_level", "cells name the brick at " + std::to_string(first) + " with levels " + std::to_string(it->second) + " and " + std::to_string(level));
     a.level.push_back(uint8_t(level));
     a.first.push_back(uint32_t(first));
   }
-  if (next != count) f.Fail("count", std::to_string(count) + " is not the " + std::to_string(next) + " probes of the blocks");
+  // The bricks tile the set's probes: each starts where the one before it ends.
+  uint64_t next = 0;
+  for (const auto& [first, level] : bricks) {
+    if (first != next) f.Fail("cell_first", "the brick at " + std::to_string(first) + " does not follow the one before it (which ends at " + std::to_string(next) + ")");
+    const uint64_t side = uint64_t(AdaptiveIndirection::BrickSide(level));
+    next += side * side * side;
+  }
+  if (next != count) f.Fail("count", std::to_string(count) + " is not the " + std::to_string(next) + " probes of the bricks");
   return a;
 }
 
@@ -108,8 +124,8 @@ ShCoeffs SampleAdaptiveSet(const ProbeFile& file, const ProbeSetInfo& set, const
   const AdaptiveIndirection& a = set.adaptive;
   double t[3];
   const size_t c = a.Locate(p, t);
-  const int side = AdaptiveIndirection::BlockSide(a.level[c]);
-  const size_t block = set.first + a.first[c];
+  const int side = AdaptiveIndirection::BrickSide(a.level[c]);
+  const size_t brick = set.first + a.first[c];
   int lo[3];
   double frac[3];
   for (int k = 0; k < 3; ++k) {
@@ -128,7 +144,7 @@ ShCoeffs SampleAdaptiveSet(const ProbeFile& file, const ProbeSetInfo& set, const
       w *= up ? frac[k] : 1.0 - frac[k];
     }
     weight[corner] = w;
-    index[corner] = block + ijk[0] + size_t(side) * (ijk[1] + size_t(side) * ijk[2]);
+    index[corner] = brick + ijk[0] + size_t(side) * (ijk[1] + size_t(side) * ijk[2]);
     if (w > 0 && file.Probes()[index[corner]].valid) validSum += w;
   }
   ShCoeffs stored;

@@ -60,7 +60,8 @@ TEST(AdaptivePlacement, ConstantLightingNeedsOnlyTheCoarseGrid) {
   const ProbeSet coarse = ProbeSet::Grid({-2, 0, -2}, {2, 2, 2}, {3, 2, 3});
   const AdaptiveProbeSet a = lit.Bake(coarse, 0.02, 0.0);
   EXPECT_EQ(a.maxLevel, 2);
-  EXPECT_EQ(a.cellsAtLevel[0], 4u);
+  EXPECT_EQ(a.bricksAtLevel[0], 4u);
+  EXPECT_EQ(a.subdivision, 1);
   EXPECT_EQ(a.probes.size(), 4u * 8u);
   EXPECT_EQ(a.baked, coarse.Count());
   EXPECT_GT(a.tests, 0u);
@@ -74,14 +75,49 @@ TEST(AdaptivePlacement, AShadowEdgeIsSubdividedAlongItAndNotElsewhere) {
   const AdaptiveProbeSet a = lit.Bake(coarse, 0.05, 0.15);
   ASSERT_EQ(a.maxLevel, 1);
   std::string levels;
-  for (int i = 0; i < 8; ++i) levels += char('0' + a.level[a.CellIndex(i, 0, 0)]);
+  for (int i = 0; i < 8; ++i) levels += char('0' + a.level[a.IndirectionIndex(i, 0, 0)]);
   std::printf("[figure] half-shadowed strip, cell levels along x from -4 m: %s (%zu probes baked, %zu tests)\n", levels.c_str(), a.baked, a.tests);
   // The cell holding the step refines (the corners at x = 0 lie on the sheet's edge: in the sun or
   // not, the step is in cell [−1, 0] or [0, 1]) ...
-  EXPECT_EQ(std::max(a.level[a.CellIndex(3, 0, 0)], a.level[a.CellIndex(4, 0, 0)]), 1) << levels;
+  EXPECT_EQ(std::max(a.level[a.IndirectionIndex(3, 0, 0)], a.level[a.IndirectionIndex(4, 0, 0)]), 1) << levels;
   // ... and those 2 m or more away from it (under the roof, in the open) do not.
-  for (int i : {0, 1, 6, 7}) EXPECT_EQ(a.level[a.CellIndex(i, 0, 0)], 0) << i << " " << levels;
+  for (int i : {0, 1, 6, 7}) EXPECT_EQ(a.level[a.IndirectionIndex(i, 0, 0)], 0) << i << " " << levels;
   EXPECT_LE(a.worstTestError, 0.05);
+}
+
+TEST(AdaptivePlacement, OnlyThePartOfACellAtTheEdgeGoesFiner) {
+  // Cells of 3 m along x; at level 1 the middle cell's sub-cells are 1 m wide, and only the middle
+  // column (x in [−0.5, 0.5], holding the step) becomes level-2 bricks.
+  const Lit lit = HalfShadowed();
+  const ProbeSet coarse = ProbeSet::Grid({-4.5, 1.0, -0.5}, {4.5, 1.5, 0.5}, {4, 2, 2});
+  const AdaptiveProbeSet a = lit.Bake(coarse, 0.05, 0.05);
+  ASSERT_EQ(a.maxLevel, 2);
+  ASSERT_EQ(a.subdivision, 3);
+  const auto n = a.IndirectionCells();
+  std::string levels;
+  for (int i = 0; i < n[0]; ++i) levels += char('0' + a.level[a.IndirectionIndex(i, 1, 1)]);
+  std::printf("[figure] half-shadowed strip, indirection levels along x from -4.5 m (1 m each): %s; bricks at levels 0..2: %zu %zu %zu, "
+              "%zu probes in bricks, %zu tests, %zu stitched\n",
+              levels.c_str(), a.bricksAtLevel[0], a.bricksAtLevel[1], a.bricksAtLevel[2], a.baked, a.tests, a.stitched);
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const int level = a.level[a.IndirectionIndex(i, j, k)];
+        if (i == 4) EXPECT_EQ(level, 2) << i << " " << j << " " << k << " " << levels;         // x in [−0.5, 0.5]
+        else if (i < 3 || i > 5) EXPECT_EQ(level, 0) << i << " " << j << " " << k << " " << levels;  // 1.5 m or more away
+        else EXPECT_EQ(level, 1) << i << " " << j << " " << k << " " << levels;
+      }
+  EXPECT_GT(a.stitched, 0u);  // the level-2 bricks' faces beside the level-1 brick
+  EXPECT_LE(a.worstTestError, 0.05 + 1e-9);
+  // The field is continuous where a level-2 brick meets the level-1 brick (x = ±0.5) and where
+  // the level-1 brick meets a level-0 cell (x = ±1.5).
+  for (double x : {-1.5, -0.5, 0.5, 1.5})
+    for (double y : {1.1, 1.27, 1.43})
+      for (double z : {-0.4, 0.05, 0.33}) {
+        const ShCoeffs left = SampleAdaptive(a, {x - 1e-7, y, z}), right = SampleAdaptive(a, {x + 1e-7, y, z});
+        for (int i = 0; i < left.count; ++i)
+          for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(left.c[i][ch], right.c[i][ch], 1e-5 * (1 + std::abs(left.c[0][ch]))) << x << " " << y << " " << z;
+      }
 }
 
 TEST(AdaptivePlacement, SameBytesForAnyThreadCount) {
@@ -105,9 +141,9 @@ TEST(AdaptivePlacement, SamplingReturnsTheBlockProbesAtTheirPositionsAndBlendsBe
   const Lit lit = HalfShadowed();
   const ProbeSet coarse = ProbeSet::Grid({-2, 1.0, -0.5}, {2, 1.5, 0.5}, {5, 2, 2});
   const AdaptiveProbeSet a = lit.Bake(coarse, 0.05, 0.15, 64);
-  ASSERT_GT(a.cellsAtLevel[1], 0u);
+  ASSERT_GT(a.bricksAtLevel[1], 0u);
   for (size_t c = 0; c < a.level.size(); ++c) {
-    const int side = AdaptiveBlockSide(a.level[c]);
+    const int side = AdaptiveBrickSide(a.level[c]);
     const BakedProbe* block = a.probes.data() + a.first[c];
     // A probe inside the cell's block (not on a face another block shares) comes back exactly.
     for (size_t q = 0; q < size_t(side) * side * side; ++q) {

@@ -7,13 +7,18 @@
 // placement's own measure (IrradianceRelativeError: the RMS difference of irradiance over
 // 14 normals relative to the reference's mean), of the set's interpolation (SampleAdaptive; a
 // uniform grid is sampled as an adaptive set whose every cell is at level 0: plain trilinear,
-// invalid probes weighed out). Per bake: probes stored (what a runtime holds), probes baked in
-// all (with the adaptive tests), the median, 95th percentile and worst error over the points,
-// the bake's seconds and the runtime's bytes (float32 RGB coefficients and the indirection).
+// invalid probes weighed out). Per bake: probes stored (distinct positions: what a runtime holds
+// at least), probes baked in all (with the adaptive tests), the median, 95th percentile and worst
+// error over the points, the same over the points at least CLEARANCE from every surface (the
+// nearest hit of 128 rays; nearer, any lattice blends probes from both sides of a surface), the
+// bake's seconds and the runtime's bytes (float32 RGB coefficients as stored, shared face probes
+// repeated, and the indirection grid at 8 bytes a cell).
 // CSV on stdout; tests/bench/adaptive_frontier.sh runs it and draws the chart.
-//   build/tests/bench/adaptive_frontier [POINTS [REFERENCE_RAYS [RAYS]]]
+//   build/tests/bench/adaptive_frontier [POINTS [REFERENCE_RAYS [RAYS [CLEARANCE [SCENES]]]]]
+// SCENES: "room,flat" (the default), or one of them.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -62,7 +67,19 @@ struct Scenario {
 struct AdaptiveRun {
   double coarse, minSpacing, error;
 };
-const AdaptiveRun kAdaptiveRuns[] = {{1.2, 0.09, 0.2}, {1.2, 0.09, 0.1}, {0.6, 0.15, 0.2}, {0.6, 0.15, 0.1}};
+const AdaptiveRun kAdaptiveRuns[] = {{1.2, 0.1, 0.2}, {1.2, 0.1, 0.1}, {1.2, 0.04, 0.1}, {0.6, 0.06, 0.1}};
+
+// The distance from p to the nearest surface along 128 directions (a Fibonacci sphere).
+double Clearance(const RayTracer& tracer, const Vec3& p) {
+  double nearest = 1e30;
+  const int n = 128;
+  for (int k = 0; k < n; ++k) {
+    const double z = 1 - (2 * k + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2.399963229728653 * k;
+    const RayHit h = tracer.Intersect(p, Vec3(r * std::cos(phi), z, r * std::sin(phi)), 0, 1e30);
+    if (h.hit) nearest = std::min(nearest, h.t);
+  }
+  return nearest;
+}
 
 }  // namespace
 
@@ -70,11 +87,15 @@ int main(int argc, char** argv) {
   const int points = argc > 1 ? std::atoi(argv[1]) : 200;
   const int referenceRays = argc > 2 ? std::atoi(argv[2]) : 8192;
   const int rays = argc > 3 ? std::atoi(argv[3]) : 1024;
+  const double clearance = argc > 4 ? std::atof(argv[4]) : 0.15;
+  const std::string only = argc > 5 ? argv[5] : "room,flat";
   std::vector<Scenario> scenarios;
   scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, {1.2, 0.6, 0.4, 0.3, 0.2}});
   scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, {1.2, 0.6, 0.4, 0.3, 0.2}});
-  std::printf("scene,placement,target,probes_stored,probes_baked,median_error,p95_error,worst_error,seconds,runtime_bytes\n");
+  std::printf("scene,placement,target,probes_stored,probes_baked,median_error,p95_error,worst_error,clear_points,clear_p95_error,clear_worst_error,"
+              "seconds,runtime_bytes\n");
   for (Scenario& sc : scenarios) {
+    if (only.find(sc.name) == std::string::npos) continue;
     const testing::SkyWorld w(std::move(sc.scene), Environment(Vec3{1.0, 1.1, 1.3}, {0, 0, 0}));
     // The reference points, in the volume, out of the furniture.
     std::mt19937_64 rng(11);
@@ -88,20 +109,26 @@ int main(int argc, char** argv) {
     ref.rays = referenceRays;
     ref.seed = 77;
     const auto reference = BakeProbes(w.world, {ProbeSet::Points(at)}, ref).sets[0];
+    std::vector<char> clear;
+    for (const Vec3& p : at) clear.push_back(Clearance(w.tracer, p) >= clearance);
     ProbeBakeSettings s;
     s.rays = rays;
     auto report = [&](const std::string& placement, double target, const AdaptiveProbeSet& a, size_t baked, double seconds) {
-      std::vector<double> errors;
+      std::vector<double> errors, clearErrors;
       for (size_t n = 0; n < at.size(); ++n)
-        if (reference[n].valid && reference[n].backFaceFraction == 0) errors.push_back(IrradianceRelativeError(SampleAdaptive(a, at[n]), reference[n].sh));
+        if (reference[n].valid && reference[n].backFaceFraction == 0) {
+          errors.push_back(IrradianceRelativeError(SampleAdaptive(a, at[n]), reference[n].sh));
+          if (clear[n]) clearErrors.push_back(errors.back());
+        }
       size_t stored = 0;  // distinct positions: what a grid of the same probes would hold
       std::vector<std::array<double, 3>> unique;
       for (const BakedProbe& p : a.probes) unique.push_back({p.requested.x, p.requested.y, p.requested.z});
       std::sort(unique.begin(), unique.end());
       stored = size_t(std::unique(unique.begin(), unique.end()) - unique.begin());
       const size_t bytes = placement == "uniform" ? stored * size_t(s.coeffs) * 12 : a.probes.size() * size_t(s.coeffs) * 12 + a.level.size() * 8;
-      std::printf("%s,%s,%g,%zu,%zu,%.4f,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target, stored, baked, Quantile(errors, 0.5),
-                  Quantile(errors, 0.95), Quantile(errors, 1.0), seconds, bytes);
+      std::printf("%s,%s,%g,%zu,%zu,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target, stored, baked,
+                  Quantile(errors, 0.5), Quantile(errors, 0.95), Quantile(errors, 1.0), clearErrors.size(), Quantile(clearErrors, 0.95),
+                  Quantile(clearErrors, 1.0), seconds, bytes);
       std::fflush(stdout);
     };
     for (double spacing : sc.uniform) {
@@ -117,11 +144,14 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       const AdaptiveProbeSet a = BakeAdaptiveProbes(w.world, coarse, error, run.minSpacing, s);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      report("adaptive " + std::to_string(run.coarse).substr(0, 3) + " m to " + std::to_string(run.minSpacing).substr(0, 4) + " m", error, a,
+      char name[64];
+      std::snprintf(name, sizeof name, "adaptive %.1f m to %.2f m", run.coarse, run.minSpacing);
+      report(name, error, a,
              a.baked + a.tests, seconds);
-      std::fprintf(stderr, "%s, adaptive %g: cells at levels 0..%d:", sc.name.c_str(), error, a.maxLevel);
-      for (int l = 0; l <= a.maxLevel; ++l) std::fprintf(stderr, " %zu", a.cellsAtLevel[l]);
-      std::fprintf(stderr, "; worst test error %.3f\n", a.worstTestError);
+      std::fprintf(stderr, "%s, adaptive %g: bricks at levels 0..%d:", sc.name.c_str(), error, a.maxLevel);
+      for (int l = 0; l <= a.maxLevel; ++l) std::fprintf(stderr, " %zu", a.bricksAtLevel[l]);
+      std::fprintf(stderr, "; worst test error %.3f; %zu probes in bricks, %zu only tests, %zu stitched, %zu indirection cells\n", a.worstTestError,
+                   a.baked, a.tests, a.stitched, a.level.size());
     }
   }
   return 0;

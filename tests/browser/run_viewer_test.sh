@@ -1,6 +1,6 @@
 #!/bin/sh
-# ctest browser_viewer: bakes the example room (examples/room_bake.json, 256 rays, with --ktx2) and
-# prefilters the example sky, then runs viewer_test.mjs in headless Chromium. With a sixth
+# ctest browser_viewer: bakes the example room (examples/room_bake.json, 256 rays, with --ktx2; and
+# placed adaptively, 64 rays) and prefilters the example sky, then runs viewer_test.mjs in headless Chromium. With a sixth
 # argument, the same test at 640×400 on the example's own bake (1024 rays) and a 256² chain, with
 # the screenshots written there: the README's, made with
 #   sh tests/browser/run_viewer_test.sh build/probebake build/tests/browser/browser_reference \
@@ -13,6 +13,9 @@ rays="--rays 256"
 [ -z "$shots" ] || rays=""  # the screenshots: the example's own 1024 rays
 # shellcheck disable=SC2086
 "$probebake" probes "$source/examples/room.gltf" --bake "$source/examples/room_bake.json" $rays --ktx2 -q -o "$work/room.json"
+# The same room placed adaptively (bricks down to level 2), which the viewer samples from NAME.bin.
+"$probebake" probes "$source/examples/room.gltf" --bake "$source/examples/room_bake.json" --adaptive --error 0.1 --min-spacing 0.08 \
+  --rays 64 -q -o "$work/room_adaptive.json"
 if [ -n "$shots" ]; then
   "$probebake" prefilter "$source/examples/courtyard.exr" -o "$work/courtyard_ggx.ktx2" --size 256 --levels 6 -q
   exec node "$source/tests/browser/viewer_test.mjs" --modules "$modules" --source "$source" --data "$work" --reference "$reference" \

@@ -50,14 +50,12 @@ const encode = (v) => {  // linear → 8-bit sRGB, as the viewer's encodeSrgb an
 // blend after the viewer's float math), taken through the sRGB curve.
 const within = (pixel, v) => pixel >= Math.floor(encode(v * (1 - 3e-3) - 1e-4)) - 1 && pixel <= Math.ceil(encode(v * (1 + 3e-3) + 1e-4)) + 1;
 
-const browser = await launch(args.modules, {width, height});
-const servers = [];
-const errors = [];
-try {
-  const [address, server] = await serve([path.join(args.data, 'room.json')]);
+// Pixels of the lit scene of probe file `name` against the C++ runtime's irradiance there.
+async function checkRoom(name, label) {
+  const [address, server] = await serve([path.join(args.data, name)]);
   servers.push(server);
   const page = await open(browser, address + '&bare=1', errors);
-  await page.screenshot({path: path.join(args.screenshots || args.data, 'viewer_room.png')});
+  await page.screenshot({path: path.join(args.screenshots || args.data, name === 'room.json' ? 'viewer_room.png' : 'viewer_room_adaptive.png')});
   const exposure = await page.evaluate(() => window.viewer.exposure);
   const {rgba} = await page.evaluate(() => window.viewer.pixels());
   // Points on a grid over the image, kept where the pixel and its neighbours 2 px away see the
@@ -74,7 +72,7 @@ try {
     samples.push({...s, x: candidates[k][0], y: candidates[k][1]});
   });
   const lines = (f) => samples.map((s) => f(s).join(' ')).join('\n') + '\n';
-  const irradiance = (input) => execFileSync(args.reference, ['irradiance', path.join(args.data, 'room.json')], {input, encoding: 'utf8'})
+  const irradiance = (input) => execFileSync(args.reference, ['irradiance', path.join(args.data, name)], {input, encoding: 'utf8'})
     .trim().split('\n').map((l) => l.split(' ').map(Number));
   const right = irradiance(lines((s) => [...s.p, ...s.n]));
   const wrongSign = irradiance(lines((s) => [...s.p, ...s.n.map((v) => -v)]));  // the normal's sign
@@ -94,11 +92,21 @@ try {
       caughtAxis += ![0, 1, 2].every((ch) => within(pixel[ch], value(wrongAxis[k])[ch]));
     }
   });
-  console.log(`room: ${samples.length} pixels checked, ${good} match the runtime; of ${informative} unclipped, ` +
+  console.log(`${label}: ${samples.length} pixels checked, ${good} match the runtime; of ${informative} unclipped, ` +
               `a wrong sign is caught at ${caughtSign}, a wrong axis at ${caughtAxis}; exposure ${exposure.toPrecision(4)}`);
-  if (samples.length < 40) failures.push(`only ${samples.length} usable pixels`);
-  if (good !== samples.length) failures.push(`${samples.length - good} pixels differ from the runtime`);
-  if (caughtSign < informative / 2 || caughtAxis < informative / 2) failures.push('the tolerance does not catch a wrong sign or axis');
+  if (samples.length < 40) failures.push(`${label}: only ${samples.length} usable pixels`);
+  if (good !== samples.length) failures.push(`${label}: ${samples.length - good} pixels differ from the runtime`);
+  if (caughtSign < informative / 2 || caughtAxis < informative / 2) failures.push(`${label}: the tolerance does not catch a wrong sign or axis`);
+  await page.close();
+}
+
+const browser = await launch(args.modules, {width, height});
+const servers = [];
+const errors = [];
+try {
+  // The room lit by a grid (room.json) and by an adaptive set (room_adaptive.json, its bricks
+  // sampled in the shader after one indirection fetch).
+  for (const [name, label] of [['room.json', 'room'], ['room_adaptive.json', 'adaptive room']]) await checkRoom(name, label);
 
   const [chainAddress, chainServer] = await serve(['--mode', 'chain', '--chain', path.join(args.data, 'courtyard_ggx.ktx2')]);
   servers.push(chainServer);

@@ -3,6 +3,9 @@
 // and in --json; and the flags it refuses.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 #include <probebake/runtime/probe_file.h>
 
@@ -34,7 +37,7 @@ TEST(CliAdaptiveProbes, TheRoomThroughTheFilesAndTheRuntime) {
   ASSERT_EQ(report["adaptive"].size(), 1u);
   const auto& a = report["adaptive"][0];
   EXPECT_EQ(a["max_level"], 1);
-  EXPECT_EQ(a["cells_at_level"][0].get<size_t>() + a["cells_at_level"][1].get<size_t>(), 2u * 1u * 2u);
+  EXPECT_EQ(a["bricks_at_level"][0].get<size_t>() + a["bricks_at_level"][1].get<size_t>(), 2u * 1u * 2u);
   EXPECT_LE(a["worst_test_error"].get<double>(), 0.1);
   EXPECT_GT(a["test_probes"].get<size_t>(), 0u);
 
@@ -42,7 +45,7 @@ TEST(CliAdaptiveProbes, TheRoomThroughTheFilesAndTheRuntime) {
   const auto& set = file["sets"][0];
   EXPECT_EQ(set["kind"], "adaptive");
   EXPECT_EQ(set["placement"]["error_target"], 0.1);
-  EXPECT_EQ(set["placement"]["cells_at_level"], a["cells_at_level"]);
+  EXPECT_EQ(set["placement"]["bricks_at_level"], a["bricks_at_level"]);
   EXPECT_EQ(set["count"], a["probes_stored"]);
 
   const runtime::ProbeFile read = runtime::ProbeFile::Read(dir / "a.json");
@@ -107,6 +110,45 @@ TEST(CliCoeffsAuto, TheFileSaysWhichCountAndWhy) {
   ASSERT_EQ(loose.exitCode, 0) << loose.err;
   EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "b.json"))["coeffs"], 4);
   EXPECT_EQ(RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --points 0,1,0 --coeffs 5 -o " + Quote(dir / "c.json")).exitCode, 2);
+}
+
+TEST(CliCoeffsAuto, TheBakeDescriptionAsksForItToo) {
+  TempDir dir;
+  const std::string room = "probes " + Quote(testing::SourcePath("examples/room.gltf"));
+  auto describe = [&](const std::string& name, const std::string& keys) {
+    std::ofstream(dir / name) << R"({"probes": [{"grid": {"min": [-1.7, 0.3, -2.2], "max": [1.7, 2.7, 2.2], "counts": [2, 2, 2]}}], "rays": 64, )" << keys << "}";
+    return " --bake " + Quote(dir / name);
+  };
+  // "coeffs": "auto" with its own target: a target no band reaches keeps 4, and the file says why.
+  const auto loose = RunProbebake(room + describe("loose.json", R"("coeffs": "auto", "coeffs_error": 9)") + " -o " + Quote(dir / "a.json"));
+  ASSERT_EQ(loose.exitCode, 0) << loose.err;
+  EXPECT_NE(loose.err.find("--coeffs auto: 4 coefficients for error 9"), std::string::npos) << loose.err;
+  const auto a = nlohmann::json::parse(testing::FileText(dir / "a.json"));
+  EXPECT_EQ(a["coeffs"], 4);
+  EXPECT_EQ(a["coeffs_auto"]["error_target"], 9);
+  // The default target (0.05) against a tight one: the tight one keeps at least as many.
+  const auto tight = RunProbebake(room + describe("tight.json", R"("coeffs": "auto", "coeffs_error": 0.001)") + " -q -o " + Quote(dir / "b.json"));
+  ASSERT_EQ(tight.exitCode, 0) << tight.err;
+  const auto b = nlohmann::json::parse(testing::FileText(dir / "b.json"));
+  EXPECT_EQ(b["coeffs_auto"]["error_target"], 0.001);
+  EXPECT_GE(b["coeffs"].get<int>(), 4);
+  const double band2 = b["coeffs_auto"]["sets"][0]["band2_p95"], band3 = b["coeffs_auto"]["sets"][0]["band3_p95"];
+  EXPECT_EQ(b["coeffs"], band3 > 0.001 ? 16 : band2 > 0.001 ? 9 : 4);
+  // The flags override the description: --coeffs 9 bakes 9, --error replaces coeffs_error.
+  const auto nine = RunProbebake(room + describe("nine.json", R"("coeffs": "auto")") + " --coeffs 9 -q -o " + Quote(dir / "c.json"));
+  ASSERT_EQ(nine.exitCode, 0) << nine.err;
+  EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "c.json"))["coeffs"], 9);
+  EXPECT_FALSE(nlohmann::json::parse(testing::FileText(dir / "c.json")).contains("coeffs_auto"));
+  const auto flagged = RunProbebake(room + describe("flagged.json", R"("coeffs": "auto", "coeffs_error": 0.001)") + " --error 9 -q -o " + Quote(dir / "d.json"));
+  ASSERT_EQ(flagged.exitCode, 0) << flagged.err;
+  EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "d.json"))["coeffs_auto"]["error_target"], 9);
+  // coeffs_error alone, or a bad target, is the description's error (exit 1, naming the key).
+  for (const std::string& keys : {std::string(R"("coeffs_error": 0.1)"), std::string(R"("coeffs": "auto", "coeffs_error": 0)")}) {
+    const auto bad = RunProbebake(room + describe("bad.json", keys) + " -o " + Quote(dir / "e.json"));
+    EXPECT_EQ(bad.exitCode, 1) << keys << ": " << bad.err;
+    EXPECT_NE(bad.err.find("coeffs_error"), std::string::npos) << keys << ": " << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "e.json"));
+  }
 }
 
 }  // namespace

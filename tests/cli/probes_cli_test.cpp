@@ -284,7 +284,7 @@ TEST(CliProbes, FlagsThatFellBackToDefaultsOrRambledAreRefusedInOneLine) {
   std::ofstream(dir / "coeffs.json") << R"({"probes": [{"points": [[0, 0, 0]]}], "coeffs": 10})";
   const auto r = RunProbebake("probes " + Quote(scene) + " --bake " + Quote(dir / "coeffs.json") + " -o " + Quote(out));
   EXPECT_EQ(r.exitCode, 1) << r.err;
-  EXPECT_NE(r.err.find("coeffs: must be 9 or 16"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("coeffs: must be 9, 16 or \"auto\""), std::string::npos) << r.err;
 }
 
 TEST(CliProbes, BadScenesAndFlags) {

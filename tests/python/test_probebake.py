@@ -81,6 +81,35 @@ def test_read_probes_matches_the_files(tmp_path):
     assert p["sets"][0]["kind"] == "grid" and p["sets"][0]["counts"] == [2, 2, 2]
 
 
+def test_adaptive_sets_are_read_and_sampled(tmp_path):
+    out = tmp_path / "a.json"
+    subprocess.run([BINARY, "probes", os.path.join(ROOT, "examples/room.gltf"), "--grid", "-1.7,0.3,-2.2:1.7,2.7,2.2:3,2,3",
+                    "--adaptive", "--error", "0.1", "--min-spacing", "0.5", "--rays", "32", "-q", "-o", str(out)], check=True)
+    p = probebake.read_probes(str(out))
+    j = json.loads(out.read_text())["sets"][0]
+    s = p["sets"][0]
+    assert s["kind"] == "adaptive" and s["cells"] == j["cells"] and s["subdivision"] == j["subdivision"]
+    assert list(s["cell_level"]) == j["cell_level"] and list(s["cell_first"]) == j["cell_first"]
+    # At the interior probe (1, 1, 1) of a valid level-1 brick the sample is that probe; between
+    # two neighbours of a level-0 cell, their mean.
+    checked = 0
+    for level, first in zip(s["cell_level"], s["cell_first"]):
+        if level == 1:
+            k = int(first) + 1 + 4 * (1 + 4 * 1)
+            if p["valid"][k]:
+                got = probebake.sample_probes(str(out), 0, p["position"][k][None, :])[0]
+                assert np.allclose(got, p["raw"][k], rtol=1e-5, atol=1e-6)
+                checked += 1
+        elif level == 0 and p["valid"][first] and p["valid"][first + 1]:
+            mid = 0.5 * (p["position"][first] + p["position"][first + 1])
+            got = probebake.sample_probes(str(out), 0, mid[None, :])[0]
+            assert np.allclose(got, 0.5 * (p["raw"][first] + p["raw"][first + 1]), rtol=1e-5, atol=1e-6)
+            checked += 1
+    assert checked > 0
+    with pytest.raises(ValueError):
+        probebake.sample_probes(str(out), 0, np.zeros((4, 2)))
+
+
 def test_errors_name_the_file(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text("{")

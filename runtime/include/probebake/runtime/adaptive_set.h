@@ -1,12 +1,14 @@
 #pragma once
-// An adaptive probe set (`probes --adaptive`, probebake-probes(5) "Adaptive sets"): an
-// indirection grid of cells over the box [min, max], each cell at its own subdivision level L and
-// holding one block of (3^L + 1)^3 probes over the cell, spacing cell / 3^L, corners included,
-// i fastest, then j, then k (a level-1 block is a 4 × 4 × 4 brick). Sampling a point p: p is
-// clamped into the box, its cell's entry read (one indirection fetch: the level and the block's
-// first probe), and the 8 block probes around p blended trilinearly; invalid probes get weight 0
-// and the valid ones are renormalised, unless all 8 are invalid (then their filled coefficients
-// with the plain weights) — the grid rule of probe_file.h, inside the block.
+// An adaptive probe set (`probes --adaptive`, probebake-probes(5) "Adaptive sets"): a sparse tree
+// of bricks over the coarse cells of the box [min, max]. A brick at level 0 is a coarse cell's
+// 2 × 2 × 2 corners; at level L ≥ 1 it is 4 × 4 × 4 probes, spacing cell / 3^L, over a cube of
+// edge cell / 3^(L−1) (i fastest, then j, then k). The indirection grid has `subdivision` cells per
+// coarse cell along each axis; each names the finest brick over it (its level and first probe),
+// and that brick's cube is the aligned cube of its level holding the cell. Sampling a point p: p
+// is clamped into the box, its indirection cell read (the one indirection fetch), and the 8 brick
+// probes around p blended trilinearly; invalid probes get weight 0 and the valid ones are
+// renormalised, unless all 8 are invalid (then their filled coefficients with the plain weights)
+// — the grid rule of probe_file.h, inside the brick.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -20,14 +22,18 @@ inline constexpr int kMaxAdaptiveLevel = 3;
 
 struct AdaptiveIndirection {
   Vec3 min{0, 0, 0}, max{0, 0, 0};
-  std::array<int, 3> cells{1, 1, 1};
+  std::array<int, 3> cells{1, 1, 1};  // coarse cells per axis
+  int subdivision = 1;                 // indirection cells per coarse cell along each axis
   int maxLevel = 0;
-  std::vector<uint8_t> level;   // per cell, i fastest, then j, then k
-  std::vector<uint32_t> first;  // per cell: its block's first probe, counted from the set's first
+  std::vector<uint8_t> level;   // per indirection cell, i fastest, then j, then k
+  std::vector<uint32_t> first;  // per indirection cell: its brick's first probe, counted from the set's first
 
-  // (3^level + 1): probes per axis of a block.
-  static int BlockSide(int level);
-  // The cell holding p (clamped into the box) and p's coordinates in that cell's block lattice.
+  // Probes per axis of a brick: 2 at level 0, 4 above.
+  static int BrickSide(int level);
+  // Indirection cells per axis a brick at `level` covers.
+  int BrickSpan(int level) const;
+  std::array<int, 3> Cells() const { return {cells[0] * subdivision, cells[1] * subdivision, cells[2] * subdivision}; }
+  // The indirection cell holding p (clamped into the box) and p's coordinates in its brick's lattice.
   size_t Locate(const Vec3& p, double t[3]) const;
 };
 
