@@ -173,14 +173,25 @@ class Placement {
     double allowance;  // the noise allowance of its test
   };
 
-  // 3× the noise of the difference between `test` and the blend of `brick` at t.
+  // 3× the noise of the difference between `test` and the blend of `brick` at t. A probe's own
+  // estimate comes from 4 groups of its rays (3 degrees of freedom: often half the true σ), so
+  // each probe counts with at least the brick's pooled estimate (the mean σ² of its valid probes;
+  // nearby probes see much the same, and 8 to 64 of them pooled are steady).
   static double Allowance(const std::vector<BakedProbe>& brick, int side, const double t[3], const BakedProbe& test) {
+    double pooled = 0;
+    size_t valid = 0;
+    for (const BakedProbe& p : brick)
+      if (p.valid) {
+        pooled += p.noise * p.noise;
+        ++valid;
+      }
+    if (valid) pooled /= double(valid);
     size_t index[8];
     double weight[8];
     BlockCorners(side, t, index, weight);
     ValidWeights(brick.data(), index, weight);
-    double noise2 = test.noise * test.noise;
-    for (int q = 0; q < 8; ++q) noise2 += weight[q] * weight[q] * brick[index[q]].noise * brick[index[q]].noise;
+    double noise2 = std::max(test.noise * test.noise, pooled);
+    for (int q = 0; q < 8; ++q) noise2 += weight[q] * weight[q] * std::max(brick[index[q]].noise * brick[index[q]].noise, pooled);
     return 3.0 * kIrradianceNoise * std::sqrt(noise2);
   }
 
@@ -340,8 +351,10 @@ class Placement {
       for (int j = 0; j < side; ++j)
         for (int i = 0; i < side; ++i) f(Key{r.origin[0] + i * s, r.origin[1] + j * s, r.origin[2] + k * s});
   }
-  // Each sub-cell of r's brick (its lowest corner) with its tests: its centre and the 8 points of
-  // the next level's lattice inside it.
+  // Each sub-cell of r's brick (its lowest corner) with its tests: its centre and points of the
+  // next level's lattice inside it, all 8 at level 0 (the coarse cells: few, and a failing cell's
+  // level-1 brick holds them all), the 2 on its diagonal above (a brick has 27 sub-cells: 9 tests
+  // each would cost 4 times its 64 probes).
   template <class F>
   void ForSubCells(const Region& r, F&& f) const {
     const int n = AdaptiveBrickSide(r.level) - 1;
@@ -363,6 +376,7 @@ class Placement {
           const int64_t centre[3] = {s / 2, s / 2, s / 2};
           add(centre);
           for (int c = 0; c < 8; ++c) {
+            if (r.level > 0 && c != 0 && c != 7) continue;  // above level 0: the two on the diagonal
             const int64_t third[3] = {(1 + (c & 1)) * s / 3, (1 + (c >> 1 & 1)) * s / 3, (1 + (c >> 2 & 1)) * s / 3};
             add(third);
           }

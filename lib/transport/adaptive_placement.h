@@ -12,14 +12,16 @@
 // the cell, and the 8 brick probes around the point are blended trilinearly (BlendAdaptiveBlock).
 //
 // Placement, level by level from 0: every brick still refining is baked, then each of its
-// sub-cells (the cubes between its probes) is tested: at its centre and at the 8 points of the
-// next level's lattice inside it (a third and two thirds along each axis, which become the next
-// brick's probes when it refines, so those tests are not wasted). A test's error is the RMS
+// sub-cells (the cubes between its probes) is tested: at its centre and at points of the next
+// level's lattice inside it (a third and two thirds along each axis, which become the next
+// brick's probes when it refines, so those tests are not wasted): all 8 in a level-0 cell, the 2
+// on the sub-cell's diagonal above. A test's error is the RMS
 // difference, over 14 normals (the 6 axes and the 8 diagonals), between the irradiance
 // (luminance) of the brick's interpolation and of the test probe itself, relative to the test
 // probe's mean irradiance over those normals (the local level), less 3× the noise the two carry
-// (from the probes' own estimates σ of L_0's relative noise: the interpolation's is Σ w_k² σ_k²,
-// and irradiance at a normal carries 1.63 σ), so noise alone does not subdivide. A sub-cell whose
+// (from the probes' own estimates σ of L_0's relative noise, each at least the brick's pooled
+// mean σ²: the interpolation's is Σ w_k² σ_k², and irradiance at a normal carries 1.63 σ), so
+// noise alone does not subdivide. A sub-cell whose
 // worst test exceeds the target E, or (at level 0) whose corners are partly inside geometry,
 // becomes a brick of the next level, until the level whose spacing would fall below the minimum.
 // When no brick refines any more, the face probes of each brick beside a coarser brick test that
