@@ -4,13 +4,13 @@
 # tests/bench/results/adaptive_frontier.csv and one chart per scene,
 # tests/bench/results/adaptive_frontier_SCENE.svg (worst and 95th-percentile error against the
 # probes a runtime holds, log-log), drawn by plain python3 (no plotting library).
-#   tests/bench/adaptive_frontier.sh [BUILD_DIR] [POINTS] [REFERENCE_RAYS] [RAYS]
+#   tests/bench/adaptive_frontier.sh [BUILD_DIR] [POINTS] [REFERENCE_RAYS] [RAYS] [CLEARANCE]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
 out="$here/results"
 mkdir -p "$out"
-"$build/tests/bench/adaptive_frontier" "${2:-200}" "${3:-8192}" "${4:-1024}" | tee "$out/adaptive_frontier.csv"
+"$build/tests/bench/adaptive_frontier" "${2:-200}" "${3:-8192}" "${4:-1024}" "${5:-0.15}" | tee "$out/adaptive_frontier.csv"
 python3 - "$out" <<'PY'
 import csv, math, sys
 out = sys.argv[1]
