@@ -30,7 +30,7 @@ struct ProbeFileContents {
   std::string settingsJson = "{}";  // the bake's settings, a JSON object, recorded as they were
   std::vector<ProbeTextureFile> textures;  // --ktx2 files, listed in the JSON
   std::optional<ProbeMapsInfo> maps;       // --store
-  // Sets placed adaptively, by set index: their blocks are the set's probes (result->sets[s]),
+  // Sets placed adaptively, by set index: their bricks are the set's probes (result->sets[s]),
   // written as kind "adaptive" with the indirection grid.
   std::map<size_t, const AdaptiveProbeSet*> adaptive;
   std::string coeffsAutoJson;  // --coeffs auto: what it measured, a JSON object (empty: not chosen)

@@ -68,7 +68,7 @@ struct ProbeOutputs {
   double noiseTarget = 0;
   std::string settingsJson;
   std::string coeffsAutoJson;  // --coeffs auto's figures
-  std::map<size_t, const AdaptiveProbeSet*> adaptive;  // the sets placed adaptively (sets[s] then lists their block probes)
+  std::map<size_t, const AdaptiveProbeSet*> adaptive;  // the sets placed adaptively (sets[s] then lists their bricks' probes)
   std::vector<TriangleSource> sources;  // the scene's, for the names of what puts probes inside geometry
 };
 

@@ -331,7 +331,7 @@ async function showScene() {
       if (!seen.has(key)) seen.set(key, p);
     }
     const size = [0, 1, 2].map((a) => (set.max[a] - set.min[a]) / (set.cells[a] * 3 ** Math.max(0, set.max_level)));
-    const radius = Math.min(0.3 * Math.min(...size), 0.12);
+    const radius = Math.min(0.12 * Math.min(...size), 0.12);  // small: a fine brick holds probes 0.1 m apart or less
     const ball = new THREE.SphereGeometry(radius, 16, 12), ring = new THREE.TorusGeometry(radius * 1.8, radius * 0.3, 6, 24);
     const balls = new THREE.InstancedMesh(ball, new THREE.ShaderMaterial({glslVersion: THREE.GLSL3, vertexShader: instancedVertexShader,
                                                                         fragmentShader: adaptiveProbeShader, uniforms: {...shared, exposure}}), seen.size);

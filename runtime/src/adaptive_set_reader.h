@@ -1,6 +1,6 @@
 #pragma once
 // Reading an adaptive set's entry of the probe file (probebake-probes(5)), strictly: every field
-// checked, the blocks contiguous, in cell order, and exactly the set's `count` probes.
+// checked, every cell's brick within the set, the bricks tiling exactly the set's `count` probes.
 #include <string>
 
 #include "json.h"

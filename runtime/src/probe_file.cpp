@@ -269,7 +269,7 @@ ShCoeffs ProbeFile::Raw(size_t index) const { return ToRaw(Stored(index), conven
 size_t ProbeFile::ProbeIndex(size_t set, int i, int j, int k) const {
   if (set >= sets_.size()) throw Error("set " + std::to_string(set) + " is out of range (" + std::to_string(sets_.size()) + " sets)");
   const ProbeSetInfo& s = sets_[set];
-  if (s.kind != ProbeSetInfo::Kind::Grid) {  // a point list, or an adaptive set's blocks in order
+  if (s.kind != ProbeSetInfo::Kind::Grid) {  // a point list, or an adaptive set's bricks in order
     if (i < 0 || size_t(i) >= s.count || j != 0 || k != 0) throw Error("probe " + std::to_string(i) + " is out of set " + std::to_string(set));
     return s.first + size_t(i);
   }

@@ -50,12 +50,18 @@ const encode = (v) => {  // linear → 8-bit sRGB, as the viewer's encodeSrgb an
 // blend after the viewer's float math), taken through the sRGB curve.
 const within = (pixel, v) => pixel >= Math.floor(encode(v * (1 - 3e-3) - 1e-4)) - 1 && pixel <= Math.ceil(encode(v * (1 + 3e-3) + 1e-4)) + 1;
 
-// Pixels of the lit scene of probe file `name` against the C++ runtime's irradiance there.
-async function checkRoom(name, label) {
+// Pixels of the lit scene of probe file `name` (the page's address + `query`) against the C++
+// runtime's irradiance there.
+async function checkRoom(name, label, query) {
   const [address, server] = await serve([path.join(args.data, name)]);
   servers.push(server);
-  const page = await open(browser, address + '&bare=1', errors);
-  await page.screenshot({path: path.join(args.screenshots || args.data, name === 'room.json' ? 'viewer_room.png' : 'viewer_room_adaptive.png')});
+  if (query) {
+    const shot = await open(browser, address + '&bare=1', errors);
+    await shot.screenshot({path: path.join(args.screenshots || args.data, 'viewer_room_adaptive.png')});
+    await shot.close();
+  }
+  const page = await open(browser, address + '&bare=1' + query, errors);
+  if (!query) await page.screenshot({path: path.join(args.screenshots || args.data, 'viewer_room.png')});
   const exposure = await page.evaluate(() => window.viewer.exposure);
   const {rgba} = await page.evaluate(() => window.viewer.pixels());
   // Points on a grid over the image, kept where the pixel and its neighbours 2 px away see the
@@ -106,7 +112,9 @@ const errors = [];
 try {
   // The room lit by a grid (room.json) and by an adaptive set (room_adaptive.json, its bricks
   // sampled in the shader after one indirection fetch).
-  for (const [name, label] of [['room.json', 'room'], ['room_adaptive.json', 'adaptive room']]) await checkRoom(name, label);
+  // (The adaptive room without its probe balls: thousands of them stand in front of the surfaces
+  // the check picks; the screenshot shows them.)
+  for (const [name, label, query] of [['room.json', 'room', ''], ['room_adaptive.json', 'adaptive room', '&spheres=0']]) await checkRoom(name, label, query);
 
   const [chainAddress, chainServer] = await serve(['--mode', 'chain', '--chain', path.join(args.data, 'courtyard_ggx.ktx2')]);
   servers.push(chainServer);
