@@ -69,7 +69,7 @@ struct ProbeOutputs {
   double noiseTarget = 0;
   std::string settingsJson;
   std::string coeffsAutoJson;  // --coeffs auto's figures
-  std::map<size_t, const AdaptiveProbeSet*> adaptive;  // the sets placed adaptively (sets[s] then lists their block probes)
+  std::map<size_t, const AdaptiveProbeSet*> adaptive;  // the sets placed adaptively (sets[s] then lists their bricks' probes)
   std::vector<TriangleSource> sources;  // the scene's, for the names of what puts probes inside geometry
 };
 
@@ -354,8 +354,9 @@ std::map<size_t, AdaptiveProbeSet> BakeAdaptiveSets(const BakeWorld& world, cons
     AdaptiveProbeSet& a = placed[s] = BakeAdaptiveProbes(world, set, set.adaptiveError, set.adaptiveMinSpacing, b.probe, onProbeDone);
     result.sets[s] = a.probes;
     result.rays += a.rays;
-    AdaptiveSummary summary{s, set.name, a.error, a.worstTestError, a.maxLevel, {}, a.untestedAtMaxLevel, a.baked, a.tests, a.probes.size(), 0};
-    for (int l = 0; l <= a.maxLevel; ++l) summary.cellsAtLevel.push_back(a.cellsAtLevel[l]);
+    AdaptiveSummary summary{s, set.name, a.error, a.worstTestError, a.maxLevel, {}, a.untestedAtMaxLevel, a.baked, a.tests, a.probes.size(), a.stitched,
+                            a.level.size(), 0};
+    for (int l = 0; l <= a.maxLevel; ++l) summary.bricksAtLevel.push_back(a.bricksAtLevel[l]);
     summary.runtimeBytes = a.probes.size() * size_t(b.probe.coeffs) * 3 * 4 + a.level.size() * 8;
     report.adaptive.push_back(summary);
   }
