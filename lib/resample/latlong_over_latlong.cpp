@@ -1,12 +1,12 @@
 #include "resample/latlong_over_latlong.h"
 
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "core/error.h"
+#include "sphere/texel_loop.h"
 
 namespace probebake {
 namespace {
@@ -41,7 +41,7 @@ void LatLongOverLatLong(const EnvMap& in, EnvMap& out) {
   }
   const Image& src = in.faces[0];
   Image& dst = out.faces[0];
-  tbb::parallel_for(0, oh, [&](int row) {
+  ForEachMapRow(1, oh, [&](int, int row) {
     // The output row's input rows, each weighted by its band of cos θ inside the output row.
     const Overlap o = CellOverlap(row, h, oh);
     std::vector<double> sum(size_t(ow) * 3, 0.0);

@@ -1,8 +1,5 @@
 #include "resample/resample.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -12,6 +9,7 @@
 #include "resample/latlong_over_cube.h"
 #include "resample/latlong_over_latlong.h"
 #include "sphere/sampler.h"
+#include "sphere/texel_loop.h"
 
 namespace probebake {
 
@@ -30,94 +28,150 @@ TexelPoint SamplingCentre(Layout layout, int width, int height, int face, int i,
   return centre;
 }
 
+// Output texel index: (face · height + y) · width + x (as conservative_remap.h's sums).
+size_t OutputIndex(int width, int height, int face, int i, int j) { return (size_t(face) * height + j) * width + i; }
+
+// The local ratio of texel sizes, output over input, from the Jacobians at one direction d (that of
+// an output texel's sampling centre, whose Jacobian is jacobianOut): a partial texel at a disc's rim
+// is no finer than its neighbours. (A lat-long's, (2π/W)(π/H) sin θ, without its texel coordinates:
+// the commonest source, and a third of the plan's time otherwise.)
+double TexelSizeRatio(const EnvMap& source, double jacobianOut, const Vec3& d) {
+  const int sw = source.Width(), sh = source.Height();
+  const double jacobianIn = source.layout == Layout::LatLong
+                                ? (kTwoPi / sw) * (kPi / sh) * std::sqrt(d.x * d.x + d.z * d.z) / glm::length(d)
+                                : TexelJacobian(source.layout, sw, sh, DirectionToTexelPoint(source.layout, sw, sh, d));
+  return jacobianIn > 0.0 ? jacobianOut / jacobianIn : std::numeric_limits<double>::infinity();
+}
+
+// Per output texel: its size over that of the source texels under its centre, and so whether it
+// needs the exact footprint mean (resample/conservative_remap.h's OutputNeed).
+struct OutputPlan {
+  std::vector<double, LargeBufferAllocator<double>> ratio;
+  std::vector<OutputNeed> need;
+  bool AnyExact() const { return std::find(need.begin(), need.end(), OutputNeed::Exact) != need.end(); }
+};
+
+OutputPlan PlanOutput(const EnvMap& source, Layout layout, int width, int height, int faces, const SolidAngleTable& outOmega,
+                      double exactAbove) {
+  const bool disc = IsDiscLayout(layout);
+  OutputPlan plan;
+  plan.ratio.resize(size_t(faces) * height * width);
+  plan.need.resize(plan.ratio.size());
+  ForEachTexel(faces, width, height, [&](int face, int i, int j) {
+    const TexelPoint centre = SamplingCentre(layout, width, height, face, i, j);
+    const Vec3 d = TexelPointToDirection(layout, width, height, centre);
+    const double jacobianOut = TexelJacobian(layout, width, height, centre);
+    const double omegaOut = outOmega.At(face, i, j);
+    const double rho = TexelSizeRatio(source, jacobianOut, d);
+    const size_t o = OutputIndex(width, height, face, i, j);
+    plan.ratio[o] = rho;
+    // Input texels centred on a texel far finer than the threshold (4× below it) overlap no
+    // texel that needs the exact mean: the remap skips them.
+    // A disc texel with (almost) none of its area on the disc has no footprint to average.
+    const bool footprint = omegaOut > 1e-6 * jacobianOut;
+    // (Not at a disc's rim, where the ratio changes within a texel.)
+    plan.need[o] = footprint && rho >= exactAbove                 ? OutputNeed::Exact
+                   : (footprint && rho >= 0.25 * exactAbove) || disc ? OutputNeed::Near
+                                                                       : OutputNeed::Far;
+  });
+  return plan;
+}
+
+// How the exact means are found. Lat-long to cube, the common job, by contour integrals, and
+// lat-long to lat-long, separable: exact, and far faster than cutting every input texel; they fill
+// every texel of the output (the magnified ones are overwritten afterwards). Any other pair by
+// conservative remapping, into sums per output texel.
+enum class ExactPath { LatLongOverCube, LatLongOverLatLong, ConservativeRemap };
+
+ExactPath ChooseExactPath(Layout from, Layout to, int width, int height) {
+  if (from == Layout::LatLong && to == Layout::Cube && width == height) return ExactPath::LatLongOverCube;
+  if (from == Layout::LatLong && to == Layout::LatLong) return ExactPath::LatLongOverLatLong;
+  return ExactPath::ConservativeRemap;
+}
+
+// The solid-angle-weighted mean of k × k bilinear taps over output texel (face, i, j), or of one at
+// its sampling centre for k = 1 (or where every node lies beyond a disc's rim).
+void BilinearTapMean(const EnvSampler& sampler, Layout layout, int width, int height, int face, int i, int j, int k, float* texel) {
+  double sum[3] = {0, 0, 0}, weight = 0.0;
+  if (k > 1) {
+    for (int b = 0; b < k; ++b)
+      for (int a = 0; a < k; ++a) {
+        const TexelPoint node{face, i + (a + 0.5) / k, j + (b + 0.5) / k};
+        const double w = TexelJacobian(layout, width, height, node);
+        if (w <= 0.0) continue;  // a disc node beyond the rim
+        const Rgba v = sampler.Bilinear(TexelPointToDirection(layout, width, height, node));
+        sum[0] += w * v.r; sum[1] += w * v.g; sum[2] += w * v.b;
+        weight += w;
+      }
+  }
+  if (weight <= 0.0) {
+    const Rgba v = sampler.Bilinear(TexelPointToDirection(layout, width, height, SamplingCentre(layout, width, height, face, i, j)));
+    sum[0] = v.r; sum[1] = v.g; sum[2] = v.b;
+    weight = 1.0;
+  }
+  for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / weight);
+}
+
+// ResampleQuality::Fast: taps only, k = ceil(√ρ) a side (at most one input texel apart), no plan
+// and no exact path.
+EnvMap ResampleByTaps(const EnvMap& source, Layout layout, int width, int height) {
+  EnvMap out = MakeEnvMap(layout, width, height);
+  const bool disc = IsDiscLayout(layout);
+  const EnvSampler sampler(source);
+  ForEachTexel(out.FaceCount(), width, height, [&](int face, int i, int j) {
+    float* texel = out.faces[size_t(face)].Texel(i, j);
+    const bool inside = TexelInDomain(layout, width, height, i, j);
+    texel[3] = (disc && !inside) ? 0.0f : 1.0f;
+    const TexelPoint centre = SamplingCentre(layout, width, height, face, i, j);
+    const Vec3 d = TexelPointToDirection(layout, width, height, centre);
+    const double rho = TexelSizeRatio(source, TexelJacobian(layout, width, height, centre), d);
+    const int k = inside ? std::clamp(int(std::ceil(std::sqrt(rho))), 1, 8) : 1;
+    if (k > 1) return BilinearTapMean(sampler, layout, width, height, face, i, j, k, texel);
+    const Rgba v = sampler.Bilinear(d);
+    texel[0] = v.r, texel[1] = v.g, texel[2] = v.b;
+  });
+  return out;
+}
+
 }  // namespace
 
 EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, const ResampleOptions& options) {
+  if (options.quality == ResampleQuality::Fast) return ResampleByTaps(source, layout, width, height);
   EnvMap out = MakeEnvMap(layout, width, height);
   const SolidAngleTable outOmega(layout, width, height);
-  const int sw = source.Width(), sh = source.Height();
-  const bool disc = IsDiscLayout(layout);
-  const int rows = out.FaceCount() * height;
-  auto index = [&](int face, int i, int j) { return (size_t(face) * height + j) * width + i; };
+  const OutputPlan plan = PlanOutput(source, layout, width, height, out.FaceCount(), outOmega, options.exactAbove);
 
-  // Per output texel: its size over that of the source texels under its centre.
-  std::vector<double, LargeBufferAllocator<double>> ratio(size_t(rows) * width);
-  std::vector<OutputNeed> need(ratio.size());
-  tbb::parallel_for(0, rows, [&](int r) {
-    const int face = r / height, j = r % height;
-    for (int i = 0; i < width; ++i) {
-      const Vec3 d = TexelPointToDirection(layout, width, height, SamplingCentre(layout, width, height, face, i, j));
-      // The local ratio of texel sizes, from the Jacobians at one direction: a partial texel at a
-      // disc's rim is no finer than its neighbours. (A lat-long's, (2π/W)(π/H) sin θ, without its
-      // texel coordinates: the commonest source, and a third of this loop's time otherwise.)
-      const double jacobianIn = source.layout == Layout::LatLong
-                                    ? (kTwoPi / sw) * (kPi / sh) * std::sqrt(d.x * d.x + d.z * d.z) / glm::length(d)
-                                    : TexelJacobian(source.layout, sw, sh, DirectionToTexelPoint(source.layout, sw, sh, d));
-      const double jacobianOut = TexelJacobian(layout, width, height, SamplingCentre(layout, width, height, face, i, j));
-      const double omegaOut = outOmega.At(face, i, j);
-      const double rho = jacobianIn > 0.0 ? jacobianOut / jacobianIn : std::numeric_limits<double>::infinity();
-      const size_t o = index(face, i, j);
-      ratio[o] = rho;
-      // Input texels centred on a texel far finer than the threshold (4× below it) overlap no
-      // texel that needs the exact mean: the remap skips them.
-      // A disc texel with (almost) none of its area on the disc has no footprint to average.
-      const bool footprint = omegaOut > 1e-6 * jacobianOut;
-      // (Not at a disc's rim, where the ratio changes within a texel.)
-      need[o] = footprint && rho >= options.exactAbove                 ? OutputNeed::Exact
-                : (footprint && rho >= 0.25 * options.exactAbove) || disc ? OutputNeed::Near
-                                                                            : OutputNeed::Far;
-    }
-  });
+  const ExactPath path = ChooseExactPath(source.layout, layout, width, height);
   RemapSums exact;
-  // Lat-long to cube, the common job, by contour integrals, and lat-long to lat-long, separable:
-  // exact, and far faster than cutting every input texel. They fill every texel; the magnified ones
-  // are overwritten below.
-  const bool direct = source.layout == Layout::LatLong && ((layout == Layout::Cube && width == height) || layout == Layout::LatLong);
-  if (std::find(need.begin(), need.end(), OutputNeed::Exact) != need.end()) {
-    if (direct && layout == Layout::Cube) LatLongOverCube(source, out);
-    else if (direct) LatLongOverLatLong(source, out);
-    else exact = ConservativeRemap(source, layout, width, height, need, options.edgeTolerance);
+  if (plan.AnyExact()) {
+    switch (path) {
+      case ExactPath::LatLongOverCube: LatLongOverCube(source, out); break;
+      case ExactPath::LatLongOverLatLong: LatLongOverLatLong(source, out); break;
+      case ExactPath::ConservativeRemap:
+        exact = ConservativeRemap(source, layout, width, height, plan.need, options.edgeTolerance);
+        break;
+    }
   }
 
+  // The texels the exact path left: the remap's sums over their solid angles, or magnified.
+  const bool filled = path != ExactPath::ConservativeRemap;
+  const bool disc = IsDiscLayout(layout);
   const EnvSampler sampler(source);
-  // Rows are independent and each texel's result depends only on its own inputs, so the output
-  // is bit-identical for any thread count.
-  tbb::parallel_for(0, rows, [&](int r) {
-    const int face = r / height, j = r % height;
-    Image& image = out.faces[size_t(face)];
-    for (int i = 0; i < width; ++i) {
-      float* texel = image.Texel(i, j);
-      const size_t o = index(face, i, j);
-      if (direct && need[o] == OutputNeed::Exact) continue;
-      const bool inside = TexelInDomain(layout, width, height, i, j);
-      texel[3] = (disc && !inside) ? 0.0f : 1.0f;
-      const double omegaOut = outOmega.At(face, i, j);
-      // The exact mean, unless some of the footprint went uncovered (it never should: a guard).
-      if (need[o] == OutputNeed::Exact && exact.weight[o] > 0.5 * omegaOut) {
-        for (int c = 0; c < 3; ++c) texel[c] = float(exact.sum[3 * o + c] / omegaOut);
-        continue;
-      }
-      // Magnified: k × k bilinear taps, k = ceil(2.5 √ρ) (so at most 0.4 input texels apart).
-      const int k = inside ? std::clamp(int(std::ceil(2.5 * std::sqrt(ratio[o]))), 1, 4) : 1;
-      double sum[3] = {0, 0, 0}, weight = 0.0;
-      if (k > 1) {
-        for (int b = 0; b < k; ++b)
-          for (int a = 0; a < k; ++a) {
-            const TexelPoint node{face, i + (a + 0.5) / k, j + (b + 0.5) / k};
-            const double w = TexelJacobian(layout, width, height, node);
-            if (w <= 0.0) continue;  // a disc node beyond the rim
-            const Rgba v = sampler.Bilinear(TexelPointToDirection(layout, width, height, node));
-            sum[0] += w * v.r; sum[1] += w * v.g; sum[2] += w * v.b;
-            weight += w;
-          }
-      }
-      if (weight <= 0.0) {
-        const Rgba v = sampler.Bilinear(TexelPointToDirection(layout, width, height, SamplingCentre(layout, width, height, face, i, j)));
-        sum[0] = v.r; sum[1] = v.g; sum[2] = v.b;
-        weight = 1.0;
-      }
-      for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / weight);
+  ForEachTexel(out.FaceCount(), width, height, [&](int face, int i, int j) {
+    const size_t o = OutputIndex(width, height, face, i, j);
+    if (filled && plan.need[o] == OutputNeed::Exact) return;
+    float* texel = out.faces[size_t(face)].Texel(i, j);
+    const bool inside = TexelInDomain(layout, width, height, i, j);
+    texel[3] = (disc && !inside) ? 0.0f : 1.0f;
+    const double omegaOut = outOmega.At(face, i, j);
+    // The exact mean, unless some of the footprint went uncovered (it never should: a guard).
+    if (plan.need[o] == OutputNeed::Exact && exact.weight[o] > 0.5 * omegaOut) {
+      for (int c = 0; c < 3; ++c) texel[c] = float(exact.sum[3 * o + c] / omegaOut);
+      return;
     }
+    // Magnified: k × k taps, k = ceil(2.5 √ρ) (so at most 0.4 input texels apart).
+    const int k = inside ? std::clamp(int(std::ceil(2.5 * std::sqrt(plan.ratio[o]))), 1, 4) : 1;
+    BilinearTapMean(sampler, layout, width, height, face, i, j, k, texel);
   });
   return out;
 }
@@ -125,17 +179,15 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
 ChannelIntegral IntegrateSphere(const EnvMap& map) {
   const SolidAngleTable omega(map.layout, map.Width(), map.Height());
   // Row sums in parallel, then the rows in order: the same bits for any thread count.
-  const int rows = map.FaceCount() * map.Height();
-  std::vector<std::array<double, 3>> rowSum(size_t(rows), {0, 0, 0});
-  tbb::parallel_for(0, rows, [&](int r) {
-    const int f = r / map.Height(), j = r % map.Height();
+  std::vector<std::array<double, 3>> rowSum(size_t(map.FaceCount()) * map.Height(), {0, 0, 0});
+  ForEachMapRow(map.FaceCount(), map.Height(), [&](int f, int j) {
     std::array<double, 3> sum{0, 0, 0};
     for (int i = 0; i < map.Width(); ++i) {
       const double w = omega.At(f, i, j);
       const float* t = map.faces[f].Texel(i, j);
       for (int c = 0; c < 3; ++c) sum[c] += w * t[c];
     }
-    rowSum[size_t(r)] = sum;
+    rowSum[size_t(f) * map.Height() + j] = sum;
   });
   ChannelIntegral total;
   for (const auto& s : rowSum)

@@ -19,7 +19,15 @@
 
 namespace probebake {
 
+// Exact: as above. Fast: no exact footprints; each output texel is the solid-angle-weighted mean of
+// k × k bilinear taps, k = ceil(√ρ) with ρ its size over that of the input texels under its centre
+// (so taps are at most one input texel apart, and a reduction still averages what it covers), one
+// tap where the output is as fine as the input or finer. Not energy exact: for previews and build
+// pipelines that trade accuracy for time (README "Speed against accuracy").
+enum class ResampleQuality { Exact, Fast };
+
 struct ResampleOptions {
+  ResampleQuality quality = ResampleQuality::Exact;  // Fast ignores the two fields below
   // Output texels whose solid angle is at least this fraction of that of the input texel under
   // their centre get the exact footprint mean; finer ones are magnified bilinearly. 0 = exact
   // everywhere (blocky where magnified), infinity = bilinear everywhere.

@@ -1,13 +1,12 @@
 #include "sh/projection.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <vector>
 
 #include "core/error.h"
 #include "sh/quadrature.h"
 #include "sphere/disc.h"
+#include "sphere/texel_loop.h"
 
 namespace probebake {
 namespace {
@@ -77,15 +76,12 @@ ShCoeffs ProjectEnvMap(const EnvMap& map, int coeffs) {
   }
   // One partial sum per row, added in row order afterwards: deterministic for any thread count.
   std::vector<double> partial(size_t(rows) * coeffs * 3, 0.0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 8), [&](const tbb::blocked_range<int>& r) {
-    for (int row = r.begin(); row < r.end(); ++row) {
-      double* out = &partial[size_t(row) * coeffs * 3];
-      const int face = row / h, j = row % h;
-      switch (coeffs) {
-        case 4: ProjectRow<4>(map, omega, face, j, lonCosSin, out); break;
-        case 9: ProjectRow<9>(map, omega, face, j, lonCosSin, out); break;
-        default: ProjectRow<16>(map, omega, face, j, lonCosSin, out); break;
-      }
+  ForEachMapRow(map.FaceCount(), h, [&](int face, int j) {
+    double* out = &partial[(size_t(face) * h + j) * coeffs * 3];
+    switch (coeffs) {
+      case 4: ProjectRow<4>(map, omega, face, j, lonCosSin, out); break;
+      case 9: ProjectRow<9>(map, omega, face, j, lonCosSin, out); break;
+      default: ProjectRow<16>(map, omega, face, j, lonCosSin, out); break;
     }
   });
   ShCoeffs sh;
