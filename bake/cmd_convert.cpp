@@ -13,7 +13,7 @@ namespace probebake::cli {
 namespace {
 
 struct ConvertFlags {
-  std::string input, output, from, to, format, colorspace, inputColorspace, nan = "zero", negative = "keep";
+  std::string input, output, from, to, format, colorspace, inputColorspace, nan = "zero", negative = "keep", quality = "exact";
   int size = 0, mips = 1;
   CommonFlags common;
 };
@@ -38,6 +38,8 @@ int RunConvert(const ConvertFlags& f) {
   spec.mipLevels = f.mips;
   spec.nan = NanFlag(f.nan);
   spec.negative = NegativeFlag(f.negative);
+  spec.resample.quality = QualityFlag(f.quality);
+  spec.measureEnergy = f.common.json || f.common.verbose;  // the drift only they print
 
   const ConvertReport r = ConvertFile(spec);
   for (const std::string& w : r.warnings) Warn("convert", w, f.common);
@@ -88,6 +90,8 @@ Command RegisterConvert(CLI::App& app) {
   sub->add_option("--colorspace", flags->inputColorspace, "Colour space of the input's texels, an OCIO name (default: sRGB for 8/16-bit files, linear for float)");
   sub->add_option("--output-colorspace", flags->colorspace, "Colour space 8-bit outputs are encoded to (default sRGB)");
   sub->add_option("--mips", flags->mips, "KTX2/DDS mip levels (1 = none, 0 = full chain)")->capture_default_str()->check(Between(0, 16));
+  sub->add_option("--quality", flags->quality, "exact (each texel the exact mean over its footprint) or fast (bilinear taps; not energy exact)")
+      ->capture_default_str();
   sub->add_option("--nan", flags->nan, "NaN/Inf texels: zero (set to 0 with a warning) or fail")->capture_default_str();
   sub->add_option("--negative", flags->negative, "Texels with a negative channel: keep (with a warning), zero (clamp to 0) or fail")->capture_default_str();
   AddCommonFlags(*sub, flags->common, true);

@@ -21,6 +21,12 @@ NanPolicy NanFlag(const std::string& value) {
   throw UsageError("--nan " + value + ": must be zero or fail");
 }
 
+ResampleQuality QualityFlag(const std::string& value) {
+  if (value == "exact") return ResampleQuality::Exact;
+  if (value == "fast") return ResampleQuality::Fast;
+  throw UsageError("--quality " + value + ": must be exact or fast");
+}
+
 NegativePolicy NegativeFlag(const std::string& value) {
   if (value == "keep") return NegativePolicy::Keep;
   if (value == "zero") return NegativePolicy::Zero;

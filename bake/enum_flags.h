@@ -10,6 +10,7 @@
 #include "formats/texture.h"
 #include "image/sanitize.h"
 #include "prefilter/lobes.h"
+#include "resample/resample.h"
 #include "sh/convention.h"
 #include "sh/window.h"
 
@@ -22,6 +23,7 @@ std::optional<EnvStorage> OptionalLayoutFlag(const std::string& flag, const std:
 
 NanPolicy NanFlag(const std::string& value);            // --nan zero|fail
 NegativePolicy NegativeFlag(const std::string& value);  // --negative keep|zero|fail
+ResampleQuality QualityFlag(const std::string& value);  // --quality exact|fast
 
 // --format: half|float for EXR outputs, a texture pixel format for KTX2 / DDS; neither when empty.
 struct FormatChoice {

@@ -6,7 +6,7 @@ probebake convert - convert an environment map between layouts and formats
 
 # SYNOPSIS
 
-*probebake convert* _input_ *-o* _output_ [*--from* _layout_] [*--to* _layout_] [*--size* _N_] [*--format* _F_] [*--colorspace* _C_] [*--mips* _N_] [*--nan* zero|fail] [*--negative* keep|zero|fail]
+*probebake convert* _input_ *-o* _output_ [*--from* _layout_] [*--to* _layout_] [*--size* _N_] [*--format* _F_] [*--colorspace* _C_] [*--mips* _N_] [*--quality* exact|fast] [*--nan* zero|fail] [*--negative* keep|zero|fail]
 
 # DESCRIPTION
 
@@ -97,6 +97,16 @@ rgba8srgb; optional mips). An unknown extension fails with the list of known one
 *--mips* _N_
 	Mip levels of a KTX2 or DDS output, 0 to 16: 1 (default) writes level 0 only, 0 the full chain.
 	Each level is the exact footprint mean of the level above.
+
+*--quality* exact|fast
+	*exact* (default): every output texel is the exact mean of the input over its solid-angle
+	footprint (bilinear only where the output is more than 2× finer along each axis), so the
+	energy of every channel is kept to rounding. *fast*: every texel is the solid-angle-weighted
+	mean of k × k bilinear taps about one input texel apart, one tap where the output texel is at
+	most 2.25× as large as the input's (the default size): no exact footprints, not energy exact
+	(a one-texel sun spreads over its neighbours), for previews and pipelines that trade accuracy
+	for time. On the frontier's maps at the default size its relative RMS against the exact mean is
+	1–14% (cmft's own conversion: 10–94%); see the README's "Speed against accuracy" for times.
 
 *--nan* zero|fail
 	What to do with NaN and Inf texels: *zero* (default) sets them to 0 with a warning that counts

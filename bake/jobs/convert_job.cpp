@@ -46,7 +46,7 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   EnvMap& map = report.input.map;
   const std::string& inName = report.input.files.size() == 1 ? report.input.files[0] : spec.input;
   report.bad = SanitizeTexels(map.faces, inName, spec.nan, report.warnings, spec.negative);
-  report.inputIntegral = IntegrateSphere(map);
+  if (spec.measureEnergy) report.inputIntegral = IntegrateSphere(map);
 
   const Layout outLayout = StorageLayout(report.outputStorage);
   if (spec.size < 0) throw UsageError("--size must be positive");
@@ -58,7 +58,7 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   EnvMap out = Resample(map, outLayout, report.outputWidth, report.outputHeight, spec.resample);
   const auto t3 = Clock::now();
   report.resampleSeconds = seconds(t2, t3);
-  report.outputIntegral = IntegrateSphere(out);
+  if (spec.measureEnergy) report.outputIntegral = IntegrateSphere(out);
 
   EnvWriteOptions write;
   write.storage = report.outputStorage;

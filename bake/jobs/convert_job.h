@@ -23,6 +23,7 @@ struct ConvertSpec {
   NanPolicy nan = NanPolicy::Zero;
   NegativePolicy negative = NegativePolicy::Keep;  // a layout change must not alter data
   ResampleOptions resample;
+  bool measureEnergy = true;  // fill the report's integrals (two passes over the maps)
 };
 
 struct ConvertReport {
@@ -30,7 +31,7 @@ struct ConvertReport {
   EnvStorage outputStorage = EnvStorage::LatLong;
   int outputWidth = 0, outputHeight = 0;
   NonFiniteCounts bad;            // in the input, before sanitising
-  ChannelIntegral inputIntegral, outputIntegral;
+  ChannelIntegral inputIntegral, outputIntegral;  // with measureEnergy, else zero
   std::vector<std::string> written;
   std::vector<std::string> warnings;
   double readSeconds = 0, resampleSeconds = 0, writeSeconds = 0;  // wall clock, for -v

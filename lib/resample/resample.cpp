@@ -112,8 +112,11 @@ void BilinearTapMean(const EnvSampler& sampler, Layout layout, int width, int he
   for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / weight);
 }
 
-// ResampleQuality::Fast: taps only, k = ceil(√ρ) a side (at most one input texel apart), no plan
-// and no exact path.
+// ResampleQuality::Fast: taps only, k = round(√ρ) a side (about one input texel apart), no plan and
+// no exact path. (Rounding rather than ceil(√ρ): one tap where the output texel is up to 2.25× the
+// input's, as at the default size, at the same error on the frontier's maps and a quarter of the taps.
+// k is not held to a few: the taps of a whole map stay about as many as its input texels, and a
+// strong reduction with a one-texel sun needs every one of them.)
 EnvMap ResampleByTaps(const EnvMap& source, Layout layout, int width, int height) {
   EnvMap out = MakeEnvMap(layout, width, height);
   const bool disc = IsDiscLayout(layout);
@@ -125,7 +128,7 @@ EnvMap ResampleByTaps(const EnvMap& source, Layout layout, int width, int height
     const TexelPoint centre = SamplingCentre(layout, width, height, face, i, j);
     const Vec3 d = TexelPointToDirection(layout, width, height, centre);
     const double rho = TexelSizeRatio(source, TexelJacobian(layout, width, height, centre), d);
-    const int k = inside ? std::clamp(int(std::ceil(std::sqrt(rho))), 1, 8) : 1;
+    const int k = inside ? std::clamp(int(std::lround(std::sqrt(rho))), 1, 64) : 1;
     if (k > 1) return BilinearTapMean(sampler, layout, width, height, face, i, j, k, texel);
     const Rgba v = sampler.Bilinear(d);
     texel[0] = v.r, texel[1] = v.g, texel[2] = v.b;

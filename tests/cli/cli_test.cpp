@@ -238,6 +238,13 @@ TEST(Cli, ConvertKeepsNegativeTexelsUnlessAskedOtherwise) {
   fs::remove(same);
   ExpectFailure(dir, same, {"convert " + Quote(in) + " -o " + Quote(same) + " --negative fail", "negative.exr' has 4 texels with negative values (--negative fail)", 1});
   ExpectFailure(dir, same, {"convert " + Quote(in) + " -o " + Quote(same) + " --negative maybe", "--negative maybe: must be keep, zero or fail", 2});
+  ExpectFailure(dir, same, {"convert " + Quote(in) + " -o " + Quote(same) + " --quality best", "--quality best: must be exact or fast", 2});
+  // --quality fast writes a map as well (its accuracy: ResampleFast.*); the energy drift it reports is not rounding.
+  const auto fast = RunProbebake("convert " + Quote(in) + " -o " + Quote(same) + " --size 16 --format float --quality fast --json");
+  ASSERT_EQ(fast.exitCode, 0) << fast.err;
+  EXPECT_NE(fast.out.find("energy_drift"), std::string::npos) << fast.out;
+  EXPECT_EQ(ReadExr(same).image.Width(), 32);
+  fs::remove(same);
   // The radiance filters clamp, and say so.
   const auto sh = RunProbebake("sh " + Quote(in));
   EXPECT_EQ(sh.exitCode, 0) << sh.err;

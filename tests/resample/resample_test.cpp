@@ -197,5 +197,45 @@ TEST(ResampleAccuracy, CorpusThroughTheDefaultCube) {
               there.size(), t50, tmax, back.size(), b50, bmax, r50, rmax);
 }
 
+// --quality fast: bilinear taps only. Against the exact footprint mean on every corpus map, at the
+// default size (one tap a texel almost everywhere) and at a 16² cube (a strong reduction, where the
+// k × k taps must average what a texel covers: one tap would alias). The same bits for 1 and 2
+// threads.
+TEST(ResampleFast, CorpusNearTheExactMean) {
+  ResampleOptions fast;
+  fast.quality = ResampleQuality::Fast;
+  std::vector<double> atDefault, reduced;
+  for (const testing::CorpusMap& m : testing::CorpusMaps()) {
+    const EnvMap map = testing::ReadCorpusMap(m);
+    for (const int size : {DefaultOutputSize(map, Layout::Cube), 16}) {
+      const EnvMap exact = Resample(map, Layout::Cube, size, size);
+      const EnvMap quick = Resample(map, Layout::Cube, size, size, fast);
+      const double rms = RelativeRms(exact, quick);
+      const double drift = MaxDrift(IntegrateSphere(exact), IntegrateSphere(quick));
+      std::printf("[figure] %s %dx%d -> cube %d, fast: relative RMS vs exact %.4f, energy drift %.1e\n", m.name.c_str(),
+                  map.Width(), map.Height(), size, rms, drift);
+      (size == 16 ? reduced : atDefault).push_back(rms);
+      EXPECT_GT(rms, 0.0) << m.name;  // taps, not the exact path
+      EXPECT_LT(rms, size == 16 ? 0.15 : 0.25) << m.name << " " << size;  // worst: 0.075, 0.19 (sky)
+      EXPECT_LT(drift, 0.05) << m.name << " " << size;
+    }
+  }
+  const auto [d50, dmax] = MedianAndWorst(atDefault);
+  const auto [r50, rmax] = MedianAndWorst(reduced);
+  std::printf("[figure] corpus, %zu maps, fast against exact: default cube relative RMS median %.4f worst %.4f; 16² cube median %.4f worst %.4f\n",
+              atDefault.size(), d50, dmax, r50, rmax);
+  const EnvMap map = testing::ReadCorpusMap(testing::CorpusMaps().front());
+  EnvMap one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = Resample(map, Layout::Octahedral, 64, 64, fast);
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = Resample(map, Layout::Octahedral, 64, 64, fast);
+  }
+  EXPECT_EQ(std::memcmp(one.faces[0].Data(), two.faces[0].Data(), one.faces[0].TexelCount() * 4 * sizeof(float)), 0);
+}
+
 }  // namespace
 }  // namespace probebake
