@@ -173,6 +173,7 @@ for n in $names; do
   # convert: lat-long → cube, cube → lat-long, → mirror ball
   job convert-cube probebake rgba32f "" "'$pb' convert '$in' -o '$w.cube32.ktx2' --format rgba32f -q" "'$fm' resample '$w.cube32.ktx2' '$in'"
   job convert-cube probebake rgba16f "" "'$pb' convert '$in' -o '$w.cube16.ktx2' -q" "'$fm' resample '$w.cube16.ktx2' '$in'"
+  job convert-cube probebake "fast rgba32f" "" "'$pb' convert '$in' -o '$w.cubefast.ktx2' --format rgba32f --quality fast -q" "'$fm' resample '$w.cubefast.ktx2' '$in'"
   [ -n "$old" ] && job convert-cube probebake-old rgba32f "" "'$old' convert '$in' -o '$w.cubeold.ktx2' --format rgba32f -q" "'$fm' resample '$w.cubeold.ktx2' '$in'"
   [ -n "$cmgen" ] && job convert-cube cmgen extract "" "'$cmgen' --size=$cube --extract='$w.cmgen_x' -f exr -q '$w.cmgen.exr'" \
     "cd '$w.cmgen_x/$n.cmgen' && for f in px nx py ny pz nz; do ln -sf \$f.exr face_\$f.exr; done && '$fm' resample face_px.exr '$in'"
