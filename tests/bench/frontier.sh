@@ -18,6 +18,8 @@
 # Environment:
 #   FRONTIER_MODE=tiny   one small map, two points per curve, no peers (the ctest; seconds)
 #   FRONTIER_RUNS=N      runs per point (default 3; tiny 1)
+#   FRONTIER_SECTIONS="maps probes stability"  the parts to run (default all three): the map methods
+#                        (convert, sh, prefilter, irradiance), probes and capture against Cycles, stability
 #   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (courtyard, sunset, studio,
 #                        forest and sun30k, the courtyard with a one-texel 30,000-nit sun)
 #   OLD_PROBEBAKE=PATH   another build's probebake as a baseline curve (e.g. /work/main/build/probebake)
@@ -39,6 +41,8 @@ pb=$build/probebake
 fm=$build/tests/bench/frontier_measure
 [ -x "$pb" ] && [ -x "$fm" ] || { echo "frontier.sh: $pb or $fm is missing: build the project first" >&2; exit 1; }
 if [ "$mode" = tiny ]; then runs=${FRONTIER_RUNS:-1}; else runs=${FRONTIER_RUNS:-3}; fi
+sections=${FRONTIER_SECTIONS:-maps probes stability}
+want() { case " $sections " in *" $1 "*) return 0 ;; esac; return 1; }
 mkdir -p "$out"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -51,10 +55,12 @@ old=${OLD_PROBEBAKE:-}
 cmgen=${CMGEN:-$(command -v cmgen || true)}
 cmft=${CMFT:-}
 gsh=${GOOGLE_SH:-}
-if [ "$mode" = tiny ]; then old=; cmgen=; cmft=; gsh=; fi
+blender=${BLENDER:-$(command -v blender || true)}
+if [ "$mode" = tiny ]; then old=; cmgen=; cmft=; gsh=; blender=; fi
 for peer in "cmgen:$cmgen:CMGEN=/path/to/cmgen (Debian package libfilament-tools)" \
             "cmft:$cmft:CMFT=/path/to/cmftRelease (dariomanesku/cmft, built by hand)" \
-            "google-sh:$gsh:GOOGLE_SH=/path/to/driver (a driver of google/spherical-harmonics, see this script's header)"; do
+            "google-sh:$gsh:GOOGLE_SH=/path/to/driver (a driver of google/spherical-harmonics, see this script's header)" \
+            "cycles:$blender:BLENDER=/path/to/blender (Debian package blender, 3.4)"; do
   name=${peer%%:*}; rest=${peer#*:}; path=${rest%%:*}; how=${rest#*:}
   if [ -z "$path" ] || [ ! -x "$path" ]; then
     [ "$mode" = tiny ] || echo "frontier.sh: $name not found, skipped: set $how" >&2
@@ -63,6 +69,7 @@ done
 [ -n "$cmgen" ] && [ ! -x "$cmgen" ] && cmgen=
 [ -n "$cmft" ] && [ ! -x "$cmft" ] && cmft=
 [ -n "$gsh" ] && [ ! -x "$gsh" ] && gsh=
+[ -n "$blender" ] && [ ! -x "$blender" ] && blender=
 
 # --- inputs ------------------------------------------------------------------------------------
 corpus=$build/corpus/hdri
@@ -83,6 +90,7 @@ prep() {
   "$pb" convert "$work/$1.exr" -o "$work/$1.hdr" -q
 }
 names=
+want maps || maps=
 for m in $maps; do
   [ -f "$m" ] || { echo "frontier.sh: $m not found, skipped" >&2; continue; }
   n=$(basename "$m" .exr)
@@ -90,12 +98,12 @@ for m in $maps; do
   prep "$n" "$m"
   names="$names $n"
 done
-if [ "$mode" != tiny ] && [ -z "${FRONTIER_MAPS:-}" ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
+if want maps && [ "$mode" != tiny ] && [ -z "${FRONTIER_MAPS:-}" ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
   "$fm" with-sun "$here/examples/courtyard.exr" 700 140 30000 "$work/sun30k.src.exr"
   prep sun30k "$work/sun30k.src.exr"
   names="$names sun30k"
 fi
-[ -n "$names" ] || { echo "frontier.sh: no input map found" >&2; exit 1; }
+[ -n "$names" ] || ! want maps || { echo "frontier.sh: no input map found" >&2; exit 1; }
 
 # --- jobs --------------------------------------------------------------------------------------
 # A job is one line of $work/jobs, fields separated by the unit separator (037): METHOD TOOL SETTING PARAMETERS COMMAND MEASURE. COMMAND is timed
@@ -256,6 +264,43 @@ for n in $names; do
   rm -rf "$w".* "$w".*
 done
 
+# --- probes against Cycles: the example room ----------------------------------------------------
+# Four probes of examples/room.gltf under the courtyard (negatives clamped, float EXR: both tools
+# read the same map), 2 bounces, the spot light left out of both (Cycles' spot cone edge is a
+# smoothstep, not glTF's; cycles_probe.py deletes it, our bake excludes its node). The reference
+# is our bake at $probe_ref rays, checked against Cycles' most converged point (its error is the
+# last Cycles row's). Ours: rays per probe; Cycles (BLENDER, tests/bench/cycles_probe.py): a
+# panorama per probe of W×W/2 pixels at S samples, projected by `probebake sh` (not timed). The
+# error is the README's probe measure (frontier_measure probe-error: RMS over coefficients relative
+# to L_0, RMS over the probes).
+if want probes; then
+  room=$here/examples/room.gltf
+  points="0,1.5,0;-1.2,1.0,1.6;1.3,2.3,-1.5;0.9,0.6,1.9"
+  "$pb" convert "$here/examples/courtyard.exr" --negative zero --format float -o "$work/room_sky.exr" -q
+  if [ "$mode" = tiny ]; then probe_rays="64 256"; probe_ref=4096; else probe_rays="64 256 1024 4096 16384 65536"; probe_ref=262144; fi
+  bake_probes() {  # RAYS OUT: the command, which prints the bake's own time (-v) as its kernel time
+    printf "%s\n" "'$pb' probes '$room' --sky '$work/room_sky.exr' --exclude spot --points '$points' --bounces 2 --coeffs 9 --seed 1 --rays $1 -o '$2' -v 2> '$2.log' && sed -n 's/.* rays in \([0-9.e+-]*\) s,.*/kernel_seconds=\1/p' '$2.log'"
+  }
+  sh -c "$(bake_probes $probe_ref "$work/probes_ref.json")" > /dev/null
+  for n in $probe_rays; do
+    job probes probebake "rays $n" "" "$(bake_probes "$n" "$work/probes$n.json")" "'$fm' probe-error '$work/probes_ref.bin' 9 '$work/probes$n.bin'"
+  done
+  if [ -n "$blender" ]; then
+    probe_count=$(echo "$points" | tr ';' '\n' | wc -l)
+    # the sweep, then its most converged point once (a minute or more): the check of the reference
+    for ws in 32x1 64x1 64x4 64x16 64x64 check; do
+      if [ $ws = check ]; then run_jobs room; saved_runs=$runs; runs=1; ws=64x256; fi
+      pw=${ws%x*}; spp=${ws#*x}
+      jsons=; i=0; while [ $i -lt "$probe_count" ]; do jsons="$jsons '$work/cyc$ws.$i.json'"; i=$((i + 1)); done
+      job probes cycles "${pw}x$((pw / 2)) $spp spp" "" \
+        "'$blender' -b --factory-startup --python-exit-code 1 --python '$here/tests/bench/cycles_probe.py' -- --gltf '$room' --sky '$work/room_sky.exr' --no-lights --bounces 2 --at '$points' --width $pw --samples $spp --seed 1 --threads 2 --out '$work/cyc$ws.'" \
+        "i=0; while [ \$i -lt $probe_count ]; do '$pb' sh '$work/cyc$ws.'\$i.exr --coeffs 9 --json -o '$work/cyc$ws.'\$i.json -q || exit 1; i=\$((i + 1)); done; '$fm' probe-error '$work/probes_ref.bin' 9 $jsons"
+    done
+  fi
+  run_jobs room
+  runs=${saved_runs:-$runs}
+fi
+
 # --- stability: inputs where methods fail (README "Speed against accuracy") ---------------------
 # stability-ringing: the most negative radiance of the SH reconstruction as a fraction of its peak
 # (sh --json "minimum" / "peak", on 100,000 directions), per window, for a pure sun (5° disc of
@@ -263,31 +308,33 @@ done
 # stability-fireflies: the brightest texel of a GGX chain relative to the exact convolution
 # (frontier_measure lobe-peak), per level, for the 0.5° 1e5-nit sun 30° up: the default
 # convolution, the filtered sampler and the plain (unfiltered) importance sampler.
-if [ "$mode" = tiny ]; then sun=32; fchain=16; else sun=256; fchain=64; fi
-"$fm" sun-map "$work/puresun.exr" $sun 30 5 1000 1
-"$fm" sun-map "$work/grazing.exr" $sun 1 0.5 100000 1
-"$fm" sun-map "$work/firefly.exr" $sun 30 0.5 100000 1
-ratio="python3 -c 'import json, sys; j = json.loads(open(sys.argv[1]).readline()); print(0, max(0.0, -j[\"minimum\"] / j[\"peak\"]))'"
-for case in puresun grazing; do
-  for c in 9 16; do
-    for win in none hann auto; do
-      job stability-ringing-$case probebake "$c coeffs window $win" "" "'$pb' sh '$work/$case.exr' --coeffs $c --window $win --json -o '$work/$case$c$win.json' -q" \
-        "$ratio '$work/$case$c$win.json'"
+if want stability; then
+  if [ "$mode" = tiny ]; then sun=32; fchain=16; else sun=256; fchain=64; fi
+  "$fm" sun-map "$work/puresun.exr" $sun 30 5 1000 1
+  "$fm" sun-map "$work/grazing.exr" $sun 1 0.5 100000 1
+  "$fm" sun-map "$work/firefly.exr" $sun 30 0.5 100000 1
+  ratio="python3 -c 'import json, sys; j = json.loads(open(sys.argv[1]).readline()); print(0, max(0.0, -j[\"minimum\"] / j[\"peak\"]))'"
+  for case in puresun grazing; do
+    for c in 9 16; do
+      for win in none hann auto; do
+        job stability-ringing-$case probebake "$c coeffs window $win" "" "'$pb' sh '$work/$case.exr' --coeffs $c --window $win --json -o '$work/$case$c$win.json' -q" \
+          "$ratio '$work/$case$c$win.json'"
+      done
     done
+    run_jobs $case
   done
-  run_jobs $case
-done
-r=$(our_roughness $fchain)
-alphas=$(echo "$r" | tr ',' '\n' | awk '{ printf "%s%.9g", (NR > 1 ? "," : ""), $1 * $1 }')
-"$fm" lobe-ref ggx $alphas "$work/firefly.exr" $fchain "$work/firefly.ref"
-i=0
-for s in default "--samples 64" "--samples 64 --unfiltered"; do
-  i=$((i + 1))
-  flags=$s; [ "$s" = default ] && flags=
-  job stability-fireflies probebake "$s" "$r" "'$pb' prefilter '$work/firefly.exr' --size $fchain --format rgba32f $flags -o '$work/firefly$i.ktx2' -q" \
-    "'$fm' lobe-peak '$work/firefly.ref' '$work/firefly$i.ktx2'"
-done
-run_jobs firefly
+  r=$(our_roughness $fchain)
+  alphas=$(echo "$r" | tr ',' '\n' | awk '{ printf "%s%.9g", (NR > 1 ? "," : ""), $1 * $1 }')
+  "$fm" lobe-ref ggx $alphas "$work/firefly.exr" $fchain "$work/firefly.ref"
+  i=0
+  for s in default "--samples 64" "--samples 64 --unfiltered"; do
+    i=$((i + 1))
+    flags=$s; [ "$s" = default ] && flags=
+    job stability-fireflies probebake "$s" "$r" "'$pb' prefilter '$work/firefly.exr' --size $fchain --format rgba32f $flags -o '$work/firefly$i.ktx2' -q" \
+      "'$fm' lobe-peak '$work/firefly.ref' '$work/firefly$i.ktx2'"
+  done
+  run_jobs firefly
+fi
 
 echo "frontier.sh: $(($(wc -l < "$csv") - 1)) points in $csv"
 py=${PYTHON:-/usr/bin/python3}  # Debian's, with python3-matplotlib

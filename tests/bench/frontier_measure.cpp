@@ -52,6 +52,18 @@
 //       texel centres, CONVENTIONS.md's lat-long) against REF's reconstruction at the same texels:
 //       relative RMS, solid-angle weighted. A peer whose basis or frame differs from ours is then
 //       compared without converting its coefficients.
+//   frontier_measure cmft-sh-grid CFILE COEFFS GRID
+//       cmft's `--filter shcoeffs` output (a C header of 25 "r, g, b" in its own basis, Sloan's real
+//       SH with its signs: evalSHBasis5 in cmft's src/cmft/cubemapfilter.cpp, copied below)
+//       reconstructed from its first COEFFS (bands below √COEFFS) at the texel centres of a 128×64
+//       lat-long in CONVENTIONS.md's frame, written as sh-grid-error reads it. cmft is handed the
+//       map reframed so that its cube directions are ours (frontier.sh), so no frame conversion.
+//   frontier_measure probe-error REF.bin COEFFS GOT...
+//       Probes against a reference bake (`probes`' NAME.bin, COEFFS coefficients a probe): GOT is one
+//       such .bin of the same probes, or one coefficient file per probe (`probebake sh --json` of a
+//       panorama rendered at the probe, e.g. by Cycles). The error of a probe is the README's probe
+//       measure (RMS over coefficients and channels, relative to the luminance of the reference's
+//       L_0: tests/bake/probe_accuracy.h); prints the RMS of it over the probes.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -470,13 +482,120 @@ int SunMap(const std::string& outPath, int height, double elevationDeg, double r
 
 int LobePeak(const std::string& refPath, const std::vector<std::string>& gotPaths);
 
+// cmft's basis, its evalSHBasis5 (bands 0-4, Sloan's "Stupid SH tricks" with its signs).
+void CmftShBasis(const Vec3& d, double b[25]) {
+  const double x = d.x, y = d.y, z = d.z, x2 = x * x, y2 = y * y, z2 = z * z;
+  const double pi4 = 4 * kPi, pi16 = 16 * kPi, pi64 = 64 * kPi, sqrtPi = std::sqrt(kPi);
+  b[0] = 1.0 / (2.0 * sqrtPi);
+  b[1] = -std::sqrt(3.0 / pi4) * y;
+  b[2] = std::sqrt(3.0 / pi4) * z;
+  b[3] = -std::sqrt(3.0 / pi4) * x;
+  b[4] = std::sqrt(15.0 / pi4) * y * x;
+  b[5] = -std::sqrt(15.0 / pi4) * y * z;
+  b[6] = std::sqrt(5.0 / pi16) * (3.0 * z2 - 1.0);
+  b[7] = -std::sqrt(15.0 / pi4) * x * z;
+  b[8] = std::sqrt(15.0 / pi16) * (x2 - y2);
+  b[9] = -std::sqrt(70.0 / pi64) * y * (3 * x2 - y2);
+  b[10] = std::sqrt(105.0 / pi4) * y * x * z;
+  b[11] = -std::sqrt(21.0 / pi16) * y * (-1.0 + 5.0 * z2);
+  b[12] = std::sqrt(7.0 / pi16) * (5.0 * z2 * z - 3.0 * z);
+  b[13] = -std::sqrt(42.0 / pi64) * x * (-1.0 + 5.0 * z2);
+  b[14] = std::sqrt(105.0 / pi16) * (x2 - y2) * z;
+  b[15] = -std::sqrt(70.0 / pi64) * x * (x2 - 3.0 * y2);
+  b[16] = 3.0 * std::sqrt(35.0 / pi16) * x * y * (x2 - y2);
+  b[17] = -3.0 * std::sqrt(70.0 / pi64) * y * z * (3.0 * x2 - y2);
+  b[18] = 3.0 * std::sqrt(5.0 / pi16) * y * x * (-1.0 + 7.0 * z2);
+  b[19] = -3.0 * std::sqrt(10.0 / pi64) * y * z * (-3.0 + 7.0 * z2);
+  b[20] = (105.0 * z2 * z2 - 90.0 * z2 + 9.0) / (16.0 * sqrtPi);
+  b[21] = -3.0 * std::sqrt(10.0 / pi64) * x * z * (-3.0 + 7.0 * z2);
+  b[22] = 3.0 * std::sqrt(5.0 / pi64) * (x2 - y2) * (-1.0 + 7.0 * z2);
+  b[23] = -3.0 * std::sqrt(70.0 / pi64) * x * z * (x2 - 3.0 * y2);
+  b[24] = 3.0 * std::sqrt(35.0 / (4.0 * pi64)) * (x2 * x2 - 6.0 * y2 * x2 + y2 * y2);
+}
+
+int CmftShGrid(const std::string& cPath, int coeffs, const std::string& gridPath) {
+  PROBEBAKE_CHECK(IsShCoeffCount(coeffs), "cmft-sh-grid reconstructs 4, 9 or 16 coefficients, not " + std::to_string(coeffs));
+  std::ifstream in(cPath);
+  PROBEBAKE_CHECK(bool(in), "cannot read '" + cPath + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const size_t open = s.find("=");
+  PROBEBAKE_CHECK(open != std::string::npos, "'" + cPath + "' is not cmft's shcoeffs output");
+  s = s.substr(open + 1, s.find("};") - open - 1);
+  for (size_t c = s.find("/*"); c != std::string::npos; c = s.find("/*")) s.erase(c, s.find("*/", c) + 2 - c);
+  for (char& ch : s)
+    if (ch == '{' || ch == '}' || ch == ',') ch = ' ';
+  std::stringstream numbers(s);
+  double c[25][3];
+  for (auto& rgb : c) PROBEBAKE_CHECK(bool(numbers >> rgb[0] >> rgb[1] >> rgb[2]), "'" + cPath + "' holds fewer than 25 coefficients");
+  const int w = 128, h = 64;
+  std::ofstream out(gridPath);
+  out.precision(9);
+  out << w << " " << h << "\n";
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      double b[25], v[3] = {0, 0, 0};
+      CmftShBasis(TexelPointToDirection(Layout::LatLong, w, h, {0, i + 0.5, j + 0.5}), b);
+      for (int k = 0; k < coeffs; ++k)
+        for (int ch = 0; ch < 3; ++ch) v[ch] += c[k][ch] * b[k];
+      out << v[0] << " " << v[1] << " " << v[2] << "\n";
+    }
+  PROBEBAKE_CHECK(bool(out), "cannot write '" + gridPath + "'");
+  return 0;
+}
+
+// `probes`' NAME.bin: float32 probe × coefficient × RGB (man 5 probebake-probes).
+std::vector<ShCoeffs> ReadProbeBin(const std::string& path, int coeffs) {
+  PROBEBAKE_CHECK(IsShCoeffCount(coeffs), "a probe has 4, 9 or 16 coefficients, not " + std::to_string(coeffs));
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  PROBEBAKE_CHECK(bool(in), "cannot read '" + path + "'");
+  const size_t bytes = size_t(in.tellg());
+  PROBEBAKE_CHECK(bytes > 0 && bytes % (sizeof(float) * 3 * coeffs) == 0,
+                  "'" + path + "' is not a whole number of " + std::to_string(coeffs) + "-coefficient probes");
+  std::vector<float> f(bytes / sizeof(float));
+  in.seekg(0);
+  PROBEBAKE_CHECK(bool(in.read(reinterpret_cast<char*>(f.data()), std::streamsize(bytes))), "cannot read '" + path + "'");
+  std::vector<ShCoeffs> probes(f.size() / (3 * coeffs));
+  for (size_t p = 0; p < probes.size(); ++p) {
+    probes[p].count = coeffs;
+    for (int i = 0; i < coeffs; ++i)
+      for (int c = 0; c < 3; ++c) probes[p].c[i][c] = f[(p * coeffs + i) * 3 + c];
+  }
+  return probes;
+}
+
+int ProbeError(const std::string& refPath, int coeffs, const std::vector<std::string>& gotPaths) {
+  const std::vector<ShCoeffs> ref = ReadProbeBin(refPath, coeffs);
+  std::vector<ShCoeffs> got;
+  if (gotPaths.size() == 1 && EndsWith(gotPaths[0], ".bin")) {
+    got = ReadProbeBin(gotPaths[0], coeffs);
+  } else {
+    for (const std::string& path : gotPaths) got.push_back(ReadCoeffs(path));
+  }
+  PROBEBAKE_CHECK(got.size() == ref.size(), std::to_string(got.size()) + " probes against a reference of " + std::to_string(ref.size()));
+  double sum = 0;
+  for (size_t p = 0; p < ref.size(); ++p) {
+    PROBEBAKE_CHECK(got[p].count >= coeffs, "probe " + std::to_string(p) + " has fewer than " + std::to_string(coeffs) + " coefficients");
+    const double l0 = std::abs(0.2126 * ref[p].c[0][0] + 0.7152 * ref[p].c[0][1] + 0.0722 * ref[p].c[0][2]);
+    PROBEBAKE_CHECK(l0 > 0, "probe " + std::to_string(p) + " of the reference is black");
+    double e2 = 0;
+    for (int i = 0; i < coeffs; ++i)
+      for (int c = 0; c < 3; ++c) e2 += (got[p].c[i][c] - ref[p].c[i][c]) * (got[p].c[i][c] - ref[p].c[i][c]);
+    sum += e2 / (3.0 * coeffs) / (l0 * l0);
+  }
+  std::printf("0 %.9g\n", std::sqrt(sum / double(ref.size())));
+  return 0;
+}
+
 int Usage() {
   std::fprintf(stderr,
                "usage: frontier_measure levels GOT REF | resample GOT SOURCE [LAYOUT] | lobe MODEL ALPHAS SOURCE [--base N] GOT... |\n"
                "       lobe-ref MODEL ALPHAS SOURCE SIZE OUT [BASE] | lobe-error REF GOT... |\n"
                "       sh-exact MAP COEFFS | sh-error GOT REF | sh-grid-error GRID REF |\n"
                "       sh-error-filament GOT REF | raw MAP OUT | reframe MAP OUT ROLL [mirror] | with-sun SOURCE COLUMN ROW NITS OUT |\n"
-               "       sun-map OUT HEIGHT ELEVATION RADIUS NITS BACKGROUND | lobe-peak REF GOT...\n");
+               "       sun-map OUT HEIGHT ELEVATION RADIUS NITS BACKGROUND | lobe-peak REF GOT... |\n"
+               "       cmft-sh-grid CFILE COEFFS GRID | probe-error REF.bin COEFFS GOT...\n");
   return 2;
 }
 
@@ -499,6 +618,8 @@ int Main(int argc, char** argv) {
   if (a.size() == 6 && a[0] == "with-sun")
     return WithSun(a[1], std::atoi(a[2].c_str()), std::atoi(a[3].c_str()), float(std::atof(a[4].c_str())), a[5]);
   if (a.size() == 3 && a[0] == "sh-grid-error") return ShGridError(a[1], a[2]);
+  if (a.size() == 4 && a[0] == "cmft-sh-grid") return CmftShGrid(a[1], std::atoi(a[2].c_str()), a[3]);
+  if (a.size() >= 4 && a[0] == "probe-error") return ProbeError(a[1], std::atoi(a[2].c_str()), {a.begin() + 3, a.end()});
   return Usage();
 }
 
