@@ -187,6 +187,13 @@ for n in $names; do
   [ -n "$cmft" ] && job convert-cube cmft none "" "'$cmft' --input '$w.cmft.hdr' --filter none --dstFaceSize $cube --outputNum 1 --output0 '$w.cmft_cube' --output0params dds,rgba32f,cubemap --silent" \
     "'$fm' resample '$w.cmft_cube.dds' '$in'"
   job convert-latlong probebake float "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format float -o '$w.back.exr' -q" "'$fm' resample '$w.back.exr' '$w.cube32.ktx2'"
+  # cmft's cube -> lat-long from the same exact cube (as a DX10 DDS, which it reads), its lat-long
+  # (4 faces × 2 faces, cmft's frame) mirrored back into ours; neither peer writes a mirror ball
+  if [ -n "$cmft" ]; then
+    "$pb" convert "$in" -o "$w.cube32.dds" --format rgba32f -q
+    job convert-latlong cmft none "" "'$cmft' --input '$w.cube32.dds' --filter none --outputNum 1 --output0 '$w.cmft_ll' --output0params hdr,rgbe,latlong --silent" \
+      "'$pb' convert '$w.cmft_ll.hdr' --format float -o '$w.cmft_ll.exr' -q && '$fm' reframe '$w.cmft_ll.exr' '$w.cmft_llours.exr' $((size / 2)) mirror && '$fm' resample '$w.cmft_llours.exr' '$w.cube32.ktx2'"
+  fi
   job convert-mirrorball probebake float "" "'$pb' convert '$in' --to mirrorball --size $cube --format float -o '$w.ball.exr' -q" "'$fm' resample '$w.ball.exr' '$in' mirrorball"
   run_jobs "$n"
 
@@ -195,6 +202,9 @@ for n in $names; do
     "$fm" sh-exact "$in" $c > "$w.shref$c"
     job sh$c probebake default "" "'$pb' sh '$in' --coeffs $c --json -o '$w.sh$c.json' -q" "'$fm' sh-error '$w.sh$c.json' '$w.shref$c'"
     [ -n "$gsh" ] && job sh$c google-sh default "" "'$gsh' '$w.raw' $c '$w.gsh$c.grid'" "'$fm' sh-grid-error '$w.gsh$c.grid' '$w.shref$c'"
+    # cmft's shcoeffs: always 25 coefficients in its own basis, reconstructed from the first 9 or 16
+    [ -n "$cmft" ] && job sh$c cmft shcoeffs "" "'$cmft' --input '$w.cmft.hdr' --filter shcoeffs --outputNum 1 --output0 '$w.cmft_sh$c' --silent" \
+      "'$fm' cmft-sh-grid '$w.cmft_sh$c.c' $c '$w.cmft_sh$c.grid' && '$fm' sh-grid-error '$w.cmft_sh$c.grid' '$w.shref$c'"
   done
   # cmgen: 9 coefficients in Filament's stored form (--sh-shader), projected from a cube of --size
   if [ -n "$cmgen" ]; then
@@ -260,6 +270,8 @@ for n in $names; do
   done
   [ -n "$cmft" ] && job irradiance cmft sh "" "'$cmft' --input '$w.cmft.hdr' --filter irradiance --dstFaceSize $irr --outputNum 1 --output0 '$w.cmft_irr' --output0params dds,rgba32f,cubemap --silent" \
     "'$fm' lobe-error '$w.ref_irr' '$w.cmft_irr.dds'"
+  [ -n "$cmgen" ] && job irradiance cmgen "ibl-irradiance" "" "'$cmgen' --size=$irr --ibl-irradiance='$w.cmgen_irr' -f exr -q '$w.cmgen.exr'" \
+    "'$fm' lobe-error '$w.ref_irr' '$w.cmgen_irr/$n.cmgen/i_px.exr'"
   run_jobs "$n"
   rm -rf "$w".* "$w".*
 done

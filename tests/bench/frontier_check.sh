@@ -1,6 +1,6 @@
 #!/bin/sh
 # The ctest of tests/bench/frontier.sh (so the script cannot rot): runs it in its tiny mode (one
-# small map, two points per curve, no peers) and checks the CSV: every method's rows are there,
+# small map, two points per curve, the example room's probes at two ray counts, no peers) and checks the CSV: every method's rows are there,
 # every error is finite, ours are within the project's own bounds, and frontier_measure's exact
 # convolution (what peers are measured against) agrees with `prefilter --reference`.
 #   tests/bench/frontier_check.sh BUILD_DIR
@@ -17,7 +17,8 @@ for want in "convert-cube rgba32f 1" "convert-cube rgba16f 1" "convert-latlong f
             "sh9 default 1" "sh16 default 1" "prefilter-ggx default 3" "prefilter-ggx --samples 32 3" \
             "prefilter-phong default 3" "prefilter-phong --samples 32 3" "irradiance sh 1" "irradiance brute 1" \
             "stability-ringing-puresun 9 coeffs window none 1" "stability-ringing-grazing 16 coeffs window auto 1" \
-            "stability-fireflies default 3" "stability-fireflies --samples 64 --unfiltered 3"; do
+            "stability-fireflies default 3" "stability-fireflies --samples 64 --unfiltered 3" \
+            "probes rays 64 1" "probes rays 256 1"; do
   set -- $want
   method=$1; rows=$(eval echo \${$#}); setting=$(echo "$want" | cut -d' ' -f2- | sed 's/ [0-9]*$//')
   got=$(awk -F, -v m="$method" -v s="$setting" '$1 == m && $2 == "probebake" && $3 == s' "$csv" | wc -l)
@@ -43,6 +44,9 @@ bound irradiance brute 0.01
 # the samplers are less accurate than the default convolution on the roughest level
 awk -F, '$1 == "prefilter-ggx" && $5 == 2 { e[$3] = $9 } END { exit !(e["--samples 32"] > e["default"]) }' "$csv" ||
   fail "the sampler's error is not above the default convolution's"
+# probes: the error against the 4096-ray reference falls with the rays, and the bake reports its time
+awk -F, '$1 == "probes" { e[$3] = $9; k[$3] = $8 } END { exit !(e["rays 256"] < e["rays 64"] && e["rays 64"] < 1 && k["rays 64"] > 0) }' "$csv" ||
+  fail "probes: the error at 256 rays is not below the error at 64, or no kernel time"
 # the failure cases fail where the README says, and the defaults hold: unwindowed SH rings below
 # zero, the auto window does not; the unfiltered sampler's brightest texel is above the filtered
 # one's, and the default convolution keeps every texel within 5% of the exact one (no speckles)
