@@ -18,6 +18,7 @@
 # Environment:
 #   FRONTIER_MODE=tiny   one small map, two points per curve, no peers (the ctest; seconds)
 #   FRONTIER_RUNS=N      runs per point (default 3; tiny 1)
+#   FRONTIER_CYCLES_RUNS=N  runs per Cycles point (default 1)
 #   FRONTIER_SECTIONS="maps probes stability"  the parts to run (default all three): the map methods
 #                        (convert, sh, prefilter, irradiance), probes and capture against Cycles, stability
 #   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (courtyard, sunset, studio,
@@ -106,11 +107,12 @@ fi
 [ -n "$names" ] || ! want maps || { echo "frontier.sh: no input map found" >&2; exit 1; }
 
 # --- jobs --------------------------------------------------------------------------------------
-# A job is one line of $work/jobs, fields separated by the unit separator (037): METHOD TOOL SETTING PARAMETERS COMMAND MEASURE. COMMAND is timed
+# A job is one line of $work/jobs, fields separated by the unit separator (037): METHOD TOOL SETTING PARAMETERS COMMAND MEASURE [RUNS]. COMMAND is timed
 # (sh -c); MEASURE prints "LEVEL ERROR" lines; PARAMETERS is a comma list, one value per level
 # (roughness, α or exponent), or empty. A COMMAND that prints "kernel_seconds=S" reports a kernel time.
+# RUNS, when given and below the script's, caps that job's runs (it takes part in the first RUNS rounds).
 sep=$(printf '\037')  # not whitespace: empty fields stay fields
-job() { printf "%s$sep%s$sep%s$sep%s$sep%s$sep%s\n" "$1" "$2" "$3" "$4" "$5" "$6" >> "$work/jobs"; }
+job() { printf "%s$sep%s$sep%s$sep%s$sep%s$sep%s$sep%s\n" "$1" "$2" "$3" "$4" "$5" "$6" "${7:-}" >> "$work/jobs"; }
 
 # run_jobs MAP: every job RUNS times, round-robin, then its errors, into the CSV.
 run_jobs() {
@@ -118,8 +120,9 @@ run_jobs() {
   rep=0
   while [ $rep -lt "$runs" ]; do
     k=0
-    while IFS=$sep read -r method tool setting params cmd measure; do
+    while IFS=$sep read -r method tool setting params cmd measure jruns; do
       k=$((k + 1))
+      [ -n "$jruns" ] && [ "$rep" -ge "$jruns" ] && continue
       s=$(date +%s.%N)
       if ! sh -c "$cmd" < /dev/null > "$work/job$k.out" 2> "$work/job$k.err"; then
         echo "frontier.sh: $tool $method $setting failed on $map: $(head -c 300 "$work/job$k.err")" >&2
@@ -133,7 +136,7 @@ run_jobs() {
     rep=$((rep + 1))
   done
   k=0
-  while IFS=$sep read -r method tool setting params cmd measure; do
+  while IFS=$sep read -r method tool setting params cmd measure jruns; do
     k=$((k + 1))
     if grep -q fail "$work/job$k.times"; then rm -f "$work/job$k".*; continue; fi
     t=$(median < "$work/job$k.times")
@@ -299,18 +302,19 @@ if want probes; then
   done
   if [ -n "$blender" ]; then
     probe_count=$(echo "$points" | tr ';' '\n' | wc -l)
-    # the sweep, then its most converged point once (a minute or more): the check of the reference
-    for ws in 32x1 64x1 64x4 64x16 64x64 check; do
-      if [ $ws = check ]; then run_jobs room; saved_runs=$runs; runs=1; ws=64x256; fi
+    # W×spp; the last, the most converged, is the check of the reference. Cycles' points run
+    # FRONTIER_CYCLES_RUNS times (default 1: each takes a minute or more on a busy machine, and the
+    # ratios are tens), in the first of the rounds that alternate them with ours
+    for ws in 32x1 64x1 64x4 64x16 64x64 64x256; do
       pw=${ws%x*}; spp=${ws#*x}
       jsons=; i=0; while [ $i -lt "$probe_count" ]; do jsons="$jsons '$work/cyc$ws.$i.json'"; i=$((i + 1)); done
       job probes cycles "${pw}x$((pw / 2)) $spp spp" "" \
         "'$blender' -b --factory-startup --python-exit-code 1 --python '$here/tests/bench/cycles_probe.py' -- --gltf '$room' --sky '$work/room_sky.exr' --no-lights --bounces 2 --at '$points' --width $pw --samples $spp --seed 1 --threads 2 --out '$work/cyc$ws.'" \
-        "i=0; while [ \$i -lt $probe_count ]; do '$pb' sh '$work/cyc$ws.'\$i.exr --coeffs 9 --json -o '$work/cyc$ws.'\$i.json -q || exit 1; i=\$((i + 1)); done; '$fm' probe-error '$work/probes_ref.bin' 9 $jsons"
+        "i=0; while [ \$i -lt $probe_count ]; do '$pb' sh '$work/cyc$ws.'\$i.exr --coeffs 9 --json -o '$work/cyc$ws.'\$i.json -q || exit 1; i=\$((i + 1)); done; '$fm' probe-error '$work/probes_ref.bin' 9 $jsons" \
+        "${FRONTIER_CYCLES_RUNS:-1}"
     done
   fi
   run_jobs room
-  runs=${saved_runs:-$runs}
 fi
 
 # --- stability: inputs where methods fail (README "Speed against accuracy") ---------------------

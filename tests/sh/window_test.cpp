@@ -3,6 +3,7 @@
 // all the windows that do.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "formats/env_map_file.h"
@@ -41,6 +42,14 @@ std::vector<Case> RingingCases() {
   const double c = std::cos(5.0 * kPi / 180.0);
   cases.push_back({"bright disc", testing::MapOf(Layout::LatLong, 512, 256, [&](const Vec3& d) {
                      const double v = glm::dot(n, d) >= c ? 1000.0 : 0.1;
+                     return ShRgb{v, v, v};
+                   })});
+  // A grazing sun (README "Speed against accuracy", stability): a 0.5° disc of 1e5 nits 1° above
+  // the horizon over 1, on texels of 0.35° so that the disc covers several.
+  const Vec3 g{std::cos(kPi / 180.0), std::sin(kPi / 180.0), 0.0};
+  const double cg = std::cos(0.5 * kPi / 180.0);
+  cases.push_back({"grazing sun", testing::MapOf(Layout::LatLong, 1024, 512, [&](const Vec3& d) {
+                     const double v = glm::dot(g, d) >= cg ? 1e5 : 1.0;
                      return ShRgb{v, v, v};
                    })});
   if (testing::SharedAvailable()) {
