@@ -13,6 +13,8 @@
 #                exponent per level (for ours the same sums as `prefilter --reference`), on a grid of
 #                ~32² texels a face; a chain's point is its worst level
 #   irradiance   against the exact cosine convolution of a 128² exact cube
+#   probes       against a converged bake (ours at 262,144 rays, checked by Cycles at 256 samples a
+#                pixel): RMS over coefficients relative to L_0, RMS over four probes of the example room
 # Every tool reads the same input: the map with negatives clamped, through Radiance RGBE (cmft reads
 # .hdr) and back to a float EXR, so no tool is handed more precision than another.
 # Environment:
@@ -20,7 +22,7 @@
 #   FRONTIER_RUNS=N      runs per point (default 3; tiny 1)
 #   FRONTIER_CYCLES_RUNS=N  runs per Cycles point (default 1)
 #   FRONTIER_SECTIONS="maps probes stability"  the parts to run (default all three): the map methods
-#                        (convert, sh, prefilter, irradiance), probes and capture against Cycles, stability
+#                        (convert, sh, prefilter, irradiance), probes against Cycles, stability
 #   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (courtyard, sunset, studio,
 #                        forest and sun30k, the courtyard with a one-texel 30,000-nit sun)
 #   OLD_PROBEBAKE=PATH   another build's probebake as a baseline curve (e.g. /work/main/build/probebake)
@@ -32,6 +34,8 @@
 #                        4, 9 or 16, prints "kernel_seconds=S" (the projection alone) and writes
 #                        GRID: "128 64\n", then "r g b" per texel of a 128×64 lat-long, rows top
 #                        first, its reconstruction (EvalSHSum) at ImageXToPhi/ImageYToTheta of each
+#   BLENDER=PATH         Blender with Cycles (Debian: blender 3.4), the peer of `probes`; found on PATH if
+#                        unset; tests/bench/cycles_probe.py sets the scene up as probebake bakes it
 # A peer that is not found is skipped with a message naming its variable.
 set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)

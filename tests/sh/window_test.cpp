@@ -1,4 +1,4 @@
-// Ringing, where truncated SH fails: a small bright disc and sunset.exr, under every window, at
+// Ringing, where truncated SH fails: a small bright disc, a grazing sun and sunset.exr, under every window, at
 // 9 and 16 coefficients. `auto` must reach a non-negative reconstruction and keep the most peak of
 // all the windows that do.
 #include <gtest/gtest.h>
