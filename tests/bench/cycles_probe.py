@@ -1,4 +1,4 @@
-# Blender Cycles as the peer of `probebake probes` and `capture` (README "Speed against accuracy",
+# Blender Cycles as the peer of `probebake probes` (README "Speed against accuracy",
 # issue 14): renders an equirectangular panorama at each probe position of a glTF scene, lit as
 # probebake bakes it, for tests/bench/frontier.sh to project with `probebake sh` and compare.
 #   blender -b --factory-startup --python tests/bench/cycles_probe.py -- \
