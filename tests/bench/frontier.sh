@@ -13,11 +13,16 @@
 #                exponent per level (for ours the same sums as `prefilter --reference`), on a grid of
 #                ~32² texels a face; a chain's point is its worst level
 #   irradiance   against the exact cosine convolution of a 128² exact cube
+#   probes       against a converged bake (ours at 262,144 rays, checked by Cycles at 256 samples a
+#                pixel): RMS over coefficients relative to L_0, RMS over four probes of the example room
 # Every tool reads the same input: the map with negatives clamped, through Radiance RGBE (cmft reads
 # .hdr) and back to a float EXR, so no tool is handed more precision than another.
 # Environment:
 #   FRONTIER_MODE=tiny   one small map, two points per curve, no peers (the ctest; seconds)
 #   FRONTIER_RUNS=N      runs per point (default 3; tiny 1)
+#   FRONTIER_CYCLES_RUNS=N  runs per Cycles point (default 1)
+#   FRONTIER_SECTIONS="maps probes stability"  the parts to run (default all three): the map methods
+#                        (convert, sh, prefilter, irradiance), probes against Cycles, stability
 #   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (courtyard, sunset, studio,
 #                        forest and sun30k, the courtyard with a one-texel 30,000-nit sun)
 #   OLD_PROBEBAKE=PATH   another build's probebake as a baseline curve (e.g. /work/main/build/probebake)
@@ -29,6 +34,8 @@
 #                        4, 9 or 16, prints "kernel_seconds=S" (the projection alone) and writes
 #                        GRID: "128 64\n", then "r g b" per texel of a 128×64 lat-long, rows top
 #                        first, its reconstruction (EvalSHSum) at ImageXToPhi/ImageYToTheta of each
+#   BLENDER=PATH         Blender with Cycles (Debian: blender 3.4), the peer of `probes`; found on PATH if
+#                        unset; tests/bench/cycles_probe.py sets the scene up as probebake bakes it
 # A peer that is not found is skipped with a message naming its variable.
 set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -39,6 +46,8 @@ pb=$build/probebake
 fm=$build/tests/bench/frontier_measure
 [ -x "$pb" ] && [ -x "$fm" ] || { echo "frontier.sh: $pb or $fm is missing: build the project first" >&2; exit 1; }
 if [ "$mode" = tiny ]; then runs=${FRONTIER_RUNS:-1}; else runs=${FRONTIER_RUNS:-3}; fi
+sections=${FRONTIER_SECTIONS:-maps probes stability}
+want() { case " $sections " in *" $1 "*) return 0 ;; esac; return 1; }
 mkdir -p "$out"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -51,10 +60,12 @@ old=${OLD_PROBEBAKE:-}
 cmgen=${CMGEN:-$(command -v cmgen || true)}
 cmft=${CMFT:-}
 gsh=${GOOGLE_SH:-}
-if [ "$mode" = tiny ]; then old=; cmgen=; cmft=; gsh=; fi
+blender=${BLENDER:-$(command -v blender || true)}
+if [ "$mode" = tiny ]; then old=; cmgen=; cmft=; gsh=; blender=; fi
 for peer in "cmgen:$cmgen:CMGEN=/path/to/cmgen (Debian package libfilament-tools)" \
             "cmft:$cmft:CMFT=/path/to/cmftRelease (dariomanesku/cmft, built by hand)" \
-            "google-sh:$gsh:GOOGLE_SH=/path/to/driver (a driver of google/spherical-harmonics, see this script's header)"; do
+            "google-sh:$gsh:GOOGLE_SH=/path/to/driver (a driver of google/spherical-harmonics, see this script's header)" \
+            "cycles:$blender:BLENDER=/path/to/blender (Debian package blender, 3.4)"; do
   name=${peer%%:*}; rest=${peer#*:}; path=${rest%%:*}; how=${rest#*:}
   if [ -z "$path" ] || [ ! -x "$path" ]; then
     [ "$mode" = tiny ] || echo "frontier.sh: $name not found, skipped: set $how" >&2
@@ -63,6 +74,7 @@ done
 [ -n "$cmgen" ] && [ ! -x "$cmgen" ] && cmgen=
 [ -n "$cmft" ] && [ ! -x "$cmft" ] && cmft=
 [ -n "$gsh" ] && [ ! -x "$gsh" ] && gsh=
+[ -n "$blender" ] && [ ! -x "$blender" ] && blender=
 
 # --- inputs ------------------------------------------------------------------------------------
 corpus=$build/corpus/hdri
@@ -83,6 +95,7 @@ prep() {
   "$pb" convert "$work/$1.exr" -o "$work/$1.hdr" -q
 }
 names=
+want maps || maps=
 for m in $maps; do
   [ -f "$m" ] || { echo "frontier.sh: $m not found, skipped" >&2; continue; }
   n=$(basename "$m" .exr)
@@ -90,19 +103,20 @@ for m in $maps; do
   prep "$n" "$m"
   names="$names $n"
 done
-if [ "$mode" != tiny ] && [ -z "${FRONTIER_MAPS:-}" ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
+if want maps && [ "$mode" != tiny ] && [ -z "${FRONTIER_MAPS:-}" ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
   "$fm" with-sun "$here/examples/courtyard.exr" 700 140 30000 "$work/sun30k.src.exr"
   prep sun30k "$work/sun30k.src.exr"
   names="$names sun30k"
 fi
-[ -n "$names" ] || { echo "frontier.sh: no input map found" >&2; exit 1; }
+[ -n "$names" ] || ! want maps || { echo "frontier.sh: no input map found" >&2; exit 1; }
 
 # --- jobs --------------------------------------------------------------------------------------
-# A job is one line of $work/jobs, fields separated by the unit separator (037): METHOD TOOL SETTING PARAMETERS COMMAND MEASURE. COMMAND is timed
+# A job is one line of $work/jobs, fields separated by the unit separator (037): METHOD TOOL SETTING PARAMETERS COMMAND MEASURE [RUNS]. COMMAND is timed
 # (sh -c); MEASURE prints "LEVEL ERROR" lines; PARAMETERS is a comma list, one value per level
 # (roughness, α or exponent), or empty. A COMMAND that prints "kernel_seconds=S" reports a kernel time.
+# RUNS, when given and below the script's, caps that job's runs (it takes part in the first RUNS rounds).
 sep=$(printf '\037')  # not whitespace: empty fields stay fields
-job() { printf "%s$sep%s$sep%s$sep%s$sep%s$sep%s\n" "$1" "$2" "$3" "$4" "$5" "$6" >> "$work/jobs"; }
+job() { printf "%s$sep%s$sep%s$sep%s$sep%s$sep%s$sep%s\n" "$1" "$2" "$3" "$4" "$5" "$6" "${7:-}" >> "$work/jobs"; }
 
 # run_jobs MAP: every job RUNS times, round-robin, then its errors, into the CSV.
 run_jobs() {
@@ -110,8 +124,9 @@ run_jobs() {
   rep=0
   while [ $rep -lt "$runs" ]; do
     k=0
-    while IFS=$sep read -r method tool setting params cmd measure; do
+    while IFS=$sep read -r method tool setting params cmd measure jruns; do
       k=$((k + 1))
+      [ -n "$jruns" ] && [ "$rep" -ge "$jruns" ] && continue
       s=$(date +%s.%N)
       if ! sh -c "$cmd" < /dev/null > "$work/job$k.out" 2> "$work/job$k.err"; then
         echo "frontier.sh: $tool $method $setting failed on $map: $(head -c 300 "$work/job$k.err")" >&2
@@ -125,7 +140,7 @@ run_jobs() {
     rep=$((rep + 1))
   done
   k=0
-  while IFS=$sep read -r method tool setting params cmd measure; do
+  while IFS=$sep read -r method tool setting params cmd measure jruns; do
     k=$((k + 1))
     if grep -q fail "$work/job$k.times"; then rm -f "$work/job$k".*; continue; fi
     t=$(median < "$work/job$k.times")
@@ -180,6 +195,13 @@ for n in $names; do
   [ -n "$cmft" ] && job convert-cube cmft none "" "'$cmft' --input '$w.cmft.hdr' --filter none --dstFaceSize $cube --outputNum 1 --output0 '$w.cmft_cube' --output0params dds,rgba32f,cubemap --silent" \
     "'$fm' resample '$w.cmft_cube.dds' '$in'"
   job convert-latlong probebake float "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format float -o '$w.back.exr' -q" "'$fm' resample '$w.back.exr' '$w.cube32.ktx2'"
+  # cmft's cube -> lat-long from the same exact cube (as a DX10 DDS, which it reads), its lat-long
+  # (4 faces × 2 faces, cmft's frame) mirrored back into ours; neither peer writes a mirror ball
+  if [ -n "$cmft" ]; then
+    "$pb" convert "$in" -o "$w.cube32.dds" --format rgba32f -q
+    job convert-latlong cmft none "" "'$cmft' --input '$w.cube32.dds' --filter none --outputNum 1 --output0 '$w.cmft_ll' --output0params hdr,rgbe,latlong --silent" \
+      "'$pb' convert '$w.cmft_ll.hdr' --format float -o '$w.cmft_ll.exr' -q && '$fm' reframe '$w.cmft_ll.exr' '$w.cmft_llours.exr' $((size / 2)) mirror && '$fm' resample '$w.cmft_llours.exr' '$w.cube32.ktx2'"
+  fi
   job convert-mirrorball probebake float "" "'$pb' convert '$in' --to mirrorball --size $cube --format float -o '$w.ball.exr' -q" "'$fm' resample '$w.ball.exr' '$in' mirrorball"
   run_jobs "$n"
 
@@ -188,6 +210,9 @@ for n in $names; do
     "$fm" sh-exact "$in" $c > "$w.shref$c"
     job sh$c probebake default "" "'$pb' sh '$in' --coeffs $c --json -o '$w.sh$c.json' -q" "'$fm' sh-error '$w.sh$c.json' '$w.shref$c'"
     [ -n "$gsh" ] && job sh$c google-sh default "" "'$gsh' '$w.raw' $c '$w.gsh$c.grid'" "'$fm' sh-grid-error '$w.gsh$c.grid' '$w.shref$c'"
+    # cmft's shcoeffs: always 25 coefficients in its own basis, reconstructed from the first 9 or 16
+    [ -n "$cmft" ] && job sh$c cmft shcoeffs "" "'$cmft' --input '$w.cmft.hdr' --filter shcoeffs --outputNum 1 --output0 '$w.cmft_sh$c' --silent" \
+      "'$fm' cmft-sh-grid '$w.cmft_sh$c.c' $c '$w.cmft_sh$c.grid' && '$fm' sh-grid-error '$w.cmft_sh$c.grid' '$w.shref$c'"
   done
   # cmgen: 9 coefficients in Filament's stored form (--sh-shader), projected from a cube of --size
   if [ -n "$cmgen" ]; then
@@ -253,9 +278,49 @@ for n in $names; do
   done
   [ -n "$cmft" ] && job irradiance cmft sh "" "'$cmft' --input '$w.cmft.hdr' --filter irradiance --dstFaceSize $irr --outputNum 1 --output0 '$w.cmft_irr' --output0params dds,rgba32f,cubemap --silent" \
     "'$fm' lobe-error '$w.ref_irr' '$w.cmft_irr.dds'"
+  [ -n "$cmgen" ] && job irradiance cmgen "ibl-irradiance" "" "'$cmgen' --size=$irr --ibl-irradiance='$w.cmgen_irr' -f exr -q '$w.cmgen.exr'" \
+    "'$fm' lobe-error '$w.ref_irr' '$w.cmgen_irr/$n.cmgen/i_px.exr'"
   run_jobs "$n"
   rm -rf "$w".* "$w".*
 done
+
+# --- probes against Cycles: the example room ----------------------------------------------------
+# Four probes of examples/room.gltf under the courtyard (negatives clamped, float EXR: both tools
+# read the same map), 2 bounces, the spot light left out of both (Cycles' spot cone edge is a
+# smoothstep, not glTF's; cycles_probe.py deletes it, our bake excludes its node). The reference
+# is our bake at $probe_ref rays, checked against Cycles' most converged point (its error is the
+# last Cycles row's). Ours: rays per probe; Cycles (BLENDER, tests/bench/cycles_probe.py): a
+# panorama per probe of W×W/2 pixels at S samples, projected by `probebake sh` (not timed). The
+# error is the README's probe measure (frontier_measure probe-error: RMS over coefficients relative
+# to L_0, RMS over the probes).
+if want probes; then
+  room=$here/examples/room.gltf
+  points="0,1.5,0;-1.2,1.0,1.6;1.3,2.3,-1.5;0.9,0.6,1.9"
+  "$pb" convert "$here/examples/courtyard.exr" --negative zero --format float -o "$work/room_sky.exr" -q
+  if [ "$mode" = tiny ]; then probe_rays="64 256"; probe_ref=4096; else probe_rays="64 256 1024 4096 16384 65536"; probe_ref=262144; fi
+  bake_probes() {  # RAYS OUT: the command, which prints the bake's own time (-v) as its kernel time
+    printf "%s\n" "'$pb' probes '$room' --sky '$work/room_sky.exr' --exclude spot --points '$points' --bounces 2 --coeffs 9 --seed 1 --rays $1 -o '$2' -v 2> '$2.log' && sed -n 's/.* rays in \([0-9.e+-]*\) s,.*/kernel_seconds=\1/p' '$2.log'"
+  }
+  sh -c "$(bake_probes $probe_ref "$work/probes_ref.json")" > /dev/null
+  for n in $probe_rays; do
+    job probes probebake "rays $n" "" "$(bake_probes "$n" "$work/probes$n.json")" "'$fm' probe-error '$work/probes_ref.bin' 9 '$work/probes$n.bin'"
+  done
+  if [ -n "$blender" ]; then
+    probe_count=$(echo "$points" | tr ';' '\n' | wc -l)
+    # W×spp; the last, the most converged, is the check of the reference. Cycles' points run
+    # FRONTIER_CYCLES_RUNS times (default 1: each takes a minute or more on a busy machine, and the
+    # ratios are tens), in the first of the rounds that alternate them with ours
+    for ws in 32x1 64x1 64x4 64x16 64x64 64x256; do
+      pw=${ws%x*}; spp=${ws#*x}
+      jsons=; i=0; while [ $i -lt "$probe_count" ]; do jsons="$jsons '$work/cyc$ws.$i.json'"; i=$((i + 1)); done
+      job probes cycles "${pw}x$((pw / 2)) $spp spp" "" \
+        "'$blender' -b --factory-startup --python-exit-code 1 --python '$here/tests/bench/cycles_probe.py' -- --gltf '$room' --sky '$work/room_sky.exr' --no-lights --bounces 2 --at '$points' --width $pw --samples $spp --seed 1 --threads 2 --out '$work/cyc$ws.'" \
+        "i=0; while [ \$i -lt $probe_count ]; do '$pb' sh '$work/cyc$ws.'\$i.exr --coeffs 9 --json -o '$work/cyc$ws.'\$i.json -q || exit 1; i=\$((i + 1)); done; '$fm' probe-error '$work/probes_ref.bin' 9 $jsons" \
+        "${FRONTIER_CYCLES_RUNS:-1}"
+    done
+  fi
+  run_jobs room
+fi
 
 # --- stability: inputs where methods fail (README "Speed against accuracy") ---------------------
 # stability-ringing: the most negative radiance of the SH reconstruction as a fraction of its peak
@@ -264,31 +329,33 @@ done
 # stability-fireflies: the brightest texel of a GGX chain relative to the exact convolution
 # (frontier_measure lobe-peak), per level, for the 0.5° 1e5-nit sun 30° up: the default
 # convolution, the filtered sampler and the plain (unfiltered) importance sampler.
-if [ "$mode" = tiny ]; then sun=32; fchain=16; else sun=256; fchain=64; fi
-"$fm" sun-map "$work/puresun.exr" $sun 30 5 1000 1
-"$fm" sun-map "$work/grazing.exr" $sun 1 0.5 100000 1
-"$fm" sun-map "$work/firefly.exr" $sun 30 0.5 100000 1
-ratio="python3 -c 'import json, sys; j = json.loads(open(sys.argv[1]).readline()); print(0, max(0.0, -j[\"minimum\"] / j[\"peak\"]))'"
-for case in puresun grazing; do
-  for c in 9 16; do
-    for win in none hann auto; do
-      job stability-ringing-$case probebake "$c coeffs window $win" "" "'$pb' sh '$work/$case.exr' --coeffs $c --window $win --json -o '$work/$case$c$win.json' -q" \
-        "$ratio '$work/$case$c$win.json'"
+if want stability; then
+  if [ "$mode" = tiny ]; then sun=32; fchain=16; else sun=256; fchain=64; fi
+  "$fm" sun-map "$work/puresun.exr" $sun 30 5 1000 1
+  "$fm" sun-map "$work/grazing.exr" $sun 1 0.5 100000 1
+  "$fm" sun-map "$work/firefly.exr" $sun 30 0.5 100000 1
+  ratio="python3 -c 'import json, sys; j = json.loads(open(sys.argv[1]).readline()); print(0, max(0.0, -j[\"minimum\"] / j[\"peak\"]))'"
+  for case in puresun grazing; do
+    for c in 9 16; do
+      for win in none hann auto; do
+        job stability-ringing-$case probebake "$c coeffs window $win" "" "'$pb' sh '$work/$case.exr' --coeffs $c --window $win --json -o '$work/$case$c$win.json' -q" \
+          "$ratio '$work/$case$c$win.json'"
+      done
     done
+    run_jobs $case
   done
-  run_jobs $case
-done
-r=$(our_roughness $fchain)
-alphas=$(echo "$r" | tr ',' '\n' | awk '{ printf "%s%.9g", (NR > 1 ? "," : ""), $1 * $1 }')
-"$fm" lobe-ref ggx $alphas "$work/firefly.exr" $fchain "$work/firefly.ref"
-i=0
-for s in default "--samples 64" "--samples 64 --unfiltered"; do
-  i=$((i + 1))
-  flags=$s; [ "$s" = default ] && flags=
-  job stability-fireflies probebake "$s" "$r" "'$pb' prefilter '$work/firefly.exr' --size $fchain --format rgba32f $flags -o '$work/firefly$i.ktx2' -q" \
-    "'$fm' lobe-peak '$work/firefly.ref' '$work/firefly$i.ktx2'"
-done
-run_jobs firefly
+  r=$(our_roughness $fchain)
+  alphas=$(echo "$r" | tr ',' '\n' | awk '{ printf "%s%.9g", (NR > 1 ? "," : ""), $1 * $1 }')
+  "$fm" lobe-ref ggx $alphas "$work/firefly.exr" $fchain "$work/firefly.ref"
+  i=0
+  for s in default "--samples 64" "--samples 64 --unfiltered"; do
+    i=$((i + 1))
+    flags=$s; [ "$s" = default ] && flags=
+    job stability-fireflies probebake "$s" "$r" "'$pb' prefilter '$work/firefly.exr' --size $fchain --format rgba32f $flags -o '$work/firefly$i.ktx2' -q" \
+      "'$fm' lobe-peak '$work/firefly.ref' '$work/firefly$i.ktx2'"
+  done
+  run_jobs firefly
+fi
 
 echo "frontier.sh: $(($(wc -l < "$csv") - 1)) points in $csv"
 py=${PYTHON:-/usr/bin/python3}  # Debian's, with python3-matplotlib
