@@ -204,7 +204,7 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	the irradiance's change within a cell; its noise is in each probe's noise estimate. A
 	relocated probe, and one baked again under *--noise-target*, is traced as paths. The same
 	bytes for any thread count and shard. 0 to 65536 (default 0: no cache). In the example
-	room at 64 it casts fewer rays than the paths it replaces but takes about 1.2x the CPU;
+	room at 64 it casts fewer rays than the paths it replaces but takes about 1.3x the CPU;
 	over the real corpus at 1024 rays it lowers the median error a little (README, "Probe
 	bake", which gives the figures and the command that measures them).
 

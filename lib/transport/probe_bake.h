@@ -48,7 +48,7 @@ struct ProbeBakeSettings {
   // of its cells: the light a probe ray's first hit receives from the sky outside its peaks and
   // from other surfaces; 0 (the default): no cache, every probe ray a path of its own. Off by
   // default: at 64 it casts fewer rays than the paths it replaces in the example room but takes
-  // about 1.2× the CPU there, for a small gain on the real scenes (README "Probe bake").
+  // about 1.3× the CPU there, for a small gain on the real scenes (README "Probe bake").
   int cacheRays = 0;
 };
 
