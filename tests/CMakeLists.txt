@@ -56,20 +56,19 @@ endif()
 
 add_subdirectory(browser)
 
-# The readers' libFuzzer targets, built in the clang build of the sanitized suite (tests/fuzz,
-# tests/sanitize/run.sh --fuzz-only), so that this g++ build is unchanged. Registered only where
-# clang++ and its libFuzzer runtime are installed, and not inside that build itself. The whole
-# sanitized suite (every test under ASan + UBSan) is `sh tests/sanitize/run.sh`, outside ctest:
-# it does not fit in CI's time with this one (README "Limits and hostile input"). COST starts the
-# longest test first, beside the others.
+# The readers' libFuzzer targets (tests/fuzz), in a clang build of their own so that this g++ build
+# is unchanged: registered only where clang++ and its libFuzzer runtime are installed.
 find_program(PROBEBAKE_CLANGXX NAMES clang++ clang++-14)
-if(PROBEBAKE_CLANGXX AND NOT PROBEBAKE_SANITIZE)
+if(PROBEBAKE_CLANGXX)
   execute_process(COMMAND ${PROBEBAKE_CLANGXX} --print-runtime-dir OUTPUT_VARIABLE clang_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
   file(GLOB libfuzzer "${clang_runtime}/libclang_rt.fuzzer-*.a")
   if(libfuzzer)
     add_test(NAME fuzz_readers
-      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run.sh --fuzz-only ${CMAKE_CURRENT_BINARY_DIR}/sanitized ${CMAKE_BINARY_DIR})
-    set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 1500 COST 10000)
+      COMMAND ${CMAKE_COMMAND}
+        -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
+        -DCLANGXX=${PROBEBAKE_CLANGXX} -DSECONDS=12
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.cmake)
+    set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900)
   else()
     message(STATUS "clang++ has no libFuzzer runtime (Debian: libclang-rt-14-dev): the fuzz_readers test is not registered")
   endif()

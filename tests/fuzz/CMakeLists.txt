@@ -1,69 +1,76 @@
-# The one clang build of the sanitized suite (tests/sanitize/run.sh): the whole project, added
-# from the root, compiled with ASan and UBSan (PROBEBAKE_SANITIZE) and libFuzzer's coverage
-# (-fsanitize=fuzzer-no-link), and beside it the readers' libFuzzer targets, which link the
-# project's own libraries. One compilation serves both the unit tests run under the sanitizers
-# and the fuzzers, and the main g++ build stays as it is. Each fuzz target links one reader
-# (read_file_fuzzer.cpp, and runtime_fuzzer.cpp for the runtime library's own readers).
-#
-# What keeps it small (ccache is not in CI): -O1 and no debug info (enough for ASan's reports:
-# function names come from the symbols), and only what the sanitized run uses (no benchmarks, no
-# Python module). Unity batches (-DCMAKE_UNITY_BUILD=ON) would cut the compile time further but do
-# not build yet: files define helpers of the same name in their anonymous namespaces (the first:
-# Luminance in lib/transport/coefficient_choice.cpp and adaptive_placement.cpp).
+# The libFuzzer build of the readers: a project of its own, configured with clang by
+# run_fuzzers.cmake (from ctest) or run.sh, so the main g++ build is unchanged. Every source is
+# built with ASan, UBSan and libFuzzer's coverage; each target links one reader (read_file_fuzzer.cpp,
+# and runtime_fuzzer.cpp for the runtime library's own readers).
 cmake_minimum_required(VERSION 3.22)
-project(probebake_sanitized LANGUAGES CXX)
-if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  message(FATAL_ERROR "the sanitized build needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
-endif()
+project(probebake_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the fuzz build needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
 get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 
-set(CMAKE_BUILD_TYPE Sanitized CACHE STRING "Build type" FORCE)
-set(CMAKE_CXX_FLAGS_SANITIZED "-O1" CACHE STRING "Flags of the sanitized build (no -DNDEBUG: asserts stay on)")
-set(PROBEBAKE_SANITIZE ON)
-set(PROBEBAKE_BUILD_BENCHMARKS OFF)
-set(PROBEBAKE_BUILD_PYTHON OFF)
-add_compile_options(-fsanitize=fuzzer-no-link)
-enable_testing()
-add_subdirectory(${ROOT} probebake)
-
-# OpenImageIO for the HDR and PNG targets, which link the plugin's source (the root's imported
-# target is not visible from here).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FUZZ_OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
-pkg_check_modules(FUZZ_OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
+find_package(glm CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED COMPONENTS tbb)
+find_package(OpenEXR 3.1 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(embree 3.13 CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(draco 1.5 CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
+# stb_image decodes the glTF textures a bake reads (formats/gltf_scene.cpp). Named by its full path
+# (STB_LINK_LIBRARIES), which keeps its place in the link line: before libdraco.so, so that
+# libtinygltf's stbi_* calls too reach Debian's libstb, not Draco's copy.
+pkg_check_modules(STB REQUIRED stb)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 
-# The root's PROBEBAKE_SANITIZE flags reach only the targets below it: the fuzz targets here carry
-# the same, and libFuzzer's main.
-set(FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-set(PROBEBAKE_FUZZ_TARGETS ktx2 dds exr hdr png gltf glb bake_description part)
-foreach(t ${PROBEBAKE_FUZZ_TARGETS})
+# -O1 and no debug info: enough for ASan's reports, and the build stays inside ctest's budget.
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_compile_options(-O1 ${SANITIZE} -fsanitize=fuzzer-no-link)
+add_compile_definitions(GLM_FORCE_XYZW_ONLY PROBEBAKE_VERSION="fuzz")
+add_link_options(${SANITIZE})
+
+# Only the parts of lib/ the readers reach (the linker takes what is used from the archive).
+file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/lib/core/*.cpp ${ROOT}/lib/image/*.cpp ${ROOT}/lib/sphere/*.cpp
+     ${ROOT}/lib/scene/*.cpp ${ROOT}/lib/sh/*.cpp ${ROOT}/lib/resample/*.cpp)
+list(APPEND LIB_SOURCES ${ROOT}/lib/transport/probe_set.cpp ${ROOT}/lib/transport/light_model.cpp)  # for the bake description
+set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map_file exr_file file_bytes gltf_compression gltf_files gltf_scene half_float part_file
+    image_file input_limits ktx2 oiio_bridge texture texture_file)
+list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
+list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
+add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
+target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT} ${STB_INCLUDE_DIRS})
+target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
+                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_compile_definitions(readers PRIVATE PROBEBAKE_OIIO_PLUGIN_FILE="libprobebake_oiio.so" PROBEBAKE_PLUGIN_INSTALL_DIR="lib/probebake")
+
+set(TARGETS ktx2 dds exr hdr png gltf glb bake_description part)
+foreach(t ${TARGETS})
   set(sources read_file_fuzzer.cpp)
   if(t STREQUAL "hdr" OR t STREQUAL "png")
     list(APPEND sources ${ROOT}/formats/oiio_plugin.cpp)  # the OpenImageIO plugin, linked in
   endif()
   add_executable(fuzz_${t} ${sources})
   string(TOUPPER ${t} T)
-  target_compile_definitions(fuzz_${t} PRIVATE PROBEBAKE_FUZZ_${T} PROBEBAKE_VERSION="fuzz")
-  target_link_libraries(fuzz_${t} PRIVATE probebake_formats probebake)
+  target_compile_definitions(fuzz_${t} PRIVATE PROBEBAKE_FUZZ_${T})
+  target_link_libraries(fuzz_${t} PRIVATE readers)
   if(t STREQUAL "hdr" OR t STREQUAL "png")
-    target_link_libraries(fuzz_${t} PRIVATE PkgConfig::FUZZ_OIIO PkgConfig::FUZZ_OCIO)
+    target_link_libraries(fuzz_${t} PRIVATE PkgConfig::OIIO PkgConfig::OCIO)
   endif()
-  target_compile_options(fuzz_${t} PRIVATE ${FUZZ_SANITIZE})
-  target_link_options(fuzz_${t} PRIVATE ${FUZZ_SANITIZE} -fsanitize=fuzzer)
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
 # The runtime library (runtime/): standard library only, so its targets link nothing of the above.
+file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS ${ROOT}/runtime/src/*.cpp)
+add_library(runtime STATIC ${RUNTIME_SOURCES})
+target_include_directories(runtime PUBLIC ${ROOT}/runtime/include)
 foreach(t runtime_probes runtime_ktx2)
   add_executable(fuzz_${t} runtime_fuzzer.cpp)
   string(TOUPPER ${t} T)
   target_compile_definitions(fuzz_${t} PRIVATE PROBEBAKE_FUZZ_${T})
-  target_link_libraries(fuzz_${t} PRIVATE probebake_runtime)
-  target_compile_options(fuzz_${t} PRIVATE ${FUZZ_SANITIZE})
-  target_link_options(fuzz_${t} PRIVATE ${FUZZ_SANITIZE} -fsanitize=fuzzer)
-endforeach()
-add_custom_target(fuzz_targets)
-foreach(t ${PROBEBAKE_FUZZ_TARGETS} runtime_probes runtime_ktx2)
-  add_dependencies(fuzz_targets fuzz_${t})
+  target_link_libraries(fuzz_${t} PRIVATE runtime)
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -1,8 +1,7 @@
 #!/bin/sh
 # Runs one fuzz target for longer than ctest does: tests/fuzz/run.sh TARGET SECONDS
-# TARGET is one of ktx2 dds exr hdr png gltf glb bake_description part runtime_probes runtime_ktx2.
-# Builds the target in the sanitized build (tests/fuzz/CMakeLists.txt, build/sanitized, the one
-# tests/sanitize/run.sh makes), then fuzzes with the committed seeds, keeping what it learns in
+# TARGET is one of ktx2 dds exr hdr png gltf glb bake_description part runtime_probes runtime_ktx2. Builds tests/fuzz with clang
+# into build/fuzz (once), then fuzzes with the committed seeds, keeping what it learns in
 # build/fuzz/corpus/TARGET across runs. A finding is written to build/fuzz/findings/; copy it to
 # tests/fuzz/regressions/TARGET/ so that the regression test replays it.
 set -eu
@@ -15,12 +14,11 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 work=${FUZZ_WORK_DIR:-$root/build/fuzz}
 launcher=""
 command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
-build=${SANITIZED_BUILD_DIR:-$root/build/sanitized}
 # shellcheck disable=SC2086
-cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++ $launcher >/dev/null
-cmake --build "$build" -j2 --target "fuzz_$target"
+cmake -S "$root/tests/fuzz" -B "$work/build" -DCMAKE_CXX_COMPILER=clang++ $launcher >/dev/null
+cmake --build "$work/build" -j2 --target "fuzz_$target"
 mkdir -p "$work/corpus/$target" "$work/findings"
 cp -n "$root/tests/fuzz/corpus/$target"/* "$work/corpus/$target/" 2>/dev/null || true
 ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 TMPDIR="$work" \
-  exec "$build/fuzz_$target" "$work/corpus/$target" -max_total_time="$seconds" -timeout=10 \
+  exec "$work/build/fuzz_$target" "$work/corpus/$target" -max_total_time="$seconds" -timeout=10 \
   -rss_limit_mb=2560 -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/findings/$target-"
