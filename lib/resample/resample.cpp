@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -128,7 +129,7 @@ EnvMap ResampleByTaps(const EnvMap& source, Layout layout, int width, int height
     const TexelPoint centre = SamplingCentre(layout, width, height, face, i, j);
     const Vec3 d = TexelPointToDirection(layout, width, height, centre);
     const double rho = TexelSizeRatio(source, TexelJacobian(layout, width, height, centre), d);
-    const int k = inside ? std::clamp(int(std::lround(std::sqrt(rho))), 1, 64) : 1;
+    const int k = inside ? std::max(1, int(std::lround(std::fmin(std::sqrt(rho), 64.0)))) : 1;  // (ρ may be ∞: fmin)
     if (k > 1) return BilinearTapMean(sampler, layout, width, height, face, i, j, k, texel);
     const Rgba v = sampler.Bilinear(d);
     texel[0] = v.r, texel[1] = v.g, texel[2] = v.b;
