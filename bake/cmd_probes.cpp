@@ -223,7 +223,7 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--noise-target", f->noiseTarget, "Bake again with twice the rays any probe whose relative noise of L0 exceeds this")
       ->check(Within(limits::kNoiseTarget));
   sub->add_option("--max-rays", f->maxRays, "Most rays per probe under --noise-target (default 16 x --rays)")->check(Within(limits::kMaxRays));
-  sub->add_option("--cache-rays", f->cacheRays, "Paths a surface cache shared by all probes gathers per 128 probe rays landing in a cell (0, the default: none)")
+  sub->add_option("--cache-rays", f->cacheRays, "Paths gathered per cell of a surface cache shared by all probes (0, the default: none)")
       ->check(Within(limits::kCacheRays));
   sub->add_option("--coeffs", f->coeffs, "SH coefficients: 9, 16 or auto (4, 9 or 16 from --error; default 9)");
   sub->add_option("--window", f->window, "Window against ringing: none (default), hann, lanczos, auto");

@@ -66,9 +66,8 @@ from -1e18 to 1e18 metres; radiance components (colour, ambient) 0 to 1e12 nits;
 	The most rays per probe under *noise_target* (16 x rays).
 
 *cache_rays*: integer
-	Paths the surface cache shared by every probe gathers per 128 probe rays that land in one
-	of its cells, 0 to 65536 (0, the default: no cache). See *--cache-rays* in
-	*probebake-probes*(1).
+	Paths gathered per cell of the surface cache shared by every probe, 0 to 65536 (0: no
+	cache). See *--cache-rays* in *probebake-probes*(1).
 
 *bounces*: integer
 	Diffuse reflections between emitter and probe (2).

@@ -205,21 +205,15 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 
 *--cache-rays* _n_
 	Light that a probe ray's first hit receives from the sky outside its peaks and from other
-	surfaces taken from a cache shared by every probe instead of a path per probe ray (final
-	gathering); the direct light of the punctual lights and of the sky's peaks (one draw per
-	hit, spread over the probe's hits) is still sampled at each hit, and the emissive surfaces'
-	light is in the cache. Cells are world-space cubes on the surfaces, shared by every probe
-	whose rays land in them: a hit's finest cell is a quarter of its distance from the probe
-	across, and a cell is made only where enough probe rays land to pay for it (else its rays
-	move to a cell twice the size, up to 8 times, and then to paths); each cell gathers _n_
-	paths per 128 probe rays that land in it (at least 8), from the points where they land.
-	The probes' first hits are traced once, for the cells and for shading. The cache's bias is
-	the irradiance's change within a cell; its noise is in each probe's noise estimate. A
-	relocated probe, and one baked again under *--noise-target*, is traced as paths. The same
-	bytes for any thread count and shard. 0 to 65536 (default 0: no cache). In the example
-	room at 64 it casts fewer rays than the paths it replaces but takes about 1.3x the CPU;
-	over the real corpus at 1024 rays it lowers the median error a little (README, "Probe
-	bake", which gives the figures and the command that measures them).
+	surfaces taken from a cache shared by every probe, each of its cells gathered once with _n_
+	paths, instead of a path per probe ray (final gathering); the direct light of the punctual
+	lights and of the sky's peaks is still sampled at each hit (the emissive surfaces' light is
+	in the cache). Cells are a quarter of their distance from the probe across, so the cache's
+	bias is the irradiance's change within that; its noise is in each probe's noise estimate.
+	The same bytes for any thread count and shard. 0 to 65536 (default 0: no cache). At 64, in
+	a room lit through an opening, the corpus median error at 1024 rays fell from 9.8% to 3.4%
+	(README, "Probe bake"); where many probes see many small cells it costs far more than it
+	saves (the example room: about 4x the time at 16).
 
 *--coeffs* _9|16|auto_
 	SH coefficients per probe (default 9). *auto*: bake with 16 and keep 4, 9 or 16: band l is

@@ -96,21 +96,18 @@ struct WaveScratch {
 // paths, so the processor overlaps one path's square roots and divisions with the next path's;
 // the light samples come out grouped by light, so each packet of shadow rays heads one way. Each
 // path still draws its random numbers, and adds its terms, in the order it would traced alone.
-// `origins` holds one origin for all paths (a probe) or one per path; `normals`, if not empty,
-// the surface each path starts on (TraceSurfacePaths).
-void TraceWave(const BakeWorld& world, std::span<const Vec3> origins, std::span<const Vec3> normals, std::span<const Vec3> directions,
-               std::span<Rng> rngs, std::span<ProbeRayResult> results, WaveScratch& w) {
+void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
+               std::span<ProbeRayResult> results, WaveScratch& w) {
   const RayTracer& tracer = *world.tracer;
   const Scene& scene = tracer.GetScene();
   const Environment& env = *world.environment;
   const uint32_t n = uint32_t(directions.size());
-  const bool fromSurface = !normals.empty();
   w.paths.assign(n, Path{});
   w.active.resize(n);
   for (uint32_t k = 0; k < n; ++k) {
-    w.paths[k].origin = origins[origins.size() == 1 ? 0 : k];
+    w.paths[k].origin = origin;
     w.paths[k].direction = directions[k];
-    if (fromSurface) w.paths[k].bsdfPdf = std::max(0.0, glm::dot(normals[k], directions[k])) * kInvPi;
+    if (world.fromSurfaceCache) w.paths[k].bsdfPdf = std::max(0.0, glm::dot(world.surfaceNormal, directions[k])) * kInvPi;
     w.active[k] = k;
     results[k] = ProbeRayResult{};
   }
@@ -130,7 +127,7 @@ void TraceWave(const BakeWorld& world, std::span<const Vec3> origins, std::span<
       ++r.rays;
       if (!hit.hit) {
         if (depth == 0) r.escaped = true;
-        if (depth == 0 && fromSurface) {
+        if (depth == 0 && world.fromSurfaceCache) {
           r.radiance += path.beta * env.RadianceOutsidePeaks(d);
           continue;
         }
@@ -144,7 +141,7 @@ void TraceWave(const BakeWorld& world, std::span<const Vec3> origins, std::span<
       if (s.absorbs) continue;
       if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
         double weight = 1.0;
-        if ((depth > 0 || fromSurface) && world.emitters) {  // this emitter could also have been drawn at the last vertex
+        if ((depth > 0 || world.fromSurfaceCache) && world.emitters) {  // this emitter could also have been drawn at the last vertex
           // The power heuristic of the bounce's pdf b against the light's a·t²/cos, scaled by cos
           // to need one division: (b cos)² / ((b cos)² + (a t²)²).
           const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));
@@ -236,21 +233,7 @@ void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const 
   const size_t wave = std::max<size_t>(1, world.wavePaths);
   for (size_t first = 0; first < directions.size(); first += wave) {
     const size_t n = std::min(wave, directions.size() - first);
-    TraceWave(world, {&origin, 1}, {}, directions.subspan(first, n), rngs.subspan(first, n), results.subspan(first, n), scratch);
-  }
-}
-
-void TraceSurfacePaths(const BakeWorld& world, std::span<const Vec3> origins, std::span<const Vec3> normals, std::span<const Vec3> directions,
-                       std::span<Rng> rngs, std::span<ProbeRayResult> results) {
-  PROBEBAKE_CHECK(origins.size() == directions.size() && normals.size() == directions.size() && rngs.size() == directions.size() &&
-                      results.size() == directions.size(),
-                  "one origin, normal, random stream and result per path");
-  thread_local WaveScratch scratch;
-  const size_t wave = std::max<size_t>(1, world.wavePaths);
-  for (size_t first = 0; first < directions.size(); first += wave) {
-    const size_t n = std::min(wave, directions.size() - first);
-    TraceWave(world, origins.subspan(first, n), normals.subspan(first, n), directions.subspan(first, n), rngs.subspan(first, n),
-              results.subspan(first, n), scratch);
+    TraceWave(world, origin, directions.subspan(first, n), rngs.subspan(first, n), results.subspan(first, n), scratch);
   }
 }
 

@@ -31,6 +31,12 @@ struct BakeWorld {
   // Paths traced together (TraceProbeRays): their state stays in cache between the stages. Any
   // value gives the same results; 1 casts the same rays path by path (the benchmark's baseline).
   size_t wavePaths = 256;
+  // The paths start on a surface of this normal, for the surface cache (surface_cache.h), their
+  // first rays cosine-distributed: where the first ray escapes, the sky's peaks are left out
+  // (the probe's rays add them at the surface by next-event estimation), and an emitter it hits
+  // is weighed by the power heuristic against the cache's own emitter draws at the surface.
+  bool fromSurfaceCache = false;
+  Vec3 surfaceNormal{0, 0, 0};
 };
 
 // What a ray's hit looks like to the integrator: the normal facing the incoming ray, the clamped
@@ -57,14 +63,6 @@ ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const V
 // Embree gets their rays in packets (RayTracer's batch calls) and each stage's code stays in cache.
 void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
                     std::span<ProbeRayResult> results);
-
-// Paths that start on surfaces, for the surface cache (surface_cache.h): path k from origins[k]
-// (already lifted off its surface), its first ray directions[k] cosine-distributed about
-// normals[k]. Where that first ray escapes, the sky's peaks are left out (the probe's rays add
-// them at the surface by next-event estimation), and an emitter it hits is weighed by the power
-// heuristic against the cache's own emitter draws at the surface; the rest as TraceProbeRays.
-void TraceSurfacePaths(const BakeWorld& world, std::span<const Vec3> origins, std::span<const Vec3> normals, std::span<const Vec3> directions,
-                       std::span<Rng> rngs, std::span<ProbeRayResult> results);
 
 // The backFaceSource of more than half of the results that hit a back face, or −1 when none
 // has such a majority (or none hit one).

@@ -134,17 +134,13 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
     const StreamSeeds pathSeeds(settings.seed, probeId);
     for (int k = 0; k < n; ++k) rngs.emplace_back(pathSeeds(uint64_t(k) + 1));
     std::vector<ProbeRayResult> results(n);
-    // The cache shades the probe's rays from the hits it traced, at the set's position and the
-    // setting's count; a relocated probe, or one baked again with more rays, is traced as paths.
-    cacheVariance = 0;
-    if (!cache.Empty() && cache.Holds(probeId, n) && at == set.Position(index)) {
+    if (cache.Empty()) {
+      TraceProbeRays(world, at, dirs, rngs, results);
+    } else {
       std::vector<int32_t> cellOf;
       std::vector<double> cellWeight;
-      Rng peakRng(StreamSeed(settings.seed, probeId, 0xcac4ull));
-      cache.ShadeProbeRays(world, probeId, at, dirs, rngs, peakRng, results, cellOf, cellWeight);
+      cache.TraceProbeRays(world, at, dirs, rngs, results, cellOf, cellWeight);
       cacheVariance = cache.CacheVariance(cellOf, cellWeight, weight);
-    } else {
-      TraceProbeRays(world, at, dirs, rngs, results);
     }
     backFaces = 0;
     int escaped = 0;

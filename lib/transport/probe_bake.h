@@ -44,11 +44,10 @@ struct ProbeBakeSettings {
   // it are counted in ProbeBakeResult.
   double noiseTarget = 0.0;
   int maxRays = 0;  // 0: 16 × rays
-  // Paths the shared surface cache (surface_cache.h) gathers per 128 probe rays that land in one
-  // of its cells: the light a probe ray's first hit receives from the sky outside its peaks and
-  // from other surfaces; 0 (the default): no cache, every probe ray a path of its own. Off by
-  // default: at 64 it casts fewer rays than the paths it replaces in the example room but takes
-  // about 1.3× the CPU there, for a small gain on the real scenes (README "Probe bake").
+  // Paths gathered per cell of the shared surface cache (surface_cache.h) that gives the light a
+  // probe ray's first hit receives from the sky outside its peaks and from other surfaces; 0 (the
+  // default): no cache, every probe ray a path of its own. Off by default because it costs more
+  // than it saves where many probes see many small cells (the example room: 4× the time at 16).
   int cacheRays = 0;
 };
 

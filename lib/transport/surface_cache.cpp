@@ -1,12 +1,9 @@
 #include "transport/surface_cache.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <limits>
 
 #include "transport/probe_bake.h"
 
@@ -15,37 +12,37 @@ namespace {
 
 double Luminance(const Vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
 
-// Where a probe ray lands: a gather point for its cell.
+// Where a probe ray lands: its cell and the point, for picking each cell's gather point.
 struct Landing {
+  SurfaceCache::Key key;
+  double offCentre;  // squared distance to the cell's centre, in cells
+  uint64_t probe;
+  uint32_t ray;
+  bool held;  // the probe is the shard's
   Vec3 position, normal;
-  int32_t level;  // its finest cell's
 };
-constexpr int32_t kNoLanding = std::numeric_limits<int32_t>::min();  // the ray left, or hit a back face that absorbs
 
-// Direction g of `count` on the hemisphere about n with density cos θ / π, stratified: a
-// Fibonacci spiral of the disc (equal areas) lifted onto the hemisphere, turned by `turn` and
-// shifted by `shift` along the spiral (the cell's two random numbers).
-Vec3 StratifiedCosineDirection(const Vec3& n, int g, int count, double turn, double shift) {
+// G directions on the hemisphere about n with density cos θ / π, stratified: a Fibonacci
+// spiral of the disc (equal areas) lifted onto the hemisphere, turned by a random angle.
+std::vector<Vec3> StratifiedCosineDirections(const Vec3& n, int count, Rng& rng) {
   const double sign = std::copysign(1.0, n.z), a = -1.0 / (sign + n.z), b = n.x * n.y * a;
   const Vec3 t{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x};
   const Vec3 bt{b, sign + n.y * n.y * a, -n.y};
-  const double golden = kPi * (3.0 - std::sqrt(5.0));
-  const double r2 = (g + shift) / count, r = std::sqrt(r2), phi = turn + golden * g;
-  return r * std::cos(phi) * t + r * std::sin(phi) * bt + std::sqrt(std::max(0.0, 1.0 - r2)) * n;
+  const double golden = kPi * (3.0 - std::sqrt(5.0)), turn = kTwoPi * rng.Uniform(), shift = rng.Uniform();
+  std::vector<Vec3> out(static_cast<size_t>(count));
+  for (int g = 0; g < count; ++g) {
+    const double r2 = (g + shift) / count, r = std::sqrt(r2), phi = turn + golden * g;
+    out[size_t(g)] = r * std::cos(phi) * t + r * std::sin(phi) * bt + std::sqrt(std::max(0.0, 1.0 - r2)) * n;
+  }
+  return out;
 }
 
 }  // namespace
 
-uint64_t SurfaceCache::Hash(const Key& key) {
-  return MixBits(MixBits(MixBits(MixBits(uint64_t(key.level) * 8 + uint64_t(key.face)) ^ uint64_t(key.x)) ^ uint64_t(key.y)) ^ uint64_t(key.z));
-}
-
-int32_t SurfaceCache::LevelOf(double distance) { return int32_t(std::floor(std::log2(std::max(distance * kCellAngle, 1e-9)))); }
-
-SurfaceCache::Key SurfaceCache::KeyOf(const Vec3& p, const Vec3& n, int32_t level) {
+SurfaceCache::Key SurfaceCache::KeyOf(const Vec3& p, const Vec3& n, double distance) {
   Key k{};
-  k.level = level;
-  const double size = std::ldexp(1.0, level);
+  k.level = int32_t(std::floor(std::log2(std::max(distance * kCellAngle, 1e-9))));
+  const double size = std::ldexp(1.0, k.level);
   k.x = int64_t(std::floor(p.x / size));
   k.y = int64_t(std::floor(p.y / size));
   k.z = int64_t(std::floor(p.z / size));
@@ -55,156 +52,91 @@ SurfaceCache::Key SurfaceCache::KeyOf(const Vec3& p, const Vec3& n, int32_t leve
   return k;
 }
 
-SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& sets, int probeRays, int gatherRays, uint64_t seed, const Shard& shard)
-    : probeRays_(probeRays) {
+SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& sets, int probeRays, int gatherRays, uint64_t seed, const Shard& shard) {
   if (world.bounces < 1 || gatherRays <= 0 || probeRays <= 0) return;
   const RayTracer& tracer = *world.tracer;
-  // Where every probe's rays land (as BakeOne draws its directions); the shard's probes keep
-  // their hits for ShadeProbeRays.
-  std::vector<Vec3> positions;
-  for (const ProbeSet& set : sets)
-    for (size_t k = 0; k < set.Count(); ++k) positions.push_back(set.Position(k));
-  // Landing i = t × probeRays + k is ray k of probe t: the bake's order, with no copy.
-  const size_t rays = size_t(probeRays);
-  std::vector<Landing> all(positions.size() * rays);
-  for (uint64_t t = 0; t < positions.size(); ++t)
-    if (shard.Holds(t)) probes_.push_back({t, {}, {}});
-  tbb::parallel_for(size_t(0), positions.size(), [&](size_t t) {
-    const Vec3 at = positions[t];
+  // Where every probe's rays land (as BakeOne draws its directions).
+  std::vector<std::pair<size_t, size_t>> probes;
+  for (size_t s = 0; s < sets.size(); ++s)
+    for (size_t k = 0; k < sets[s].Count(); ++k) probes.emplace_back(s, k);
+  std::vector<std::vector<Landing>> landed(probes.size());
+  tbb::parallel_for(size_t(0), probes.size(), [&](size_t t) {
+    const Vec3 at = sets[probes[t].first].Position(probes[t].second);
     Rng dirRng(StreamSeed(seed, t, 0x5eedull));
     const ProbeDirectionSet dirs = ProbeDirections(probeRays, dirRng);
     RayBatch batch;
     for (const Vec3& d : dirs.directions) batch.Add(at, d, INFINITY);
     tracer.Intersect(batch);
-    const auto held = std::lower_bound(probes_.begin(), probes_.end(), uint64_t(t), [](const ProbeHits& p, uint64_t id) { return p.probe < id; });
-    const bool holds = held != probes_.end() && held->probe == t;
-    if (holds) held->hits.resize(rays);
-    for (size_t k = 0; k < rays; ++k) {
+    for (size_t k = 0; k < dirs.directions.size(); ++k) {
       const RayHit hit = tracer.Hit(batch, k);
-      if (holds) held->hits[k] = hit;
-      Landing& l = all[t * rays + k];
-      l.level = kNoLanding;
       if (!hit.hit) continue;
       const SurfacePoint s = Shade(tracer, hit, at, dirs.directions[k]);
       if (s.absorbs) continue;
-      l = {s.position, s.normal, LevelOf(hit.t)};
+      const Key key = KeyOf(s.position, s.normal, hit.t);
+      const double size = std::ldexp(1.0, key.level);
+      const Vec3 centre = (Vec3(double(key.x), double(key.y), double(key.z)) + 0.5) * size;
+      const Vec3 off = (s.position - centre) / size;
+      landed[t].push_back({key, glm::dot(off, off), uint64_t(t), uint32_t(k), shard.Holds(t), s.position, s.normal});
     }
   });
-  cast_ = uint64_t(probeRays) * positions.size();
-  auto probeOf = [&](size_t i) { return uint64_t(i / rays); };
-  // Cells level by level from the finest: a key that at least `enough` landings share becomes a
-  // cell of them; the others move a level up, at most kCoarserLevels above their own.
-  const double perLanding = double(gatherRays) / kLandingsPerGatherUnit;
-  const size_t enough = size_t(std::ceil(kMinGathers / perLanding));
-  struct Made {
-    uint64_t id;                     // its key's hash: its streams' seed
-    std::vector<uint32_t> landings;  // in the bake's order
-  };
-  std::vector<Made> made;
-  {
-    std::vector<uint32_t> order;
-    for (size_t i = 0; i < all.size(); ++i)
-      if (all[i].level != kNoLanding) order.push_back(uint32_t(i));
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return all[a].level < all[b].level; });
-    std::vector<uint32_t> active, left;
-    // Grouped by the key's 64-bit hash, not the key (a sort of 16-byte pairs): two keys of one
-    // hash would only share a cell, the same in every run.
-    std::vector<std::pair<uint64_t, uint32_t>> keyed;
-    size_t next = 0;
-    int32_t level = order.empty() ? 0 : all[order[0]].level;
-    while (next < order.size() || !active.empty()) {
-      if (active.empty()) level = std::max(level, all[order[next]].level);
-      while (next < order.size() && all[order[next]].level == level) active.push_back(order[next++]);
-      keyed.resize(active.size());
-      tbb::parallel_for(size_t(0), active.size(), [&](size_t a) {
-        keyed[a] = {Hash(KeyOf(all[active[a]].position, all[active[a]].normal, level)), active[a]};
-      });
-      tbb::parallel_sort(keyed.begin(), keyed.end());
-      left.clear();
-      for (size_t a = 0; a < keyed.size();) {
-        size_t b = a;
-        while (b < keyed.size() && keyed[b].first == keyed[a].first) ++b;
-        if (b - a >= enough) {
-          Made& cell = made.emplace_back();
-          cell.id = keyed[a].first;
-          for (size_t i = a; i < b; ++i) cell.landings.push_back(keyed[i].second);
-        } else {
-          for (size_t i = a; i < b; ++i)
-            if (all[keyed[i].second].level + kCoarserLevels > level) left.push_back(keyed[i].second);
-        }
-        a = b;
-      }
-      active.swap(left);
-      ++level;
-    }
+  std::vector<Landing> all;
+  for (auto& l : landed) {
+    cast_ += uint64_t(probeRays);
+    all.insert(all.end(), l.begin(), l.end());
   }
-  // The cells the shard's probes use, gathered; each held probe's rays told their cell.
-  for (ProbeHits& p : probes_) p.cellOf.assign(rays, -1);
-  std::vector<const Made*> gathered;
-  for (const Made& m : made) {
-    const bool used = std::any_of(m.landings.begin(), m.landings.end(), [&](uint32_t i) { return shard.Holds(probeOf(i)); });
-    if (!used) continue;
-    for (uint32_t i : m.landings) {
-      const auto held = std::lower_bound(probes_.begin(), probes_.end(), probeOf(i), [](const ProbeHits& p, uint64_t id) { return p.probe < id; });
-      if (held != probes_.end() && held->probe == probeOf(i)) held->cellOf[i % rays] = int32_t(gathered.size());
-    }
-    gathered.push_back(&m);
+  std::sort(all.begin(), all.end(), [](const Landing& a, const Landing& b) {
+    if (a.key != b.key) return a.key < b.key;
+    if (a.offCentre != b.offCentre) return a.offCentre < b.offCentre;
+    return std::pair(a.probe, a.ray) < std::pair(b.probe, b.ray);
+  });
+  // One cell per key, gathered at its landing nearest the centre, if a probe of the shard lands there.
+  std::vector<const Landing*> gatherAt;
+  for (size_t i = 0; i < all.size();) {
+    size_t j = i;
+    bool held = false;
+    while (j < all.size() && all[j].key == all[i].key) held |= all[j++].held;
+    if (held) gatherAt.push_back(&all[i]);
+    i = j;
   }
-  cells_.resize(gathered.size());
+  cells_.resize(gatherAt.size());
   BakeWorld gatherWorld = world;
   gatherWorld.bounces = world.bounces - 1;
-  std::vector<uint64_t> cellCast(gathered.size(), 0);
+  gatherWorld.fromSurfaceCache = true;
+  std::vector<uint64_t> cellCast(gatherAt.size(), 0);
   const Scene& scene = tracer.GetScene();
-  // Gathered a few cells to a call, so that their paths go to Embree in full waves.
-  constexpr size_t kCellsPerCall = 8;
-  // Each cell's gathers in proportion to the probe rays that land in it (the allocation that
-  // minimises the probes' summed variance for the rays spent), at least kMinGathers.
-  std::vector<int> gathers(gathered.size());
-  for (size_t c = 0; c < gathered.size(); ++c)
-    gathers[c] = std::max(kMinGathers, int(std::lround(perLanding * double(gathered[c]->landings.size()))));
-  tbb::parallel_for(size_t(0), (gathered.size() + kCellsPerCall - 1) / kCellsPerCall, [&](size_t chunk) {
-    const size_t first = chunk * kCellsPerCall, last = std::min(gathered.size(), first + kCellsPerCall);
-    std::vector<Vec3> origins, normals, dirs, at;
+  tbb::parallel_for(size_t(0), gatherAt.size(), [&](size_t c) {
+    const Landing& l = *gatherAt[c];
+    BakeWorld cellWorld = gatherWorld;
+    cellWorld.surfaceNormal = l.normal;
+    const Key& key = l.key;
+    const uint64_t id = MixBits(MixBits(MixBits(uint64_t(key.level) * 8 + uint64_t(key.face)) ^ uint64_t(key.x)) ^ uint64_t(key.y)) ^ uint64_t(key.z);
+    const StreamSeeds streams(seed ^ 0xcac4e5eedull, id);
+    Rng dirRng(streams(0));
+    const std::vector<Vec3> dirs = StratifiedCosineDirections(l.normal, gatherRays, dirRng);
     std::vector<Rng> rngs;
-    std::vector<size_t> start;
-    for (size_t c = first; c < last; ++c) {
-      const Made& cell = *gathered[c];
-      const int gatherRays = gathers[c];
-      start.push_back(dirs.size());
-      const StreamSeeds streams(seed ^ 0xcac4e5eedull, cell.id);
-      Rng dirRng(streams(0));
-      const double turn = kTwoPi * dirRng.Uniform(), shift = dirRng.Uniform();
-      for (int g = 0; g < gatherRays; ++g) {
-        // Gather points spread evenly over the cell's landings (in the bake's order: over its
-        // probes in proportion to the rays each lands there).
-        const Landing& l = all[cell.landings[size_t((g + 0.5) * double(cell.landings.size()) / gatherRays)]];
-        at.push_back(l.position);
-        normals.push_back(l.normal);
-        origins.push_back(l.position + world.epsilon * l.normal);
-        dirs.push_back(StratifiedCosineDirection(l.normal, g, gatherRays, turn, shift));
-        rngs.emplace_back(streams(uint64_t(g) + 1));
-      }
-    }
+    rngs.reserve(dirs.size());
+    for (size_t g = 0; g < dirs.size(); ++g) rngs.emplace_back(streams(g + 1));
     std::vector<ProbeRayResult> results(dirs.size());
-    TraceSurfacePaths(gatherWorld, origins, normals, dirs, rngs, results);
-    // The emitters' direct light at each gather point: a draw per gather path, combined with the
-    // path's first hit of the same emitters by the power heuristic (as the integrator's vertices do).
+    const Vec3 origin = l.position + world.epsilon * l.normal;
+    probebake::TraceProbeRays(cellWorld, origin, dirs, rngs, results);
+    // The emitters' direct light at the cell: a draw per gather ray, combined with the gather
+    // rays' hits of the same emitters by the power heuristic (as the integrator's vertices do).
     std::vector<Vec3> emitted(dirs.size(), Vec3(0, 0, 0));
     if (world.emitters && !world.emitters->Empty()) {
       RayBatch shadows;
       std::vector<uint32_t> of;
       for (size_t g = 0; g < dirs.size(); ++g) {
         const EmitterSampler::Sample e = world.emitters->Draw(rngs[g]);
-        Vec3 toLight = e.position - at[g];
+        Vec3 toLight = e.position - l.position;
         const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
         toLight *= 1.0 / dist;
-        const double cs = glm::dot(normals[g], toLight), cosSigned = -glm::dot(e.normal, toLight);
+        const double cs = glm::dot(l.normal, toLight), cosSigned = -glm::dot(e.normal, toLight);
         const double cosLight = e.material->doubleSided ? std::abs(cosSigned) : cosSigned;
         if (!(cs > 0.0 && cosLight > 0.0 && dist > world.epsilon)) continue;
         const double light = e.pdfArea * dist2, bsdf = cosLight * cs * kInvPi;
         // E's estimate is π × the mean of L; this draw adds cs·Le·cosL/(pdf d²) × its weight to E.
         emitted[g] = scene.Emission(e.triangle, e.u, e.v) * (cs * light * cosLight / (light * light + bsdf * bsdf) / kPi);
-        shadows.Add(origins[g], toLight, dist * (1.0 - 1e-4));
+        shadows.Add(origin, toLight, dist * (1.0 - 1e-4));
         of.push_back(uint32_t(g));
       }
       tracer.Occluded(shadows);
@@ -214,43 +146,39 @@ SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& 
       }
     }
     // E = ∫ L cos dω ≈ π × the mean of L over cosine-distributed directions.
-    for (size_t c = first; c < last; ++c) {
-      const int gatherRays = gathers[c];
-      Vec3 sum(0, 0, 0);
-      double lum = 0, lum2 = 0;
-      for (size_t g = start[c - first], end = g + size_t(gatherRays); g < end; ++g) {
-        const ProbeRayResult& r = results[g];
-        sum += r.radiance + emitted[g];
-        const double y = kPi * Luminance(r.radiance + emitted[g]);
-        lum += y;
-        lum2 += y * y;
-        cellCast[c] += r.rays;
-      }
-      const double g = double(gatherRays);
-      cells_[c].irradiance = (kPi / g) * sum;
-      cells_[c].variance = gatherRays > 1 ? std::max(0.0, (lum2 - lum * lum / g) / (g - 1)) / g : 0.0;
+    Vec3 sum(0, 0, 0);
+    double lum = 0, lum2 = 0;
+    for (size_t g = 0; g < results.size(); ++g) {
+      const ProbeRayResult& r = results[g];
+      sum += r.radiance + emitted[g];
+      const double y = kPi * Luminance(r.radiance + emitted[g]);
+      lum += y;
+      lum2 += y * y;
+      cellCast[c] += r.rays;
     }
+    const double g = double(gatherRays);
+    cells_[c].key = key;
+    cells_[c].irradiance = (kPi / g) * sum;
+    cells_[c].variance = gatherRays > 1 ? std::max(0.0, (lum2 - lum * lum / g) / (g - 1)) / g : 0.0;
   });
   for (uint64_t n : cellCast) cast_ += n;
-  if (cells_.empty()) probes_.clear();
 }
 
-bool SurfaceCache::Holds(uint64_t probe, int rays) const {
-  if (rays != probeRays_) return false;
-  const auto it = std::lower_bound(probes_.begin(), probes_.end(), probe, [](const ProbeHits& p, uint64_t id) { return p.probe < id; });
-  return it != probes_.end() && it->probe == probe;
+int32_t SurfaceCache::Find(const Key& key) const {
+  const auto it = std::lower_bound(cells_.begin(), cells_.end(), key, [](const Cell& c, const Key& k) { return c.key < k; });
+  return it != cells_.end() && it->key == key ? int32_t(it - cells_.begin()) : -1;
 }
 
-void SurfaceCache::ShadeProbeRays(const BakeWorld& world, uint64_t probe, const Vec3& origin, std::span<const Vec3> directions,
-                                  std::span<Rng> rngs, Rng& peakRng, std::span<ProbeRayResult> results, std::vector<int32_t>& cellOf,
-                                  std::vector<double>& cellWeight) const {
+void SurfaceCache::TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
+                                  std::span<ProbeRayResult> results, std::vector<int32_t>& cellOf, std::vector<double>& cellWeight) const {
   const RayTracer& tracer = *world.tracer;
-  const Scene& scene = tracer.GetScene();
   const Environment& env = *world.environment;
-  const ProbeHits& held = *std::lower_bound(probes_.begin(), probes_.end(), probe, [](const ProbeHits& p, uint64_t id) { return p.probe < id; });
   const size_t n = directions.size();
   cellOf.assign(n, -1);
   cellWeight.assign(n, 0.0);
+  RayBatch batch;
+  for (const Vec3& d : directions) batch.Add(origin, d, INFINITY);
+  tracer.Intersect(batch);
   // The first hits' direct light, as shadow rays queued with what each adds if clear.
   struct Pending {
     uint32_t ray;
@@ -259,16 +187,12 @@ void SurfaceCache::ShadeProbeRays(const BakeWorld& world, uint64_t probe, const 
   std::vector<Pending> pending;
   RayBatch shadows;
   std::vector<uint32_t> uncached;
-  // The peak draws of all cached hits follow one golden-ratio sequence from a random start:
-  // any run of consecutive hits (a patch of floor, a lamp's shadow) gets draws spread over the
-  // peaks, as several draws per hit would, at one shadow ray per hit.
-  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  double u = peakRng.Uniform();
   for (size_t k = 0; k < n; ++k) {
     ProbeRayResult& r = results[k];
-    r = ProbeRayResult{};  // its first ray was cast with the cache's
+    r = ProbeRayResult{};
+    r.rays = 1;
     const Vec3& d = directions[k];
-    const RayHit& hit = held.hits[k];
+    const RayHit hit = tracer.Hit(batch, k);
     if (!hit.hit) {
       r.escaped = true;
       r.radiance = env.Radiance(d);
@@ -276,9 +200,8 @@ void SurfaceCache::ShadeProbeRays(const BakeWorld& world, uint64_t probe, const 
     }
     const SurfacePoint s = Shade(tracer, hit, origin, d);
     r.backFace = s.backFace;
-    if (s.backFace) r.backFaceSource = scene.SourceOf(hit.instance, hit.triangle);
     if (s.absorbs) continue;
-    const int32_t cell = held.cellOf[k];
+    const int32_t cell = Find(KeyOf(s.position, s.normal, hit.t));
     if (cell < 0) {
       uncached.push_back(uint32_t(k));
       continue;
@@ -288,6 +211,7 @@ void SurfaceCache::ShadeProbeRays(const BakeWorld& world, uint64_t probe, const 
     cellOf[k] = cell;
     cellWeight[k] = Luminance(reflect);
     const Vec3 offset = s.position + world.epsilon * s.normal;
+    Rng& rng = rngs[k];
     for (const BakeLight& light : world.lights) {
       const LightArrival a = ArriveFrom(light, s.position);
       const double c = glm::dot(s.normal, a.towardLight);
@@ -295,10 +219,9 @@ void SurfaceCache::ShadeProbeRays(const BakeWorld& world, uint64_t probe, const 
       shadows.Add(offset, a.towardLight, std::isinf(a.distance) ? INFINITY : a.distance * (1.0 - 1e-6));
       pending.push_back({uint32_t(k), reflect * a.illuminance * c});
     }
+    // The peaks: kPeakDraws draws stratified over them (a studio's lamps, a sun partly hidden).
     for (int j = 0; j < kPeakDraws && env.HasPeaks(); ++j) {
-      u += golden;
-      u -= std::floor(u);
-      const auto e = env.DrawPeak(u, rngs[k]);
+      const auto e = env.DrawPeak((j + rng.Uniform()) / kPeakDraws, rng);
       const double c = e ? glm::dot(s.normal, e->direction) : 0.0;
       if (c > 0.0 && e->pdf > 0.0) {
         shadows.Add(offset, e->direction, INFINITY);
@@ -321,7 +244,10 @@ void SurfaceCache::ShadeProbeRays(const BakeWorld& world, uint64_t probe, const 
   }
   std::vector<ProbeRayResult> traced(uncached.size());
   probebake::TraceProbeRays(world, origin, dirs, streams, traced);
-  for (size_t i = 0; i < uncached.size(); ++i) results[uncached[i]] = traced[i];
+  for (size_t i = 0; i < uncached.size(); ++i) {
+    traced[i].rays += results[uncached[i]].rays;
+    results[uncached[i]] = traced[i];
+  }
 }
 
 double SurfaceCache::CacheVariance(const std::vector<int32_t>& cellOf, const std::vector<double>& cellWeight, double rayWeight) const {

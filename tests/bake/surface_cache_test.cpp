@@ -1,8 +1,7 @@
 // The shared surface cache (lib/transport/surface_cache.h, ProbeBakeSettings::cacheRays): exact where
-// the irradiance is uniform, the same bits for any thread count and shard, cells shared by a
-// grid's probes (fewer rays than the paths they replace), and nearer a path-traced reference
-// than the probes' own paths in a room lit through an opening, with a noise estimate that still
-// tracks the true error.
+// the irradiance is uniform, the same bits for any thread count and shard, and nearer a
+// path-traced reference than the probes' own paths in a room lit through an opening, with a
+// noise estimate that still tracks the true error.
 #include <gtest/gtest.h>
 
 #include <tbb/global_control.h>
@@ -12,7 +11,6 @@
 
 #include "transport/probe_bake.h"
 #include "transport/surface_cache.h"
-#include "example_room.h"
 #include "probe_accuracy.h"
 #include "real_scenes.h"
 #include "scene_builders.h"
@@ -63,7 +61,7 @@ TEST(SurfaceCache, SameBitsForAnyThreadCountAndShard) {
   const ProbeSet set = ProbeSet::Points(testing::FlatProbes());
   ProbeBakeSettings s;
   s.rays = 256;
-  s.cacheRays = 64;
+  s.cacheRays = 16;
   const ProbeBakeResult all = BakeProbes(w.world, {set}, s);
   EXPECT_GT(all.cacheCells, 0u);
   ProbeBakeResult one;
@@ -72,7 +70,7 @@ TEST(SurfaceCache, SameBitsForAnyThreadCountAndShard) {
     one = BakeProbes(w.world, {set}, s);
   }
   const ProbeBakeResult first = BakeProbeShard(w.world, {set}, s, Shard{0, 2}), second = BakeProbeShard(w.world, {set}, s, Shard{1, 2});
-  EXPECT_LE(first.cacheCells, all.cacheCells);  // a shard gathers only the cells its probes use (here all: they are shared)
+  EXPECT_LT(first.cacheCells, all.cacheCells);  // a shard gathers only the cells its probes see
   for (size_t k = 0; k < set.Count(); ++k) {
     const BakedProbe& shard = (k % 2 == 0 ? first : second).sets[0][k];
     for (int i = 0; i < 9; ++i)
@@ -84,31 +82,11 @@ TEST(SurfaceCache, SameBitsForAnyThreadCountAndShard) {
   }
 }
 
-TEST(SurfaceCache, AGridsProbesShareCellsAndCastFewerRaysThanTheirPaths) {
-  // 60 probes on a grid in the example room: its cells are shared by many probes, so the cache
-  // (first hits, gathers and the hits' shadow rays) casts fewer rays than the probes' own paths,
-  // and far fewer cells than rays land (a cell per few probe rays was the old cache's 4× cost).
-  const SkyWorld w(testing::ExampleRoom(), Environment(CorpusMapNamed("shared-courtyard"), 1.0, 0.0, {0, 0, 0}));
-  const ProbeSet set = ProbeSet::Grid({-1.7, 0.3, -2.2}, {1.7, 2.7, 2.2}, {5, 3, 4});
-  ProbeBakeSettings s;
-  s.rays = 512;
-  const ProbeBakeResult paths = BakeProbes(w.world, {set}, s);
-  s.cacheRays = 64;
-  const ProbeBakeResult cached = BakeProbes(w.world, {set}, s);
-  std::printf("[figure] example room, 60 probes x 512 rays: %llu rays with the cache (%zu cells, %llu of them the cache's), %llu as paths\n",
-              (unsigned long long)cached.rays, cached.cacheCells, (unsigned long long)cached.cacheRays, (unsigned long long)paths.rays);
-  EXPECT_LT(cached.rays, paths.rays);
-  EXPECT_GT(cached.cacheCells, 0u);
-  EXPECT_LT(cached.cacheCells * 16, set.Count() * size_t(s.rays));
-}
-
 TEST(SurfaceCache, NearerThePathTracedReferenceInARoomLitThroughAnOpening) {
   // The room of real_scenes.h under a low sun (sunrise) and under a studio's lamps, three probes,
   // four seeds at 1024 rays, against 65,536 rays traced as paths without the cache (independent
-  // of the cache's bias): with 512 gathers per 128 landing rays the cache's RMS error must be
-  // under the paths' own (sunrise 0.19 -> 0.09, the studio 0.20 -> 0.16: its lamps seen through
-  // the opening are left), and its noise estimate (the groups' spread plus the cells'
-  // variance) within 0.7–1.5× the true error of L_0.
+  // of the cache's bias): the cache's RMS error must be well under the paths' own, and its noise
+  // estimate (the groups' spread plus the cells' variance) within 0.7–1.5× the true error of L_0.
   double estimated = 0, actual = 0;
   int n = 0;
   for (const char* name : {"sunrise", "shared-studio"}) {
@@ -126,7 +104,7 @@ TEST(SurfaceCache, NearerThePathTracedReferenceInARoomLitThroughAnOpening) {
       s.seed = uint64_t(seed);
       s.cacheRays = 0;
       const auto plain = Bake(w.world, points, s);
-      s.cacheRays = 512;
+      s.cacheRays = 64;
       const auto got = Bake(w.world, points, s);
       for (size_t p = 0; p < points.size(); ++p, ++n) {
         cached += std::pow(RelativeRmsError(got[p].sh, reference[p].sh), 2);
@@ -138,7 +116,7 @@ TEST(SurfaceCache, NearerThePathTracedReferenceInARoomLitThroughAnOpening) {
     cached = std::sqrt(cached / 12);
     paths = std::sqrt(paths / 12);
     std::printf("[figure] %s, room: RMS error %.4f of |L_0| with the cache, %.4f with paths alone\n", name, cached, paths);
-    EXPECT_LT(cached, 0.85 * paths);
+    EXPECT_LT(cached, 0.6 * paths);
   }
   estimated = std::sqrt(estimated / n);
   actual = std::sqrt(actual / n);

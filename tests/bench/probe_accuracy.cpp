@@ -42,7 +42,6 @@ int main(int argc, char** argv) {
   std::vector<double> all[2], plainAll[2];
   double noise2 = 0, error2 = 0;
   int noiseCount = 0;
-  uint64_t cast[2] = {0, 0};  // rays the 1024-ray bakes cast, per scene
   std::printf("%-28s %-5s %9s %9s %9s %9s\n", "map", "scene", "median", "worst", "plain med", "plain wst");
   for (const testing::CorpusMap& c : testing::CorpusMaps()) {
     if (!only.empty() && only.find("," + c.name + ",") == std::string::npos) continue;
@@ -61,9 +60,7 @@ int main(int argc, char** argv) {
       s.cacheRays = cacheRays;
       for (int seed = 1; seed <= seeds; ++seed) {
         s.seed = uint64_t(seed);
-        const ProbeBakeResult result = BakeProbes(w.world, {set}, s);
-        cast[scene] += result.rays;
-        const auto& got = result.sets[0];
+        const auto got = BakeProbes(w.world, {set}, s).sets[0];
         for (size_t p = 0; p < points.size(); ++p) {
           errors.push_back(testing::RelativeRmsError(got[p].sh, reference[p].sh));
           plain.push_back(testing::RelativeRmsError(testing::PlainProbeSum(w.world, points[p], s.rays, s.seed, p), reference[p].sh));
@@ -80,9 +77,8 @@ int main(int argc, char** argv) {
     }
   }
   for (int scene = 0; scene < 2; ++scene)
-    std::printf("corpus, %s (%zu probe bakes): median %.2f%%, worst %.2f%%; plain sum median %.2f%%, worst %.2f%%; %.0f rays cast per probe\n",
-                scene == 0 ? "city" : "flat", all[scene].size(), 100 * Median(all[scene]), 100 * Worst(all[scene]), 100 * Median(plainAll[scene]),
-                100 * Worst(plainAll[scene]), all[scene].empty() ? 0.0 : double(cast[scene]) / all[scene].size());
+    std::printf("corpus, %s (%zu probe bakes): median %.2f%%, worst %.2f%%; plain sum median %.2f%%, worst %.2f%%\n", scene == 0 ? "city" : "flat",
+                all[scene].size(), 100 * Median(all[scene]), 100 * Worst(all[scene]), 100 * Median(plainAll[scene]), 100 * Worst(plainAll[scene]));
   std::printf("noise estimate %.4f against the true relative error of L_0 %.4f (RMS over all): %.2fx\n", std::sqrt(noise2 / noiseCount),
               std::sqrt(error2 / noiseCount), std::sqrt(noise2 / error2));
   return 0;
