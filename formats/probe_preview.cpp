@@ -1,10 +1,10 @@
-#include "formats/probe_preview.h"
+#include "probebake/formats/probe_preview.h"
 
 #include <algorithm>
 
-#include "core/error.h"
-#include "formats/texture_file.h"
-#include "sh/coeffs.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/texture_file.h"
+#include "probebake/sh/coeffs.h"
 
 namespace probebake {
 namespace {

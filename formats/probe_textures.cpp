@@ -1,8 +1,8 @@
-#include "formats/probe_textures.h"
+#include "probebake/formats/probe_textures.h"
 
 #include <filesystem>
 
-#include "formats/texture_file.h"
+#include "probebake/formats/texture_file.h"
 
 namespace probebake {
 

@@ -1,9 +1,9 @@
-#include "formats/texture_file.h"
+#include "probebake/formats/texture_file.h"
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/dds.h"
-#include "formats/ktx2.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/dds.h"
+#include "probebake/formats/ktx2.h"
 
 namespace probebake {
 

@@ -12,8 +12,8 @@
 // if there is one.
 #include <string>
 
-#include "formats/image_file.h"
-#include "formats/texture.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/formats/texture.h"
 
 namespace probebake {
 

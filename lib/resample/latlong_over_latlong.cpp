@@ -1,12 +1,12 @@
-#include "resample/latlong_over_latlong.h"
+#include "probebake/resample/latlong_over_latlong.h"
 
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "core/error.h"
-#include "sphere/texel_loop.h"
+#include "probebake/core/error.h"
+#include "probebake/sphere/texel_loop.h"
 
 namespace probebake {
 namespace {

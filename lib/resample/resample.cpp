@@ -1,4 +1,4 @@
-#include "resample/resample.h"
+#include "probebake/resample/resample.h"
 
 #include <algorithm>
 #include <array>
@@ -6,11 +6,11 @@
 #include <limits>
 #include <vector>
 
-#include "resample/conservative_remap.h"
-#include "resample/latlong_over_cube.h"
-#include "resample/latlong_over_latlong.h"
-#include "sphere/sampler.h"
-#include "sphere/texel_loop.h"
+#include "probebake/resample/conservative_remap.h"
+#include "probebake/resample/latlong_over_cube.h"
+#include "probebake/resample/latlong_over_latlong.h"
+#include "probebake/sphere/sampler.h"
+#include "probebake/sphere/texel_loop.h"
 
 namespace probebake {
 

@@ -1,12 +1,12 @@
-#include "sh/projection.h"
+#include "probebake/sh/projection.h"
 
 
 #include <vector>
 
-#include "core/error.h"
-#include "sh/quadrature.h"
-#include "sphere/disc.h"
-#include "sphere/texel_loop.h"
+#include "probebake/core/error.h"
+#include "probebake/sh/quadrature.h"
+#include "probebake/sphere/disc.h"
+#include "probebake/sphere/texel_loop.h"
 
 namespace probebake {
 namespace {

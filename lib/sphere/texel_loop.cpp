@@ -1,4 +1,4 @@
-#include "sphere/texel_loop.h"
+#include "probebake/sphere/texel_loop.h"
 
 #include <tbb/parallel_for.h>
 

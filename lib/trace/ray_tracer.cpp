@@ -1,4 +1,4 @@
-#include "trace/ray_tracer.h"
+#include "probebake/trace/ray_tracer.h"
 
 #include <embree3/rtcore.h>
 
@@ -9,7 +9,7 @@
 #include <mutex>
 #include <string>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 

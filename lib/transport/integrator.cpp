@@ -1,8 +1,8 @@
-#include "transport/integrator.h"
+#include "probebake/transport/integrator.h"
 
 #include <algorithm>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 

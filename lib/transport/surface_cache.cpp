@@ -1,11 +1,11 @@
-#include "transport/surface_cache.h"
+#include "probebake/transport/surface_cache.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "transport/probe_bake.h"
+#include "probebake/transport/probe_bake.h"
 
 namespace probebake {
 namespace {

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <formats/ktx2.h>
-#include <sphere/env_map.h>
+#include <probebake/formats/ktx2.h>
+#include <probebake/sphere/env_map.h>
 
 int main(int argc, char** argv) {
   using namespace probebake;
