@@ -61,65 +61,107 @@ pkg_check_modules(STB REQUIRED stb)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 
-# ---- lib/: math and algorithms, no files, no flags -------------------------------------------
-file(GLOB_RECURSE PROBEBAKE_LIB_SOURCES CONFIGURE_DEPENDS lib/*.cpp)
-add_library(probebake STATIC ${PROBEBAKE_LIB_SOURCES})
-add_library(probebake::probebake ALIAS probebake)
-target_include_directories(probebake PUBLIC
+# ---- lib/ and formats/: two libraries, each with the readers and writers of its own files ------
+# probebake::maths   lib/{core,image,sphere,resample,sh,prefilter}: layouts, resampling, SH,
+#                    roughness chains, images. glm in its headers; TBB inside. No Embree.
+# probebake::formats formats/ for images, textures and env maps (EXR, KTX2, DDS, the OpenImageIO
+#                    bridge, glTF IBL). On the maths; OpenEXR inside. No Embree, no tinygltf.
+# probebake::baker   lib/{scene,trace,transport}: the scene, Embree tracing, the light transport.
+# probebake::baker_formats formats/ for scenes and bakes (glTF scenes, bake descriptions, probe
+#                    and part files). On the baker and formats; tinygltf, Draco, meshoptimizer inside.
+# probebake::probebake all four, for a consumer that wants everything.
+# A header named *_detail.h is private to the library (platform intrinsics, Embree's packet layout,
+# benchmark hooks) and is not installed.
+set(PROBEBAKE_MATHS_FOLDERS core image sphere resample sh prefilter)
+set(PROBEBAKE_BAKER_FOLDERS scene trace transport)
+# formats/ files that read or write scenes and bakes; every other formats/*.cpp is in formats.
+set(PROBEBAKE_BAKER_FORMATS bake_description bake_limits gltf_compression gltf_files gltf_scene inside_geometry
+    part_file probe_file probe_preview probe_textures)
+function(probebake_sources out root)
+  set(sources)
+  foreach(folder ${ARGN})
+    file(GLOB folder_sources CONFIGURE_DEPENDS ${root}/${folder}/*.cpp)
+    list(APPEND sources ${folder_sources})
+  endforeach()
+  set(${out} ${sources} PARENT_SCOPE)
+endfunction()
+
+probebake_sources(PROBEBAKE_MATHS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lib ${PROBEBAKE_MATHS_FOLDERS})
+add_library(probebake_maths STATIC ${PROBEBAKE_MATHS_SOURCES})
+target_include_directories(probebake_maths PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
-target_link_libraries(probebake PUBLIC glm::glm PRIVATE TBB::tbb embree $<BUILD_INTERFACE:probebake_warnings>)
-target_compile_definitions(probebake PUBLIC GLM_FORCE_XYZW_ONLY)
+target_link_libraries(probebake_maths PUBLIC glm::glm PRIVATE TBB::tbb $<BUILD_INTERFACE:probebake_warnings>)
 
-# ---- formats/: readers and writers -------------------------------------------------------------
+probebake_sources(PROBEBAKE_BAKER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lib ${PROBEBAKE_BAKER_FOLDERS})
+add_library(probebake_baker STATIC ${PROBEBAKE_BAKER_SOURCES})
+target_link_libraries(probebake_baker PUBLIC probebake_maths PRIVATE TBB::tbb embree $<BUILD_INTERFACE:probebake_warnings>)
+
 set(PROBEBAKE_OIIO_PLUGIN_NAME probebake_oiio)
 file(GLOB PROBEBAKE_FORMATS_SOURCES CONFIGURE_DEPENDS formats/*.cpp)
 list(FILTER PROBEBAKE_FORMATS_SOURCES EXCLUDE REGEX "oiio_plugin\\.cpp$")
+set(PROBEBAKE_BAKER_FORMATS_SOURCES ${PROBEBAKE_BAKER_FORMATS})
+list(TRANSFORM PROBEBAKE_BAKER_FORMATS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/formats/)
+list(TRANSFORM PROBEBAKE_BAKER_FORMATS_SOURCES APPEND .cpp)
+list(REMOVE_ITEM PROBEBAKE_FORMATS_SOURCES ${PROBEBAKE_BAKER_FORMATS_SOURCES})
 add_library(probebake_formats STATIC ${PROBEBAKE_FORMATS_SOURCES})
-add_library(probebake::formats ALIAS probebake_formats)
-set_target_properties(probebake_formats PROPERTIES EXPORT_NAME formats)
 target_include_directories(probebake_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
-target_link_libraries(probebake_formats PUBLIC probebake PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
+target_link_libraries(probebake_formats PUBLIC probebake_maths PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:probebake_warnings>)
-target_include_directories(probebake_formats PRIVATE ${STB_INCLUDE_DIRS})
 target_compile_definitions(probebake_formats PRIVATE
   PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"
   PROBEBAKE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/probebake")
 
+add_library(probebake_baker_formats STATIC ${PROBEBAKE_BAKER_FORMATS_SOURCES})
+target_link_libraries(probebake_baker_formats PUBLIC probebake_formats probebake_baker
+                      PRIVATE TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
+                      nlohmann_json::nlohmann_json $<BUILD_INTERFACE:probebake_warnings>)
+target_include_directories(probebake_baker_formats PRIVATE ${STB_INCLUDE_DIRS})
+
+add_library(probebake INTERFACE)
+target_link_libraries(probebake INTERFACE probebake_baker_formats probebake_formats probebake_baker probebake_maths)
+foreach(name maths formats baker baker_formats probebake)
+  set(target probebake_${name})
+  if(name STREQUAL "probebake")
+    set(target probebake)
+  endif()
+  add_library(probebake::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+endforeach()
+
 # OpenImageIO and OpenColorIO live in a module loaded on first use: linking them costs ~0.3 s and
 # 130 MB at every start (../shared/NOTES.md), which the EXR / KTX2 / DDS path must not pay.
 add_library(${PROBEBAKE_OIIO_PLUGIN_NAME} MODULE formats/oiio_plugin.cpp)
-target_link_libraries(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE probebake_formats probebake PkgConfig::OIIO PkgConfig::OCIO)
-target_include_directories(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(${PROBEBAKE_OIIO_PLUGIN_NAME} PRIVATE probebake_formats PkgConfig::OIIO PkgConfig::OCIO)
 set_target_properties(${PROBEBAKE_OIIO_PLUGIN_NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # ---- bake/jobs/: one job per command (a spec in, files out), called by the command line and tests -
 file(GLOB PROBEBAKE_JOBS_SOURCES CONFIGURE_DEPENDS bake/jobs/*.cpp)
 add_library(probebake_jobs STATIC ${PROBEBAKE_JOBS_SOURCES})
 target_include_directories(probebake_jobs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(probebake_jobs PUBLIC probebake_formats probebake PRIVATE nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
+target_link_libraries(probebake_jobs PUBLIC probebake PRIVATE nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
 
 # ---- bake/: the command line -------------------------------------------------------------------
 file(GLOB PROBEBAKE_CLI_SOURCES CONFIGURE_DEPENDS bake/*.cpp)
 # Two executables from the same sources (bake/forward.h): `probebake`, which runs every command
 # but hands `probes` and `capture` to `probebake-bake`, the only one that loads Embree and tinygltf.
-foreach(cli probebake_cli probebake_baker)
+foreach(cli probebake_cli probebake_bake_cli)
   add_executable(${cli} ${PROBEBAKE_CLI_SOURCES})
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${cli} PRIVATE probebake_jobs probebake_formats probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
+  target_link_libraries(${cli} PRIVATE probebake_jobs probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
   target_compile_definitions(${cli} PRIVATE PROBEBAKE_LIBEXEC_INSTALL_DIR="${CMAKE_INSTALL_LIBEXECDIR}/probebake")
   add_dependencies(${cli} ${PROBEBAKE_OIIO_PLUGIN_NAME})
 endforeach()
 set_target_properties(probebake_cli PROPERTIES OUTPUT_NAME probebake)
-set_target_properties(probebake_baker PROPERTIES OUTPUT_NAME probebake-bake)
+set_target_properties(probebake_bake_cli PROPERTIES OUTPUT_NAME probebake-bake)
 target_compile_definitions(probebake_cli PRIVATE PROBEBAKE_FORWARD_BAKE)
 # Without --as-needed the light one would still name libembree3 and libtinygltf (the static
 # libraries carry them) and pay for loading them.
 target_link_options(probebake_cli PRIVATE -Wl,--as-needed)
-add_dependencies(probebake_cli probebake_baker)
+add_dependencies(probebake_cli probebake_bake_cli)
 
 # ---- runtime/: the reader engines link (standard library only) -----------------------------------
 add_subdirectory(runtime)
@@ -147,13 +189,15 @@ if(SCDOC)
 endif()
 
 # ---- install and package config ------------------------------------------------------------------
-install(TARGETS probebake probebake_formats EXPORT probebakeTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Two export sets, so that find_package(probebake COMPONENTS maths) loads the maths and formats
+# without looking up Embree or tinygltf (cmake/probebakeConfig.cmake.in).
+install(TARGETS probebake_maths probebake_formats EXPORT probebakeMathsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS probebake_baker probebake_baker_formats probebake EXPORT probebakeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS probebake_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS probebake_baker RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/probebake)
+install(TARGETS probebake_bake_cli RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/probebake)
 install(TARGETS ${PROBEBAKE_OIIO_PLUGIN_NAME} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/probebake)
-install(DIRECTORY lib/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake FILES_MATCHING PATTERN "*.h")
-install(DIRECTORY formats/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake/formats FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY lib/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake FILES_MATCHING PATTERN "*.h" PATTERN "*_detail.h" EXCLUDE)
+install(DIRECTORY formats/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/probebake/formats FILES_MATCHING PATTERN "*.h" PATTERN "*_detail.h" EXCLUDE)
 if(PROBEBAKE_MAN_PAGES)
   foreach(page ${PROBEBAKE_MAN_PAGES})
     get_filename_component(name ${page} NAME)
@@ -161,6 +205,7 @@ if(PROBEBAKE_MAN_PAGES)
     install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man${section})
   endforeach()
 endif()
+install(EXPORT probebakeMathsTargets NAMESPACE probebake:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/probebake)
 install(EXPORT probebakeTargets NAMESPACE probebake:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/probebake)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/probebakeConfig.cmake.in ${CMAKE_BINARY_DIR}/probebakeConfig.cmake

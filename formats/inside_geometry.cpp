@@ -21,7 +21,11 @@ std::string SourceText(const TriangleSource& s) {
   auto named = [](const char* kind, const std::string& name, int index) {
     std::string text = kind;
     if (!name.empty()) text += " '" + name + "'";
-    if (index >= 0) text += name.empty() ? " " + std::to_string(index) : " (" + std::to_string(index) + ")";
+    if (index >= 0) {  // appended piece by piece: g++ 12 warns falsely (-Wrestrict) on " " + std::string
+      text += name.empty() ? " " : " (";
+      text += std::to_string(index);
+      if (!name.empty()) text += ")";
+    }
     return text;
   };
   if (s.meshIndex < 0 && s.mesh.empty()) return "an unnamed mesh";

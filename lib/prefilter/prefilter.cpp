@@ -11,7 +11,7 @@
 #include "prefilter/lobe_convolution.h"
 #include "resample/resample.h"
 #include "sh/projection.h"
-#include "sphere/sampler.h"
+#include "sphere/sampler_detail.h"
 
 namespace probebake {
 namespace {

@@ -11,7 +11,7 @@
 #include "resample/conservative_remap.h"
 #include "resample/latlong_over_cube.h"
 #include "resample/latlong_over_latlong.h"
-#include "sphere/sampler.h"
+#include "sphere/sampler_detail.h"
 
 namespace probebake {
 

@@ -10,7 +10,7 @@
 // float rounding), a same-size conversion in the same layout returns the input unchanged, and a
 // one-texel sun stays where it was, with its energy.
 // Where the output is finer still (magnification), a texel is the solid-angle-weighted mean of
-// bilinear taps (sphere/sampler.h, continuous across every seam): one at its centre, or 2×2 where
+// bilinear taps (sphere/sampler_detail.h, continuous across every seam): one at its centre, or 2×2 where
 // it covers more than 0.16 of an input texel. That is smooth, but not energy exact: a magnified
 // region's integral moves by the bilinear filter's error (see the README's "How it resamples").
 // Disc-layout output texels outside the disc get alpha 0 and the colour of their own footprint's

@@ -1,4 +1,4 @@
-#include "sphere/sampler.h"
+#include "sphere/sampler_detail.h"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,5 @@
 #include "trace/ray_tracer.h"
+#include "trace/ray_tracer_detail.h"
 
 #include <embree3/rtcore.h>
 
@@ -154,7 +155,7 @@ RayTracer::~RayTracer() {
   if (embree_->device) rtcReleaseDevice(embree_->device);
 }
 
-RTCScene RayTracer::NativeScene() const { return embree_->scene; }
+RTCScene RayTracerHooks::NativeScene(const RayTracer& tracer) { return tracer.embree_->scene; }
 
 namespace {
 

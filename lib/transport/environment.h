@@ -48,11 +48,7 @@ class Environment {
   // the texel; Prefetch(u) first lets the caller hide the table read behind other work (the
   // table misses cache, and the miss was a tenth of a probe bake).
   std::optional<Sample> Draw(double u, Rng& rng) const;
-  void Prefetch(double u) const {
-    if (u < peakShare_ || alias_.empty()) return;
-    if (peakShare_ > 0.0) u = (u - peakShare_) / (1.0 - peakShare_);
-    __builtin_prefetch(&alias_[std::min(alias_.size() - 1, size_t(u * double(alias_.size())))]);
-  }
+  inline void Prefetch(double u) const;  // environment_detail.h (a compiler builtin: not installed)
   double Pdf(const Vec3& unitDirection) const;
 
   // ∫ Radiance(d) Y_i(d) dω, exactly for the map as Radiance reads it (ProjectEnvMap: each texel

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "trace/ray_tracer_detail.h"
+#include "transport/environment_detail.h"
 
 namespace probebake {
 

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "transport/surface_cache.h"
+#include "trace/ray_tracer_detail.h"
 #include "core/error.h"
 #include "sh/projection.h"
 #include "sphere/latlong.h"

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "transport/probe_bake.h"
+#include "trace/ray_tracer_detail.h"
 
 namespace probebake {
 namespace {

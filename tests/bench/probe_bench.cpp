@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "transport/probe_bake.h"
+#include "trace/ray_tracer_detail.h"
 #include "formats/bake_description.h"
 #include "formats/env_map_file.h"
 #include "formats/gltf_scene.h"
@@ -65,9 +66,9 @@ std::vector<RecordedRay> RecordBakeRays(size_t wavePaths) {
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
   BakeWorld world = e.world;
   world.wavePaths = wavePaths;
-  e.tracer.Record(&recorded);
+  RayTracerHooks::Record(e.tracer, &recorded);
   BakeProbes(world, e.description.sets, e.description.probe);
-  e.tracer.Record(nullptr);
+  RayTracerHooks::Record(e.tracer, nullptr);
   return recorded;
 }
 
@@ -118,7 +119,7 @@ struct SingleRays {
 void BM_ProbeBareEmbreeSameRays(benchmark::State& state) {
   ExampleBake& e = Example();
   const SingleRays rays(RecordBakeRays(state.range(0) == 0 ? e.world.wavePaths : 1));
-  for (auto _ : state) rays.Replay(e.tracer.NativeScene());
+  for (auto _ : state) rays.Replay(RayTracerHooks::NativeScene(e.tracer));
   state.counters["rays_per_s"] = benchmark::Counter(double(rays.rays.size()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["rays"] = double(rays.rays.size());
 }
@@ -139,10 +140,10 @@ void BM_ProbeBakeAgainstBareEmbree(benchmark::State& state) {
     benchmark::DoNotOptimize(BakeProbes(e.world, e.description.sets, e.description.probe).rays);
     const double bake = seconds(t);
     t = std::chrono::steady_clock::now();
-    waveOrder.Replay(e.tracer.NativeScene());
+    waveOrder.Replay(RayTracerHooks::NativeScene(e.tracer));
     const double wave = seconds(t);
     t = std::chrono::steady_clock::now();
-    pathOrder.Replay(e.tracer.NativeScene());
+    pathOrder.Replay(RayTracerHooks::NativeScene(e.tracer));
     const double bare = std::min(wave, seconds(t));
     ratios.push_back(bare / bake);
     bakes.push_back(bake * 1e3);
@@ -164,7 +165,7 @@ BENCHMARK(BM_ProbeBakeAgainstBareEmbree)->Unit(benchmark::kMillisecond)->UseReal
 void BM_ProbeBareEmbreePackets(benchmark::State& state) {
   ExampleBake& e = Example();
   const std::vector<RecordedRay> recorded = RecordBakeRays(e.world.wavePaths);
-  const RTCScene scene = e.tracer.NativeScene();
+  const RTCScene scene = RayTracerHooks::NativeScene(e.tracer);
   for (auto _ : state) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);

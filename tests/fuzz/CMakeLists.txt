@@ -30,7 +30,7 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 # -O1 and no debug info: enough for ASan's reports, and the build stays inside ctest's budget.
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(-O1 ${SANITIZE} -fsanitize=fuzzer-no-link)
-add_compile_definitions(GLM_FORCE_XYZW_ONLY PROBEBAKE_VERSION="fuzz")
+add_compile_definitions(PROBEBAKE_VERSION="fuzz")
 add_link_options(${SANITIZE})
 
 # Only the parts of lib/ the readers reach (the linker takes what is used from the archive).

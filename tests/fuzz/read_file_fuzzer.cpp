@@ -18,7 +18,7 @@
 #include "formats/ktx2.h"
 #include "formats/oiio_plugin_api.h"
 #include "formats/part_file.h"
-#include "sphere/sampler.h"
+#include "sphere/sampler_detail.h"
 
 namespace {
 

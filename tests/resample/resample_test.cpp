@@ -13,7 +13,7 @@
 #include "formats/env_map_file.h"
 #include "image/sanitize.h"
 #include "resample/resample.h"
-#include "sphere/sampler.h"
+#include "sphere/sampler_detail.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "sphere/cube.h"
 #include "sphere/env_map.h"
-#include "sphere/sampler.h"
+#include "sphere/sampler_detail.h"
 #include "test_support.h"
 
 namespace probebake {

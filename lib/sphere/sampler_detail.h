@@ -1,4 +1,6 @@
 #pragma once
+// Private to lib/ (not installed): its interface is SSE (__m128), inline for the resampler and
+// the prefilter, which call it per tap.
 // Bilinear lookup of an environment map by direction, continuous across every place where a
 // layout's image edge is not an edge of the sphere: cube edges and corners, the lat-long seam and
 // both poles, the octahedral fold, the disc rim. Each face is copied once into an image with a
