@@ -72,8 +72,8 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 # probebake::probebake all four, for a consumer that wants everything.
 # A header named *_detail.h is private to the library (platform intrinsics, Embree's packet layout,
 # benchmark hooks) and is not installed.
-set(PROBEBAKE_MATHS_FOLDERS core image sphere resample sh prefilter)
-set(PROBEBAKE_BAKER_FOLDERS scene trace transport)
+include(cmake/probebake_include_tree.cmake)  # the folder lists and build/include/probebake/
+probebake_include_tree(${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/include)
 # formats/ files that read or write scenes and bakes; every other formats/*.cpp is in formats.
 set(PROBEBAKE_BAKER_FORMATS bake_description bake_limits gltf_compression gltf_files gltf_scene inside_geometry
     part_file probe_file probe_preview probe_textures)
@@ -89,8 +89,8 @@ endfunction()
 probebake_sources(PROBEBAKE_MATHS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lib ${PROBEBAKE_MATHS_FOLDERS})
 add_library(probebake_maths STATIC ${PROBEBAKE_MATHS_SOURCES})
 target_include_directories(probebake_maths PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(probebake_maths PUBLIC glm::glm PRIVATE TBB::tbb $<BUILD_INTERFACE:probebake_warnings>)
 
 probebake_sources(PROBEBAKE_BAKER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lib ${PROBEBAKE_BAKER_FOLDERS})
@@ -105,9 +105,6 @@ list(TRANSFORM PROBEBAKE_BAKER_FORMATS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DI
 list(TRANSFORM PROBEBAKE_BAKER_FORMATS_SOURCES APPEND .cpp)
 list(REMOVE_ITEM PROBEBAKE_FORMATS_SOURCES ${PROBEBAKE_BAKER_FORMATS_SOURCES})
 add_library(probebake_formats STATIC ${PROBEBAKE_FORMATS_SOURCES})
-target_include_directories(probebake_formats PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/probebake>)
 target_link_libraries(probebake_formats PUBLIC probebake_maths PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:probebake_warnings>)
 target_compile_definitions(probebake_formats PRIVATE

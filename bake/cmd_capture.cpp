@@ -7,8 +7,8 @@
 #include "bake/enum_flags.h"
 #include "bake/forward.h"
 #include "bake/scene_flags.h"
-#include "core/error.h"
-#include "formats/bake_description.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/bake_description.h"
 #ifndef PROBEBAKE_FORWARD_BAKE
 #include "bake/jobs/capture_job.h"
 #endif

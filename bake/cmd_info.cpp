@@ -9,11 +9,11 @@
 #include "bake/command.h"
 #include "bake/enum_flags.h"
 #include "bake/forward.h"
-#include "core/error.h"
-#include "formats/env_map_file.h"
-#include "formats/gltf_scene.h"
-#include "image/sanitize.h"
-#include "sphere/env_map.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/formats/gltf_scene.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake::cli {
 namespace {

@@ -11,9 +11,9 @@
 #include "bake/command.h"
 #include "bake/forward.h"
 #include "bake/text_output.h"
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/part_file.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/part_file.h"
 #ifndef PROBEBAKE_FORWARD_BAKE
 #include "bake/jobs/probe_job.h"
 #endif

@@ -7,7 +7,7 @@
 
 #include "bake/command.h"
 #include "bake/enum_flags.h"
-#include "core/error.h"
+#include "probebake/core/error.h"
 #include "bake/jobs/prefilter_job.h"
 
 namespace probebake::cli {

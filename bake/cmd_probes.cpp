@@ -14,8 +14,8 @@
 #include "bake/forward.h"
 #include "bake/scene_flags.h"
 #include "bake/shard_flag.h"
-#include "core/error.h"
-#include "formats/bake_description.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/bake_description.h"
 #ifndef PROBEBAKE_FORWARD_BAKE
 #include "bake/jobs/probe_job.h"
 #endif

@@ -19,9 +19,9 @@
 #include "bake/enum_flags.h"
 #include "bake/shard_flag.h"
 #include "bake/text_output.h"
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/part_file.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/part_file.h"
 #include "bake/jobs/sh_job.h"
 
 namespace probebake::cli {

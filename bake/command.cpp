@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "formats/half_float.h"
+#include "probebake/formats/half_float.h"
 #include <iostream>
 #include <stdexcept>
 
-#include "formats/input_limits.h"
+#include "probebake/formats/input_limits.h"
 
 namespace probebake::cli {
 namespace {

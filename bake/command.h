@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "formats/bake_limits.h"
+#include "probebake/formats/bake_limits.h"
 
 namespace probebake::cli {
 

@@ -1,6 +1,6 @@
 #include "bake/enum_flags.h"
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake::cli {
 

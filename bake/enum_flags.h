@@ -5,13 +5,13 @@
 #include <optional>
 #include <string>
 
-#include "formats/env_map_file.h"
-#include "formats/image_file.h"
-#include "formats/texture.h"
-#include "image/sanitize.h"
-#include "prefilter/lobes.h"
-#include "sh/convention.h"
-#include "sh/window.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/formats/texture.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/prefilter/lobes.h"
+#include "probebake/sh/convention.h"
+#include "probebake/sh/window.h"
 
 namespace probebake::cli {
 

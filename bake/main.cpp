@@ -10,8 +10,8 @@
 
 #include "bake/command.h"
 #include "bake/forward.h"
-#include "core/error.h"
-#include "formats/atomic_file.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
 
 namespace {
 

@@ -4,11 +4,11 @@
 #include <sstream>
 
 #include "bake/command.h"
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/bake_limits.h"
-#include "formats/env_map_file.h"
-#include "formats/input_limits.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/bake_limits.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/formats/input_limits.h"
 
 namespace probebake::cli {
 

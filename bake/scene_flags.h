@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/math.h"
-#include "formats/bake_description.h"
+#include "probebake/core/math.h"
+#include "probebake/formats/bake_description.h"
 
 namespace probebake::cli {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake::cli {
 namespace {

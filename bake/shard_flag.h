@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "core/shard.h"
+#include "probebake/core/shard.h"
 
 namespace probebake::cli {
 

@@ -3,7 +3,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake::cli {
 

@@ -7,7 +7,7 @@
 #include <ostream>
 #include <string>
 
-#include "formats/atomic_file.h"
+#include "probebake/formats/atomic_file.h"
 
 namespace probebake::cli {
 

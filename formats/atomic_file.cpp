@@ -1,4 +1,4 @@
-#include "formats/atomic_file.h"
+#include "probebake/formats/atomic_file.h"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -21,7 +21,7 @@
 #include <set>
 #include <utility>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "formats/bake_description.h"
+#include "probebake/formats/bake_description.h"
 
 #include <nlohmann/json.hpp>
 
@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
-#include "core/error.h"
-#include "formats/bake_limits.h"
-#include "formats/env_map_file.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/bake_limits.h"
+#include "probebake/formats/env_map_file.h"
 
 namespace probebake {
 namespace {

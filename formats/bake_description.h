@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "transport/light_model.h"
-#include "transport/probe_bake.h"
-#include "sh/convention.h"
+#include "probebake/transport/light_model.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/sh/convention.h"
 
 namespace probebake {
 

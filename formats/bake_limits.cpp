@@ -1,9 +1,9 @@
-#include "formats/bake_limits.h"
+#include "probebake/formats/bake_limits.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace {

@@ -6,7 +6,7 @@
 // range; values past them are rejected up front rather than baked into NaN or Inf.
 #include <string>
 
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "formats/byte_io.h"
+#include "probebake/formats/byte_io.h"
 
 #include <cerrno>
 

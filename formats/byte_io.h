@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 

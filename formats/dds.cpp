@@ -1,14 +1,14 @@
-#include "formats/dds.h"
+#include "probebake/formats/dds.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 
-#include "core/error.h"
-#include "formats/byte_io.h"
-#include "formats/file_bytes.h"
-#include "formats/input_limits.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/byte_io.h"
+#include "probebake/formats/file_bytes.h"
+#include "probebake/formats/input_limits.h"
 
 namespace probebake {
 namespace {

@@ -6,7 +6,7 @@
 // Checked by ../shared/tools/texcheck/dds_check.mjs and the npm package parse-dds.
 #include <string>
 
-#include "formats/texture.h"
+#include "probebake/formats/texture.h"
 
 namespace probebake {
 

@@ -1,13 +1,13 @@
-#include "formats/env_map_file.h"
+#include "probebake/formats/env_map_file.h"
 
 #include <filesystem>
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/dds.h"
-#include "formats/ktx2.h"
-#include "resample/resample.h"
-#include "sphere/cube.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/dds.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sphere/cube.h"
 
 namespace probebake {
 namespace fs = std::filesystem;

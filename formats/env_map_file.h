@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "formats/image_file.h"
-#include "formats/texture.h"
-#include "image/sanitize.h"
-#include "sphere/cube_atlas.h"
-#include "sphere/env_map.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/formats/texture.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/sphere/cube_atlas.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

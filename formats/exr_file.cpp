@@ -1,4 +1,4 @@
-#include "formats/exr_file.h"
+#include "probebake/formats/exr_file.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -15,10 +15,10 @@
 #include <mutex>
 #include <thread>
 
-#include "core/error.h"
-#include "formats/input_limits.h"
-#include "formats/file_bytes.h"
-#include "formats/half_float.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/input_limits.h"
+#include "probebake/formats/file_bytes.h"
+#include "probebake/formats/half_float.h"
 
 namespace probebake {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // OpenEXR through the OpenEXR library (linked directly: cheap to start, the common path).
-#include "formats/image_file.h"
+#include "probebake/formats/image_file.h"
 
 namespace probebake {
 

@@ -1,10 +1,10 @@
-#include "formats/file_bytes.h"
+#include "probebake/formats/file_bytes.h"
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "formats/gltf_compression.h"
+#include "probebake/formats/gltf_compression.h"
 
 #include <tiny_gltf.h>
 
@@ -7,8 +7,8 @@
 
 #include <cstring>
 
-#include "core/error.h"
-#include "formats/input_limits.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/input_limits.h"
 
 namespace probebake {
 namespace {

@@ -1,4 +1,4 @@
-#include "formats/gltf_files.h"
+#include "probebake/formats/gltf_files.h"
 
 #include <nlohmann/json.hpp>
 

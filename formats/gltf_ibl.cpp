@@ -1,4 +1,4 @@
-#include "formats/gltf_ibl.h"
+#include "probebake/formats/gltf_ibl.h"
 
 #include <nlohmann/json.hpp>
 
@@ -7,13 +7,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/image_file.h"
-#include "image/rgbd.h"
-#include "sh/convention.h"
-#include "sh/projection.h"
-#include "sphere/cube.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/image/rgbd.h"
+#include "probebake/sh/convention.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sphere/cube.h"
 
 namespace probebake {
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sphere/env_map.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

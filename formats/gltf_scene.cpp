@@ -1,4 +1,4 @@
-#include "formats/gltf_scene.h"
+#include "probebake/formats/gltf_scene.h"
 
 #include <stb_image.h>
 #include <tiny_gltf.h>
@@ -20,9 +20,9 @@
 #include <memory>
 #include <set>
 
-#include "core/error.h"
-#include "formats/gltf_compression.h"
-#include "formats/input_limits.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/gltf_compression.h"
+#include "probebake/formats/input_limits.h"
 
 namespace probebake {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "formats/half_float.h"
+#include "probebake/formats/half_float.h"
 
 #include <Imath/half.h>
 #include <cpuid.h>

@@ -1,11 +1,11 @@
-#include "formats/image_file.h"
+#include "probebake/formats/image_file.h"
 
 #include <algorithm>
 #include <filesystem>
 
-#include "core/error.h"
-#include "formats/exr_file.h"
-#include "formats/oiio_bridge.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/exr_file.h"
+#include "probebake/formats/oiio_bridge.h"
 
 namespace probebake {
 namespace {

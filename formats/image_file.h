@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "image/image.h"
+#include "probebake/image/image.h"
 
 namespace probebake {
 

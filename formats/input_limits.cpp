@@ -1,4 +1,4 @@
-#include "formats/input_limits.h"
+#include "probebake/formats/input_limits.h"
 
 #include <atomic>
 #include <cctype>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace {

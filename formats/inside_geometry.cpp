@@ -1,4 +1,4 @@
-#include "formats/inside_geometry.h"
+#include "probebake/formats/inside_geometry.h"
 
 #include <algorithm>
 #include <map>

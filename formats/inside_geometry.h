@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "transport/probe_bake.h"
-#include "scene/scene.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/scene/scene.h"
 
 namespace probebake {
 

@@ -1,13 +1,13 @@
-#include "formats/ktx2.h"
+#include "probebake/formats/ktx2.h"
 
 #include <algorithm>
 #include <cstring>
 #include <fstream>
 
-#include "core/error.h"
-#include "formats/byte_io.h"
-#include "formats/file_bytes.h"
-#include "formats/input_limits.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/byte_io.h"
+#include "probebake/formats/file_bytes.h"
+#include "probebake/formats/input_limits.h"
 
 namespace probebake {
 namespace {

@@ -7,7 +7,7 @@
 // Checked by ../shared/tools/texcheck/ktx2_check.mjs and the npm package ktx-parse.
 #include <string>
 
-#include "formats/texture.h"
+#include "probebake/formats/texture.h"
 
 namespace probebake {
 

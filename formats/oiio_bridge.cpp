@@ -1,4 +1,4 @@
-#include "formats/oiio_bridge.h"
+#include "probebake/formats/oiio_bridge.h"
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <mutex>
 #include <vector>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace fs = std::filesystem;

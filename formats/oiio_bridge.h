@@ -2,7 +2,7 @@
 // Loads the OpenImageIO plugin on first use. Looked for in $PROBEBAKE_PLUGIN_DIR, beside the
 // executable (the build tree), then in <prefix>/<libdir>/probebake (the install tree, from bin/ or
 // from libexec/probebake/).
-#include "formats/oiio_plugin_api.h"
+#include "probebake/formats/oiio_plugin_api.h"
 
 namespace probebake {
 

@@ -18,9 +18,9 @@
 #include <filesystem>
 #include <mutex>
 
-#include "core/error.h"
-#include "formats/input_limits.h"
-#include "formats/oiio_plugin_api.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/input_limits.h"
+#include "probebake/formats/oiio_plugin_api.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 

@@ -4,7 +4,7 @@
 // against a stale plugin found on the search path.
 #include <string>
 
-#include "formats/image_file.h"
+#include "probebake/formats/image_file.h"
 
 namespace probebake {
 

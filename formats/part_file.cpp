@@ -1,4 +1,4 @@
-#include "formats/part_file.h"
+#include "probebake/formats/part_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -9,8 +9,8 @@
 
 #include <sys/stat.h>
 
-#include "core/error.h"
-#include "sh/coeffs.h"
+#include "probebake/core/error.h"
+#include "probebake/sh/coeffs.h"
 
 namespace probebake {
 namespace {

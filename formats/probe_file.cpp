@@ -1,4 +1,4 @@
-#include "formats/probe_file.h"
+#include "probebake/formats/probe_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/byte_io.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/byte_io.h"
 
 namespace probebake {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "transport/adaptive_placement.h"
-#include "transport/probe_bake.h"
-#include "formats/probe_textures.h"
-#include "sh/convention.h"
+#include "probebake/transport/adaptive_placement.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/formats/probe_textures.h"
+#include "probebake/sh/convention.h"
 
 namespace probebake {
 

@@ -1,11 +1,11 @@
-#include "formats/probe_preview.h"
+#include "probebake/formats/probe_preview.h"
 
 #include <algorithm>
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/image_file.h"
-#include "sh/coeffs.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/sh/coeffs.h"
 
 namespace probebake {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "transport/probe_bake.h"
+#include "probebake/transport/probe_bake.h"
 
 namespace probebake {
 

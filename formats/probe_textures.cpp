@@ -1,10 +1,10 @@
-#include "formats/probe_textures.h"
+#include "probebake/formats/probe_textures.h"
 
 #include <filesystem>
 
-#include "formats/atomic_file.h"
-#include "formats/ktx2.h"
-#include "formats/texture.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/formats/texture.h"
 
 namespace probebake {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "transport/probe_bake.h"
-#include "sh/convention.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/sh/convention.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "formats/texture.h"
+#include "probebake/formats/texture.h"
 
 #include <Imath/half.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "formats/byte_io.h"
-#include "formats/half_float.h"
+#include "probebake/formats/byte_io.h"
+#include "probebake/formats/half_float.h"
 
 namespace probebake {
 namespace {

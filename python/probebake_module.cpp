@@ -11,13 +11,13 @@
 
 #include <cstring>
 
-#include "core/error.h"
-#include "formats/env_map_file.h"
-#include "sh/coeffs.h"
-#include "sh/projection.h"
-#include "sh/rotation.h"
-#include "sphere/env_map.h"
-#include "sphere/latlong.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sh/rotation.h"
+#include "probebake/sphere/env_map.h"
+#include "probebake/sphere/latlong.h"
 
 namespace py = pybind11;
 

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "formats/env_map_file.h"
-#include "formats/exr_file.h"
-#include "image/sanitize.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/formats/exr_file.h"
+#include "probebake/image/sanitize.h"
 
 namespace probebake::testing {
 namespace fs = std::filesystem;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/math.h"
-#include "sphere/env_map.h"
+#include "probebake/core/math.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake::testing {
 

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <map>
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/bake_limits.h"
-#include "formats/env_map_file.h"
-#include "formats/gltf_files.h"
-#include "formats/image_file.h"
-#include "image/sanitize.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/bake_limits.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/formats/gltf_files.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/image/sanitize.h"
 
 namespace probebake {
 namespace {

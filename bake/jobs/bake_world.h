@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "transport/integrator.h"
-#include "formats/bake_description.h"
-#include "formats/gltf_scene.h"
+#include "probebake/transport/integrator.h"
+#include "probebake/formats/bake_description.h"
+#include "probebake/formats/gltf_scene.h"
 
 namespace probebake {
 

@@ -3,14 +3,14 @@
 #include <chrono>
 #include <cmath>
 
-#include "transport/capture.h"
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/bake_limits.h"
+#include "probebake/transport/capture.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/bake_limits.h"
 #include "bake/jobs/bake_world.h"
 #include "bake/jobs/convert_job.h"
-#include "formats/image_file.h"
-#include "resample/resample.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/resample/resample.h"
 
 namespace probebake {
 

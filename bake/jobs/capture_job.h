@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/bake_description.h"
+#include "probebake/formats/bake_description.h"
 #include "bake/jobs/prefilter_job.h"
 
 namespace probebake {

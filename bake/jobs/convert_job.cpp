@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/image_file.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/image_file.h"
 
 namespace probebake {
 

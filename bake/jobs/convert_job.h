@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "resample/resample.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/resample/resample.h"
 
 namespace probebake {
 

@@ -8,15 +8,15 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
-#include "formats/dds.h"
-#include "formats/gltf_ibl.h"
-#include "formats/image_file.h"
-#include "formats/ktx2.h"
-#include "image/sanitize.h"
-#include "prefilter/dfg.h"
-#include "resample/resample.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
+#include "probebake/formats/dds.h"
+#include "probebake/formats/gltf_ibl.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/prefilter/dfg.h"
+#include "probebake/resample/resample.h"
 
 namespace probebake {
 namespace {

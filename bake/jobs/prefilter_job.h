@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "formats/env_map_file.h"
-#include "prefilter/chain_auto.h"
-#include "prefilter/prefilter.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/prefilter/chain_auto.h"
+#include "probebake/prefilter/prefilter.h"
 
 namespace probebake {
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "transport/coefficient_choice.h"
-#include "core/shard.h"
-#include "formats/bake_description.h"
-#include "formats/inside_geometry.h"
-#include "formats/part_file.h"
+#include "probebake/transport/coefficient_choice.h"
+#include "probebake/core/shard.h"
+#include "probebake/formats/bake_description.h"
+#include "probebake/formats/inside_geometry.h"
+#include "probebake/formats/part_file.h"
 
 namespace probebake {
 

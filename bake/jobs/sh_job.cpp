@@ -2,11 +2,11 @@
 
 #include <tbb/parallel_for.h>
 
-#include "core/error.h"
-#include "formats/atomic_file.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/atomic_file.h"
 #include "bake/jobs/convert_job.h"
-#include "formats/image_file.h"
-#include "sh/projection.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/sh/projection.h"
 
 namespace probebake {
 namespace {

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "sh/convention.h"
-#include "sh/rotation.h"
-#include "sh/window.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/sh/convention.h"
+#include "probebake/sh/rotation.h"
+#include "probebake/sh/window.h"
 
 namespace probebake {
 

@@ -8,7 +8,7 @@
 // remainder below t¹³/13 ≈ 2.8e-9.
 #include <cmath>
 
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "core/gauss_legendre.h"
+#include "probebake/core/gauss_legendre.h"
 
 namespace probebake {
 

@@ -3,7 +3,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

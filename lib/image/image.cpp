@@ -1,4 +1,4 @@
-#include "image/image.h"
+#include "probebake/image/image.h"
 
 #include <algorithm>
 

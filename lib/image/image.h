@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/large_buffer.h"
+#include "probebake/core/large_buffer.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "image/rgbd.h"
+#include "probebake/image/rgbd.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "image/sanitize.h"
+#include "probebake/image/sanitize.h"
 
 #include <cmath>
 #include <limits>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 

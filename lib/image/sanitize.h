@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "image/image.h"
+#include "probebake/image/image.h"
 
 namespace probebake {
 

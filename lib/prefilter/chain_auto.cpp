@@ -1,11 +1,11 @@
-#include "prefilter/chain_auto.h"
+#include "probebake/prefilter/chain_auto.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "prefilter/chain_error.h"
-#include "prefilter/lobes.h"
-#include "resample/resample.h"
+#include "probebake/prefilter/chain_error.h"
+#include "probebake/prefilter/lobes.h"
+#include "probebake/resample/resample.h"
 
 namespace probebake {
 namespace {

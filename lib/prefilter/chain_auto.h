@@ -12,7 +12,7 @@
 //   target: more levels would change the result by less than it.
 #include <vector>
 
-#include "prefilter/prefilter.h"
+#include "probebake/prefilter/prefilter.h"
 
 namespace probebake {
 

@@ -1,9 +1,9 @@
-#include "prefilter/chain_error.h"
+#include "probebake/prefilter/chain_error.h"
 
 #include <cmath>
 
-#include "core/error.h"
-#include "prefilter/prefilter.h"
+#include "probebake/core/error.h"
+#include "probebake/prefilter/prefilter.h"
 
 namespace probebake {
 

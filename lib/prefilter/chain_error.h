@@ -3,7 +3,7 @@
 // the solid-angle-weighted relative RMS over R, G and B of a level against its reference,
 //   sqrt( Σ_T Ω_T Σ_c (got − want)² / Σ_T Ω_T Σ_c want² ),
 // the RMS difference relative to the reference level's own RMS radiance.
-#include "sphere/env_map.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

@@ -1,9 +1,9 @@
-#include "prefilter/dfg.h"
+#include "probebake/prefilter/dfg.h"
 
 #include <algorithm>
 
-#include "core/low_discrepancy.h"
-#include "prefilter/lobes.h"
+#include "probebake/core/low_discrepancy.h"
+#include "probebake/prefilter/lobes.h"
 
 namespace probebake {
 

@@ -4,7 +4,7 @@
 // Smith visibility V (as Filament and the glTF sample viewer use):
 //   A = ∫ D V (1 − (1 − v·h)^5) (n·l) dω,   B = ∫ D V (1 − v·h)^5 (n·l) dω.
 // By GGX importance sampling of h with a Hammersley set.
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "prefilter/lobe_convolution.h"
+#include "probebake/prefilter/lobe_convolution.h"
 
 #include <tbb/parallel_for.h>
 
@@ -6,7 +6,7 @@
 #include <array>
 #include <cmath>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace {

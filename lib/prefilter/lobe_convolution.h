@@ -26,8 +26,8 @@
 // the lobe's shape, not by the base's texel count.
 #include <vector>
 
-#include "prefilter/lobes.h"
-#include "sphere/env_map.h"
+#include "probebake/prefilter/lobes.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

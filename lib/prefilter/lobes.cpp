@@ -1,4 +1,4 @@
-#include "prefilter/lobes.h"
+#include "probebake/prefilter/lobes.h"
 
 #include <algorithm>
 

@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

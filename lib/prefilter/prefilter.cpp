@@ -1,4 +1,4 @@
-#include "prefilter/prefilter.h"
+#include "probebake/prefilter/prefilter.h"
 
 #include <tbb/parallel_for.h>
 
@@ -6,12 +6,12 @@
 #include <cmath>
 #include <type_traits>
 
-#include "core/error.h"
-#include "core/low_discrepancy.h"
-#include "prefilter/lobe_convolution.h"
-#include "resample/resample.h"
-#include "sh/projection.h"
-#include "sphere/sampler_detail.h"
+#include "probebake/core/error.h"
+#include "probebake/core/low_discrepancy.h"
+#include "probebake/prefilter/lobe_convolution.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sphere/sampler_detail.h"
 
 namespace probebake {
 namespace {

@@ -13,8 +13,8 @@
 // them: no speckles. Without it every sample reads the base (the failure case, for comparison).
 #include <vector>
 
-#include "prefilter/lobes.h"
-#include "sphere/env_map.h"
+#include "probebake/prefilter/lobes.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "resample/conservative_remap.h"
+#include "probebake/resample/conservative_remap.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -7,12 +7,12 @@
 #include <array>
 #include <cmath>
 
-#include "sphere/angular.h"
-#include "sphere/cube.h"
-#include "sphere/disc.h"
-#include "sphere/latlong.h"
-#include "sphere/mirror_ball.h"
-#include "sphere/octahedral.h"
+#include "probebake/sphere/angular.h"
+#include "probebake/sphere/cube.h"
+#include "probebake/sphere/disc.h"
+#include "probebake/sphere/latlong.h"
+#include "probebake/sphere/mirror_ball.h"
+#include "probebake/sphere/octahedral.h"
 
 namespace probebake {
 namespace {

@@ -34,8 +34,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/large_buffer.h"
-#include "sphere/env_map.h"
+#include "probebake/core/large_buffer.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "resample/latlong_over_cube.h"
+#include "probebake/resample/latlong_over_cube.h"
 
 #include <tbb/parallel_for.h>
 
@@ -8,9 +8,9 @@
 #include <limits>
 #include <vector>
 
-#include "core/error.h"
-#include "core/large_buffer.h"
-#include "sphere/cube.h"
+#include "probebake/core/error.h"
+#include "probebake/core/large_buffer.h"
+#include "probebake/sphere/cube.h"
 
 namespace probebake {
 namespace {

@@ -16,7 +16,7 @@
 // Deterministic: every edge and texel is computed on its own, in parallel, with no reduction.
 #include <vector>
 
-#include "sphere/env_map.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "resample/latlong_over_latlong.h"
+#include "probebake/resample/latlong_over_latlong.h"
 
 #include <tbb/parallel_for.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace {

@@ -8,7 +8,7 @@
 // halving is the solid-angle weighted 2×2 mean; energy is conserved to rounding.
 //
 // Deterministic: each output row is computed on its own, in parallel.
-#include "sphere/env_map.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

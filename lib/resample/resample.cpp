@@ -1,4 +1,4 @@
-#include "resample/resample.h"
+#include "probebake/resample/resample.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -8,10 +8,10 @@
 #include <limits>
 #include <vector>
 
-#include "resample/conservative_remap.h"
-#include "resample/latlong_over_cube.h"
-#include "resample/latlong_over_latlong.h"
-#include "sphere/sampler_detail.h"
+#include "probebake/resample/conservative_remap.h"
+#include "probebake/resample/latlong_over_cube.h"
+#include "probebake/resample/latlong_over_latlong.h"
+#include "probebake/sphere/sampler_detail.h"
 
 namespace probebake {
 

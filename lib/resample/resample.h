@@ -15,7 +15,7 @@
 // region's integral moves by the bilinear filter's error (see the README's "How it resamples").
 // Disc-layout output texels outside the disc get alpha 0 and the colour of their own footprint's
 // part inside the disc, or of the rim when they have none.
-#include "sphere/env_map.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

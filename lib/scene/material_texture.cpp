@@ -1,4 +1,4 @@
-#include "scene/material_texture.h"
+#include "probebake/scene/material_texture.h"
 
 #include <algorithm>
 #include <cmath>

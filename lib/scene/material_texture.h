@@ -9,7 +9,7 @@
 
 #include <glm/mat2x2.hpp>
 
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "scene/scene.h"
+#include "probebake/scene/scene.h"
 
 #include <algorithm>
 #include <limits>

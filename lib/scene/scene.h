@@ -14,8 +14,8 @@
 #include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
-#include "core/math.h"
-#include "scene/material_texture.h"
+#include "probebake/core/math.h"
+#include "probebake/scene/material_texture.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "sh/basis.h"
+#include "probebake/sh/basis.h"
 
 #include <cstdlib>
 

@@ -3,7 +3,7 @@
 // orthonormal, without the Condon–Shortley phase, coefficient i = l(l+1) + m, polar axis +Z
 // (Y_2 = K·z), azimuth from +X towards +Y. Up to 16 coefficients (bands l ≤ 3) as polynomials in
 // the unit direction; any band through the associated Legendre recurrence for the tests.
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -2,8 +2,8 @@
 // A set of RGB spherical-harmonic coefficients, c[i][channel] for i in CONVENTIONS.md order.
 #include <array>
 
-#include "core/math.h"
-#include "sh/basis.h"
+#include "probebake/core/math.h"
+#include "probebake/sh/basis.h"
 
 namespace probebake {
 

@@ -1,6 +1,6 @@
-#include "sh/convention.h"
+#include "probebake/sh/convention.h"
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace {

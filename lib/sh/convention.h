@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "sh/coeffs.h"
+#include "probebake/sh/coeffs.h"
 
 namespace probebake {
 

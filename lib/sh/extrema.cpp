@@ -1,4 +1,4 @@
-#include "sh/extrema.h"
+#include "probebake/sh/extrema.h"
 
 #include <algorithm>
 #include <functional>

@@ -2,7 +2,7 @@
 // The minimum and maximum of a reconstruction Σ c_i Y_i(d) over the whole sphere: a spherical
 // Fibonacci grid fine enough for band 3 (spacing ~0.08 rad, a band-3 lobe is ~1 rad wide), then
 // gradient steps on the sphere from the best four grid points of each objective.
-#include "sh/coeffs.h"
+#include "probebake/sh/coeffs.h"
 
 namespace probebake {
 

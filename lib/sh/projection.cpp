@@ -1,13 +1,13 @@
-#include "sh/projection.h"
+#include "probebake/sh/projection.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <vector>
 
-#include "core/error.h"
-#include "sh/quadrature.h"
-#include "sphere/disc.h"
+#include "probebake/core/error.h"
+#include "probebake/sh/quadrature.h"
+#include "probebake/sphere/disc.h"
 
 namespace probebake {
 namespace {

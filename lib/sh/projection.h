@@ -1,7 +1,7 @@
 #pragma once
 // Projection onto the SH basis: L_i = ∫ L(d) Y_i(d) dω.
-#include "sh/coeffs.h"
-#include "sphere/env_map.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

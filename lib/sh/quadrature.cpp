@@ -1,4 +1,4 @@
-#include "sh/quadrature.h"
+#include "probebake/sh/quadrature.h"
 
 #include <algorithm>
 

@@ -25,7 +25,7 @@
 //   - disc and octahedral layouts: the exact solid angle (no cheap correction is known to us).
 #include <vector>
 
-#include "sphere/env_map.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

@@ -1,8 +1,8 @@
-#include "sh/rotation.h"
+#include "probebake/sh/rotation.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/gauss_legendre.h"
+#include "probebake/core/gauss_legendre.h"
 
 namespace probebake {
 

@@ -4,7 +4,7 @@
 // (2l+1)² orthogonal matrix, found here by a quadrature exact for the degree-2l integrand.
 #include <glm/mat3x3.hpp>
 
-#include "sh/coeffs.h"
+#include "probebake/sh/coeffs.h"
 
 namespace probebake {
 

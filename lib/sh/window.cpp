@@ -1,4 +1,4 @@
-#include "sh/window.h"
+#include "probebake/sh/window.h"
 
 #include <cstdio>
 #include <functional>

@@ -16,8 +16,8 @@
 #include <optional>
 #include <string>
 
-#include "sh/coeffs.h"
-#include "sh/extrema.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sh/extrema.h"
 
 namespace probebake {
 

@@ -1,6 +1,6 @@
-#include "sphere/angular.h"
+#include "probebake/sphere/angular.h"
 
-#include "sphere/disc.h"
+#include "probebake/sphere/disc.h"
 
 namespace probebake {
 

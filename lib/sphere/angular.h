@@ -4,7 +4,7 @@
 //   inverse: (a, b) = (x, y) · acos(z) / (π sqrt(x² + y²))
 // Centre = +Z, rim = −Z; angle from the centre is linear in radius.
 // dω = sin φ dφ dψ = π sin(πr)/r · da db.
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

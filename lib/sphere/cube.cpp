@@ -1,4 +1,4 @@
-#include "sphere/cube.h"
+#include "probebake/sphere/cube.h"
 
 namespace probebake {
 

@@ -15,7 +15,7 @@
 // The cube frame is the world frame: no mirroring.
 #include <cstdint>
 
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,6 +1,6 @@
-#include "sphere/cube_atlas.h"
+#include "probebake/sphere/cube_atlas.h"
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace {

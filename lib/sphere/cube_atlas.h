@@ -7,7 +7,7 @@
 #include <array>
 #include <optional>
 
-#include "image/image.h"
+#include "probebake/image/image.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "sphere/disc.h"
+#include "probebake/sphere/disc.h"
 
 #include <algorithm>
 #include <array>

@@ -9,7 +9,7 @@
 // Along a straight edge P0 + t·e the factor (a db − b da) is the constant P0 × e, so each edge is
 // a 1-D integral of a smooth G, split where the edge crosses r = 1 and done by Gauss–Legendre.
 // Clipping at r = 1 makes texels beyond the rim contribute nothing, so all texels sum to 4π.
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,10 +1,10 @@
-#include "sphere/env_map.h"
+#include "probebake/sphere/env_map.h"
 
 #include <tbb/parallel_for.h>
 
-#include "core/error.h"
-#include "sphere/cube.h"
-#include "sphere/disc.h"
+#include "probebake/core/error.h"
+#include "probebake/sphere/cube.h"
+#include "probebake/sphere/disc.h"
 
 namespace probebake {
 

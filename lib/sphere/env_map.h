@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/math.h"
-#include "image/image.h"
-#include "sphere/layout.h"
+#include "probebake/core/math.h"
+#include "probebake/image/image.h"
+#include "probebake/sphere/layout.h"
 
 namespace probebake {
 

@@ -1,6 +1,6 @@
-#include "sphere/latlong.h"
+#include "probebake/sphere/latlong.h"
 
-#include "core/fast_atan.h"
+#include "probebake/core/fast_atan.h"
 
 namespace probebake {
 

@@ -3,7 +3,7 @@
 //   u = 0.5 + atan2(z, x) / 2π,  v = acos(y) / π   (v = 0 is the top row, +Y)
 //   φ = 2π(u − 0.5), θ = πv, d = (cos φ sin θ, cos θ, sin φ sin θ)
 // Image centre = +X, u = 0.75 = +Z, u = 0.25 = −Z (three.js equirectUv).
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,11 +1,11 @@
-#include "sphere/layout.h"
+#include "probebake/sphere/layout.h"
 
-#include "sphere/angular.h"
-#include "sphere/cube.h"
-#include "sphere/disc.h"
-#include "sphere/latlong.h"
-#include "sphere/mirror_ball.h"
-#include "sphere/octahedral.h"
+#include "probebake/sphere/angular.h"
+#include "probebake/sphere/cube.h"
+#include "probebake/sphere/disc.h"
+#include "probebake/sphere/latlong.h"
+#include "probebake/sphere/mirror_ball.h"
+#include "probebake/sphere/octahedral.h"
 
 namespace probebake {
 // One row per layout, in enum order; the mappings are the formulas of each layout's own file.

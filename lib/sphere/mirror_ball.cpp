@@ -1,8 +1,8 @@
-#include "sphere/mirror_ball.h"
+#include "probebake/sphere/mirror_ball.h"
 
 #include <algorithm>
 
-#include "sphere/disc.h"
+#include "probebake/sphere/disc.h"
 
 namespace probebake {
 

@@ -6,7 +6,7 @@
 // Centre = +Z, the whole rim = −Z (singular there).
 // The map is equal-area: dω = 4 da db (the reflection doubles the normal's polar angle α, and
 // sin 2α d(2α) dψ = 4 r dr dψ with r = sin α), so the disc's area π carries 4π.
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

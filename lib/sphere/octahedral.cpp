@@ -1,8 +1,8 @@
-#include "sphere/octahedral.h"
+#include "probebake/sphere/octahedral.h"
 
 #include <array>
 
-#include "sphere/solid_angle.h"
+#include "probebake/sphere/solid_angle.h"
 
 namespace probebake {
 

@@ -11,7 +11,7 @@
 // face of the octahedron |x| + |y| + |z| = 1, so a texel's exact solid angle is the solid angle of
 // planar polygons seen from the origin: clip the texel to each triangle, map, and sum
 // Van Oosterom–Strackee triangle solid angles. The point Jacobian is dω = dA_p / |v|³.
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,11 +1,11 @@
-#include "sphere/sampler_detail.h"
+#include "probebake/sphere/sampler_detail.h"
 
 #include <algorithm>
 #include <string>
 
-#include "core/error.h"
-#include "sphere/cube.h"
-#include "sphere/disc.h"
+#include "probebake/core/error.h"
+#include "probebake/sphere/cube.h"
+#include "probebake/sphere/disc.h"
 
 namespace probebake {
 

@@ -22,8 +22,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "sphere/cube.h"
-#include "sphere/env_map.h"
+#include "probebake/sphere/cube.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

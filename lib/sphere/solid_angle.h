@@ -1,7 +1,7 @@
 #pragma once
 // Exact solid angles of planar polygons seen from the origin (their central projections onto the
 // sphere are spherical polygons with great-circle edges).
-#include "core/math.h"
+#include "probebake/core/math.h"
 
 namespace probebake {
 

@@ -1,5 +1,5 @@
-#include "trace/ray_tracer.h"
-#include "trace/ray_tracer_detail.h"
+#include "probebake/trace/ray_tracer.h"
+#include "probebake/trace/ray_tracer_detail.h"
 
 #include <embree3/rtcore.h>
 
@@ -10,7 +10,7 @@
 #include <mutex>
 #include <string>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 

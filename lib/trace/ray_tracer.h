@@ -11,7 +11,7 @@
 
 #include <glm/mat3x3.hpp>
 
-#include "scene/scene.h"
+#include "probebake/scene/scene.h"
 
 namespace probebake {
 

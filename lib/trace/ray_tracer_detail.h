@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "trace/ray_tracer.h"
+#include "probebake/trace/ray_tracer.h"
 
 // Embree's scene handle, as rtcore_scene.h declares it.
 typedef struct RTCSceneTy* RTCScene;

@@ -1,4 +1,4 @@
-#include "transport/adaptive_placement.h"
+#include "probebake/transport/adaptive_placement.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <map>
 #include <set>
 
-#include "core/error.h"
-#include "core/random.h"
+#include "probebake/core/error.h"
+#include "probebake/core/random.h"
 
 namespace probebake {
 namespace {

@@ -30,8 +30,8 @@
 #include <functional>
 #include <vector>
 
-#include "transport/probe_bake.h"
-#include "transport/probe_set.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/transport/probe_set.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "transport/capture.h"
+#include "probebake/transport/capture.h"
 
 #include <tbb/parallel_for.h>
 

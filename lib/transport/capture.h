@@ -5,8 +5,8 @@
 // are traced together, in waves. Punctual
 // lights are invisible to rays, as they are to engines' reflection probes: they show only in what
 // they light.
-#include "transport/integrator.h"
-#include "sphere/env_map.h"
+#include "probebake/transport/integrator.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

@@ -1,9 +1,9 @@
-#include "transport/coefficient_choice.h"
+#include "probebake/transport/coefficient_choice.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace {

@@ -9,7 +9,7 @@
 // one holding the highest band needed, and at least 4 (bands 0 and 1).
 #include <vector>
 
-#include "transport/probe_bake.h"
+#include "probebake/transport/probe_bake.h"
 
 namespace probebake {
 

@@ -1,4 +1,4 @@
-#include "transport/emitters.h"
+#include "probebake/transport/emitters.h"
 
 #include <algorithm>
 

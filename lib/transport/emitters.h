@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/random.h"
-#include "scene/scene.h"
+#include "probebake/core/random.h"
+#include "probebake/scene/scene.h"
 
 namespace probebake {
 

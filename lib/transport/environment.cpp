@@ -1,11 +1,11 @@
-#include "transport/environment.h"
+#include "probebake/transport/environment.h"
 
 #include <algorithm>
 
-#include "image/sanitize.h"
-#include "resample/resample.h"
-#include "sh/projection.h"
-#include "sh/rotation.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sh/rotation.h"
 
 namespace probebake {
 

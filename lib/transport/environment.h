@@ -20,9 +20,9 @@
 #include <optional>
 #include <vector>
 
-#include "core/random.h"
-#include "sh/coeffs.h"
-#include "sphere/env_map.h"
+#include "probebake/core/random.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

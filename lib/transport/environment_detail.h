@@ -3,7 +3,7 @@
 // read, inline for the integrator's per-ray loop, with a GCC / Clang builtin.
 #include <algorithm>
 
-#include "transport/environment.h"
+#include "probebake/transport/environment.h"
 
 namespace probebake {
 

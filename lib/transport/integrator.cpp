@@ -1,10 +1,10 @@
-#include "transport/integrator.h"
+#include "probebake/transport/integrator.h"
 
 #include <algorithm>
 
-#include "core/error.h"
-#include "trace/ray_tracer_detail.h"
-#include "transport/environment_detail.h"
+#include "probebake/core/error.h"
+#include "probebake/trace/ray_tracer_detail.h"
+#include "probebake/transport/environment_detail.h"
 
 namespace probebake {
 

@@ -13,11 +13,11 @@
 #include <span>
 #include <vector>
 
-#include "transport/emitters.h"
-#include "transport/environment.h"
-#include "transport/light_model.h"
-#include "core/random.h"
-#include "trace/ray_tracer.h"
+#include "probebake/transport/emitters.h"
+#include "probebake/transport/environment.h"
+#include "probebake/transport/light_model.h"
+#include "probebake/core/random.h"
+#include "probebake/trace/ray_tracer.h"
 
 namespace probebake {
 

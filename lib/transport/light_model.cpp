@@ -1,4 +1,4 @@
-#include "transport/light_model.h"
+#include "probebake/transport/light_model.h"
 
 #include <algorithm>
 

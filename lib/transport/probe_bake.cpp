@@ -1,4 +1,4 @@
-#include "transport/probe_bake.h"
+#include "probebake/transport/probe_bake.h"
 
 #include <glm/mat3x3.hpp>
 #include <tbb/parallel_for.h>
@@ -7,12 +7,12 @@
 #include <optional>
 #include <limits>
 
-#include "transport/surface_cache.h"
-#include "trace/ray_tracer_detail.h"
-#include "core/error.h"
-#include "sh/projection.h"
-#include "sphere/latlong.h"
-#include "sphere/octahedral.h"
+#include "probebake/transport/surface_cache.h"
+#include "probebake/trace/ray_tracer_detail.h"
+#include "probebake/core/error.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sphere/latlong.h"
+#include "probebake/sphere/octahedral.h"
 
 namespace probebake {
 namespace {

@@ -24,11 +24,11 @@
 #include <functional>
 #include <vector>
 
-#include "transport/integrator.h"
-#include "transport/probe_set.h"
-#include "core/shard.h"
-#include "sh/coeffs.h"
-#include "sh/window.h"
+#include "probebake/transport/integrator.h"
+#include "probebake/transport/probe_set.h"
+#include "probebake/core/shard.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sh/window.h"
 
 namespace probebake {
 

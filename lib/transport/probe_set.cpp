@@ -1,4 +1,4 @@
-#include "transport/probe_set.h"
+#include "probebake/transport/probe_set.h"
 
 #include <cmath>
 

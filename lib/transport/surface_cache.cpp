@@ -1,12 +1,12 @@
-#include "transport/surface_cache.h"
+#include "probebake/transport/surface_cache.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "transport/probe_bake.h"
-#include "trace/ray_tracer_detail.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/trace/ray_tracer_detail.h"
 
 namespace probebake {
 namespace {

@@ -28,9 +28,9 @@
 #include <span>
 #include <vector>
 
-#include "transport/integrator.h"
-#include "transport/probe_set.h"
-#include "core/shard.h"
+#include "probebake/transport/integrator.h"
+#include "probebake/transport/probe_set.h"
+#include "probebake/core/shard.h"
 
 namespace probebake {
 

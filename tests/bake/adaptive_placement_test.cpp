@@ -5,10 +5,10 @@
 
 #include <cstring>
 
-#include "transport/adaptive_placement.h"
-#include "core/error.h"
+#include "probebake/transport/adaptive_placement.h"
+#include "probebake/core/error.h"
 #include "scene_builders.h"
-#include "trace/ray_tracer.h"
+#include "probebake/trace/ray_tracer.h"
 
 namespace probebake {
 namespace {

@@ -1,7 +1,7 @@
 // Reflection-probe captures of analytic scenes.
 #include <gtest/gtest.h>
 
-#include "transport/capture.h"
+#include "probebake/transport/capture.h"
 #include "scene_builders.h"
 
 namespace probebake {

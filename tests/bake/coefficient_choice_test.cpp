@@ -1,7 +1,7 @@
 // --coeffs auto's choice (lib/transport/coefficient_choice.h) on probes whose bands are known.
 #include <gtest/gtest.h>
 
-#include "transport/coefficient_choice.h"
+#include "probebake/transport/coefficient_choice.h"
 
 namespace probebake {
 namespace {

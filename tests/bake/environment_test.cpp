@@ -2,10 +2,10 @@
 // and radiance / pdf averages to the map's integral (an unbiased estimator).
 #include <gtest/gtest.h>
 
-#include "transport/environment.h"
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "resample/resample.h"
+#include "probebake/transport/environment.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/resample/resample.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -1,7 +1,7 @@
 #pragma once
 // The example scene of examples/room.gltf, built in code (the test that checks the file is up
 // to date rewrites it with PROBEBAKE_WRITE_EXAMPLE=1).
-#include "scene/scene.h"
+#include "probebake/scene/scene.h"
 
 namespace probebake::testing {
 

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "example_room.h"
-#include "formats/gltf_scene.h"
+#include "probebake/formats/gltf_scene.h"
 #include "gltf_writer.h"
 #include "test_support.h"
 

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.h"
-#include "formats/gltf_scene.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/gltf_scene.h"
 #include "gltf_writer.h"
 #include "test_support.h"
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "formats/gltf_scene.h"
+#include "probebake/formats/gltf_scene.h"
 #include "test_support.h"
 
 namespace probebake {

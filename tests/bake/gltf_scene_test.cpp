@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.h"
-#include "formats/gltf_scene.h"
-#include "trace/ray_tracer.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/gltf_scene.h"
+#include "probebake/trace/ray_tracer.h"
 #include "gltf_writer.h"
 #include "scene_builders.h"
 #include "test_support.h"

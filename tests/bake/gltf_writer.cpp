@@ -1,6 +1,6 @@
 #include "gltf_writer.h"
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 #include <cstring>
 #include <fstream>

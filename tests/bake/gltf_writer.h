@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scene/scene.h"
+#include "probebake/scene/scene.h"
 
 namespace probebake::testing {
 

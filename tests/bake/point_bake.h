@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "transport/probe_bake.h"
-#include "trace/ray_tracer.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/trace/ray_tracer.h"
 
 namespace probebake::testing {
 

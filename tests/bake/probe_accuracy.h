@@ -4,8 +4,8 @@
 #include <cmath>
 #include <memory>
 
-#include "transport/probe_bake.h"
-#include "sh/projection.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/sh/projection.h"
 
 namespace probebake::testing {
 

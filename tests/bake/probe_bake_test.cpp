@@ -6,12 +6,12 @@
 
 #include <cstdio>
 
-#include "transport/probe_bake.h"
+#include "probebake/transport/probe_bake.h"
 #include "example_room.h"
 #include "point_bake.h"
 #include "scene_builders.h"
-#include "sh/basis.h"
-#include "sh/projection.h"
+#include "probebake/sh/basis.h"
+#include "probebake/sh/projection.h"
 
 namespace probebake {
 namespace {

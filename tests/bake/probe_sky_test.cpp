@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "transport/probe_bake.h"
+#include "probebake/transport/probe_bake.h"
 #include "probe_accuracy.h"
 #include "real_scenes.h"
 #include "scene_builders.h"
-#include "sh/projection.h"
-#include "sh/rotation.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sh/rotation.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "transport/probe_bake.h"
+#include "probebake/transport/probe_bake.h"
 #include "point_bake.h"
 #include "scene_builders.h"
-#include "sh/basis.h"
+#include "probebake/sh/basis.h"
 
 namespace probebake {
 namespace {

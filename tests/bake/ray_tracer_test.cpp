@@ -6,7 +6,7 @@
 
 #include <cstring>
 
-#include "transport/integrator.h"
+#include "probebake/transport/integrator.h"
 #include "example_room.h"
 #include "scene_builders.h"
 

@@ -1,6 +1,6 @@
 #include "real_scenes.h"
 
-#include "core/random.h"
+#include "probebake/core/random.h"
 #include "scene_builders.h"
 
 namespace probebake::testing {

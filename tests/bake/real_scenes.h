@@ -5,7 +5,7 @@
 // probe positions the tests and tests/bench/probe_accuracy use.
 #include <vector>
 
-#include "scene/scene.h"
+#include "probebake/scene/scene.h"
 
 namespace probebake::testing {
 

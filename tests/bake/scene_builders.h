@@ -1,6 +1,6 @@
 #pragma once
 // Analytic test scenes built in code: quads and boxes with a material each.
-#include "scene/scene.h"
+#include "probebake/scene/scene.h"
 
 namespace probebake::testing {
 

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "transport/probe_bake.h"
-#include "transport/surface_cache.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/transport/surface_cache.h"
 #include "probe_accuracy.h"
 #include "real_scenes.h"
 #include "scene_builders.h"

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "transport/adaptive_placement.h"
+#include "probebake/transport/adaptive_placement.h"
 #include "bake/example_room.h"
 #include "bake/probe_accuracy.h"
 #include "bake/real_scenes.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The inputs the kernel benchmarks share.
-#include "sphere/env_map.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 

@@ -64,19 +64,19 @@
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
 
-#include "core/error.h"
-#include "core/gauss_legendre.h"
-#include "formats/dds.h"
-#include "formats/env_map_file.h"
-#include "formats/ktx2.h"
-#include "prefilter/chain_error.h"
-#include "prefilter/lobes.h"
-#include "prefilter/prefilter.h"
-#include "resample/resample.h"
-#include "sh/basis.h"
-#include "sh/coeffs.h"
-#include "image/sanitize.h"
-#include "sh/convention.h"
+#include "probebake/core/error.h"
+#include "probebake/core/gauss_legendre.h"
+#include "probebake/formats/dds.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/prefilter/chain_error.h"
+#include "probebake/prefilter/lobes.h"
+#include "probebake/prefilter/prefilter.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sh/basis.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/sh/convention.h"
 
 namespace probebake {
 namespace {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "prefilter/chain_error.h"
-#include "prefilter/prefilter.h"
+#include "probebake/prefilter/chain_error.h"
+#include "probebake/prefilter/prefilter.h"
 #include "test_support.h"
 
 namespace probebake {

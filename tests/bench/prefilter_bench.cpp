@@ -5,10 +5,10 @@
 // figures come from prefilter_accuracy.cpp.
 #include <benchmark/benchmark.h>
 
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "prefilter/chain_error.h"
-#include "prefilter/prefilter.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/prefilter/chain_error.h"
+#include "probebake/prefilter/prefilter.h"
 
 namespace probebake {
 namespace {

@@ -12,12 +12,12 @@
 #include <limits>
 #include <memory>
 
-#include "transport/probe_bake.h"
-#include "trace/ray_tracer_detail.h"
-#include "formats/bake_description.h"
-#include "formats/env_map_file.h"
-#include "formats/gltf_scene.h"
-#include "image/sanitize.h"
+#include "probebake/transport/probe_bake.h"
+#include "probebake/trace/ray_tracer_detail.h"
+#include "probebake/formats/bake_description.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/formats/gltf_scene.h"
+#include "probebake/image/sanitize.h"
 
 namespace probebake {
 namespace {

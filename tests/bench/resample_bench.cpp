@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "bench_maps.h"
-#include "core/large_buffer.h"
-#include "resample/resample.h"
-#include "sphere/env_map.h"
+#include "probebake/core/large_buffer.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake {
 namespace {

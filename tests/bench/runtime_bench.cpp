@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <random>
 
-#include "transport/probe_set.h"
-#include "formats/ktx2.h"
-#include "formats/probe_file.h"
+#include "probebake/transport/probe_set.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/formats/probe_file.h"
 
 namespace probebake {
 namespace {

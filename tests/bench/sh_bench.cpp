@@ -4,9 +4,9 @@
 #include <tbb/global_control.h>
 
 #include "bench_maps.h"
-#include "resample/resample.h"
-#include "sh/projection.h"
-#include "sh/window.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sh/window.h"
 
 namespace probebake {
 namespace {

@@ -8,8 +8,8 @@
 #include <regex>
 #include <set>
 
-#include "formats/exr_file.h"
-#include "formats/ktx2.h"
+#include "probebake/formats/exr_file.h"
+#include "probebake/formats/ktx2.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -23,7 +23,7 @@
 
 #include "bake/gltf_writer.h"
 #include "bake/scene_builders.h"
-#include "formats/exr_file.h"
+#include "probebake/formats/exr_file.h"
 #include "test_support.h"
 
 namespace probebake {

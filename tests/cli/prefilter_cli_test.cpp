@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "formats/exr_file.h"
-#include "formats/ktx2.h"
-#include "sh/coeffs.h"
-#include "sh/projection.h"
-#include "sphere/env_map.h"
+#include "probebake/formats/exr_file.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sphere/env_map.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -12,7 +12,7 @@
 #include <set>
 
 #include "bake/example_room.h"
-#include "formats/exr_file.h"
+#include "probebake/formats/exr_file.h"
 #include "bake/gltf_writer.h"
 #include "bake/scene_builders.h"
 #include "test_support.h"

@@ -8,12 +8,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "formats/env_map_file.h"
-#include "formats/exr_file.h"
-#include "image/sanitize.h"
-#include "sh/convention.h"
-#include "sh/projection.h"
-#include "sh/rotation.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/formats/exr_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/sh/convention.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sh/rotation.h"
 #include "test_support.h"
 
 namespace probebake {

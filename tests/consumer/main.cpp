@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include <formats/gltf_scene.h>
-#include <formats/ktx2.h>
-#include <sphere/env_map.h>
-#include <trace/ray_tracer.h>
+#include <probebake/formats/gltf_scene.h>
+#include <probebake/formats/ktx2.h>
+#include <probebake/sphere/env_map.h>
+#include <probebake/trace/ray_tracer.h>
 
 int main(int argc, char** argv) {
   using namespace probebake;

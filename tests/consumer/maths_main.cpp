@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include <core/error.h>
-#include <formats/env_map_file.h>
-#include <formats/ktx2.h>
-#include <resample/resample.h>
-#include <sh/projection.h>
+#include <probebake/core/error.h>
+#include <probebake/formats/env_map_file.h>
+#include <probebake/formats/ktx2.h>
+#include <probebake/resample/resample.h>
+#include <probebake/sh/projection.h>
 
 int main(int argc, char** argv) {
   using namespace probebake;

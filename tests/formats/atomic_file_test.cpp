@@ -1,6 +1,6 @@
 // The output path in-process: a batch's files appear only when it commits and vanish with it
 // otherwise, inputs are refused, a replaced file keeps its permissions, and messages name outputs.
-#include "formats/atomic_file.h"
+#include "probebake/formats/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 #include "test_support.h"
 
 namespace probebake {

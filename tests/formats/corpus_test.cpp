@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "resample/resample.h"
+#include "probebake/resample/resample.h"
 #include "test_support.h"
 
 namespace probebake {

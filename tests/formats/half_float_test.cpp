@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "formats/half_float.h"
+#include "probebake/formats/half_float.h"
 
 namespace probebake {
 namespace {

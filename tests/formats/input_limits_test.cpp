@@ -1,10 +1,10 @@
-#include "formats/input_limits.h"
+#include "probebake/formats/input_limits.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 
 namespace probebake {
 namespace {

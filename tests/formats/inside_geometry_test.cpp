@@ -3,8 +3,8 @@
 // meshes.
 #include <gtest/gtest.h>
 
-#include "transport/integrator.h"
-#include "formats/inside_geometry.h"
+#include "probebake/transport/integrator.h"
+#include "probebake/formats/inside_geometry.h"
 
 namespace probebake {
 namespace {

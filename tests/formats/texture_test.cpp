@@ -8,11 +8,11 @@
 #include <fstream>
 #include <random>
 
-#include "core/error.h"
-#include "formats/dds.h"
-#include "formats/ktx2.h"
-#include "formats/texture.h"
-#include "sphere/env_map.h"
+#include "probebake/core/error.h"
+#include "probebake/formats/dds.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/formats/texture.h"
+#include "probebake/sphere/env_map.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -42,7 +42,9 @@ set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map
 list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
 list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
 add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
-target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT} ${STB_INCLUDE_DIRS})
+include(${ROOT}/cmake/probebake_include_tree.cmake)
+probebake_include_tree(${ROOT} ${CMAKE_BINARY_DIR}/include)
+target_include_directories(readers PUBLIC ${CMAKE_BINARY_DIR}/include ${STB_INCLUDE_DIRS})
 target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(readers PRIVATE PROBEBAKE_OIIO_PLUGIN_FILE="libprobebake_oiio.so" PROBEBAKE_PLUGIN_INSTALL_DIR="lib/probebake")

@@ -8,17 +8,17 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/error.h"
+#include "probebake/core/error.h"
 #include "fuzz_contract.h"
-#include "formats/bake_description.h"
-#include "formats/dds.h"
-#include "formats/gltf_scene.h"
-#include "formats/image_file.h"
-#include "formats/input_limits.h"
-#include "formats/ktx2.h"
-#include "formats/oiio_plugin_api.h"
-#include "formats/part_file.h"
-#include "sphere/sampler_detail.h"
+#include "probebake/formats/bake_description.h"
+#include "probebake/formats/dds.h"
+#include "probebake/formats/gltf_scene.h"
+#include "probebake/formats/image_file.h"
+#include "probebake/formats/input_limits.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/formats/oiio_plugin_api.h"
+#include "probebake/formats/part_file.h"
+#include "probebake/sphere/sampler_detail.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "image/rgbd.h"
+#include "probebake/image/rgbd.h"
 
 namespace probebake {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "prefilter/chain_auto.h"
-#include "prefilter/chain_error.h"
+#include "probebake/prefilter/chain_auto.h"
+#include "probebake/prefilter/chain_error.h"
 
 namespace probebake {
 namespace {

@@ -5,12 +5,12 @@
 
 #include <cstdio>
 
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "prefilter/chain_error.h"
-#include "prefilter/lobe_convolution.h"
-#include "prefilter/prefilter.h"
-#include "resample/resample.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/prefilter/chain_error.h"
+#include "probebake/prefilter/lobe_convolution.h"
+#include "probebake/prefilter/prefilter.h"
+#include "probebake/resample/resample.h"
 #include "test_support.h"
 
 namespace probebake {

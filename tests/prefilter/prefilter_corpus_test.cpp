@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "prefilter/chain_error.h"
-#include "prefilter/prefilter.h"
+#include "probebake/prefilter/chain_error.h"
+#include "probebake/prefilter/prefilter.h"
 #include "test_support.h"
 
 namespace probebake {

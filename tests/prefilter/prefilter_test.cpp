@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "prefilter/dfg.h"
-#include "prefilter/prefilter.h"
-#include "resample/resample.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/prefilter/dfg.h"
+#include "probebake/prefilter/prefilter.h"
+#include "probebake/resample/resample.h"
 #include "test_support.h"
 
 namespace probebake {

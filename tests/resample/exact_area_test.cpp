@@ -20,7 +20,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "resample/resample.h"
+#include "probebake/resample/resample.h"
 #include "test_support.h"
 
 namespace probebake {

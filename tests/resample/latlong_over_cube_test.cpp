@@ -7,10 +7,10 @@
 #include <cmath>
 #include <random>
 
-#include "resample/conservative_remap.h"
-#include "resample/latlong_over_cube.h"
-#include "resample/resample.h"
-#include "sphere/cube.h"
+#include "probebake/resample/conservative_remap.h"
+#include "probebake/resample/latlong_over_cube.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sphere/cube.h"
 
 namespace probebake {
 namespace {

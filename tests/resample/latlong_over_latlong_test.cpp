@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "resample/conservative_remap.h"
-#include "resample/latlong_over_latlong.h"
-#include "resample/resample.h"
+#include "probebake/resample/conservative_remap.h"
+#include "probebake/resample/latlong_over_latlong.h"
+#include "probebake/resample/resample.h"
 
 namespace probebake {
 namespace {

@@ -10,10 +10,10 @@
 #include <random>
 
 #include "bake/jobs/convert_job.h"
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "resample/resample.h"
-#include "sphere/sampler_detail.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sphere/sampler_detail.h"
 #include "test_support.h"
 
 namespace probebake {

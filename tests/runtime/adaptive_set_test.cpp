@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "transport/adaptive_placement.h"
-#include "formats/probe_file.h"
+#include "probebake/transport/adaptive_placement.h"
+#include "probebake/formats/probe_file.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <random>
 
-#include "formats/ktx2.h"
-#include "sphere/cube.h"
+#include "probebake/formats/ktx2.h"
+#include "probebake/sphere/cube.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -14,10 +14,10 @@
 #include <fstream>
 #include <random>
 
-#include "transport/probe_set.h"
-#include "formats/probe_file.h"
-#include "sh/coeffs.h"
-#include "sh/convention.h"
+#include "probebake/transport/probe_set.h"
+#include "probebake/formats/probe_file.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sh/convention.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "sh/coeffs.h"
-#include "sh/convention.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sh/convention.h"
 #include "test_support.h"
 
 namespace probebake {

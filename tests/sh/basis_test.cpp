@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "sh/basis.h"
+#include "probebake/sh/basis.h"
 #include "sh_test_support.h"
 #include "test_support.h"
 

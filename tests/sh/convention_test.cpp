@@ -10,8 +10,8 @@
 #include <functional>
 #include <random>
 
-#include "sh/convention.h"
-#include "sh/projection.h"
+#include "probebake/sh/convention.h"
+#include "probebake/sh/projection.h"
 #include "sh_test_support.h"
 #include "test_support.h"
 

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <random>
 
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "resample/resample.h"
-#include "sh/projection.h"
-#include "sh/rotation.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/resample/resample.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sh/rotation.h"
 #include "sh_test_support.h"
 #include "test_support.h"
 

@@ -6,8 +6,8 @@
 
 #include <tbb/global_control.h>
 
-#include "sh/projection.h"
-#include "sh/quadrature.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sh/quadrature.h"
 #include "sh_test_support.h"
 
 namespace probebake {

@@ -4,9 +4,9 @@
 #include <utility>
 #include <vector>
 
-#include "core/gauss_legendre.h"
-#include "sh/coeffs.h"
-#include "sphere/env_map.h"
+#include "probebake/core/gauss_legendre.h"
+#include "probebake/sh/coeffs.h"
+#include "probebake/sphere/env_map.h"
 
 namespace probebake::testing {
 

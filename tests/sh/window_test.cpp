@@ -5,10 +5,10 @@
 
 #include <cstdio>
 
-#include "formats/env_map_file.h"
-#include "image/sanitize.h"
-#include "sh/projection.h"
-#include "sh/window.h"
+#include "probebake/formats/env_map_file.h"
+#include "probebake/image/sanitize.h"
+#include "probebake/sh/projection.h"
+#include "probebake/sh/window.h"
 #include "sh_test_support.h"
 #include "test_support.h"
 

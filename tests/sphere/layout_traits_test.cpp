@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "core/error.h"
-#include "sphere/env_map.h"
-#include "sphere/layout.h"
+#include "probebake/core/error.h"
+#include "probebake/sphere/env_map.h"
+#include "probebake/sphere/layout.h"
 
 namespace probebake {
 namespace {

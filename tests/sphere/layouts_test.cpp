@@ -4,12 +4,12 @@
 
 #include <random>
 
-#include "sphere/angular.h"
-#include "sphere/cube.h"
-#include "sphere/env_map.h"
-#include "sphere/latlong.h"
-#include "sphere/mirror_ball.h"
-#include "sphere/octahedral.h"
+#include "probebake/sphere/angular.h"
+#include "probebake/sphere/cube.h"
+#include "probebake/sphere/env_map.h"
+#include "probebake/sphere/latlong.h"
+#include "probebake/sphere/mirror_ball.h"
+#include "probebake/sphere/octahedral.h"
 #include "test_support.h"
 
 namespace probebake {

@@ -4,10 +4,10 @@
 
 #include <random>
 
-#include "core/error.h"
-#include "sphere/cube.h"
-#include "sphere/env_map.h"
-#include "sphere/sampler_detail.h"
+#include "probebake/core/error.h"
+#include "probebake/sphere/cube.h"
+#include "probebake/sphere/env_map.h"
+#include "probebake/sphere/sampler_detail.h"
 #include "test_support.h"
 
 namespace probebake {
