@@ -10,10 +10,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 # No -ffast-math, ever: HDR input holds NaN and Inf and the code must see them. No -march=native.
 add_compile_options(-Wall -Wextra)
-# Stricter warnings on the project's own targets (lib/, formats/, bake/) through one interface
-# target. Opt-in for now: the files of the branches in flight still warn under -Wshadow (the list
-# is in the redesign report); once they are clean this becomes the default.
-option(PROBEBAKE_STRICT_WARNINGS "Add -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wmissing-declarations" OFF)
+# Stricter warnings on every target the project compiles (lib/, formats/, bake/, runtime/, python/,
+# tests/) through one interface target, on by default; PROBEBAKE_WERROR makes them errors (off by
+# default, so that a newer compiler's new warning does not break a user's build).
+option(PROBEBAKE_STRICT_WARNINGS "Add -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wmissing-declarations" ON)
 option(PROBEBAKE_WERROR "Turn the project's warnings into errors" OFF)
 add_library(probebake_warnings INTERFACE)
 if(PROBEBAKE_STRICT_WARNINGS)

@@ -14,7 +14,7 @@ endif()
 pybind11_add_module(probebake_python probebake_module.cpp)
 set_target_properties(probebake_python PROPERTIES OUTPUT_NAME probebake LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(probebake_python PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(probebake_python PRIVATE probebake_runtime probebake_formats probebake)
+target_link_libraries(probebake_python PRIVATE probebake_runtime probebake probebake_warnings)
 add_dependencies(probebake_python ${PROBEBAKE_OIIO_PLUGIN_NAME})
 # Installed where Debian's python3 looks under a prefix (/usr/lib/python3/dist-packages, or
 # PREFIX/lib/python3/dist-packages on PYTHONPATH).

@@ -5,6 +5,7 @@ add_library(probebake_runtime STATIC src/adaptive_set.cpp src/cube_chain.cpp src
 add_library(probebake::runtime ALIAS probebake_runtime)
 set_target_properties(probebake_runtime PROPERTIES EXPORT_NAME runtime)
 target_compile_features(probebake_runtime PUBLIC cxx_std_17)
+target_link_libraries(probebake_runtime PRIVATE $<BUILD_INTERFACE:probebake_warnings>)
 target_include_directories(probebake_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -21,7 +21,7 @@ add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_
 target_include_directories(probebake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 # draco and meshoptimizer: their encoders build the compressed glTF test assets
 # (bake/gltf_compression_test.cpp); TinyGLTF and stb before Draco (see ../CMakeLists.txt).
-target_link_libraries(probebake_tests PRIVATE probebake_jobs probebake_formats probebake probebake_runtime GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json
+target_link_libraries(probebake_tests PRIVATE probebake_warnings probebake_jobs probebake probebake_runtime GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json
                       TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer)
 # Where the tests find the binary, the shipped data, the shared data and the independent readers.
 # ../shared beside the checkout; -DPROBEBAKE_SHARED_DIR=... for a checkout elsewhere (a git worktree).

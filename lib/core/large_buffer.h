@@ -40,7 +40,9 @@ struct LargeBufferAllocator {
     void* mapped = mmap(nullptr, rounded + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (mapped == MAP_FAILED) throw std::bad_alloc();
     char* begin = static_cast<char*>(mapped);
-    char* aligned = reinterpret_cast<char*>((reinterpret_cast<uintptr_t>(begin) + kHugePage - 1) & ~uintptr_t(kHugePage - 1));
+    // Rounded up by pointer arithmetic on `begin` (an integer cast back to a pointer would hide
+    // where the pointer came from from the optimiser).
+    char* aligned = begin + (kHugePage - reinterpret_cast<uintptr_t>(begin) % kHugePage) % kHugePage;
     if (aligned > begin) munmap(begin, size_t(aligned - begin));
     munmap(aligned + rounded, size_t(begin + rounded + kHugePage - (aligned + rounded)));
     madvise(aligned, rounded, MADV_HUGEPAGE);  // advice only: failure leaves normal pages

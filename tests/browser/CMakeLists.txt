@@ -1,7 +1,7 @@
 # The shader code and the viewer in a real browser: Debian's chromium (WebGL 2 on SwiftShader)
 # driven by puppeteer-core from npm, both installed by .ci/deps. Registered where both are found.
 add_executable(browser_reference browser_reference.cpp)
-target_link_libraries(browser_reference PRIVATE probebake_runtime)
+target_link_libraries(browser_reference PRIVATE probebake_runtime probebake_warnings)
 
 find_program(PROBEBAKE_CHROMIUM chromium)
 find_program(PROBEBAKE_NODE node)
