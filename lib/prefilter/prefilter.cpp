@@ -11,7 +11,7 @@
 #include "probebake/prefilter/lobe_convolution.h"
 #include "probebake/resample/resample.h"
 #include "probebake/sh/projection.h"
-#include "probebake/sphere/sampler.h"
+#include "probebake/sphere/sampler_detail.h"
 
 namespace probebake {
 namespace {

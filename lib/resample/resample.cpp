@@ -9,7 +9,7 @@
 #include "probebake/resample/conservative_remap.h"
 #include "probebake/resample/latlong_over_cube.h"
 #include "probebake/resample/latlong_over_latlong.h"
-#include "probebake/sphere/sampler.h"
+#include "probebake/sphere/sampler_detail.h"
 #include "probebake/sphere/texel_loop.h"
 
 namespace probebake {

@@ -1,4 +1,4 @@
-#include "probebake/sphere/sampler.h"
+#include "probebake/sphere/sampler_detail.h"
 
 #include <algorithm>
 #include <string>

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "probebake/core/error.h"
+#include "probebake/trace/ray_tracer_detail.h"
+#include "probebake/transport/environment_detail.h"
 
 namespace probebake {
 

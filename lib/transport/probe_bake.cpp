@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "probebake/transport/surface_cache.h"
+#include "probebake/trace/ray_tracer_detail.h"
 #include "probebake/core/error.h"
 #include "probebake/sh/projection.h"
 #include "probebake/sphere/latlong.h"

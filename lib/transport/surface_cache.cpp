@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "probebake/transport/probe_bake.h"
+#include "probebake/trace/ray_tracer_detail.h"
 
 namespace probebake {
 namespace {

@@ -30,7 +30,7 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 # -O1 and no debug info: enough for ASan's reports, and the build stays inside ctest's budget.
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(-O1 ${SANITIZE} -fsanitize=fuzzer-no-link)
-add_compile_definitions(GLM_FORCE_XYZW_ONLY PROBEBAKE_VERSION="fuzz")
+add_compile_definitions(PROBEBAKE_VERSION="fuzz")
 add_link_options(${SANITIZE})
 
 # Only the parts of lib/ the readers reach (the linker takes what is used from the archive).
@@ -42,7 +42,9 @@ set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map
 list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
 list(TRANSFORM FORMATS_SOURCES APPEND .cpp)
 add_library(readers STATIC ${LIB_SOURCES} ${FORMATS_SOURCES})
-target_include_directories(readers PUBLIC ${ROOT}/lib ${ROOT} ${STB_INCLUDE_DIRS})
+include(${ROOT}/cmake/probebake_include_tree.cmake)
+probebake_include_tree(${ROOT} ${CMAKE_BINARY_DIR}/include)
+target_include_directories(readers PUBLIC ${CMAKE_BINARY_DIR}/include ${STB_INCLUDE_DIRS})
 target_link_libraries(readers PUBLIC glm::glm TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF ${STB_LINK_LIBRARIES} draco::draco meshoptimizer::meshoptimizer
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(readers PRIVATE PROBEBAKE_OIIO_PLUGIN_FILE="libprobebake_oiio.so" PROBEBAKE_PLUGIN_INSTALL_DIR="lib/probebake")

@@ -18,7 +18,7 @@
 #include "probebake/formats/ktx2.h"
 #include "probebake/formats/oiio_plugin_api.h"
 #include "probebake/formats/part_file.h"
-#include "probebake/sphere/sampler.h"
+#include "probebake/sphere/sampler_detail.h"
 
 namespace {
 

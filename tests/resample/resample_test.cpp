@@ -13,7 +13,7 @@
 #include "probebake/formats/env_map_file.h"
 #include "probebake/image/sanitize.h"
 #include "probebake/resample/resample.h"
-#include "probebake/sphere/sampler.h"
+#include "probebake/sphere/sampler_detail.h"
 #include "test_support.h"
 
 namespace probebake {

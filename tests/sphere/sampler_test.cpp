@@ -7,7 +7,7 @@
 #include "probebake/core/error.h"
 #include "probebake/sphere/cube.h"
 #include "probebake/sphere/env_map.h"
-#include "probebake/sphere/sampler.h"
+#include "probebake/sphere/sampler_detail.h"
 #include "test_support.h"
 
 namespace probebake {
