@@ -196,14 +196,20 @@ function halfToFloat(h) {
   return s * (e === 0 ? m * 2 ** -24 : e === 31 ? (m ? NaN : Infinity) : (1 + m / 1024) * 2 ** (e - 15));
 }
 
-// The grid's 3-D texture and PbGrid uniform values.
-function gridUniforms(grid) {
-  const texture = new THREE.Data3DTexture(grid.data, grid.width, grid.height, grid.depth);
-  texture.type = THREE.HalfFloatType;
+// Probe data is fetched texel by texel (the shader interpolates by the runtime's rule), so every
+// data texture is RGBA, unfiltered and tightly packed.
+function nearestRgba(texture, type) {
+  texture.type = type;
   texture.format = THREE.RGBAFormat;
   texture.minFilter = texture.magFilter = THREE.NearestFilter;
   texture.unpackAlignment = 1;
   texture.needsUpdate = true;
+  return texture;
+}
+
+// The grid's 3-D texture and PbGrid uniform values.
+function gridUniforms(grid) {
+  const texture = nearestRgba(new THREE.Data3DTexture(grid.data, grid.width, grid.height, grid.depth), THREE.HalfFloatType);
   return {
     sh: {value: texture},
     grid: {value: {boxMin: new THREE.Vector3(...grid.min), boxMax: new THREE.Vector3(...grid.max), counts: grid.counts,
@@ -227,13 +233,7 @@ function adaptiveUniforms(set) {
     brickData[4 * k + 3] = set.valid[Math.floor(k / set.coeffs)] ? 1 : 0;
   }
   const bricks = new THREE.DataTexture(brickData, 4096, rows, THREE.RGBAFormat, THREE.FloatType);
-  for (const t of [cells, bricks]) {
-    t.type = THREE.FloatType;
-    t.format = THREE.RGBAFormat;
-    t.minFilter = t.magFilter = THREE.NearestFilter;
-    t.unpackAlignment = 1;
-    t.needsUpdate = true;
-  }
+  for (const t of [cells, bricks]) nearestRgba(t, THREE.FloatType);
   return {
     cells: {value: cells}, bricks: {value: bricks},
     boxMin: {value: new THREE.Vector3(...set.min)}, boxMax: {value: new THREE.Vector3(...set.max)},

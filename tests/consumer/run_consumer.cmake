@@ -57,38 +57,33 @@ endif()
 if(NOT EXISTS ${WORK_DIR}/prefix/share/man/man3/probebake-runtime.3)
   message(FATAL_ERROR "probebake-runtime(3) not installed")
 endif()
-# find_package(probebake COMPONENTS runtime) with the baker's dependencies hidden: configures,
-# builds and reads the same files; the same project asking for the baker must fail to configure.
-run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/runtime_only -B ${WORK_DIR}/runtime_only -DCOMPONENTS=runtime
-    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/runtime_only)
-run(${WORK_DIR}/runtime_only/runtime_consumer ${WORK_DIR}/probes.json ${WORK_DIR}/chain.ktx2)
-if(NOT LAST_OUTPUT MATCHES "runtime consumer ok")
-  message(FATAL_ERROR "the runtime-only consumer printed: ${LAST_OUTPUT}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/runtime_only -B ${WORK_DIR}/baker_hidden -DCOMPONENTS=baker
-                -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix RESULT_VARIABLE result OUTPUT_QUIET ERROR_QUIET)
-if(result EQUAL 0)
-  message(FATAL_ERROR "COMPONENTS baker configured with the baker's dependencies hidden: the runtime-only check proves nothing")
-endif()
-# find_package(probebake COMPONENTS maths) with Embree, tinygltf, Draco, meshoptimizer, OpenImageIO
-# and OpenColorIO hidden: configures, builds, reads an EXR and writes a KTX2; the same project
-# asking for the baker must fail to configure.
-run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/maths_only -B ${WORK_DIR}/maths_only -DCOMPONENTS=maths
-    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/maths_only)
-run(${WORK_DIR}/maths_only/maths_consumer ${SOURCE_DIR}/examples/courtyard.exr ${WORK_DIR}/maths_cube.ktx2)
-if(NOT LAST_OUTPUT MATCHES "maths consumer ok")
-  message(FATAL_ERROR "the maths-only consumer printed: ${LAST_OUTPUT}")
-endif()
+# A consumer that asks only for COMPONENT, built against the install with the baker's dependencies
+# hidden (the project hides them): it configures, builds, and runs NAME ARGN, which prints
+# "COMPONENT consumer ok"; the same project asking for the baker must fail to configure, or hiding
+# them proved nothing.
+function(check_component_consumer project component name)
+  run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/${project} -B ${WORK_DIR}/${project} -DCOMPONENTS=${component}
+      -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+  run(${CMAKE_COMMAND} --build ${WORK_DIR}/${project})
+  run(${WORK_DIR}/${project}/${name} ${ARGN})
+  if(NOT LAST_OUTPUT MATCHES "${component} consumer ok")
+    message(FATAL_ERROR "the ${component}-only consumer printed: ${LAST_OUTPUT}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/${project} -B ${WORK_DIR}/${project}_baker_hidden -DCOMPONENTS=baker
+                  -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix RESULT_VARIABLE result OUTPUT_QUIET ERROR_QUIET)
+  if(result EQUAL 0)
+    message(FATAL_ERROR "COMPONENTS baker configured with the baker's dependencies hidden: the ${component}-only check proves nothing")
+  endif()
+  set(LAST_OUTPUT "${LAST_OUTPUT}" PARENT_SCOPE)
+endfunction()
+# The runtime alone (runtime_only hides the baker's dependencies) reads the same files.
+check_component_consumer(runtime_only runtime runtime_consumer ${WORK_DIR}/probes.json ${WORK_DIR}/chain.ktx2)
+# The maths alone (maths_only hides Embree, tinygltf, Draco, meshoptimizer, OpenImageIO and
+# OpenColorIO) reads an EXR and writes a KTX2, and links none of the baker's libraries.
+check_component_consumer(maths_only maths maths_consumer ${SOURCE_DIR}/examples/courtyard.exr ${WORK_DIR}/maths_cube.ktx2)
 run(readelf -d ${WORK_DIR}/maths_only/maths_consumer)
 if(LAST_OUTPUT MATCHES "embree|tinygltf|draco|meshoptimizer|OpenImageIO")
   message(FATAL_ERROR "the maths-only consumer links the baker's libraries: ${LAST_OUTPUT}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/maths_only -B ${WORK_DIR}/maths_baker_hidden -DCOMPONENTS=baker
-                -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix RESULT_VARIABLE result OUTPUT_QUIET ERROR_QUIET)
-if(result EQUAL 0)
-  message(FATAL_ERROR "COMPONENTS baker configured with Embree and tinygltf hidden: the maths-only check proves nothing")
 endif()
 # No installed header carries platform intrinsics, compiler builtins, Embree's types or a forced
 # glm configuration (those live in *_detail.h, which is not installed).
