@@ -8,6 +8,7 @@
 
 #include "probebake/core/error.h"
 #include "probebake/core/random.h"
+#include "probebake/transport/invalid_fill.h"
 
 namespace probebake {
 namespace {
@@ -78,46 +79,22 @@ void ValidWeights(const BakedProbe* block, const size_t index[8], double weight[
   for (int c = 0; c < 8; ++c) weight[c] = block[index[c]].valid ? weight[c] / valid : 0.0;
 }
 
-// Invalid block probes take the mean of their valid (or already filled) block neighbours,
-// sweeping until nothing changes; those left take the nearest valid probe baked.
+// Invalid block probes fill from their block neighbours (FillInvalidProbes); those left take the
+// nearest valid probe baked.
 void FillBlock(std::vector<BakedProbe>& block, int side, const std::map<Key, BakedProbe>& baked) {
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (size_t k = 0; k < block.size(); ++k) {
-      if (block[k].valid || block[k].filled) continue;
-      const int ijk[3] = {int(k % side), int(k / side % side), int(k / (size_t(side) * side))};
-      ShCoeffs sum;
-      sum.count = block[k].sh.count;
-      int used = 0;
-      for (int a = 0; a < 3; ++a)
-        for (int s : {-1, 1}) {
-          int n[3] = {ijk[0], ijk[1], ijk[2]};
-          n[a] += s;
-          if (n[a] < 0 || n[a] >= side) continue;
-          const BakedProbe& q = block[size_t(n[0]) + size_t(side) * (size_t(n[1]) + size_t(side) * size_t(n[2]))];
-          if (!q.valid && !q.filled) continue;
-          for (int i = 0; i < sum.count; ++i)
-            for (int c = 0; c < 3; ++c) sum.c[i][c] += q.sh.c[i][c];
-          ++used;
-        }
-      if (used == 0) continue;
-      for (int i = 0; i < sum.count; ++i)
-        for (double& v : sum.c[i]) v /= used;
-      block[k].sh = sum;
-      block[k].filled = changed = true;
-    }
-  }
-  for (BakedProbe& p : block) {
-    if (p.valid || p.filled) continue;
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& [key, q] : baked)
-      if (q.valid && glm::length(q.position - p.position) < best) {
-        best = glm::length(q.position - p.position);
-        p.sh = q.sh;
-        p.filled = true;
+  const auto neighbours = [&](size_t k, const std::function<void(const BakedProbe&)>& visit) {
+    const int ijk[3] = {int(k % side), int(k / side % side), int(k / (size_t(side) * side))};
+    for (int a = 0; a < 3; ++a)
+      for (int s : {-1, 1}) {
+        int n[3] = {ijk[0], ijk[1], ijk[2]};
+        n[a] += s;
+        if (n[a] < 0 || n[a] >= side) continue;
+        visit(block[size_t(n[0]) + size_t(side) * (size_t(n[1]) + size_t(side) * size_t(n[2]))]);
       }
-  }
+  };
+  FillInvalidProbes(block, neighbours, [&](const std::function<void(const BakedProbe&)>& visit) {
+    for (const auto& [key, q] : baked) visit(q);
+  });
 }
 
 class Placement {

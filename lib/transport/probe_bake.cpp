@@ -7,6 +7,7 @@
 #include <optional>
 #include <limits>
 
+#include "probebake/transport/invalid_fill.h"
 #include "probebake/transport/surface_cache.h"
 #include "probebake/trace/ray_tracer_detail.h"
 #include "probebake/core/error.h"
@@ -259,39 +260,16 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
 }
 
 void FillInvalid(const ProbeSet& set, std::vector<BakedProbe>& probes) {
-  // Grids: the mean of valid (or already filled) neighbours, sweeping until nothing changes.
-  // Point lists, and grid probes with no such neighbour: the nearest valid probe.
-  bool changed = true;
-  while (changed && set.kind == ProbeSet::Kind::Grid) {
-    changed = false;
-    for (size_t k = 0; k < probes.size(); ++k) {
-      if (probes[k].valid || probes[k].filled) continue;
-      ShCoeffs sum;
-      sum.count = probes[k].sh.count;
-      int used = 0;
-      for (size_t nb : set.Neighbours(k)) {
-        if (!probes[nb].valid && !probes[nb].filled) continue;
-        for (int i = 0; i < sum.count; ++i)
-          for (int c = 0; c < 3; ++c) sum.c[i][c] += probes[nb].sh.c[i][c];
-        ++used;
-      }
-      if (used == 0) continue;
-      for (int i = 0; i < sum.count; ++i)
-        for (double& v : sum.c[i]) v /= used;
-      probes[k].sh = sum;
-      probes[k].filled = changed = true;
-    }
-  }
-  for (BakedProbe& p : probes) {
-    if (p.valid || p.filled) continue;
-    double best = std::numeric_limits<double>::infinity();
-    for (const BakedProbe& q : probes)
-      if (q.valid && glm::length(q.position - p.position) < best) {
-        best = glm::length(q.position - p.position);
-        p.sh = q.sh;
-        p.filled = true;
-      }
-  }
+  // Grids fill from their lattice neighbours; point lists, and grid probes with no valid
+  // neighbour, take the nearest valid probe of the set.
+  ProbeNeighbours neighbours;
+  if (set.kind == ProbeSet::Kind::Grid)
+    neighbours = [&](size_t k, const std::function<void(const BakedProbe&)>& visit) {
+      for (size_t nb : set.Neighbours(k)) visit(probes[nb]);
+    };
+  FillInvalidProbes(probes, neighbours, [&](const std::function<void(const BakedProbe&)>& visit) {
+    for (const BakedProbe& q : probes) visit(q);
+  });
 }
 
 }  // namespace
