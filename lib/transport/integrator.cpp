@@ -94,15 +94,9 @@ struct WaveScratch {
   }
 };
 
-// Paths [0, n) of TraceProbeRays, stage by stage. Each stage is a short loop over the wave's
-// paths, so the processor overlaps one path's square roots and divisions with the next path's;
-// the light samples come out grouped by light, so each packet of shadow rays heads one way. Each
-// path still draws its random numbers, and adds its terms, in the order it would traced alone.
-void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
-               std::span<ProbeRayResult> results, WaveScratch& w) {
-  const RayTracer& tracer = *world.tracer;
-  const Scene& scene = tracer.GetScene();
-  const Environment& env = *world.environment;
+// The wave's paths, one per direction, start at the probe (or at a surface point of the cache,
+// whose cosine-weighted rays carry their pdf for MIS).
+void StartPaths(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<ProbeRayResult> results, WaveScratch& w) {
   const uint32_t n = uint32_t(directions.size());
   w.paths.assign(n, Path{});
   w.active.resize(n);
@@ -113,115 +107,147 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
     w.active[k] = k;
     results[k] = ProbeRayResult{};
   }
+}
+
+// The hits of the rays just traced: the sky where a ray left, emission where it landed, and the
+// vertices that go on to gather light and bounce.
+void ShadeHits(const BakeWorld& world, int depth, std::span<ProbeRayResult> results, WaveScratch& w) {
+  const RayTracer& tracer = *world.tracer;
+  const Scene& scene = tracer.GetScene();
+  const Environment& env = *world.environment;
+  w.vertices.clear();
+  for (size_t a = 0; a < w.active.size(); ++a) {
+    const uint32_t k = w.active[a];
+    const Path& path = w.paths[k];
+    ProbeRayResult& r = results[k];
+    const RayHit hit = tracer.Hit(w.rays, a);
+    const Vec3& d = path.direction;
+    ++r.rays;
+    if (!hit.hit) {
+      if (depth == 0) r.escaped = true;
+      if (depth == 0 && world.fromSurfaceCache) {
+        r.radiance += path.beta * env.RadianceOutsidePeaks(d);
+        continue;
+      }
+      const double weight = depth == 0 ? 1.0 : PowerHeuristic(path.bsdfPdf, env.Pdf(d));
+      r.radiance += path.beta * env.Radiance(d) * weight;
+      continue;
+    }
+    const SurfacePoint s = Shade(tracer, hit, path.origin, d);
+    if (depth == 0) r.backFace = s.backFace;
+    if (depth == 0 && s.backFace) r.backFaceSource = scene.SourceOf(hit.instance, hit.triangle);
+    if (s.absorbs) continue;
+    if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
+      double weight = 1.0;
+      if ((depth > 0 || world.fromSurfaceCache) && world.emitters) {  // this emitter could also have been drawn at the last vertex
+        // The power heuristic of the bounce's pdf b against the light's a·t²/cos, scaled by cos
+        // to need one division: (b cos)² / ((b cos)² + (a t²)²).
+        const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));
+        const double bsdf = path.bsdfPdf * cosLight, light = world.emitters->PdfArea(hit.instance, hit.triangle) * hit.t * hit.t;
+        if (cosLight > 0 && light > 0) weight = bsdf * bsdf / (bsdf * bsdf + light * light);
+      }
+      r.radiance += path.beta * s.emission * weight;
+    }
+    if (depth >= world.bounces) continue;
+    w.vertices.push_back({k, s.position, s.normal, s.albedo, s.position + world.epsilon * s.normal, path.beta * (s.albedo * kInvPi), 0.0});
+  }
+}
+
+// Each vertex's light samples, grouped by light (punctual lights, emissive triangles, the sky),
+// queued with their shadow rays. Each vertex's first random number picks its sky sample's table
+// entry: fetched first, read after the lights and emitters (the table misses cache).
+void QueueLightSamples(const BakeWorld& world, std::span<Rng> rngs, WaveScratch& w) {
+  const Scene& scene = world.tracer->GetScene();
+  const Environment& env = *world.environment;
+  for (Vertex& v : w.vertices) {
+    v.skyU = rngs[v.path].Uniform();
+    env.Prefetch(v.skyU);
+  }
+  w.pending.resize(w.vertices.size() * (world.lights.size() + 2) + 1);  // room for every sample, and one written past
+  w.pendingCount = 0;
+  w.shadowRays.Clear();
+  for (const BakeLight& light : world.lights)
+    for (const Vertex& v : w.vertices) {
+      const LightArrival arrival = ArriveFrom(light, v.position);
+      const double c = glm::dot(v.normal, arrival.towardLight);
+      const bool lit = c > 0.0 && (arrival.illuminance.x > 0 || arrival.illuminance.y > 0 || arrival.illuminance.z > 0);
+      w.Queue(lit, v, false, arrival.towardLight, std::isinf(arrival.distance) ? INFINITY : arrival.distance * (1.0 - 1e-6), arrival.illuminance, c);
+    }
+  if (world.emitters && !world.emitters->Empty())
+    for (const Vertex& v : w.vertices) {
+      const EmitterSampler::Sample e = world.emitters->Draw(rngs[v.path]);
+      Vec3 toLight = e.position - v.position;
+      const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
+      toLight *= 1.0 / dist;
+      const double c = glm::dot(v.normal, toLight);
+      const Material& lm = *e.material;
+      const double cosLightSigned = -glm::dot(e.normal, toLight);
+      const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
+      const bool facing = c > 0.0 && cosLight > 0.0 && dist > world.epsilon;
+      const Vec3 emission = facing ? scene.Emission(e.triangle, e.u, e.v) : lm.emissive;
+      // c / pdf × the power heuristic, pdf = a·d²/cos against the bounce's c/π, as
+      // c·a·d²·cos / ((a·d²)² + (cos·c/π)²): one division.
+      const double light = e.pdfArea * dist2, bsdf = cosLight * c * kInvPi;
+      w.Queue(facing, v, false, toLight, dist * (1.0 - 1e-4), emission, c * light * cosLight / (light * light + bsdf * bsdf));
+    }
+  if (!env.IsBlack())
+    for (const Vertex& v : w.vertices) {
+      const auto sample = env.Draw(v.skyU, rngs[v.path]);
+      if (!sample) continue;
+      const double c = glm::dot(v.normal, sample->direction);
+      // c / pdf × the power heuristic against c/π = c·pdf / (pdf² + (c/π)²)
+      const double bsdf = c * kInvPi;
+      w.Queue(c > 0.0, v, true, sample->direction, INFINITY, {}, c * sample->pdf / (sample->pdf * sample->pdf + bsdf * bsdf));
+    }
+}
+
+// The bounces, with Russian roulette from the second; the paths that go on become w.next.
+void Bounce(int depth, std::span<Rng> rngs, WaveScratch& w) {
+  w.next.clear();
+  for (const Vertex& v : w.vertices) {
+    Path& path = w.paths[v.path];
+    Rng& rng = rngs[v.path];
+    path.direction = CosineSampleHemisphere(v.normal, rng);
+    path.bsdfPdf = glm::dot(v.normal, path.direction) * kInvPi;
+    path.beta *= v.albedo;  // f cos / pdf
+    path.origin = v.offset;
+    if (depth >= 1) {
+      const double q = std::min(0.95, std::max({path.beta.x, path.beta.y, path.beta.z}));
+      if (q <= 0.0 || rng.Uniform() >= q) continue;
+      path.beta *= 1.0 / q;
+    }
+    w.next.push_back(v.path);
+  }
+}
+
+// Each clear shadow ray's contribution, in the order it was queued.
+void AddClearLightSamples(const Environment& env, std::span<ProbeRayResult> results, WaveScratch& w) {
+  for (size_t q = 0; q < w.pendingCount; ++q) {
+    const PendingLight& light = w.pending[q];
+    ++results[light.path].rays;
+    if (w.shadowRays.Blocked(q)) continue;
+    const Vec3 arrival = light.sky ? env.Radiance(light.arrival) : light.arrival;
+    results[light.path].radiance += light.throughput * arrival * light.scale;
+  }
+}
+
+// Paths [0, n) of TraceProbeRays, stage by stage. Each stage is a short loop over the wave's
+// paths, so the processor overlaps one path's square roots and divisions with the next path's;
+// the light samples come out grouped by light, so each packet of shadow rays heads one way. Each
+// path still draws its random numbers, and adds its terms, in the order it would traced alone.
+void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
+               std::span<ProbeRayResult> results, WaveScratch& w) {
+  const RayTracer& tracer = *world.tracer;
+  StartPaths(world, origin, directions, results, w);
   for (int depth = 0; !w.active.empty(); ++depth) {
     w.rays.Clear();
     for (uint32_t k : w.active) w.rays.Add(w.paths[k].origin, w.paths[k].direction, INFINITY);
     tracer.Intersect(w.rays);
-
-    // The hits: the sky where the ray left, emission where it landed, and the vertices that go on.
-    w.vertices.clear();
-    for (size_t a = 0; a < w.active.size(); ++a) {
-      const uint32_t k = w.active[a];
-      const Path& path = w.paths[k];
-      ProbeRayResult& r = results[k];
-      const RayHit hit = tracer.Hit(w.rays, a);
-      const Vec3& d = path.direction;
-      ++r.rays;
-      if (!hit.hit) {
-        if (depth == 0) r.escaped = true;
-        if (depth == 0 && world.fromSurfaceCache) {
-          r.radiance += path.beta * env.RadianceOutsidePeaks(d);
-          continue;
-        }
-        const double weight = depth == 0 ? 1.0 : PowerHeuristic(path.bsdfPdf, env.Pdf(d));
-        r.radiance += path.beta * env.Radiance(d) * weight;
-        continue;
-      }
-      const SurfacePoint s = Shade(tracer, hit, path.origin, d);
-      if (depth == 0) r.backFace = s.backFace;
-      if (depth == 0 && s.backFace) r.backFaceSource = scene.SourceOf(hit.instance, hit.triangle);
-      if (s.absorbs) continue;
-      if (s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0) {
-        double weight = 1.0;
-        if ((depth > 0 || world.fromSurfaceCache) && world.emitters) {  // this emitter could also have been drawn at the last vertex
-          // The power heuristic of the bounce's pdf b against the light's a·t²/cos, scaled by cos
-          // to need one division: (b cos)² / ((b cos)² + (a t²)²).
-          const double cosLight = std::abs(glm::dot(tracer.GeometricNormal(hit), d));
-          const double bsdf = path.bsdfPdf * cosLight, light = world.emitters->PdfArea(hit.instance, hit.triangle) * hit.t * hit.t;
-          if (cosLight > 0 && light > 0) weight = bsdf * bsdf / (bsdf * bsdf + light * light);
-        }
-        r.radiance += path.beta * s.emission * weight;
-      }
-      if (depth >= world.bounces) continue;
-      w.vertices.push_back({k, s.position, s.normal, s.albedo, s.position + world.epsilon * s.normal, path.beta * (s.albedo * kInvPi), 0.0});
-    }
-    // Each vertex's first random number picks its sky sample's table entry: fetched now, read
-    // after the lights and emitters (the table misses cache).
-    for (Vertex& v : w.vertices) {
-      v.skyU = rngs[v.path].Uniform();
-      env.Prefetch(v.skyU);
-    }
-    w.pending.resize(w.vertices.size() * (world.lights.size() + 2) + 1);  // room for every sample, and one written past
-    w.pendingCount = 0;
-    w.shadowRays.Clear();
-    for (const BakeLight& light : world.lights)
-      for (const Vertex& v : w.vertices) {
-        const LightArrival arrival = ArriveFrom(light, v.position);
-        const double c = glm::dot(v.normal, arrival.towardLight);
-        const bool lit = c > 0.0 && (arrival.illuminance.x > 0 || arrival.illuminance.y > 0 || arrival.illuminance.z > 0);
-        w.Queue(lit, v, false, arrival.towardLight, std::isinf(arrival.distance) ? INFINITY : arrival.distance * (1.0 - 1e-6), arrival.illuminance, c);
-      }
-    if (world.emitters && !world.emitters->Empty())
-      for (const Vertex& v : w.vertices) {
-        const EmitterSampler::Sample e = world.emitters->Draw(rngs[v.path]);
-        Vec3 toLight = e.position - v.position;
-        const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
-        toLight *= 1.0 / dist;
-        const double c = glm::dot(v.normal, toLight);
-        const Material& lm = *e.material;
-        const double cosLightSigned = -glm::dot(e.normal, toLight);
-        const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
-        const bool facing = c > 0.0 && cosLight > 0.0 && dist > world.epsilon;
-        const Vec3 emission = facing ? scene.Emission(e.triangle, e.u, e.v) : lm.emissive;
-        // c / pdf × the power heuristic, pdf = a·d²/cos against the bounce's c/π, as
-        // c·a·d²·cos / ((a·d²)² + (cos·c/π)²): one division.
-        const double light = e.pdfArea * dist2, bsdf = cosLight * c * kInvPi;
-        w.Queue(facing, v, false, toLight, dist * (1.0 - 1e-4), emission, c * light * cosLight / (light * light + bsdf * bsdf));
-      }
-    if (!env.IsBlack())
-      for (const Vertex& v : w.vertices) {
-        const auto sample = env.Draw(v.skyU, rngs[v.path]);
-        if (!sample) continue;
-        const double c = glm::dot(v.normal, sample->direction);
-        // c / pdf × the power heuristic against c/π = c·pdf / (pdf² + (c/π)²)
-        const double bsdf = c * kInvPi;
-        w.Queue(c > 0.0, v, true, sample->direction, INFINITY, {}, c * sample->pdf / (sample->pdf * sample->pdf + bsdf * bsdf));
-      }
-    // The bounces, with Russian roulette from the second.
-    w.next.clear();
-    for (const Vertex& v : w.vertices) {
-      Path& path = w.paths[v.path];
-      Rng& rng = rngs[v.path];
-      path.direction = CosineSampleHemisphere(v.normal, rng);
-      path.bsdfPdf = glm::dot(v.normal, path.direction) * kInvPi;
-      path.beta *= v.albedo;  // f cos / pdf
-      path.origin = v.offset;
-      if (depth >= 1) {
-        const double q = std::min(0.95, std::max({path.beta.x, path.beta.y, path.beta.z}));
-        if (q <= 0.0 || rng.Uniform() >= q) continue;
-        path.beta *= 1.0 / q;
-      }
-      w.next.push_back(v.path);
-    }
-    // The shadow rays, and each clear one's contribution in the order it was queued.
+    ShadeHits(world, depth, results, w);
+    QueueLightSamples(world, rngs, w);
+    Bounce(depth, rngs, w);
     tracer.Occluded(w.shadowRays);
-    for (size_t q = 0; q < w.pendingCount; ++q) {
-      const PendingLight& light = w.pending[q];
-      ++results[light.path].rays;
-      if (w.shadowRays.Blocked(q)) continue;
-      const Vec3 arrival = light.sky ? env.Radiance(light.arrival) : light.arrival;
-      results[light.path].radiance += light.throughput * arrival * light.scale;
-    }
+    AddClearLightSamples(*world.environment, results, w);
     w.active.swap(w.next);
   }
 }
