@@ -127,4 +127,10 @@ EnvMap ReadCorpusMap(const CorpusMap& map) {
   return read;
 }
 
+EnvMap ReadCorpusMapNamed(const std::string& name) {
+  for (const CorpusMap& m : CorpusMaps())
+    if (m.name == name) return ReadCorpusMap(m);
+  throw std::runtime_error("no corpus map " + name);
+}
+
 }  // namespace probebake::testing

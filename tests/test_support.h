@@ -61,6 +61,8 @@ constexpr float kSunNits = 30000.0f;
 EnvMap ReadSanitizedMap(const std::string& path);
 // Reads a corpus map as a lat-long EnvMap, sanitised as ReadSanitizedMap does.
 EnvMap ReadCorpusMap(const CorpusMap& map);
+// The corpus map of that name, read as ReadCorpusMap does; throws when there is none.
+EnvMap ReadCorpusMapNamed(const std::string& name);
 
 // A w×h EXR of one constant grey.
 void WriteConstantExr(const std::string& path, int w, int h, float value, bool half = false);

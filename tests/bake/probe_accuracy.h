@@ -23,6 +23,11 @@ struct SkyWorld {
   SkyWorld(const SkyWorld&) = delete;
 };
 
+// The probes of a point list at those points, baked as `probes` does.
+inline std::vector<BakedProbe> BakePoints(const BakeWorld& world, const std::vector<Vec3>& points, const ProbeBakeSettings& settings) {
+  return BakeProbes(world, {ProbeSet::Points(points)}, settings).sets[0];
+}
+
 inline double ShLuminance(const ShRgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
 // RMS over coefficients and channels of the difference, relative to |L_0|'s luminance of the

@@ -19,19 +19,11 @@ namespace {
 
 using testing::CorpusMaps;
 using testing::ReadCorpusMap;
+using testing::ReadCorpusMapNamed;
+using testing::BakePoints;
 using testing::RelativeRmsError;
 using testing::ShLuminance;
 using testing::SkyWorld;
-
-const testing::CorpusMap& CorpusMapNamed(const std::vector<testing::CorpusMap>& maps, const std::string& name) {
-  for (const auto& m : maps)
-    if (m.name == name) return m;
-  throw std::runtime_error("no corpus map " + name);
-}
-
-std::vector<BakedProbe> Bake(const BakeWorld& w, const std::vector<Vec3>& points, const ProbeBakeSettings& s) {
-  return BakeProbes(w, {ProbeSet::Points(points)}, s).sets[0];
-}
 
 TEST(ProbeSky, ClearViewGivesTheMapsProjectionForEveryCorpusMap) {
   // Nothing near the probe (one 1 cm quad 1 km below, which no ray finds): every ray escapes, and
@@ -46,7 +38,7 @@ TEST(ProbeSky, ClearViewGivesTheMapsProjectionForEveryCorpusMap) {
     for (int rays : {16, 1024}) {
       ProbeBakeSettings s;
       s.rays = rays;
-      const BakedProbe p = Bake(w.world, {{0.3, 1.0, -2.0}}, s)[0];
+      const BakedProbe p = BakePoints(w.world, {{0.3, 1.0, -2.0}}, s)[0];
       double worst = 0;
       for (int i = 0; i < 9; ++i)
         for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(p.sh.c[i][ch] - want.c[i][ch]) / std::abs(ShLuminance(want.c[0])));
@@ -91,17 +83,16 @@ TEST(ProbeSky, EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts) {
   // estimate of the same integral, unbiased, no projection, no peak draws, no mean sky) on skies
   // smooth enough for the plain sum to converge, at 32,768 rays: both see the same surfaces, so
   // they differ only by the sky's part. Within 0.5% of |L_0| RMS in the open, 1.5% inside.
-  const auto maps = CorpusMaps();
   for (const char* name : {"shared-courtyard", "city", "venice"}) {
     SCOPED_TRACE(name);
-    const EnvMap map = ReadCorpusMap(CorpusMapNamed(maps, name));
+    const EnvMap map = ReadCorpusMapNamed(name);
     for (bool open : {true, false}) {
       const SkyWorld w(open ? testing::CityBlock() : testing::WindowedFlat(), Environment(map, 1.0, 0.0, {0, 0, 0}));
       const std::vector<Vec3> all = open ? testing::CityProbes() : testing::FlatProbes();
       const std::vector<Vec3> points = {all[0], all[3]};
       ProbeBakeSettings s;
       s.rays = 32768;
-      const auto got = Bake(w.world, points, s);
+      const auto got = BakePoints(w.world, points, s);
       for (size_t p = 0; p < points.size(); ++p) {
         const double e = RelativeRmsError(testing::PlainProbeSum(w.world, points[p], s.rays, s.seed, p), got[p].sh);
         std::printf("[figure] %s, %s probe %zu: plain sum against the estimator at 32768 rays: %.4f\n", name, open ? "city" : "flat", p, e);
@@ -116,10 +107,9 @@ TEST(ProbeSky, EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts) {
 // plain sum's over the same rays. The whole corpus is swept by tests/bench/probe_accuracy
 // (README), which quotes the medians and the worst cases.
 TEST(ProbeSky, DefaultSettingsAreAccurateInTheOpenAndInside) {
-  const auto maps = CorpusMaps();
   for (const char* name : {"shared-studio", "sun30k"}) {
     SCOPED_TRACE(name);
-    const EnvMap map = ReadCorpusMap(CorpusMapNamed(maps, name));
+    const EnvMap map = ReadCorpusMapNamed(name);
     for (bool open : {true, false}) {
       const SkyWorld w(open ? testing::CityBlock() : testing::WindowedFlat(), Environment(map, 1.0, 0.0, {0, 0, 0}));
       const std::vector<Vec3> all = open ? testing::CityProbes() : testing::FlatProbes();
@@ -127,9 +117,9 @@ TEST(ProbeSky, DefaultSettingsAreAccurateInTheOpenAndInside) {
       ProbeBakeSettings reference;
       reference.rays = 65536;
       reference.seed = 99;
-      const auto want = Bake(w.world, points, reference);
+      const auto want = BakePoints(w.world, points, reference);
       const ProbeBakeSettings defaults;
-      const auto got = Bake(w.world, points, defaults);
+      const auto got = BakePoints(w.world, points, defaults);
       double error = 0, plain = 0;
       for (size_t p = 0; p < points.size(); ++p) {
         EXPECT_TRUE(want[p].valid);
@@ -149,8 +139,7 @@ TEST(ProbeSky, DefaultSettingsAreAccurateInTheOpenAndInside) {
 TEST(ProbeSky, NoiseEstimateTracksTheTrueErrorOnRealScenes) {
   // The noise each probe reports against the true relative error of L_0's luminance (RMS over
   // 8 seeds and the probes, against a 65,536-ray reference) at 1024 rays: within 0.7–1.5×.
-  const auto maps = CorpusMaps();
-  const EnvMap map = ReadCorpusMap(CorpusMapNamed(maps, "shared-studio"));
+  const EnvMap map = ReadCorpusMapNamed("shared-studio");
   double estimated = 0, actual = 0;
   int n = 0;
   for (bool open : {true, false}) {
@@ -160,11 +149,11 @@ TEST(ProbeSky, NoiseEstimateTracksTheTrueErrorOnRealScenes) {
     ProbeBakeSettings s;
     s.rays = 65536;
     s.seed = 1234;
-    const auto reference = Bake(w.world, points, s);
+    const auto reference = BakePoints(w.world, points, s);
     s.rays = 1024;
     for (int seed = 1; seed <= 8; ++seed) {
       s.seed = uint64_t(seed);
-      const auto got = Bake(w.world, points, s);
+      const auto got = BakePoints(w.world, points, s);
       for (size_t p = 0; p < got.size(); ++p, ++n) {
         estimated += got[p].noise * got[p].noise;
         actual += std::pow(ShLuminance(got[p].sh.c[0]) / ShLuminance(reference[p].sh.c[0]) - 1.0, 2);
@@ -180,7 +169,7 @@ TEST(ProbeSky, NoiseEstimateTracksTheTrueErrorOnRealScenes) {
 
 TEST(ProbeSky, MissedNoiseTargetIsCounted) {
   // A target no probe can reach within --max-rays is counted, with the worst noise; a loose one is not.
-  const EnvMap map = ReadCorpusMap(CorpusMapNamed(CorpusMaps(), "shared-studio"));
+  const EnvMap map = ReadCorpusMapNamed("shared-studio");
   const SkyWorld w(testing::WindowedFlat(), Environment(map, 1.0, 0.0, {0, 0, 0}));
   const ProbeSet points = ProbeSet::Points({testing::FlatProbes()[0], testing::FlatProbes()[1]});
   ProbeBakeSettings s;

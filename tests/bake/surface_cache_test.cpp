@@ -19,19 +19,10 @@
 namespace probebake {
 namespace {
 
+using testing::BakePoints;
 using testing::RelativeRmsError;
 using testing::ShLuminance;
 using testing::SkyWorld;
-
-EnvMap CorpusMapNamed(const std::string& name) {
-  for (const auto& m : testing::CorpusMaps())
-    if (m.name == name) return testing::ReadCorpusMap(m);
-  throw std::runtime_error("no corpus map " + name);
-}
-
-std::vector<BakedProbe> Bake(const BakeWorld& w, const std::vector<Vec3>& points, const ProbeBakeSettings& s) {
-  return BakeProbes(w, {ProbeSet::Points(points)}, s).sets[0];
-}
 
 TEST(SurfaceCache, FurnaceGivesTheGeometricSeriesOfBounces) {
   // A closed box that emits Le and reflects ρ everywhere: the irradiance is the same at every
@@ -57,7 +48,7 @@ TEST(SurfaceCache, FurnaceGivesTheGeometricSeriesOfBounces) {
 }
 
 TEST(SurfaceCache, SameBitsForAnyThreadCountAndShard) {
-  const SkyWorld w(testing::WindowedFlat(), Environment(CorpusMapNamed("shared-courtyard"), 1.0, 0.0, {0, 0, 0}));
+  const SkyWorld w(testing::WindowedFlat(), Environment(testing::ReadCorpusMapNamed("shared-courtyard"), 1.0, 0.0, {0, 0, 0}));
   const ProbeSet set = ProbeSet::Points(testing::FlatProbes());
   ProbeBakeSettings s;
   s.rays = 256;
@@ -91,21 +82,21 @@ TEST(SurfaceCache, NearerThePathTracedReferenceInARoomLitThroughAnOpening) {
   int n = 0;
   for (const char* name : {"sunrise", "shared-studio"}) {
     SCOPED_TRACE(name);
-    const SkyWorld w(testing::WindowedFlat(), Environment(CorpusMapNamed(name), 1.0, 0.0, {0, 0, 0}));
+    const SkyWorld w(testing::WindowedFlat(), Environment(testing::ReadCorpusMapNamed(name), 1.0, 0.0, {0, 0, 0}));
     const std::vector<Vec3> all = testing::FlatProbes();
     const std::vector<Vec3> points(all.begin(), all.begin() + 3);
     ProbeBakeSettings s;
     s.rays = 65536;
     s.seed = 99;
-    const auto reference = Bake(w.world, points, s);
+    const auto reference = BakePoints(w.world, points, s);
     s.rays = 1024;
     double cached = 0, paths = 0;
     for (int seed = 1; seed <= 4; ++seed) {
       s.seed = uint64_t(seed);
       s.cacheRays = 0;
-      const auto plain = Bake(w.world, points, s);
+      const auto plain = BakePoints(w.world, points, s);
       s.cacheRays = 64;
-      const auto got = Bake(w.world, points, s);
+      const auto got = BakePoints(w.world, points, s);
       for (size_t p = 0; p < points.size(); ++p, ++n) {
         cached += std::pow(RelativeRmsError(got[p].sh, reference[p].sh), 2);
         paths += std::pow(RelativeRmsError(plain[p].sh, reference[p].sh), 2);
