@@ -68,11 +68,17 @@ Command RegisterCapture(CLI::App& app) {
   sub->add_option("--samples", f->samples, "Rays per texel")->capture_default_str()->check(Within(limits::kCaptureSamples));
   sub->add_option("--prefilter", f->prefilter, "Also write the capture's roughness chain (as probebake prefilter writes it)");
   sub->add_option("--model", f->model, "Lobe of the chain: ggx, phong, blinn")->capture_default_str();
-  sub->add_option("--prefilter-samples", f->prefilterSamples, "Lobe samples per texel of the chain's importance sampler (0: the convolution, as prefilter does)")->capture_default_str()->check(Within(limits::kPrefilterSamples));
+  sub->add_option("--prefilter-samples", f->prefilterSamples,
+                  "Lobe samples per texel of the chain's importance sampler (0: the convolution, as prefilter does)")
+      ->capture_default_str()
+      ->check(Within(limits::kPrefilterSamples));
   AddSceneLightFlags(*sub, f->lighting);
   AddCommonFlags(*sub, f->common, true);
-  #ifdef PROBEBAKE_FORWARD_BAKE
-  return {sub, [f] { (void)f; return RunInBaker(); }};  // f must outlive parsing: CLI11 writes into it
+#ifdef PROBEBAKE_FORWARD_BAKE
+  return {sub, [f] {
+            (void)f;
+            return RunInBaker();
+          }};  // f must outlive parsing: CLI11 writes into it
 #else
   return {sub, [f] { return RunCaptureCommand(*f); }};
 #endif

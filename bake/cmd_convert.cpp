@@ -18,9 +18,7 @@ struct ConvertFlags {
   CommonFlags common;
 };
 
-double RelativeDrift(double before, double after) {
-  return before != 0.0 ? (after - before) / std::abs(before) : (after == 0.0 ? 0.0 : INFINITY);
-}
+double RelativeDrift(double before, double after) { return before != 0.0 ? (after - before) / std::abs(before) : (after == 0.0 ? 0.0 : INFINITY); }
 
 int RunConvert(const ConvertFlags& f) {
   const auto threadLimit = LimitThreads(f.common.threads);
@@ -63,12 +61,10 @@ int RunConvert(const ConvertFlags& f) {
   } else if (!f.common.quiet) {
     for (const std::string& file : r.written) std::cout << file << "\n";
     if (f.common.verbose) {
-      std::cerr << "probebake convert: " << EnvStorageName(r.input.storage) << " " << r.input.map.Width() << "x"
-                << r.input.map.Height() << " -> " << EnvStorageName(r.outputStorage) << " " << r.outputWidth << "x"
-                << r.outputHeight << "; solid-angle integral drift R " << drift[0] << " G " << drift[1] << " B "
-                << drift[2] << "\n"
-                << "probebake convert: read " << r.readSeconds << " s, resample " << r.resampleSeconds << " s, write "
-                << r.writeSeconds << " s\n";
+      std::cerr << "probebake convert: " << EnvStorageName(r.input.storage) << " " << r.input.map.Width() << "x" << r.input.map.Height() << " -> "
+                << EnvStorageName(r.outputStorage) << " " << r.outputWidth << "x" << r.outputHeight << "; solid-angle integral drift R " << drift[0]
+                << " G " << drift[1] << " B " << drift[2] << "\n"
+                << "probebake convert: read " << r.readSeconds << " s, resample " << r.resampleSeconds << " s, write " << r.writeSeconds << " s\n";
     }
   }
   return 0;
@@ -87,13 +83,15 @@ Command RegisterConvert(CLI::App& app) {
       ->capture_default_str()
       ->check(ZeroOrBetween(2, 32768));
   sub->add_option("--format", flags->format, "Pixel format: EXR half|float (default half); KTX2/DDS " + PixelFormatNames() + " (default rgba16f)");
-  sub->add_option("--colorspace", flags->inputColorspace, "Colour space of the input's texels, an OCIO name (default: sRGB for 8/16-bit files, linear for float)");
+  sub->add_option("--colorspace", flags->inputColorspace,
+                  "Colour space of the input's texels, an OCIO name (default: sRGB for 8/16-bit files, linear for float)");
   sub->add_option("--output-colorspace", flags->colorspace, "Colour space 8-bit outputs are encoded to (default sRGB)");
   sub->add_option("--mips", flags->mips, "KTX2/DDS mip levels (1 = none, 0 = full chain)")->capture_default_str()->check(Between(0, 16));
   sub->add_option("--quality", flags->quality, "exact (each texel the exact mean over its footprint) or fast (bilinear taps; not energy exact)")
       ->capture_default_str();
   sub->add_option("--nan", flags->nan, "NaN/Inf texels: zero (set to 0 with a warning) or fail")->capture_default_str();
-  sub->add_option("--negative", flags->negative, "Texels with a negative channel: keep (with a warning), zero (clamp to 0) or fail")->capture_default_str();
+  sub->add_option("--negative", flags->negative, "Texels with a negative channel: keep (with a warning), zero (clamp to 0) or fail")
+      ->capture_default_str();
   AddCommonFlags(*sub, flags->common, true);
   return {sub, [flags] { return RunConvert(*flags); }};
 }

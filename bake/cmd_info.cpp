@@ -135,9 +135,9 @@ int RunInfo(const InfoFlags& f) {
       }
   }
   const double meanY = totalOmega > 0 ? weightedY / totalOmega : 0.0;
-  const std::string layout = m.recognised ? EnvStorageName(m.storage)
-                                          : (m.map.Width() == m.map.Height() ? "unknown (square: mirrorball, angular or octahedral; give --from)"
-                                                                             : "unknown");
+  const std::string layout = m.recognised
+                                 ? EnvStorageName(m.storage)
+                                 : (m.map.Width() == m.map.Height() ? "unknown (square: mirrorball, angular or octahedral; give --from)" : "unknown");
   if (f.common.json) {
     nlohmann::json j;
     j["file"] = f.input;
@@ -172,8 +172,8 @@ int RunInfo(const InfoFlags& f) {
             << "pixel type:  " << m.info.pixelType << "\n";
   if (!m.info.compression.empty()) std::cout << "compression: " << m.info.compression << "\n";
   std::cout << "colorspace:  " << m.info.colorspace << "\n"
-            << "luminance:   min " << (std::isfinite(minY) ? minY : 0.0) << "  max " << (std::isfinite(maxY) ? maxY : 0.0)
-            << "  mean " << meanY << (m.recognised ? " (over the sphere)" : "") << "\n"
+            << "luminance:   min " << (std::isfinite(minY) ? minY : 0.0) << "  max " << (std::isfinite(maxY) ? maxY : 0.0) << "  mean " << meanY
+            << (m.recognised ? " (over the sphere)" : "") << "\n"
             << "nan:         " << bad.nan << "\n"
             << "inf:         " << bad.inf << "\n"
             << "negative:    " << bad.negative << "\n";

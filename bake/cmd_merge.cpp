@@ -30,8 +30,7 @@ struct MergeFlags {
 std::string BatchText(const PartHeader& h) {
   char batch[17];
   std::snprintf(batch, sizeof batch, "%016llx", static_cast<unsigned long long>(h.batch));
-  return std::string("'") + h.command + "' batch " + batch + " of " + std::to_string(h.shards) + " shards and " +
-         std::to_string(h.items) + " items";
+  return std::string("'") + h.command + "' batch " + batch + " of " + std::to_string(h.shards) + " shards and " + std::to_string(h.items) + " items";
 }
 
 std::string ListOf(const std::vector<int>& shards) {
@@ -53,10 +52,9 @@ int RunMerge(const MergeFlags& f) {
     if (parts.front().header.command == "probes" && !f.missing) return RunInBaker();
 #endif
     const PartFile& part = parts.back();
-    const PartHeader& h = part.header, &first = parts.front().header;
+    const PartHeader &h = part.header, &first = parts.front().header;
     if (h.command != first.command || h.batch != first.batch || h.shards != first.shards || h.items != first.items)
-      throw Error("'" + path + "' belongs to another batch: " + BatchText(h) + ", not " + BatchText(first) + " as '" +
-                  parts.front().path + "'");
+      throw Error("'" + path + "' belongs to another batch: " + BatchText(h) + ", not " + BatchText(first) + " as '" + parts.front().path + "'");
     const auto [at, added] = byShard.emplace(h.shard, parts.size() - 1);
     if (!added)
       throw Error("'" + path + "' and '" + parts[at->second].path + "' are both shard " + std::to_string(h.shard) + " of " +
@@ -71,8 +69,8 @@ int RunMerge(const MergeFlags& f) {
     return 0;
   }
   if (!absent.empty())
-    throw Error("shard" + std::string(absent.size() > 1 ? "s " : " ") + ListOf(absent) + " of " + std::to_string(batch.shards) +
-                " missing (run " + (absent.size() > 1 ? "them" : "it") + "; 'probebake merge --missing PARTS' lists them)");
+    throw Error("shard" + std::string(absent.size() > 1 ? "s " : " ") + ListOf(absent) + " of " + std::to_string(batch.shards) + " missing (run " +
+                (absent.size() > 1 ? "them" : "it") + "; 'probebake merge --missing PARTS' lists them)");
   for (const PartFile& part : parts) {
     const uint64_t k = uint64_t(part.header.shard), n = uint64_t(part.header.shards);
     const uint64_t expected = batch.items > k ? (batch.items - k + n - 1) / n : 0;

@@ -66,19 +66,28 @@ int RunPrefilterCommand(const PrefilterFlags& f) {
   for (const std::string& w : r.warnings) Warn("prefilter", w, f.common);
   WarnHalfClamps("prefilter", f.common);
   if (r.sizeChoice && !f.common.quiet)
-    std::fprintf(stderr, "probebake prefilter: --size auto: %d (level 0 upsampled to the map's own %d differs by %.4g, at half the size %.4g; target %g)\n",
+    std::fprintf(stderr,
+                 "probebake prefilter: --size auto: %d (level 0 upsampled to the map's own %d differs by %.4g, at half the size %.4g; target %g)\n",
                  r.size, r.sizeChoice->resolution, r.sizeChoice->error, r.sizeChoice->coarserError, spec.autoError);
   if (r.levelsChoice && !f.common.quiet)
-    std::fprintf(stderr, "probebake prefilter: --levels auto: %d (blending adjacent levels reproduces the full chain within %.4g, one level fewer %.4g or more; target %g)\n",
+    std::fprintf(stderr,
+                 "probebake prefilter: --levels auto: %d (blending adjacent levels reproduces the full chain within %.4g, one level fewer %.4g or "
+                 "more; target %g)\n",
                  r.levels, r.levelsChoice->error, r.levelsChoice->fewerError, spec.autoError);
   if (f.common.json) {
     nlohmann::json j;
     j["written"] = r.written;
     j["levels"] = r.levels;
     j["size"] = r.size;
-    if (r.sizeChoice) j["auto_size"] = {{"size", r.size}, {"error", r.sizeChoice->error}, {"resolution", r.sizeChoice->resolution}, {"coarser_error", r.sizeChoice->coarserError}, {"target", spec.autoError}};
+    if (r.sizeChoice)
+      j["auto_size"] = {{"size", r.size},
+                        {"error", r.sizeChoice->error},
+                        {"resolution", r.sizeChoice->resolution},
+                        {"coarser_error", r.sizeChoice->coarserError},
+                        {"target", spec.autoError}};
     if (r.levelsChoice)
-      j["auto_levels"] = {{"levels", r.levels}, {"error", r.levelsChoice->error}, {"fewer_error", r.levelsChoice->fewerError}, {"target", spec.autoError}};
+      j["auto_levels"] = {
+          {"levels", r.levels}, {"error", r.levelsChoice->error}, {"fewer_error", r.levelsChoice->fewerError}, {"target", spec.autoError}};
     j["model"] = f.model;
     j["seconds"] = r.seconds;
     if (!f.gltf.empty()) j["gltf_intensity"] = r.gltfIntensity;
@@ -101,8 +110,10 @@ Command RegisterPrefilter(CLI::App& app) {
   sub->add_option("--size", f->size, "Face edge of level 0, or auto (from the map's content for --error)")->capture_default_str();
   sub->add_option("--levels", f->levels, "Levels (0: down to 4x4 faces), or auto (from the map's content for --error)")->capture_default_str();
   sub->add_option("--error", f->error, "The target of --size auto and --levels auto, relative RMS (default 0.01)")->check(Between(1e-6, 0.999));
-  sub->add_option("--samples", f->samples, "Sum N filtered importance samples per texel instead of the convolution (0: the convolution)")->capture_default_str();
-  sub->add_option("--tolerance", f->tolerance, "Error per texel-group of the convolution, as a fraction of the map's mean radiance (larger: faster)")->capture_default_str();
+  sub->add_option("--samples", f->samples, "Sum N filtered importance samples per texel instead of the convolution (0: the convolution)")
+      ->capture_default_str();
+  sub->add_option("--tolerance", f->tolerance, "Error per texel-group of the convolution, as a fraction of the map's mean radiance (larger: faster)")
+      ->capture_default_str();
   sub->add_flag("--reference", f->reference, "Exact convolution over every texel (slow: small sizes, tests)");
   sub->add_flag("--unfiltered", f->unfiltered, "With --samples: plain importance sampling, without filtered importance sampling (shows fireflies)");
   sub->add_option("--format", f->format, "Pixel format: EXR half|float; KTX2/DDS rgba16f, rgba32f, b10g11r11, e5b9g9r9, rgba8srgb");

@@ -27,7 +27,7 @@ struct ProbesFlags {
   std::string scene, output, preview, points, grid, window, convention, store, shard;
   int storeSize = 16, storeSamples = 16;
   double spacing = 0, backfaceThreshold = -1, noiseTarget = -1;  // −1: not given
-  double error = 0, minSpacing = 0;  // 0: not given
+  double error = 0, minSpacing = 0;                              // 0: not given
   bool adaptive = false;
   int rays = 0, maxRays = 0, cacheRays = -1;  // cacheRays −1: not given
   std::string coeffs;
@@ -136,24 +136,28 @@ int RunProbes(const ProbesFlags& f) {
   for (const std::string& w : r.warnings) Warn("probes", w, f.common);
   WarnHalfClamps("probes", f.common);
   // A shard's invalid probes are filled by merge, which says so.
-  if (r.invalid && !spec.shard) Warn("probes", std::to_string(r.invalid) + " of " + std::to_string(r.probes) + " probes are inside geometry and were filled from their neighbours" +
-                                   (b.probe.relocate ? "" : " (--relocate moves them)"), f.common);
+  if (r.invalid && !spec.shard)
+    Warn("probes",
+         std::to_string(r.invalid) + " of " + std::to_string(r.probes) + " probes are inside geometry and were filled from their neighbours" +
+             (b.probe.relocate ? "" : " (--relocate moves them)"),
+         f.common);
   if (r.missedNoiseTarget) {
     char msg[200];
-    std::snprintf(msg, sizeof msg, "%zu of %zu probes missed --noise-target %g at --max-rays %d (worst noise %.3g); raise --max-rays", r.missedNoiseTarget,
-                  r.probes, b.probe.noiseTarget, b.probe.maxRays > 0 ? b.probe.maxRays : 16 * b.probe.rays, r.worstNoise);
+    std::snprintf(msg, sizeof msg, "%zu of %zu probes missed --noise-target %g at --max-rays %d (worst noise %.3g); raise --max-rays",
+                  r.missedNoiseTarget, r.probes, b.probe.noiseTarget, b.probe.maxRays > 0 ? b.probe.maxRays : 16 * b.probe.rays, r.worstNoise);
     Warn("probes", msg, f.common);
   }
   for (const AdaptiveSummary& a : r.adaptive) {
     std::string levels;
-    for (size_t l = 0; l < a.bricksAtLevel.size(); ++l) levels += (l ? ", " : "") + std::to_string(a.bricksAtLevel[l]) + " at level " + std::to_string(l);
+    for (size_t l = 0; l < a.bricksAtLevel.size(); ++l)
+      levels += (l ? ", " : "") + std::to_string(a.bricksAtLevel[l]) + " at level " + std::to_string(l);
     char msg[1024];
     std::snprintf(msg, sizeof msg,
                   "probebake probes: set %zu%s adaptive: error target %g, worst tested error %.4g; bricks %s (%zu at the finest level, untested); "
                   "%zu probes in bricks and %zu baked only as tests, %zu stored (shared face probes repeated), %zu stitched to coarser bricks; "
                   "%zu indirection cells; %.1f KiB at runtime\n",
-                  a.set, a.name.empty() ? "" : (" ('" + a.name + "')").c_str(), a.error, a.worstTestError, levels.c_str(), a.untestedAtMaxLevel, a.baked,
-                  a.tests, a.stored, a.stitched, a.indirectionCells, a.runtimeBytes / 1024.0);
+                  a.set, a.name.empty() ? "" : (" ('" + a.name + "')").c_str(), a.error, a.worstTestError, levels.c_str(), a.untestedAtMaxLevel,
+                  a.baked, a.tests, a.stored, a.stitched, a.indirectionCells, a.runtimeBytes / 1024.0);
     if (!f.common.quiet) std::fputs(msg, stderr);
   }
   if (spec.autoCoeffs && !f.common.quiet) {
@@ -161,7 +165,8 @@ int RunProbes(const ProbesFlags& f) {
     for (size_t s = 0; s < r.coefficientChoices.size(); ++s) {
       const CoefficientChoice& c = r.coefficientChoices[s];
       char part[200];
-      std::snprintf(part, sizeof part, "%sset %zu needs %d (band 2 adds %.3g, band 3 %.3g beyond noise %.3g)", s ? "; " : "", s, c.coeffs, c.band2, c.band3, c.noise);
+      std::snprintf(part, sizeof part, "%sset %zu needs %d (band 2 adds %.3g, band 3 %.3g beyond noise %.3g)", s ? "; " : "", s, c.coeffs, c.band2,
+                    c.band3, c.noise);
       sets += part;
     }
     std::fprintf(stderr, "probebake probes: --coeffs auto: %d coefficients for error %g: %s\n", r.coeffs, spec.coeffsError, sets.c_str());
@@ -178,18 +183,30 @@ int RunProbes(const ProbesFlags& f) {
     if (!r.adaptive.empty()) {
       j["adaptive"] = nlohmann::json::array();
       for (const AdaptiveSummary& a : r.adaptive)
-        j["adaptive"].push_back({{"set", a.set}, {"name", a.name}, {"error_target", a.error}, {"worst_test_error", a.worstTestError},
-                                 {"max_level", a.maxLevel}, {"bricks_at_level", a.bricksAtLevel}, {"untested_at_max_level", a.untestedAtMaxLevel},
-                                 {"probes_baked", a.baked}, {"test_probes", a.tests}, {"probes_stored", a.stored}, {"stitched", a.stitched},
-                                 {"indirection_cells", a.indirectionCells}, {"runtime_bytes", a.runtimeBytes}});
+        j["adaptive"].push_back({{"set", a.set},
+                                 {"name", a.name},
+                                 {"error_target", a.error},
+                                 {"worst_test_error", a.worstTestError},
+                                 {"max_level", a.maxLevel},
+                                 {"bricks_at_level", a.bricksAtLevel},
+                                 {"untested_at_max_level", a.untestedAtMaxLevel},
+                                 {"probes_baked", a.baked},
+                                 {"test_probes", a.tests},
+                                 {"probes_stored", a.stored},
+                                 {"stitched", a.stitched},
+                                 {"indirection_cells", a.indirectionCells},
+                                 {"runtime_bytes", a.runtimeBytes}});
     }
     j["probes"] = r.probes;
     j["invalid"] = r.invalid;
     j["relocated"] = r.relocated;
     j["inside_geometry"] = nlohmann::json::array();  // the meshes most back-face hits of invalid probes are on
     for (const InsideGeometryCulprit& c : r.culprits)
-      j["inside_geometry"].push_back({{"probes", c.probes}, {"mesh", c.source.mesh}, {"mesh_index", c.source.meshIndex},
-                                      {"node", c.source.node}, {"node_index", c.source.nodeIndex}});
+      j["inside_geometry"].push_back({{"probes", c.probes},
+                                      {"mesh", c.source.mesh},
+                                      {"mesh_index", c.source.meshIndex},
+                                      {"node", c.source.node},
+                                      {"node_index", c.source.nodeIndex}});
     j["noise_target_missed"] = r.missedNoiseTarget;
     j["rays"] = r.rays;
     j["seconds"] = r.seconds;
@@ -199,8 +216,8 @@ int RunProbes(const ProbesFlags& f) {
     for (const std::string& file : r.written) std::cout << file << "\n";
     if (f.common.verbose)
       std::cerr << "probebake probes: " << r.probes << " probes (" << r.relocated << " relocated, " << r.invalid << " invalid), " << r.triangles
-                << " triangles, " << r.lights << " lights, " << r.textures << " textures (" << (r.textureBytes + 1023) / 1024 << " KiB); " << r.rays << " rays in " << r.seconds << " s, " << r.rays / std::max(r.seconds, 1e-9) / 1e6
-                << " Mrays/s\n";
+                << " triangles, " << r.lights << " lights, " << r.textures << " textures (" << (r.textureBytes + 1023) / 1024 << " KiB); " << r.rays
+                << " rays in " << r.seconds << " s, " << r.rays / std::max(r.seconds, 1e-9) / 1e6 << " Mrays/s\n";
   }
   return 0;
 }
@@ -231,17 +248,26 @@ Command RegisterProbes(CLI::App& app) {
   sub->add_option("--backface-threshold", f->backfaceThreshold, "Back-face hit fraction above which a probe is inside geometry (default 0.25)")
       ->check(Within(limits::kBackfaceThreshold));
   sub->add_option("--store", f->store, "Also keep a small environment map per probe: cube or octahedral, tiled into NAME_maps.exr");
-  sub->add_option("--store-size", f->storeSize, "Face edge (cube) or side (octahedral) of each probe's map")->capture_default_str()->check(Within(limits::kStoreSize));
-  sub->add_option("--store-samples", f->storeSamples, "Rays per texel of each probe's map")->capture_default_str()->check(Within(limits::kStoreSamples));
+  sub->add_option("--store-size", f->storeSize, "Face edge (cube) or side (octahedral) of each probe's map")
+      ->capture_default_str()
+      ->check(Within(limits::kStoreSize));
+  sub->add_option("--store-samples", f->storeSamples, "Rays per texel of each probe's map")
+      ->capture_default_str()
+      ->check(Within(limits::kStoreSamples));
   sub->add_flag("--ktx2", f->ktx2, "Also write each grid as 3D RGBA16F KTX2 textures, one per coefficient");
-  sub->add_flag("--adaptive", f->adaptive, "Place probes where the lighting needs them: each grid is the coarse level, refined where interpolation misses --error");
+  sub->add_flag("--adaptive", f->adaptive,
+                "Place probes where the lighting needs them: each grid is the coarse level, refined where interpolation misses --error");
   sub->add_option("--error", f->error, "The error target of --adaptive and --coeffs auto (default 0.05)")->check(Between(1e-6, 10));
-  sub->add_option("--min-spacing", f->minSpacing, "Smallest probe spacing --adaptive refines to (default: the grid's spacing / 9)")->check(Between(1e-9, 1e18));
+  sub->add_option("--min-spacing", f->minSpacing, "Smallest probe spacing --adaptive refines to (default: the grid's spacing / 9)")
+      ->check(Between(1e-9, 1e18));
   sub->add_flag("--relocate", f->relocate, "Move probes inside geometry to a valid point within half a cell");
   AddShardFlag(*sub, f->shard, "the probes (probes K, K+N, ... of every set in order)");
   AddCommonFlags(*sub, f->common, true);
-  #ifdef PROBEBAKE_FORWARD_BAKE
-  return {sub, [f] { (void)f; return RunInBaker(); }};  // f must outlive parsing: CLI11 writes into it
+#ifdef PROBEBAKE_FORWARD_BAKE
+  return {sub, [f] {
+            (void)f;
+            return RunInBaker();
+          }};  // f must outlive parsing: CLI11 writes into it
 #else
   return {sub, [f] { return RunProbes(*f); }};
 #endif

@@ -94,8 +94,8 @@ std::string ReconstructPath(const std::string& pattern, const std::string& input
 std::string FormatText(const ShFileResult& r, const ShSpec& spec) {
   std::ostringstream s;
   s.precision(9);
-  s << r.file << ": " << spec.coeffs << " coefficients, convention " << ShConventionName(spec.convention)
-    << (spec.irradiance ? ", irradiance" : "") << ", window " << ShWindowName(spec.window);
+  s << r.file << ": " << spec.coeffs << " coefficients, convention " << ShConventionName(spec.convention) << (spec.irradiance ? ", irradiance" : "")
+    << ", window " << ShWindowName(spec.window);
   if (spec.window == ShWindow::Auto) s << " (" << r.window.chosen << ")";
   if (spec.window != ShWindow::None) {
     char kept[32];
@@ -146,9 +146,19 @@ std::string FormatJson(const ShFileResult& r, const ShSpec& spec) {
 // inputs in order. Threads, -q and -v change nothing printed, so shards may differ in them.
 uint64_t BatchId(const ShFlags& f, const std::vector<std::string>& files) {
   std::ostringstream s;
-  s << "sh\n" << f.coeffs << "\n" << f.window << "\n" << f.convention << "\n" << f.irradiance << "\n" << f.rotate << "\n"
-    << f.reconstruct << "\n" << f.reconstructLayout << "\n" << f.reconstructSize << "\n" << f.from << "\n" << f.colorspace << "\n"
-    << f.nan << "\n" << f.common.json << "\n";
+  s << "sh\n"
+    << f.coeffs << "\n"
+    << f.window << "\n"
+    << f.convention << "\n"
+    << f.irradiance << "\n"
+    << f.rotate << "\n"
+    << f.reconstruct << "\n"
+    << f.reconstructLayout << "\n"
+    << f.reconstructSize << "\n"
+    << f.from << "\n"
+    << f.colorspace << "\n"
+    << f.nan << "\n"
+    << f.common.json << "\n";
   for (const std::string& file : files) s << file.size() << ":" << file << "\n";
   return Fnv1a64(s.str());
 }
@@ -233,17 +243,21 @@ Command RegisterSh(CLI::App& app) {
   sub->add_option("input", flags->inputs, "Maps to project; @LIST reads paths from a file, - from stdin")->required();
   sub->add_option("--coeffs", flags->coeffs, "Coefficients: 4, 9 or 16 (bands l <= 1, 2, 3)")->capture_default_str();
   sub->add_option("--window", flags->window, "Window against ringing: none, hann, lanczos, auto")->capture_default_str();
-  sub->add_flag("--irradiance", flags->irradiance, "Window against negative irradiance, print irradiance coefficients for raw, reconstruct irradiance");
-  sub->add_option("--convention", flags->convention, "Coefficients as stored for: raw, three, filament, unity, godot, babylon, ext-ibl")->capture_default_str();
+  sub->add_flag("--irradiance", flags->irradiance,
+                "Window against negative irradiance, print irradiance coefficients for raw, reconstruct irradiance");
+  sub->add_option("--convention", flags->convention, "Coefficients as stored for: raw, three, filament, unity, godot, babylon, ext-ibl")
+      ->capture_default_str();
   sub->add_option("--rotate", flags->rotate, "Rotate the map first: yaw[,pitch[,roll]] in degrees (about +Y, +X, +Z)");
   sub->add_option("-o,--output", flags->output, "Write the results to this file instead of stdout");
   sub->add_option("--reconstruct", flags->reconstruct, "Write the reconstruction to this image; {} stands for the input's name");
   sub->add_option("--reconstruct-layout", flags->reconstructLayout, "Layout of the reconstruction (default: cube for .ktx2/.dds, else latlong)");
-  sub->add_option("--reconstruct-size", flags->reconstructSize, "Cube face edge, square map side, or lat-long height of the reconstruction (0 = 256, cube 128)")
+  sub->add_option("--reconstruct-size", flags->reconstructSize,
+                  "Cube face edge, square map side, or lat-long height of the reconstruction (0 = 256, cube 128)")
       ->capture_default_str()
       ->check(ZeroOrBetween(2, 8192));
   sub->add_option("--from", flags->from, "Input layout when it cannot be recognised: mirrorball, angular, octahedral, ...");
-  sub->add_option("--colorspace", flags->colorspace, "Colour space of the input's texels, an OCIO name (default: sRGB for 8/16-bit files, linear for float)");
+  sub->add_option("--colorspace", flags->colorspace,
+                  "Colour space of the input's texels, an OCIO name (default: sRGB for 8/16-bit files, linear for float)");
   sub->add_option("--nan", flags->nan, "NaN/Inf texels: zero (set to 0 with a warning) or fail")->capture_default_str();
   AddShardFlag(*sub, flags->shard, "the inputs (inputs K, K+N, ...)");
   AddCommonFlags(*sub, flags->common, true);

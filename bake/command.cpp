@@ -50,9 +50,10 @@ void AddCommonFlags(CLI::App& sub, CommonFlags& flags, bool withJson) {
   sub.add_flag("-v,--verbose", flags.verbose, "Print more detail on stderr");
   sub.add_option("-j,--threads", flags.threads, "Worker threads (0 = all cores)")->capture_default_str()->check(Between(0, 4096));
   if (withJson) sub.add_flag("--json", flags.json, "Print the result as one JSON object on stdout");
-  sub.add_option_function<uint64_t>("--max-pixels", [](const uint64_t& n) { SetMaxPixels(n); },
-                                    "Most texels one input file may decode to, over faces and mips (default 2^27 = " +
-                                        std::to_string(kDefaultMaxPixels) + ", or $PROBEBAKE_MAX_PIXELS)")
+  sub.add_option_function<uint64_t>(
+         "--max-pixels", [](const uint64_t& n) { SetMaxPixels(n); },
+         "Most texels one input file may decode to, over faces and mips (default 2^27 = " + std::to_string(kDefaultMaxPixels) +
+             ", or $PROBEBAKE_MAX_PIXELS)")
       ->check(Between(1, 1.8e19));
 }
 
@@ -63,8 +64,10 @@ std::shared_ptr<void> LimitThreads(int threads) {
 
 void WarnHalfClamps(const std::string& command, const CommonFlags& flags) {
   if (const size_t n = TakeHalfClampCount())
-    Warn(command, std::to_string(n) + " texel values above 65504, the largest half float, were written as 65504 instead of Inf " +
-                      "(a 32-bit format keeps them: --format float or rgba32f)", flags);
+    Warn(command,
+         std::to_string(n) + " texel values above 65504, the largest half float, were written as 65504 instead of Inf " +
+             "(a 32-bit format keeps them: --format float or rgba32f)",
+         flags);
 }
 
 void Warn(const std::string& command, const std::string& what, const CommonFlags& flags) {

@@ -67,9 +67,7 @@ int CoeffsFlag(int value, std::initializer_list<int> allowed) {
   size_t k = 0;
   for (int n : allowed) {
     if (n == value) return value;
-    names += (k == 0 ? "" : k + 1 == allowed.size() ? " or "
-                                                    : ", ") +
-             std::to_string(n);
+    names += (k == 0 ? "" : k + 1 == allowed.size() ? " or " : ", ") + std::to_string(n);
     ++k;
   }
   throw UsageError("--coeffs " + std::to_string(value) + ": must be " + names);

@@ -26,7 +26,7 @@ int RunInBaker() {
   std::vector<fs::path> candidates;
   if (const char* dir = std::getenv("PROBEBAKE_PLUGIN_DIR")) candidates.push_back(fs::path(dir) / "probebake-bake");
   if (!ec) {
-    candidates.push_back(exe.parent_path() / "probebake-bake");  // the build tree
+    candidates.push_back(exe.parent_path() / "probebake-bake");                                                // the build tree
     candidates.push_back(exe.parent_path().parent_path() / PROBEBAKE_LIBEXEC_INSTALL_DIR / "probebake-bake");  // installed
   }
   std::string tried;

@@ -41,11 +41,12 @@ int main(int argc, char** argv) {
   app.name("probebake");
   app.set_version_flag("--version", std::string("probebake ") + PROBEBAKE_VERSION);
   app.require_subcommand(0, 1);
-  app.footer("Run 'probebake help COMMAND' or 'probebake COMMAND --help' for a command's options.\n"
-             "Manual: man probebake");
+  app.footer(
+      "Run 'probebake help COMMAND' or 'probebake COMMAND --help' for a command's options.\n"
+      "Manual: man probebake");
 
-  std::vector<cli::Command> commands = {cli::RegisterConvert(app), cli::RegisterInfo(app), cli::RegisterSh(app), cli::RegisterProbes(app), cli::RegisterPrefilter(app), cli::RegisterCapture(app),
-                                         cli::RegisterMerge(app)};
+  std::vector<cli::Command> commands = {cli::RegisterConvert(app),   cli::RegisterInfo(app),    cli::RegisterSh(app),   cli::RegisterProbes(app),
+                                        cli::RegisterPrefilter(app), cli::RegisterCapture(app), cli::RegisterMerge(app)};
 
   std::string helpTopic;
   CLI::App* help = app.add_subcommand("help", "Show the options of a command");

@@ -57,12 +57,12 @@ void AddSceneLightFlags(CLI::App& sub, SceneLightFlags& f) {
   sub.add_option("--ambient", f.ambient, "Ambient light r,g,b (nits from every direction, blocked by geometry)");
   sub.add_option("--bounces", f.bounces, "Diffuse reflections between emitter and probe (default 2)")->check(Within(limits::kBounces));
   sub.add_option("--seed", f.seed, "Seed of the ray directions and paths (default 1)")->check(Within(limits::kSeed));
-  sub.add_option_function<uint64_t>("--max-triangles", [](const uint64_t& n) { SetMaxTriangles(n); },
-                                    "Most triangles the scene may store (default 2^26 = " + std::to_string(kDefaultMaxTriangles) +
-                                        ", or $PROBEBAKE_MAX_TRIANGLES)")
+  sub.add_option_function<uint64_t>(
+         "--max-triangles", [](const uint64_t& n) { SetMaxTriangles(n); },
+         "Most triangles the scene may store (default 2^26 = " + std::to_string(kDefaultMaxTriangles) + ", or $PROBEBAKE_MAX_TRIANGLES)")
       ->check(Between(1, 1.8e19));
-  sub.add_flag_function("--allow-outside-uris", [](int64_t) { SetAllowOutsideUris(true); },
-                        "Let the glTF's buffer and image URIs name files outside its folder");
+  sub.add_flag_function(
+      "--allow-outside-uris", [](int64_t) { SetAllowOutsideUris(true); }, "Let the glTF's buffer and image URIs name files outside its folder");
 }
 
 BakeDescription DescriptionWithFlags(const SceneLightFlags& f) {

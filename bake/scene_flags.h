@@ -16,7 +16,7 @@ struct SceneLightFlags {
   bool excludeGiven = false;  // --exclude, even with an empty list (refused)
   bool doubleSided = false;
   double skyIntensity = NAN, skyRotation = NAN;  // NaN: not given
-  int bounces = -1;                             // −1: not given
+  int bounces = -1;                              // −1: not given
   long long seed = -1;
 };
 

@@ -33,8 +33,7 @@ Shard FromScheduler(const std::string& text, long count) {
   if (const long task = Environment("SLURM_ARRAY_TASK_ID"); task != kNone) {
     const long first = std::max(Environment("SLURM_ARRAY_TASK_MIN"), 0L);
     const long tasks = count != kNone ? count : Environment("SLURM_ARRAY_TASK_COUNT");
-    if (tasks == kNone)
-      throw UsageError("--shard " + text + ": SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not; give --shard auto/N");
+    if (tasks == kNone) throw UsageError("--shard " + text + ": SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not; give --shard auto/N");
     return Checked(task - first, tasks, text, " (from SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN)");
   }
   if (const long index = Environment("JOB_COMPLETION_INDEX"); index != kNone) {

@@ -155,8 +155,7 @@ void RemoveStaleTemporaries(const std::string& dir, const std::string& stem, con
       // PID, '-', six characters of mkstemps, then exactly the extension.
       const std::string rest = name->substr(prefix.size(), name->size() - prefix.size() - ext.size());
       const size_t dash = rest.find('-');
-      if (dash == std::string::npos || dash == 0 || rest.size() - dash - 1 != 6 || rest.find_first_not_of("0123456789") != dash)
-        return false;
+      if (dash == std::string::npos || dash == 0 || rest.size() - dash - 1 != 6 || rest.find_first_not_of("0123456789") != dash) return false;
       const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
       if (pid <= 0 || pid == long(getpid()) || ProcessRuns(pid)) return false;
       const std::string path = (fs::path(dir) / *name).string();
@@ -224,15 +223,13 @@ AtomicFile::AtomicFile(const std::string& finalPath) : finalPath_(finalPath), ta
   if (stat(targetPath_.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) throw UsageError("cannot write '" + finalPath + "': it is a folder");
     if (!S_ISREG(st.st_mode))
-      throw UsageError("cannot write '" + finalPath +
-                       "': it is a device, FIFO or socket; outputs are regular files (write one and copy it there)");
+      throw UsageError("cannot write '" + finalPath + "': it is a device, FIFO or socket; outputs are regular files (write one and copy it there)");
     RefuseInput(finalPath, targetPath_);
   }
   const fs::path p(targetPath_);
   const std::string dir = FolderOf(targetPath_);
   std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw Error("cannot write '" + finalPath + "': folder '" + dir + "' does not exist");
+  if (!fs::is_directory(dir, ec)) throw Error("cannot write '" + finalPath + "': folder '" + dir + "' does not exist");
   const std::string ext = p.extension().string(), stem = p.stem().string();
   RemoveStaleTemporaries(dir, stem, ext);
   std::string pattern = (fs::path(dir) / ("." + stem + ".probebake-" + std::to_string(getpid()) + "-XXXXXX" + ext)).string();
@@ -272,8 +269,7 @@ void AtomicFile::RenameIntoPlace() {
   struct stat st;
   const mode_t mode = stat(targetPath_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0666 & ~ProcessUmask());
   if (fd_ >= 0) fchmod(fd_, mode);
-  if (std::rename(tempPath_.c_str(), targetPath_.c_str()) != 0)
-    throw Error("cannot write '" + finalPath_ + "': rename failed: " + Why());
+  if (std::rename(tempPath_.c_str(), targetPath_.c_str()) != 0) throw Error("cannot write '" + finalPath_ + "': rename failed: " + Why());
   Unregister(tempPath_);
   committed_ = true;
   if (fd_ >= 0) close(std::exchange(fd_, -1));

@@ -31,7 +31,7 @@ class AtomicFile {
 
   const std::string& TempPath() const { return tempPath_; }
   const std::string& FinalPath() const { return finalPath_; }  // as the user named it
-  void Commit();  // rename into place (or hand over to the open OutputBatch)
+  void Commit();                                               // rename into place (or hand over to the open OutputBatch)
 
  private:
   friend void CommitTogether(std::vector<AtomicFile*> files);

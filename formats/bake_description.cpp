@@ -22,9 +22,7 @@ using Json = nlohmann::json;
 class Reader {
  public:
   explicit Reader(const std::string& path) : path_(path) {}
-  [[noreturn]] void Fail(const std::string& where, const std::string& why) const {
-    throw Error("'" + path_ + "': " + where + ": " + why);
-  }
+  [[noreturn]] void Fail(const std::string& where, const std::string& why) const { throw Error("'" + path_ + "': " + where + ": " + why); }
   void OnlyKeys(const Json& j, const std::string& where, std::set<std::string> keys) const {
     if (!j.is_object()) Fail(where, "must be an object");
     for (const auto& [k, v] : j.items())
@@ -45,9 +43,7 @@ class Reader {
     if (!WithinLimit(v, limit)) Fail(where, LimitText(limit));
     return v;
   }
-  int Integer(const Json& j, const std::string& where, const SettingLimit& limit) const {
-    return Integer(j, where, int(limit.lo), int(limit.hi));
-  }
+  int Integer(const Json& j, const std::string& where, const SettingLimit& limit) const { return Integer(j, where, int(limit.lo), int(limit.hi)); }
   // A position in metres, inside limits::kCoordinate (Embree works in floats).
   Vec3 Position(const Json& j, const std::string& where) const {
     const Vec3 v = Vector(j, where);
@@ -96,8 +92,9 @@ class Reader {
       if (g.contains("counts")) {
         const Json& c = g["counts"];
         if (!c.is_array() || c.size() != 3) Fail(gw + ".counts", "must be an array of 3 integers");
-        s = ProbeSet::Grid(lo, hi, {Integer(c[0], gw + ".counts", 1, 1 << 20), Integer(c[1], gw + ".counts", 1, 1 << 20),
-                                    Integer(c[2], gw + ".counts", 1, 1 << 20)});
+        s = ProbeSet::Grid(
+            lo, hi,
+            {Integer(c[0], gw + ".counts", 1, 1 << 20), Integer(c[1], gw + ".counts", 1, 1 << 20), Integer(c[2], gw + ".counts", 1, 1 << 20)});
       } else {
         const double spacing = Number(g["spacing"], gw + ".spacing");
         if (spacing <= 0) Fail(gw + ".spacing", "must be positive");
@@ -172,9 +169,9 @@ class Reader {
     } catch (const Json::exception& e) {  // parse errors, and out_of_range for numbers such as 1e999
       throw Error("cannot read '" + path_ + "': not valid JSON (" + std::string(e.what()) + ")");
     }
-    OnlyKeys(j, "top level", {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "coeffs_error", "window", "seed",
-                              "backface_threshold", "relocate", "convention", "noise_target", "max_rays", "cache_rays", "scene", "exclude",
-                              "double_sided"});
+    OnlyKeys(j, "top level",
+             {"probes", "environment", "ambient", "lights", "rays", "bounces", "coeffs", "coeffs_error", "window", "seed", "backface_threshold",
+              "relocate", "convention", "noise_target", "max_rays", "cache_rays", "scene", "exclude", "double_sided"});
     BakeDescription d;
     if (j.contains("probes")) {
       if (!j["probes"].is_array()) Fail("probes", "must be an array of probe sets");
@@ -188,7 +185,8 @@ class Reader {
       if (e.contains("color")) d.environmentColor = Radiance(e["color"], "environment.color");
       if (e.contains("layout")) {
         d.environmentLayout = String(e["layout"], "environment.layout");
-        if (!ParseEnvStorage(d.environmentLayout)) Fail("environment.layout", "'" + d.environmentLayout + "' is not a layout (known: " + EnvStorageNames() + ")");
+        if (!ParseEnvStorage(d.environmentLayout))
+          Fail("environment.layout", "'" + d.environmentLayout + "' is not a layout (known: " + EnvStorageNames() + ")");
       }
       if (e.contains("intensity")) d.environmentIntensity = Number(e["intensity"], "environment.intensity", limits::kSkyIntensity);
       if (e.contains("rotation")) d.environmentRotation = Number(e["rotation"], "environment.rotation", limits::kSkyRotation);

@@ -34,7 +34,7 @@ struct LightOverride {
 
 struct BakeDescription {
   std::vector<ProbeSet> sets;
-  std::string environmentMap;  // empty: a colour
+  std::string environmentMap;     // empty: a colour
   std::string environmentLayout;  // for a square map: mirrorball, angular or octahedral
   double environmentIntensity = 1.0, environmentRotation = 0.0;
   Vec3 environmentColor{0, 0, 0};
@@ -46,7 +46,7 @@ struct BakeDescription {
   double coeffsError = 0.05;
   int bounces = 2;
   ShConvention convention = ShConvention::Raw;
-  std::string scene;  // which of the glTF's scenes, by index or name; empty: its default
+  std::string scene;                 // which of the glTF's scenes, by index or name; empty: its default
   std::vector<std::string> exclude;  // nodes (with their children) and meshes left out, by name
   bool doubleSided = false;          // every surface double-sided
 };

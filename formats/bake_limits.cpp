@@ -19,9 +19,7 @@ std::string NumberText(double v) {
 
 bool WithinLimit(double value, const SettingLimit& limit) { return value >= limit.lo && value <= limit.hi; }
 
-std::string LimitText(const SettingLimit& limit) {
-  return "must be between " + NumberText(limit.lo) + " and " + NumberText(limit.hi);
-}
+std::string LimitText(const SettingLimit& limit) { return "must be between " + NumberText(limit.lo) + " and " + NumberText(limit.hi); }
 
 void CheckPosition(const Vec3& p, const std::string& what) {
   for (int a = 0; a < 3; ++a)

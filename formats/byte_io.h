@@ -48,8 +48,7 @@ class ByteReader {
  public:
   ByteReader(const std::vector<uint8_t>& bytes, const std::string& path) : bytes_(bytes), path_(path) {}
   void Require(uint64_t n, const char* what) const {
-    if (pos_ > bytes_.size() || bytes_.size() - pos_ < n)
-      throw Error("cannot read '" + path_ + "': file is truncated (" + what + ")");
+    if (pos_ > bytes_.size() || bytes_.size() - pos_ < n) throw Error("cannot read '" + path_ + "': file is truncated (" + what + ")");
   }
   uint32_t U32() {
     Require(4, "header");

@@ -84,8 +84,7 @@ Texture ReadDds(const std::string& path) {
   in.U32();  // pitch
   const uint32_t depth = in.U32(), mipCount = in.U32();
   in.Seek(76 + 4);
-  const uint32_t pfFlags = in.U32(), fourCC = in.U32(), rgbBits = in.U32(), rMask = in.U32(), gMask = in.U32(),
-                 bMask = in.U32();
+  const uint32_t pfFlags = in.U32(), fourCC = in.U32(), rgbBits = in.U32(), rMask = in.U32(), gMask = in.U32(), bMask = in.U32();
   in.Seek(112);
   const uint32_t caps2 = in.U32();
   std::optional<PixelFormat> format;
@@ -95,8 +94,7 @@ Texture ReadDds(const std::string& path) {
   if (capsCube && (caps2 & kCaps2AllFaces) != kCaps2AllFaces) {
     char faceBits[12];
     std::snprintf(faceBits, sizeof faceBits, "0x%04x", caps2 & kCaps2AllFaces);
-    throw Error("cannot read '" + path + "': a partial cube map (DDSCAPS2 face bits " + faceBits +
-                ", not all six faces) is not an environment map");
+    throw Error("cannot read '" + path + "': a partial cube map (DDSCAPS2 face bits " + faceBits + ", not all six faces) is not an environment map");
   }
   bool cube = capsCube;
   uint32_t arraySize = 1;
@@ -130,11 +128,10 @@ Texture ReadDds(const std::string& path) {
   if ((flags & 0x800000) && depth > 1) throw Error("cannot read '" + path + "': 3D DDS textures are not environment maps");
   if (width == 0 || height == 0) throw Error("cannot read '" + path + "': DDS texture has zero size");
   if (cube && width != height)
-    throw Error("cannot read '" + path + "': a cube's faces must be square, this one's are " + std::to_string(width) + "x" +
-                std::to_string(height));
+    throw Error("cannot read '" + path + "': a cube's faces must be square, this one's are " + std::to_string(width) + "x" + std::to_string(height));
   const int faces = cube ? 6 : 1;
   CheckPixelCount(path, width, height, faces);  // level 0 alone first: this also bounds the sides
-  uint32_t maxLevels = 1;  // levels until the larger side reaches 1
+  uint32_t maxLevels = 1;                       // levels until the larger side reaches 1
   while ((std::max(width, height) >> maxLevels) >= 1) ++maxLevels;
   const uint32_t levels = (flags & kDdsdMipMapCount) ? std::max(1u, mipCount) : 1u;
   if (levels > maxLevels)
@@ -143,12 +140,13 @@ Texture ReadDds(const std::string& path) {
   const uint32_t texelBytes = Info(*format).texelBytes;
   uint64_t texels = 0;
   for (uint32_t l = 0; l < levels; ++l) texels += uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * faces;
-  CheckTexelTotal(path, texels, "the " + std::to_string(width) + "x" + std::to_string(height) + " texture (" + std::to_string(faces) +
-                                    " faces, " + std::to_string(levels) + " levels)");
+  CheckTexelTotal(path, texels,
+                  "the " + std::to_string(width) + "x" + std::to_string(height) + " texture (" + std::to_string(faces) + " faces, " +
+                      std::to_string(levels) + " levels)");
   const uint64_t need = texels * texelBytes;
   if (bytes.size() < dataStart || bytes.size() - dataStart < need)
-    throw Error("cannot read '" + path + "': file is truncated (needs " + std::to_string(dataStart + need) +
-                " bytes, has " + std::to_string(bytes.size()) + ")");
+    throw Error("cannot read '" + path + "': file is truncated (needs " + std::to_string(dataStart + need) + " bytes, has " +
+                std::to_string(bytes.size()) + ")");
   Texture tex;
   tex.format = *format;
   tex.width = int(width);

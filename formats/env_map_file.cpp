@@ -23,16 +23,11 @@ struct StorageTraits {
   std::optional<CubeAtlas> atlas;
 };
 constexpr StorageTraits kStorages[] = {
-    {EnvStorage::LatLong, "latlong", Layout::LatLong, std::nullopt},
-    {EnvStorage::MirrorBall, "mirrorball", Layout::MirrorBall, std::nullopt},
-    {EnvStorage::Angular, "angular", Layout::Angular, std::nullopt},
-    {EnvStorage::Octahedral, "octahedral", Layout::Octahedral, std::nullopt},
-    {EnvStorage::Cube, "cube", Layout::Cube, std::nullopt},
-    {EnvStorage::HCross, "hcross", Layout::Cube, CubeAtlas::HCross},
-    {EnvStorage::VCross, "vcross", Layout::Cube, CubeAtlas::VCross},
-    {EnvStorage::HStrip, "hstrip", Layout::Cube, CubeAtlas::HStrip},
-    {EnvStorage::VStrip, "vstrip", Layout::Cube, CubeAtlas::VStrip},
-    {EnvStorage::Faces, "faces", Layout::Cube, std::nullopt},
+    {EnvStorage::LatLong, "latlong", Layout::LatLong, std::nullopt}, {EnvStorage::MirrorBall, "mirrorball", Layout::MirrorBall, std::nullopt},
+    {EnvStorage::Angular, "angular", Layout::Angular, std::nullopt}, {EnvStorage::Octahedral, "octahedral", Layout::Octahedral, std::nullopt},
+    {EnvStorage::Cube, "cube", Layout::Cube, std::nullopt},          {EnvStorage::HCross, "hcross", Layout::Cube, CubeAtlas::HCross},
+    {EnvStorage::VCross, "vcross", Layout::Cube, CubeAtlas::VCross}, {EnvStorage::HStrip, "hstrip", Layout::Cube, CubeAtlas::HStrip},
+    {EnvStorage::VStrip, "vstrip", Layout::Cube, CubeAtlas::VStrip}, {EnvStorage::Faces, "faces", Layout::Cube, std::nullopt},
 };
 
 constexpr bool StoragesInEnumOrder() {
@@ -67,8 +62,7 @@ std::optional<std::string> FaceSetBase(const std::string& path) {
 }
 
 void CheckMapSize(const std::string& path, int w, int h) {
-  if (w < 2 || h < 2)
-    throw Error("cannot read '" + path + "': a " + SizeText(w, h) + " image is too small to be an environment map");
+  if (w < 2 || h < 2) throw Error("cannot read '" + path + "': a " + SizeText(w, h) + " image is too small to be an environment map");
 }
 
 LoadedEnvMap ReadFaceFiles(const std::string& basePath, const EnvReadOptions& options) {
@@ -80,8 +74,8 @@ LoadedEnvMap ReadFaceFiles(const std::string& basePath, const EnvReadOptions& op
     if (d.image.Width() != d.image.Height())
       throw Error("cannot read '" + file + "': cube face is " + SizeText(d.image.Width(), d.image.Height()) + ", not square");
     if (!out.map.faces.empty() && d.image.Width() != out.map.Width())
-      throw Error("cannot read '" + file + "': face is " + SizeText(d.image.Width(), d.image.Height()) + " but " +
-                  out.files[0] + " is " + SizeText(out.map.Width(), out.map.Height()));
+      throw Error("cannot read '" + file + "': face is " + SizeText(d.image.Width(), d.image.Height()) + " but " + out.files[0] + " is " +
+                  SizeText(out.map.Width(), out.map.Height()));
     CheckMapSize(file, d.image.Width(), d.image.Height());
     if (out.files.empty()) out.info = d.info;
     out.files.push_back(file);
@@ -146,8 +140,8 @@ LoadedEnvMap ReadEnvMapFile(const std::string& path, const EnvReadOptions& optio
   // Six face files, named by one of them or by their common base name.
   const bool exists = fs::exists(path);
   if (options.from == EnvStorage::Faces || (!exists && fs::exists(FaceFileNames(path)[0]))) return ReadFaceFiles(path, options);
-  if (const auto base = FaceSetBase(path); base && exists && fs::exists(FaceFileNames(*base)[0]) &&
-                                           (!options.from || options.from == EnvStorage::Faces))
+  if (const auto base = FaceSetBase(path);
+      base && exists && fs::exists(FaceFileNames(*base)[0]) && (!options.from || options.from == EnvStorage::Faces))
     return ReadFaceFiles(*base, options);
   if (!exists) throw Error("cannot read '" + path + "': no such file");
 
@@ -206,8 +200,8 @@ LoadedEnvMap ReadEnvMapFile(const std::string& path, const EnvReadOptions& optio
     int c, r;
     CubeAtlasCells(*atlas, c, r);
     if (w * r != h * c || w % c)
-      throw Error("cannot read '" + path + "': a " + SizeText(w, h) + " image is not a " + EnvStorageName(*storage) +
-                  " (needs " + std::to_string(c) + ":" + std::to_string(r) + " with square cells)");
+      throw Error("cannot read '" + path + "': a " + SizeText(w, h) + " image is not a " + EnvStorageName(*storage) + " (needs " + std::to_string(c) +
+                  ":" + std::to_string(r) + " with square cells)");
     const CubeFaces faces = UnpackCubeAtlas(image, *atlas);
     out.info.faces = 6;
     out.map.layout = Layout::Cube;
@@ -271,13 +265,13 @@ std::vector<std::string> WriteEnvMap(const std::string& path, EnvMap map, const 
 
   if (IsTextureFormat(*format)) {
     if (options.storage != EnvStorage::Cube && map.layout == Layout::Cube)
-      throw Error("cannot write '" + path + "': KTX2 / DDS hold a cube or one 2-D map, not a " +
-                  EnvStorageName(options.storage) + " atlas");
+      throw Error("cannot write '" + path + "': KTX2 / DDS hold a cube or one 2-D map, not a " + EnvStorageName(options.storage) + " atlas");
     WriteTextureFile(path, MakeTexture(std::move(map), options));
     return {path};
   }
   if (options.storage == EnvStorage::Cube)
-    throw Error("cannot write '" + path + "': a cube texture needs .ktx2 or .dds; for one image use --to hcross, vcross, hstrip or vstrip, or --to faces");
+    throw Error("cannot write '" + path +
+                "': a cube texture needs .ktx2 or .dds; for one image use --to hcross, vcross, hstrip or vstrip, or --to faces");
   if (const auto atlas = AtlasOf(options.storage)) {
     CubeFaces faces;
     for (int f = 0; f < 6; ++f) faces[f] = std::move(map.faces[f]);

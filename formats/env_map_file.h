@@ -19,10 +19,16 @@ namespace probebake {
 
 // How a map is laid out in its file(s).
 enum class EnvStorage : uint8_t {
-  LatLong, MirrorBall, Angular, Octahedral,  // one 2-D image
-  Cube,                                      // a KTX2 / DDS cube texture
-  HCross, VCross, HStrip, VStrip,            // one atlas image
-  Faces,                                     // six files NAME_px.EXT … NAME_nz.EXT
+  LatLong,
+  MirrorBall,
+  Angular,
+  Octahedral,  // one 2-D image
+  Cube,        // a KTX2 / DDS cube texture
+  HCross,
+  VCross,
+  HStrip,
+  VStrip,  // one atlas image
+  Faces,   // six files NAME_px.EXT … NAME_nz.EXT
 };
 
 const char* EnvStorageName(EnvStorage storage);

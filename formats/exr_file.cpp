@@ -141,8 +141,7 @@ void CheckBeforeDecoding(const std::string& path) {
       throw fail("broken OpenEXR tile description");
     for (int64_t j = 0; j < (h + ty - 1) / ty; ++j)
       for (int64_t i = 0; i < (w + tx - 1) / tx; ++i)
-        checkChunk(exr_read_tile_chunk_info(context, 0, int(i), int(j), 0, 0, &c), c,
-                   "tile (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+        checkChunk(exr_read_tile_chunk_info(context, 0, int(i), int(j), 0, 0, &c), c, "tile (" + std::to_string(i) + ", " + std::to_string(j) + ")");
   }
   exr_finish(&context);
 }
@@ -175,8 +174,7 @@ DecodedImage ReadExr(const std::string& path) {
       const size_t xs = 4 * sizeof(float), ys = xs * size_t(w);
       char* base = reinterpret_cast<char*>(out.image.Data());
       const char* names[4] = {"R", "G", "B", "A"};
-      for (int c = 0; c < 4; ++c)
-        fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), dw, xs, ys, 1, 1, c == 3 ? 1.0 : 0.0));
+      for (int c = 0; c < 4; ++c) fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), dw, xs, ys, 1, 1, c == 3 ? 1.0 : 0.0));
       file.setFrameBuffer(fb);
       file.readPixels(dw.min.y, dw.max.y);
       return out;
@@ -231,8 +229,7 @@ void WriteExr(const std::string& path, const Image& image, const ImageWriteOptio
     }
     const size_t elem = type == Imf::HALF ? sizeof(Imath::half) : sizeof(float);
     const size_t xs = 4 * elem, ys = xs * size_t(w);
-    char* base = type == Imf::HALF ? reinterpret_cast<char*>(halves.data())
-                                   : const_cast<char*>(reinterpret_cast<const char*>(data));
+    char* base = type == Imf::HALF ? reinterpret_cast<char*>(halves.data()) : const_cast<char*>(reinterpret_cast<const char*>(data));
     for (int c = 0; c < channelCount; ++c) fb.insert(names[c], Imf::Slice(type, base + c * elem, xs, ys));
     file.setFrameBuffer(fb);
     file.writePixels(h);

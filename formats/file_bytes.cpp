@@ -14,8 +14,7 @@ std::vector<uint8_t> ReadFileBytes(const std::string& path) {
   const std::streamoff size = in.tellg();
   in.seekg(0);
   std::vector<uint8_t> bytes(size_t(size > 0 ? size : 0));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
-    throw Error("cannot read '" + path + "': read failed");
+  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) throw Error("cannot read '" + path + "': read failed");
   return bytes;
 }
 

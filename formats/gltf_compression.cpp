@@ -53,8 +53,8 @@ void DecodeMeshoptView(const std::string& path, tinygltf::Model& model, size_t v
   // 16 bytes; a triangle at least one byte, an index at least one), so a larger claim is a
   // hostile file, refused before it is allocated.
   if (count > MaxTriangles() * 3 || count * stride > 64 * length + 65536)
-    Fail(path, what + ": " + std::to_string(count) + " elements of " + std::to_string(stride) + " bytes cannot come from " +
-         std::to_string(length) + " compressed bytes");
+    Fail(path, what + ": " + std::to_string(count) + " elements of " + std::to_string(stride) + " bytes cannot come from " + std::to_string(length) +
+                   " compressed bytes");
   std::vector<unsigned char> decoded(count * stride);
   int status = 0;
   if (attributes) status = meshopt_decodeVertexBuffer(decoded.data(), count, stride, source, length);
@@ -119,7 +119,8 @@ std::vector<unsigned char> AttributeValues(const draco::PointAttribute& a, size_
 void DecodeDracoPrimitive(const std::string& path, tinygltf::Model& model, tinygltf::Primitive& prim, const std::string& what) {
   const tinygltf::Value ext = prim.extensions.at("KHR_draco_mesh_compression");
   const int viewIndex = ext.Has("bufferView") ? ext.Get("bufferView").GetNumberAsInt() : -1;
-  if (viewIndex < 0 || size_t(viewIndex) >= model.bufferViews.size()) Fail(path, what + ": bufferView " + std::to_string(viewIndex) + " does not exist");
+  if (viewIndex < 0 || size_t(viewIndex) >= model.bufferViews.size())
+    Fail(path, what + ": bufferView " + std::to_string(viewIndex) + " does not exist");
   const tinygltf::BufferView& view = model.bufferViews[viewIndex];
   const unsigned char* bytes = BufferBytes(path, model, view.buffer, view.byteOffset, view.byteLength, what);
   draco::DecoderBuffer buffer;

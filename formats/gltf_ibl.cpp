@@ -72,22 +72,18 @@ GltfIblReport WriteGltfIbl(const std::string& path, const std::vector<EnvMap>& c
 
   const ShCoeffs irradiance = ToConvention(ProjectEnvMap(chain[0], 9), ShConvention::ExtIbl);
   nlohmann::json coefficients = nlohmann::json::array();
-  for (int i = 0; i < 9; ++i)
-    coefficients.push_back({irradiance.c[i][0] * scale, irradiance.c[i][1] * scale, irradiance.c[i][2] * scale});
+  for (int i = 0; i < 9; ++i) coefficients.push_back({irradiance.c[i][0] * scale, irradiance.c[i][1] * scale, irradiance.c[i][2] * scale});
 
-  nlohmann::json light = {{"name", p.stem().string()},
-                          {"intensity", report.intensity},  // Babylon multiplies by it unconditionally: always written
-                          {"rotation", {0.0, 0.0, 0.0, 1.0}},
-                          {"irradianceCoefficients", coefficients},
-                          {"specularImageSize", chain[0].Width()},
-                          {"specularImages", specular}};
-  nlohmann::json gltf = {
-      {"asset", {{"version", "2.0"}, {"generator", std::string("probebake ") + PROBEBAKE_VERSION}}},
-      {"extensionsUsed", {"EXT_lights_image_based"}},
-      {"extensions", {{"EXT_lights_image_based", {{"lights", {light}}}}}},
-      {"images", images},
-      {"scene", 0},
-      {"scenes", {{{"name", p.stem().string()}, {"extensions", {{"EXT_lights_image_based", {{"light", 0}}}}}}}}};
+  nlohmann::json light = {
+      {"name", p.stem().string()},        {"intensity", report.intensity},  // Babylon multiplies by it unconditionally: always written
+      {"rotation", {0.0, 0.0, 0.0, 1.0}}, {"irradianceCoefficients", coefficients}, {"specularImageSize", chain[0].Width()},
+      {"specularImages", specular}};
+  nlohmann::json gltf = {{"asset", {{"version", "2.0"}, {"generator", std::string("probebake ") + PROBEBAKE_VERSION}}},
+                         {"extensionsUsed", {"EXT_lights_image_based"}},
+                         {"extensions", {{"EXT_lights_image_based", {{"lights", {light}}}}}},
+                         {"images", images},
+                         {"scene", 0},
+                         {"scenes", {{{"name", p.stem().string()}, {"extensions", {{"EXT_lights_image_based", {{"light", 0}}}}}}}}};
   files.emplace_back(path);
   {
     std::ofstream out(files.back().TempPath());

@@ -140,7 +140,8 @@ class Loader {
     if (node.mesh >= 0 && size_t(node.mesh) < model_.meshes.size() && Excluded(model_.meshes[node.mesh].name)) {
       // The mesh is left out; the node's lights and children stay.
     } else if (node.mesh >= 0) {
-      if (size_t(node.mesh) >= model_.meshes.size()) Fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
+      if (size_t(node.mesh) >= model_.meshes.size())
+        Fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
       const std::vector<Mat4> placements = Placements(node, index, world);
       if (counting) meshUses_[node.mesh] += int(std::min<size_t>(placements.size(), 2));
       else
@@ -179,11 +180,13 @@ class Loader {
       const View v = Access(a.GetNumberAsInt(), name);
       if (v.components != components) Fail(where + ": " + name + " is not VEC" + std::to_string(components));
       const bool floating = v.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-      const bool normalizedSigned = v.normalized && (v.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || v.componentType == TINYGLTF_COMPONENT_TYPE_SHORT);
+      const bool normalizedSigned =
+          v.normalized && (v.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || v.componentType == TINYGLTF_COMPONENT_TYPE_SHORT);
       if (!floating && !(components == 4 && normalizedSigned))
         Fail(where + ": " + name + " is not float" + std::string(components == 4 ? " or normalized signed byte or short" : ""));
       if (first) count = v.count, first = false;
-      if (v.count != count) Fail(where + ": " + name + " has " + std::to_string(v.count) + " elements, the other attributes " + std::to_string(count));
+      if (v.count != count)
+        Fail(where + ": " + name + " has " + std::to_string(v.count) + " elements, the other attributes " + std::to_string(count));
       if (count > MaxTriangles()) Fail(where + ": " + std::to_string(count) + " instances, more than the scene's triangle limit");
       std::vector<glm::dvec4> out(v.count);
       for (size_t k = 0; k < v.count; ++k)
@@ -273,7 +276,8 @@ class Loader {
     for (double w : d.weights)
       if (!std::isfinite(w)) Fail("node " + std::to_string(nodeIndex) + ": a morph target weight is not finite");
     if (node.skin >= 0) {
-      if (size_t(node.skin) >= model_.skins.size()) Fail("node " + std::to_string(nodeIndex) + " uses skin " + std::to_string(node.skin) + ", which does not exist");
+      if (size_t(node.skin) >= model_.skins.size())
+        Fail("node " + std::to_string(nodeIndex) + " uses skin " + std::to_string(node.skin) + ", which does not exist");
       const tinygltf::Skin& skin = model_.skins[node.skin];
       const std::string where = "skin " + std::to_string(node.skin);
       std::vector<Mat4> inverseBind(skin.joints.size(), Mat4(1.0));
@@ -348,7 +352,8 @@ class Loader {
       Fail(name + ": sparse indices must be unsigned byte, short or int");
     for (size_t k = 0; k < ix.count; ++k) {
       const double at = Component(ix, k, 0);
-      if (at >= double(a.count)) Fail(name + ": sparse index " + std::to_string(size_t(at)) + " is past its " + std::to_string(a.count) + " elements");
+      if (at >= double(a.count))
+        Fail(name + ": sparse index " + std::to_string(size_t(at)) + " is past its " + std::to_string(a.count) + " elements");
       std::memcpy(&dense[size_t(at) * elem], v.data + k * v.stride, elem);
     }
     return {dense.data(), elem, a.count, a.componentType, components, a.normalized};
@@ -366,8 +371,8 @@ class Loader {
     // formed, so a byteOffset near 2^64 cannot wrap around a bounds check.
     const uint64_t elem = uint64_t(components) * size, stride = bv.byteStride ? bv.byteStride : elem;
     if (bv.byteStride && (bv.byteStride < elem || bv.byteStride > 252))
-      Fail("buffer view " + std::to_string(a.bufferView) + " has byteStride " + std::to_string(bv.byteStride) + " (must be " +
-           std::to_string(elem) + " to 252 for " + name + ")");
+      Fail("buffer view " + std::to_string(a.bufferView) + " has byteStride " + std::to_string(bv.byteStride) + " (must be " + std::to_string(elem) +
+           " to 252 for " + name + ")");
     auto fits = [](uint64_t offset, uint64_t length, uint64_t total) { return offset <= total && length <= total - offset; };
     if (!fits(bv.byteOffset, bv.byteLength, b.data.size()))
       Fail("buffer view " + std::to_string(a.bufferView) + " reaches past the end of buffer " + std::to_string(bv.buffer) + " (" +
@@ -381,13 +386,35 @@ class Loader {
   static double Component(const View& v, size_t k, int c) {
     const unsigned char* p = v.data + k * v.stride;
     switch (v.componentType) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p + 4 * c, 4); return f; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { const double x = p[c]; return v.normalized ? x / 255.0 : x; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t s; std::memcpy(&s, p + 2 * c, 2); return v.normalized ? s / 65535.0 : s; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p + 4 * c, 4); return u; }
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float f;
+        std::memcpy(&f, p + 4 * c, 4);
+        return f;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+        const double x = p[c];
+        return v.normalized ? x / 255.0 : x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t s;
+        std::memcpy(&s, p + 2 * c, 2);
+        return v.normalized ? s / 65535.0 : s;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t u;
+        std::memcpy(&u, p + 4 * c, 4);
+        return u;
+      }
       // Signed (KHR_mesh_quantization): normalized as glTF defines it, max(c / 127, −1).
-      case TINYGLTF_COMPONENT_TYPE_BYTE: { const double x = int8_t(p[c]); return v.normalized ? std::max(x / 127.0, -1.0) : x; }
-      case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t s; std::memcpy(&s, p + 2 * c, 2); return v.normalized ? std::max(s / 32767.0, -1.0) : s; }
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        const double x = int8_t(p[c]);
+        return v.normalized ? std::max(x / 127.0, -1.0) : x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t s;
+        std::memcpy(&s, p + 2 * c, 2);
+        return v.normalized ? std::max(s / 32767.0, -1.0) : s;
+      }
       default: return 0.0;
     }
   }
@@ -404,7 +431,8 @@ class Loader {
     if (it == prim.attributes.end()) return {};
     const View t = Access(it->second, attribute);
     if (t.count != vertices || t.components != 2) Fail(where + ": " + attribute + " does not match POSITION");
-    if (t.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) Fail(where + ": " + attribute + " is unsigned int (glTF allows float, byte or short)");
+    if (t.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      Fail(where + ": " + attribute + " is unsigned int (glTF allows float, byte or short)");
     std::vector<Vec2> uvs(t.count);
     for (size_t k = 0; k < t.count; ++k) uvs[k] = {Component(t, k, 0), Component(t, k, 1)};
     return uvs;
@@ -415,8 +443,8 @@ class Loader {
     const auto it = prim.attributes.find("COLOR_0");
     if (it == prim.attributes.end()) return {};
     const View c = Access(it->second, "COLOR_0");
-    const bool normalizedInteger = c.normalized && (c.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                                    c.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    const bool normalizedInteger =
+        c.normalized && (c.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || c.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
     if ((c.components != 3 && c.components != 4) || (c.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalizedInteger))
       Fail(where + ": COLOR_0 accessor " + std::to_string(it->second) + " is not VEC3 or VEC4 of float or normalized unsigned byte or short");
     if (c.count != vertices) Fail(where + ": COLOR_0 does not match POSITION");
@@ -471,7 +499,8 @@ class Loader {
           if (weight == 0.0) continue;
           const size_t joint = size_t(Component(j, k, c));
           if (joint >= d.jointMatrices.size())
-            Fail(where + ": vertex " + std::to_string(k) + " names joint " + std::to_string(joint) + " of a skin of " + std::to_string(d.jointMatrices.size()));
+            Fail(where + ": vertex " + std::to_string(k) + " names joint " + std::to_string(joint) + " of a skin of " +
+                 std::to_string(d.jointMatrices.size()));
           if (!std::isfinite(weight)) Fail(where + ": a skin weight of vertex " + std::to_string(k) + " is not finite");
           skin[k] += weight * d.jointMatrices[joint];
         }
@@ -485,8 +514,8 @@ class Loader {
   // added to `values` (from the attribute's default, UV (0, 0) or white, when the primitive has
   // none): `components` are the element sizes allowed; a VEC3 colour displaces RGB only.
   template <class T>
-  void MorphAttribute(const tinygltf::Primitive& prim, const Deformation& d, const char* name, std::initializer_list<int> components,
-                      size_t vertices, std::vector<T>& values, const T& fill, const std::string& where) const {
+  void MorphAttribute(const tinygltf::Primitive& prim, const Deformation& d, const char* name, std::initializer_list<int> components, size_t vertices,
+                      std::vector<T>& values, const T& fill, const std::string& where) const {
     for (size_t t = 0; t < std::min(d.weights.size(), prim.targets.size()); ++t) {
       const auto it = prim.targets[t].find(name);
       if (d.weights[t] == 0.0 || it == prim.targets[t].end()) continue;
@@ -537,8 +566,7 @@ class Loader {
         if (!(m <= kMaxCoordinate))
           Fail(where + ", POSITION accessor " + std::to_string(pos->second) + ": vertex " + std::to_string(k) + " is (" +
                std::to_string(Component(p, k, 0)) + ", " + std::to_string(Component(p, k, 1)) + ", " + std::to_string(Component(p, k, 2)) +
-               "), which its node's transform (or skin, or morph targets) takes to a coordinate that is not finite or beyond " +
-               kMaxCoordinateText);
+               "), which its node's transform (or skin, or morph targets) takes to a coordinate that is not finite or beyond " + kMaxCoordinateText);
         extent = std::max(extent, m);
       }
       std::vector<Vec2> uvs = ReadUvs(prim, "TEXCOORD_0", p.count, where), uvs1 = ReadUvs(prim, "TEXCOORD_1", p.count, where);
@@ -551,9 +579,9 @@ class Loader {
       if (prim.indices >= 0) {
         const View ix = Access(prim.indices, "index");
         const std::string name = where + ", index accessor " + std::to_string(prim.indices);
-        if (ix.components != 1 || (ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-                                   ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-                                   ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+        if (ix.components != 1 ||
+            (ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+             ix.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
           Fail(name + ": indices must be unsigned byte, short or int scalars");
         if (!strip && !fan && ix.count % 3) Fail(name + ": " + std::to_string(ix.count) + " indices are not whole triangles (a multiple of 3)");
         order.resize(ix.count);
@@ -563,7 +591,8 @@ class Loader {
           order[k] = uint32_t(v);
         }
       } else {
-        if (!strip && !fan && p.count % 3) Fail(where + ": " + std::to_string(p.count) + " vertices without indices are not whole triangles (a multiple of 3)");
+        if (!strip && !fan && p.count % 3)
+          Fail(where + ": " + std::to_string(p.count) + " vertices without indices are not whole triangles (a multiple of 3)");
         for (size_t k = 0; k < p.count; ++k) order.push_back(uint32_t(k));
       }
       std::vector<uint32_t> indices = strip || fan ? StripOrFanTriangles(order, fan) : std::move(order);
@@ -672,7 +701,8 @@ class Loader {
     else Warn(where + " reads TEXCOORD_" + std::to_string(texCoord) + ", which is not read: TEXCOORD_0 is used");
     const int sampler = model_.textures[info.index].sampler;
     if (sampler >= 0) {
-      if (size_t(sampler) >= model_.samplers.size()) Fail("texture " + std::to_string(info.index) + " uses sampler " + std::to_string(sampler) + ", which does not exist");
+      if (size_t(sampler) >= model_.samplers.size())
+        Fail("texture " + std::to_string(info.index) + " uses sampler " + std::to_string(sampler) + ", which does not exist");
       auto wrap = [&](int mode) {
         switch (mode) {
           case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return TextureWrap::ClampToEdge;
@@ -718,12 +748,14 @@ class Loader {
         double c[4];
         for (int k = 0; k < 4; ++k) {
           c[k] = f.Get(k).IsNumber() || f.Get(k).IsInt() ? f.Get(k).GetNumberAsDouble() : NAN;
-          if (!(c[k] >= 0 && c[k] <= 1)) Fail(MaterialName(m) + ": KHR_materials_pbrSpecularGlossiness diffuseFactor is not four numbers from 0 to 1");
+          if (!(c[k] >= 0 && c[k] <= 1))
+            Fail(MaterialName(m) + ": KHR_materials_pbrSpecularGlossiness diffuseFactor is not four numbers from 0 to 1");
         }
         out.baseColor = {c[0], c[1], c[2]};
         out.baseAlpha = c[3];
       }
-      if (v.Has("diffuseTexture")) out.baseColorTexture = ReadLookup(TextureInfoOf(v.Get("diffuseTexture"), MaterialName(m)), MaterialName(m) + " diffuseTexture");
+      if (v.Has("diffuseTexture"))
+        out.baseColorTexture = ReadLookup(TextureInfoOf(v.Get("diffuseTexture"), MaterialName(m)), MaterialName(m) + " diffuseTexture");
     }
     if (const auto tr = m.extensions.find("KHR_materials_transmission"); tr != m.extensions.end()) {
       // Approximated as alpha: the surface lets through what it transmits, so it becomes BLEND with
@@ -732,14 +764,16 @@ class Loader {
       // blocks it). KHR_materials_volume's refraction and absorption are not read.
       const tinygltf::Value& v = tr->second;
       const double t = v.Has("transmissionFactor") && (v.Get("transmissionFactor").IsNumber() || v.Get("transmissionFactor").IsInt())
-                           ? v.Get("transmissionFactor").GetNumberAsDouble() : v.Has("transmissionFactor") ? NAN : 0.0;
+                           ? v.Get("transmissionFactor").GetNumberAsDouble()
+                       : v.Has("transmissionFactor") ? NAN
+                                                     : 0.0;
       if (!(t >= 0 && t <= 1)) Fail(MaterialName(m) + ": KHR_materials_transmission transmissionFactor is not a number from 0 to 1");
       if (t > 0) {
         if (out.alphaMode == AlphaMode::Opaque) out.alphaMode = AlphaMode::Blend;
         out.transmission = t;
         if (v.Has("transmissionTexture"))
-          out.transmissionTexture = ReadLookup(TextureInfoOf(v.Get("transmissionTexture"), MaterialName(m)),
-                                               MaterialName(m) + " transmissionTexture", false);
+          out.transmissionTexture =
+              ReadLookup(TextureInfoOf(v.Get("transmissionTexture"), MaterialName(m)), MaterialName(m) + " transmissionTexture", false);
       }
     }
     if (m.extensions.count("KHR_materials_unlit")) {
@@ -766,8 +800,7 @@ class Loader {
       for (double c : l.color)
         if (!std::isfinite(c) || c < 0) Fail(name + ": color component " + Number(c) + " (must be finite, not negative)");
       const bool rangeGiven = raw && raw->IsArray() && i < raw->ArrayLen() && raw->Get(int(i)).Has("range");
-      if (!std::isfinite(l.range) || l.range < 0 || (rangeGiven && l.range <= 0))
-        Fail(name + ": range " + Number(l.range) + " (must be positive)");
+      if (!std::isfinite(l.range) || l.range < 0 || (rangeGiven && l.range <= 0)) Fail(name + ": range " + Number(l.range) + " (must be positive)");
       if (l.type == "spot") {
         const double inner = l.spot.innerConeAngle, outer = l.spot.outerConeAngle;
         if (!(inner >= 0 && inner < outer && outer <= kPi / 2))
@@ -795,8 +828,8 @@ class Loader {
     out.right = glm::normalize(Vec3(world * glm::dvec4(1, 0, 0, 0)));
     out.up = glm::normalize(Vec3(world * glm::dvec4(0, 1, 0, 0)));
     const double far = std::max({std::abs(out.position.x), std::abs(out.position.y), std::abs(out.position.z)});
-    const bool finite = std::isfinite(out.direction.x + out.direction.y + out.direction.z + out.right.x + out.right.y + out.right.z +
-                                      out.up.x + out.up.y + out.up.z);
+    const bool finite =
+        std::isfinite(out.direction.x + out.direction.y + out.direction.z + out.right.x + out.right.y + out.right.z + out.up.x + out.up.y + out.up.z);
     if (!(far <= kMaxCoordinate) || !finite)
       Fail("light '" + out.name + "' is placed by a transform that is degenerate, not finite or beyond " + kMaxCoordinateText);
     out_.scene.lights.push_back(out);
@@ -811,15 +844,15 @@ class Loader {
   int defaultMaterial_ = 0;
   std::map<std::pair<int, bool>, int> textureCache_;
   std::vector<int> roots_;
-  std::vector<int> parent_;  // per node, −1 for a root
-  std::vector<int> meshUses_;                                   // placements per mesh
+  std::vector<int> parent_;    // per node, −1 for a root
+  std::vector<int> meshUses_;  // placements per mesh
   struct StoredMesh {
     uint32_t firstTriangle, triangleCount;
     double extent;  // largest |coordinate| of its vertices
   };
-  std::map<int, StoredMesh> storedMesh_;  // reused mesh → where it is stored
-  std::map<std::pair<int, int>, int32_t> sourceIndex_;  // (mesh, node) → its Scene::sources entry
-  int32_t placing_ = -1;  // the source of the placement being added
+  std::map<int, StoredMesh> storedMesh_;                  // reused mesh → where it is stored
+  std::map<std::pair<int, int>, int32_t> sourceIndex_;    // (mesh, node) → its Scene::sources entry
+  int32_t placing_ = -1;                                  // the source of the placement being added
   mutable std::deque<std::vector<unsigned char>> dense_;  // sparse accessors made dense (stable addresses)
 };
 
@@ -856,10 +889,10 @@ std::string WithJson(const std::string& bytes, const nlohmann::json& j) {
 }
 
 // The extensions the loader reads; every other one is ignored (when used) or refused (when required).
-constexpr const char* kSupportedExtensions[] = {"EXT_mesh_gpu_instancing", "EXT_meshopt_compression", "KHR_draco_mesh_compression",
-                                                "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit",
-                                                "KHR_materials_pbrSpecularGlossiness", "KHR_materials_transmission", "KHR_mesh_quantization",
-                                                "KHR_texture_transform"};
+constexpr const char* kSupportedExtensions[] = {
+    "EXT_mesh_gpu_instancing",         "EXT_meshopt_compression", "KHR_draco_mesh_compression",          "KHR_lights_punctual",
+    "KHR_materials_emissive_strength", "KHR_materials_unlit",     "KHR_materials_pbrSpecularGlossiness", "KHR_materials_transmission",
+    "KHR_mesh_quantization",           "KHR_texture_transform"};
 
 bool Supported(const std::string& name) {
   for (const char* s : kSupportedExtensions)
@@ -918,8 +951,8 @@ void CheckUrisStayInside(const std::string& path, const fs::path& folder, const 
       const fs::path resolved = fs::weakly_canonical(folder / uri, ec);
       const fs::path inside = ec ? fs::path() : resolved.lexically_relative(folder);
       if (fs::path(uri).is_absolute() || inside.empty() || *inside.begin() == "..")
-        throw Error("cannot read '" + path + "': " + std::string(kind).substr(0, std::strlen(kind) - 1) + " " + std::to_string(i) +
-                    " names '" + uri + "', outside the asset's folder '" + folder.string() + "' (--allow-outside-uris allows that)");
+        throw Error("cannot read '" + path + "': " + std::string(kind).substr(0, std::strlen(kind) - 1) + " " + std::to_string(i) + " names '" + uri +
+                    "', outside the asset's folder '" + folder.string() + "' (--allow-outside-uris allows that)");
     }
   }
 }
@@ -961,8 +994,14 @@ bool ImageHeaderSize(const unsigned char* b, size_t n, uint64_t& w, uint64_t& h)
   for (size_t at = 2; at + 4 <= n;) {
     if (b[at] != 0xFF) return false;
     const unsigned marker = b[at + 1];
-    if (marker == 0xFF) { ++at; continue; }  // fill byte
-    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD9)) { at += 2; continue; }  // no length
+    if (marker == 0xFF) {
+      ++at;
+      continue;
+    }  // fill byte
+    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD9)) {
+      at += 2;
+      continue;
+    }  // no length
     const bool frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (frame) {
       if (at + 9 > n) return false;
@@ -1027,8 +1066,9 @@ LoadedScene LoadGltfScene(const std::string& path, const std::string& sceneChoic
       bytes = WithJson(bytes, json);
       const std::string folder = fs::path(path).parent_path().string();
       if (bytes.size() > 0xFFFFFFFFu) throw Error("cannot read '" + path + "': larger than 4 GiB");
-      ok = ext == ".glb" ? gltf.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), unsigned(bytes.size()), folder)
-                         : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), folder);
+      ok = ext == ".glb"
+               ? gltf.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), unsigned(bytes.size()), folder)
+               : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), folder);
     } else {
       ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warn, path) : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
     }

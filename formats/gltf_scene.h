@@ -28,8 +28,8 @@ struct LoadedScene {
   Scene scene;
   std::vector<std::string> warnings;
   std::vector<ExtensionUse> extensions;  // the file's extensionsUsed, in its order
-  size_t meshes = 0;      // distinct meshes the scene places
-  size_t placements = 0;  // their placements (by nodes and EXT_mesh_gpu_instancing instances)
+  size_t meshes = 0;                     // distinct meshes the scene places
+  size_t placements = 0;                 // their placements (by nodes and EXT_mesh_gpu_instancing instances)
 };
 
 // "(x0, y0, z0) to (x1, y1, z1)": a box's corners, for messages.

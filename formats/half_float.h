@@ -17,6 +17,6 @@ void FloatsToHalves(const float* in, size_t count, uint16_t* out);
 constexpr float kHalfMax = 65504.0f;
 void FloatsToHalvesClamped(const float* in, size_t count, uint16_t* out);
 size_t TakeHalfClampCount();  // values clamped since the last call
-bool HalvesUseF16c();  // whether this CPU takes the F16C path
+bool HalvesUseF16c();         // whether this CPU takes the F16C path
 
 }  // namespace probebake

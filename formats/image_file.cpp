@@ -15,7 +15,7 @@ struct Extension {
   ImageFormat format;
 };
 constexpr Extension kExtensions[] = {
-    {".exr", ImageFormat::Exr},   {".hdr", ImageFormat::Hdr},  {".png", ImageFormat::Png},
+    {".exr", ImageFormat::Exr},   {".hdr", ImageFormat::Hdr},   {".png", ImageFormat::Png},
     {".jpg", ImageFormat::Jpeg},  {".jpeg", ImageFormat::Jpeg}, {".tif", ImageFormat::Tiff},
     {".tiff", ImageFormat::Tiff}, {".ktx2", ImageFormat::Ktx2}, {".dds", ImageFormat::Dds},
 };
@@ -68,8 +68,7 @@ DecodedImage ReadImage(const std::string& path, const ImageReadOptions& options)
   return out;
 }
 
-void WriteImage(const std::string& path, const Image& image, const ImageWriteOptions& options,
-                std::optional<ImageFormat> format) {
+void WriteImage(const std::string& path, const Image& image, const ImageWriteOptions& options, std::optional<ImageFormat> format) {
   if (!format) format = ImageFormatFromPath(path);
   if (!format) throw Error("cannot write '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
   PROBEBAKE_CHECK(!IsTextureFormat(*format), "internal: WriteImage called on a texture file '" + path + "'");

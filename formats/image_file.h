@@ -24,10 +24,10 @@ std::string KnownExtensions();                    // ".exr, .hdr, ..." for messa
 bool IsTextureFormat(ImageFormat format);         // KTX2 and DDS
 
 struct ImageFileInfo {
-  std::string container;      // "OpenEXR", "PNG", ...
-  std::string pixelType;      // "half", "float", "uint8", "uint16", or a texture format name
-  std::string compression;    // where the container has one
-  std::string colorspace;     // what the texels were decoded from
+  std::string container;    // "OpenEXR", "PNG", ...
+  std::string pixelType;    // "half", "float", "uint8", "uint16", or a texture format name
+  std::string compression;  // where the container has one
+  std::string colorspace;   // what the texels were decoded from
   int width = 0, height = 0;
   int channels = 0;           // in the file
   int levels = 1, faces = 1;  // for textures
@@ -46,8 +46,8 @@ enum class ExrPixelType : uint8_t { Half, Float };
 
 struct ImageWriteOptions {
   ExrPixelType exrPixelType = ExrPixelType::Half;
-  bool alpha = false;        // write the alpha channel (disc layouts, atlases)
-  std::string colorspace;    // encoding of 8-bit outputs (default "sRGB")
+  bool alpha = false;      // write the alpha channel (disc layouts, atlases)
+  std::string colorspace;  // encoding of 8-bit outputs (default "sRGB")
   // 8-bit outputs only: the texels already hold the bytes as b / 255, alpha unassociated (RGBD,
   // image/rgbd.h), and are written with no colour conversion and no colour-space tag.
   bool preEncoded = false;
@@ -56,7 +56,6 @@ struct ImageWriteOptions {
 
 DecodedImage ReadImage(const std::string& path, const ImageReadOptions& options = {});
 // Writes `path` directly; callers wrap it in an AtomicFile. `format` defaults to the extension.
-void WriteImage(const std::string& path, const Image& image, const ImageWriteOptions& options,
-                std::optional<ImageFormat> format = std::nullopt);
+void WriteImage(const std::string& path, const Image& image, const ImageWriteOptions& options, std::optional<ImageFormat> format = std::nullopt);
 
 }  // namespace probebake

@@ -65,8 +65,8 @@ void SetMaxTriangles(uint64_t triangles) {
 void CheckTexelTotal(const std::string& path, uint64_t texels, const std::string& what) {
   const uint64_t limit = MaxPixels();
   if (texels > limit)
-    throw Error("cannot read '" + path + "': " + what + " decodes to " + Grouped(texels) + " texels, more than the limit of " +
-                Grouped(limit) + " (raise it with --max-pixels or PROBEBAKE_MAX_PIXELS)");
+    throw Error("cannot read '" + path + "': " + what + " decodes to " + Grouped(texels) + " texels, more than the limit of " + Grouped(limit) +
+                " (raise it with --max-pixels or PROBEBAKE_MAX_PIXELS)");
 }
 
 void CheckPixelCount(const std::string& path, uint64_t width, uint64_t height, uint64_t images) {
@@ -86,8 +86,8 @@ void CheckFileHolds(const std::string& path, uint64_t fileBytes, long double lea
   if ((long double)fileBytes >= leastBytes) return;
   std::ostringstream msg;
   msg.precision(0);
-  msg << std::fixed << "cannot read '" << path << "': " << what << " needs at least " << leastBytes
-      << " bytes, the file has only " << fileBytes << " (truncated, or a hostile header)";
+  msg << std::fixed << "cannot read '" << path << "': " << what << " needs at least " << leastBytes << " bytes, the file has only " << fileBytes
+      << " (truncated, or a hostile header)";
   throw Error(msg.str());
 }
 

@@ -11,8 +11,7 @@ std::vector<InsideGeometryCulprit> InsideGeometryCulprits(const ProbeBakeResult&
     for (const BakedProbe& p : set)
       if (!p.valid && p.backFaceSource >= 0) ++probes[p.backFaceSource];
   std::vector<InsideGeometryCulprit> out;
-  for (const auto& [index, count] : probes)
-    out.push_back({index, size_t(index) < sources.size() ? sources[size_t(index)] : TriangleSource{}, count});
+  for (const auto& [index, count] : probes) out.push_back({index, size_t(index) < sources.size() ? sources[size_t(index)] : TriangleSource{}, count});
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.probes > b.probes; });
   return out;
 }
@@ -34,8 +33,8 @@ std::string SourceText(const TriangleSource& s) {
 
 std::string CulpritWarning(const InsideGeometryCulprit& c, size_t invalid) {
   const std::string& name = !c.source.node.empty() ? c.source.node : c.source.mesh;
-  const std::string exclude = name.empty() ? "by giving its node a name and --exclude that name"
-                                            : "with --exclude " + name + " (the description's \"exclude\")";
+  const std::string exclude =
+      name.empty() ? "by giving its node a name and --exclude that name" : "with --exclude " + name + " (the description's \"exclude\")";
   return std::to_string(c.probes) + " of the " + std::to_string(invalid) +
          " probes inside geometry have most (over half) of their back-face hits on " + SourceText(c.source) +
          ": if it is a single-sided surface around them (a sky dome, a backdrop), leave it out " + exclude +

@@ -13,9 +13,9 @@
 namespace probebake {
 
 struct InsideGeometryCulprit {
-  int32_t index = -1;      // into the scene's sources
-  TriangleSource source;   // its names (empty when not known)
-  size_t probes = 0;       // invalid probes with most of their back-face hits on it
+  int32_t index = -1;     // into the scene's sources
+  TriangleSource source;  // its names (empty when not known)
+  size_t probes = 0;      // invalid probes with most of their back-face hits on it
 };
 
 // The culprits of the invalid probes of `result`, most probes first (then by source index).

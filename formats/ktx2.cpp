@@ -34,21 +34,17 @@ std::vector<uint32_t> DataFormatDescriptor(PixelFormat format) {
     case PixelFormat::Rgba16f:
     case PixelFormat::Rgba32f: {
       const uint32_t bits = format == PixelFormat::Rgba16f ? 16 : 32;
-      for (int c = 0; c < 4; ++c)
-        samples.push_back({bits * c, bits, channelId[c] | kFloat | kSigned, FloatBits(-1.0f), FloatBits(1.0f)});
+      for (int c = 0; c < 4; ++c) samples.push_back({bits * c, bits, channelId[c] | kFloat | kSigned, FloatBits(-1.0f), FloatBits(1.0f)});
       break;
     }
     case PixelFormat::Rg16f:
     case PixelFormat::Rg32f: {
       const uint32_t bits = format == PixelFormat::Rg16f ? 16 : 32;
-      for (int c = 0; c < 2; ++c)
-        samples.push_back({bits * c, bits, channelId[c] | kFloat | kSigned, FloatBits(-1.0f), FloatBits(1.0f)});
+      for (int c = 0; c < 2; ++c) samples.push_back({bits * c, bits, channelId[c] | kFloat | kSigned, FloatBits(-1.0f), FloatBits(1.0f)});
       break;
     }
     case PixelFormat::B10g11r11:
-      samples = {{0, 11, 0 | kFloat, 0, FloatBits(1.0f)},
-                 {11, 11, 1 | kFloat, 0, FloatBits(1.0f)},
-                 {22, 10, 2 | kFloat, 0, FloatBits(1.0f)}};
+      samples = {{0, 11, 0 | kFloat, 0, FloatBits(1.0f)}, {11, 11, 1 | kFloat, 0, FloatBits(1.0f)}, {22, 10, 2 | kFloat, 0, FloatBits(1.0f)}};
       break;
     case PixelFormat::E5b9g9r9:
       for (uint32_t c = 0; c < 3; ++c) {
@@ -63,12 +59,12 @@ std::vector<uint32_t> DataFormatDescriptor(PixelFormat format) {
   }
   const uint32_t n = uint32_t(samples.size());
   std::vector<uint32_t> w(7 + 4 * n);
-  w[0] = uint32_t(4 * w.size());                // dfdTotalSize
-  w[1] = 0;                                     // vendorId 0 (Khronos), descriptorType 0 (basic)
-  w[2] = 2u | ((24u + 16u * n) << 16);          // versionNumber 2, descriptorBlockSize
-  w[3] = 1u | (1u << 8) | (transfer << 16);     // colorModel RGBSDA, primaries BT709, transfer, flags 0
-  w[4] = 0;                                     // texelBlockDimension 1×1×1×1 (stored minus one)
-  w[5] = Info(format).texelBytes;               // bytesPlane0
+  w[0] = uint32_t(4 * w.size());             // dfdTotalSize
+  w[1] = 0;                                  // vendorId 0 (Khronos), descriptorType 0 (basic)
+  w[2] = 2u | ((24u + 16u * n) << 16);       // versionNumber 2, descriptorBlockSize
+  w[3] = 1u | (1u << 8) | (transfer << 16);  // colorModel RGBSDA, primaries BT709, transfer, flags 0
+  w[4] = 0;                                  // texelBlockDimension 1×1×1×1 (stored minus one)
+  w[5] = Info(format).texelBytes;            // bytesPlane0
   w[6] = 0;
   for (uint32_t i = 0; i < n; ++i) {
     const Sample& s = samples[i];
@@ -82,7 +78,11 @@ std::vector<uint32_t> DataFormatDescriptor(PixelFormat format) {
 
 uint64_t Lcm(uint64_t a, uint64_t b) {
   uint64_t x = a, y = b;
-  while (y) { const uint64_t t = x % y; x = y; y = t; }
+  while (y) {
+    const uint64_t t = x % y;
+    x = y;
+    y = t;
+  }
   return a / x * b;
 }
 uint64_t AlignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
@@ -105,14 +105,14 @@ void WriteKtx2(const std::string& path, const Texture& tex) {
   out.U32(uint32_t(tex.width));
   out.U32(uint32_t(tex.height));
   out.U32(uint32_t(tex.depth));  // pixelDepth: 0 for 2D or cube
-  out.U32(0);  // layerCount: not an array
+  out.U32(0);                    // layerCount: not an array
   out.U32(uint32_t(tex.faceCount));
   out.U32(levels);
   out.U32(0);  // supercompressionScheme: none
 
   const std::vector<uint32_t> dfd = DataFormatDescriptor(tex.format);
   std::map<std::string, std::string> kv = tex.metadata;  // std::map: sorted by key bytes, as the spec wants
-  kv["KTXorientation"] = tex.depth > 0 ? "rdi" : "rd";  // x right, y down (rows), z in (slices)
+  kv["KTXorientation"] = tex.depth > 0 ? "rdi" : "rd";   // x right, y down (rows), z in (slices)
   kv["KTXwriter"] = std::string("probebake ") + PROBEBAKE_VERSION;
   ByteWriter kvd;
   for (const auto& [key, value] : kv) {
@@ -203,12 +203,11 @@ Texture ReadKtx2(const std::string& path) {
   const uint32_t vkFormat = in.U32(), typeSize = in.U32(), width = in.U32(), height = in.U32(), depth = in.U32();
   const uint32_t layers = in.U32(), faces = in.U32(), levelCount = in.U32(), scheme = in.U32();
   const auto format = PixelFormatFromVk(vkFormat);
-  if (!format)
-    throw fail("KTX2 vkFormat " + std::to_string(vkFormat) + " is not supported (supported: " + PixelFormatNames() + ")");
+  if (!format) throw fail("KTX2 vkFormat " + std::to_string(vkFormat) + " is not supported (supported: " + PixelFormatNames() + ")");
   const PixelFormatInfo& info = Info(*format);
   if (typeSize != info.typeSize)
-    throw fail("typeSize " + std::to_string(typeSize) + " does not match vkFormat " + std::to_string(vkFormat) + " (" + info.name +
-               ", typeSize " + std::to_string(info.typeSize) + ")");
+    throw fail("typeSize " + std::to_string(typeSize) + " does not match vkFormat " + std::to_string(vkFormat) + " (" + info.name + ", typeSize " +
+               std::to_string(info.typeSize) + ")");
   if (scheme != 0) throw fail("supercompressed KTX2 (scheme " + std::to_string(scheme) + ") is not supported");
   if (depth > 1 || layers > 1) throw fail("3D and array KTX2 textures are not environment maps");
   if (faces != 1 && faces != 6) throw fail("faceCount " + std::to_string(faces) + " (must be 1 or 6)");
@@ -216,18 +215,19 @@ Texture ReadKtx2(const std::string& path) {
   if (faces == 6 && width != height)
     throw fail("a cube's faces must be square, this one's are " + std::to_string(width) + "x" + std::to_string(height));
   CheckPixelCount(path, width, height, faces);  // level 0 alone first: this also bounds the sides
-  uint32_t maxLevels = 1;  // levels until the larger side reaches 1
+  uint32_t maxLevels = 1;                       // levels until the larger side reaches 1
   while ((std::max(width, height) >> maxLevels) >= 1) ++maxLevels;
   const uint32_t levels = std::max(1u, levelCount);
   if (levels > maxLevels)
-    throw fail("levelCount " + std::to_string(levels) + " is more than a " + std::to_string(width) + "x" + std::to_string(height) +
-               " image has (" + std::to_string(maxLevels) + ")");
+    throw fail("levelCount " + std::to_string(levels) + " is more than a " + std::to_string(width) + "x" + std::to_string(height) + " image has (" +
+               std::to_string(maxLevels) + ")");
   const uint64_t indexEnd = kHeaderBytes + uint64_t(kLevelIndexEntryBytes) * levels;
   in.Require(indexEnd - in.Position(), "the KTX2 level index");
   uint64_t texels = 0;
   for (uint32_t l = 0; l < levels; ++l) texels += uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * faces;
-  CheckTexelTotal(path, texels, "the " + std::to_string(width) + "x" + std::to_string(height) + " texture (" + std::to_string(faces) +
-                                    " faces, " + std::to_string(levels) + " levels)");
+  CheckTexelTotal(path, texels,
+                  "the " + std::to_string(width) + "x" + std::to_string(height) + " texture (" + std::to_string(faces) + " faces, " +
+                      std::to_string(levels) + " levels)");
   CheckFileHolds(path, bytes.size(), (long double)texels * info.texelBytes, "its header's texture");
 
   const uint32_t dfdOffset = in.U32(), dfdLength = in.U32(), kvdOffset = in.U32(), kvdLength = in.U32();
@@ -273,15 +273,13 @@ Texture ReadKtx2(const std::string& path) {
     const uint64_t offset = in.U64(), length = in.U64(), uncompressed = in.U64();
     const std::string level = "level " + std::to_string(l);
     const uint64_t expected = uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * faces * info.texelBytes;
-    if (length != expected)
-      throw fail(level + " holds " + std::to_string(length) + " bytes, expected " + std::to_string(expected));
+    if (length != expected) throw fail(level + " holds " + std::to_string(length) + " bytes, expected " + std::to_string(expected));
     if (uncompressed != length)
       throw fail(level + ": uncompressedByteLength " + std::to_string(uncompressed) + " is not its byteLength " + std::to_string(length) +
                  " (no supercompression)");
     if (offset < indexEnd) throw fail(level + " starts at byte " + std::to_string(offset) + ", inside the header or level index");
     if (offset % align) throw fail(level + " starts at byte " + std::to_string(offset) + ", not a multiple of " + std::to_string(align));
-    if (offset > bytes.size() || bytes.size() - offset < length)
-      throw fail("file is truncated (" + level + " ends past the end of the file)");
+    if (offset > bytes.size() || bytes.size() - offset < length) throw fail("file is truncated (" + level + " ends past the end of the file)");
     ranges.push_back({offset, offset + length, l});
   }
   std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.begin < b.begin; });

@@ -90,8 +90,8 @@ std::string DefaultTextureSpace() {
   for (const char* name : {"sRGB", "srgb_texture", "sRGB - Texture", "Utility - sRGB - Texture", "srgb_tx", "sRGB Encoded Rec.709 (sRGB)"})
     if (config->getColorSpace(name)) return config->getColorSpace(name)->getName();
   if (const OCIO::ConstColorSpaceRcPtr cs = config->getColorSpace("color_picking")) return cs->getName();
-  throw Error("the OCIO config ($OCIO) has no sRGB texture colour space; name the file's with --colorspace (it has: " +
-              ColorSpaceNames(config) + ")");
+  throw Error("the OCIO config ($OCIO) has no sRGB texture colour space; name the file's with --colorspace (it has: " + ColorSpaceNames(config) +
+              ")");
 }
 
 std::string SceneLinearName() {
@@ -136,7 +136,8 @@ class CapturedStderr {
       if (!line.empty() && line.rfind("libpng", 0) != 0) others += line + "\n";
       at = end + 1;
     }
-    if (!others.empty() && write(2, others.data(), others.size()) < 0) {}  // best effort, as stderr always is
+    if (!others.empty() && write(2, others.data(), others.size()) < 0) {
+    }  // best effort, as stderr always is
   }
   CapturedStderr(const CapturedStderr&) = delete;
   CapturedStderr& operator=(const CapturedStderr&) = delete;
@@ -227,8 +228,15 @@ std::string Read(const std::string& path, const ImageReadOptions& options, Decod
     for (size_t t = 0; t < out.image.TexelCount(); ++t) {
       const float* p = &pixels[t * nc];
       float* q = out.image.Data() + 4 * t;
-      if (nc >= 3) { q[0] = p[0]; q[1] = p[1]; q[2] = p[2]; q[3] = nc >= 4 ? p[3] : 1.0f; }
-      else { q[0] = q[1] = q[2] = p[0]; q[3] = nc == 2 ? p[1] : 1.0f; }
+      if (nc >= 3) {
+        q[0] = p[0];
+        q[1] = p[1];
+        q[2] = p[2];
+        q[3] = nc >= 4 ? p[3] : 1.0f;
+      } else {
+        q[0] = q[1] = q[2] = p[0];
+        q[3] = nc == 2 ? p[1] : 1.0f;
+      }
     }
     const bool isFloat = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
                          spec.format.basetype == OIIO::TypeDesc::DOUBLE;

@@ -59,9 +59,8 @@ std::vector<double> ParseDoubleBits(const nlohmann::json& j, const char* key, si
   const std::string how = where + ": \"" + key + "\" must be doubles as 16 hex digits each";
   PROBEBAKE_CHECK(it != j.end() && it->is_string(), how);
   const std::string& text = it->get_ref<const std::string&>();
-  PROBEBAKE_CHECK(!text.empty() && text.size() % 16 == 0 && text.size() / 16 <= most &&
-                      text.find_first_not_of("0123456789abcdef") == std::string::npos,
-                  how);
+  PROBEBAKE_CHECK(
+      !text.empty() && text.size() % 16 == 0 && text.size() / 16 <= most && text.find_first_not_of("0123456789abcdef") == std::string::npos, how);
   std::vector<double> v(text.size() / 16);
   for (size_t i = 0; i < v.size(); ++i) {
     const uint64_t u = std::stoull(text.substr(16 * i, 16), nullptr, 16);
@@ -158,7 +157,8 @@ std::string PartItemLine(const PartItem& item, const TriangleSource& backFaceSou
     j["sh"] = DoubleBits(sh.data(), sh.size());
     if (p.backFaceSource >= 0) {
       const TriangleSource& s = backFaceSource;
-      j["backface_source"] = {{"index", p.backFaceSource}, {"mesh", s.mesh}, {"mesh_index", s.meshIndex}, {"node", s.node}, {"node_index", s.nodeIndex}};
+      j["backface_source"] = {
+          {"index", p.backFaceSource}, {"mesh", s.mesh}, {"mesh_index", s.meshIndex}, {"node", s.node}, {"node_index", s.nodeIndex}};
     }
     return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   }
@@ -223,11 +223,11 @@ PartFile ReadPartFile(const std::string& path) {
       item.file = Text(j, "file", where);
       item.text = Text(j, "text", where);
     }
-    PROBEBAKE_CHECK(item.index < part.header.items, where + ": item " + std::to_string(item.index) + " is past the batch's " +
-                                                        std::to_string(part.header.items) + " items");
+    PROBEBAKE_CHECK(item.index < part.header.items,
+                    where + ": item " + std::to_string(item.index) + " is past the batch's " + std::to_string(part.header.items) + " items");
     PROBEBAKE_CHECK(item.index % uint64_t(part.header.shards) == uint64_t(part.header.shard),
-                    where + ": item " + std::to_string(item.index) + " does not belong to shard " + std::to_string(part.header.shard) +
-                        " of " + std::to_string(part.header.shards));
+                    where + ": item " + std::to_string(item.index) + " does not belong to shard " + std::to_string(part.header.shard) + " of " +
+                        std::to_string(part.header.shards));
     PROBEBAKE_CHECK(item.index >= next, where + ": item " + std::to_string(item.index) + " is out of order or repeated");
     next = item.index + uint64_t(part.header.shards);
     part.items.push_back(std::move(item));

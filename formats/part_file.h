@@ -27,13 +27,13 @@ struct PartHeader {
   std::string command;  // the command that wrote it: "sh"
   uint64_t batch = 0;   // Fnv1a64 of the settings and the input list
   int shard = 0, shards = 1;
-  uint64_t items = 0;   // items in the whole job, over every shard
-  std::string bake;     // "probes": the header's "bake" object as JSON text; empty otherwise
+  uint64_t items = 0;  // items in the whole job, over every shard
+  std::string bake;    // "probes": the header's "bake" object as JSON text; empty otherwise
 };
 
 struct PartItem {
   uint64_t index = 0;
-  std::string file, text;          // "sh"
+  std::string file, text;           // "sh"
   std::optional<BakedProbe> probe;  // "probes"
 };
 

@@ -121,14 +121,20 @@ Json ProbesJson(const ProbeBakeResult& result) {
 // The files beside the JSON: --store's maps, the --ktx2 textures and NAME.bin.
 void DescribeFiles(const ProbeFileContents& c, const std::string& binPath, size_t total, Json& j) {
   if (c.maps) {
-    j["maps"] = {{"file", std::filesystem::path(c.maps->file).filename().string()}, {"layout", c.maps->layout}, {"size", c.maps->size},
-                 {"arrangement", c.maps->arrangement}, {"units", "radiance in nits"}};
+    j["maps"] = {{"file", std::filesystem::path(c.maps->file).filename().string()},
+                 {"layout", c.maps->layout},
+                 {"size", c.maps->size},
+                 {"arrangement", c.maps->arrangement},
+                 {"units", "radiance in nits"}};
   }
   if (!c.textures.empty()) {
     j["textures"] = Json::array();
     for (const ProbeTextureFile& t : c.textures)
-      j["textures"].push_back({{"set", t.set}, {"coefficient", t.coefficient}, {"file", std::filesystem::path(t.path).filename().string()},
-                               {"format", "KTX2 3D RGBA16F, texel (i, j, k) = probe (i, j, k), RGB = the coefficient, A = 1 if the probe is valid, else 0"}});
+      j["textures"].push_back(
+          {{"set", t.set},
+           {"coefficient", t.coefficient},
+           {"file", std::filesystem::path(t.path).filename().string()},
+           {"format", "KTX2 3D RGBA16F, texel (i, j, k) = probe (i, j, k), RGB = the coefficient, A = 1 if the probe is valid, else 0"}});
   }
   j["binary"] = {{"file", std::filesystem::path(binPath).filename().string()},
                  {"type", "float32"},

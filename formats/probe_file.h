@@ -27,7 +27,7 @@ struct ProbeFileContents {
   const ProbeBakeResult* result = nullptr;
   int coeffs = 9;
   ShConvention convention = ShConvention::Raw;
-  std::string settingsJson = "{}";  // the bake's settings, a JSON object, recorded as they were
+  std::string settingsJson = "{}";         // the bake's settings, a JSON object, recorded as they were
   std::vector<ProbeTextureFile> textures;  // --ktx2 files, listed in the JSON
   std::optional<ProbeMapsInfo> maps;       // --store
   // Sets placed adaptively, by set index: their bricks are the set's probes (result->sets[s]),

@@ -38,7 +38,8 @@ std::string WriteProbePreview(const std::string& path, const std::vector<ProbeSe
     width = std::max(width, cols);
     height += rows + (s + 1 < sets.size() ? 1 : 0);  // a blank row between sets
   }
-  if (size_t(width) * size * size_t(height) * size > (size_t(1) << 26)) throw Error("cannot write '" + path + "': the preview would exceed 64 megapixels");
+  if (size_t(width) * size * size_t(height) * size > (size_t(1) << 26))
+    throw Error("cannot write '" + path + "': the preview would exceed 64 megapixels");
   // Exposure: the 90th percentile of the probes' upward irradiance maps to 0.7, so a bright lamp
   // does not wash the picture out (the files hold the true values).
   std::vector<double> up;

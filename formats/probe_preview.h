@@ -12,7 +12,6 @@
 namespace probebake {
 
 // Returns the path written.
-std::string WriteProbePreview(const std::string& path, const std::vector<ProbeSet>& sets, const ProbeBakeResult& result,
-                              int sphereSize = 48);
+std::string WriteProbePreview(const std::string& path, const std::vector<ProbeSet>& sets, const ProbeBakeResult& result, int sphereSize = 48);
 
 }  // namespace probebake

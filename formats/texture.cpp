@@ -13,12 +13,9 @@ namespace probebake {
 namespace {
 
 const PixelFormatInfo kFormats[] = {
-    {PixelFormat::Rgba16f, "rgba16f", 97, 10, 8, 2},
-    {PixelFormat::Rgba32f, "rgba32f", 109, 2, 16, 4},
-    {PixelFormat::B10g11r11, "b10g11r11", 122, 26, 4, 4},
-    {PixelFormat::E5b9g9r9, "e5b9g9r9", 123, 67, 4, 4},
-    {PixelFormat::Rgba8Srgb, "rgba8srgb", 43, 29, 4, 1},
-    {PixelFormat::Rg16f, "rg16f", 83, 34, 4, 2},
+    {PixelFormat::Rgba16f, "rgba16f", 97, 10, 8, 2},      {PixelFormat::Rgba32f, "rgba32f", 109, 2, 16, 4},
+    {PixelFormat::B10g11r11, "b10g11r11", 122, 26, 4, 4}, {PixelFormat::E5b9g9r9, "e5b9g9r9", 123, 67, 4, 4},
+    {PixelFormat::Rgba8Srgb, "rgba8srgb", 43, 29, 4, 1},  {PixelFormat::Rg16f, "rg16f", 83, 34, 4, 2},
     {PixelFormat::Rg32f, "rg32f", 103, 16, 8, 4},
 };
 
@@ -36,7 +33,10 @@ uint32_t PackUnsignedFloat(float v, int mantissaBits) {
     return std::min(mant, maxFinite);  // a carry into 1 << mantissaBits is the smallest normal
   }
   uint32_t mant = uint32_t(std::nearbyint((2.0 * m - 1.0) * scale));
-  if (mant == (1u << mantissaBits)) { mant = 0; ++biased; }
+  if (mant == (1u << mantissaBits)) {
+    mant = 0;
+    ++biased;
+  }
   if (biased >= 31) return maxFinite;
   return (uint32_t(biased) << mantissaBits) | mant;
 }
@@ -58,7 +58,10 @@ uint32_t PackE5b9g9r9(const float* rgb) {
   const double maxc = std::max({c[0], c[1], c[2]});
   int exp = std::max(-kB - 1, maxc > 0 ? int(std::floor(std::log2(maxc))) : -kB - 1) + 1 + kB;
   double denom = std::ldexp(1.0, exp - kB - kN);
-  if (int(std::floor(maxc / denom + 0.5)) == (1 << kN)) { denom *= 2; ++exp; }
+  if (int(std::floor(maxc / denom + 0.5)) == (1 << kN)) {
+    denom *= 2;
+    ++exp;
+  }
   uint32_t out = uint32_t(exp) << 27;
   for (int i = 0; i < 3; ++i) out |= std::min(511u, uint32_t(std::floor(c[i] / denom + 0.5))) << (9 * i);
   return out;
@@ -121,8 +124,7 @@ void EncodeTexels(PixelFormat format, const float* rgba, size_t count, uint8_t* 
       }
       case PixelFormat::Rg32f: std::memcpy(out + 8 * t, rgba, 8); break;
       case PixelFormat::B10g11r11: {
-        const uint32_t w = PackUnsignedFloat(rgba[0], 6) | (PackUnsignedFloat(rgba[1], 6) << 11) |
-                           (PackUnsignedFloat(rgba[2], 5) << 22);
+        const uint32_t w = PackUnsignedFloat(rgba[0], 6) | (PackUnsignedFloat(rgba[1], 6) << 11) | (PackUnsignedFloat(rgba[2], 5) << 22);
         std::memcpy(out + 4 * t, &w, 4);
         break;
       }

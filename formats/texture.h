@@ -15,11 +15,11 @@ enum class PixelFormat : uint8_t { Rgba16f, Rgba32f, B10g11r11, E5b9g9r9, Rgba8S
 
 struct PixelFormatInfo {
   PixelFormat format;
-  const char* name;      // the CLI spelling: "rgba16f", ...
-  uint32_t vkFormat;     // Vulkan / KTX2
-  uint32_t dxgiFormat;   // DXGI / DDS DX10
+  const char* name;     // the CLI spelling: "rgba16f", ...
+  uint32_t vkFormat;    // Vulkan / KTX2
+  uint32_t dxgiFormat;  // DXGI / DDS DX10
   uint32_t texelBytes;
-  uint32_t typeSize;     // KTX2 typeSize
+  uint32_t typeSize;  // KTX2 typeSize
 };
 
 const PixelFormatInfo& Info(PixelFormat format);
@@ -31,8 +31,8 @@ std::string PixelFormatNames();  // "rgba16f, rgba32f, ..." for messages
 struct Texture {
   PixelFormat format = PixelFormat::Rgba16f;
   int width = 0, height = 0;
-  int faceCount = 1;                      // 1 or 6
-  int depth = 0;                          // 0: 2D or cube; > 0: a 3D texture (KTX2 only, one level)
+  int faceCount = 1;                       // 1 or 6
+  int depth = 0;                           // 0: 2D or cube; > 0: a 3D texture (KTX2 only, one level)
   std::vector<std::vector<Image>> levels;  // [level][face], or [0][z slice] for a 3D texture
   std::map<std::string, std::string> metadata;
 

@@ -177,7 +177,8 @@ py::dict ReadProbes(const std::string& path) {
 // trilinear blend, an adaptive set's brick blend after one indirection fetch): (N, coeffs, 3).
 Array SampleProbes(const std::string& path, size_t set, const py::array_t<double, py::array::c_style | py::array::forcecast>& points) {
   const runtime::ProbeFile file = runtime::ProbeFile::Read(path);
-  if (set >= file.Sets().size()) throw py::value_error("set " + std::to_string(set) + ": the file has " + std::to_string(file.Sets().size()) + " sets");
+  if (set >= file.Sets().size())
+    throw py::value_error("set " + std::to_string(set) + ": the file has " + std::to_string(file.Sets().size()) + " sets");
   if (points.ndim() != 2 || points.shape(1) != 3) throw py::value_error("points must be an (N, 3) array");
   const py::ssize_t n = points.shape(0), c = file.Coeffs();
   Array out({n, c, py::ssize_t(3)});

@@ -56,6 +56,17 @@ endif()
 
 add_subdirectory(browser)
 
+# The house style (the root's .clang-format): clang-format 14, as .ci/deps installs it; other
+# versions format some constructs differently, so only 14 is asked for.
+find_program(PROBEBAKE_CLANG_FORMAT NAMES clang-format-14)
+if(PROBEBAKE_CLANG_FORMAT)
+  add_test(NAME code_format
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${PROBEBAKE_CLANG_FORMAT}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.cmake)
+else()
+  message(STATUS "clang-format-14 not found (Debian: clang-format-14): the code_format test is not registered")
+endif()
+
 # The readers' libFuzzer targets (tests/fuzz), in a clang build of their own so that this g++ build
 # is unchanged: registered only where clang++ and its libFuzzer runtime are installed.
 find_program(PROBEBAKE_CLANGXX NAMES clang++ clang++-14)

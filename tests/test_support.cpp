@@ -65,8 +65,8 @@ bool SharedAvailable() { return fs::exists(SharedPath("CONVENTIONS.md")); }
 
 CommandResult RunTexcheck(const std::string& tool, const std::string& file, const std::string& args) {
   const fs::path modules = PROBEBAKE_TEXCHECK_NODE_MODULES;
-  std::string env = "KTX_PARSE_PATH=" + Quote((modules / "ktx-parse/dist/index.mjs").string()) +
-                    " PARSE_DDS_PATH=" + Quote((modules / "parse-dds").string()) + " ";
+  std::string env =
+      "KTX_PARSE_PATH=" + Quote((modules / "ktx-parse/dist/index.mjs").string()) + " PARSE_DDS_PATH=" + Quote((modules / "parse-dds").string()) + " ";
   return Run(env + "node " + Quote(SharedPath("tools/texcheck/" + tool)) + " " + Quote(file) + " " + args);
 }
 
@@ -106,7 +106,8 @@ std::vector<CorpusMap> CorpusMaps() {
                              " of 18 maps): run `sh .ci/deps` (README command 2)");
   std::sort(maps.begin(), maps.end(), [](const CorpusMap& a, const CorpusMap& b) { return a.name < b.name; });
   if (!SharedAvailable()) throw std::runtime_error("../shared/data is missing: the corpus needs its three 1024×512 maps");
-  for (const char* name : {"courtyard", "studio", "sunset"}) maps.push_back({std::string("shared-") + name, SharedPath("data/" + std::string(name) + ".exr")});
+  for (const char* name : {"courtyard", "studio", "sunset"})
+    maps.push_back({std::string("shared-") + name, SharedPath("data/" + std::string(name) + ".exr")});
   maps.push_back({"sun30k", ""});
   return maps;
 }

@@ -32,8 +32,8 @@ CommandResult Run(const std::string& commandLine);
 // Runs the built probebake binary with the given argument string.
 CommandResult RunProbebake(const std::string& arguments);
 
-std::string SourcePath(const std::string& relative);   // inside the project
-std::string SharedPath(const std::string& relative);   // inside ../shared
+std::string SourcePath(const std::string& relative);  // inside the project
+std::string SharedPath(const std::string& relative);  // inside ../shared
 bool SharedAvailable();
 
 // node ../shared/tools/texcheck/<tool> FILE ARGS; returns the result (exit 0 = valid).
@@ -73,8 +73,6 @@ void WriteExrClaimingSize(const std::string& path, int w, int h);
 }  // namespace probebake::testing
 
 namespace glm {
-inline std::ostream& operator<<(std::ostream& os, const dvec3& v) {
-  return os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-}
+inline std::ostream& operator<<(std::ostream& os, const dvec3& v) { return os << "(" << v.x << ", " << v.y << ", " << v.z << ")"; }
 inline std::ostream& operator<<(std::ostream& os, const dvec2& v) { return os << "(" << v.x << ", " << v.y << ")"; }
 }  // namespace glm

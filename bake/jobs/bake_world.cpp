@@ -32,7 +32,8 @@ void ProtectBakeInputs(const std::string& scenePath, const BakeDescription& b) {
   for (const auto& [name, light] : b.lights) ProtectInput(light.cookiePath);
 }
 
-LoadedBakeWorld::LoadedBakeWorld(const std::string& scenePath, const BakeDescription& b) : loaded_(LoadGltfScene(scenePath, b.scene, SceneEdits{b.exclude, b.doubleSided})) {
+LoadedBakeWorld::LoadedBakeWorld(const std::string& scenePath, const BakeDescription& b)
+    : loaded_(LoadGltfScene(scenePath, b.scene, SceneEdits{b.exclude, b.doubleSided})) {
   warnings_ = loaded_.warnings;
   const Scene& scene = loaded_.scene;
   if (!b.environmentMap.empty()) {

@@ -34,7 +34,8 @@ CaptureReport RunCapture(const CaptureSpec& spec) {
   for (const Image& face : cube.faces)  // checked before anything is written
     for (size_t k = 0; k < face.TexelCount() * 4; ++k)
       if (!std::isfinite(face.Data()[k]))
-        throw Error("cannot capture '" + spec.scenePath + "': the radiance is not a finite 32-bit float; the environment, the ambient or a light is too bright");
+        throw Error("cannot capture '" + spec.scenePath +
+                    "': the radiance is not a finite 32-bit float; the environment, the ambient or a light is too bright");
 
   EnvWriteOptions write;
   write.storage = OutputStorage(*format, spec.to);

@@ -30,7 +30,8 @@ ConvertReport ConvertFile(const ConvertSpec& spec) {
   if (!IsTextureFormat(*outFormat) && report.outputStorage == EnvStorage::Cube)
     throw UsageError("cannot write '" + spec.output + "': --to cube needs .ktx2 or .dds (or use --to faces, hcross, vcross, hstrip, vstrip)");
   if (spec.textureFormat && (*spec.textureFormat == PixelFormat::Rg16f || *spec.textureFormat == PixelFormat::Rg32f))
-    throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + ": two channels cannot hold an environment map (they are for the DFG table)");
+    throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) +
+                     ": two channels cannot hold an environment map (they are for the DFG table)");
   if (spec.textureFormat && !IsTextureFormat(*outFormat))
     throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
   if (spec.exrPixelType && *outFormat != ImageFormat::Exr) throw UsageError("--format half|float applies to .exr outputs only");

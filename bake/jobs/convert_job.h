@@ -27,10 +27,10 @@ struct ConvertSpec {
 };
 
 struct ConvertReport {
-  LoadedEnvMap input;             // the map as read (its texels as sanitised)
+  LoadedEnvMap input;  // the map as read (its texels as sanitised)
   EnvStorage outputStorage = EnvStorage::LatLong;
   int outputWidth = 0, outputHeight = 0;
-  NonFiniteCounts bad;            // in the input, before sanitising
+  NonFiniteCounts bad;                            // in the input, before sanitising
   ChannelIntegral inputIntegral, outputIntegral;  // with measureEnergy, else zero
   std::vector<std::string> written;
   std::vector<std::string> warnings;

@@ -41,8 +41,8 @@ std::map<std::string, std::string> ChainMetadata(const PrefilterOptions& o, int 
 
 }  // namespace
 
-std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap> chain, const PrefilterOptions& options,
-                                    bool reference, std::optional<PixelFormat> textureFormat, std::optional<ExrPixelType> exrPixelType,
+std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap> chain, const PrefilterOptions& options, bool reference,
+                                    std::optional<PixelFormat> textureFormat, std::optional<ExrPixelType> exrPixelType,
                                     const std::map<std::string, std::string>& moreMetadata) {
   const auto format = ImageFormatFromPath(path);
   if (!format) throw UsageError("cannot write '" + path + "': unknown extension (known: " + KnownExtensions() + ")");
@@ -108,7 +108,8 @@ namespace {
 void CheckPrefilterSpec(const PrefilterSpec& spec) {
   const auto format = ImageFormatFromPath(spec.output);
   if (!format) throw UsageError("cannot write '" + spec.output + "': unknown extension (known: " + KnownExtensions() + ")");
-  if (spec.textureFormat && !IsTextureFormat(*format)) throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
+  if (spec.textureFormat && !IsTextureFormat(*format))
+    throw UsageError("--format " + std::string(Info(*spec.textureFormat).name) + " applies to .ktx2 and .dds outputs only");
   if (spec.exrPixelType && *format != ImageFormat::Exr) throw UsageError("--format half|float applies to .exr outputs only");
   if (!spec.autoSize && (spec.chain.size < 4 || spec.chain.size > 8192)) throw UsageError("--size must be between 4 and 8192");
   if ((spec.autoSize || spec.autoLevels) && !(spec.autoError > 0 && spec.autoError < 1)) throw UsageError("--error must be above 0 and below 1");
@@ -117,7 +118,7 @@ void CheckPrefilterSpec(const PrefilterSpec& spec) {
   if (!(spec.chain.tolerance >= 1e-6 && spec.chain.tolerance <= 0.1)) throw UsageError("--tolerance must be between 1e-6 and 0.1");
   if (!spec.autoSize && (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size))
     throw UsageError("--levels " + std::to_string(spec.chain.levels) + " does not fit a " + std::to_string(spec.chain.size) + " face");
-  ProtectInput(spec.input);  // no output may replace it (formats/atomic_file.h)
+  ProtectInput(spec.input);    // no output may replace it (formats/atomic_file.h)
   CheckWritable(spec.output);  // a missing folder fails now, not after the work
   if (!spec.irradianceOutput.empty()) {
     if (!ImageFormatFromPath(spec.irradianceOutput))
@@ -168,13 +169,14 @@ ChainShape ChooseChainShape(const PrefilterSpec& spec, const EnvMap& map, Prefil
                   options.size, report.sizeChoice->resolution, report.sizeChoice->error, report.sizeChoice->coarserError, spec.autoError);
     autoMetadata["probebake.auto_size"] = text;
     if (options.levels > 14 || (1 << std::max(0, options.levels - 1)) > options.size)
-      throw UsageError("--levels " + std::to_string(options.levels) + " does not fit the " + std::to_string(options.size) + " face --size auto chose for '" +
-                       spec.input + "'");
+      throw UsageError("--levels " + std::to_string(options.levels) + " does not fit the " + std::to_string(options.size) +
+                       " face --size auto chose for '" + spec.input + "'");
   }
   if (spec.autoLevels) {
     report.levelsChoice = AutoChainLevels(map, options, spec.autoError);
     options.levels = report.levelsChoice->levels;
-    std::snprintf(text, sizeof text, "%d: blending adjacent levels reproduces the %d-level chain within %.4g (relative RMS; one level fewer: %.4g or more), target %g",
+    std::snprintf(text, sizeof text,
+                  "%d: blending adjacent levels reproduces the %d-level chain within %.4g (relative RMS; one level fewer: %.4g or more), target %g",
                   options.levels, DefaultLevelCount(options.size), report.levelsChoice->error, report.levelsChoice->fewerError, spec.autoError);
     autoMetadata["probebake.auto_levels"] = text;
   }
@@ -193,8 +195,9 @@ std::vector<std::string> WriteIrradiance(const PrefilterSpec& spec, EnvMap irrad
   const auto f = ImageFormatFromPath(spec.irradianceOutput);
   EnvWriteOptions write;
   write.storage = IsTextureFormat(*f) ? EnvStorage::Cube : EnvStorage::Faces;
-  write.metadata = {{"probebake.irradiance", "E(n)/pi: the radiance of a white Lambertian surface, " +
-                                                 std::string(spec.irradianceMethod == IrradianceMethod::Sh9 ? "through 9 SH coefficients" : "by brute force")}};
+  write.metadata = {
+      {"probebake.irradiance", "E(n)/pi: the radiance of a white Lambertian surface, " +
+                                   std::string(spec.irradianceMethod == IrradianceMethod::Sh9 ? "through 9 SH coefficients" : "by brute force")}};
   return WriteEnvMap(spec.irradianceOutput, std::move(irradiance), write);
 }
 
@@ -202,10 +205,10 @@ std::vector<std::string> WriteIrradiance(const PrefilterSpec& spec, EnvMap irrad
 // 32-bit float EXR.
 void WriteDfgTable(const PrefilterSpec& spec) {
   const Image lut = DfgTable(spec.brdfLutSize, 1024);
-  Texture t = SingleImageTexture(lut, {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}});
-  t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f || *spec.textureFormat == PixelFormat::Rg32f)
-                 ? PixelFormat::Rg32f
-                 : PixelFormat::Rg16f;
+  Texture t = SingleImageTexture(
+      lut, {{"probebake.dfg", "x = n.v, y = roughness (row 0 = 0); R = A, G = B: specular = F0 A + B; height-correlated Smith GGX"}});
+  t.format = spec.textureFormat && (*spec.textureFormat == PixelFormat::Rgba32f || *spec.textureFormat == PixelFormat::Rg32f) ? PixelFormat::Rg32f
+                                                                                                                              : PixelFormat::Rg16f;
   ImageWriteOptions exr;
   exr.exrPixelType = ExrPixelType::Float;
   WriteTextureFile(spec.brdfLutOutput, t, exr);
@@ -236,7 +239,8 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec) {
     gltfWritten = gltf.written;
     report.gltfIntensity = gltf.intensity;
   }
-  report.written = WriteChain(spec.output, std::move(chain), shape.options, spec.reference, spec.textureFormat, spec.exrPixelType, shape.autoMetadata);
+  report.written =
+      WriteChain(spec.output, std::move(chain), shape.options, spec.reference, spec.textureFormat, spec.exrPixelType, shape.autoMetadata);
   report.written.insert(report.written.end(), gltfWritten.begin(), gltfWritten.end());
   if (!spec.irradianceOutput.empty())
     for (const std::string& w : WriteIrradiance(spec, std::move(irradiance))) report.written.push_back(w);

@@ -37,8 +37,8 @@ struct PrefilterReport {
   std::vector<std::string> written, warnings;
   int levels = 0;
   double seconds = 0;
-  double gltfIntensity = 1.0;  // the light's intensity in the --gltf output
-  int size = 0;                // level 0's face edge
+  double gltfIntensity = 1.0;                     // the light's intensity in the --gltf output
+  int size = 0;                                   // level 0's face edge
   std::optional<ChainSizeChoice> sizeChoice;      // --size auto
   std::optional<ChainLevelsChoice> levelsChoice;  // --levels auto
 };
@@ -47,9 +47,8 @@ PrefilterReport RunPrefilter(const PrefilterSpec& spec);
 
 // Writes a chain as the output's extension says (see above); returns the files written. Takes
 // the chain by value: a KTX2 or DDS texture is made of its levels, moved rather than copied.
-std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap> chain, const PrefilterOptions& options,
-                                    bool reference, std::optional<PixelFormat> textureFormat = std::nullopt,
-                                    std::optional<ExrPixelType> exrPixelType = std::nullopt,
+std::vector<std::string> WriteChain(const std::string& path, std::vector<EnvMap> chain, const PrefilterOptions& options, bool reference,
+                                    std::optional<PixelFormat> textureFormat = std::nullopt, std::optional<ExrPixelType> exrPixelType = std::nullopt,
                                     const std::map<std::string, std::string>& moreMetadata = {});
 
 // The DFG table as an image: x = n·v from 0 to 1 (texel centres), y = roughness from 0 (top) to 1;

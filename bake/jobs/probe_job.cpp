@@ -68,15 +68,25 @@ struct ProbeOutputs {
   ShConvention convention = ShConvention::Raw;
   double noiseTarget = 0;
   std::string settingsJson;
-  std::string coeffsAutoJson;  // --coeffs auto's figures
+  std::string coeffsAutoJson;                          // --coeffs auto's figures
   std::map<size_t, const AdaptiveProbeSet*> adaptive;  // the sets placed adaptively (sets[s] then lists their bricks' probes)
-  std::vector<TriangleSource> sources;  // the scene's, for the names of what puts probes inside geometry
+  std::vector<TriangleSource> sources;                 // the scene's, for the names of what puts probes inside geometry
 };
 
 ProbeOutputs OutputsOf(const ProbeJobSpec& spec) {
   const BakeDescription& b = spec.bake;
-  return {spec.scenePath, spec.outputPath, spec.previewPath, spec.ktx2, b.sets, b.probe.coeffs, b.convention, b.probe.noiseTarget,
-          SettingsJson(b, spec.scenePath), "", {}, {}};
+  return {spec.scenePath,
+          spec.outputPath,
+          spec.previewPath,
+          spec.ktx2,
+          b.sets,
+          b.probe.coeffs,
+          b.convention,
+          b.probe.noiseTarget,
+          SettingsJson(b, spec.scenePath),
+          "",
+          {},
+          {}};
 }
 
 // The meshes named in a warning each, at most (the rest are in --json's "inside_geometry").
@@ -213,7 +223,8 @@ ProbeOutputs ParseBakeObject(const std::string& text, const std::string& where) 
 }
 
 // A shard's batch: the bytes of every file the bake reads (the glTF with its buffers and images,
-// the description, the sky, the cookies) and every setting that shapes the probe file. Threads, -q and -v shape nothing, so shards may differ in them.
+// the description, the sky, the cookies) and every setting that shapes the probe file. Threads, -q and -v shape nothing, so shards may differ in
+// them.
 uint64_t BatchId(const ProbeJobSpec& spec, const std::string& bakeObject) {
   const BakeDescription& b = spec.bake;
   auto addFile = [](uint64_t hash, const std::string& path) {
@@ -273,7 +284,8 @@ void CheckProbeMemory(const ProbeJobSpec& spec, uint64_t probes) {
   const uint64_t have = uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sysconf(_SC_PAGE_SIZE));
   if (need > have / 2) {
     char msg[256];
-    std::snprintf(msg, sizeof msg, "%llu probes need about %.1f GB while baking, more than half of this machine's %.1f GB; bake fewer or coarser sets",
+    std::snprintf(msg, sizeof msg,
+                  "%llu probes need about %.1f GB while baking, more than half of this machine's %.1f GB; bake fewer or coarser sets",
                   (unsigned long long)probes, need / 1e9, have / 1e9);
     throw Error(msg);
   }
@@ -306,8 +318,7 @@ void CheckProbeOutputs(const ProbeJobSpec& spec, bool anyAdaptive) {
   if (spec.autoCoeffs && b.probe.coeffs != 16) throw UsageError("--coeffs auto chooses from probes baked with 16 coefficients");
   if (sharded && anyAdaptive)
     throw UsageError("adaptive placement does not split over shards (each round depends on the last): bake it in one process, without --shard");
-  if (sharded && spec.store)
-    throw UsageError("--store does not split over shards: bake the probes' maps in one process (without --shard)");
+  if (sharded && spec.store) throw UsageError("--store does not split over shards: bake the probes' maps in one process (without --shard)");
   if (!sharded && std::filesystem::path(spec.outputPath).extension() != ".json")
     throw UsageError("cannot write '" + spec.outputPath + "': the probe file's name must end in .json");
   ProtectBakeInputs(spec.scenePath, b);
@@ -354,8 +365,8 @@ std::map<size_t, AdaptiveProbeSet> BakeAdaptiveSets(const BakeWorld& world, cons
     AdaptiveProbeSet& a = placed[s] = BakeAdaptiveProbes(world, set, set.adaptiveError, set.adaptiveMinSpacing, b.probe, onProbeDone);
     result.sets[s] = a.probes;
     result.rays += a.rays;
-    AdaptiveSummary summary{s, set.name, a.error, a.worstTestError, a.maxLevel, {}, a.untestedAtMaxLevel, a.baked, a.tests, a.probes.size(), a.stitched,
-                            a.level.size(), 0};
+    AdaptiveSummary summary{s,       set.name, a.error,         a.worstTestError, a.maxLevel,     {}, a.untestedAtMaxLevel,
+                            a.baked, a.tests,  a.probes.size(), a.stitched,       a.level.size(), 0};
     for (int l = 0; l <= a.maxLevel; ++l) summary.bricksAtLevel.push_back(a.bricksAtLevel[l]);
     summary.runtimeBytes = a.probes.size() * size_t(b.probe.coeffs) * 3 * 4 + a.level.size() * 8;
     report.adaptive.push_back(summary);
@@ -394,7 +405,8 @@ void KeepChosenCoefficients(const ProbeJobSpec& spec, ProbeBakeResult& result, P
   outputs.coeffs = report.coeffs = chosen;
   outputs.coeffsAutoJson = nlohmann::ordered_json{
       {"error_target", spec.coeffsError},
-      {"measure", "per set, the 95th percentile over valid probes of band l's RMS radiance relative to the mean, less 3 sqrt(2l+1) x the probe's noise"},
+      {"measure",
+       "per set, the 95th percentile over valid probes of band l's RMS radiance relative to the mean, less 3 sqrt(2l+1) x the probe's noise"},
       {"coeffs", chosen},
       {"sets", choices}}.dump();
 }
@@ -412,8 +424,7 @@ ProbeMapsInfo WriteProbeMaps(const ProbeJobSpec& spec, const BakeWorld& world, c
   for (const auto& set : result.sets)
     for (const BakedProbe& probe : set) {
       const EnvMap m = CaptureMap(world, probe.position, *spec.store, n, n, spec.storeSamples, StreamSeed(b.probe.seed, p, 0x6d617073ull));
-      for (int f = 0; f < m.FaceCount(); ++f)
-        atlas.Paste(m.faces[f], cube ? f * n : int(p % cols) * n, (cube ? int(p) : int(p / cols)) * n);
+      for (int f = 0; f < m.FaceCount(); ++f) atlas.Paste(m.faces[f], cube ? f * n : int(p % cols) * n, (cube ? int(p) : int(p / cols)) * n);
       ++p;
     }
   const std::filesystem::path out(spec.outputPath);

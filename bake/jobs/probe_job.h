@@ -57,9 +57,9 @@ struct ProbeJobReport {
   size_t triangles = 0, lights = 0;
   size_t textures = 0, textureBytes = 0;  // the material textures the bake reads, as held in memory
   std::vector<AdaptiveSummary> adaptive;
-  int coeffs = 0;  // the coefficients written
+  int coeffs = 0;                                     // the coefficients written
   std::vector<CoefficientChoice> coefficientChoices;  // --coeffs auto: per set
-  std::vector<InsideGeometryCulprit> culprits;  // the meshes most back-face hits of invalid probes are on
+  std::vector<InsideGeometryCulprit> culprits;        // the meshes most back-face hits of invalid probes are on
 };
 
 ProbeJobReport RunProbeJob(const ProbeJobSpec& spec);

@@ -45,8 +45,7 @@ ShFileResult ProjectShFile(const std::string& path, const ShSpec& spec) {
   // radiance by w_l windows irradiance by the same w_l.
   r.window = ApplyShWindow(spec.irradiance ? RadianceToIrradiance(radiance) : radiance, spec.window);
   r.radiance = ScaleBands(radiance, r.window.bandFactor.data());
-  r.stored = spec.irradiance && spec.convention == ShConvention::Raw ? RadianceToIrradiance(r.radiance)
-                                                                      : ToConvention(r.radiance, spec.convention);
+  r.stored = spec.irradiance && spec.convention == ShConvention::Raw ? RadianceToIrradiance(r.radiance) : ToConvention(r.radiance, spec.convention);
 
   if (!spec.reconstructPath.empty()) {
     const auto format = ImageFormatFromPath(spec.reconstructPath);

@@ -28,9 +28,9 @@ class UsageError : public Error {
 };
 
 // Checks that stay on in release builds (input validation, not internal invariants).
-#define PROBEBAKE_CHECK(cond, msg)                 \
-  do {                                             \
-    if (!(cond)) throw ::probebake::Error(msg);    \
+#define PROBEBAKE_CHECK(cond, msg)              \
+  do {                                          \
+    if (!(cond)) throw ::probebake::Error(msg); \
   } while (0)
 
 }  // namespace probebake

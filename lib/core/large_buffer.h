@@ -55,7 +55,9 @@ struct LargeBufferAllocator {
   }
 
   template <class U>
-  bool operator==(const LargeBufferAllocator<U>&) const { return true; }
+  bool operator==(const LargeBufferAllocator<U>&) const {
+    return true;
+  }
 };
 
 }  // namespace probebake

@@ -40,8 +40,8 @@ void ReplaceBadTexels(Image& image) {
     }
 }
 
-NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& name, NanPolicy policy,
-                               std::vector<std::string>& warnings, NegativePolicy negative) {
+NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& name, NanPolicy policy, std::vector<std::string>& warnings,
+                               NegativePolicy negative) {
   NonFiniteCounts bad;
   for (const Image& image : images) {
     const NonFiniteCounts c = CountBadTexels(image);
@@ -58,11 +58,10 @@ NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& na
     const std::string counts = "'" + name + "' has " + std::to_string(bad.negative) + " texels with negative values";
     switch (negative) {
       case NegativePolicy::Fail: throw Error(counts + " (--negative fail)");
-      case NegativePolicy::Keep:
-        warnings.push_back(counts + "; kept, as a resampling must not alter data (--negative zero clamps them to 0)");
-        break;
+      case NegativePolicy::Keep: warnings.push_back(counts + "; kept, as a resampling must not alter data (--negative zero clamps them to 0)"); break;
       case NegativePolicy::Zero:
-        warnings.push_back(counts + "; clamped to 0: radiance cannot be negative (they are compression noise or "
+        warnings.push_back(counts +
+                           "; clamped to 0: radiance cannot be negative (they are compression noise or "
                            "out-of-gamut colour), and filtering would spread them over their neighbours");
         break;
     }

@@ -34,8 +34,8 @@ enum class NegativePolicy : uint8_t { Keep, Zero, Fail };
 // Counts the bad texels of every image of a map, refuses NaN/Inf under NanPolicy::Fail and
 // negatives under NegativePolicy::Fail (naming `name`), adds a warning for each kind found, and
 // replaces NaN/Inf with 0, and negatives too under NegativePolicy::Zero.
-NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& name, NanPolicy policy,
-                               std::vector<std::string>& warnings, NegativePolicy negative = NegativePolicy::Zero);
+NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& name, NanPolicy policy, std::vector<std::string>& warnings,
+                               NegativePolicy negative = NegativePolicy::Zero);
 
 // Rec. 709 luminance statistics over texels in the domain (all texels unless a mask is given).
 struct LuminanceStats {

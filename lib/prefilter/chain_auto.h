@@ -18,16 +18,16 @@ namespace probebake {
 
 struct ChainSizeChoice {
   int size = 0;
-  double error = 0;          // the measure at the size chosen (0 when it is R)
-  double coarserError = 0;   // at half the size chosen, above the target (0 when the size is 8)
-  int resolution = 0;        // R, the map's own
+  double error = 0;         // the measure at the size chosen (0 when it is R)
+  double coarserError = 0;  // at half the size chosen, above the target (0 when the size is 8)
+  int resolution = 0;       // R, the map's own
 };
 ChainSizeChoice AutoChainSize(const EnvMap& source, double target);
 
 struct ChainLevelsChoice {
   int levels = 0;
-  double error = 0;         // the worst level's measure at the count chosen (0: the full chain)
-  double fewerError = 0;    // with one level fewer, above the target (0 when the count is 2)
+  double error = 0;       // the worst level's measure at the count chosen (0: the full chain)
+  double fewerError = 0;  // with one level fewer, above the target (0 when the count is 2)
 };
 // `options` with its size set (its levels are ignored).
 ChainLevelsChoice AutoChainLevels(const EnvMap& source, const PrefilterOptions& options, double target);

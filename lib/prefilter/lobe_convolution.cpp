@@ -86,10 +86,17 @@ void CubeTexelTree::Build(const EnvMap& cube, const SolidAngleTable& omega, int 
   // face plane, the set of points within an angle of d is an ellipse: convex).
   double cosRadius = 1.0;
   for (const int i : {i0, i1})
-    for (const int j : {j0, j1}) cosRadius = std::min(cosRadius, glm::dot(d, TexelPointToDirection(Layout::Cube, n, n, {face, double(i), double(j)})));
+    for (const int j : {j0, j1})
+      cosRadius = std::min(cosRadius, glm::dot(d, TexelPointToDirection(Layout::Cube, n, n, {face, double(i), double(j)})));
   const double radius = std::acos(std::clamp(cosRadius, -1.0, 1.0)) + 1e-6;  // float storage: err on the side of a wider node
-  nodes_[self] = Node{{float(d.x), float(d.y), float(d.z)}, float(std::cos(radius)), float(std::sin(radius)), float(solidAngle),
-                      {float(lOmega.x), float(lOmega.y), float(lOmega.z)}, float(deviation), first, count};
+  nodes_[self] = Node{{float(d.x), float(d.y), float(d.z)},
+                      float(std::cos(radius)),
+                      float(std::sin(radius)),
+                      float(solidAngle),
+                      {float(lOmega.x), float(lOmega.y), float(lOmega.z)},
+                      float(deviation),
+                      first,
+                      count};
 }
 
 // The lobe's weight as a function of c = n·l, for the traversal's tests. For GGX (the default) the
@@ -142,7 +149,7 @@ EnvMap CubeTexelTree::Convolve(LobeModel model, double alpha, int size, double t
 
 template <LobeModel kModel>
 EnvMap CubeTexelTree::ConvolveWith(double alpha, int size, double tolerance) const {
-  constexpr int kBlock = 4;  // output texels per block side
+  constexpr int kBlock = 4;           // output texels per block side
   const RadialLobe<kModel> w{alpha};  // braces: clang 14 has no parenthesised aggregate init
   const double budget = tolerance * TotalWeight(kModel, alpha) * meanRadiance_;
   const int blocks = (size + kBlock - 1) / kBlock;

@@ -53,7 +53,7 @@ void OrthonormalFrame(const Vec3& n, Vec3& t, Vec3& b);
 // A direction about n drawn from the lobe from two uniforms, with its pdf per steradian of l.
 struct LobeSample {
   Vec3 l;
-  double pdf = 0;   // of l
+  double pdf = 0;     // of l
   double weight = 0;  // the lobe's weight of l over pdf, up to a constant: what the estimator sums
 };
 LobeSample SampleLobe(LobeModel model, double alpha, const Vec3& n, double u1, double u2);

@@ -25,9 +25,9 @@ inline constexpr double kDefaultPrefilterTolerance = 0.004;
 
 struct PrefilterOptions {
   LobeModel model = LobeModel::Ggx;
-  int size = 256;    // level 0's face edge
-  int levels = 0;    // 0: DefaultLevelCount(size)
-  int samples = 0;   // 0: the convolution over the texel hierarchy; else lobe samples per texel
+  int size = 256;                                 // level 0's face edge
+  int levels = 0;                                 // 0: DefaultLevelCount(size)
+  int samples = 0;                                // 0: the convolution over the texel hierarchy; else lobe samples per texel
   double tolerance = kDefaultPrefilterTolerance;  // of the convolution
   bool filteredImportance = true;                 // of the samples
 };

@@ -78,8 +78,10 @@ template <class Piece>
 void ClipToGrid(const Polygon2& poly, int width, int height, bool wrapX, Scratch& s, Piece&& piece) {
   double x0 = poly[0].x, x1 = x0, y0 = poly[0].y, y1 = y0;
   for (const Vec2& p : poly) {
-    x0 = std::min(x0, p.x); x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y); y1 = std::max(y1, p.y);
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
   }
   auto span = [](double lo, double hi, int n, bool wrap, int& first, int& last) {
     first = int(std::floor(lo));
@@ -108,7 +110,10 @@ void ClipToGrid(const Polygon2& poly, int width, int height, bool wrapX, Scratch
     }
     if (!s.band.empty()) {
       double bx0 = s.band[0].x, bx1 = bx0;
-      for (const Vec2& p : s.band) { bx0 = std::min(bx0, p.x); bx1 = std::max(bx1, p.x); }
+      for (const Vec2& p : s.band) {
+        bx0 = std::min(bx0, p.x);
+        bx1 = std::max(bx1, p.x);
+      }
       int b0, b1;
       span(bx0, bx1, width, wrapX, b0, b1);
       s.cellRest = s.band;
@@ -144,8 +149,16 @@ Vec2 ProjectToCubeFace(int face, const Vec3& v) {
 class Remapper {
  public:
   Remapper(const EnvMap& source, Layout layout, int width, int height, const std::vector<OutputNeed>& need, double tolerance)
-      : source_(source), in_(source.layout), sw_(source.Width()), sh_(source.Height()), out_(layout), ow_(width),
-        oh_(height), need_(need), tolerance_(tolerance), inOmega_(source.layout, sw_, sh_) {
+      : source_(source),
+        in_(source.layout),
+        sw_(source.Width()),
+        sh_(source.Height()),
+        out_(layout),
+        ow_(width),
+        oh_(height),
+        need_(need),
+        tolerance_(tolerance),
+        inOmega_(source.layout, sw_, sh_) {
     const bool gnomonicIn = Traits(in_).straightEdges;
     gnomonicOut_ = Traits(out_).straightEdges;
     straight_ = (gnomonicIn && gnomonicOut_) || (in_ == Layout::LatLong && out_ == Layout::LatLong);
@@ -189,8 +202,10 @@ class Remapper {
       if (whole) {
         double x0 = c[0]->x, x1 = x0, y0 = c[0]->y, y1 = y0;
         for (const Vec2* p : c) {
-          x0 = std::min(x0, p->x); x1 = std::max(x1, p->x);
-          y0 = std::min(y0, p->y); y1 = std::max(y1, p->y);
+          x0 = std::min(x0, p->x);
+          x1 = std::max(x1, p->x);
+          y0 = std::min(y0, p->y);
+          y1 = std::max(y1, p->y);
         }
         const double margin = 0.05 * std::max(x1 - x0, y1 - y0) + 1e-9;
         x = int(std::floor(x0 - margin));
@@ -541,7 +556,7 @@ class Remapper {
         // J = K q^(−3/2) with q = |v|² and v affine in the pixel coordinates (a face of the cube
         // or of the octahedron): ∂²J = K (15/4 q^(−7/2) ∂q ∂qᵀ − 3/2 q^(−5/2) ∂²q).
         const double ux = 2.0 / ow_, uy = 2.0 / oh_;  // d(p)/d(pixel)
-        Vec3 v, vx, vy;  // v and its derivatives per pixel
+        Vec3 v, vx, vy;                               // v and its derivatives per pixel
         const double px = ux * x - 1.0, py = uy * y - 1.0;
         if (out_ == Layout::Cube) {
           v = CubeToDirection(CubeFace(chart), x / ow_, y / oh_);
@@ -710,7 +725,10 @@ class Remapper {
     const size_t n = v.size();
     size_t start = n;
     for (size_t k = 0; k < n; ++k)
-      if (!AtPole(v[k])) { start = k; break; }
+      if (!AtPole(v[k])) {
+        start = k;
+        break;
+      }
     if (start == n) return false;
     Polygon2& chart = s.chart;
     chart.clear();
@@ -771,7 +789,10 @@ class Remapper {
     const size_t n = v.size();
     size_t start = n;
     for (size_t k = 0; k < n; ++k)
-      if (!AtMinusZ(v[k])) { start = k; break; }
+      if (!AtMinusZ(v[k])) {
+        start = k;
+        break;
+      }
     if (start == n) return false;
     auto psiOf = [](const Vec3& d) { return std::atan2(d.y, d.x); };
     // A disc input's rim point carries its azimuth (see InputDirection); any other direction at
@@ -846,8 +867,7 @@ class Remapper {
 
 }  // namespace
 
-RemapSums ConservativeRemap(const EnvMap& source, Layout layout, int width, int height, const std::vector<OutputNeed>& need,
-                            double edgeTolerance) {
+RemapSums ConservativeRemap(const EnvMap& source, Layout layout, int width, int height, const std::vector<OutputNeed>& need, double edgeTolerance) {
   const Remapper remapper(source, layout, width, height, need, edgeTolerance);
   RemapSums sums;
   sums.sum.assign(need.size() * 3, 0.0);

@@ -48,12 +48,11 @@ enum class OutputNeed : uint8_t {
 
 struct RemapSums {
   using Buffer = std::vector<double, LargeBufferAllocator<double>>;  // image-sized: huge pages fault in faster
-  Buffer sum;     // Σ L·overlap, three per output texel (R, G, B)
-  Buffer weight;  // Σ overlap per output texel: its solid angle where fully covered
+  Buffer sum;                                                        // Σ L·overlap, three per output texel (R, G, B)
+  Buffer weight;                                                     // Σ overlap per output texel: its solid angle where fully covered
 };
 
 // Output texel index: (face · height + y) · width + x.
-RemapSums ConservativeRemap(const EnvMap& source, Layout layout, int width, int height, const std::vector<OutputNeed>& need,
-                            double edgeTolerance);
+RemapSums ConservativeRemap(const EnvMap& source, Layout layout, int width, int height, const std::vector<OutputNeed>& need, double edgeTolerance);
 
 }  // namespace probebake

@@ -90,7 +90,8 @@ class ContourIntegrator {
     });
     cumulative_.assign(size_t(w_ + 1) * 3, 0.0);
     for (int c = 0; c < w_; ++c)
-      for (int ch = 0; ch < 3; ++ch) cumulative_[size_t(c + 1) * 3 + ch] = cumulative_[size_t(c) * 3 + ch] + columnTotal_[size_t(c) * 3 + ch] * columnStep_;
+      for (int ch = 0; ch < 3; ++ch)
+        cumulative_[size_t(c + 1) * 3 + ch] = cumulative_[size_t(c) * 3 + ch] + columnTotal_[size_t(c) * 3 + ch] * columnStep_;
   }
 
   // ∫ G dφ along the great-circle arc p → q (shorter than half a turn).
@@ -237,7 +238,7 @@ class ContourIntegrator {
   double columnStep_;
   std::vector<double> columnCos_, columnSin_, rowCos_, rowCot_;
   static constexpr int kAnchorRows = 4;
-  std::vector<double> rowBand_;                                 // cos θ_r − cos θ_r+1
+  std::vector<double> rowBand_;                                // cos θ_r − cos θ_r+1
   std::vector<double, LargeBufferAllocator<double>> anchors_;  // P at rows 0, kAnchorRows, ...
   std::vector<double> columnTotal_, cumulative_;
 };

@@ -1,6 +1,5 @@
 #include "probebake/resample/latlong_over_latlong.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <vector>

@@ -38,9 +38,8 @@ size_t OutputIndex(int width, int height, int face, int i, int j) { return (size
 // the commonest source, and a third of the plan's time otherwise.)
 double TexelSizeRatio(const EnvMap& source, double jacobianOut, const Vec3& d) {
   const int sw = source.Width(), sh = source.Height();
-  const double jacobianIn = source.layout == Layout::LatLong
-                                ? (kTwoPi / sw) * (kPi / sh) * std::sqrt(d.x * d.x + d.z * d.z) / glm::length(d)
-                                : TexelJacobian(source.layout, sw, sh, DirectionToTexelPoint(source.layout, sw, sh, d));
+  const double jacobianIn = source.layout == Layout::LatLong ? (kTwoPi / sw) * (kPi / sh) * std::sqrt(d.x * d.x + d.z * d.z) / glm::length(d)
+                                                             : TexelJacobian(source.layout, sw, sh, DirectionToTexelPoint(source.layout, sw, sh, d));
   return jacobianIn > 0.0 ? jacobianOut / jacobianIn : std::numeric_limits<double>::infinity();
 }
 
@@ -52,8 +51,7 @@ struct OutputPlan {
   bool AnyExact() const { return std::find(need.begin(), need.end(), OutputNeed::Exact) != need.end(); }
 };
 
-OutputPlan PlanOutput(const EnvMap& source, Layout layout, int width, int height, int faces, const SolidAngleTable& outOmega,
-                      double exactAbove) {
+OutputPlan PlanOutput(const EnvMap& source, Layout layout, int width, int height, int faces, const SolidAngleTable& outOmega, double exactAbove) {
   const bool disc = IsDiscLayout(layout);
   OutputPlan plan;
   plan.ratio.resize(size_t(faces) * height * width);
@@ -71,9 +69,9 @@ OutputPlan PlanOutput(const EnvMap& source, Layout layout, int width, int height
     // A disc texel with (almost) none of its area on the disc has no footprint to average.
     const bool footprint = omegaOut > 1e-6 * jacobianOut;
     // (Not at a disc's rim, where the ratio changes within a texel.)
-    plan.need[o] = footprint && rho >= exactAbove                 ? OutputNeed::Exact
+    plan.need[o] = footprint && rho >= exactAbove                    ? OutputNeed::Exact
                    : (footprint && rho >= 0.25 * exactAbove) || disc ? OutputNeed::Near
-                                                                       : OutputNeed::Far;
+                                                                     : OutputNeed::Far;
   });
   return plan;
 }
@@ -101,13 +99,17 @@ void BilinearTapMean(const EnvSampler& sampler, Layout layout, int width, int he
         const double w = TexelJacobian(layout, width, height, node);
         if (w <= 0.0) continue;  // a disc node beyond the rim
         const Rgba v = sampler.Bilinear(TexelPointToDirection(layout, width, height, node));
-        sum[0] += w * v.r; sum[1] += w * v.g; sum[2] += w * v.b;
+        sum[0] += w * v.r;
+        sum[1] += w * v.g;
+        sum[2] += w * v.b;
         weight += w;
       }
   }
   if (weight <= 0.0) {
     const Rgba v = sampler.Bilinear(TexelPointToDirection(layout, width, height, SamplingCentre(layout, width, height, face, i, j)));
-    sum[0] = v.r; sum[1] = v.g; sum[2] = v.b;
+    sum[0] = v.r;
+    sum[1] = v.g;
+    sum[2] = v.b;
     weight = 1.0;
   }
   for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / weight);
@@ -151,9 +153,7 @@ EnvMap Resample(const EnvMap& source, Layout layout, int width, int height, cons
     switch (path) {
       case ExactPath::LatLongOverCube: LatLongOverCube(source, out); break;
       case ExactPath::LatLongOverLatLong: LatLongOverLatLong(source, out); break;
-      case ExactPath::ConservativeRemap:
-        exact = ConservativeRemap(source, layout, width, height, plan.need, options.edgeTolerance);
-        break;
+      case ExactPath::ConservativeRemap: exact = ConservativeRemap(source, layout, width, height, plan.need, options.edgeTolerance); break;
     }
   }
 

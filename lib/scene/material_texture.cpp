@@ -38,10 +38,9 @@ void MaterialTexture::Sample(const Vec2& uv, float out[4], TextureWrap s, Textur
   const float ax = float(x - fx), ay = float(y - fy);
   const int x0 = WrapIndex(long(fx), width, s), x1 = WrapIndex(long(fx) + 1, width, s);
   const int y0 = WrapIndex(long(fy), height, t), y1 = WrapIndex(long(fy) + 1, height, t);
-  const size_t at[4] = {(size_t(y0) * width + x0) * 4, (size_t(y0) * width + x1) * 4, (size_t(y1) * width + x0) * 4,
-                        (size_t(y1) * width + x1) * 4};
+  const size_t at[4] = {(size_t(y0) * width + x0) * 4, (size_t(y0) * width + x1) * 4, (size_t(y1) * width + x0) * 4, (size_t(y1) * width + x1) * 4};
   float texel[4][4];
-  const float* a = texel[0], *b = texel[1], *c = texel[2], *d = texel[3];
+  const float *a = texel[0], *b = texel[1], *c = texel[2], *d = texel[3];
   if (!srgb8.empty()) {
     static const SrgbTable table;
     for (int n = 0; n < 4; ++n) {

@@ -31,8 +31,8 @@ struct MaterialTexture {
 
 // How a material reads a texture: uv' = linear · uv + offset on UV set `texCoord`.
 struct TextureLookup {
-  int texture = -1;  // index into Scene::textures; -1: none
-  int texCoord = 0;  // TEXCOORD_0 or TEXCOORD_1
+  int texture = -1;        // index into Scene::textures; -1: none
+  int texCoord = 0;        // TEXCOORD_0 or TEXCOORD_1
   glm::dmat2 linear{1.0};  // KHR_texture_transform's rotation · scale
   Vec2 offset{0, 0};
   TextureWrap wrapS = TextureWrap::Repeat, wrapT = TextureWrap::Repeat;

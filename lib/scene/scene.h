@@ -44,11 +44,11 @@ struct Light {
   std::string name;
   LightType type = LightType::Point;
   Vec3 color{1, 1, 1};
-  double intensity = 1.0;  // candela (point, spot) or lux (directional)
-  double range = 0.0;      // 0: infinite
+  double intensity = 1.0;                                 // candela (point, spot) or lux (directional)
+  double range = 0.0;                                     // 0: infinite
   double innerConeAngle = 0.0, outerConeAngle = kPi / 4;  // radians, spot only
   Vec3 position{0, 0, 0};
-  Vec3 direction{0, 0, -1};  // where the light shines (the node's −Z), unit
+  Vec3 direction{0, 0, -1};          // where the light shines (the node's −Z), unit
   Vec3 right{1, 0, 0}, up{0, 1, 0};  // the node's +X and +Y: a spot cookie's orientation
 };
 
@@ -70,11 +70,11 @@ struct TriangleSource {
 };
 
 struct Scene {
-  std::vector<Vec3> positions;   // per vertex
-  std::vector<Vec2> uvs;         // per vertex (0, 0 when the mesh has none)
-  std::vector<Vec2> uvs1;        // TEXCOORD_1 per vertex, or empty when no mesh has one
-  std::vector<glm::vec4> colors; // COLOR_0 (linear RGBA) per vertex, or empty when no mesh has one
-  std::vector<uint32_t> indices; // three per triangle
+  std::vector<Vec3> positions;    // per vertex
+  std::vector<Vec2> uvs;          // per vertex (0, 0 when the mesh has none)
+  std::vector<Vec2> uvs1;         // TEXCOORD_1 per vertex, or empty when no mesh has one
+  std::vector<glm::vec4> colors;  // COLOR_0 (linear RGBA) per vertex, or empty when no mesh has one
+  std::vector<uint32_t> indices;  // three per triangle
   std::vector<int> triangleMaterial;
   std::vector<Material> materials;
   std::vector<MaterialTexture> textures;

@@ -22,14 +22,14 @@ namespace sh_constants {
 // K_lm for the polynomial forms; the exact expressions, not the rounded table.
 inline const double kY00 = 0.5 / std::sqrt(kPi);
 inline const double kY1 = std::sqrt(3.0 / (4.0 * kPi));
-inline const double kY2a = 0.5 * std::sqrt(15.0 / kPi);         // xy, yz, xz
-inline const double kY20 = 0.25 * std::sqrt(5.0 / kPi);         // 3z² − 1
-inline const double kY22 = 0.25 * std::sqrt(15.0 / kPi);        // x² − y²
+inline const double kY2a = 0.5 * std::sqrt(15.0 / kPi);           // xy, yz, xz
+inline const double kY20 = 0.25 * std::sqrt(5.0 / kPi);           // 3z² − 1
+inline const double kY22 = 0.25 * std::sqrt(15.0 / kPi);          // x² − y²
 inline const double kY33 = 0.25 * std::sqrt(35.0 / (2.0 * kPi));  // y(3x² − y²), x(x² − 3y²)
-inline const double kY32 = 0.5 * std::sqrt(105.0 / kPi);        // xyz
+inline const double kY32 = 0.5 * std::sqrt(105.0 / kPi);          // xyz
 inline const double kY31 = 0.25 * std::sqrt(21.0 / (2.0 * kPi));  // y(5z² − 1), x(5z² − 1)
-inline const double kY30 = 0.25 * std::sqrt(7.0 / kPi);         // z(5z² − 3)
-inline const double kY32b = 0.25 * std::sqrt(105.0 / kPi);      // z(x² − y²)
+inline const double kY30 = 0.25 * std::sqrt(7.0 / kPi);           // z(5z² − 3)
+inline const double kY32b = 0.25 * std::sqrt(105.0 / kPi);        // z(x² − y²)
 }  // namespace sh_constants
 
 // Y_0 … Y_{coeffs−1} at the unit direction d, written to y[]. Coeffs is 1, 4, 9 or 16.

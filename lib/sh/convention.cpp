@@ -43,8 +43,7 @@ std::string ShConventionNames() {
 
 double ShPolynomialConstant(int i) {
   using namespace sh_constants;
-  static const double k[kMaxShCoeffs] = {kY00, kY1,  kY1,  kY1,  kY2a, kY2a, kY20, kY2a,
-                                         kY22, kY33, kY32, kY31, kY30, kY31, kY32b, kY33};
+  static const double k[kMaxShCoeffs] = {kY00, kY1, kY1, kY1, kY2a, kY2a, kY20, kY2a, kY22, kY33, kY32, kY31, kY30, kY31, kY32b, kY33};
   return k[i];
 }
 

@@ -39,8 +39,8 @@ Vec3 Climb(const std::function<double(const Vec3&)>& f, Vec3 d) {
     const Vec3 helper = std::abs(d.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
     const Vec3 t1 = glm::normalize(glm::cross(d, helper)), t2 = glm::cross(d, t1);
     const double e = 1e-6;
-    const Vec3 g = t1 * (f(glm::normalize(d + e * t1)) - f(glm::normalize(d - e * t1))) +
-                   t2 * (f(glm::normalize(d + e * t2)) - f(glm::normalize(d - e * t2)));
+    const Vec3 g =
+        t1 * (f(glm::normalize(d + e * t1)) - f(glm::normalize(d - e * t1))) + t2 * (f(glm::normalize(d + e * t2)) - f(glm::normalize(d - e * t2)));
     const double len = glm::length(g);
     if (len == 0.0) break;
     const Vec3 next = glm::normalize(d + step * g / len);

@@ -7,9 +7,9 @@
 namespace probebake {
 
 struct ShExtrema {
-  double minimum = 0;      // over every direction and every channel
+  double minimum = 0;  // over every direction and every channel
   Vec3 minimumAt{0, 0, 1};
-  double peak = 0;         // the largest Rec. 709 luminance
+  double peak = 0;  // the largest Rec. 709 luminance
   Vec3 peakAt{0, 0, 1};
 };
 

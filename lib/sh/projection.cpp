@@ -1,6 +1,5 @@
 #include "probebake/sh/projection.h"
 
-
 #include <vector>
 
 #include "probebake/core/error.h"
@@ -14,8 +13,7 @@ namespace {
 // Σ over one row of texels of L · Ω · Y_i, for a fixed coefficient count (so the inner loops
 // unroll).
 template <int N>
-void ProjectRow(const EnvMap& map, const QuadratureWeights& omega, int face, int j, const std::vector<Vec2>& lonCosSin,
-                double* out) {
+void ProjectRow(const EnvMap& map, const QuadratureWeights& omega, int face, int j, const std::vector<Vec2>& lonCosSin, double* out) {
   const int w = map.Width(), h = map.Height();
   const Image& image = map.faces[face];
   double acc[N][3] = {};

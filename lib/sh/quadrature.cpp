@@ -51,8 +51,7 @@ std::vector<double> CubeFaceWeights(const SolidAngleTable& omega, int n) {
 
 }  // namespace
 
-QuadratureWeights::QuadratureWeights(Layout layout, int width, int height)
-    : kind_(Kind::SolidAngle), width_(width), omega_(layout, width, height) {
+QuadratureWeights::QuadratureWeights(Layout layout, int width, int height) : kind_(Kind::SolidAngle), width_(width), omega_(layout, width, height) {
   if (layout == Layout::LatLong) {
     kind_ = Kind::PerRow;
     values_ = LatLongRowWeights(omega_, width, height);

@@ -31,9 +31,7 @@ ShCoeffs RotateSh(const ShCoeffs& sh, const Mat3& rotation) {
 }
 
 Mat3 RotationFromYawPitchRoll(double yawDegrees, double pitchDegrees, double rollDegrees) {
-  auto axis = [](double degrees, const Vec3& a) {
-    return Mat3(glm::rotate(glm::dmat4(1.0), degrees * kPi / 180.0, a));
-  };
+  auto axis = [](double degrees, const Vec3& a) { return Mat3(glm::rotate(glm::dmat4(1.0), degrees * kPi / 180.0, a)); };
   return axis(yawDegrees, {0, 1, 0}) * axis(pitchDegrees, {1, 0, 0}) * axis(rollDegrees, {0, 0, 1});
 }
 

@@ -28,7 +28,7 @@ const char* ShWindowName(ShWindow window);
 struct WindowedSh {
   ShCoeffs sh;
   std::array<double, 4> bandFactor{1, 1, 1, 1};
-  std::string chosen;     // for auto: which window it settled on, e.g. "hann W=3.41"
+  std::string chosen;  // for auto: which window it settled on, e.g. "hann W=3.41"
   ShExtrema before, after;
   double peakKept = 1.0;  // after.peak / before.peak
 };

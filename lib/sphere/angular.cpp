@@ -30,9 +30,7 @@ double AngularPotential(double r2) {
   return 2.0 * h * h / r2;
 }
 
-double AngularTexelSolidAngle(int width, int height, int i, int j) {
-  return DiscTexelSolidAngle(width, height, i, j, AngularPotential);
-}
+double AngularTexelSolidAngle(int width, int height, int i, int j) { return DiscTexelSolidAngle(width, height, i, j, AngularPotential); }
 
 double AngularJacobian(int width, int height, double x, double y) {
   const Vec2 ab = PixelToDisc(width, height, x, y);

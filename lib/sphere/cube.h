@@ -34,19 +34,40 @@ inline CubeAddress DirectionToCube(const Vec3& d) {
   double sc, tc, ma;
   if (ax >= ay && ax >= az) {
     ma = ax;
-    if (d.x >= 0) { face = CubeFace::PosX; sc = -d.z; tc = -d.y; }
-    else          { face = CubeFace::NegX; sc = d.z;  tc = -d.y; }
+    if (d.x >= 0) {
+      face = CubeFace::PosX;
+      sc = -d.z;
+      tc = -d.y;
+    } else {
+      face = CubeFace::NegX;
+      sc = d.z;
+      tc = -d.y;
+    }
   } else if (ay >= az) {
     ma = ay;
-    if (d.y >= 0) { face = CubeFace::PosY; sc = d.x; tc = d.z; }
-    else          { face = CubeFace::NegY; sc = d.x; tc = -d.z; }
+    if (d.y >= 0) {
+      face = CubeFace::PosY;
+      sc = d.x;
+      tc = d.z;
+    } else {
+      face = CubeFace::NegY;
+      sc = d.x;
+      tc = -d.z;
+    }
   } else {
     ma = az;
-    if (d.z >= 0) { face = CubeFace::PosZ; sc = d.x;  tc = -d.y; }
-    else          { face = CubeFace::NegZ; sc = -d.x; tc = -d.y; }
+    if (d.z >= 0) {
+      face = CubeFace::PosZ;
+      sc = d.x;
+      tc = -d.y;
+    } else {
+      face = CubeFace::NegZ;
+      sc = -d.x;
+      tc = -d.y;
+    }
   }
   if (ma == 0.0) return {CubeFace::PosX, 0.5, 0.5};  // the zero vector: any answer, but a defined one
-  const double half = 0.5 / ma;  // one division, not two
+  const double half = 0.5 / ma;                      // one division, not two
   return {face, sc * half + 0.5, tc * half + 0.5};
 }
 

@@ -12,10 +12,8 @@ struct Cell {
 
 // Where face f (index order +X −X +Y −Y +Z −Z) sits in each atlas.
 Cell FaceCell(CubeAtlas kind, int face) {
-  static const Cell kHCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, false},
-                                  {1, 2, false}, {1, 1, false}, {3, 1, false}};
-  static const Cell kVCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, false},
-                                  {1, 2, false}, {1, 1, false}, {1, 3, true}};
+  static const Cell kHCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, false}, {1, 2, false}, {1, 1, false}, {3, 1, false}};
+  static const Cell kVCross[6] = {{2, 1, false}, {0, 1, false}, {1, 0, false}, {1, 2, false}, {1, 1, false}, {1, 3, true}};
   switch (kind) {
     case CubeAtlas::HCross: return kHCross[face];
     case CubeAtlas::VCross: return kVCross[face];
@@ -29,10 +27,22 @@ Cell FaceCell(CubeAtlas kind, int face) {
 
 void CubeAtlasCells(CubeAtlas atlas, int& columns, int& rows) {
   switch (atlas) {
-    case CubeAtlas::HCross: columns = 4; rows = 3; return;
-    case CubeAtlas::VCross: columns = 3; rows = 4; return;
-    case CubeAtlas::HStrip: columns = 6; rows = 1; return;
-    case CubeAtlas::VStrip: columns = 1; rows = 6; return;
+    case CubeAtlas::HCross:
+      columns = 4;
+      rows = 3;
+      return;
+    case CubeAtlas::VCross:
+      columns = 3;
+      rows = 4;
+      return;
+    case CubeAtlas::HStrip:
+      columns = 6;
+      rows = 1;
+      return;
+    case CubeAtlas::VStrip:
+      columns = 1;
+      rows = 6;
+      return;
   }
 }
 
@@ -50,8 +60,7 @@ CubeFaces UnpackCubeAtlas(const Image& atlas, CubeAtlas kind) {
   CubeAtlasCells(kind, c, r);
   const int n = atlas.Width() / c;
   PROBEBAKE_CHECK(n > 0 && atlas.Width() == n * c && atlas.Height() == n * r,
-                  "image is " + std::to_string(atlas.Width()) + "x" + std::to_string(atlas.Height()) +
-                      ", not a cube atlas of square cells");
+                  "image is " + std::to_string(atlas.Width()) + "x" + std::to_string(atlas.Height()) + ", not a cube atlas of square cells");
   CubeFaces faces;
   for (int f = 0; f < 6; ++f) {
     const Cell cell = FaceCell(kind, f);

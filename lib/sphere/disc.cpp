@@ -7,12 +7,10 @@ namespace probebake {
 namespace {
 
 // 8-point Gauss–Legendre on [0, 1]: nodes and weights.
-constexpr std::array<double, 8> kGaussNodes = {
-    0.0198550717512319, 0.1016667612931866, 0.2372337950418355, 0.4082826787521751,
-    0.5917173212478249, 0.7627662049581645, 0.8983332387068134, 0.9801449282487681};
-constexpr std::array<double, 8> kGaussWeights = {
-    0.0506142681451881, 0.1111905172266872, 0.1568533229389436, 0.1813418916891810,
-    0.1813418916891810, 0.1568533229389436, 0.1111905172266872, 0.0506142681451881};
+constexpr std::array<double, 8> kGaussNodes = {0.0198550717512319, 0.1016667612931866, 0.2372337950418355, 0.4082826787521751,
+                                               0.5917173212478249, 0.7627662049581645, 0.8983332387068134, 0.9801449282487681};
+constexpr std::array<double, 8> kGaussWeights = {0.0506142681451881, 0.1111905172266872, 0.1568533229389436, 0.1813418916891810,
+                                                 0.1813418916891810, 0.1568533229389436, 0.1111905172266872, 0.0506142681451881};
 
 double IntegrateG(const Vec2& p0, const Vec2& e, double t0, double t1, DiscPotential g) {
   double sum = 0.0;
@@ -52,8 +50,8 @@ double DiscTexelSolidAngle(int width, int height, int i, int j, DiscPotential po
   const double b1 = 1.0 - 2.0 * j / height, b0 = 1.0 - 2.0 * (j + 1) / height;
   // Counter-clockwise in (a, b), so the result is positive.
   const Vec2 c00{a0, b0}, c10{a1, b0}, c11{a1, b1}, c01{a0, b1};
-  const double omega = EdgeIntegral(c00, c10, potential) + EdgeIntegral(c10, c11, potential) +
-                       EdgeIntegral(c11, c01, potential) + EdgeIntegral(c01, c00, potential);
+  const double omega =
+      EdgeIntegral(c00, c10, potential) + EdgeIntegral(c10, c11, potential) + EdgeIntegral(c11, c01, potential) + EdgeIntegral(c01, c00, potential);
   return std::max(0.0, omega);  // a texel wholly beyond the rim sums to 0 up to rounding
 }
 

@@ -22,12 +22,8 @@ double DiscTexelSolidAngle(int width, int height, int i, int j, DiscPotential po
 double DiscPolygonSolidAngle(const Vec2* ab, int n, DiscPotential potential);
 
 // Normalised disc coordinates of pixel coordinates (x, y) (texel centre at i + 0.5).
-inline Vec2 PixelToDisc(int width, int height, double x, double y) {
-  return {2.0 * x / width - 1.0, 1.0 - 2.0 * y / height};
-}
-inline Vec2 DiscToPixel(int width, int height, const Vec2& ab) {
-  return {0.5 * (ab.x + 1.0) * width, 0.5 * (1.0 - ab.y) * height};
-}
+inline Vec2 PixelToDisc(int width, int height, double x, double y) { return {2.0 * x / width - 1.0, 1.0 - 2.0 * y / height}; }
+inline Vec2 DiscToPixel(int width, int height, const Vec2& ab) { return {0.5 * (ab.x + 1.0) * width, 0.5 * (1.0 - ab.y) * height}; }
 // True when texel (i, j)'s centre lies on the disc (r ≤ 1).
 bool DiscTexelInside(int width, int height, int i, int j);
 

@@ -15,9 +15,7 @@ Vec3 TexelPointToDirection(Layout layout, int width, int height, const TexelPoin
 
 Vec3 TexelPointToRay(Layout layout, int width, int height, const TexelPoint& p) { return Traits(layout).toRay(width, height, p); }
 
-TexelPoint DirectionToTexelPoint(Layout layout, int width, int height, const Vec3& d) {
-  return Traits(layout).toTexel(width, height, d);
-}
+TexelPoint DirectionToTexelPoint(Layout layout, int width, int height, const Vec3& d) { return Traits(layout).toTexel(width, height, d); }
 
 double TexelSolidAngle(Layout layout, int width, int height, int face, int i, int j) {
   (void)face;  // every face of a cube has the same texel solid angles
@@ -26,9 +24,7 @@ double TexelSolidAngle(Layout layout, int width, int height, int face, int i, in
 
 double TexelJacobian(Layout layout, int width, int height, const TexelPoint& p) { return Traits(layout).jacobian(width, height, p); }
 
-bool TexelInDomain(Layout layout, int width, int height, int i, int j) {
-  return !Traits(layout).disc || DiscTexelInside(width, height, i, j);
-}
+bool TexelInDomain(Layout layout, int width, int height, int i, int j) { return !Traits(layout).disc || DiscTexelInside(width, height, i, j); }
 
 EnvMap MakeEnvMap(Layout layout, int width, int height) {
   PROBEBAKE_CHECK(width > 0 && height > 0, "map size must be positive");
@@ -41,8 +37,7 @@ EnvMap MakeEnvMap(Layout layout, int width, int height) {
   return map;
 }
 
-SolidAngleTable::SolidAngleTable(Layout layout, int width, int height)
-    : layout_(layout), width_(width), height_(height) {
+SolidAngleTable::SolidAngleTable(Layout layout, int width, int height) : layout_(layout), width_(width), height_(height) {
   if (Traits(layout).rowSolidAngle) {
     values_.resize(height);
     for (int j = 0; j < height; ++j) values_[j] = TexelSolidAngle(layout, width, height, 0, 0, j);
@@ -57,8 +52,7 @@ SolidAngleTable::SolidAngleTable(Layout layout, int width, int height)
     // The cube formula is a difference of A(x, y) at the texel's corners: evaluate each corner once.
     std::vector<double> corner(size_t(qw + 1) * (qh + 1));
     for (int j = 0; j <= qh; ++j)
-      for (int i = 0; i <= qw; ++i)
-        corner[size_t(j) * (qw + 1) + i] = CubeAreaElement(2.0 * i / width - 1.0, 2.0 * j / height - 1.0);
+      for (int i = 0; i <= qw; ++i) corner[size_t(j) * (qw + 1) + i] = CubeAreaElement(2.0 * i / width - 1.0, 2.0 * j / height - 1.0);
     auto a = [&](int i, int j) { return corner[size_t(j) * (qw + 1) + i]; };
     for (int j = 0; j < qh; ++j)
       for (int i = 0; i < qw; ++i) at(i, j) = a(i, j) - a(i, j + 1) - a(i + 1, j) + a(i + 1, j + 1);

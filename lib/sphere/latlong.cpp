@@ -27,8 +27,6 @@ double LatLongTexelSolidAngle(int width, int height, int row) {
   return (kTwoPi / width) * (std::cos(theta0) - std::cos(theta1));
 }
 
-double LatLongJacobian(int width, int height, double y) {
-  return (kTwoPi / width) * (kPi / height) * std::sin(kPi * y / height);
-}
+double LatLongJacobian(int width, int height, double y) { return (kTwoPi / width) * (kPi / height) * std::sin(kPi * y / height); }
 
 }  // namespace probebake

@@ -47,8 +47,8 @@ extern const int kLayoutCount;
 inline const LayoutTraits& Traits(Layout layout) { return kLayoutTraits[int(layout)]; }
 
 inline const char* LayoutName(Layout layout) { return Traits(layout).name; }  // "latlong", "mirrorball", ...
-std::optional<Layout> ParseLayout(const std::string& name);  // a name or an alias
-inline bool IsDiscLayout(Layout layout) { return Traits(layout).disc; }  // mirror ball and angular map
+std::optional<Layout> ParseLayout(const std::string& name);                   // a name or an alias
+inline bool IsDiscLayout(Layout layout) { return Traits(layout).disc; }       // mirror ball and angular map
 // Whether DirectionToTexelPoint of this layout accepts a direction of any length.
 inline bool IsScaleFreeLookup(Layout layout) { return Traits(layout).scaleFreeLookup; }
 // The width and height of a map of the layout whose height (or cube face edge) is `size`.

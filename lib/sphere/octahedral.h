@@ -15,7 +15,7 @@
 
 namespace probebake {
 
-Vec2 DirectionToOctahedral(const Vec3& d);  // -> uv in [0, 1]²
+Vec2 DirectionToOctahedral(const Vec3& d);   // -> uv in [0, 1]²
 Vec3 OctahedralToDirection(const Vec2& uv);  // normalised
 // The unnormalised point on the octahedron |x| + |y| + |z| = 1 for p = 2·uv − 1 in [−1, 1]².
 Vec3 OctahedronPoint(const Vec2& p);

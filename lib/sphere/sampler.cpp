@@ -13,9 +13,9 @@ EnvSampler::EnvSampler(const EnvMap& map) : map_(map), width_(map.Width()), heig
   // The border filling and the lookups index every face by the first face's size, and a cube's
   // borders by its side: anything else would read past the faces.
   const int expected = Traits(map.layout).faces;
-  PROBEBAKE_CHECK(map.FaceCount() == expected && width_ >= 1 && height_ >= 1,
-                  std::string("a ") + LayoutName(map.layout) + " map needs " + std::to_string(expected) +
-                      " non-empty face(s), this one has " + std::to_string(map.FaceCount()));
+  PROBEBAKE_CHECK(map.FaceCount() == expected && width_ >= 1 && height_ >= 1, std::string("a ") + LayoutName(map.layout) + " map needs " +
+                                                                                  std::to_string(expected) + " non-empty face(s), this one has " +
+                                                                                  std::to_string(map.FaceCount()));
   for (const Image& face : map.faces)
     PROBEBAKE_CHECK(face.Width() == width_ && face.Height() == height_ && (map.layout != Layout::Cube || width_ == height_),
                     std::string("a ") + LayoutName(map.layout) + " map's faces must be of one size" +

@@ -35,7 +35,7 @@ class EnvSampler {
   Rgba Bilinear(const Vec3& d) const;  // inline for cubes (the prefilter's every tap)
   // A cube map's lookup at an address already found (one direction read from several mips).
   Rgba Bilinear(const CubeAddress& a) const { return Bilinear(TexelPoint{int(a.face), a.s * width_, a.t * height_}); }
-  Rgba Bilinear(const TexelPoint& p) const;  // in the map's own pixel coordinates
+  Rgba Bilinear(const TexelPoint& p) const;        // in the map's own pixel coordinates
   __m128 BilinearRgba(const TexelPoint& p) const;  // the same, as four packed floats (R, G, B, A)
   // The same where the caller knows 0.5 ≤ x < W − 0.5 and 0.5 ≤ y < H − 0.5: four texels of the
   // face itself, no clamping and no border.
@@ -52,8 +52,8 @@ class EnvSampler {
   const float* BorderTexel(int face, int x, int y) const { return &border_[face][BorderIndex(x, y) * 4]; }
   float* BorderTexel(int face, int x, int y) { return &border_[face][BorderIndex(x, y) * 4]; }
   size_t BorderIndex(int x, int y) const {
-    if (y < 0) return size_t(x + 1);                                        // the row above
-    if (y >= height_) return size_t(width_ + 2) + size_t(x + 1);            // the row below
+    if (y < 0) return size_t(x + 1);                                            // the row above
+    if (y >= height_) return size_t(width_ + 2) + size_t(x + 1);                // the row below
     return 2 * size_t(width_ + 2) + (x < 0 ? 0 : size_t(height_)) + size_t(y);  // left, right
   }
   Rgba BilinearNotCube(const Vec3& d) const;

@@ -29,9 +29,9 @@ struct RayTracer::Embree {
     const std::vector<uint32_t>* flatTriangles;
     uint32_t Triangle(uint32_t prim) const { return flatTriangles ? (*flatTriangles)[prim] : firstTriangle + prim; }
   };
-  std::deque<Geometry> geometries;      // stable addresses: Embree holds pointers to them
-  std::vector<uint32_t> flatTriangles;  // world-space geometry: primID → stored triangle
-  std::vector<int32_t> instanceOfGeom;  // top-level geomID → Scene::instances index, or −1
+  std::deque<Geometry> geometries;            // stable addresses: Embree holds pointers to them
+  std::vector<uint32_t> flatTriangles;        // world-space geometry: primID → stored triangle
+  std::vector<int32_t> instanceOfGeom;        // top-level geomID → Scene::instances index, or −1
   std::vector<uint32_t> meshFirstOfInstance;  // per instance: its mesh's first stored triangle
 
   void Check(const char* what) {
@@ -169,10 +169,18 @@ void RayTracer::CheckPacketLayout() {
   static_assert(sizeof(Packet) == sizeof(RTCRayHit16) && alignof(Packet) == alignof(RTCRayHit16));
   static_assert(RTC_MAX_INSTANCE_LEVEL_COUNT == 1);
 #define PROBEBAKE_SAME_OFFSET(ours, theirs) static_assert(offsetof(Packet, ours) == offsetof(RTCRayHit16, theirs))
-  PROBEBAKE_SAME_OFFSET(orgX, ray.org_x); PROBEBAKE_SAME_OFFSET(tnear, ray.tnear); PROBEBAKE_SAME_OFFSET(dirX, ray.dir_x);
-  PROBEBAKE_SAME_OFFSET(time, ray.time); PROBEBAKE_SAME_OFFSET(tfar, ray.tfar); PROBEBAKE_SAME_OFFSET(mask, ray.mask);
-  PROBEBAKE_SAME_OFFSET(flags, ray.flags); PROBEBAKE_SAME_OFFSET(ngX, hit.Ng_x); PROBEBAKE_SAME_OFFSET(u, hit.u);
-  PROBEBAKE_SAME_OFFSET(v, hit.v); PROBEBAKE_SAME_OFFSET(primID, hit.primID); PROBEBAKE_SAME_OFFSET(geomID, hit.geomID);
+  PROBEBAKE_SAME_OFFSET(orgX, ray.org_x);
+  PROBEBAKE_SAME_OFFSET(tnear, ray.tnear);
+  PROBEBAKE_SAME_OFFSET(dirX, ray.dir_x);
+  PROBEBAKE_SAME_OFFSET(time, ray.time);
+  PROBEBAKE_SAME_OFFSET(tfar, ray.tfar);
+  PROBEBAKE_SAME_OFFSET(mask, ray.mask);
+  PROBEBAKE_SAME_OFFSET(flags, ray.flags);
+  PROBEBAKE_SAME_OFFSET(ngX, hit.Ng_x);
+  PROBEBAKE_SAME_OFFSET(u, hit.u);
+  PROBEBAKE_SAME_OFFSET(v, hit.v);
+  PROBEBAKE_SAME_OFFSET(primID, hit.primID);
+  PROBEBAKE_SAME_OFFSET(geomID, hit.geomID);
   PROBEBAKE_SAME_OFFSET(instID, hit.instID);
 #undef PROBEBAKE_SAME_OFFSET
   static_assert(RayBatch::kNoGeometry == RTC_INVALID_GEOMETRY_ID);
@@ -199,8 +207,12 @@ RayHit RayTracer::Intersect(const Vec3& o, const Vec3& d, double tnear, double t
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
-  rh.ray.org_x = float(o.x); rh.ray.org_y = float(o.y); rh.ray.org_z = float(o.z);
-  rh.ray.dir_x = float(d.x); rh.ray.dir_y = float(d.y); rh.ray.dir_z = float(d.z);
+  rh.ray.org_x = float(o.x);
+  rh.ray.org_y = float(o.y);
+  rh.ray.org_z = float(o.z);
+  rh.ray.dir_x = float(d.x);
+  rh.ray.dir_y = float(d.y);
+  rh.ray.dir_z = float(d.z);
   rh.ray.tnear = float(tnear);
   rh.ray.tfar = FloatFar(tfar);
   rh.ray.mask = 0xFFFFFFFFu;
@@ -217,8 +229,12 @@ bool RayTracer::Occluded(const Vec3& o, const Vec3& d, double tnear, double tfar
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray;
-  ray.org_x = float(o.x); ray.org_y = float(o.y); ray.org_z = float(o.z);
-  ray.dir_x = float(d.x); ray.dir_y = float(d.y); ray.dir_z = float(d.z);
+  ray.org_x = float(o.x);
+  ray.org_y = float(o.y);
+  ray.org_z = float(o.z);
+  ray.dir_x = float(d.x);
+  ray.dir_y = float(d.y);
+  ray.dir_z = float(d.z);
   ray.tnear = float(tnear);
   ray.tfar = FloatFar(tfar);
   ray.mask = 0xFFFFFFFFu;

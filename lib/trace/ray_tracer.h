@@ -16,7 +16,7 @@
 namespace probebake {
 
 struct RecordedRay;  // ray_tracer_detail.h
-class RayBatch;     // ray_tracer_detail.h: rays in Embree's packet layout
+class RayBatch;      // ray_tracer_detail.h: rays in Embree's packet layout
 
 // One ray of a batch, from tnear 0.
 struct RayQuery {
@@ -29,7 +29,7 @@ struct RayHit {
   double t = 0;
   int32_t instance = -1;  // the Scene::instances entry hit, or −1 for a world-space triangle
   uint32_t triangle = 0;  // the stored triangle (Scene's arrays)
-  double u = 0, v = 0;  // barycentric: p = (1 − u − v) p0 + u p1 + v p2
+  double u = 0, v = 0;    // barycentric: p = (1 − u − v) p0 + u p1 + v p2
 };
 
 class RayTracer {
@@ -64,7 +64,7 @@ class RayTracer {
   struct Embree;  // the device and scene handles, opaque here
 
  private:
-  friend struct RayTracerHooks;  // ray_tracer_detail.h: the benchmarks' ray recording
+  friend struct RayTracerHooks;     // ray_tracer_detail.h: the benchmarks' ray recording
   static void CheckPacketLayout();  // compile-time checks only
   // The stored triangle, instance and barycentrics of Embree's answer for one ray.
   RayHit ToHit(unsigned geomID, unsigned instID, unsigned primID, float t, float u, float v) const;
@@ -72,7 +72,7 @@ class RayTracer {
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
   std::vector<RecordedRay>* record_ = nullptr;
-  std::vector<Vec3> normals_;             // per stored triangle, in its own space
+  std::vector<Vec3> normals_;               // per stored triangle, in its own space
   std::vector<glm::dmat3> instanceNormal_;  // per instance: the inverse transpose of its transform
 };
 

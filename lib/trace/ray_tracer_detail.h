@@ -34,8 +34,12 @@ class RayBatch {
     if (size_ == packets_.size() * kWidth) packets_.emplace_back();
     Packet& p = packets_[size_ / kWidth];
     const size_t k = size_ % kWidth;
-    p.orgX[k] = float(origin.x); p.orgY[k] = float(origin.y); p.orgZ[k] = float(origin.z);
-    p.dirX[k] = float(direction.x); p.dirY[k] = float(direction.y); p.dirZ[k] = float(direction.z);
+    p.orgX[k] = float(origin.x);
+    p.orgY[k] = float(origin.y);
+    p.orgZ[k] = float(origin.z);
+    p.dirX[k] = float(direction.x);
+    p.dirY[k] = float(direction.y);
+    p.dirZ[k] = float(direction.z);
     p.tnear[k] = 0.0f;
     p.tfar[k] = tfar > 3e38 ? INFINITY : float(tfar);
     p.time[k] = 0.0f;

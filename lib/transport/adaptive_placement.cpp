@@ -128,7 +128,8 @@ class Placement {
     Assemble();
     Stitch();
     for (const PassedTest& t : passed)
-      out_.worstTestError = std::max(out_.worstTestError, IrradianceRelativeError(SampleAdaptive(out_, PositionOf(t.key)), baked_.at(t.key).sh) - t.allowance);
+      out_.worstTestError =
+          std::max(out_.worstTestError, IrradianceRelativeError(SampleAdaptive(out_, PositionOf(t.key)), baked_.at(t.key).sh) - t.allowance);
     for (const auto& [key, p] : baked_) out_.rays += p.cast;
     return std::move(out_);
   }
@@ -363,8 +364,7 @@ class Placement {
 
   Vec3 PositionOf(const Key& k) const {
     Vec3 p;
-    for (int a = 0; a < 3; ++a)
-      p[a] = out_.min[a] + double(k[a]) * (out_.max[a] - out_.min[a]) / (double(out_.cells[a]) * double(lattice_));
+    for (int a = 0; a < 3; ++a) p[a] = out_.min[a] + double(k[a]) * (out_.max[a] - out_.min[a]) / (double(out_.cells[a]) * double(lattice_));
     return p;
   }
 
@@ -427,13 +427,13 @@ class Placement {
   const ProbeBakeSettings& settings_;
   const std::function<void(uint64_t)>& onProbeDone_;
   AdaptiveProbeSet out_;
-  int64_t lattice_ = 2;    // finest-lattice points per coarse cell
-  int64_t cellKeys_ = 2;   // finest-lattice points per indirection cell
+  int64_t lattice_ = 2;   // finest-lattice points per coarse cell
+  int64_t cellKeys_ = 2;  // finest-lattice points per indirection cell
   int rounds_ = 0;
   std::map<Key, BakedProbe> baked_;
-  std::vector<Region> regions_;   // in the order they were made
-  std::vector<size_t> owner_;     // per indirection cell: its region
-  std::vector<uint32_t> firstOf_; // per region: its brick's first probe in out_.probes
+  std::vector<Region> regions_;    // in the order they were made
+  std::vector<size_t> owner_;      // per indirection cell: its region
+  std::vector<uint32_t> firstOf_;  // per region: its brick's first probe in out_.probes
 };
 
 }  // namespace

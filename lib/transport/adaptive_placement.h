@@ -68,11 +68,11 @@ struct AdaptiveProbeSet {
   std::vector<BakedProbe> probes;     // the bricks, each once, in the order of their first probe
 
   // What the placement did, for the report.
-  double error = 0;           // the target E
-  double worstTestError = 0;  // the largest error of a test of a sub-cell that was not refined, on the final set
-  size_t baked = 0;           // distinct probes the bricks hold
-  size_t tests = 0;           // probes baked only as tests (not in any brick)
-  size_t stitched = 0;        // face probes given a coarser brick's interpolation
+  double error = 0;               // the target E
+  double worstTestError = 0;      // the largest error of a test of a sub-cell that was not refined, on the final set
+  size_t baked = 0;               // distinct probes the bricks hold
+  size_t tests = 0;               // probes baked only as tests (not in any brick)
+  size_t stitched = 0;            // face probes given a coarser brick's interpolation
   size_t untestedAtMaxLevel = 0;  // bricks at maxLevel (not tested again)
   std::array<size_t, kMaxAdaptiveLevel + 1> bricksAtLevel{};
   uint64_t rays = 0;

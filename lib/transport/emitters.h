@@ -18,13 +18,13 @@ class EmitterSampler {
   bool Empty() const { return emitters_.empty(); }
 
   struct Sample {
-    int32_t instance;      // as RayHit has them: −1 for a world-space triangle
+    int32_t instance;  // as RayHit has them: −1 for a world-space triangle
     uint32_t triangle;
-    double u, v;           // barycentric, as RayHit has them
+    double u, v;  // barycentric, as RayHit has them
     Vec3 position;
-    Vec3 normal;           // the triangle's front normal in the world, as RayTracer gives it
+    Vec3 normal;  // the triangle's front normal in the world, as RayTracer gives it
     const Material* material;
-    double pdfArea;        // per unit area
+    double pdfArea;  // per unit area
   };
   Sample Draw(Rng& rng) const;
   // The area pdf of a point on a placed triangle (0 for one that does not emit).

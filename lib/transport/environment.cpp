@@ -10,8 +10,11 @@
 namespace probebake {
 
 Environment::Environment(EnvMap map, double intensity, double yawDegrees, const Vec3& ambient)
-    : map_(std::move(map)), intensity_(intensity), cosYaw_(std::cos(yawDegrees * kPi / 180.0)),
-      sinYaw_(std::sin(yawDegrees * kPi / 180.0)), constant_(ambient) {
+    : map_(std::move(map)),
+      intensity_(intensity),
+      cosYaw_(std::cos(yawDegrees * kPi / 180.0)),
+      sinYaw_(std::sin(yawDegrees * kPi / 180.0)),
+      constant_(ambient) {
   const double peakMass = FindPeaks();
   // The sampling copy holds the rest: the map with its peaks black (they have their own table).
   const double texels = double(map_->Width()) * map_->Height() * map_->FaceCount();
@@ -96,7 +99,8 @@ std::optional<EnvMap> Environment::BlockMeanOutsidePeaks(int width, int height) 
   // footprint mean of a Resample gives, without its general clipping: that took a tenth of a
   // default probe bake), the peaks' texels counted as black.
   const EnvMap& m = *map_;
-  if (m.layout != Layout::LatLong || m.Width() % width != 0 || m.Height() % height != 0 || m.Width() / width != m.Height() / height) return std::nullopt;
+  if (m.layout != Layout::LatLong || m.Width() % width != 0 || m.Height() % height != 0 || m.Width() / width != m.Height() / height)
+    return std::nullopt;
   const int f = m.Width() / width;
   const SolidAngleTable omega(Layout::LatLong, m.Width(), m.Height());
   EnvMap out = MakeEnvMap(Layout::LatLong, width, height);
@@ -403,11 +407,13 @@ EnvMap Environment::MeanOutsidePeaks(int texels) const {
 
 std::optional<Environment::Sample> Environment::DrawPeak(double u, Rng& rng) const {
   if (peakTexels_.empty()) return std::nullopt;
-  const size_t at = std::min(peakTexels_.size() - 1, size_t(std::upper_bound(peakCumulative_.begin(), peakCumulative_.end(), u) - peakCumulative_.begin()));
+  const size_t at =
+      std::min(peakTexels_.size() - 1, size_t(std::upper_bound(peakCumulative_.begin(), peakCumulative_.end(), u) - peakCumulative_.begin()));
   return PeakTexelSample(at, peakCumulative_[at] - (at > 0 ? peakCumulative_[at - 1] : 0.0), rng);
 }
 
-std::optional<Environment::Sample> Environment::PeakTexelSample(size_t at, double probability, Rng& rng, TexelPoint* point, double* pointJacobian) const {
+std::optional<Environment::Sample> Environment::PeakTexelSample(size_t at, double probability, Rng& rng, TexelPoint* point,
+                                                                double* pointJacobian) const {
   const EnvMap& m = *map_;
   const int w = m.Width(), h = m.Height();
   const uint32_t k = peakTexels_[at], faceTexels = uint32_t(w) * uint32_t(h);
@@ -429,7 +435,8 @@ double Environment::RestPdf(const Vec3& mapDirection) const {
   return jacobian > 0.0 ? alias_[TexelIndex(s, p)].probability / jacobian : 0.0;
 }
 
-double Environment::WithPeaks(double restPdf, size_t samplingTexel, const TexelPoint& samplingPoint, double samplingJacobian, const Vec3& mapDirection) const {
+double Environment::WithPeaks(double restPdf, size_t samplingTexel, const TexelPoint& samplingPoint, double samplingJacobian,
+                              const Vec3& mapDirection) const {
   if (peakShare_ == 0.0) return restPdf;
   const double rest = (1.0 - peakShare_) * restPdf;
   if (!nearPeak_[samplingTexel]) return rest;

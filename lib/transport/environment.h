@@ -41,7 +41,7 @@ class Environment {
 
   struct Sample {
     Vec3 direction;
-    double pdf = 0;  // per steradian
+    double pdf = 0;          // per steradian
     Vec3 radiance{0, 0, 0};  // DrawPeak only: Radiance(direction), the drawn texel's
   };
   // Nullopt when the sample fell where the map has no texels (beyond a disc map's rim). `u` picks
@@ -87,7 +87,7 @@ class Environment {
   // nullopt unless the map is a lat-long whose texels tile that one's.
   std::optional<EnvMap> BlockMeanOutsidePeaks(int width, int height) const;
   void MarkTexelsNearPeaks();
-  double PeakPdf(const Vec3& mapDirection) const;  // of DrawPeak
+  double PeakPdf(const Vec3& mapDirection) const;                          // of DrawPeak
   double PeakPdfAt(const TexelPoint& mapPoint, double mapJacobian) const;  // the same at a point of the map
   // A point uniform in the pixel square of the peaks' texel `at`, drawn with `probability` (and,
   // if asked, that point of the map and its Jacobian).
@@ -100,14 +100,14 @@ class Environment {
   double intensity_ = 1.0, cosYaw_ = 1.0, sinYaw_ = 0.0;
   Vec3 constant_{0, 0, 0};  // the colour (no map) or the ambient (with a map)
   bool black_ = true;
-  struct AliasEntry {  // 16 bytes: one memory read per draw
+  struct AliasEntry {        // 16 bytes: one memory read per draw
     float probability;       // of this texel
     float aliasProbability;  // of its alias
     float keep;              // take this texel when u < keep, else the alias
     uint32_t alias;
   };
   static std::vector<AliasEntry> AliasTable(const std::vector<double>& probability);
-  std::vector<AliasEntry> alias_;  // per texel of the sampling copy
+  std::vector<AliasEntry> alias_;      // per texel of the sampling copy
   std::vector<AliasEntry> peakAlias_;  // per peak texel, in peakTexels_'s order (Draw's)
   // For a lat-long sampling copy: sin and cos of each row's and column's first edge, so a point
   // inside a texel needs only short Taylor series (its offset is under one texel, π/128).

@@ -235,8 +235,8 @@ void AddClearLightSamples(const Environment& env, std::span<ProbeRayResult> resu
 // paths, so the processor overlaps one path's square roots and divisions with the next path's;
 // the light samples come out grouped by light, so each packet of shadow rays heads one way. Each
 // path still draws its random numbers, and adds its terms, in the order it would traced alone.
-void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
-               std::span<ProbeRayResult> results, WaveScratch& w) {
+void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs, std::span<ProbeRayResult> results,
+               WaveScratch& w) {
   const RayTracer& tracer = *world.tracer;
   StartPaths(world, origin, directions, results, w);
   for (int depth = 0; !w.active.empty(); ++depth) {

@@ -53,8 +53,8 @@ struct ProbeRayResult {
   Vec3 radiance{0, 0, 0};
   bool backFace = false;
   int32_t backFaceSource = -1;  // that back face's Scene::SourceOf (−1: none, or not known)
-  bool escaped = false;  // the first ray left the scene
-  uint32_t rays = 0;     // rays cast (intersections and shadow rays), for the rays/s figures
+  bool escaped = false;         // the first ray left the scene
+  uint32_t rays = 0;            // rays cast (intersections and shadow rays), for the rays/s figures
 };
 
 ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng);

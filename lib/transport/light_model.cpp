@@ -86,8 +86,7 @@ LightArrival ArriveFrom(const BakeLight& given, const Vec3& x) {
       color *= Vec3(texel[0], texel[1], texel[2]);
     }
   }
-  scale *= bl.falloff == DistanceFalloff::InverseSquare ? inverseDistance * inverseDistance
-                                                        : DistanceAttenuation(bl.falloff, a.distance, l.range);
+  scale *= bl.falloff == DistanceFalloff::InverseSquare ? inverseDistance * inverseDistance : DistanceAttenuation(bl.falloff, a.distance, l.range);
   a.illuminance = color * scale;
   return a;
 }

@@ -121,7 +121,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
   // Each estimate's terms are added to `sh` and, as L_0's luminance, to one of four interleaved
   // groups whose spread is the noise estimate.
   int32_t backFaceSource = -1;  // of the last gather: the majority of its back-face hits' sources
-  double cacheVariance = 0;  // of the estimate of ∫ L dω's luminance, from the cache's cells
+  double cacheVariance = 0;     // of the estimate of ∫ L dω's luminance, from the cache's cells
   auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces, double& skyL0) {
     ShAccumulator acc(settings.coeffs);
     auto add = [&](const Vec3& d, const Vec3& radiance, double w, int group) {
@@ -317,8 +317,8 @@ ProbeDirectionSet ProbeDirections(int n, Rng& rng) {
   return out;
 }
 
-ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
-                               const Shard& shard, const std::function<void(uint64_t)>& onProbeDone) {
+ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings, const Shard& shard,
+                               const std::function<void(uint64_t)>& onProbeDone) {
   BakeWorld world = given;
   for (BakeLight& l : world.lights) l.Prepare();
   std::optional<EmitterSampler> emitters;

@@ -64,7 +64,7 @@ struct BakedProbe {
   // groups of the rays (every fourth point along the spiral) and of the peaks' draws (every
   // fourth stratum).
   double noise = 0;
-  int rays = 0;      // rays it was baked with (more than the setting under a noise target)
+  int rays = 0;       // rays it was baked with (more than the setting under a noise target)
   uint64_t cast = 0;  // rays traced for it, relocation tests and shadow rays included (0: not baked)
   ShCoeffs sh;
 };
@@ -72,8 +72,8 @@ struct BakedProbe {
 struct ProbeBakeResult {
   std::vector<std::vector<BakedProbe>> sets;
   uint64_t rays = 0;
-  size_t cacheCells = 0;     // cells of the surface cache gathered
-  uint64_t cacheRays = 0;    // rays the cache cast (in `rays` too)
+  size_t cacheCells = 0;   // cells of the surface cache gathered
+  uint64_t cacheRays = 0;  // rays the cache cast (in `rays` too)
   // Under a noise target: the valid probes still above it at maxRays, and the largest noise of any
   // valid probe (0 without a target).
   size_t missedNoiseTarget = 0;
@@ -89,8 +89,8 @@ ProbeBakeResult BakeProbes(const BakeWorld& world, const std::vector<ProbeSet>& 
 // order, each in its own order) when shard.Holds(t), each from its own random streams, so exactly
 // as the whole bake bakes it; the others stay default (cast 0). Nothing that needs neighbours is
 // done: the result is what FinishProbeBake takes, once every shard's probes are in one result.
-ProbeBakeResult BakeProbeShard(const BakeWorld& world, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings,
-                               const Shard& shard, const std::function<void(uint64_t rays)>& onProbeDone = {});
+ProbeBakeResult BakeProbeShard(const BakeWorld& world, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings, const Shard& shard,
+                               const std::function<void(uint64_t rays)>& onProbeDone = {});
 
 // The steps after every probe is baked: invalid probes filled from their neighbours, the rays
 // cast summed, and the noise target's tallies.

@@ -26,17 +26,14 @@ ProbeSet ProbeSet::Points(std::vector<Vec3> points) {
   return s;
 }
 
-size_t ProbeSet::Count() const {
-  return kind == Kind::Points ? points.size() : size_t(counts[0]) * counts[1] * counts[2];
-}
+size_t ProbeSet::Count() const { return kind == Kind::Points ? points.size() : size_t(counts[0]) * counts[1] * counts[2]; }
 
 Vec3 ProbeSet::Position(size_t index) const {
   if (kind == Kind::Points) return points[index];
   const size_t i = index % counts[0], j = (index / counts[0]) % counts[1], k = index / (size_t(counts[0]) * counts[1]);
   const size_t ijk[3] = {i, j, k};
   Vec3 p;
-  for (int a = 0; a < 3; ++a)
-    p[a] = counts[a] == 1 ? 0.5 * (min[a] + max[a]) : min[a] + double(ijk[a]) * (max[a] - min[a]) / (counts[a] - 1);
+  for (int a = 0; a < 3; ++a) p[a] = counts[a] == 1 ? 0.5 * (min[a] + max[a]) : min[a] + double(ijk[a]) * (max[a] - min[a]) / (counts[a] - 1);
   return p;
 }
 

@@ -53,7 +53,8 @@ SurfaceCache::Key SurfaceCache::KeyOf(const Vec3& p, const Vec3& n, double dista
   return k;
 }
 
-SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& sets, int probeRays, int gatherRays, uint64_t seed, const Shard& shard) {
+SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& sets, int probeRays, int gatherRays, uint64_t seed,
+                           const Shard& shard) {
   if (world.bounces < 1 || gatherRays <= 0 || probeRays <= 0) return;
   const RayTracer& tracer = *world.tracer;
   // Where every probe's rays land (as BakeOne draws its directions).

@@ -105,14 +105,17 @@ AdaptiveIndirection ReadAdaptiveIndirection(const JsonValue& v, const std::strin
       f.Fail("cell_level", "cell " + std::to_string(c) + "'s level " + std::to_string(level) + " is finer than the subdivision");
     const uint64_t first = f.Integer(firsts[c], "cell_first", count);
     if (const auto [it, fresh] = bricks.emplace(first, level); !fresh && it->second != level)
-      f.Fail("cell_level", "cells name the brick at " + std::to_string(first) + " with levels " + std::to_string(it->second) + " and " + std::to_string(level));
+      f.Fail("cell_level",
+             "cells name the brick at " + std::to_string(first) + " with levels " + std::to_string(it->second) + " and " + std::to_string(level));
     a.level.push_back(uint8_t(level));
     a.first.push_back(uint32_t(first));
   }
   // The bricks tile the set's probes: each starts where the one before it ends.
   uint64_t next = 0;
   for (const auto& [first, level] : bricks) {
-    if (first != next) f.Fail("cell_first", "the brick at " + std::to_string(first) + " does not follow the one before it (which ends at " + std::to_string(next) + ")");
+    if (first != next)
+      f.Fail("cell_first",
+             "the brick at " + std::to_string(first) + " does not follow the one before it (which ends at " + std::to_string(next) + ")");
     const uint64_t side = uint64_t(AdaptiveIndirection::BrickSide(level));
     next += side * side * side;
   }

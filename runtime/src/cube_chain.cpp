@@ -54,7 +54,8 @@ CubeChain CubeChain::Read(const std::string& path) {
   // The largest chain the limits allow: 16384² RGBA32F faces with their mips, and some slack.
   const uint64_t most = uint64_t(kMaxCubeChainFace) * kMaxCubeChainFace * 6 * 16 * 4 / 3 + (uint64_t(1) << 20);
   const std::string bytes = ReadFileBytes(path, most);
-  if (bytes.size() > most) throw Error("cannot read '" + path + "': larger than " + std::to_string(most) + " bytes, the largest chain this reader takes");
+  if (bytes.size() > most)
+    throw Error("cannot read '" + path + "': larger than " + std::to_string(most) + " bytes, the largest chain this reader takes");
   return Parse(bytes, path);
 }
 
@@ -66,8 +67,10 @@ CubeChain CubeChain::Parse(std::string_view data, const std::string& name) {
   const uint32_t width = h.width, levelCount = h.levelCount;
   if (h.faces != 6) in.Fail("faceCount " + std::to_string(h.faces) + ": not a cube");
   if (h.depth != 0 || h.layers != 0) in.Fail("a 3-D or array texture is not a roughness chain");
-  if (width == 0 || width != h.height) in.Fail("a cube's faces must be square and not empty, these are " + std::to_string(width) + "x" + std::to_string(h.height));
-  if (width > kMaxCubeChainFace) in.Fail("faces of " + std::to_string(width) + " texels, more than this reader takes (" + std::to_string(kMaxCubeChainFace) + ")");
+  if (width == 0 || width != h.height)
+    in.Fail("a cube's faces must be square and not empty, these are " + std::to_string(width) + "x" + std::to_string(h.height));
+  if (width > kMaxCubeChainFace)
+    in.Fail("faces of " + std::to_string(width) + " texels, more than this reader takes (" + std::to_string(kMaxCubeChainFace) + ")");
   if (h.scheme != 0) in.Fail("supercompression scheme " + std::to_string(h.scheme) + " is not supported");
   int maxLevels = 1;
   while ((width >> maxLevels) >= 1) ++maxLevels;

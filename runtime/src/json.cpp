@@ -41,8 +41,7 @@ class Parser {
         ++column;
       }
     }
-    throw Error("cannot read '" + name_ + "': invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
-                why);
+    throw Error("cannot read '" + name_ + "': invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + why);
   }
 
   void SkipSpace() {
@@ -90,9 +89,7 @@ class Parser {
         v.type = JsonValue::Type::Bool;
         break;
       case 'n': Expect("null"); break;
-      default:
-        v.type = JsonValue::Type::Number;
-        v.number = Number();
+      default: v.type = JsonValue::Type::Number; v.number = Number();
     }
     return v;
   }
@@ -232,8 +229,8 @@ class Parser {
     double v = 0;
     const std::string_view number = text_.substr(start, pos_ - start);
     const auto r = std::from_chars(number.data(), number.data() + number.size(), v);
-    const bool underflow = r.ec == std::errc::result_out_of_range &&
-                           (number.find("e-") != std::string_view::npos || number.find("E-") != std::string_view::npos);
+    const bool underflow =
+        r.ec == std::errc::result_out_of_range && (number.find("e-") != std::string_view::npos || number.find("E-") != std::string_view::npos);
     if (underflow) return number[0] == '-' ? -0.0 : 0.0;  // below the smallest double: zero, as strtod gives
     if (r.ec != std::errc() || !std::isfinite(v)) {
       pos_ = start;

@@ -15,7 +15,7 @@ struct JsonValue {
   bool boolean = false;
   double number = 0;
   std::string string;
-  std::vector<JsonValue> array;  // an array's elements, or an object's values
+  std::vector<JsonValue> array;   // an array's elements, or an object's values
   std::vector<std::string> keys;  // an object's keys, one per value, in file order
 
   const JsonValue* Find(std::string_view key) const;  // objects only; nullptr when absent

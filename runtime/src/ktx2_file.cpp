@@ -108,7 +108,8 @@ std::vector<std::vector<float>> ReadKtx2Levels(const Ktx2Bytes& in, const Ktx2He
     const uint64_t expected = levelTexels(l) * texelBytes;
     const std::string level = "level " + std::to_string(l);
     if (length != expected || uncompressed != expected)
-      in.Fail(level + " holds " + std::to_string(length) + " bytes (uncompressed " + std::to_string(uncompressed) + "), expected " + std::to_string(expected));
+      in.Fail(level + " holds " + std::to_string(length) + " bytes (uncompressed " + std::to_string(uncompressed) + "), expected " +
+              std::to_string(expected));
     if (offset < indexEnd) in.Fail(level + " starts inside the header or level index");
     if (offset % align) in.Fail(level + " starts at byte " + std::to_string(offset) + ", not a multiple of " + std::to_string(align));
     in.Need(offset, length, level);

@@ -108,8 +108,7 @@ ProbeSetInfo ReadSet(const Fields& f, const JsonValue& v, const std::string& fie
       s.spacing[a] = n > 1 ? (s.max[a] - s.min[a]) / double(n - 1) : 0.0;
       if (!std::isfinite(s.spacing[a])) f.Fail(field + ".max", "the grid's extent overflows");
     }
-    if (product != s.count)
-      f.Fail(field + ".count", std::to_string(s.count) + " is not counts' product " + std::to_string(product));
+    if (product != s.count) f.Fail(field + ".count", std::to_string(s.count) + " is not counts' product " + std::to_string(product));
     if (const JsonValue* spacing = v.Find("spacing")) f.Vector(*spacing, field + ".spacing");  // informative: derived from min/max/counts
   } else if (kind == "points") {
     const auto& points = f.Array(f.Member(v, field, "points"), field + ".points", s.count);
@@ -154,8 +153,7 @@ ProbeFile ProbeFile::Parse(std::string_view json, std::string_view bin, const st
 }
 
 ProbeFile ProbeFile::ParseDescription(std::string_view json, const std::string& jsonName) {
-  if (json.size() > kMaxProbeJsonBytes)
-    throw Error("cannot read '" + jsonName + "': larger than " + std::to_string(kMaxProbeJsonBytes) + " bytes");
+  if (json.size() > kMaxProbeJsonBytes) throw Error("cannot read '" + jsonName + "': larger than " + std::to_string(kMaxProbeJsonBytes) + " bytes");
   const JsonValue root = ParseJson(json, jsonName);
   const Fields f(jsonName);
   f.Object(root, "the file");
@@ -177,7 +175,8 @@ ProbeFile ProbeFile::ParseDescription(std::string_view json, const std::string& 
   size_t first = 0;
   for (size_t s = 0; s < sets.size(); ++s) {
     ProbeSetInfo set = ReadSet(f, sets[s], Index("sets", s));
-    if (set.first != first) f.Fail(Index("sets", s) + ".first", std::to_string(set.first) + " does not follow the sets before it (" + std::to_string(first) + ")");
+    if (set.first != first)
+      f.Fail(Index("sets", s) + ".first", std::to_string(set.first) + " does not follow the sets before it (" + std::to_string(first) + ")");
     first += set.count;
     if (first > probeCount) f.Fail("sets", "hold more probes than probe_count " + std::to_string(probeCount));
     file.sets_.push_back(std::move(set));
@@ -203,7 +202,8 @@ ProbeFile ProbeFile::ParseDescription(std::string_view json, const std::string& 
     info.backfaceFraction = f.NumberAt(backface[p], "probes.backface_fraction", p);
     info.noise = f.NumberAt(noise[p], "probes.noise", p);
     const double r = f.NumberAt(rays[p], "probes.rays", p);
-    info.rays = r >= 0 && r == std::floor(r) && r <= 9007199254740992.0 ? uint64_t(r) : f.Integer(rays[p], Fields::Name("probes.rays", p), uint64_t(1) << 53);
+    info.rays =
+        r >= 0 && r == std::floor(r) && r <= 9007199254740992.0 ? uint64_t(r) : f.Integer(rays[p], Fields::Name("probes.rays", p), uint64_t(1) << 53);
   }
 
   if (const JsonValue* textures = root.Find("textures")) {
@@ -247,8 +247,8 @@ void ProbeFile::DecodeBinary(std::string_view bin, const std::string& jsonName, 
     std::memcpy(&v, &u, 4);
     if (!std::isfinite(v)) {
       const size_t perProbe = size_t(coeffs_) * 3;
-      throw Error("cannot read '" + binName + "': probe " + std::to_string(k / perProbe) + ", coefficient " +
-                  std::to_string(k % perProbe / 3) + " is not a finite number");
+      throw Error("cannot read '" + binName + "': probe " + std::to_string(k / perProbe) + ", coefficient " + std::to_string(k % perProbe / 3) +
+                  " is not a finite number");
     }
     coefficients_[k] = v;
   }

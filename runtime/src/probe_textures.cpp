@@ -15,7 +15,8 @@ std::vector<float> ProbeTextures::ParseTexture(std::string_view bytes, const std
   const Ktx2Bytes in(bytes, name);
   const Ktx2Header h = ReadKtx2Header(in);
   if (!h.half) in.Fail("a probe texture is RGBA16F (vkFormat 97)");
-  if (h.faces != 1 || h.layers != 0) in.Fail("faceCount " + std::to_string(h.faces) + ", layerCount " + std::to_string(h.layers) + ": not a 3-D texture");
+  if (h.faces != 1 || h.layers != 0)
+    in.Fail("faceCount " + std::to_string(h.faces) + ", layerCount " + std::to_string(h.layers) + ": not a 3-D texture");
   if (h.width != uint32_t(counts[0]) || h.height != uint32_t(counts[1]) || h.depth != uint32_t(counts[2]))
     in.Fail(std::to_string(h.width) + "x" + std::to_string(h.height) + "x" + std::to_string(h.depth) + " texels, the grid has " +
             std::to_string(counts[0]) + "x" + std::to_string(counts[1]) + "x" + std::to_string(counts[2]) + " probes");
@@ -57,7 +58,8 @@ ProbeTextures ProbeTextures::Read(const std::string& jsonPath) {
     const auto& counts = sets[info.set].counts;
     const uint64_t most = uint64_t(counts[0]) * uint64_t(counts[1]) * uint64_t(counts[2]) * 8 + (uint64_t(1) << 16);
     const std::string bytes = ReadFileBytes(path, most);
-    if (bytes.size() > most) throw Error("cannot read '" + path + "': larger than a texture of the grid's " + std::to_string(sets[info.set].count) + " probes");
+    if (bytes.size() > most)
+      throw Error("cannot read '" + path + "': larger than a texture of the grid's " + std::to_string(sets[info.set].count) + " probes");
     perSet[size_t(info.coefficient)] = ParseTexture(bytes, path, counts);
   }
   for (size_t s = 0; s < sets.size(); ++s) {

@@ -27,8 +27,8 @@ bool OddM(int i) {
 }  // namespace
 
 std::optional<Convention> ParseConvention(std::string_view name) {
-  for (Convention c : {Convention::Raw, Convention::Three, Convention::Filament, Convention::Unity, Convention::Godot, Convention::Babylon,
-                       Convention::ExtIbl})
+  for (Convention c :
+       {Convention::Raw, Convention::Three, Convention::Filament, Convention::Unity, Convention::Godot, Convention::Babylon, Convention::ExtIbl})
     if (name == ConventionName(c)) return c;
   return std::nullopt;
 }

@@ -96,14 +96,15 @@ TEST(AdaptivePlacement, OnlyThePartOfACellAtTheEdgeGoesFiner) {
   const auto n = a.IndirectionCells();
   std::string levels;
   for (int i = 0; i < n[0]; ++i) levels += char('0' + a.level[a.IndirectionIndex(i, 1, 1)]);
-  std::printf("[figure] half-shadowed strip, indirection levels along x from -4.5 m (1 m each): %s; bricks at levels 0..2: %zu %zu %zu, "
-              "%zu probes in bricks, %zu tests, %zu stitched\n",
-              levels.c_str(), a.bricksAtLevel[0], a.bricksAtLevel[1], a.bricksAtLevel[2], a.baked, a.tests, a.stitched);
+  std::printf(
+      "[figure] half-shadowed strip, indirection levels along x from -4.5 m (1 m each): %s; bricks at levels 0..2: %zu %zu %zu, "
+      "%zu probes in bricks, %zu tests, %zu stitched\n",
+      levels.c_str(), a.bricksAtLevel[0], a.bricksAtLevel[1], a.bricksAtLevel[2], a.baked, a.tests, a.stitched);
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
         const int level = a.level[a.IndirectionIndex(i, j, k)];
-        if (i == 4) EXPECT_EQ(level, 2) << i << " " << j << " " << k << " " << levels;         // x in [−0.5, 0.5]
+        if (i == 4) EXPECT_EQ(level, 2) << i << " " << j << " " << k << " " << levels;               // x in [−0.5, 0.5]
         else if (i < 3 || i > 5) EXPECT_EQ(level, 0) << i << " " << j << " " << k << " " << levels;  // 1.5 m or more away
         else EXPECT_EQ(level, 1) << i << " " << j << " " << k << " " << levels;
       }
@@ -116,7 +117,8 @@ TEST(AdaptivePlacement, OnlyThePartOfACellAtTheEdgeGoesFiner) {
       for (double z : {-0.4, 0.05, 0.33}) {
         const ShCoeffs left = SampleAdaptive(a, {x - 1e-7, y, z}), right = SampleAdaptive(a, {x + 1e-7, y, z});
         for (int i = 0; i < left.count; ++i)
-          for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(left.c[i][ch], right.c[i][ch], 1e-5 * (1 + std::abs(left.c[0][ch]))) << x << " " << y << " " << z;
+          for (int ch = 0; ch < 3; ++ch)
+            EXPECT_NEAR(left.c[i][ch], right.c[i][ch], 1e-5 * (1 + std::abs(left.c[0][ch]))) << x << " " << y << " " << z;
       }
 }
 

@@ -54,8 +54,8 @@ TEST(GltfCli, DescribesTheSceneAndSuggestsAGrid) {
   EXPECT_EQ(j["extensions"]["KHR_materials_sheen"], "ignored");
   // Longest side 4 m: cells of 0.5 m, 5, 7 and 9 probes; and --grid takes it as it is.
   EXPECT_EQ(j["suggested_grid"], "-1,-1,-1:1,2,3:5,7,9");
-  const auto bake = RunProbebake("probes " + Quote(scene) + " --grid " + j["suggested_grid"].get<std::string>() + " --rays 4 -q -o " +
-                                 Quote(dir / "p.json"));
+  const auto bake =
+      RunProbebake("probes " + Quote(scene) + " --grid " + j["suggested_grid"].get<std::string>() + " --rays 4 -q -o " + Quote(dir / "p.json"));
   EXPECT_EQ(bake.exitCode, 0) << bake.err;
   const auto text = RunProbebake("info " + Quote(scene));
   ASSERT_EQ(text.exitCode, 0) << text.err;
@@ -168,8 +168,7 @@ TEST(GltfCli, TheMeshThatPutsProbesInsideGeometryIsNamedWithItsFix) {
                        "node 'Sky' (2)"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("--exclude Sky (the description's \"exclude\"), or make every surface double-sided with --double-sided"),
-            std::string::npos)
+  EXPECT_NE(r.err.find("--exclude Sky (the description's \"exclude\"), or make every surface double-sided with --double-sided"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("1 of the 5 probes inside geometry have most (over half) of their back-face hits on mesh 'Crate' (1)"), std::string::npos)
       << r.err;

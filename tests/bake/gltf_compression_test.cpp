@@ -141,7 +141,8 @@ TEST(GltfCompression, MeshoptViewsDecodeWithTheirModesAndFilters) {
   // Corrupt compressed bytes are refused with meshoptimizer's word, naming the view.
   std::vector<unsigned char> broken = bytes;
   broken[0] ^= 0xFF;
-  const std::string e = LoadError(Write(dir / "broken.gltf", MeshoptAsset(broken, views, accessors, {{{"attributes", {{"POSITION", 0}}}, {"indices", 2}}})));
+  const std::string e =
+      LoadError(Write(dir / "broken.gltf", MeshoptAsset(broken, views, accessors, {{{"attributes", {{"POSITION", 0}}}, {"indices", 2}}})));
   EXPECT_NE(e.find("buffer view 0, EXT_meshopt_compression: the compressed data is malformed"), std::string::npos) << e;
 }
 
@@ -183,8 +184,11 @@ TEST(GltfCompression, DracoPrimitivesDecodeToTheirTriangles) {
   j["accessors"] = {{{"componentType", kFloat}, {"count", points}, {"type", "VEC3"}},
                     {{"componentType", kFloat}, {"count", points}, {"type", "VEC2"}},
                     {{"componentType", kUint}, {"count", g.indices.size()}, {"type", "SCALAR"}}};
-  const Json draco = {{"bufferView", view}, {"attributes", {{"POSITION", mesh->attribute(position)->unique_id()}, {"TEXCOORD_0", mesh->attribute(uv)->unique_id()}}}};
-  j["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"extensions", {{"KHR_draco_mesh_compression", draco}}}}}}}};
+  const Json draco = {{"bufferView", view},
+                      {"attributes", {{"POSITION", mesh->attribute(position)->unique_id()}, {"TEXCOORD_0", mesh->attribute(uv)->unique_id()}}}};
+  j["meshes"] = {
+      {{"primitives",
+        {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"extensions", {{"KHR_draco_mesh_compression", draco}}}}}}}};
   const LoadedScene s = LoadGltfScene(Write(dir / "draco.gltf", j));
   EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
   ExpectGrid(s.scene, n, "draco");

@@ -38,8 +38,10 @@ Json QuadPerMaterial(testing::GltfBuffer& b, const Json& materials) {
   const Quad q = AddQuad(b);
   Json prims = Json::array();
   for (size_t m = 0; m < materials.size(); ++m)
-    prims.push_back({{"attributes", {{"POSITION", q.position}, {"TEXCOORD_0", q.uv0}, {"TEXCOORD_1", q.uv1}}}, {"indices", q.indices}, {"material", m}});
-  Json j = {{"asset", {{"version", "2.0"}}}, {"scene", 0}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", {{{"mesh", 0}}}},
+    prims.push_back(
+        {{"attributes", {{"POSITION", q.position}, {"TEXCOORD_0", q.uv0}, {"TEXCOORD_1", q.uv1}}}, {"indices", q.indices}, {"material", m}});
+  Json j = {{"asset", {{"version", "2.0"}}},       {"scene", 0},
+            {"scenes", {{{"nodes", {0}}}}},        {"nodes", {{{"mesh", 0}}}},
             {"meshes", {{{"primitives", prims}}}}, {"materials", materials}};
   b.Into(j);
   return j;
@@ -168,7 +170,10 @@ TEST(GltfFeatures, VertexColoursMultiplyTheBaseColour) {
     if (colour >= 0) attributes["COLOR_0"] = colour;
     prims.push_back({{"attributes", attributes}, {"indices", q.indices}, {"material", 0}});
   }
-  Json j = {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", {{{"mesh", 0}}}}, {"meshes", {{{"primitives", prims}}}},
+  Json j = {{"asset", {{"version", "2.0"}}},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"meshes", {{{"primitives", prims}}}},
             {"materials", {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.8, 0.8, 1.0}}}}}}}};
   b.Into(j);
   const LoadedScene s = LoadGltfScene(Write(dir / "colours.gltf", j));
@@ -189,8 +194,9 @@ TEST(GltfFeatures, VertexColoursMultiplyTheBaseColour) {
 TEST(GltfFeatures, AnUnlitMaterialEmitsItsBaseColourAndReflectsNothing) {
   testing::TempDir dir;
   testing::GltfBuffer b;
-  Json j = QuadPerMaterial(b, {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.5}}}}, {"extensions", {{"KHR_materials_unlit", Json::object()}}}},
-                               {{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.5}}}}}});
+  Json j = QuadPerMaterial(
+      b, {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.5}}}}, {"extensions", {{"KHR_materials_unlit", Json::object()}}}},
+          {{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.5}}}}}});
   j["extensionsUsed"] = {"KHR_materials_unlit"};
   const LoadedScene s = LoadGltfScene(Write(dir / "unlit.gltf", j));
   EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
@@ -211,7 +217,8 @@ TEST(GltfFeatures, StripsAndFansBecomeTrianglesFacingAsWritten) {
   const std::vector<float> fan = {2, 0, 0, 2, 0, 1, 3, 0, 1, 3, 0, 0};
   const std::vector<uint8_t> fanOrder = {0, 1, 2, 3};
   const int sp = b.Add(strip, kFloat, 3), fp = b.Add(fan, kFloat, 3), fi = b.Add(fanOrder, kUbyte, 1);
-  const Json prims = {{{"attributes", {{"POSITION", sp}}}, {"mode", 5}}, {{"attributes", {{"POSITION", fp}}}, {"indices", fi}, {"mode", 6}},
+  const Json prims = {{{"attributes", {{"POSITION", sp}}}, {"mode", 5}},
+                      {{"attributes", {{"POSITION", fp}}}, {"indices", fi}, {"mode", 6}},
                       {{"attributes", {{"POSITION", sp}}}, {"mode", 1}}};
   Json j = {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", {{{"mesh", 0}}}}, {"meshes", {{{"primitives", prims}}}}};
   b.Into(j);
@@ -302,8 +309,10 @@ TEST(GltfFeatures, GpuInstancingPlacesEveryInstanceAfterItsNode) {
   Json j = {{"asset", {{"version", "2.0"}}},
             {"extensionsUsed", {"EXT_mesh_gpu_instancing"}},
             {"scenes", {{{"nodes", {0}}}}},
-            {"nodes", {{{"mesh", 0}, {"translation", {0, 10, 0}},
-                        {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", t}, {"ROTATION", r}, {"SCALE", sc}}}}}}}}}},
+            {"nodes",
+             {{{"mesh", 0},
+               {"translation", {0, 10, 0}},
+               {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", t}, {"ROTATION", r}, {"SCALE", sc}}}}}}}}}},
             {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", q.position}}}, {"indices", q.indices}}}}}}}};
   b.Into(j);
   const LoadedScene s = LoadGltfScene(Write(dir / "instanced.gltf", j));
@@ -359,9 +368,10 @@ TEST(GltfFeatures, QuantizedPositionsAndUvsAreDequantizedByTheirNodes) {
             {"extensionsUsed", {"KHR_mesh_quantization"}},
             {"extensionsRequired", {"KHR_mesh_quantization"}},
             {"scenes", {{{"nodes", {0, 1, 2}}}}},
-            {"nodes", {{{"mesh", 0}, {"translation", {0.5, 0, 0.5}}, {"scale", {0.5, 0.5, 0.5}}},
-                       {{"mesh", 1}, {"translation", {2, 0, 0}}, {"scale", {0.25, 0.25, 0.25}}},
-                       {{"mesh", 2}, {"translation", {4.5, 0, 0.5}}, {"scale", {0.5, 0.5, 0.5}}}}},
+            {"nodes",
+             {{{"mesh", 0}, {"translation", {0.5, 0, 0.5}}, {"scale", {0.5, 0.5, 0.5}}},
+              {{"mesh", 1}, {"translation", {2, 0, 0}}, {"scale", {0.25, 0.25, 0.25}}},
+              {{"mesh", 2}, {"translation", {4.5, 0, 0.5}}, {"scale", {0.5, 0.5, 0.5}}}}},
             {"meshes", {mesh(ps, t8), mesh(pb, ts), mesh(psb, t8)}},
             {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
             {"images", {{{"uri", "quadrants.png"}}}},
@@ -396,7 +406,8 @@ TEST(GltfFeatures, MorphTargetsTakeTheirDefaultWeights) {
   const LoadedScene s = LoadGltfScene(Write(dir / "morph.gltf", j));
   EXPECT_TRUE(s.scene.instances.empty()) << "each placement has its own shape";
   ASSERT_EQ(s.scene.positions.size(), 8u);
-  for (size_t k = 0; k < 8; ++k) EXPECT_NEAR(s.scene.positions[k].y, k < 4 ? 0.5 : 2.0, 1e-9) << "vertex " << k << ": the mesh's weight, then the node's";
+  for (size_t k = 0; k < 8; ++k)
+    EXPECT_NEAR(s.scene.positions[k].y, k < 4 ? 0.5 : 2.0, 1e-9) << "vertex " << k << ": the mesh's weight, then the node's";
   EXPECT_NEAR(s.scene.positions[6].x, 6.0, 1e-9);
 }
 
@@ -419,8 +430,9 @@ TEST(GltfFeatures, MorphTargetsMoveUvsAndVertexColoursByTheirWeights) {
             {"scenes", {{{"nodes", {0}}}}},
             {"nodes", {{{"mesh", 0}}}},
             {"meshes", {{{"weights", {0.5}}, {"primitives", {p0, p1}}}}},
-            {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}},
-                           {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", 1}}}}}}}},
+            {"materials",
+             {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}},
+              {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", 1}}}}}}}},
             {"images", {{{"uri", "quadrants.png"}}}},
             {"textures", {{{"source", 0}}}}};
   b.Into(j);
@@ -449,14 +461,14 @@ TEST(GltfFeatures, SkinnedMeshesArePosedByTheirJoints) {
   // Joint 1's inverse bind matrix undoes a bind pose 1 up: posed 3 up, it moves its vertices 2 up.
   const std::vector<float> inverseBind = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1};
   const int jo = b.Add(joints, kUbyte, 4), we = b.Add(weights, kFloat, 4), ib = b.Add(inverseBind, kFloat, 4);
-  Json j = {{"asset", {{"version", "2.0"}}},
-            {"scenes", {{{"nodes", {0, 1}}}}},
-            // The skinned node's own transform is ignored (glTF: joints alone place it).
-            {"nodes", {{{"mesh", 0}, {"skin", 0}, {"translation", {100, 0, 0}}},
-                       {{"translation", {0, 0, 0}}, {"children", {2}}},
-                       {{"translation", {0, 3, 0}}}}},
-            {"skins", {{{"joints", {1, 2}}, {"inverseBindMatrices", ib}}}},
-            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", q.position}, {"JOINTS_0", jo}, {"WEIGHTS_0", we}}}, {"indices", q.indices}}}}}}}};
+  Json j = {
+      {"asset", {{"version", "2.0"}}},
+      {"scenes", {{{"nodes", {0, 1}}}}},
+      // The skinned node's own transform is ignored (glTF: joints alone place it).
+      {"nodes",
+       {{{"mesh", 0}, {"skin", 0}, {"translation", {100, 0, 0}}}, {{"translation", {0, 0, 0}}, {"children", {2}}}, {{"translation", {0, 3, 0}}}}},
+      {"skins", {{{"joints", {1, 2}}, {"inverseBindMatrices", ib}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", q.position}, {"JOINTS_0", jo}, {"WEIGHTS_0", we}}}, {"indices", q.indices}}}}}}}};
   b.Into(j);
   j["accessors"][ib]["type"] = "MAT4";
   j["accessors"][ib]["count"] = 2;
@@ -478,8 +490,7 @@ TEST(GltfFeatures, SpecularGlossinessDiffuseIsTheBaseColourAndTransmissionPasses
   testing::GltfBuffer b;
   const Json specGloss = {{"pbrMetallicRoughness", {{"baseColorFactor", {0.1, 0.1, 0.1, 1}}}},
                           {"extensions", {{"KHR_materials_pbrSpecularGlossiness", {{"diffuseFactor", {0.5, 0.25, 1.0, 0.8}}}}}}};
-  const Json specGlossTextured = {
-      {"extensions", {{"KHR_materials_pbrSpecularGlossiness", {{"diffuseTexture", {{"index", 0}, {"texCoord", 1}}}}}}}};
+  const Json specGlossTextured = {{"extensions", {{"KHR_materials_pbrSpecularGlossiness", {{"diffuseTexture", {{"index", 0}, {"texCoord", 1}}}}}}}};
   const Json glass = {{"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.9, 0.9, 1}}}},
                       {"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", 0.75}}}}}};
   Json j = QuadPerMaterial(b, {specGloss, specGlossTextured, glass});
@@ -503,8 +514,10 @@ TEST(GltfFeatures, TransmissionTextureScalesTheTransmissionFactorAndVolumeIsList
   std::ofstream(dir / "grey.png", std::ios::binary) << testing::Png(1, 1, {128, 0, 0});
   testing::GltfBuffer b;
   auto glass = [](int texture, int texCoord) {
-    return Json{{"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", 0.8}, {"transmissionTexture", {{"index", texture}, {"texCoord", texCoord}}}}},
-                                {"KHR_materials_volume", {{"thicknessFactor", 0.1}}}}}};
+    return Json{
+        {"extensions",
+         {{"KHR_materials_transmission", {{"transmissionFactor", 0.8}, {"transmissionTexture", {{"index", texture}, {"texCoord", texCoord}}}}},
+          {"KHR_materials_volume", {{"thicknessFactor", 0.1}}}}}};
   };
   // Quad UVs: set 0 at the red quadrant (R 1), set 1 at the green one (R 0).
   Json j = QuadPerMaterial(b, {glass(0, 0), glass(0, 1), glass(1, 0)});
@@ -560,10 +573,11 @@ TEST(GltfFeatures, ExcludeLeavesNodesAndMeshesOutAndDoubleSidedTurnsEverySurface
   const Json prim = {{"attributes", {{"POSITION", q.position}}}, {"indices", q.indices}};
   Json j = {{"asset", {{"version", "2.0"}}},
             {"scenes", {{{"nodes", {0, 2, 3}}}}},
-            {"nodes", {{{"name", "sky"}, {"mesh", 0}, {"children", {1}}},
-                       {{"name", "cloud"}, {"mesh", 0}, {"translation", {0, 5, 0}}},
-                       {{"name", "floor"}, {"mesh", 0}, {"translation", {0, -1, 0}}},
-                       {{"name", "wall"}, {"mesh", 1}}}},
+            {"nodes",
+             {{{"name", "sky"}, {"mesh", 0}, {"children", {1}}},
+              {{"name", "cloud"}, {"mesh", 0}, {"translation", {0, 5, 0}}},
+              {{"name", "floor"}, {"mesh", 0}, {"translation", {0, -1, 0}}},
+              {{"name", "wall"}, {"mesh", 1}}}},
             {"meshes", {{{"name", "quad"}, {"primitives", {prim}}}, {{"name", "panel"}, {"primitives", {prim}}}}},
             {"materials", {Json::object()}}};
   b.Into(j);

@@ -13,8 +13,8 @@ std::string Base64(const std::vector<uint8_t>& bytes) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   for (size_t i = 0; i < bytes.size(); i += 3) {
-    const uint32_t n = (uint32_t(bytes[i]) << 16) | (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
-                       (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+    const uint32_t n =
+        (uint32_t(bytes[i]) << 16) | (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) | (i + 2 < bytes.size() ? bytes[i + 2] : 0);
     out += table[(n >> 18) & 63];
     out += table[(n >> 12) & 63];
     out += i + 1 < bytes.size() ? table[(n >> 6) & 63] : '=';
@@ -69,12 +69,17 @@ std::string GltfText(const Scene& scene) {
     const size_t idxAt = buffer.size();
     for (uint32_t i : idx) Append(buffer, i);
     const int pv = addView(posAt, uvAt - posAt, 34962), tv = addView(uvAt, idxAt - uvAt, 34962), iv = addView(idxAt, buffer.size() - idxAt, 34963);
-    accessors.push_back({{"bufferView", pv}, {"componentType", 5126}, {"count", pos.size()}, {"type", "VEC3"},
-                         {"min", {float(lo.x), float(lo.y), float(lo.z)}}, {"max", {float(hi.x), float(hi.y), float(hi.z)}}});
+    accessors.push_back({{"bufferView", pv},
+                         {"componentType", 5126},
+                         {"count", pos.size()},
+                         {"type", "VEC3"},
+                         {"min", {float(lo.x), float(lo.y), float(lo.z)}},
+                         {"max", {float(hi.x), float(hi.y), float(hi.z)}}});
     accessors.push_back({{"bufferView", tv}, {"componentType", 5126}, {"count", uv.size()}, {"type", "VEC2"}});
     accessors.push_back({{"bufferView", iv}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}});
     const int a = int(accessors.size()) - 3;
-    meshes.push_back({{"name", scene.materials[m].name}, {"primitives", {{{"attributes", {{"POSITION", a}, {"TEXCOORD_0", a + 1}}}, {"indices", a + 2}, {"material", m}}}}});
+    meshes.push_back({{"name", scene.materials[m].name},
+                      {"primitives", {{{"attributes", {{"POSITION", a}, {"TEXCOORD_0", a + 1}}}, {"indices", a + 2}, {"material", m}}}}});
     nodes.push_back({{"name", scene.materials[m].name}, {"mesh", meshes.size() - 1}});
   }
   Json materials = Json::array();
@@ -82,7 +87,8 @@ std::string GltfText(const Scene& scene) {
   for (const Material& m : scene.materials) {
     Json jm;
     jm["name"] = m.name;
-    jm["pbrMetallicRoughness"] = {{"baseColorFactor", {m.baseColor.x, m.baseColor.y, m.baseColor.z, m.baseAlpha}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}};
+    jm["pbrMetallicRoughness"] = {
+        {"baseColorFactor", {m.baseColor.x, m.baseColor.y, m.baseColor.z, m.baseAlpha}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}};
     const double peak = std::max({m.emissive.x, m.emissive.y, m.emissive.z});
     if (peak > 0) {
       // emissiveFactor is at most 1: the rest goes to KHR_materials_emissive_strength.
@@ -109,7 +115,9 @@ std::string GltfText(const Scene& scene) {
     // The node's rotation takes −Z to the light's direction and +X to its right.
     const Vec3 z = -glm::normalize(l.direction), x = glm::normalize(l.right - glm::dot(l.right, z) * z), y = glm::cross(z, x);
     const glm::dquat q = glm::quat_cast(glm::dmat3(x, y, z));
-    nodes.push_back({{"name", l.name}, {"translation", {l.position.x, l.position.y, l.position.z}}, {"rotation", {q.x, q.y, q.z, q.w}},
+    nodes.push_back({{"name", l.name},
+                     {"translation", {l.position.x, l.position.y, l.position.z}},
+                     {"rotation", {q.x, q.y, q.z, q.w}},
                      {"extensions", {{"KHR_lights_punctual", {{"light", k}}}}}});
   }
   Json sceneNodes = Json::array();

@@ -16,10 +16,10 @@
 namespace probebake {
 namespace {
 
+using sh_constants::kY00;
 using testing::AddBox;
 using testing::AddMaterial;
 using testing::AddQuad;
-using sh_constants::kY00;
 
 using World = testing::PointBake;
 

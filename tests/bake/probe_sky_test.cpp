@@ -17,10 +17,10 @@
 namespace probebake {
 namespace {
 
+using testing::BakePoints;
 using testing::CorpusMaps;
 using testing::ReadCorpusMap;
 using testing::ReadCorpusMapNamed;
-using testing::BakePoints;
 using testing::RelativeRmsError;
 using testing::ShLuminance;
 using testing::SkyWorld;
@@ -124,12 +124,13 @@ TEST(ProbeSky, DefaultSettingsAreAccurateInTheOpenAndInside) {
       for (size_t p = 0; p < points.size(); ++p) {
         EXPECT_TRUE(want[p].valid);
         error += std::pow(RelativeRmsError(got[p].sh, want[p].sh), 2) / points.size();
-        plain += std::pow(RelativeRmsError(testing::PlainProbeSum(w.world, points[p], defaults.rays, defaults.seed, p), want[p].sh), 2) / points.size();
+        plain +=
+            std::pow(RelativeRmsError(testing::PlainProbeSum(w.world, points[p], defaults.rays, defaults.seed, p), want[p].sh), 2) / points.size();
       }
       error = std::sqrt(error);
       plain = std::sqrt(plain);
-      std::printf("[figure] %s, %s at default settings: RMS error %.4f of |L_0| (the plain sum of the same rays: %.4f)\n", name, open ? "city" : "flat", error,
-                  plain);
+      std::printf("[figure] %s, %s at default settings: RMS error %.4f of |L_0| (the plain sum of the same rays: %.4f)\n", name,
+                  open ? "city" : "flat", error, plain);
       EXPECT_LT(error, open ? 0.03 : 0.25);
       EXPECT_LT(error, open ? 0.25 * plain : 1.05 * plain);
     }
@@ -162,7 +163,8 @@ TEST(ProbeSky, NoiseEstimateTracksTheTrueErrorOnRealScenes) {
   }
   estimated = std::sqrt(estimated / n);
   actual = std::sqrt(actual / n);
-  std::printf("[figure] real scenes: noise estimate %.4f against the true relative error %.4f at 1024 rays (%.2f×)\n", estimated, actual, estimated / actual);
+  std::printf("[figure] real scenes: noise estimate %.4f against the true relative error %.4f at 1024 rays (%.2f×)\n", estimated, actual,
+              estimated / actual);
   EXPECT_GT(estimated, 0.7 * actual);
   EXPECT_LT(estimated, 1.5 * actual);
 }

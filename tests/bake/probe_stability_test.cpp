@@ -12,10 +12,10 @@
 namespace probebake {
 namespace {
 
+using sh_constants::kY00;
 using testing::AddBox;
 using testing::AddMaterial;
 using testing::AddQuad;
-using sh_constants::kY00;
 
 std::vector<BakedProbe> Bake(const Scene& scene, const std::vector<Vec3>& points, int bounces) {
   testing::PointBake bake{scene, Environment(), {}, bounces};  // no sky

@@ -28,7 +28,9 @@ Scene CityBlock() {
   Rng rng(0xc17ull);
   AddGround(scene, -80, 80, -80, 80, 0.0, 32, 32, AddMaterial(scene, {0.12, 0.12, 0.13}));
   // A 7 × 7 lattice of 22 m plots; the middle 3 × 3 is a square, and four more plots are open.
-  auto open = [](int i, int k) { return (i >= 2 && i <= 4 && k >= 2 && k <= 4) || (i == 0 && k == 6) || (i == 6 && k == 0) || (i == 5 && k == 6) || (i == 1 && k == 0); };
+  auto open = [](int i, int k) {
+    return (i >= 2 && i <= 4 && k >= 2 && k <= 4) || (i == 0 && k == 6) || (i == 6 && k == 0) || (i == 5 && k == 6) || (i == 1 && k == 0);
+  };
   for (int i = 0; i < 7; ++i)
     for (int k = 0; k < 7; ++k) {
       if (open(i, k)) continue;
@@ -40,7 +42,8 @@ Scene CityBlock() {
       const double ox = (rng.Uniform() - 0.5) * (16 - wx), oz = (rng.Uniform() - 0.5) * (16 - wz);
       for (int b = 0; b < blocks; ++b) {
         const double h = b + 1 == blocks ? height - y : (height - y) * (0.3 + 0.4 * rng.Uniform());
-        AddBox(scene, {cx + ox - wx / 2, y, cz + oz - wz / 2}, {cx + ox + wx / 2, y + h, cz + oz + wz / 2}, AddMaterial(scene, Tinted(rng, 0.15, 0.7)), false);
+        AddBox(scene, {cx + ox - wx / 2, y, cz + oz - wz / 2}, {cx + ox + wx / 2, y + h, cz + oz + wz / 2},
+               AddMaterial(scene, Tinted(rng, 0.15, 0.7)), false);
         y += h;
         wx *= 0.6 + 0.3 * rng.Uniform();
         wz *= 0.6 + 0.3 * rng.Uniform();
@@ -54,9 +57,7 @@ Scene CityBlock() {
   return scene;
 }
 
-std::vector<Vec3> CityProbes() {
-  return {{0, 1.5, 0}, {12, 6, -10}, {-20, 2, 18}, {0.5, 1.5, -33}, {-33, 3, 0.5}, {25, 10, 25}};
-}
+std::vector<Vec3> CityProbes() { return {{0, 1.5, 0}, {12, 6, -10}, {-20, 2, 18}, {0.5, 1.5, -33}, {-33, 3, 0.5}, {25, 10, 25}}; }
 
 Scene WindowedFlat() {
   Scene scene;
@@ -65,10 +66,10 @@ Scene WindowedFlat() {
   const int ground = AddMaterial(scene, {0.2, 0.22, 0.15}), neighbour = AddMaterial(scene, {0.45, 0.4, 0.38});
   const double t = 0.2, h = 2.8;
   AddGround(scene, -40, 40, -40, 40, -0.01, 8, 8, ground);
-  AddBox(scene, {-t, -t, -t}, {7 + t, 0, 5 + t}, floor, false);  // floor slab
+  AddBox(scene, {-t, -t, -t}, {7 + t, 0, 5 + t}, floor, false);       // floor slab
   AddBox(scene, {-t, h, -t}, {7 + t, h + t, 5 + t}, plaster, false);  // ceiling slab
-  AddBox(scene, {-t, 0, -t}, {7 + t, h, 0}, plaster, false);  // −Z wall
-  AddBox(scene, {7, 0, 0}, {7 + t, h, 5}, plaster, false);  // +X wall
+  AddBox(scene, {-t, 0, -t}, {7 + t, h, 0}, plaster, false);          // −Z wall
+  AddBox(scene, {7, 0, 0}, {7 + t, h, 5}, plaster, false);            // +X wall
   // +Z wall with a glazed opening (no glass) from x 1.5 to 5.5, y 0.5 to 2.4.
   AddBox(scene, {-t, 0, 5}, {1.5, h, 5 + t}, plaster, false);
   AddBox(scene, {5.5, 0, 5}, {7 + t, h, 5 + t}, plaster, false);
@@ -87,16 +88,14 @@ Scene WindowedFlat() {
   piece({1.8, 0.7, 1.5}, {3.0, 0.76, 2.5});  // table top
   for (double x : {1.85, 2.9})
     for (double z : {1.55, 2.4}) piece({x, 0, z}, {x + 0.05, 0.7, z + 0.05});
-  piece({3.6, 0, 0.05}, {4.5, 2.0, 0.5});    // shelves
-  piece({6.3, 0, 0.3}, {6.95, 2.2, 2.0});    // wardrobe
-  piece({5.0, 0, 0.2}, {6.2, 0.5, 2.0});     // bed
+  piece({3.6, 0, 0.05}, {4.5, 2.0, 0.5});  // shelves
+  piece({6.3, 0, 0.3}, {6.95, 2.2, 2.0});  // wardrobe
+  piece({5.0, 0, 0.2}, {6.2, 0.5, 2.0});   // bed
   // A neighbouring building across the yard, in front of the opening.
   AddBox(scene, {-6, 0, 16}, {10, 12, 24}, neighbour, false);
   return scene;
 }
 
-std::vector<Vec3> FlatProbes() {
-  return {{3.5, 1.4, 3.0}, {1.0, 1.6, 1.0}, {3.0, 2.3, 4.2}, {5.8, 1.2, 3.5}, {5.6, 1.8, 1.0}, {0.8, 0.6, 2.0}};
-}
+std::vector<Vec3> FlatProbes() { return {{3.5, 1.4, 3.0}, {1.0, 1.6, 1.0}, {3.0, 2.3, 4.2}, {5.8, 1.2, 3.5}, {5.6, 1.8, 1.0}, {0.8, 0.6, 2.0}}; }
 
 }  // namespace probebake::testing

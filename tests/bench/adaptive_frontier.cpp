@@ -51,7 +51,8 @@ AdaptiveProbeSet UniformAsAdaptive(const ProbeSet& grid, const std::vector<Baked
         a.level.push_back(0);
         a.first.push_back(uint32_t(a.probes.size()));
         for (int c = 0; c < 8; ++c)
-          a.probes.push_back(probes[size_t(i + (c & 1)) + size_t(grid.counts[0]) * (size_t(j + (c >> 1 & 1)) + size_t(grid.counts[1]) * size_t(k + (c >> 2 & 1)))]);
+          a.probes.push_back(
+              probes[size_t(i + (c & 1)) + size_t(grid.counts[0]) * (size_t(j + (c >> 1 & 1)) + size_t(grid.counts[1]) * size_t(k + (c >> 2 & 1)))]);
       }
   return a;
 }
@@ -92,8 +93,9 @@ int main(int argc, char** argv) {
   std::vector<Scenario> scenarios;
   scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, {1.2, 0.6, 0.4, 0.3, 0.2}});
   scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, {1.2, 0.6, 0.4, 0.3, 0.2}});
-  std::printf("scene,placement,target,probes_stored,probes_baked,median_error,p95_error,worst_error,clear_points,clear_p95_error,clear_worst_error,"
-              "seconds,runtime_bytes\n");
+  std::printf(
+      "scene,placement,target,probes_stored,probes_baked,median_error,p95_error,worst_error,clear_points,clear_p95_error,clear_worst_error,"
+      "seconds,runtime_bytes\n");
   for (Scenario& sc : scenarios) {
     if (only.find(sc.name) == std::string::npos) continue;
     const testing::SkyWorld w(std::move(sc.scene), Environment(Vec3{1.0, 1.1, 1.3}, {0, 0, 0}));
@@ -146,8 +148,7 @@ int main(int argc, char** argv) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       char name[64];
       std::snprintf(name, sizeof name, "adaptive %.1f m to %.2f m", run.coarse, run.minSpacing);
-      report(name, error, a,
-             a.baked + a.tests, seconds);
+      report(name, error, a, a.baked + a.tests, seconds);
       std::fprintf(stderr, "%s, adaptive %g: bricks at levels 0..%d:", sc.name.c_str(), error, a.maxLevel);
       for (int l = 0; l <= a.maxLevel; ++l) std::fprintf(stderr, " %zu", a.bricksAtLevel[l]);
       std::fprintf(stderr, "; worst test error %.3f; %zu probes in bricks, %zu only tests, %zu stitched, %zu indirection cells\n", a.worstTestError,

@@ -133,8 +133,7 @@ std::vector<EnvMap> ReadLevels(const std::string& path, const std::string& from 
   if (EndsWith(path, ".ktx2") || EndsWith(path, ".dds")) {
     const Texture tex = EndsWith(path, ".ktx2") ? ReadKtx2(path) : ReadDds(path);
     std::vector<EnvMap> levels;
-    for (const std::vector<Image>& faces : tex.levels)
-      levels.push_back(EnvMap{tex.faceCount == 6 ? Layout::Cube : Layout::LatLong, faces});
+    for (const std::vector<Image>& faces : tex.levels) levels.push_back(EnvMap{tex.faceCount == 6 ? Layout::Cube : Layout::LatLong, faces});
     return levels;
   }
   EnvReadOptions options;
@@ -178,8 +177,8 @@ EnvMap LobeReference(const EnvMap& base, int size, int stride, LobeModel model, 
     for (int j = 0; j < base.Height(); ++j)
       for (int i = 0; i < base.Width(); ++i) {
         const float* v = base.faces[f].Texel(i, j);
-        texels.push_back({TexelPointToDirection(base.layout, base.Width(), base.Height(), {f, i + 0.5, j + 0.5}),
-                          omega.At(f, i, j), {v[0], v[1], v[2]}});
+        texels.push_back(
+            {TexelPointToDirection(base.layout, base.Width(), base.Height(), {f, i + 0.5, j + 0.5}), omega.At(f, i, j), {v[0], v[1], v[2]}});
       }
   // Phong's weight c^s is below 1e-14 of its peak for c < cMin: those texels are skipped (a sharp
   // lobe then costs its footprint, not the sphere; the sums move by less than 1e-12).
@@ -213,8 +212,7 @@ struct ChainReference {
   std::vector<int> strides;
 };
 
-ChainReference MakeChainReference(const std::string& modelName, const std::string& alphaList, const std::string& sourcePath,
-                                  int size, int baseSize) {
+ChainReference MakeChainReference(const std::string& modelName, const std::string& alphaList, const std::string& sourcePath, int size, int baseSize) {
   const std::optional<LobeModel> model = ParseLobeModel(modelName);
   PROBEBAKE_CHECK(model.has_value(), "unknown lobe model '" + modelName + "'");
   std::vector<double> alphas;
@@ -246,8 +244,7 @@ void PrintChainErrors(const ChainReference& ref, const std::vector<std::string>&
   for (size_t k = 0; k < got.size(); ++k) std::printf("%zu %.9g\n", k, RelativeRmsDifference(got[k], ref.levels[k], ref.strides[k]));
 }
 
-int Lobe(const std::string& modelName, const std::string& alphaList, const std::string& sourcePath,
-         std::vector<std::string> gotPaths) {
+int Lobe(const std::string& modelName, const std::string& alphaList, const std::string& sourcePath, std::vector<std::string> gotPaths) {
   int baseSize = 0;
   if (gotPaths.size() >= 3 && gotPaths[0] == "--base") {
     baseSize = std::atoi(gotPaths[1].c_str());
@@ -278,7 +275,8 @@ int LobeRef(const std::string& modelName, const std::string& alphaList, const st
 ChainReference ReadChainReference(const std::string& refPath) {
   std::ifstream in(refPath, std::ios::binary);
   int count = 0;
-  PROBEBAKE_CHECK(bool(in.read(reinterpret_cast<char*>(&count), sizeof count)) && count > 0 && count <= 16, "'" + refPath + "' is not a lobe-ref file");
+  PROBEBAKE_CHECK(bool(in.read(reinterpret_cast<char*>(&count), sizeof count)) && count > 0 && count <= 16,
+                  "'" + refPath + "' is not a lobe-ref file");
   ChainReference ref;
   for (int k = 0; k < count; ++k) {
     int head[2] = {0, 0};
@@ -609,7 +607,8 @@ int Main(int argc, char** argv) {
   if (a.size() >= 3 && a[0] == "lobe-error") return LobeError(a[1], {a.begin() + 2, a.end()});
   if (a.size() >= 3 && a[0] == "lobe-peak") return LobePeak(a[1], {a.begin() + 2, a.end()});
   if (a.size() == 7 && a[0] == "sun-map")
-    return SunMap(a[1], std::atoi(a[2].c_str()), std::atof(a[3].c_str()), std::atof(a[4].c_str()), float(std::atof(a[5].c_str())), float(std::atof(a[6].c_str())));
+    return SunMap(a[1], std::atoi(a[2].c_str()), std::atof(a[3].c_str()), std::atof(a[4].c_str()), float(std::atof(a[5].c_str())),
+                  float(std::atof(a[6].c_str())));
   if (a.size() == 3 && a[0] == "sh-exact") return ShExact(a[1], std::atoi(a[2].c_str()));
   if (a.size() == 3 && a[0] == "sh-error") return ShError(a[1], a[2]);
   if (a.size() == 3 && a[0] == "sh-error-filament") return ShError(a[1], a[2], true);

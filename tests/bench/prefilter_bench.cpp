@@ -36,7 +36,16 @@ void BM_PrefilterChain64ErrorVsSamples(benchmark::State& state) {
   for (auto _ : state) chain = PrefilterChain(Courtyard(), o);
   for (size_t k = 1; k < chain.size(); ++k) state.counters["rms" + std::to_string(k)] = RelativeRmsDifference(chain[k], reference[k]);
 }
-BENCHMARK(BM_PrefilterChain64ErrorVsSamples)->Arg(0)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PrefilterChain64ErrorVsSamples)
+    ->Arg(0)
+    ->Arg(16)
+    ->Arg(32)
+    ->Arg(64)
+    ->Arg(128)
+    ->Arg(256)
+    ->Arg(512)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_PrefilterChain256(benchmark::State& state) {
   PrefilterOptions o;

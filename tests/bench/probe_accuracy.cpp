@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
           ++noiseCount;
         }
       }
-      std::printf("%-28s %-5s %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name.c_str(), scene == 0 ? "city" : "flat", 100 * Median(errors), 100 * Worst(errors),
-                  100 * Median(plain), 100 * Worst(plain));
+      std::printf("%-28s %-5s %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name.c_str(), scene == 0 ? "city" : "flat", 100 * Median(errors),
+                  100 * Worst(errors), 100 * Median(plain), 100 * Worst(plain));
       std::fflush(stdout);
       all[scene].insert(all[scene].end(), errors.begin(), errors.end());
       plainAll[scene].insert(plainAll[scene].end(), plain.begin(), plain.end());

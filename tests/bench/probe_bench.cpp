@@ -74,8 +74,12 @@ std::vector<RecordedRay> RecordBakeRays(size_t wavePaths) {
 
 template <typename Packet>
 void SetRay(Packet& r, int k, const RecordedRay& q) {
-  r.org_x[k] = float(q.origin.x); r.org_y[k] = float(q.origin.y); r.org_z[k] = float(q.origin.z);
-  r.dir_x[k] = float(q.direction.x); r.dir_y[k] = float(q.direction.y); r.dir_z[k] = float(q.direction.z);
+  r.org_x[k] = float(q.origin.x);
+  r.org_y[k] = float(q.origin.y);
+  r.org_z[k] = float(q.origin.z);
+  r.dir_x[k] = float(q.direction.x);
+  r.dir_y[k] = float(q.direction.y);
+  r.dir_z[k] = float(q.direction.z);
   r.tnear[k] = 0.0f;
   r.tfar[k] = std::isinf(q.tfar) ? std::numeric_limits<float>::infinity() : float(q.tfar);
   r.mask[k] = 0xFFFFFFFFu;
@@ -91,8 +95,12 @@ struct SingleRays {
   explicit SingleRays(std::vector<RecordedRay> r) : recorded(std::move(r)), rays(recorded.size()) {
     for (size_t k = 0; k < recorded.size(); ++k) {
       RTCRayHit& h = rays[k];
-      h.ray.org_x = float(recorded[k].origin.x); h.ray.org_y = float(recorded[k].origin.y); h.ray.org_z = float(recorded[k].origin.z);
-      h.ray.dir_x = float(recorded[k].direction.x); h.ray.dir_y = float(recorded[k].direction.y); h.ray.dir_z = float(recorded[k].direction.z);
+      h.ray.org_x = float(recorded[k].origin.x);
+      h.ray.org_y = float(recorded[k].origin.y);
+      h.ray.org_z = float(recorded[k].origin.z);
+      h.ray.dir_x = float(recorded[k].direction.x);
+      h.ray.dir_y = float(recorded[k].direction.y);
+      h.ray.dir_z = float(recorded[k].direction.z);
       h.ray.tnear = 0.0f;
       h.ray.tfar = std::isinf(recorded[k].tfar) ? std::numeric_limits<float>::infinity() : float(recorded[k].tfar);
       h.ray.mask = 0xFFFFFFFFu;

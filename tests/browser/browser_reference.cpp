@@ -39,8 +39,7 @@ rt::Rgb TermSize(const rt::ShCoeffs& raw, const rt::Vec3& d, bool irradiance) {
   rt::ShBasis(d, raw.count, y);
   rt::Rgb s{0, 0, 0};
   for (int i = 0; i < raw.count; ++i)
-    for (int ch = 0; ch < 3; ++ch)
-      s[ch] += (irradiance ? rt::CosineLobeBand(rt::ShBandOf(i)) : 1.0) * std::abs(raw.c[i][ch]) * std::abs(y[i]);
+    for (int ch = 0; ch < 3; ++ch) s[ch] += (irradiance ? rt::CosineLobeBand(rt::ShBandOf(i)) : 1.0) * std::abs(raw.c[i][ch]) * std::abs(y[i]);
   return s;
 }
 
@@ -121,7 +120,7 @@ int Chain(const std::string& path, int count, unsigned seed) {
     Print("value", chain.Sample(d, r));
     Print("lo", chain.SampleLevel(d, lo));
     Print("hi", chain.SampleLevel(d, hi));
-    Print("wrong_face", chain.Sample({-d[0], d[1], d[2]}, r));  // +X and −X swapped
+    Print("wrong_face", chain.Sample({-d[0], d[1], d[2]}, r));         // +X and −X swapped
     Print("wrong_flip", chain.Sample({d[0], -d[1], d[2]}, r), false);  // rows flipped on upload
     std::printf("}%s\n", ++written < count ? "," : "");
   }

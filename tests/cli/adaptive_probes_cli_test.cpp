@@ -88,8 +88,8 @@ namespace {
 
 TEST(CliCoeffsAuto, TheFileSaysWhichCountAndWhy) {
   TempDir dir;
-  const auto r = RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:2,2,2 --rays 64 --coeffs auto --error 0.05 --json -o " +
-                              Quote(dir / "a.json"));
+  const auto r = RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) +
+                              " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:2,2,2 --rays 64 --coeffs auto --error 0.05 --json -o " + Quote(dir / "a.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("--coeffs auto:"), std::string::npos) << r.err;
   const auto report = nlohmann::json::parse(r.out);
@@ -109,14 +109,17 @@ TEST(CliCoeffsAuto, TheFileSaysWhichCountAndWhy) {
                                   " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:2,2,2 --rays 64 --coeffs auto --error 9 -q -o " + Quote(dir / "b.json"));
   ASSERT_EQ(loose.exitCode, 0) << loose.err;
   EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "b.json"))["coeffs"], 4);
-  EXPECT_EQ(RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --points 0,1,0 --coeffs 5 -o " + Quote(dir / "c.json")).exitCode, 2);
+  EXPECT_EQ(
+      RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --points 0,1,0 --coeffs 5 -o " + Quote(dir / "c.json")).exitCode,
+      2);
 }
 
 TEST(CliCoeffsAuto, TheBakeDescriptionAsksForItToo) {
   TempDir dir;
   const std::string room = "probes " + Quote(testing::SourcePath("examples/room.gltf"));
   auto describe = [&](const std::string& name, const std::string& keys) {
-    std::ofstream(dir / name) << R"({"probes": [{"grid": {"min": [-1.7, 0.3, -2.2], "max": [1.7, 2.7, 2.2], "counts": [2, 2, 2]}}], "rays": 64, )" << keys << "}";
+    std::ofstream(dir / name) << R"({"probes": [{"grid": {"min": [-1.7, 0.3, -2.2], "max": [1.7, 2.7, 2.2], "counts": [2, 2, 2]}}], "rays": 64, )"
+                              << keys << "}";
     return " --bake " + Quote(dir / name);
   };
   // "coeffs": "auto" with its own target: a target no band reaches keeps 4, and the file says why.
@@ -139,7 +142,8 @@ TEST(CliCoeffsAuto, TheBakeDescriptionAsksForItToo) {
   ASSERT_EQ(nine.exitCode, 0) << nine.err;
   EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "c.json"))["coeffs"], 9);
   EXPECT_FALSE(nlohmann::json::parse(testing::FileText(dir / "c.json")).contains("coeffs_auto"));
-  const auto flagged = RunProbebake(room + describe("flagged.json", R"("coeffs": "auto", "coeffs_error": 0.001)") + " --error 9 -q -o " + Quote(dir / "d.json"));
+  const auto flagged =
+      RunProbebake(room + describe("flagged.json", R"("coeffs": "auto", "coeffs_error": 0.001)") + " --error 9 -q -o " + Quote(dir / "d.json"));
   ASSERT_EQ(flagged.exitCode, 0) << flagged.err;
   EXPECT_EQ(nlohmann::json::parse(testing::FileText(dir / "d.json"))["coeffs_auto"]["error_target"], 9);
   // coeffs_error alone, or a bad target, is the description's error (exit 1, naming the key).

@@ -103,9 +103,8 @@ TEST(Cli, EveryLayoutRoundTripsThroughTheBinary) {
     const char* from;
   };
   for (const Case& c : {Case{"cube", "ktx2", ""}, Case{"cube", "dds", ""}, Case{"hcross", "exr", ""}, Case{"vcross", "exr", ""},
-                        Case{"hstrip", "exr", ""}, Case{"vstrip", "exr", ""}, Case{"faces", "exr", ""},
-                        Case{"mirrorball", "exr", "mirrorball"}, Case{"angular", "exr", "angular"},
-                        Case{"octahedral", "exr", "octahedral"}, Case{"latlong", "hdr", ""}}) {
+                        Case{"hstrip", "exr", ""}, Case{"vstrip", "exr", ""}, Case{"faces", "exr", ""}, Case{"mirrorball", "exr", "mirrorball"},
+                        Case{"angular", "exr", "angular"}, Case{"octahedral", "exr", "octahedral"}, Case{"latlong", "hdr", ""}}) {
     const std::string mid = dir / (std::string("mid_") + c.to + "." + c.ext);
     const std::string back = dir / (std::string("back_") + c.to + ".exr");
     auto r = RunProbebake("convert " + Quote(kExample) + " -o " + Quote(mid) + " --to " + c.to + " --size 128 -q");
@@ -156,7 +155,8 @@ TEST(CliBadInput, UnreadableTruncatedAndUnknownFiles) {
   const std::string unknown = dir / "sky.xyz";
   std::ofstream(unknown) << "x";
   ExpectFailure(dir, out, {"convert " + Quote(unknown) + " -o " + Quote(out), "sky.xyz': unknown extension", 1});
-  ExpectFailure(dir, dir / "out.foo", {"convert " + Quote(kExample) + " -o " + Quote(dir / "out.foo"), "out.foo': unknown extension (known: .exr", 2});
+  ExpectFailure(dir, dir / "out.foo",
+                {"convert " + Quote(kExample) + " -o " + Quote(dir / "out.foo"), "out.foo': unknown extension (known: .exr", 2});
   const std::string badKtx = dir / "bad.ktx2";
   std::ofstream(badKtx) << std::string(100, 'k');
   ExpectFailure(dir, out, {"convert " + Quote(badKtx) + " -o " + Quote(out), "bad.ktx2': not a KTX2 file", 1});
@@ -236,7 +236,9 @@ TEST(Cli, ConvertKeepsNegativeTexelsUnlessAskedOtherwise) {
   EXPECT_EQ(ReadExr(same).image.Texel(6, 3)[0], 0.0f);
   EXPECT_NEAR(ReadExr(same).image.Texel(8, 3)[0], im.Texel(8, 3)[0], 1e-5);
   fs::remove(same);
-  ExpectFailure(dir, same, {"convert " + Quote(in) + " -o " + Quote(same) + " --negative fail", "negative.exr' has 4 texels with negative values (--negative fail)", 1});
+  ExpectFailure(
+      dir, same,
+      {"convert " + Quote(in) + " -o " + Quote(same) + " --negative fail", "negative.exr' has 4 texels with negative values (--negative fail)", 1});
   ExpectFailure(dir, same, {"convert " + Quote(in) + " -o " + Quote(same) + " --negative maybe", "--negative maybe: must be keep, zero or fail", 2});
   ExpectFailure(dir, same, {"convert " + Quote(in) + " -o " + Quote(same) + " --quality best", "--quality best: must be exact or fast", 2});
   // --quality fast writes a map as well (its accuracy: ResampleFast.*); the energy drift it reports is not rounding.
@@ -257,13 +259,14 @@ TEST(CliBadInput, ImageTooLargeForMemoryIsRefusedBeforeAllocating) {
   // A valid EXR whose dataWindow then claims 200000 × 100000 texels (320 GB decoded).
   const std::string huge = dir / "huge.exr";
   testing::WriteExrClaimingSize(huge, 200000, 100000);
-  ExpectFailure(dir, out, {"convert " + Quote(huge) + " -o " + Quote(out), "huge.exr': the 200000x100000 image decodes to 20,000,000,000 texels, more than the limit", 1});
+  ExpectFailure(dir, out,
+                {"convert " + Quote(huge) + " -o " + Quote(out),
+                 "huge.exr': the 200000x100000 image decodes to 20,000,000,000 texels, more than the limit", 1});
 }
 
 TEST(CliBadInput, OutputFolderMissingOrNotWritable) {
   TempDir dir;
-  ExpectFailure(dir, dir / "nope/out.ktx2",
-                {"convert " + Quote(kExample) + " -o " + Quote(dir / "nope/out.ktx2"), "nope/out.ktx2': folder '", 1});
+  ExpectFailure(dir, dir / "nope/out.ktx2", {"convert " + Quote(kExample) + " -o " + Quote(dir / "nope/out.ktx2"), "nope/out.ktx2': folder '", 1});
   // /proc takes no new files, even from root.
   const auto r = RunProbebake("convert " + Quote(kExample) + " -o /proc/probebake-test.ktx2");
   EXPECT_EQ(r.exitCode, 1);

@@ -150,20 +150,18 @@ TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
   const std::string original = testing::FileText(map);
   fs::create_symlink("map.exr", dir / "alias.exr");
   fs::create_hard_link(map, dir / "hard.exr");
-  for (const std::string& args : {"convert " + Quote(map) + " -o " + Quote(map),
-                                  "convert " + Quote(map) + " -o " + Quote(dir / "alias.exr"),
-                                  "convert " + Quote(dir / "hard.exr") + " -o " + Quote(map),
-                                  "prefilter " + Quote(map) + " -o " + Quote(map) + " --size 4",
-                                  "sh " + Quote(map) + " --reconstruct " + Quote(dir / "{}.exr"),
-                                  "sh " + Quote(map) + " -o " + Quote(map)}) {
+  for (const std::string& args :
+       {"convert " + Quote(map) + " -o " + Quote(map), "convert " + Quote(map) + " -o " + Quote(dir / "alias.exr"),
+        "convert " + Quote(dir / "hard.exr") + " -o " + Quote(map), "prefilter " + Quote(map) + " -o " + Quote(map) + " --size 4",
+        "sh " + Quote(map) + " --reconstruct " + Quote(dir / "{}.exr"), "sh " + Quote(map) + " -o " + Quote(map)}) {
     const auto r = RunProbebake(args + " -q");
     EXPECT_NE(r.exitCode, 0) << args;
     EXPECT_EQ(testing::FileText(map), original) << args;
     EXPECT_NE(r.err.find("it is the input"), std::string::npos) << args << ": " << r.err;
   }
   // Two outputs of one run that are the same file.
-  auto twice = RunProbebake("prefilter " + Quote(map) + " -o " + Quote(dir / "c.ktx2") + " --size 4 --samples 1 --irradiance " +
-                            Quote(dir / "./c.ktx2"));
+  auto twice =
+      RunProbebake("prefilter " + Quote(map) + " -o " + Quote(dir / "c.ktx2") + " --size 4 --samples 1 --irradiance " + Quote(dir / "./c.ktx2"));
   EXPECT_EQ(twice.exitCode, 2) << twice.err;
   EXPECT_NE(twice.err.find("names it twice"), std::string::npos) << twice.err;
   EXPECT_FALSE(fs::exists(dir / "c.ktx2"));
@@ -326,11 +324,11 @@ TEST(CliFaults, FlagsAndTheBakeDescriptionShareOneValidation) {
     const char* value;
     const char* range;
   };
-  for (const Case& c : {Case{"--bounces", "bounces", "1000000", "between 0 and 64"}, Case{"--bounces", "bounces", "-1", "between 0 and 64"},
-                        Case{"--rays", "rays", "200000000", "between 4 and 16777216"}, Case{"--rays", "rays", "0", "between 4 and 16777216"},
-                        Case{"--backface-threshold", "backface_threshold", "5", "between 0 and 1"},
-                        Case{"--max-rays", "max_rays", "2", "between 4 and 16777216"},
-                        Case{"--noise-target", "noise_target", "-1", "between 0 and 1000"}}) {
+  for (const Case& c :
+       {Case{"--bounces", "bounces", "1000000", "between 0 and 64"}, Case{"--bounces", "bounces", "-1", "between 0 and 64"},
+        Case{"--rays", "rays", "200000000", "between 4 and 16777216"}, Case{"--rays", "rays", "0", "between 4 and 16777216"},
+        Case{"--backface-threshold", "backface_threshold", "5", "between 0 and 1"}, Case{"--max-rays", "max_rays", "2", "between 4 and 16777216"},
+        Case{"--noise-target", "noise_target", "-1", "between 0 and 1000"}}) {
     const auto flag = RunProbebake("probes " + Quote(scene) + " --points 0,0,0 -o " + Quote(out) + " " + c.flag + " " + c.value);
     EXPECT_EQ(flag.exitCode, 2) << c.flag << " " << c.value << ": " << flag.err;
     EXPECT_NE(flag.err.find(c.range), std::string::npos) << c.flag << ": " << flag.err;
@@ -372,9 +370,9 @@ TEST(CliFaults, ValuesThatWouldBakeInfOrNanAreRejectedUpFront) {
   // A sky too bright for 32-bit floats once baked, seen from outside the box: nothing written.
   const std::string sky = dir / "blinding.exr";
   WriteConstantExr(sky, 16, 8, 3e38f, false);
-  for (const std::string& args : {probes + "--points 0,5,0 --rays 16 --sky " + Quote(sky) + " --sky-intensity 1e9",
-                                  "capture " + Quote(scene) + " --at 0,5,0 --size 2 --samples 1 --sky " + Quote(sky) +
-                                      " --sky-intensity 1e9 -o " + Quote(dir / "c.exr")}) {
+  for (const std::string& args :
+       {probes + "--points 0,5,0 --rays 16 --sky " + Quote(sky) + " --sky-intensity 1e9",
+        "capture " + Quote(scene) + " --at 0,5,0 --size 2 --samples 1 --sky " + Quote(sky) + " --sky-intensity 1e9 -o " + Quote(dir / "c.exr")}) {
     const auto r = RunProbebake(args);
     EXPECT_EQ(r.exitCode, 1) << args << ": " << r.err;
     EXPECT_NE(r.err.find("too bright"), std::string::npos) << r.err;

@@ -29,8 +29,9 @@ using testing::Quote;
 testing::CommandResult RunBounded(const std::string& arguments) {
 #ifdef PROBEBAKE_UNDER_ASAN
   const char* options = std::getenv("ASAN_OPTIONS");
-  const std::string limit = "ASAN_OPTIONS=" + Quote(std::string(options ? options : "") +
-                                                    ":max_allocation_size_mb=6000:hard_rss_limit_mb=6000:allocator_may_return_null=1") + " ";
+  const std::string limit =
+      "ASAN_OPTIONS=" +
+      Quote(std::string(options ? options : "") + ":max_allocation_size_mb=6000:hard_rss_limit_mb=6000:allocator_may_return_null=1") + " ";
 #else
   const std::string limit = "ulimit -v 6000000; ";
 #endif

@@ -37,7 +37,8 @@ TEST(CliPrefilter, KtxAndDdsChainsPassTheIndependentReaders) {
   EXPECT_EQ(t.LevelCount(), 5);
   EXPECT_EQ(t.faceCount, 6);
   EXPECT_NE(t.metadata.at("probebake.roughness").find("r = k/4"), std::string::npos);
-  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.dds") + " --size 32 --samples 16 --format rgba32f -q").exitCode, 0);
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.dds") + " --size 32 --samples 16 --format rgba32f -q").exitCode,
+            0);
   EXPECT_EQ(testing::RunTexcheck("dds_check.mjs", dir / "sky.dds").exitCode, 0);
   std::ifstream side(dir / "sky.dds.json");
   ASSERT_TRUE(side) << "no DDS sidecar";
@@ -63,7 +64,9 @@ TEST(CliPrefilter, DirectionMapThroughEveryLevelKeepsItsOrientation) {
   for (size_t t = 0; t < im.TexelCount(); ++t)
     for (int c = 0; c < 3; ++c) im.Data()[4 * t + c] = 0.5f * im.Data()[4 * t + c] + 0.5f;
   WriteExr(dir / "dirs01.exr", im, o);
-  ASSERT_EQ(RunProbebake("prefilter " + Quote(dir / "dirs01.exr") + " -o " + Quote(dir / "dirs.ktx2") + " --size 32 --samples 64 --format rgba32f -q").exitCode, 0);
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(dir / "dirs01.exr") + " -o " + Quote(dir / "dirs.ktx2") + " --size 32 --samples 64 --format rgba32f -q")
+                .exitCode,
+            0);
   const auto check = testing::RunTexcheck("ktx2_check.mjs", dir / "dirs.ktx2", "--expect-dirs=10 --dir-encoding=unorm --dir-levels=all");
   EXPECT_EQ(check.exitCode, 0) << check.out;
 }
@@ -74,7 +77,8 @@ TEST(CliPrefilter, ExrFacesIrradianceAndDfgTable) {
                               Quote(dir / "irr.exr") + " --irradiance-size 8 --brdf-lut " + Quote(dir / "lut.exr") + " --brdf-lut-size 16 -q");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (int k = 0; k < 3; ++k)
-    for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"}) EXPECT_TRUE(fs::exists(dir / ("sky_L" + std::to_string(k) + "_" + f + ".exr"))) << k << f;
+    for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"})
+      EXPECT_TRUE(fs::exists(dir / ("sky_L" + std::to_string(k) + "_" + f + ".exr"))) << k << f;
   EXPECT_FALSE(fs::exists(dir / "sky_L3_px.exr"));  // 16 → 4: three levels
   EXPECT_TRUE(fs::exists(dir / "irr_px.exr"));
   const auto lut = ReadExr(dir / "lut.exr");
@@ -123,7 +127,8 @@ TEST(CliPrefilter, TheFileSaysWhichConvolutionMadeIt) {
   ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "conv.ktx2") + " --size 16 -q").exitCode, 0);
   ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "samp.ktx2") + " --size 16 --samples 8 -q").exitCode, 0);
   EXPECT_NE(ReadKtx2(dir / "conv.ktx2").metadata.at("probebake.convolution").find("over a texel hierarchy, tolerance 0.004"), std::string::npos);
-  EXPECT_NE(ReadKtx2(dir / "samp.ktx2").metadata.at("probebake.convolution").find("8 samples per texel, filtered importance sampling"), std::string::npos);
+  EXPECT_NE(ReadKtx2(dir / "samp.ktx2").metadata.at("probebake.convolution").find("8 samples per texel, filtered importance sampling"),
+            std::string::npos);
 }
 
 TEST(CliPrefilter, BadInput) {
@@ -139,9 +144,11 @@ TEST(CliPrefilter, BadInput) {
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --model cook", "--model cook: unknown", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 2", "--size must be between 4 and 8192", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --levels 12 --size 64", "--levels 12 does not fit a 64 face", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --brdf-lut " + Quote(dir / "lut.png"), "the DFG table is written as .exr or .ktx2", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --brdf-lut " + Quote(dir / "lut.png"),
+       "the DFG table is written as .exr or .ktx2", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --gltf " + Quote(dir / "o.glb"), "--gltf writes a .gltf file", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 48 --gltf " + Quote(dir / "o.gltf"), "--gltf needs a power-of-two --size", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 48 --gltf " + Quote(dir / "o.gltf"),
+       "--gltf needs a power-of-two --size", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --tolerance 0", "--tolerance must be between 1e-6 and 0.1", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --unfiltered", "--unfiltered applies to --samples N", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --samples -3", "--samples must be between 1 and 1048576", 2},
@@ -196,8 +203,9 @@ TEST(CliPrefilter, GltfLightAsBabylonLoadsIt) {
   const double intensity = report["gltf_intensity"];
   EXPECT_NEAR(intensity, 3000.0 / 255.0, 0.2) << "the spot must set the intensity (RGBD holds 255)";
 
-  const std::vector<Vec3> normals = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1},
-                                     glm::normalize(Vec3{1, 1, 1}), glm::normalize(Vec3{-1, 0.2, -0.5}), f.spot};
+  const std::vector<Vec3> normals = {
+      {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, glm::normalize(Vec3{1, 1, 1}), glm::normalize(Vec3{-1, 0.2, -0.5}),
+      f.spot};
   nlohmann::json in;
   for (const Vec3& n : normals) in["normals"].push_back({n.x, n.y, n.z});
   std::ofstream(dir / "normals.json") << in.dump();

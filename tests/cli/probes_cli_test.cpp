@@ -187,8 +187,10 @@ TEST(CliProbes, SquareSkyNeedsItsLayout) {
   EXPECT_NE(without.err.find("--from mirrorball|angular|octahedral"), std::string::npos) << without.err;
   EXPECT_EQ(RunProbebake(args + " --sky-from mirrorball").exitCode, 0);
   std::ofstream(dir / "bake.json") << R"({"environment": {"map": "ball.exr", "layout": "angular"}})";
-  EXPECT_EQ(RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --rays 16 --bake " + Quote(dir / "bake.json") + " -q -o " +
-                         Quote(dir / "q.json")).exitCode, 0);
+  EXPECT_EQ(
+      RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --rays 16 --bake " + Quote(dir / "bake.json") + " -q -o " + Quote(dir / "q.json"))
+          .exitCode,
+      0);
 }
 
 TEST(CliProbes, StoresASmallMapPerProbe) {
@@ -233,8 +235,10 @@ TEST(CliProbes, CtrlCStopsWithNoOutput) {
 TEST(CliProbes, ConventionPresetsAndSixteenCoefficients) {
   TempDir dir;
   const std::string scene = FurnaceScene(dir);
-  ASSERT_EQ(RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --bounces 0 --rays 64 --coeffs 16 --convention godot -q -o " +
-                         Quote(dir / "g.json")).exitCode, 0);
+  ASSERT_EQ(
+      RunProbebake("probes " + Quote(scene) + " --points 0,0,0 --bounces 0 --rays 64 --coeffs 16 --convention godot -q -o " + Quote(dir / "g.json"))
+          .exitCode,
+      0);
   const std::vector<float> bin = ReadBin(dir / "g.bin");
   ASSERT_EQ(bin.size(), 16u * 3);
   EXPECT_NEAR(bin[0], 2 * std::sqrt(kPi) * 2 / kPi, 1e-5);  // godot stores L_i / π
@@ -267,13 +271,13 @@ TEST(CliProbes, FlagsThatFellBackToDefaultsOrRambledAreRefusedInOneLine) {
   struct Case {
     std::string args, expect;
   };
-  for (const Case& c : {Case{probes + "--exclude ''", "--exclude '': an empty name"},
-                        Case{probes + "--max-triangles 0", "--max-triangles: 0 must be between 1 and"},
-                        Case{probes + "--max-pixels 0", "--max-pixels: 0 must be between 1 and"},
-                        Case{probes + "--max-triangles -5", "--max-triangles: -5 must be between 1 and"},
-                        Case{"info " + Quote(scene) + " --from mirrorball", "--from describes an image; '" + scene + "' is a glTF scene"},
-                        Case{"info " + Quote(scene) + " --colorspace sRGB", "--colorspace describes an image"},
-                        Case{"info " + Quote(testing::SourcePath("examples/courtyard.exr")) + " --scene 1", "--scene chooses among a glTF file's scenes"}}) {
+  for (const Case& c :
+       {Case{probes + "--exclude ''", "--exclude '': an empty name"}, Case{probes + "--max-triangles 0", "--max-triangles: 0 must be between 1 and"},
+        Case{probes + "--max-pixels 0", "--max-pixels: 0 must be between 1 and"},
+        Case{probes + "--max-triangles -5", "--max-triangles: -5 must be between 1 and"},
+        Case{"info " + Quote(scene) + " --from mirrorball", "--from describes an image; '" + scene + "' is a glTF scene"},
+        Case{"info " + Quote(scene) + " --colorspace sRGB", "--colorspace describes an image"},
+        Case{"info " + Quote(testing::SourcePath("examples/courtyard.exr")) + " --scene 1", "--scene chooses among a glTF file's scenes"}}) {
     const auto r = RunProbebake(c.args);
     EXPECT_EQ(r.exitCode, 2) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
@@ -319,7 +323,8 @@ TEST(CliProbes, BadScenesAndFlags) {
       {"probes " + Quote(scene) + " --points 0,0,0 --coeffs 4 -o " + Quote(out), "--coeffs 4: must be 9, 16 or auto", 2},
       {"probes " + Quote(scene) + " --points 0,0,0 --sky " + Quote(dir / "nosky.exr") + " -o " + Quote(out), "nosky.exr': no such file", 1},
       {"probes " + Quote(scene) + " --points 0,0,0 --scene hall -o " + Quote(out), "--scene hall: no such scene (its scenes: 0)", 2},
-      {"probes " + Quote(scene) + " --bake " + Quote(dir / "badscene.json") + " -o " + Quote(out), "scene: must be a scene's index (0, 1, ...) or its name", 1},
+      {"probes " + Quote(scene) + " --bake " + Quote(dir / "badscene.json") + " -o " + Quote(out),
+       "scene: must be a scene's index (0, 1, ...) or its name", 1},
   };
   for (const Case& c : cases) {
     const auto r = RunProbebake(c.args);

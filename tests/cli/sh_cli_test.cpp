@@ -112,8 +112,8 @@ TEST(CliSh, PresetsRotationIrradianceAndWindows) {
     EXPECT_EQ(r.exitCode, 0) << flags << r.err;
     return JsonLines(r.out).at(0);
   };
-  for (ShConvention c : {ShConvention::Three, ShConvention::Filament, ShConvention::Unity, ShConvention::Godot,
-                         ShConvention::Babylon, ShConvention::ExtIbl}) {
+  for (ShConvention c :
+       {ShConvention::Three, ShConvention::Filament, ShConvention::Unity, ShConvention::Godot, ShConvention::Babylon, ShConvention::ExtIbl}) {
     const auto j = run(std::string("--convention ") + ShConventionName(c));
     const ShCoeffs want = ToConvention(raw, c);
     for (int i = 0; i < 9; ++i) EXPECT_NEAR(j["sh"][i][0].get<double>(), want.c[i][0], 1e-12) << ShConventionName(c) << i;
@@ -159,8 +159,7 @@ TEST(CliSh, BadInput) {
     std::string args, expect;
     int exitCode;
   };
-  const std::string square = dir / "square.exr", tiny = dir / "tiny.exr", nan = dir / "nan.exr", unknown = dir / "sky.xyz",
-                    huge = dir / "huge.exr";
+  const std::string square = dir / "square.exr", tiny = dir / "tiny.exr", nan = dir / "nan.exr", unknown = dir / "sky.xyz", huge = dir / "huge.exr";
   testing::WriteExrClaimingSize(huge, 200000, 100000);
   WriteConstantExr(square, 32, 32, 1.0f);
   WriteConstantExr(tiny, 1, 1, 1.0f);

@@ -55,7 +55,8 @@ TEST_F(ShardProbes, MergedShardsEqualTheOneProcessBake) {
   for (size_t c = 0; c < cases.size(); ++c) {
     const fs::path whole = dir / ("whole" + std::to_string(c));
     fs::create_directories(whole);
-    const auto one = RunProbebake(cases[c].args + " --preview " + Quote((whole / "room.png").string()) + " -o " + Quote((whole / "room.json").string()));
+    const auto one =
+        RunProbebake(cases[c].args + " --preview " + Quote((whole / "room.png").string()) + " -o " + Quote((whole / "room.json").string()));
     ASSERT_EQ(one.exitCode, 0) << one.err;
     const auto want = Files(whole);
     ASSERT_GE(want.size(), 3u);
@@ -90,7 +91,7 @@ TEST_F(ShardProbes, AShardHoldsRawProbesAndARerunWritesTheSameBytes) {
   EXPECT_EQ(text, testing::FileText(b));
   EXPECT_EQ(text.rfind("{\"probebake_part\":1,\"command\":\"probes\"", 0), 0u) << text.substr(0, 200);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + (124 - 2 + 2) / 3);  // header, probes 2, 5, ... of 124
-  EXPECT_NE(text.find("\"valid\":false"), std::string::npos);  // the raw result: invalid, not yet filled
+  EXPECT_NE(text.find("\"valid\":false"), std::string::npos);                    // the raw result: invalid, not yet filled
 }
 
 TEST_F(ShardProbes, ForeignMissingAndRefusedPartsAreNamed) {

@@ -40,8 +40,7 @@ TEST(HalfFloat, SameBitsAsImath) {
       if (std::isfinite(next) && (h & 0x7fff) != 0x7bff) in.push_back(0.5f * (f + next));  // the tie between them
     }
   }
-  for (float f : {65504.0f, 65519.99f, 65520.0f, 1e9f, -1e9f, 5.96e-8f, 2.98e-8f, 2.97e-8f, 1e-10f, INFINITY, -INFINITY, -0.0f})
-    in.push_back(f);
+  for (float f : {65504.0f, 65519.99f, 65520.0f, 1e9f, -1e9f, 5.96e-8f, 2.98e-8f, 2.97e-8f, 1e-10f, INFINITY, -INFINITY, -0.0f}) in.push_back(f);
   std::mt19937 rng(7);
   for (int k = 0; k < 1000000; ++k) {
     const float f = FromBits(uint32_t(rng()));

@@ -21,7 +21,7 @@ TEST(InputLimits, TheCapCountsEveryFaceAndComesFromTheFlagOrTheEnvironment) {
   DefaultLimits restore;
   SetMaxPixels(0);
   EXPECT_EQ(MaxPixels(), kDefaultMaxPixels);
-  EXPECT_NO_THROW(CheckPixelCount("a.exr", 16384, 8192));     // 2^27 exactly: the largest lat-long
+  EXPECT_NO_THROW(CheckPixelCount("a.exr", 16384, 8192));  // 2^27 exactly: the largest lat-long
   EXPECT_THROW(CheckPixelCount("a.exr", 16384, 8193), Error);
   EXPECT_THROW(CheckPixelCount("a.exr", 4096, 4096, 9), Error);  // 6 faces fit, 9 do not
   EXPECT_NO_THROW(CheckPixelCount("a.exr", 4096, 4096, 6));
@@ -30,8 +30,9 @@ TEST(InputLimits, TheCapCountsEveryFaceAndComesFromTheFlagOrTheEnvironment) {
     CheckPixelCount("sky.hdr", 36000, 18000);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "cannot read 'sky.hdr': the 36000x18000 image decodes to 648,000,000 texels, more than the limit of "
-                           "134,217,728 (raise it with --max-pixels or PROBEBAKE_MAX_PIXELS)");
+    EXPECT_STREQ(e.what(),
+                 "cannot read 'sky.hdr': the 36000x18000 image decodes to 648,000,000 texels, more than the limit of "
+                 "134,217,728 (raise it with --max-pixels or PROBEBAKE_MAX_PIXELS)");
   }
   SetMaxPixels(1000);
   EXPECT_EQ(std::string(std::getenv("PROBEBAKE_MAX_PIXELS")), "1000");  // what the plugin and probebake-bake read

@@ -139,7 +139,8 @@ TEST_P(TextureFormatTest, Ktx2CubeRoundTripAndIndependentReader) {
   EXPECT_EQ(back.metadata.at("probebake.layout"), "cube");
   EXPECT_EQ(back.metadata.at("KTXorientation"), "rd");
   const bool unsignedFormat = GetParam() != PixelFormat::Rgba16f && GetParam() != PixelFormat::Rgba32f;
-  const auto r = RunTexcheck("ktx2_check.mjs", path, std::string("--expect-dirs=3 --dir-levels=all") + (unsignedFormat ? " --dir-encoding=unorm" : ""));
+  const auto r =
+      RunTexcheck("ktx2_check.mjs", path, std::string("--expect-dirs=3 --dir-levels=all") + (unsignedFormat ? " --dir-encoding=unorm" : ""));
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("VALID"), std::string::npos) << r.out;
 }
@@ -151,14 +152,15 @@ TEST_P(TextureFormatTest, DdsCubeRoundTripAndIndependentReader) {
   WriteDds(path, tex);
   ExpectSameTexture(tex, ReadDds(path));
   const bool unsignedFormat = GetParam() != PixelFormat::Rgba16f && GetParam() != PixelFormat::Rgba32f;
-  const auto r = RunTexcheck("dds_check.mjs", path, std::string("--expect-dirs=3 --dir-levels=all") + (unsignedFormat ? " --dir-encoding=unorm" : ""));
+  const auto r =
+      RunTexcheck("dds_check.mjs", path, std::string("--expect-dirs=3 --dir-levels=all") + (unsignedFormat ? " --dir-encoding=unorm" : ""));
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;  // DirectXTex-clean header
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, TextureFormatTest,
-                         ::testing::Values(PixelFormat::Rgba16f, PixelFormat::Rgba32f, PixelFormat::B10g11r11,
-                                           PixelFormat::E5b9g9r9, PixelFormat::Rgba8Srgb),
+                         ::testing::Values(PixelFormat::Rgba16f, PixelFormat::Rgba32f, PixelFormat::B10g11r11, PixelFormat::E5b9g9r9,
+                                           PixelFormat::Rgba8Srgb),
                          [](const auto& info) { return std::string(Info(info.param).name); });
 
 TEST(Ktx2, CrossCheckWithKtxParseRuns) {
@@ -193,9 +195,7 @@ TEST(Ktx2, TwoDimensionalTexture) {
   EXPECT_EQ(RunTexcheck("ktx2_check.mjs", dir / "flat.ktx2").exitCode, 0);
 }
 
-void Truncate(const std::string& path, size_t keep) {
-  std::filesystem::resize_file(path, keep);
-}
+void Truncate(const std::string& path, size_t keep) { std::filesystem::resize_file(path, keep); }
 
 TEST(Ktx2, TruncatedAndHostileFilesFailWithTheFileName) {
   TempDir dir;

@@ -51,8 +51,7 @@ void Sample(const probebake::Texture& tex) {
   map.layout = tex.faceCount == 6 ? probebake::Layout::Cube : probebake::Layout::LatLong;
   map.faces = tex.levels[0];
   const probebake::EnvSampler sampler(map);
-  for (const probebake::Vec3& d : {probebake::Vec3(1, 0, 0), probebake::Vec3(0, -1, 0), probebake::Vec3(0.3, 0.4, -0.8)})
-    (void)sampler.Bilinear(d);
+  for (const probebake::Vec3& d : {probebake::Vec3(1, 0, 0), probebake::Vec3(0, -1, 0), probebake::Vec3(0.3, 0.4, -0.8)}) (void)sampler.Bilinear(d);
 }
 
 void Read(const std::string& path) {

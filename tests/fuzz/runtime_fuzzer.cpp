@@ -65,8 +65,8 @@ void UseAsProbeTexture(const uint8_t* data, size_t size, const std::string& base
   std::memcpy(dims, data + 20, 12);
   if (dims[0] == 0 || dims[1] == 0 || dims[2] == 0 || uint64_t(dims[0]) * dims[1] * dims[2] > (uint64_t(1) << 16)) return;
   probebake::fuzz::KeepsTheErrorContract<rt::Error>(base, [&] {
-    const std::vector<float> rgba = rt::ProbeTextures::ParseTexture(
-        std::string_view(reinterpret_cast<const char*>(data), size), base + ".ktx2", {int(dims[0]), int(dims[1]), int(dims[2])});
+    const std::vector<float> rgba = rt::ProbeTextures::ParseTexture(std::string_view(reinterpret_cast<const char*>(data), size), base + ".ktx2",
+                                                                    {int(dims[0]), int(dims[1]), int(dims[2])});
     for (size_t t = 0; t < rgba.size(); t += 4) RequireFinite({rgba[t], rgba[t + 1], rgba[t + 2]}, "a probe texture's texel");
   });
 }

@@ -17,7 +17,8 @@ namespace probebake {
 namespace {
 
 TEST(LobeConvolution, ConvergesToTheExactSumAsTheToleranceShrinks) {
-  const EnvMap base = Resample(testing::ReadSanitizedMap(testing::SourcePath("examples/courtyard.exr")), Layout::Cube, 24, 24);  // quadrants of 12, 6, 3, then 2 and 1
+  const EnvMap base = Resample(testing::ReadSanitizedMap(testing::SourcePath("examples/courtyard.exr")), Layout::Cube, 24,
+                               24);  // quadrants of 12, 6, 3, then 2 and 1
   const CubeTexelTree tree(base);
   for (LobeModel model : {LobeModel::Ggx, LobeModel::Phong, LobeModel::BlinnPhong}) {
     PrefilterOptions o;

@@ -58,7 +58,8 @@ TEST(Prefilter, WhiteFurnaceStaysConstantAtEveryLevel) {
       ASSERT_EQ(int(chain.size()), DefaultLevelCount(32));
       for (const EnvMap& level : chain)
         for (const Image& face : level.faces)
-          for (size_t t = 0; t < face.TexelCount(); ++t) ASSERT_NEAR(face.Data()[4 * t], 0.75, 1e-4) << LobeModelName(model) << " samples " << samples;
+          for (size_t t = 0; t < face.TexelCount(); ++t)
+            ASSERT_NEAR(face.Data()[4 * t], 0.75, 1e-4) << LobeModelName(model) << " samples " << samples;
     }
 }
 

@@ -222,9 +222,7 @@ std::vector<std::pair<uint32_t, std::vector<Vec3>>> OutputPolygons(Layout layout
 std::vector<Overlap> ReferenceOverlaps(int width, int height, Layout layout, int n) {
   const auto polygons = OutputPolygons(layout, n);
   std::vector<std::vector<Overlap>> each(polygons.size());
-  tbb::parallel_for(size_t(0), polygons.size(), [&](size_t k) {
-    OverlapWithLatLong(polygons[k].second, polygons[k].first, width, height, each[k]);
-  });
+  tbb::parallel_for(size_t(0), polygons.size(), [&](size_t k) { OverlapWithLatLong(polygons[k].second, polygons[k].first, width, height, each[k]); });
   std::vector<Overlap> result;
   for (const auto& e : each) result.insert(result.end(), e.begin(), e.end());
   return result;
@@ -261,8 +259,8 @@ TEST(ResampleExactArea, MatchesTheIndependentAreaAverageOnTheWholeCorpus) {
       const int f = int(t / (size_t(c.size) * c.size)), y = int(t / c.size % c.size), x = int(t % c.size);
       worstOut = std::max(worstOut, std::abs(out[t] / TexelSolidAngle(c.layout, c.size, c.size, f, x, y) - 1));
     }
-    std::printf("[figure] reference %dx%d -> %s %d: %zu overlaps, worst texel sum %.1e (input) %.1e (output)\n", w, h,
-                LayoutName(c.layout), c.size, o.size(), worstIn, worstOut);
+    std::printf("[figure] reference %dx%d -> %s %d: %zu overlaps, worst texel sum %.1e (input) %.1e (output)\n", w, h, LayoutName(c.layout), c.size,
+                o.size(), worstIn, worstOut);
     EXPECT_LT(worstIn, 1e-9);
     EXPECT_LT(worstOut, 1e-9);
     return o;
@@ -296,8 +294,8 @@ TEST(ResampleExactArea, MatchesTheIndependentAreaAverageOnTheWholeCorpus) {
       const ChannelIntegral e1 = IntegrateSphere(ours);
       double drift = 0;
       for (int ch = 0; ch < 3; ++ch) drift = std::max(drift, std::abs(e1.rgb[ch] / e0.rgb[ch] - 1));
-      std::printf("[figure] %s %dx%d -> %s %d: relative RMS vs exact area average %.2e, energy drift %.2e\n", m.name.c_str(),
-                  map.Width(), map.Height(), LayoutName(c.layout), c.size, rms, drift);
+      std::printf("[figure] %s %dx%d -> %s %d: relative RMS vs exact area average %.2e, energy drift %.2e\n", m.name.c_str(), map.Width(),
+                  map.Height(), LayoutName(c.layout), c.size, rms, drift);
       EXPECT_LT(rms, 1e-5) << m.name << " -> " << LayoutName(c.layout) << " " << c.size;
       EXPECT_LT(drift, 1e-5) << m.name << " -> " << LayoutName(c.layout) << " " << c.size;
       rmsAll.push_back(rms);

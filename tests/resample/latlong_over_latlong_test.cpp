@@ -34,8 +34,8 @@ TEST(LatLongOverLatLong, AgreesWithTheClippingRemapAndConservesEnergy) {
           worst = std::max(worst, std::abs(out.faces[0].Texel(i, j)[c] - clipped.sum[3 * o + c] / clipped.weight[o]) / 30000.0);
         }
     const ChannelIntegral e = IntegrateSphere(out);
-    std::printf("[figure] 64x32 -> latlong %dx%d: worst texel difference from the clipping %.1e of the brightest, energy drift %.1e\n", w, h,
-                worst, e.rgb[2] / energy.rgb[2] - 1.0);
+    std::printf("[figure] 64x32 -> latlong %dx%d: worst texel difference from the clipping %.1e of the brightest, energy drift %.1e\n", w, h, worst,
+                e.rgb[2] / energy.rgb[2] - 1.0);
     EXPECT_LT(worst, 1e-6) << w << "x" << h;
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(e.rgb[c] / energy.rgb[c], 1.0, 1e-7) << w << "x" << h << " channel " << c;
   }

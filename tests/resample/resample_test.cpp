@@ -23,8 +23,8 @@ struct Shape {
   Layout layout;
   int width, height;
 };
-const Shape kShapes[] = {{Layout::LatLong, 128, 64}, {Layout::Cube, 32, 32}, {Layout::MirrorBall, 96, 96},
-                         {Layout::Angular, 96, 96},  {Layout::Octahedral, 64, 64}};
+const Shape kShapes[] = {
+    {Layout::LatLong, 128, 64}, {Layout::Cube, 32, 32}, {Layout::MirrorBall, 96, 96}, {Layout::Angular, 96, 96}, {Layout::Octahedral, 64, 64}};
 
 EnvMap Fill(Layout layout, int w, int h, double (*f)(const Vec3&)) {
   EnvMap map = MakeEnvMap(layout, w, h);
@@ -144,8 +144,7 @@ TEST(Resample, BitIdenticalForAnyThreadCount) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
     two = Resample(src, Layout::Cube, 64, 64);
   }
-  for (int f = 0; f < 6; ++f)
-    ASSERT_EQ(std::memcmp(one.faces[f].Data(), two.faces[f].Data(), one.faces[f].TexelCount() * 16), 0) << "face " << f;
+  for (int f = 0; f < 6; ++f) ASSERT_EQ(std::memcmp(one.faces[f].Data(), two.faces[f].Data(), one.faces[f].TexelCount() * 16), 0) << "face " << f;
 }
 
 // ---- The real corpus at the default size: energy drift per conversion and round-trip error ----
@@ -184,17 +183,18 @@ TEST(ResampleAccuracy, CorpusThroughTheDefaultCube) {
     const EnvMap home = Resample(cube, Layout::LatLong, map.Width(), map.Height());
     back.push_back(MaxDrift(e1, IntegrateSphere(home)));
     rms.push_back(RelativeRms(map, home));
-    std::printf("[figure] %s cube %d -> latlong %dx%d: energy drift %.1e; round-trip relative RMS %.4f\n", m.name.c_str(), size,
-                map.Width(), map.Height(), back.back(), rms.back());
+    std::printf("[figure] %s cube %d -> latlong %dx%d: energy drift %.1e; round-trip relative RMS %.4f\n", m.name.c_str(), size, map.Width(),
+                map.Height(), back.back(), rms.back());
     EXPECT_LT(back.back(), 2e-3) << m.name;
     EXPECT_LT(rms.back(), 0.8) << m.name;
   }
   const auto [t50, tmax] = MedianAndWorst(there);
   const auto [b50, bmax] = MedianAndWorst(back);
   const auto [r50, rmax] = MedianAndWorst(rms);
-  std::printf("[figure] corpus, %zu maps, latlong -> cube (default size): energy drift median %.1e worst %.1e; %zu maps back to latlong: "
-              "energy drift median %.1e worst %.1e, round-trip relative RMS median %.3f worst %.3f\n",
-              there.size(), t50, tmax, back.size(), b50, bmax, r50, rmax);
+  std::printf(
+      "[figure] corpus, %zu maps, latlong -> cube (default size): energy drift median %.1e worst %.1e; %zu maps back to latlong: "
+      "energy drift median %.1e worst %.1e, round-trip relative RMS median %.3f worst %.3f\n",
+      there.size(), t50, tmax, back.size(), b50, bmax, r50, rmax);
 }
 
 // --quality fast: bilinear taps only. Against the exact footprint mean on every corpus map, at the
@@ -212,10 +212,10 @@ TEST(ResampleFast, CorpusNearTheExactMean) {
       const EnvMap quick = Resample(map, Layout::Cube, size, size, fast);
       const double rms = RelativeRms(exact, quick);
       const double drift = MaxDrift(IntegrateSphere(exact), IntegrateSphere(quick));
-      std::printf("[figure] %s %dx%d -> cube %d, fast: relative RMS vs exact %.4f, energy drift %.1e\n", m.name.c_str(),
-                  map.Width(), map.Height(), size, rms, drift);
+      std::printf("[figure] %s %dx%d -> cube %d, fast: relative RMS vs exact %.4f, energy drift %.1e\n", m.name.c_str(), map.Width(), map.Height(),
+                  size, rms, drift);
       (size == 16 ? reduced : atDefault).push_back(rms);
-      EXPECT_GT(rms, 0.0) << m.name;  // taps, not the exact path
+      EXPECT_GT(rms, 0.0) << m.name;                                      // taps, not the exact path
       EXPECT_LT(rms, size == 16 ? 0.15 : 0.25) << m.name << " " << size;  // worst: 0.075, 0.19 (sky)
       EXPECT_LT(drift, 0.05) << m.name << " " << size;
     }

@@ -38,8 +38,8 @@ AdaptiveProbeSet Synthetic() {
   };
   // Coarse to fine: cell (0,0,0) at level 0; (1,0,0) at level 1; (0,0,1) at level 1 with a level-2
   // cube and a level-3 cube inside that; (1,0,1) at level 1 with two level-2 cubes side by side.
-  const Brick bricks[] = {{0, {0, 0, 0}},   {1, {27, 0, 0}},  {1, {0, 0, 27}},  {1, {27, 0, 27}}, {2, {9, 0, 36}},
-                          {2, {27, 9, 27}}, {2, {36, 9, 27}}, {3, {12, 3, 39}}};
+  const Brick bricks[] = {{0, {0, 0, 0}},  {1, {27, 0, 0}},  {1, {0, 0, 27}},  {1, {27, 0, 27}},
+                          {2, {9, 0, 36}}, {2, {27, 9, 27}}, {2, {36, 9, 27}}, {3, {12, 3, 39}}};
   const int span[] = {27, 27, 9, 3};  // a brick's cube edge
   const int spacing[] = {27, 9, 3, 1};
   const auto n = a.IndirectionCells();
@@ -132,15 +132,18 @@ TEST(RuntimeAdaptiveSet, BrokenIndirectionFailsNamingTheField) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
   };
-  expectFailure([](nlohmann::json& s) { s["cell_level"][0] = 2; }, "cell_level");   // one brick named with two levels
-  expectFailure([](nlohmann::json& s) {                                             // all of the first brick's cells: now 4^3, overlapping the next
-    for (auto& l : s["cell_level"]) if (l == 0) l = 1;
-  }, "cell_first");
-  expectFailure([](nlohmann::json& s) { s["cell_level"][0] = 4; }, "cell_level");   // above max_level
-  expectFailure([](nlohmann::json& s) { s["cell_first"][1] = 9; }, "cell_first");   // a brick not following the one before
-  expectFailure([](nlohmann::json& s) { s["cells"][0] = 3; }, "cell_level");        // more cells than levels
-  expectFailure([](nlohmann::json& s) { s["subdivision"] = 2; }, "subdivision");    // not a power of 3
-  expectFailure([](nlohmann::json& s) { s["subdivision"] = 3; }, "cell_level");     // the level-3 brick is finer than it
+  expectFailure([](nlohmann::json& s) { s["cell_level"][0] = 2; }, "cell_level");  // one brick named with two levels
+  expectFailure(
+      [](nlohmann::json& s) {  // all of the first brick's cells: now 4^3, overlapping the next
+        for (auto& l : s["cell_level"])
+          if (l == 0) l = 1;
+      },
+      "cell_first");
+  expectFailure([](nlohmann::json& s) { s["cell_level"][0] = 4; }, "cell_level");  // above max_level
+  expectFailure([](nlohmann::json& s) { s["cell_first"][1] = 9; }, "cell_first");  // a brick not following the one before
+  expectFailure([](nlohmann::json& s) { s["cells"][0] = 3; }, "cell_level");       // more cells than levels
+  expectFailure([](nlohmann::json& s) { s["subdivision"] = 2; }, "subdivision");   // not a power of 3
+  expectFailure([](nlohmann::json& s) { s["subdivision"] = 3; }, "cell_level");    // the level-3 brick is finer than it
   expectFailure([](nlohmann::json& s) { s.erase("max_level"); }, "max_level");
 }
 

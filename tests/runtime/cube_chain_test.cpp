@@ -101,8 +101,10 @@ TEST(RuntimeCubeChain, BrokenChainsFailWithOneLineNamingTheFile) {
   TempDir dir;
   const std::string good = testing::FileText(Chain(dir, "good.ktx2", "--size 8"));
   const std::string latlong = dir / "latlong.ktx2";
-  ASSERT_EQ(testing::RunProbebake("convert " + Quote(testing::SourcePath("examples/courtyard.exr")) + " --to latlong --size 8 -q -o " +
-                                  Quote(latlong)).exitCode, 0);
+  ASSERT_EQ(
+      testing::RunProbebake("convert " + Quote(testing::SourcePath("examples/courtyard.exr")) + " --to latlong --size 8 -q -o " + Quote(latlong))
+          .exitCode,
+      0);
   auto put = [](std::string bytes, size_t at, uint32_t v) {
     std::memcpy(&bytes[at], &v, 4);
     return bytes;

@@ -117,7 +117,7 @@ Bake MakeBake(int coeffs, std::mt19937& rng) {
 std::vector<Vec3> SamplePoints(const ProbeSet& set, std::mt19937& rng) {
   std::vector<Vec3> points;
   for (size_t k = 0; k < set.Count(); ++k) points.push_back(set.Position(k));  // on the probes
-  std::uniform_real_distribution<double> u(-0.3, 1.3);                           // inside and outside the box
+  std::uniform_real_distribution<double> u(-0.3, 1.3);                         // inside and outside the box
   for (int k = 0; k < 40; ++k) points.push_back(set.min + Vec3(u(rng), u(rng), u(rng)) * (set.max - set.min) + Vec3(0, u(rng) - 0.5, 0));
   return points;
 }
@@ -187,8 +187,8 @@ TEST(RuntimeProbeFile, ReadsWhatTheBakerWritesInEveryPresetAndCount) {
           } else {  // the nearest valid point
             size_t best = 0;
             for (size_t k = 0; k < set.Count(); ++k)
-              if (bake.result.sets[s][k].valid && (!bake.result.sets[s][best].valid ||
-                                                   glm::length(set.points[k] - q) < glm::length(set.points[best] - q)))
+              if (bake.result.sets[s][k].valid &&
+                  (!bake.result.sets[s][best].valid || glm::length(set.points[k] - q) < glm::length(set.points[best] - q)))
                 best = k;
             want = bake.result.sets[s][best].sh;
           }
@@ -254,9 +254,8 @@ TEST(RuntimeProbeFile, CliBakesInEveryPresetGiveTheSameLight) {
   // filled) in raw, unity and ext-ibl with 16 coefficients: the bake is the same, so the runtime's
   // irradiance from each file must match lib/sh's from the raw file's coefficients.
   TempDir dir;
-  const std::string base = "probes " + Quote(testing::SourcePath("examples/room.gltf")) +
-                           " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:5,4,6 --sky " + Quote(testing::SourcePath("examples/courtyard.exr")) +
-                           " --rays 32 --coeffs 16 -q";
+  const std::string base = "probes " + Quote(testing::SourcePath("examples/room.gltf")) + " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:5,4,6 --sky " +
+                           Quote(testing::SourcePath("examples/courtyard.exr")) + " --rays 32 --coeffs 16 -q";
   for (const char* preset : {"raw", "unity", "ext-ibl"}) {
     const auto r = testing::RunProbebake(base + " --convention " + preset + " -o " + Quote(dir / (std::string(preset) + ".json")));
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -343,12 +342,17 @@ TEST(RuntimeProbeFile, BrokenFilesFailWithOneLineNamingTheFile) {
       {"count", [](std::string& j, std::string&) { Replace(j, "\"count\": 12", "\"count\": 13"); }, "sets[0]"},
       {"counts", [](std::string& j, std::string&) { Replace(j, "\"counts\": [\n    4", "\"counts\": [\n    -4"); }, "sets[0].counts"},
       {"kind", [](std::string& j, std::string&) { Replace(j, "\"kind\": \"grid\"", "\"kind\": \"cone\""); }, "sets[0].kind"},
-      {"kind_newline", [](std::string& j, std::string&) { Replace(j, "\"kind\": \"grid\"", "\"kind\": \"gr\\nid\""); }, "\"gr?id\" is not \"grid\", \"points\" or \"adaptive\""},
+      {"kind_newline", [](std::string& j, std::string&) { Replace(j, "\"kind\": \"grid\"", "\"kind\": \"gr\\nid\""); },
+       "\"gr?id\" is not \"grid\", \"points\" or \"adaptive\""},
       {"valid", [](std::string& j, std::string&) { Replace(j, "\"valid\": [\n   true", "\"valid\": [\n   1"); }, "probes.valid[0]"},
       {"missing", [](std::string& j, std::string&) { Replace(j, "\"probe_count\"", "\"probe_total\""); }, "probe_count: missing"},
       {"duplicate", [](std::string& j, std::string&) { Replace(j, "\"coeffs\": 9", "\"coeffs\": 9, \"coeffs\": 9"); }, "duplicate"},
       {"huge", [](std::string& j, std::string&) { Replace(j, "\"coeffs\": 9", "\"coeffs\": 1e999"); }, "out of range"},
-      {"deep", [](std::string& j, std::string&) { Replace(j, "\"coeffs\": 9", "\"deep\": " + std::string(100, '[') + std::string(100, ']') + ", \"coeffs\": 9"); }, "deeper"},
+      {"deep",
+       [](std::string& j, std::string&) {
+         Replace(j, "\"coeffs\": 9", "\"deep\": " + std::string(100, '[') + std::string(100, ']') + ", \"coeffs\": 9");
+       },
+       "deeper"},
   };
   for (const Case& c : cases) {
     const std::string path = BrokenFile(dir, c.name, c.edit);

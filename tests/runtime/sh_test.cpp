@@ -65,8 +65,8 @@ TEST(RuntimeSh, EveryPresetUndoneGivesTheBakersRadianceAndIrradiance) {
       const rt::ShCoeffs back = rt::ToRaw(ToRuntime(ToConvention(raw, preset)), *convention);
       const int kept = rt::RecoverableCoeffs(count, *convention);
       // Band 3 is lost only where the preset multiplies by Â_3 = 0.
-      const bool scaledByLobe = preset == ShConvention::Filament || preset == ShConvention::Unity || preset == ShConvention::Babylon ||
-                                preset == ShConvention::ExtIbl;
+      const bool scaledByLobe =
+          preset == ShConvention::Filament || preset == ShConvention::Unity || preset == ShConvention::Babylon || preset == ShConvention::ExtIbl;
       EXPECT_EQ(kept, scaledByLobe ? std::min(count, 9) : count) << ShConventionName(preset);
       ShCoeffs reference = raw;
       reference.count = kept;

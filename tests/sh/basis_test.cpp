@@ -26,10 +26,21 @@ TEST(ShBasis, TableOfConventions) {
   // The rounded table of CONVENTIONS.md, entry by entry, at a direction with no zero component.
   const Vec3 d = glm::normalize(Vec3{0.3, -0.5, 0.8});
   const double x = d.x, y = d.y, z = d.z;
-  const double table[16] = {0.282095, 0.488603 * y, 0.488603 * z, 0.488603 * x, 1.092548 * x * y, 1.092548 * y * z,
-                            0.315392 * (3 * z * z - 1), 1.092548 * x * z, 0.546274 * (x * x - y * y),
-                            0.590044 * y * (3 * x * x - y * y), 2.890611 * x * y * z, 0.457046 * y * (5 * z * z - 1),
-                            0.373176 * z * (5 * z * z - 3), 0.457046 * x * (5 * z * z - 1), 1.445306 * z * (x * x - y * y),
+  const double table[16] = {0.282095,
+                            0.488603 * y,
+                            0.488603 * z,
+                            0.488603 * x,
+                            1.092548 * x * y,
+                            1.092548 * y * z,
+                            0.315392 * (3 * z * z - 1),
+                            1.092548 * x * z,
+                            0.546274 * (x * x - y * y),
+                            0.590044 * y * (3 * x * x - y * y),
+                            2.890611 * x * y * z,
+                            0.457046 * y * (5 * z * z - 1),
+                            0.373176 * z * (5 * z * z - 3),
+                            0.457046 * x * (5 * z * z - 1),
+                            1.445306 * z * (x * x - y * y),
                             0.590044 * x * (x * x - 3 * y * y)};
   double v[16];
   EvalShBasis(d, 16, v);

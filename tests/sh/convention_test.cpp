@@ -50,8 +50,8 @@ const Fixture& BandTwoMap() {
 }
 
 // Checks consumer(coefficients, n) · scale = E(n) for every normal, per channel.
-void ExpectConsumerGivesIrradiance(ShConvention convention, double scale,
-                                   const std::function<ShRgb(const ShCoeffs&, const Vec3&)>& consumer, double tolerance = 3e-4) {
+void ExpectConsumerGivesIrradiance(ShConvention convention, double scale, const std::function<ShRgb(const ShCoeffs&, const Vec3&)>& consumer,
+                                   double tolerance = 3e-4) {
   const Fixture& f = BandTwoMap();
   const ShCoeffs stored = ToConvention(f.raw, convention);
   for (size_t k = 0; k < f.normals.size(); ++k) {
@@ -108,8 +108,15 @@ TEST(ShConvention, GodotLightmapProbes) {
   // Godot's lightmap probe irradiance (Ramamoorthi & Hanrahan's eq. 13 with c1 … c5) on L_i / π.
   ExpectConsumerGivesIrradiance(ShConvention::Godot, kPi, [](const ShCoeffs& c, const Vec3& n) {
     const double c1 = 0.429043, c2 = 0.511664, c3 = 0.743125, c4 = 0.886227, c5 = 0.247708;
-    const double w[9] = {c4, 2 * c2 * n.y, 2 * c2 * n.z, 2 * c2 * n.x, 2 * c1 * n.x * n.y, 2 * c1 * n.y * n.z,
-                         c3 * n.z * n.z - c5, 2 * c1 * n.x * n.z, c1 * (n.x * n.x - n.y * n.y)};
+    const double w[9] = {c4,
+                         2 * c2 * n.y,
+                         2 * c2 * n.z,
+                         2 * c2 * n.x,
+                         2 * c1 * n.x * n.y,
+                         2 * c1 * n.y * n.z,
+                         c3 * n.z * n.z - c5,
+                         2 * c1 * n.x * n.z,
+                         c1 * (n.x * n.x - n.y * n.y)};
     return Sum(c, w);
   });
 }

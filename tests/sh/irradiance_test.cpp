@@ -27,8 +27,7 @@ class BruteForceIrradiance {
         for (int i = 0; i < map.Width(); ++i) {
           const float* t = map.faces[face].Texel(i, j);
           const double w = omega.At(face, i, j);
-          texels_.push_back({TexelPointToDirection(map.layout, map.Width(), map.Height(), {face, i + 0.5, j + 0.5}),
-                             {w * t[0], w * t[1], w * t[2]}});
+          texels_.push_back({TexelPointToDirection(map.layout, map.Width(), map.Height(), {face, i + 0.5, j + 0.5}), {w * t[0], w * t[1], w * t[2]}});
         }
   }
   ShRgb At(const Vec3& n) const {
@@ -118,9 +117,10 @@ TEST(ShIrradiance, NineCoefficientsAgainstBruteForceOnRealMaps) {
       meanRel += e / ref / normals.size();
       maxRel = std::max(maxRel, e / ref);
     }
-    std::printf("[figure] %s: 9-coefficient irradiance vs brute force, 256 normals: error / flux (R&H): mean %.2f%%, max %.2f%%; "
-                "error / irradiance at the normal: mean %.2f%%, max %.2f%%\n",
-                std::filesystem::path(file).filename().c_str(), 100 * meanErr, 100 * maxErr, 100 * meanRel, 100 * maxRel);
+    std::printf(
+        "[figure] %s: 9-coefficient irradiance vs brute force, 256 normals: error / flux (R&H): mean %.2f%%, max %.2f%%; "
+        "error / irradiance at the normal: mean %.2f%%, max %.2f%%\n",
+        std::filesystem::path(file).filename().c_str(), 100 * meanErr, 100 * maxErr, 100 * meanRel, 100 * maxRel);
     EXPECT_LT(maxErr, maxK) << file;
     EXPECT_LT(meanErr, maxK / 3) << file;  // R&H's 3% average bound
   }

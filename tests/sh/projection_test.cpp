@@ -28,8 +28,11 @@ struct Shape {
   int w, h;
 };
 const Shape kShapes[] = {{Layout::Cube, 256, 256}, {Layout::LatLong, 1024, 512}};
-const Shape kAllShapes[] = {{Layout::Cube, 256, 256},      {Layout::LatLong, 1024, 512}, {Layout::MirrorBall, 512, 512},
-                            {Layout::Angular, 512, 512},   {Layout::Octahedral, 512, 512}};
+const Shape kAllShapes[] = {{Layout::Cube, 256, 256},
+                            {Layout::LatLong, 1024, 512},
+                            {Layout::MirrorBall, 512, 512},
+                            {Layout::Angular, 512, 512},
+                            {Layout::Octahedral, 512, 512}};
 
 TEST(ShProjection, QuadratureWeightsSumTo4PiAndStayCloseToTheSolidAngles) {
   for (const Shape& s : kAllShapes) {
@@ -43,8 +46,8 @@ TEST(ShProjection, QuadratureWeightsSumTo4PiAndStayCloseToTheSolidAngles) {
           sum += q.At(f, i, j);
           if (omega.At(f, i, j) > 0) worst = std::max(worst, std::abs(q.At(f, i, j) / omega.At(f, i, j) - 1));
         }
-    std::printf("[figure] quadrature weights of %s %dx%d: largest relative difference from the texel solid angle %.2e\n",
-                LayoutName(s.layout), s.w, s.h, worst);
+    std::printf("[figure] quadrature weights of %s %dx%d: largest relative difference from the texel solid angle %.2e\n", LayoutName(s.layout), s.w,
+                s.h, worst);
     EXPECT_NEAR(sum, kFourPi, 1e-10) << LayoutName(s.layout);
     EXPECT_LT(worst, 1e-3) << LayoutName(s.layout);  // cube corners: two edge terms
   }
@@ -64,13 +67,11 @@ TEST(ShProjection, BandLimitedMapGivesItsCoefficients) {
   }
 }
 
-
 ShCoeffs Zero(int count) {
   ShCoeffs z;
   z.count = count;
   return z;
 }
-
 
 TEST(ShProjection, ConstantGivesTwoRootPiTimesItself) {
   // L_0 = ∫ c Y_0 dω = 4π c / (2√π) = 2√π c; every other coefficient vanishes. Every layout: the
@@ -83,8 +84,7 @@ TEST(ShProjection, ConstantGivesTwoRootPiTimesItself) {
     want.c[0] = {2 * std::sqrt(kPi) * 1.5, 2 * std::sqrt(kPi) * 0.25, 2 * std::sqrt(kPi) * 3.0};
     const double e = MaxRelativeError(got, want);
     std::printf("[figure] constant from %s: max relative error %.2e\n", LayoutName(s.layout), e);
-    EXPECT_LT(e, IsDiscLayout(s.layout) ? 5e-5 : s.layout == Layout::Cube || s.layout == Layout::LatLong ? 1e-7 : 1e-5)
-        << LayoutName(s.layout);
+    EXPECT_LT(e, IsDiscLayout(s.layout) ? 5e-5 : s.layout == Layout::Cube || s.layout == Layout::LatLong ? 1e-7 : 1e-5) << LayoutName(s.layout);
   }
 }
 
@@ -105,7 +105,8 @@ TEST(ShProjection, EachBasisFunctionGivesItsOwnCoefficient) {
       worst[s.layout == Layout::Cube] = std::max(worst[s.layout == Layout::Cube], e);
       EXPECT_LT(e, s.layout == Layout::Cube ? 3e-6 : 1e-6) << LayoutName(s.layout) << " Y_" << i;
     }
-  std::printf("[figure] each basis function Y_0..Y_15 alone: worst max relative error latlong 1024x512 %.2e, cube 256x256 %.2e\n", worst[0], worst[1]);
+  std::printf("[figure] each basis function Y_0..Y_15 alone: worst max relative error latlong 1024x512 %.2e, cube 256x256 %.2e\n", worst[0],
+              worst[1]);
 }
 
 TEST(ShProjection, LinearGradient) {

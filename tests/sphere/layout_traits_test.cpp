@@ -23,7 +23,9 @@ TEST(LayoutTraits, NamesAndAliasesParseBackToTheirLayout) {
   for (Layout l : kAll) {
     EXPECT_EQ(ParseLayout(Traits(l).name), l);
     for (const char* alias : Traits(l).aliases)
-      if (alias) { EXPECT_EQ(ParseLayout(alias), l) << alias; }
+      if (alias) {
+        EXPECT_EQ(ParseLayout(alias), l) << alias;
+      }
   }
   EXPECT_EQ(ParseLayout("equirect"), Layout::LatLong);
   EXPECT_FALSE(ParseLayout("hcross"));  // a storage of formats/, not a layout
@@ -57,7 +59,9 @@ TEST(LayoutTraits, MappingFlagsHoldAtRandomPoints) {
       const TexelPoint p{int(unit(rng) * t.faces) % t.faces, 0.05 + 0.9 * unit(rng) * w, 0.05 + 0.9 * unit(rng) * h};
       if (t.disc && std::hypot(2.0 * p.x / w - 1.0, 2.0 * p.y / h - 1.0) > 0.95) continue;
       const Vec3 ray = t.toRay(w, h, p);
-      if (t.unitRays) { EXPECT_NEAR(glm::length(ray), 1.0, 1e-12) << t.name; }
+      if (t.unitRays) {
+        EXPECT_NEAR(glm::length(ray), 1.0, 1e-12) << t.name;
+      }
       const Vec3 d = glm::normalize(ray);
       const TexelPoint back = t.toTexel(w, h, d);
       EXPECT_EQ(back.face, p.face) << t.name;
@@ -82,7 +86,9 @@ TEST(LayoutTraits, SolidAngleFlagsAndDiscsHold) {
       for (int i = 0; i < w; ++i) {
         const double omega = t.texelSolidAngle(w, h, i, j);
         total += t.faces * omega;
-        if (t.rowSolidAngle) { EXPECT_EQ(omega, t.texelSolidAngle(w, h, 0, j)) << t.name; }
+        if (t.rowSolidAngle) {
+          EXPECT_EQ(omega, t.texelSolidAngle(w, h, 0, j)) << t.name;
+        }
       }
     EXPECT_NEAR(total, 4.0 * kPi, 1e-9) << t.name;
     // A disc's corner texel lies outside the disc; no other layout has texels outside its domain.

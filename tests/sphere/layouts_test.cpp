@@ -51,8 +51,7 @@ TEST_P(LayoutTest, DirectionToTexelToDirection) {
     const double tolerance = layout == Layout::MirrorBall ? kMirrorBallRoundTripTolerance
                              : layout == Layout::LatLong  ? kLatLongRoundTripTolerance
                                                           : kRoundTripTolerance;
-    ASSERT_NEAR(glm::length(back - d), 0.0, tolerance)
-        << "dir " << d << " -> (" << p.face << ", " << p.x << ", " << p.y << ") -> " << back;
+    ASSERT_NEAR(glm::length(back - d), 0.0, tolerance) << "dir " << d << " -> (" << p.face << ", " << p.x << ", " << p.y << ") -> " << back;
   }
 }
 
@@ -110,14 +109,14 @@ TEST_P(LayoutTest, JacobianIntegratesToTexelSolidAngle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, LayoutTest,
-                         ::testing::Values(LayoutCase{Layout::LatLong, 64, 32}, LayoutCase{Layout::LatLong, 37, 19},
-                                           LayoutCase{Layout::Cube, 16, 16}, LayoutCase{Layout::Cube, 15, 15},
-                                           LayoutCase{Layout::MirrorBall, 64, 64}, LayoutCase{Layout::MirrorBall, 33, 33},
-                                           LayoutCase{Layout::Angular, 64, 64}, LayoutCase{Layout::Angular, 33, 33},
-                                           LayoutCase{Layout::Octahedral, 32, 32}, LayoutCase{Layout::Octahedral, 17, 17}),
+                         ::testing::Values(LayoutCase{Layout::LatLong, 64, 32}, LayoutCase{Layout::LatLong, 37, 19}, LayoutCase{Layout::Cube, 16, 16},
+                                           LayoutCase{Layout::Cube, 15, 15}, LayoutCase{Layout::MirrorBall, 64, 64},
+                                           LayoutCase{Layout::MirrorBall, 33, 33}, LayoutCase{Layout::Angular, 64, 64},
+                                           LayoutCase{Layout::Angular, 33, 33}, LayoutCase{Layout::Octahedral, 32, 32},
+                                           LayoutCase{Layout::Octahedral, 17, 17}),
                          [](const auto& info) {
-                           return std::string(LayoutName(info.param.layout)) + "_" + std::to_string(info.param.width) +
-                                  "x" + std::to_string(info.param.height);
+                           return std::string(LayoutName(info.param.layout)) + "_" + std::to_string(info.param.width) + "x" +
+                                  std::to_string(info.param.height);
                          });
 
 // ---- The fixed points CONVENTIONS.md names -------------------------------------------------

@@ -83,8 +83,7 @@ TEST(Sampler, LatLongSeamAndPolesAreContinuous) {
   }
   // Through each pole along many great circles.
   for (double pole : {-1.0, 1.0})
-    for (double phi = 0.0; phi < kPi; phi += 0.1)
-      ExpectContinuousAcross(s, {0, pole, 0}, {std::cos(phi), 0, std::sin(phi)}, "lat-long pole");
+    for (double phi = 0.0; phi < kPi; phi += 0.1) ExpectContinuousAcross(s, {0, pole, 0}, {std::cos(phi), 0, std::sin(phi)}, "lat-long pole");
 }
 
 TEST(Sampler, OctahedralFoldIsContinuous) {

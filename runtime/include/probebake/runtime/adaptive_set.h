@@ -23,7 +23,7 @@ inline constexpr int kMaxAdaptiveLevel = 3;
 struct AdaptiveIndirection {
   Vec3 min{0, 0, 0}, max{0, 0, 0};
   std::array<int, 3> cells{1, 1, 1};  // coarse cells per axis
-  int subdivision = 1;                 // indirection cells per coarse cell along each axis
+  int subdivision = 1;                // indirection cells per coarse cell along each axis
   int maxLevel = 0;
   std::vector<uint8_t> level;   // per indirection cell, i fastest, then j, then k
   std::vector<uint32_t> first;  // per indirection cell: its brick's first probe, counted from the set's first

@@ -33,7 +33,7 @@ class CubeChain {
 
   int Size() const { return size_; }  // level 0's face edge
   int Levels() const { return int(levels_.size()); }
-  int LevelSize(int level) const;  // max(1, Size() >> level); throws Error for a level not in the chain
+  int LevelSize(int level) const;        // max(1, Size() >> level); throws Error for a level not in the chain
   bool IsHalf() const { return half_; }  // RGBA16F (else RGBA32F)
   const std::map<std::string, std::string>& KeyValues() const { return keyValues_; }
 

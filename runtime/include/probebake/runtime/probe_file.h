@@ -37,7 +37,7 @@ struct ProbeSetInfo {
   Vec3 min{0, 0, 0}, max{0, 0, 0};
   std::array<int, 3> counts{1, 1, 1};
   Vec3 spacing{0, 0, 0};
-  std::vector<Vec3> points;  // point list only, as requested (the final positions are in ProbeInfo)
+  std::vector<Vec3> points;      // point list only, as requested (the final positions are in ProbeInfo)
   AdaptiveIndirection adaptive;  // adaptive only (adaptive_set.h): its probes are the bricks
 };
 
