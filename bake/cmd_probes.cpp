@@ -12,6 +12,7 @@
 #include "bake/command.h"
 #include "bake/enum_flags.h"
 #include "bake/forward.h"
+#include "bake/point_list_flag.h"
 #include "bake/scene_flags.h"
 #include "bake/shard_flag.h"
 #include "probebake/core/error.h"

@@ -54,7 +54,4 @@ struct BakeDescription {
 // Reads a description; errors name the file and the key.
 BakeDescription ReadBakeDescription(const std::string& path);
 
-// "x,y,z;x,y,z" (the --points flag).
-std::vector<Vec3> ParsePointList(const std::string& text);
-
 }  // namespace probebake

@@ -124,7 +124,7 @@ class Loader {
       if (name == sceneChoice_ || std::to_string(k) == sceneChoice_) return int(k);
       known += (k ? ", " : "") + std::to_string(k) + (name.empty() ? "" : " '" + name + "'");
     }
-    throw UsageError("cannot read '" + path_ + "': --scene " + sceneChoice_ + ": no such scene (" +
+    throw UsageError("cannot read '" + path_ + "': no scene '" + sceneChoice_ + "' (" +
                      (known.empty() ? std::string("the file has no scenes") : "its scenes: " + known) + ")");
   }
 

@@ -290,7 +290,7 @@ TEST(GltfFeatures, SceneChoosesAmongSeveralScenesByIndexOrName) {
     LoadGltfScene(path, "medium");
     ADD_FAILURE() << "no error for an unknown scene";
   } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("--scene medium: no such scene (its scenes: 0 'small', 1 'big')"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no scene 'medium' (its scenes: 0 'small', 1 'big')"), std::string::npos) << e.what();
   }
   j.erase("scene");
   EXPECT_EQ(LoadGltfScene(Write(dir / "first.gltf", j)).scene.PlacedTriangleCount(), 2u) << "no default scene: the first";

@@ -322,7 +322,7 @@ TEST(CliProbes, BadScenesAndFlags) {
       {"probes " + Quote(scene) + " --grid 0,0,0:1,1,1:100000,100000,1000 -o " + Quote(out), "probes need about", 1},
       {"probes " + Quote(scene) + " --points 0,0,0 --coeffs 4 -o " + Quote(out), "--coeffs 4: must be 9, 16 or auto", 2},
       {"probes " + Quote(scene) + " --points 0,0,0 --sky " + Quote(dir / "nosky.exr") + " -o " + Quote(out), "nosky.exr': no such file", 1},
-      {"probes " + Quote(scene) + " --points 0,0,0 --scene hall -o " + Quote(out), "--scene hall: no such scene (its scenes: 0)", 2},
+      {"probes " + Quote(scene) + " --points 0,0,0 --scene hall -o " + Quote(out), "no scene 'hall' (its scenes: 0)", 2},
       {"probes " + Quote(scene) + " --bake " + Quote(dir / "badscene.json") + " -o " + Quote(out),
        "scene: must be a scene's index (0, 1, ...) or its name", 1},
   };
