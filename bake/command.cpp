@@ -15,13 +15,13 @@ namespace {
 
 // "[4..16777216]" for --help.
 std::string RangeText(double lo, double hi) {
-  const std::string t = LimitText({"", "", lo, hi});  // "must be between LO and HI"
+  const std::string t = LimitText({lo, hi});  // "must be between LO and HI"
   const size_t from = t.find("between ") + 8, sep = t.find(" and ");
   return "[" + t.substr(from, sep - from) + ".." + t.substr(sep + 5) + "]";
 }
 
 CLI::Validator NumberCheck(double lo, double hi, bool zeroToo) {
-  const SettingLimit limit{"", "", lo, hi};
+  const SettingLimit limit{lo, hi};
   const std::string text = (zeroToo ? "must be 0 or " : "") + LimitText(limit).substr(zeroToo ? 8 : 0);
   return CLI::Validator(
       [=](std::string& value) -> std::string {
