@@ -189,4 +189,5 @@ def main():
     print("kernel_seconds=%.6f" % kernel)
 
 
-main()
+if __name__ == "__main__":  # tests/bench/cycles_capture.py imports build_scene
+    main()

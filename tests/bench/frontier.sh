@@ -15,14 +15,17 @@
 #   irradiance   against the exact cosine convolution of a 128² exact cube
 #   probes       against a converged bake (ours at 262,144 rays, checked by Cycles at 256 samples a
 #                pixel): RMS over coefficients relative to L_0, RMS over four probes of the example room
+#   capture      against a converged capture (ours at 4096 samples a texel, checked by Cycles at 256
+#                samples a pixel): the relative RMS over the 64² cube
 # Every tool reads the same input: the map with negatives clamped, through Radiance RGBE (cmft reads
 # .hdr) and back to a float EXR, so no tool is handed more precision than another.
 # Environment:
 #   FRONTIER_MODE=tiny   one small map, two points per curve, no peers (the ctest; seconds)
 #   FRONTIER_RUNS=N      runs per point (default 3; tiny 1)
 #   FRONTIER_CYCLES_RUNS=N  runs per Cycles point (default 1)
-#   FRONTIER_SECTIONS="maps probes stability"  the parts to run (default all three): the map methods
-#                        (convert, sh, prefilter, irradiance), probes against Cycles, stability
+#   FRONTIER_SECTIONS="maps probes capture stability"  the parts to run (default all four): the map
+#                        methods (convert, sh, prefilter, irradiance), probes against Cycles, capture
+#                        against Cycles, stability
 #   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (courtyard, sunset, studio,
 #                        forest and sun30k, the courtyard with a one-texel 30,000-nit sun)
 #   OLD_PROBEBAKE=PATH   another build's probebake as a baseline curve (e.g. /work/main/build/probebake)
@@ -34,8 +37,9 @@
 #                        4, 9 or 16, prints "kernel_seconds=S" (the projection alone) and writes
 #                        GRID: "128 64\n", then "r g b" per texel of a 128×64 lat-long, rows top
 #                        first, its reconstruction (EvalSHSum) at ImageXToPhi/ImageYToTheta of each
-#   BLENDER=PATH         Blender with Cycles (Debian: blender 3.4), the peer of `probes`; found on PATH if
-#                        unset; tests/bench/cycles_probe.py sets the scene up as probebake bakes it
+#   BLENDER=PATH         Blender with Cycles (Debian: blender 3.4), the peer of `probes` and `capture`;
+#                        found on PATH if unset; tests/bench/cycles_probe.py sets the scene up as
+#                        probebake bakes it, tests/bench/cycles_capture.py renders it into a cube
 # A peer that is not found is skipped with a message naming its variable.
 set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -46,7 +50,7 @@ pb=$build/probebake
 fm=$build/tests/bench/frontier_measure
 [ -x "$pb" ] && [ -x "$fm" ] || { echo "frontier.sh: $pb or $fm is missing: build the project first" >&2; exit 1; }
 if [ "$mode" = tiny ]; then runs=${FRONTIER_RUNS:-1}; else runs=${FRONTIER_RUNS:-3}; fi
-sections=${FRONTIER_SECTIONS:-maps probes stability}
+sections=${FRONTIER_SECTIONS:-maps probes capture stability}
 want() { case " $sections " in *" $1 "*) return 0 ;; esac; return 1; }
 mkdir -p "$out"
 work=$(mktemp -d)
@@ -320,6 +324,46 @@ if want probes; then
     done
   fi
   run_jobs room
+fi
+
+# --- capture against Cycles: a reflection probe of the example room ------------------------------
+# One reflection probe at the room's centre (0, 1.5, 0) under the same sky as the probes (negatives
+# clamped, float EXR), 2 bounces, the spot light left out of both (as above), a cube of 64² faces.
+# Ours: `capture --samples N` (a stratified grid of N rays over each texel); Cycles (BLENDER,
+# tests/bench/cycles_capture.py): six 90° perspective renders in CONVENTIONS.md's face orientation
+# at S samples a pixel, a box filter of one pixel (a pixel is a face texel, averaged over the face
+# coordinates as ours is). The reference is our capture at 4096 samples under another seed (the
+# same seed would trace the same paths as the first samples of every point); the error is
+# frontier_measure levels (relative RMS over the cube, solid-angle weighted) against it. Kernel
+# times: ours the capture job's own time (`-v`: the scene's load, the capture and the write),
+# Cycles' its six renders alone. Cycles' most converged point is the check of the reference.
+if want capture; then
+  room=$here/examples/room.gltf
+  csky=$work/capture_sky.exr
+  "$pb" convert "$here/examples/courtyard.exr" --negative zero --format float -o "$csky" -q
+  if [ "$mode" = tiny ]; then
+    csize=8; capture_samples="1 16"; capture_ref=256
+  else
+    csize=64; capture_samples="1 4 16 64 256 1024"; capture_ref=4096
+  fi
+  capture() {  # SAMPLES PREFIX [SEED]: the command, which prints the job's own time (-v) as its kernel time
+    printf "%s\n" "'$pb' capture '$room' --sky '$csky' --exclude spot --at 0,1.5,0 --bounces 2 --seed ${3:-1} --size $csize --samples $1 --to faces -o '$2.exr' -v 2> '$2.log' && sed -n 's/^probebake capture: \([0-9.e+-]*\) s.*/kernel_seconds=\1/p' '$2.log'"
+  }
+  sh -c "$(capture $capture_ref "$work/capture_ref" 2)" > /dev/null
+  for n in $capture_samples; do
+    # 1024 samples take as long as all the others together: one run
+    r=; [ "$n" -ge 1024 ] && r=1
+    job capture probebake "samples $n" "" "$(capture "$n" "$work/capture$n")" "'$fm' levels '$work/capture${n}_px.exr' '$work/capture_ref_px.exr'" "$r"
+  done
+  if [ -n "$blender" ]; then
+    # samples a pixel; the last, the most converged, checks the reference. One run each (FRONTIER_CYCLES_RUNS)
+    for spp in 1 4 16 64 256; do
+      job capture cycles "$spp spp" "" \
+        "'$blender' -b --factory-startup --python-exit-code 1 --python '$here/tests/bench/cycles_capture.py' -- --gltf '$room' --sky '$csky' --no-lights --bounces 2 --at 0,1.5,0 --width $csize --samples $spp --seed 1 --threads 2 --out '$work/cyccap$spp'" \
+        "'$fm' levels '$work/cyccap${spp}_px.exr' '$work/capture_ref_px.exr'" "${FRONTIER_CYCLES_RUNS:-1}"
+    done
+  fi
+  run_jobs room-capture
 fi
 
 # --- stability: inputs where methods fail (README "Speed against accuracy") ---------------------

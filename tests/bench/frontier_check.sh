@@ -48,6 +48,9 @@ awk -F, '$1 == "prefilter-ggx" && $5 == 2 { e[$3] = $9 } END { exit !(e["--sampl
 # probes: the error against the 4096-ray reference falls with the rays, and the bake reports its time
 awk -F, '$1 == "probes" { e[$3] = $9; k[$3] = $8 } END { exit !(e["rays 256"] < e["rays 64"] && e["rays 64"] < 1 && k["rays 64"] > 0) }' "$csv" ||
   fail "probes: the error at 256 rays is not below the error at 64, or no kernel time"
+# capture: the error against the 256-sample reference falls with the samples, and the job reports its time
+awk -F, '$1 == "capture" { e[$3] = $9; k[$3] = $8 } END { exit !(e["samples 16"] < e["samples 1"] && e["samples 1"] < 2 && k["samples 1"] > 0) }' "$csv" ||
+  fail "capture: the error at 16 samples is not below the error at 1, or no kernel time"
 # the failure cases fail where the README says, and the defaults hold: unwindowed SH rings below
 # zero, the auto window does not; the unfiltered sampler's brightest texel is above the filtered
 # one's, and the default convolution keeps every texel within 5% of the exact one (no speckles)
