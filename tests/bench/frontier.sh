@@ -350,20 +350,22 @@ if want capture; then
     printf "%s\n" "'$pb' capture '$room' --sky '$csky' --exclude spot --at 0,1.5,0 --bounces 2 --seed ${3:-1} --size $csize --samples $1 --to faces -o '$2.exr' -v 2> '$2.log' && sed -n 's/^probebake capture: \([0-9.e+-]*\) s.*/kernel_seconds=\1/p' '$2.log'"
   }
   sh -c "$(capture $capture_ref "$work/capture_ref" 2)" > /dev/null
+  # ours and Cycles' points interleaved, so that each round alternates them; Cycles: samples a
+  # pixel, the last (the most converged) the check of the reference, one run each
+  # (FRONTIER_CYCLES_RUNS); our 1024 samples take as long as all our other points together: one run
+  cycles_spp="1 4 16 64 256"
+  [ -n "$blender" ] || cycles_spp=
   for n in $capture_samples; do
-    # 1024 samples take as long as all the others together: one run
     r=; [ "$n" -ge 1024 ] && r=1
     job capture probebake "samples $n" "" "$(capture "$n" "$work/capture$n")" "'$fm' levels '$work/capture${n}_px.exr' '$work/capture_ref_px.exr'" "$r"
+    case " $cycles_spp " in *" $n "*) ;; *) continue ;; esac
+    job capture cycles "$n spp" "" \
+      "'$blender' -b --factory-startup --python-exit-code 1 --python '$here/tests/bench/cycles_capture.py' -- --gltf '$room' --sky '$csky' --no-lights --bounces 2 --at 0,1.5,0 --width $csize --samples $n --seed 1 --threads 2 --out '$work/cyccap$n'" \
+      "'$fm' levels '$work/cyccap${n}_px.exr' '$work/capture_ref_px.exr'" "${FRONTIER_CYCLES_RUNS:-1}"
   done
-  if [ -n "$blender" ]; then
-    # samples a pixel; the last, the most converged, checks the reference. One run each (FRONTIER_CYCLES_RUNS)
-    for spp in 1 4 16 64 256; do
-      job capture cycles "$spp spp" "" \
-        "'$blender' -b --factory-startup --python-exit-code 1 --python '$here/tests/bench/cycles_capture.py' -- --gltf '$room' --sky '$csky' --no-lights --bounces 2 --at 0,1.5,0 --width $csize --samples $spp --seed 1 --threads 2 --out '$work/cyccap$spp'" \
-        "'$fm' levels '$work/cyccap${spp}_px.exr' '$work/capture_ref_px.exr'" "${FRONTIER_CYCLES_RUNS:-1}"
-    done
-  fi
   run_jobs room-capture
+  # time to the same error, ours interpolated on our curve at each Cycles point's error
+  if [ -n "$cycles_spp" ]; then "${PYTHON:-/usr/bin/python3}" "$here/tests/bench/capture_ratios.py" "$csv" > "$out/capture_ratios.md"; fi
 fi
 
 # --- stability: inputs where methods fail (README "Speed against accuracy") ---------------------
