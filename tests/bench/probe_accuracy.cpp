@@ -32,9 +32,35 @@ double Median(std::vector<double> v) {
 }
 double Worst(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
+// The reference bake of one map and scene: read from PROBE_ACCURACY_REFERENCES (a folder) when
+// a run has stored it there, else baked (and stored, when the folder is named).
+std::vector<BakedProbe> Reference(const BakeWorld& world, const ProbeSet& set, const ProbeBakeSettings& s, const std::string& key) {
+  const char* folder = std::getenv("PROBE_ACCURACY_REFERENCES");
+  const std::string path = folder ? std::string(folder) + "/" + key + "-" + std::to_string(s.rays) + ".bin" : "";
+  std::vector<BakedProbe> probes(set.Count());
+  if (FILE* f = folder ? std::fopen(path.c_str(), "rb") : nullptr) {
+    bool ok = true;
+    for (BakedProbe& p : probes) {
+      p.sh.count = 9;
+      for (int i = 0; i < 9; ++i) ok = ok && std::fread(p.sh.c[i].data(), sizeof(double), 3, f) == 3;
+    }
+    std::fclose(f);
+    if (ok) return probes;
+  }
+  probes = BakeProbes(world, {set}, s).sets[0];
+  if (FILE* f = folder ? std::fopen(path.c_str(), "wb") : nullptr) {
+    for (const BakedProbe& p : probes)
+      for (int i = 0; i < 9; ++i) std::fwrite(p.sh.c[i].data(), sizeof(double), 3, f);
+    std::fclose(f);
+  }
+  return probes;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The room's reference converges slower (its sunlit patches and the lamps through its opening):
+  // 4× the city's rays.
   const int referenceRays = argc > 1 ? std::atoi(argv[1]) : 65536;
   const int cacheRays = argc > 2 ? std::atoi(argv[2]) : ProbeBakeSettings{}.cacheRays;
   const std::string only = argc > 3 ? "," + std::string(argv[3]) + "," : "";
@@ -51,10 +77,12 @@ int main(int argc, char** argv) {
       const std::vector<Vec3> points = scene == 0 ? testing::CityProbes() : testing::FlatProbes();
       const ProbeSet set = ProbeSet::Points(points);
       ProbeBakeSettings s;
-      s.rays = referenceRays;
+      s.rays = scene == 0 ? referenceRays : 4 * referenceRays;
       s.seed = 99;
       s.cacheRays = 0;
-      const auto reference = BakeProbes(w.world, {set}, s).sets[0];
+      s.guideRays = false;  // uniform rays: a reference that does not share the guide's errors
+      const auto reference = Reference(w.world, set, s, c.name + (scene == 0 ? "-city" : "-flat"));
+      s.guideRays = std::getenv("PROBE_ACCURACY_UNGUIDED") == nullptr;
       std::vector<double> errors, plain;
       s.rays = 1024;
       s.cacheRays = cacheRays;
