@@ -43,16 +43,6 @@ instead by shadow rays from the probe drawn over them alone, a quarter as many a
 probe with a clear view of the sky gives the map's own projection at any ray count, and a sun is
 never missed or hit by chance.
 
-The rays are guided (from 256 rays per probe up; fewer are all uniform): a quarter of them, every
-fourth point of the spiral set, are a uniform pilot; what each pilot ray added is recorded in a
-coarse map of the probe's sphere (about two pilot rays a cell), and the other three quarters are
-drawn from that map mixed half and half with the uniform density, so that more of them go where
-the probe sees the most light (a sunlit patch of floor, a lamp seen through an opening), each
-weighted by 1/density (never more than twice a uniform ray's weight). The pilot's estimate and the
-guided one are combined with fixed weights (a quarter and three quarters), so the estimate stays
-unbiased; the noise estimate is the spread of groups of each. A probe whose pilot sees only sky
-(or nothing) casts the rest of its spiral set uniformly, as before.
-
 Probes that come out exactly black (L0 = 0 in every channel: no light reached them) are counted
 in one warning, per probe set; a single-sided surface around the scene that blocks the sky is
 the usual cause.

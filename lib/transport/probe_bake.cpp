@@ -1,17 +1,13 @@
 #include "probebake/transport/probe_bake.h"
 
 #include <glm/mat3x3.hpp>
-#include <glm/matrix.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <optional>
 #include <limits>
-#include <span>
 
 #include "probebake/transport/invalid_fill.h"
-#include "probebake/transport/probe_guide.h"
 #include "probebake/transport/surface_cache.h"
 #include "probebake/trace/ray_tracer_detail.h"
 #include "probebake/core/error.h"
@@ -21,8 +17,6 @@
 
 namespace probebake {
 namespace {
-
-const double kGoldenAngle = kPi * (3.0 - std::sqrt(5.0));  // the spherical Fibonacci set's turn per point
 
 // A uniformly random rotation (Shoemake 1992: a unit quaternion from three uniforms).
 glm::dmat3 RandomRotation(Rng& rng) {
@@ -43,15 +37,6 @@ double BackFaceFraction(const BakeWorld& world, const Vec3& p, int rays, Rng& rn
   int back = 0;
   for (size_t k = 0; k < hits.size(); ++k) back += hits[k].hit && glm::dot(world.tracer->GeometricNormal(hits[k]), queries[k].direction) > 0.0;
   return double(back) / rays;
-}
-
-// A direction's place along a Morton curve over the octahedral map (1024² cells).
-uint32_t OctahedralMorton(const Vec3& d) {
-  const Vec2 uv = DirectionToOctahedral(d);
-  const uint32_t x = std::min(1023u, uint32_t(uv.x * 1024.0)), y = std::min(1023u, uint32_t(uv.y * 1024.0));
-  uint32_t m = 0;
-  for (int b = 0; b < 10; ++b) m |= ((x >> b) & 1u) << (2 * b) | ((y >> b) & 1u) << (2 * b + 1);
-  return m;
 }
 
 struct ProbeTask {
@@ -124,75 +109,6 @@ struct SkyView {
   }
 };
 
-double Luminance(const Vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
-
-// Guiding pays only with a pilot large enough to find something: below this many rays every ray
-// is uniform (as the tests' 16- and 64-ray bakes and the relocation tests are).
-constexpr int kLeastGuidedRays = 256;
-// The guide's uniform share a (probe_guide.h): the guided rays' weights stay under 4π / a.
-const double kGuideUniformShare = std::getenv("PB_GUIDE_A") ? std::atof(std::getenv("PB_GUIDE_A")) : 0.5;
-// The guided rays' share of the estimate; the pilot's (uniform) estimate takes the rest. Fixed,
-// not chosen from the rays, so the combination stays unbiased.
-const double kGuidedShare = std::getenv("PB_GUIDE_SHARE") ? std::atof(std::getenv("PB_GUIDE_SHARE")) : 0.75;
-
-// A probe's rays, in the order they are traced: the direction, its index along the spiral (its
-// noise group), its weight in the estimate (4π/N for a uniform ray, share / (M p) for a guided
-// one), its stream and what its path brought back.
-struct GuidedRays {
-  std::vector<Vec3> directions;
-  std::vector<uint32_t> spiralIndex;
-  std::vector<double> weights;
-  std::vector<Rng> rngs;
-  std::vector<ProbeRayResult> results;
-  void Add(const Vec3& d, uint32_t s, double w, uint64_t stream) {
-    directions.push_back(d);
-    spiralIndex.push_back(s);
-    weights.push_back(w);
-    rngs.emplace_back(stream);
-    results.emplace_back();
-  }
-  void Truncate(size_t n) {
-    directions.resize(n);
-    spiralIndex.resize(n);
-    weights.resize(n);
-    rngs.erase(rngs.begin() + std::ptrdiff_t(n), rngs.end());
-    results.resize(n);
-  }
-  // The rays from `first` on in the order of a curve over the sphere, as ProbeDirections orders
-  // its set (a wave's packets then hold rays that hit near each other).
-  void SortAlongCurve(size_t first) {
-    std::vector<std::pair<uint32_t, size_t>> order;
-    for (size_t k = first; k < directions.size(); ++k) order.emplace_back(OctahedralMorton(directions[k]), k);
-    std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    GuidedRays sorted = *this;
-    for (size_t i = 0; i < order.size(); ++i) {
-      const size_t to = first + i, from = order[i].second;
-      sorted.directions[to] = directions[from];
-      sorted.spiralIndex[to] = spiralIndex[from];
-      sorted.weights[to] = weights[from];
-      sorted.rngs[to] = rngs[from];
-    }
-    *this = std::move(sorted);
-  }
-};
-
-// L_0's luminance terms, summed by the groups whose spread is the noise estimate: the pilot's
-// four, the rest's three, the peak draws' four. Each part is the mean of its groups' own
-// estimates (k × a group's sum), so its variance is the groups' spread / k; the parts are
-// independent given the probe, so their variances add.
-struct NoiseGroups {
-  double pilot[4] = {0, 0, 0, 0}, rest[3] = {0, 0, 0}, peaks[4] = {0, 0, 0, 0};
-  double Sum() const { return Part(pilot, 4).first + Part(rest, 3).first + Part(peaks, 4).first; }
-  double Variance() const { return Part(pilot, 4).second + Part(rest, 3).second + Part(peaks, 4).second; }
-  // (sum, variance of the sum) of k groups' sums g_i: the estimates k g_i, their mean Σ g_i.
-  static std::pair<double, double> Part(const double* g, int k) {
-    double sum = 0, spread = 0;
-    for (int i = 0; i < k; ++i) sum += g[i];
-    for (int i = 0; i < k; ++i) spread += (k * g[i] - sum) * (k * g[i] - sum);
-    return {sum, spread / (k - 1) / k};
-  }
-};
-
 BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCache& cache, const ProbeSet& set, size_t index, uint64_t probeId,
                    const ProbeBakeSettings& settings, uint64_t& cast) {
   BakedProbe probe;
@@ -206,110 +122,54 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
   // groups whose spread is the noise estimate.
   int32_t backFaceSource = -1;  // of the last gather: the majority of its back-face hits' sources
   double cacheVariance = 0;     // of the estimate of ∫ L dω's luminance, from the cache's cells
-  auto gather = [&](const Vec3& at, ShCoeffs& sh, NoiseGroups& noise, int& backFaces, double& skyL0) {
+  auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces, double& skyL0) {
     ShAccumulator acc(settings.coeffs);
-    auto add = [&](const Vec3& d, const Vec3& radiance, double w, double& group) {
+    auto add = [&](const Vec3& d, const Vec3& radiance, double w, int group) {
       acc.Add(d, {radiance.x, radiance.y, radiance.z}, w);
-      group += w * Luminance(radiance);
+      groupL0[group] += w * (0.2126 * radiance.x + 0.7152 * radiance.y + 0.0722 * radiance.z);
     };
     Rng dirRng(StreamSeed(settings.seed, probeId, 0x5eedull));
     const ProbeDirectionSet directionSet = ProbeDirections(n, dirRng);
+    const std::vector<Vec3>& dirs = directionSet.directions;
+    std::vector<Rng> rngs;
+    rngs.reserve(n);
     const StreamSeeds pathSeeds(settings.seed, probeId);
-    // The rays, pilot first: every fourth point along the spiral (a good set on its own), in the
-    // set's order along its curve; then the rest of the set, or the guided rays that replace it.
-    GuidedRays rays;
-    for (int pass = 0; pass < 2; ++pass)
-      for (int k = 0; k < n; ++k)
-        if ((directionSet.spiralIndex[k] % 4 == 0) == (pass == 0))
-          rays.Add(directionSet.directions[k], directionSet.spiralIndex[k], kFourPi / n, pathSeeds(uint64_t(k) + 1));
-    const size_t pilot =
-        size_t(std::count_if(directionSet.spiralIndex.begin(), directionSet.spiralIndex.end(), [](uint32_t s) { return s % 4 == 0; }));
-    std::vector<int32_t> cellOf;
-    std::vector<double> cellWeight;
-    auto trace = [&](size_t first, size_t count) {
-      const std::span<const Vec3> dirs(rays.directions.data() + first, count);
-      const std::span<Rng> rngs(rays.rngs.data() + first, count);
-      const std::span<ProbeRayResult> results(rays.results.data() + first, count);
-      if (cache.Empty()) {
-        TraceProbeRays(world, at, dirs, rngs, results);
-      } else {
-        std::vector<int32_t> cells;
-        std::vector<double> weights;
-        cache.TraceProbeRays(world, at, dirs, rngs, results, cells, weights);
-        cellOf.insert(cellOf.end(), cells.begin(), cells.end());
-        cellWeight.insert(cellWeight.end(), weights.begin(), weights.end());
-      }
-    };
-    trace(0, pilot);
-    int pilotEscaped = 0;
-    for (size_t k = 0; k < pilot; ++k) pilotEscaped += rays.results[k].escaped;
-    const double pilotAlpha = double(pilotEscaped) / double(pilot);
-    // The term a ray adds (below) for visibility α of the sky: the guide learns its size.
-    auto term = [&](size_t k, double alpha, Vec3& radiance) {
-      const ProbeRayResult& r = rays.results[k];
-      Vec3 rest(0, 0, 0);
-      // The mean sky is needed by every term when 0 < α < 1, by none otherwise (its look-up was a
-      // tenth of the estimator's cost).
-      if (alpha > 0.0 && alpha < 1.0) rest = meanSky.At(sky.MapFrame(rays.directions[k]));
-      radiance = r.escaped ? (1.0 - alpha) * rest : r.radiance - alpha * rest;
-      return !r.escaped || alpha < 1.0;
-    };
-    bool guided = false;
-    if (settings.guideRays && n >= kLeastGuidedRays) {
-      const int pilotRays = int(pilot);
-      ProbeGuide guide(pilotRays);
-      const glm::dmat3 toLocal = glm::transpose(directionSet.rotation);
-      for (size_t k = 0; k < pilot; ++k) {
-        Vec3 radiance;
-        if (term(k, pilotAlpha, radiance)) guide.Record(toLocal * rays.directions[k], Luminance(glm::abs(radiance)));
-      }
-      static const double maxAlpha = std::getenv("PB_GUIDE_MAXALPHA") ? std::atof(std::getenv("PB_GUIDE_MAXALPHA")) : 1.0;
-      if (pilotAlpha <= maxAlpha && guide.Build(kGuideUniformShare)) {
-        guided = true;
-        rays.Truncate(pilot);
-        Rng shiftRng(StreamSeed(settings.seed, probeId, 0x9d1dull));
-        const double du = shiftRng.Uniform(), dv = shiftRng.Uniform();
-        const double m = double(n - pilot);
-        for (int s = 0; s < n; ++s) {
-          if (s % 4 == 0) continue;
-          const double u = (2.0 * s + 1.0) / (2.0 * n) + du, v = s * kGoldenAngle / kTwoPi + dv;
-          const ProbeGuide::Draw draw = guide.Warp(u - std::floor(u), v - std::floor(v));
-          rays.Add(directionSet.rotation * draw.local, uint32_t(s), kGuidedShare / (m * draw.pdf), pathSeeds(uint64_t(n) + uint64_t(s) + 1));
-        }
-        rays.SortAlongCurve(pilot);
-        for (size_t k = 0; k < pilot; ++k) rays.weights[k] *= (1.0 - kGuidedShare) * n / double(pilot);
-      }
-    }
-    trace(pilot, rays.directions.size() - pilot);
-    if (!cache.Empty()) {
-      for (size_t k = 0; k < cellWeight.size(); ++k) cellWeight[k] *= rays.weights[k];
-      cacheVariance = cache.CacheVariance(cellOf, cellWeight, 1.0);
+    for (int k = 0; k < n; ++k) rngs.emplace_back(pathSeeds(uint64_t(k) + 1));
+    std::vector<ProbeRayResult> results(n);
+    if (cache.Empty()) {
+      TraceProbeRays(world, at, dirs, rngs, results);
+    } else {
+      std::vector<int32_t> cellOf;
+      std::vector<double> cellWeight;
+      cache.TraceProbeRays(world, at, dirs, rngs, results, cellOf, cellWeight);
+      cacheVariance = cache.CacheVariance(cellOf, cellWeight, weight);
     }
     backFaces = 0;
     int escaped = 0;
-    for (size_t k = 0; k < rays.results.size(); ++k) {
-      cast += rays.results[k].rays;
-      // The probe's validity from its uniform rays only: guided rays crowd where the light is.
-      if (k < pilot || !guided) backFaces += rays.results[k].backFace;
-      if (k < pilot || !guided) escaped += rays.results[k].escaped;
+    for (int k = 0; k < n; ++k) {
+      cast += results[k].rays;
+      backFaces += results[k].backFace;
+      escaped += results[k].escaped;
     }
-    if (guided) backFaces = int(std::lround(double(backFaces) * n / double(pilot)));
-    backFaceSource = MajorityBackFaceSource(std::span<const ProbeRayResult>(rays.results).first(guided ? pilot : rays.results.size()));
-    // α, the sky's visibility, from the uniform rays (the pilot's when the rest are guided).
-    double alpha = guided ? pilotAlpha : double(escaped) / n;
-    if (guided && std::getenv("PB_GUIDE_ALPHA_ALL")) {
-      double seen = 0;
-      for (size_t k = 0; k < rays.results.size(); ++k) seen += rays.results[k].escaped * rays.weights[k];
-      alpha = std::clamp(seen / kFourPi, 0.0, 1.0);
-    }
-    for (size_t k = 0; k < rays.results.size(); ++k) {
-      Vec3 radiance;
-      if (!term(k, alpha, radiance)) continue;
-      // Groups whose spread is the noise: the pilot's every fourth of its points along the
-      // spiral, the rest's every fourth point (guided or not): each a good set on its own, so
-      // their spread measures the bounces' noise, not how finely one group covers the sphere.
-      const uint32_t s = rays.spiralIndex[k];
-      add(rays.directions[k], radiance, rays.weights[k], s % 4 == 0 ? noise.pilot[(s / 4) % 4] : noise.rest[s % 4 - 1]);
+    backFaceSource = MajorityBackFaceSource(results);
+    const double alpha = double(escaped) / n;
+    // The mean sky is needed by every term when 0 < α < 1, by none otherwise (its look-up was a
+    // tenth of the estimator's cost).
+    const bool mixed = alpha > 0.0 && alpha < 1.0;
+    for (int k = 0; k < n; ++k) {
+      const ProbeRayResult& r = results[k];
+      Vec3 rest(0, 0, 0);
+      if (mixed) rest = meanSky.At(sky.MapFrame(dirs[k]));
+      // Groups of every fourth point along the spiral: each a good set on its own, so their
+      // spread measures the bounces' noise, not how finely one group covers the sphere (every
+      // fourth point along the curve covers it coarser than the whole set does, and the estimate
+      // came out at 1.75× the true error at 4096 rays, against 1.3× for these).
+      const int group = int(directionSet.spiralIndex[k] % 4);
+      if (r.escaped) {
+        if (alpha < 1.0) add(dirs[k], (1.0 - alpha) * rest, weight, group);
+      } else {
+        add(dirs[k], r.radiance - alpha * rest, weight, group);
+      }
     }
     double beta = 0.0;
     if (peakDraws > 0) {
@@ -330,7 +190,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
       for (int j = 0; j < peakDraws; ++j) {
         if (!(draws[j].pdf > 0.0)) continue;
         const double v = shadows.Blocked(j) ? -beta : 1.0 - beta;
-        if (v != 0.0) add(draws[j].direction, v * draws[j].radiance, 1.0 / (peakDraws * draws[j].pdf), noise.peaks[j % 4]);
+        if (v != 0.0) add(draws[j].direction, v * draws[j].radiance, 1.0 / (peakDraws * draws[j].pdf), j % 4);
       }
     }
     skyL0 = 0.0;
@@ -343,7 +203,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
       for (int c = 0; c < 3; ++c) sh.c[i][c] += alpha * view.rest.c[i][c] + beta * view.peaks.c[i][c];
   };
   ShCoeffs sh;
-  NoiseGroups groups;
+  double groups[4] = {0, 0, 0, 0};
   int backFaces = 0;
   double skyL0 = 0;  // the projections' part of the estimate of ∫ L dω (luminance)
   gather(probe.position, sh, groups, backFaces, skyL0);
@@ -365,7 +225,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
         if (BackFaceFraction(world, candidate, 64, testRng, cast) <= settings.backFaceThreshold) {
           probe.position = candidate;
           probe.relocated = true;
-          groups = NoiseGroups{};
+          std::fill(groups, groups + 4, 0.0);
           gather(probe.position, sh, groups, backFaces, skyL0);
           probe.backFaceFraction = double(backFaces) / n;
           probe.valid = probe.backFaceFraction <= settings.backFaceThreshold;
@@ -386,10 +246,13 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
   }
   for (int i = 0; i < settings.coeffs; ++i)
     for (int c = 0; c < 3; ++c) sh.c[i][c] += deltas.Sum().c[i][c];
-  // The estimate of L_0 without the punctual deltas, and its variance from the groups' spread.
-  const double mean = skyL0 + groups.Sum();
+  // Each group alone estimates L_0 as the projections' part + 4 × its terms; their spread is the standard error
+  // of the whole estimate, their mean the estimate itself (without the punctual deltas).
+  double mean = 0, var = 0;
+  for (double g : groups) mean += (skyL0 + 4.0 * g) / 4.0;
+  for (double g : groups) var += (skyL0 + 4.0 * g - mean) * (skyL0 + 4.0 * g - mean) / 3.0;
   // The cache's error is shared by all the groups, so their spread misses it: added apart.
-  probe.noise = mean > 0 ? std::sqrt(groups.Variance() + cacheVariance) / mean : 0.0;
+  probe.noise = mean > 0 ? std::sqrt(var / 4.0 + cacheVariance) / mean : 0.0;
   probe.sh = settings.window == ShWindow::None ? sh : ApplyShWindow(sh, settings.window).sh;
   probe.rays = n;
   probe.backFaceSource = backFaceSource;
@@ -423,16 +286,23 @@ ProbeDirectionSet ProbeDirections(int n, Rng& rng) {
   thread_local std::vector<Unturned> sets;
   auto found = std::find_if(sets.begin(), sets.end(), [&](const Unturned& set) { return int(set.directions.size()) == n; });
   if (found == sets.end()) {
+    const double golden = kPi * (3.0 - std::sqrt(5.0));
     std::vector<std::pair<Vec3, uint32_t>> spiral(n);
     for (int k = 0; k < n; ++k) {
       const double z = 1.0 - (2.0 * k + 1.0) / n, s = std::sqrt(std::max(0.0, 1.0 - z * z));
-      spiral[k] = {Vec3(s * std::cos(kGoldenAngle * k), s * std::sin(kGoldenAngle * k), z), uint32_t(k)};
+      spiral[k] = {Vec3(s * std::cos(golden * k), s * std::sin(golden * k), z), uint32_t(k)};
     }
     // Neighbours in the set near each other on the sphere (a Morton curve over the octahedral
     // map): a wave's packets then hold rays that hit near each other, and so do the shadow rays
     // from those hits, which then share their traversal.
-    std::stable_sort(spiral.begin(), spiral.end(),
-                     [&](const auto& a, const auto& b) { return OctahedralMorton(a.first) < OctahedralMorton(b.first); });
+    auto curve = [](const Vec3& d) {
+      const Vec2 uv = DirectionToOctahedral(d);
+      const uint32_t x = std::min(1023u, uint32_t(uv.x * 1024.0)), y = std::min(1023u, uint32_t(uv.y * 1024.0));
+      uint32_t m = 0;
+      for (int b = 0; b < 10; ++b) m |= ((x >> b) & 1u) << (2 * b) | ((y >> b) & 1u) << (2 * b + 1);
+      return m;
+    };
+    std::stable_sort(spiral.begin(), spiral.end(), [&](const auto& a, const auto& b) { return curve(a.first) < curve(b.first); });
     Unturned& set = sets.emplace_back();
     for (const auto& [d, k] : spiral) {
       set.directions.push_back(d);
@@ -444,7 +314,6 @@ ProbeDirectionSet ProbeDirections(int n, Rng& rng) {
   out.directions.resize(n);
   for (int k = 0; k < n; ++k) out.directions[k] = r * found->directions[k];
   out.spiralIndex = found->spiralIndex;
-  out.rotation = r;
   return out;
 }
 

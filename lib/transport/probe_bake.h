@@ -24,8 +24,6 @@
 #include <functional>
 #include <vector>
 
-#include <glm/mat3x3.hpp>
-
 #include "probebake/transport/integrator.h"
 #include "probebake/transport/probe_set.h"
 #include "probebake/core/shard.h"
@@ -51,10 +49,6 @@ struct ProbeBakeSettings {
   // default): no cache, every probe ray a path of its own. Off by default because it costs more
   // than it saves where many probes see many small cells (the example room: 4× the time at 16).
   int cacheRays = 0;
-  // Guide the probe's rays (probe_guide.h): a quarter of them uniform, a pilot, the rest drawn
-  // from a density learnt from it. false: every ray uniform (the estimator before guiding, kept
-  // for references and A/B measurements).
-  bool guideRays = true;
 };
 
 struct BakedProbe {
@@ -108,7 +102,6 @@ void FinishProbeBake(const std::vector<ProbeSet>& sets, const ProbeBakeSettings&
 struct ProbeDirectionSet {
   std::vector<Vec3> directions;
   std::vector<uint32_t> spiralIndex;
-  glm::dmat3 rotation;  // the random turn: directions[k] = rotation × the unturned point
 };
 ProbeDirectionSet ProbeDirections(int n, Rng& rng);
 

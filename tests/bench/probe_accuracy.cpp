@@ -1,17 +1,21 @@
 // The probe bake's accuracy at default settings over the whole corpus (testing::CorpusMaps(): 18
 // Poly Haven HDRIs, the three maps of ../shared/data and the 30,000-nit one-texel sun) on both
 // scenes of tests/bake/real_scenes.h (an open city block, a room lit through an opening and a
-// doorway), against a reference of 65,536 rays per probe (64× the default; the first argument
-// changes it) traced as paths without the surface cache (independent of the cache's bias), the
-// estimator that ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts checks against
-// the plain sum of the rays. The second argument sets the cache's gather rays (default: the
-// setting's default; 0 measures the bake without the cache).
+// doorway), against a reference traced as paths without the surface cache (independent of the
+// cache's bias), the estimator that ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts
+// checks against the plain sum of the rays: 65,536 rays per probe in the city (64× the default;
+// the first argument changes it) and 4× that, 262,144, in the room, whose sunlit patches and lamps
+// seen through the opening converge slower. The second argument sets the cache's gather rays
+// (default: the setting's default; 0 measures the bake without the cache).
 // Per map and scene: the median and worst over 6 probes × 4 seeds of the RMS coefficient error
 // relative to |L_0| (9 coefficients), of the bake and of the plain sum Σ L(d_k) Y(d_k) 4π/N of the
 // same 1024 rays (the estimator before the sky's projection); then the corpus-wide median and
-// worst, and the noise estimate against the true error of L_0. A few minutes on 2 idle cores:
-//   build/tests/bench/probe_accuracy [REFERENCE_RAYS [CACHE_RAYS [MAPS]]]
-// (MAPS: a comma-separated list of corpus names to restrict the sweep to.)
+// worst, and the noise estimate against the true error of L_0. About 40 s on 2 busy cores, a few
+// minutes the first time:
+//   [PROBE_ACCURACY_REFERENCES=DIR] build/tests/bench/probe_accuracy [REFERENCE_RAYS [CACHE_RAYS [MAPS]]]
+// (MAPS: a comma-separated list of corpus names to restrict the sweep to; DIR: a folder where the
+// references are stored by map, scene and rays on the first run and read back on the next, so
+// that A/B runs of the estimator do not bake them again.)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -80,9 +84,7 @@ int main(int argc, char** argv) {
       s.rays = scene == 0 ? referenceRays : 4 * referenceRays;
       s.seed = 99;
       s.cacheRays = 0;
-      s.guideRays = false;  // uniform rays: a reference that does not share the guide's errors
       const auto reference = Reference(w.world, set, s, c.name + (scene == 0 ? "-city" : "-flat"));
-      s.guideRays = std::getenv("PROBE_ACCURACY_UNGUIDED") == nullptr;
       std::vector<double> errors, plain;
       s.rays = 1024;
       s.cacheRays = cacheRays;
