@@ -1,17 +1,21 @@
 // The probe bake's accuracy at default settings over the whole corpus (testing::CorpusMaps(): 18
 // Poly Haven HDRIs, the three maps of ../shared/data and the 30,000-nit one-texel sun) on both
 // scenes of tests/bake/real_scenes.h (an open city block, a room lit through an opening and a
-// doorway), against a reference of 65,536 rays per probe (64× the default; the first argument
-// changes it) traced as paths without the surface cache (independent of the cache's bias), the
-// estimator that ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts checks against
-// the plain sum of the rays. The second argument sets the cache's gather rays (default: the
-// setting's default; 0 measures the bake without the cache).
+// doorway), against a reference traced as paths without the surface cache (independent of the
+// cache's bias), the estimator that ProbeSky.EstimatorAgreesWithThePlainSumOfTheRaysAtHighRayCounts
+// checks against the plain sum of the rays: 65,536 rays per probe in the city (64× the default;
+// the first argument changes it) and 4× that, 262,144, in the room, whose sunlit patches and lamps
+// seen through the opening converge slower. The second argument sets the cache's gather rays
+// (default: the setting's default; 0 measures the bake without the cache).
 // Per map and scene: the median and worst over 6 probes × 4 seeds of the RMS coefficient error
 // relative to |L_0| (9 coefficients), of the bake and of the plain sum Σ L(d_k) Y(d_k) 4π/N of the
 // same 1024 rays (the estimator before the sky's projection); then the corpus-wide median and
-// worst, and the noise estimate against the true error of L_0. A few minutes on 2 idle cores:
-//   build/tests/bench/probe_accuracy [REFERENCE_RAYS [CACHE_RAYS [MAPS]]]
-// (MAPS: a comma-separated list of corpus names to restrict the sweep to.)
+// worst, and the noise estimate against the true error of L_0. About 40 s on 2 busy cores, a few
+// minutes the first time:
+//   [PROBE_ACCURACY_REFERENCES=DIR] build/tests/bench/probe_accuracy [REFERENCE_RAYS [CACHE_RAYS [MAPS]]]
+// (MAPS: a comma-separated list of corpus names to restrict the sweep to; DIR: a folder where the
+// references are stored by map, scene and rays on the first run and read back on the next, so
+// that A/B runs of the estimator do not bake them again.)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -32,9 +36,35 @@ double Median(std::vector<double> v) {
 }
 double Worst(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
+// The reference bake of one map and scene: read from PROBE_ACCURACY_REFERENCES (a folder) when
+// a run has stored it there, else baked (and stored, when the folder is named).
+std::vector<BakedProbe> Reference(const BakeWorld& world, const ProbeSet& set, const ProbeBakeSettings& s, const std::string& key) {
+  const char* folder = std::getenv("PROBE_ACCURACY_REFERENCES");
+  const std::string path = folder ? std::string(folder) + "/" + key + "-" + std::to_string(s.rays) + ".bin" : "";
+  std::vector<BakedProbe> probes(set.Count());
+  if (FILE* f = folder ? std::fopen(path.c_str(), "rb") : nullptr) {
+    bool ok = true;
+    for (BakedProbe& p : probes) {
+      p.sh.count = 9;
+      for (int i = 0; i < 9; ++i) ok = ok && std::fread(p.sh.c[i].data(), sizeof(double), 3, f) == 3;
+    }
+    std::fclose(f);
+    if (ok) return probes;
+  }
+  probes = BakeProbes(world, {set}, s).sets[0];
+  if (FILE* f = folder ? std::fopen(path.c_str(), "wb") : nullptr) {
+    for (const BakedProbe& p : probes)
+      for (int i = 0; i < 9; ++i) std::fwrite(p.sh.c[i].data(), sizeof(double), 3, f);
+    std::fclose(f);
+  }
+  return probes;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The room's reference converges slower (its sunlit patches and the lamps through its opening):
+  // 4× the city's rays.
   const int referenceRays = argc > 1 ? std::atoi(argv[1]) : 65536;
   const int cacheRays = argc > 2 ? std::atoi(argv[2]) : ProbeBakeSettings{}.cacheRays;
   const std::string only = argc > 3 ? "," + std::string(argv[3]) + "," : "";
@@ -51,10 +81,10 @@ int main(int argc, char** argv) {
       const std::vector<Vec3> points = scene == 0 ? testing::CityProbes() : testing::FlatProbes();
       const ProbeSet set = ProbeSet::Points(points);
       ProbeBakeSettings s;
-      s.rays = referenceRays;
+      s.rays = scene == 0 ? referenceRays : 4 * referenceRays;
       s.seed = 99;
       s.cacheRays = 0;
-      const auto reference = BakeProbes(w.world, {set}, s).sets[0];
+      const auto reference = Reference(w.world, set, s, c.name + (scene == 0 ? "-city" : "-flat"));
       std::vector<double> errors, plain;
       s.rays = 1024;
       s.cacheRays = cacheRays;
