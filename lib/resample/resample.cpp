@@ -6,9 +6,12 @@
 #include <limits>
 #include <vector>
 
+#include "probebake/core/fast_atan.h"
 #include "probebake/resample/conservative_remap.h"
 #include "probebake/resample/latlong_over_cube.h"
 #include "probebake/resample/latlong_over_latlong.h"
+#include "probebake/sphere/cube.h"
+#include "probebake/sphere/latlong.h"
 #include "probebake/sphere/sampler_detail.h"
 #include "probebake/sphere/texel_loop.h"
 
@@ -120,10 +123,96 @@ void BilinearTapMean(const EnvSampler& sampler, Layout layout, int width, int he
 // input's, as at the default size, at the same error on the frontier's maps and a quarter of the taps.
 // k is not held to a few: the taps of a whole map stay about as many as its input texels, and a
 // strong reduction with a one-texel sun needs every one of them.)
+// The taps' size ratio as a side count: k = round(√ρ), at least 1, at most 64 (ρ may be ∞: fmin).
+int TapsPerSide(double rho) { return std::max(1, int(std::lround(std::fmin(std::sqrt(rho), 64.0)))); }
+
+// ResampleByTaps from a lat-long to a cube, the default conversion: the same taps and the same
+// arithmetic as the general loop below (the same bits), without its per-texel layout dispatch, and
+// with what depends on a side face's column alone (the longitude, the horizontal length of the
+// direction) found once per column, not per texel: a side face's texel then takes one arctangent,
+// not two.
+void LatLongToCubeByTaps(const EnvSampler& sampler, EnvMap& out) {
+  const EnvMap& source = sampler.Map();
+  const int n = out.Width(), sw = source.Width(), sh = source.Height();
+  constexpr double kInvTwoPi = 1.0 / kTwoPi, kOneOverPi = 1.0 / kPi;  // DirectionToLatLong's
+  const double texelIn = (kTwoPi / sw) * (kPi / sh);                  // TexelSizeRatio's
+  struct Column {
+    double u, horizontal;  // lat-long u; √(x² + z²) of the direction
+  };
+  std::vector<std::vector<Column>> columns(kCubeFaceCount);
+  for (int face = 0; face < kCubeFaceCount; ++face) {
+    if (CubeFace(face) == CubeFace::PosY || CubeFace(face) == CubeFace::NegY) continue;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 d = CubeToDirection(CubeFace(face), (i + 0.5) / n, 0.5);  // x and z depend on the column only
+      columns[size_t(face)].push_back({0.5 + FastAtan2(d.z, d.x) * kInvTwoPi, std::sqrt(d.x * d.x + d.z * d.z)});
+    }
+  }
+  ForEachMapRow(kCubeFaceCount, n, [&](int face, int j) {
+    const std::vector<Column>& column = columns[size_t(face)];
+    for (int i = 0; i < n; ++i) {
+      float* texel = out.faces[size_t(face)].Texel(i, j);
+      texel[3] = 1.0f;
+      const double x = i + 0.5, y = j + 0.5;
+      const Vec3 d = CubeToDirection(CubeFace(face), x / n, y / n);
+      const double horizontal = column.empty() ? std::sqrt(d.x * d.x + d.z * d.z) : column[size_t(i)].horizontal;
+      const double jacobianIn = texelIn * horizontal / glm::length(d);
+      const double rho = jacobianIn > 0.0 ? CubeJacobian(n, x, y) / jacobianIn : std::numeric_limits<double>::infinity();
+      if (const int k = TapsPerSide(rho); k > 1) {
+        BilinearTapMean(sampler, Layout::Cube, n, n, face, i, j, k, texel);
+        continue;
+      }
+      const double u = column.empty() ? 0.5 + FastAtan2(d.z, d.x) * kInvTwoPi : column[size_t(i)].u;
+      const double v = FastAtan2(horizontal, d.y) * kOneOverPi;
+      const Rgba t = sampler.Bilinear(TexelPoint{0, u * sw, v * sh});
+      texel[0] = t.r, texel[1] = t.g, texel[2] = t.b;
+    }
+  });
+}
+
+// ResampleByTaps from a cube to a lat-long: the same taps and arithmetic as the general loop (the
+// same bits), with each column's cos φ, sin φ and each row's sin θ, cos θ found once, not per texel.
+void CubeToLatLongByTaps(const EnvSampler& sampler, EnvMap& out) {
+  const int w = out.Width(), h = out.Height(), n = sampler.Map().Width();
+  std::vector<double> cosPhi(static_cast<size_t>(w)), sinPhi(static_cast<size_t>(w));
+  for (int i = 0; i < w; ++i) {
+    const double phi = kTwoPi * ((i + 0.5) / w - 0.5);  // LatLongToDirection's
+    cosPhi[size_t(i)] = std::cos(phi);
+    sinPhi[size_t(i)] = std::sin(phi);
+  }
+  ForEachMapRow(1, h, [&](int, int j) {
+    const double y = j + 0.5;
+    const double theta = kPi * (y / h), s = std::sin(theta), c = std::cos(theta);
+    const double jacobianOut = LatLongJacobian(w, h, y);
+    for (int i = 0; i < w; ++i) {
+      float* texel = out.faces[0].Texel(i, j);
+      texel[3] = 1.0f;
+      const Vec3 d{cosPhi[size_t(i)] * s, c, sinPhi[size_t(i)] * s};
+      const CubeAddress a = DirectionToCube(d);
+      const TexelPoint p{int(a.face), a.s * n, a.t * n};
+      const double jacobianIn = CubeJacobian(n, p.x, p.y);
+      const double rho = jacobianIn > 0.0 ? jacobianOut / jacobianIn : std::numeric_limits<double>::infinity();
+      if (const int k = TapsPerSide(rho); k > 1) {
+        BilinearTapMean(sampler, Layout::LatLong, w, h, 0, i, j, k, texel);
+        continue;
+      }
+      const Rgba t = sampler.Bilinear(p);
+      texel[0] = t.r, texel[1] = t.g, texel[2] = t.b;
+    }
+  });
+}
+
 EnvMap ResampleByTaps(const EnvMap& source, Layout layout, int width, int height) {
   EnvMap out = MakeEnvMap(layout, width, height);
   const bool disc = IsDiscLayout(layout);
   const EnvSampler sampler(source);
+  if (source.layout == Layout::LatLong && layout == Layout::Cube && width == height) {
+    LatLongToCubeByTaps(sampler, out);
+    return out;
+  }
+  if (source.layout == Layout::Cube && layout == Layout::LatLong) {
+    CubeToLatLongByTaps(sampler, out);
+    return out;
+  }
   ForEachTexel(out.FaceCount(), width, height, [&](int face, int i, int j) {
     float* texel = out.faces[size_t(face)].Texel(i, j);
     const bool inside = TexelInDomain(layout, width, height, i, j);
@@ -131,7 +220,7 @@ EnvMap ResampleByTaps(const EnvMap& source, Layout layout, int width, int height
     const TexelPoint centre = SamplingCentre(layout, width, height, face, i, j);
     const Vec3 d = TexelPointToDirection(layout, width, height, centre);
     const double rho = TexelSizeRatio(source, TexelJacobian(layout, width, height, centre), d);
-    const int k = inside ? std::max(1, int(std::lround(std::fmin(std::sqrt(rho), 64.0)))) : 1;  // (ρ may be ∞: fmin)
+    const int k = inside ? TapsPerSide(rho) : 1;
     if (k > 1) return BilinearTapMean(sampler, layout, width, height, face, i, j, k, texel);
     const Rgba v = sampler.Bilinear(d);
     texel[0] = v.r, texel[1] = v.g, texel[2] = v.b;
