@@ -1,7 +1,9 @@
 #!/bin/sh
 # The convert and sh rows of "Speed against accuracy" (issue 14) on their own, quicker than the
 # whole frontier.sh: lat-long → cube at the default size (`--quality exact` and `fast`) against
-# cmft `--filter none` and cmgen `--extract`, and `sh` 9 and 16 against cmgen `--sh=3` (64² cube)
+# cmft `--filter none` and cmgen `--extract` (and, since cmft reads no EXR, ours and cmft's from
+# the same kind of file, an uncompressed float DDS: the "dds" rows), cube → lat-long at the map's
+# size (exact and fast) against cmft, and `sh` 9 and 16 against cmgen `--sh=3` (64² cube)
 # and google/spherical-harmonics, on frontier.sh's maps, prepared as it prepares them (negatives
 # clamped, through RGBE, float EXR; each peer in its own lat-long frame) and measured by the same
 # frontier_measure commands (errors: relative RMS against the exact footprint mean, or against
@@ -59,8 +61,31 @@ for m in $maps; do
   job convert-cube "probebake fast rgba16f" "'$pb' convert '$in' -o '$w.h.ktx2' --quality fast -q" "'$fm' resample '$w.h.ktx2' '$in'"
   [ -n "$cmft" ] && job convert-cube "cmft none" "'$cmft' --input '$w.cmft.hdr' --filter none --dstFaceSize $cube --outputNum 1 --output0 '$w.cmft_cube' --output0params dds,rgba32f,cubemap --silent" \
     "'$fm' resample '$w.cmft_cube.dds' '$in'"
+  # The same job from an uncompressed float DDS lat-long, which both read (cmft reads no EXR, and
+  # its .hdr is cheaper to decode than our ZIP float EXR): the reading costs then compare alike.
+  "$pb" convert "$in" --to latlong --format rgba32f -o "$w.ll.dds" -q
+  job convert-cube "probebake fast dds" "'$pb' convert '$w.ll.dds' -o '$w.fd.ktx2' --format rgba32f --quality fast -q" "'$fm' resample '$w.fd.ktx2' '$in'"
+  if [ -n "$cmft" ]; then
+    "$pb" convert "$w.cmft.exr" --to latlong --format rgba32f -o "$w.cmft.dds" -q
+    job convert-cube "cmft none dds" "'$cmft' --input '$w.cmft.dds' --filter none --dstFaceSize $cube --outputNum 1 --output0 '$w.cmftd_cube' --output0params dds,rgba32f,cubemap --silent" \
+      "'$fm' resample '$w.cmftd_cube.dds' '$in'"
+  fi
   [ -n "$cmgen" ] && job convert-cube "cmgen extract" "rm -rf '$w.x' && '$cmgen' --size=$cube --extract='$w.x' -f exr -q '$w.cmgen.exr'" \
     "cd '$w.x/$n.cmgen' && for f in px nx py ny pz nz; do ln -sf \$f.exr face_\$f.exr; done && '$fm' resample face_px.exr '$in'"
+  # cube → lat-long at the map's size from the same exact cube (a DX10 DDS, which cmft reads; its
+  # lat-long mirrored back into our frame, as frontier.sh does), against the exact mean
+  "$pb" convert "$in" -o "$w.cube.dds" --format rgba32f -q
+  job convert-latlong "probebake exact" "'$pb' convert '$w.cube.dds' --to latlong --size $size --format float -o '$w.back.exr' -q" "'$fm' resample '$w.back.exr' '$w.cube.dds'"
+  job convert-latlong "probebake fast" "'$pb' convert '$w.cube.dds' --to latlong --size $size --format float --quality fast -o '$w.backf.exr' -q" \
+    "'$fm' resample '$w.backf.exr' '$w.cube.dds'"
+  [ -n "$cmft" ] && job convert-latlong "cmft none" "'$cmft' --input '$w.cube.dds' --filter none --outputNum 1 --output0 '$w.cmft_ll' --output0params hdr,rgbe,latlong --silent" \
+    "'$pb' convert '$w.cmft_ll.hdr' --format float -o '$w.cmft_ll.exr' -q && '$fm' reframe '$w.cmft_ll.exr' '$w.cmft_llours.exr' $cube mirror && '$fm' resample '$w.cmft_llours.exr' '$w.cube.dds'"
+  # The same, both writing an uncompressed float DDS lat-long (our float EXR is ZIP-compressed, most of
+  # the fast job's time; cmft's .hdr is run-length coded): the "dds" rows
+  job convert-latlong "probebake fast dds" "'$pb' convert '$w.cube.dds' --to latlong --size $size --format rgba32f --quality fast -o '$w.backf.dds' -q" \
+    "'$fm' resample '$w.backf.dds' '$w.cube.dds'"
+  [ -n "$cmft" ] && job convert-latlong "cmft none dds" "'$cmft' --input '$w.cube.dds' --filter none --outputNum 1 --output0 '$w.cmftd_ll' --output0params dds,rgba32f,latlong --silent" \
+    "'$pb' convert '$w.cmftd_ll.dds' --format float -o '$w.cmftd_ll.exr' -q && '$fm' reframe '$w.cmftd_ll.exr' '$w.cmftd_llours.exr' $cube mirror && '$fm' resample '$w.cmftd_llours.exr' '$w.cube.dds'"
   for c in 9 16; do
     job sh$c "probebake" "'$pb' sh '$in' --coeffs $c --json -o '$w.sh$c.json' -q" "'$fm' sh-error '$w.sh$c.json' '$w.shref$c'"
     [ -n "$gsh" ] && job sh$c "google-sh" "'$gsh' '$w.raw' $c '$w.gsh$c.grid'" "'$fm' sh-grid-error '$w.gsh$c.grid' '$w.shref$c'"

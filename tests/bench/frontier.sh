@@ -195,6 +195,7 @@ for n in $names; do
   [ -n "$cmft" ] && job convert-cube cmft none "" "'$cmft' --input '$w.cmft.hdr' --filter none --dstFaceSize $cube --outputNum 1 --output0 '$w.cmft_cube' --output0params dds,rgba32f,cubemap --silent" \
     "'$fm' resample '$w.cmft_cube.dds' '$in'"
   job convert-latlong probebake float "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format float -o '$w.back.exr' -q" "'$fm' resample '$w.back.exr' '$w.cube32.ktx2'"
+  job convert-latlong probebake "fast float" "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format float --quality fast -o '$w.backfast.exr' -q" "'$fm' resample '$w.backfast.exr' '$w.cube32.ktx2'"
   # cmft's cube -> lat-long from the same exact cube (as a DX10 DDS, which it reads), its lat-long
   # (4 faces × 2 faces, cmft's frame) mirrored back into ours; neither peer writes a mirror ball
   if [ -n "$cmft" ]; then

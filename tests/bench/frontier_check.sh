@@ -13,7 +13,7 @@ FRONTIER_MODE=tiny sh "$here/tests/bench/frontier.sh" "$build" "$work/out" > "$w
 csv=$work/out/frontier.csv
 fail() { echo "frontier_check: $*" >&2; cat "$csv" >&2; exit 1; }
 # method setting rows: a chain of 16² has 3 levels (16, 8, 4)
-for want in "convert-cube rgba32f 1" "convert-cube rgba16f 1" "convert-cube fast rgba32f 1" "convert-latlong float 1" "convert-mirrorball float 1" \
+for want in "convert-cube rgba32f 1" "convert-cube rgba16f 1" "convert-cube fast rgba32f 1" "convert-latlong float 1" "convert-latlong fast float 1" "convert-mirrorball float 1" \
             "sh9 default 1" "sh16 default 1" "prefilter-ggx default 3" "prefilter-ggx --samples 32 3" \
             "prefilter-phong default 3" "prefilter-phong --samples 32 3" "irradiance sh 1" "irradiance brute 1" \
             "stability-ringing-puresun 9 coeffs window none 1" "stability-ringing-grazing 16 coeffs window auto 1" \
