@@ -19,6 +19,8 @@ add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/example_room.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/real_scenes.cpp)
 target_include_directories(probebake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+# OpenEXR's C++ reader: formats/exr_read_test.cpp checks ReadExr against it on every kind of file
+target_link_libraries(probebake_tests PRIVATE OpenEXR::OpenEXR)
 # draco and meshoptimizer: their encoders build the compressed glTF test assets
 # (bake/gltf_compression_test.cpp); TinyGLTF and stb before Draco (see ../CMakeLists.txt).
 target_link_libraries(probebake_tests PRIVATE probebake_warnings probebake_jobs probebake probebake_runtime GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json
