@@ -50,6 +50,7 @@ nlohmann::json AdaptiveSetJson(const AdaptiveProbeSet& a) {
                     {"probes_baked", a.baked},
                     {"test_probes", a.tests},
                     {"stitched", a.stitched},
+                    {"refined", {{"partly_inside", a.refinedInvalid}, {"surface", a.refinedGeometry}, {"tests", a.refinedError}}},
                     {"rays_cast", a.rays}};
   return j;
 }

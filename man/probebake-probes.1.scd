@@ -66,13 +66,18 @@ theirs. Level by level, every brick still refining is baked, then each of its su
 between its probes) is tested at its centre and at points of the next level's lattice inside it
 (at a third and two thirds along each axis: all 8 in a coarse cell, the 2 on the sub-cell's
 diagonal above; when the sub-cell refines they are its brick's probes, so those tests are not
-wasted). A test's error is the RMS difference, over 14 normals,
+wasted). Test probes are baked with twice *--rays*, so their own noise weighs less than the
+brick's. A test's error is the RMS difference, over 14 normals,
 between the irradiance of the brick's trilinear interpolation and of the test probe, relative to
 the test probe's mean irradiance, less 3 times the noise both carry (the probes' own noise
-estimates, each at least the brick's pooled mean), so noise alone does not subdivide. A sub-cell
-whose worst test exceeds *--error*, or a
-coarse cell whose corners are partly inside geometry, becomes a brick of the next level, until the
-spacing would fall below *--min-spacing*. Then the face probes of each brick beside a coarser
+estimates, each at least the brick's pooled mean per ray), so noise alone does not subdivide. A
+sub-cell becomes a brick of the next level, until the spacing would fall below *--min-spacing*,
+when its worst test exceeds *--error*, when its corners are partly inside geometry, or when a
+surface passes through it (one of 64 rays from its centre hits before leaving it: the distance to
+geometry is below the spacing, as Unity's APV places bricks; any lattice there blends probes
+from both sides of the surface). *--error* is thus a target on the interpolation error a sub-cell's
+tests measure beyond noise; the error a runtime sees at a point adds the probes' own noise
+(about 1.6 times their relative noise of L_0: lower it with *--rays* or *--noise-target*). Then the face probes of each brick beside a coarser
 brick test that brick's face (its own tests lie inside its sub-cells): a coarser sub-cell they
 find off by more than *--error* refines too, round after round until none does. A runtime
 samples the set with one indirection fetch: an

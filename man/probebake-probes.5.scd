@@ -49,7 +49,9 @@ the radiance projection L_i of probebake's conventions, radiance in nits).
 	largest error, on the final set, of a test of a sub-cell that was not refined),
 	*bricks_at_level*, *untested_at_max_level* (bricks at the finest level), *probes_baked*
 	(distinct probes the bricks hold), *test_probes* (baked only to decide), *stitched* (face
-	probes set to a coarser neighbour's interpolation) and *rays_cast*.
+	probes set to a coarser neighbour's interpolation), *refined* (sub-cells refined, by cause:
+	*partly_inside*, corners partly inside geometry; *surface*, a surface through it; *tests*, a
+	test off by more than the target; balance rounds not counted) and *rays_cast*.
 
 	To sample at p (one indirection fetch): clamp p into the box; g = (p - min) / (max - min) x
 	indirection; the cell c = floor(g) (the last cell on the box's upper faces); read level L

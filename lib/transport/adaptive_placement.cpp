@@ -8,6 +8,7 @@
 
 #include "probebake/core/error.h"
 #include "probebake/core/random.h"
+#include "probebake/trace/ray_tracer.h"
 #include "probebake/transport/invalid_fill.h"
 
 namespace probebake {
@@ -153,23 +154,25 @@ class Placement {
 
   // 3× the noise of the difference between `test` and the blend of `brick` at t. A probe's own
   // estimate comes from 4 groups of its rays (3 degrees of freedom: often half the true σ), so
-  // each probe counts with at least the brick's pooled estimate (the mean σ² of its valid probes;
-  // nearby probes see much the same, and 8 to 64 of them pooled are steady).
+  // each probe counts with at least the brick's pooled estimate (the mean σ² of its valid probes
+  // per ray, over the probe's own rays: a test probe has more; nearby probes see much the same,
+  // and 8 to 64 of them pooled are steady).
   static double Allowance(const std::vector<BakedProbe>& brick, int side, const double t[3], const BakedProbe& test) {
-    double pooled = 0;
+    double pooled = 0;  // σ² × rays
     size_t valid = 0;
     for (const BakedProbe& p : brick)
       if (p.valid) {
-        pooled += p.noise * p.noise;
+        pooled += p.noise * p.noise * double(std::max(p.rays, 1));
         ++valid;
       }
     if (valid) pooled /= double(valid);
+    const auto variance = [&](const BakedProbe& p) { return std::max(p.noise * p.noise, pooled / double(std::max(p.rays, 1))); };
     size_t index[8];
     double weight[8];
     BlockCorners(side, t, index, weight);
     ValidWeights(brick.data(), index, weight);
-    double noise2 = std::max(test.noise * test.noise, pooled);
-    for (int q = 0; q < 8; ++q) noise2 += weight[q] * weight[q] * std::max(brick[index[q]].noise * brick[index[q]].noise, pooled);
+    double noise2 = variance(test);
+    for (int q = 0; q < 8; ++q) noise2 += weight[q] * weight[q] * variance(brick[index[q]]);
     return 3.0 * kIrradianceNoise * std::sqrt(noise2);
   }
 
@@ -192,16 +195,23 @@ class Placement {
         ForSubCells(regions_[r], [&](const Key&, const std::vector<Test>& ts) {
           for (const Test& t : ts) tests.insert(t.key);
         });
-    Bake(tests);
+    Bake(tests, TestRays());
     std::vector<Region> born;  // appended after the loop: regions_ must not move under ForSubCells
     for (size_t r : refining) {
       if (regions_[r].level == out_.maxLevel) continue;
-      size_t valid = 0;
-      for (const BakedProbe& p : regions_[r].brick) valid += p.valid;
-      const bool partlyInside = regions_[r].level == 0 && valid > 0 && valid < regions_[r].brick.size();
       ForSubCells(regions_[r], [&](const Key& subOrigin, const std::vector<Test>& ts) {
         const Region& region = regions_[r];
         const int side = AdaptiveBrickSide(region.level);
+        if (region.level == 0 && PartlyInside(region, subOrigin)) {
+          ++out_.refinedInvalid;
+          born.push_back({region.level + 1, subOrigin, {}});
+          return;
+        }
+        if (SurfaceCrosses(region.level, subOrigin)) {
+          ++out_.refinedGeometry;
+          born.push_back({region.level + 1, subOrigin, {}});
+          return;
+        }
         double worst = 0;
         std::vector<PassedTest> mine;
         for (const Test& t : ts) {
@@ -211,7 +221,8 @@ class Placement {
           worst = std::max(worst, IrradianceRelativeError(BlendAdaptiveBlock(region.brick.data(), side, t.t), test.sh) - allowance);
           mine.push_back({t.key, allowance});
         }
-        if (worst > out_.error || partlyInside) {
+        if (worst > out_.error) {
+          ++out_.refinedError;
           born.push_back({region.level + 1, subOrigin, {}});
         } else {
           passed.insert(passed.end(), mine.begin(), mine.end());
@@ -368,8 +379,42 @@ class Placement {
     return p;
   }
 
+  // Rays per test probe: more than a brick probe's, so that the test's own noise, which every
+  // comparison of the round carries, weighs less than the brick's.
+  int TestRays() const { return settings_.rays * kAdaptiveTestRayFactor; }
+
+  // Whether some of the sub-cell's 8 corners are inside geometry and some not: a surface crosses
+  // it, and the blend there leans on the valid side only (the next level's probes lie nearer it).
+  bool PartlyInside(const Region& region, const Key& subOrigin) const {
+    const int64_t s = Spacing(region.level);
+    int valid = 0;
+    for (int c = 0; c < 8; ++c)
+      valid += baked_.at(Key{subOrigin[0] + (c & 1) * s, subOrigin[1] + (c >> 1 & 1) * s, subOrigin[2] + (c >> 2 & 1) * s}).valid;
+    return valid > 0 && valid < 8;
+  }
+
+  // Whether a surface passes through the sub-cell (the distance to geometry below its spacing, as
+  // Unity's APV places bricks): some of 64 rays from its centre (a Fibonacci sphere) hits before
+  // leaving its box. Every lattice blends probes from both sides of such a surface, whatever the
+  // tests say (they are few, and a test probe beside the surface sees only its own side).
+  bool SurfaceCrosses(int level, const Key& subOrigin) const {
+    const int64_t s = Spacing(level);
+    const Vec3 lo = PositionOf(subOrigin), hi = PositionOf(Key{subOrigin[0] + s, subOrigin[1] + s, subOrigin[2] + s});
+    const Vec3 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    const int n = 64;
+    for (int k = 0; k < n; ++k) {
+      const double z = 1 - (2 * k + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2.399963229728653 * k;
+      const Vec3 d(r * std::cos(phi), z, r * std::sin(phi));
+      double exit = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a)
+        if (d[a] != 0) exit = std::min(exit, half[a] / std::abs(d[a]));
+      if (world_.tracer->Intersect(centre, d, 0, exit).hit) return true;
+    }
+    return false;
+  }
+
   // Bakes the points of `keys` not baked yet, as one point list in lattice order.
-  void Bake(const std::set<Key>& keys) {
+  void Bake(const std::set<Key>& keys, int rays = 0) {
     std::vector<Key> fresh;
     for (const Key& k : keys)
       if (!baked_.count(k)) fresh.push_back(k);
@@ -377,6 +422,7 @@ class Placement {
     std::vector<Vec3> points;
     for (const Key& k : fresh) points.push_back(PositionOf(k));
     ProbeBakeSettings round = settings_;
+    if (rays > 0) round.rays = rays;
     round.seed = StreamSeed(settings_.seed, uint64_t(rounds_++), 0xada97ull);
     round.relocate = false;
     const ProbeBakeResult r = BakeProbeShard(world_, {ProbeSet::Points(std::move(points))}, round, Shard{}, onProbeDone_);

@@ -50,6 +50,8 @@
 namespace probebake {
 
 inline constexpr int kMaxAdaptiveLevel = 3;
+// A test probe's rays against a brick probe's (ProbeBakeSettings::rays).
+inline constexpr int kAdaptiveTestRayFactor = 2;
 
 // Probes per axis of a brick at `level`: 2 at level 0, 4 above.
 int AdaptiveBrickSide(int level);
@@ -74,6 +76,9 @@ struct AdaptiveProbeSet {
   size_t tests = 0;               // probes baked only as tests (not in any brick)
   size_t stitched = 0;            // face probes given a coarser brick's interpolation
   size_t untestedAtMaxLevel = 0;  // bricks at maxLevel (not tested again)
+  // Sub-cells refined, by cause: corners partly inside geometry, a surface through it, a test off
+  // by more than the target (balance rounds not counted).
+  size_t refinedInvalid = 0, refinedGeometry = 0, refinedError = 0;
   std::array<size_t, kMaxAdaptiveLevel + 1> bricksAtLevel{};
   uint64_t rays = 0;
 

@@ -68,6 +68,38 @@ TEST(AdaptivePlacement, ConstantLightingNeedsOnlyTheCoarseGrid) {
   EXPECT_LE(a.worstTestError, 0.02);
 }
 
+TEST(AdaptivePlacement, ASurfaceThroughACellRefinesItDownToTheSubCellItCrosses) {
+  // A 0.2 m double-sided grey square at (1, 1, 1), the middle of the coarse cell [0, 2]³, under a
+  // plain sky; the target is loose (0.5) so that only the surface refines: the cell goes to level 1
+  // and, of its 27 sub-cells, only the middle one (holding the square) to level 2.
+  Lit lit;
+  const int grey = AddMaterial(lit.scene, {0.5, 0.5, 0.5}, {0, 0, 0}, true);
+  AddQuad(lit.scene, {0.9, 1, 1.1}, {1.1, 1, 1.1}, {1.1, 1, 0.9}, {0.9, 1, 0.9}, grey);
+  const ProbeSet coarse = ProbeSet::Grid({-2, 0, -2}, {2, 2, 2}, {3, 2, 3});
+  const AdaptiveProbeSet a = lit.Bake(coarse, 0.5, 0.0);
+  ASSERT_EQ(a.maxLevel, 2);
+  ASSERT_EQ(a.subdivision, 3);
+  EXPECT_EQ(a.refinedGeometry, 2u);
+  EXPECT_EQ(a.refinedError, 0u);
+  EXPECT_EQ(a.refinedInvalid, 0u);
+  const auto n = a.IndirectionCells();
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const int level = a.level[a.IndirectionIndex(i, j, k)];
+        if (i == 4 && j == 1 && k == 4) EXPECT_EQ(level, 2);  // [0.67, 1.33]³, holding the square
+        else if (i >= 3 && k >= 3) EXPECT_EQ(level, 1) << i << " " << j << " " << k;
+        else EXPECT_EQ(level, 0) << i << " " << j << " " << k;
+      }
+  // The level-0 cell's tests at its thirds are the level-1 brick's inner probes: baked with the
+  // test rays, the faces with the brick's.
+  size_t testRays = 0, brickRays = 0;
+  for (const BakedProbe& p : a.probes)
+    (p.rays == 256 * kAdaptiveTestRayFactor ? testRays : brickRays) += p.rays == 256 || p.rays == 256 * kAdaptiveTestRayFactor;
+  EXPECT_GT(testRays, 0u);
+  EXPECT_GT(brickRays, testRays);
+}
+
 TEST(AdaptivePlacement, AShadowEdgeIsSubdividedAlongItAndNotElsewhere) {
   const Lit lit = HalfShadowed();
   // Cells of 1 m along x from −4 to 4, one layer 1.0–1.5 m high; one level of subdivision.

@@ -2,19 +2,24 @@
 // placement (lib/transport/adaptive_placement.h), on the example room (tests/bake/example_room.h:
 // a window, a lamp panel and a spot) and on the larger flat of tests/bake/real_scenes.h (lit
 // only through an opening and a doorway), under a uniform sky.
-// The reference: probes baked at random points of the volume with REFERENCE_RAYS rays (those
-// whose rays hit back faces, inside furniture, are left out). The error at a point is the
+// The reference: probes baked at random points of the volume with REFERENCE_RAYS rays; those
+// whose rays hit back faces (inside furniture) and those nearer than EXCLUDE to a surface (the
+// nearest hit of 128 rays: where a runtime would not sample, an object's centre being further)
+// are left out, for every set alike. Probes are baked with RAYS rays (4,096 by default: enough that
+// the densest uniform grid's error is interpolation, not noise; the "noise" columns say how much
+// of the error the probes' own noise explains). The error at a point is the
 // placement's own measure (IrradianceRelativeError: the RMS difference of irradiance over
 // 14 normals relative to the reference's mean), of the set's interpolation (SampleAdaptive; a
 // uniform grid is sampled as an adaptive set whose every cell is at level 0: plain trilinear,
 // invalid probes weighed out). Per bake: probes stored (distinct positions: what a runtime holds
-// at least), probes baked in all (with the adaptive tests), the median, 95th percentile and worst
-// error over the points, the same over the points at least CLEARANCE from every surface (the
-// nearest hit of 128 rays; nearer, any lattice blends probes from both sides of a surface), the
-// bake's seconds and the runtime's bytes (float32 RGB coefficients as stored, shared face probes
-// repeated, and the indirection grid at 8 bytes a cell).
+// at least), probes baked in all (with the adaptive tests) and the rays cast, the median, 95th
+// percentile and worst error over the points, the same over the points at least CLEARANCE from
+// every surface (nearer, any lattice blends probes from both sides of a surface), the median
+// irradiance noise of the set's probes (1.63 σ, σ their own estimate of L_0's relative noise, as
+// the placement counts it), the bake's seconds and the runtime's bytes (float32 RGB coefficients as
+// stored, shared face probes repeated, and the indirection grid at 8 bytes a cell).
 // CSV on stdout; tests/bench/adaptive_frontier.sh runs it and draws the chart.
-//   build/tests/bench/adaptive_frontier [POINTS [REFERENCE_RAYS [RAYS [CLEARANCE [SCENES]]]]]
+//   build/tests/bench/adaptive_frontier [POINTS [REFERENCE_RAYS [RAYS [EXCLUDE [CLEARANCE [SCENES]]]]]]
 // SCENES: "room,flat" (the default), or one of them.
 #include <algorithm>
 #include <chrono>
@@ -68,7 +73,20 @@ struct Scenario {
 struct AdaptiveRun {
   double coarse, minSpacing, error;
 };
-const AdaptiveRun kAdaptiveRuns[] = {{1.2, 0.1, 0.2}, {1.2, 0.1, 0.1}, {1.2, 0.04, 0.1}, {0.6, 0.06, 0.1}};
+const std::vector<AdaptiveRun> kAdaptiveRuns = {{1.2, 0.09, 0.1}, {0.6, 0.05, 0.1}};
+
+// Numbers separated by commas or colons, from the environment (to try other grids), or `fallback`.
+std::vector<double> NumbersFrom(const char* variable, std::vector<double> fallback) {
+  const char* text = std::getenv(variable);
+  if (!text || !*text) return fallback;
+  std::vector<double> v;
+  for (char* end = nullptr; *text; text = *end ? end + 1 : end) {
+    const double x = std::strtod(text, &end);
+    if (end == text) break;  // "none": no grids
+    v.push_back(x);
+  }
+  return v;
+}
 
 // The distance from p to the nearest surface along 128 directions (a Fibonacci sphere).
 double Clearance(const RayTracer& tracer, const Vec3& p) {
@@ -85,17 +103,26 @@ double Clearance(const RayTracer& tracer, const Vec3& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int points = argc > 1 ? std::atoi(argv[1]) : 200;
-  const int referenceRays = argc > 2 ? std::atoi(argv[2]) : 8192;
-  const int rays = argc > 3 ? std::atoi(argv[3]) : 1024;
-  const double clearance = argc > 4 ? std::atof(argv[4]) : 0.15;
-  const std::string only = argc > 5 ? argv[5] : "room,flat";
+  const int points = argc > 1 ? std::atoi(argv[1]) : 150;
+  const int referenceRays = argc > 2 ? std::atoi(argv[2]) : 16384;
+  const int rays = argc > 3 ? std::atoi(argv[3]) : 4096;
+  const double exclude = argc > 4 ? std::atof(argv[4]) : 0.05;
+  const double clearance = argc > 5 ? std::atof(argv[5]) : 0.15;
+  const std::string only = argc > 6 ? argv[6] : "room,flat";
+  // ADAPTIVE_UNIFORM="0.6,0.4": the uniform grids' spacings instead.
+  const std::vector<double> uniform = NumbersFrom("ADAPTIVE_UNIFORM", {1.2, 0.6, 0.4, 0.3});
   std::vector<Scenario> scenarios;
-  scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, {1.2, 0.6, 0.4, 0.3, 0.2}});
-  scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, {1.2, 0.6, 0.4, 0.3, 0.2}});
+  scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, uniform});
+  scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, uniform});
+  // ADAPTIVE_RUNS="coarse:min_spacing:error,..." instead of kAdaptiveRuns.
+  std::vector<AdaptiveRun> runs = kAdaptiveRuns;
+  if (const auto v = NumbersFrom("ADAPTIVE_RUNS", {}); v.size() >= 3) {
+    runs.clear();
+    for (size_t k = 0; k + 2 < v.size(); k += 3) runs.push_back({v[k], v[k + 1], v[k + 2]});
+  }
   std::printf(
-      "scene,placement,target,probes_stored,probes_baked,median_error,p95_error,worst_error,clear_points,clear_p95_error,clear_worst_error,"
-      "seconds,runtime_bytes\n");
+      "scene,placement,target,probes_stored,probes_baked,rays,points,median_error,p95_error,worst_error,clear_points,clear_p95_error,"
+      "clear_worst_error,median_noise,seconds,runtime_bytes\n");
   for (Scenario& sc : scenarios) {
     if (only.find(sc.name) == std::string::npos) continue;
     const testing::SkyWorld w(std::move(sc.scene), Environment(Vec3{1.0, 1.1, 1.3}, {0, 0, 0}));
@@ -111,15 +138,29 @@ int main(int argc, char** argv) {
     ref.rays = referenceRays;
     ref.seed = 77;
     const auto reference = BakeProbes(w.world, {ProbeSet::Points(at)}, ref).sets[0];
-    std::vector<char> clear;
-    for (const Vec3& p : at) clear.push_back(Clearance(w.tracer, p) >= clearance);
+    std::vector<char> clear, kept;
+    std::vector<double> distance;
+    for (size_t n = 0; n < at.size(); ++n) {
+      const double c = distance.emplace_back(Clearance(w.tracer, at[n]));
+      clear.push_back(c >= clearance);
+      kept.push_back(c >= exclude && reference[n].valid && reference[n].backFaceFraction == 0);
+    }
+    std::vector<double> referenceNoise;
+    for (const BakedProbe& p : reference) referenceNoise.push_back(1.63 * p.noise);
+    std::fprintf(stderr, "%s: %zu of %d points kept, reference median irradiance noise %.4f\n", sc.name.c_str(),
+                 size_t(std::count(kept.begin(), kept.end(), 1)), points, Quantile(referenceNoise, 0.5));
     ProbeBakeSettings s;
     s.rays = rays;
-    auto report = [&](const std::string& placement, double target, const AdaptiveProbeSet& a, size_t baked, double seconds) {
-      std::vector<double> errors, clearErrors;
+    auto report = [&](const std::string& placement, double target, const AdaptiveProbeSet& a, size_t baked, uint64_t cast, double seconds) {
+      std::vector<double> errors, clearErrors, noise;
+      for (const BakedProbe& p : a.probes)
+        if (p.valid) noise.push_back(1.63 * p.noise);
       for (size_t n = 0; n < at.size(); ++n)
-        if (reference[n].valid && reference[n].backFaceFraction == 0) {
+        if (kept[n]) {
           errors.push_back(IrradianceRelativeError(SampleAdaptive(a, at[n]), reference[n].sh));
+          if (std::getenv("ADAPTIVE_DUMP"))  // per point, to see where the error is
+            std::fprintf(stderr, "point,%s,%g,%.3f,%.3f,%.3f,%.3f,%.4f\n", placement.c_str(), target, at[n].x, at[n].y, at[n].z, distance[n],
+                         errors.back());
           if (clear[n]) clearErrors.push_back(errors.back());
         }
       size_t stored = 0;  // distinct positions: what a grid of the same probes would hold
@@ -128,19 +169,19 @@ int main(int argc, char** argv) {
       std::sort(unique.begin(), unique.end());
       stored = size_t(std::unique(unique.begin(), unique.end()) - unique.begin());
       const size_t bytes = placement == "uniform" ? stored * size_t(s.coeffs) * 12 : a.probes.size() * size_t(s.coeffs) * 12 + a.level.size() * 8;
-      std::printf("%s,%s,%g,%zu,%zu,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target, stored, baked,
-                  Quantile(errors, 0.5), Quantile(errors, 0.95), Quantile(errors, 1.0), clearErrors.size(), Quantile(clearErrors, 0.95),
-                  Quantile(clearErrors, 1.0), seconds, bytes);
+      std::printf("%s,%s,%g,%zu,%zu,%llu,%zu,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target, stored, baked,
+                  (unsigned long long)cast, errors.size(), Quantile(errors, 0.5), Quantile(errors, 0.95), Quantile(errors, 1.0), clearErrors.size(),
+                  Quantile(clearErrors, 0.95), Quantile(clearErrors, 1.0), Quantile(noise, 0.5), seconds, bytes);
       std::fflush(stdout);
     };
     for (double spacing : sc.uniform) {
       const ProbeSet grid = ProbeSet::GridWithSpacing(sc.lo, sc.hi, spacing);
       const auto t0 = std::chrono::steady_clock::now();
-      const auto probes = BakeProbes(w.world, {grid}, s).sets[0];
+      const ProbeBakeResult r = BakeProbes(w.world, {grid}, s);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      report("uniform", spacing, UniformAsAdaptive(grid, probes), grid.Count(), seconds);
+      report("uniform", spacing, UniformAsAdaptive(grid, r.sets[0]), grid.Count(), r.rays, seconds);
     }
-    for (const AdaptiveRun& run : kAdaptiveRuns) {
+    for (const AdaptiveRun& run : runs) {
       const ProbeSet coarse = ProbeSet::GridWithSpacing(sc.lo, sc.hi, run.coarse);
       const double error = run.error;
       const auto t0 = std::chrono::steady_clock::now();
@@ -148,11 +189,13 @@ int main(int argc, char** argv) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       char name[64];
       std::snprintf(name, sizeof name, "adaptive %.1f m to %.2f m", run.coarse, run.minSpacing);
-      report(name, error, a, a.baked + a.tests, seconds);
+      report(name, error, a, a.baked + a.tests, a.rays, seconds);
       std::fprintf(stderr, "%s, adaptive %g: bricks at levels 0..%d:", sc.name.c_str(), error, a.maxLevel);
       for (int l = 0; l <= a.maxLevel; ++l) std::fprintf(stderr, " %zu", a.bricksAtLevel[l]);
-      std::fprintf(stderr, "; worst test error %.3f; %zu probes in bricks, %zu only tests, %zu stitched, %zu indirection cells\n", a.worstTestError,
-                   a.baked, a.tests, a.stitched, a.level.size());
+      std::fprintf(stderr,
+                   "; worst test error %.3f; %zu probes in bricks, %zu only tests, %zu stitched, %zu indirection cells; sub-cells refined: %zu "
+                   "partly inside, %zu crossed by a surface, %zu by their tests\n",
+                   a.worstTestError, a.baked, a.tests, a.stitched, a.level.size(), a.refinedInvalid, a.refinedGeometry, a.refinedError);
     }
   }
   return 0;
