@@ -72,12 +72,14 @@ between the irradiance of the brick's trilinear interpolation and of the test pr
 the test probe's mean irradiance, less 3 times the noise both carry (the probes' own noise
 estimates, each at least the brick's pooled mean per ray), so noise alone does not subdivide. A
 sub-cell becomes a brick of the next level, until the spacing would fall below *--min-spacing*,
-when its worst test exceeds *--error*, when its corners are partly inside geometry, or when a
-surface passes through it (one of 64 rays from its centre hits before leaving it: the distance to
-geometry is below the spacing, as Unity's APV places bricks; any lattice there blends probes
-from both sides of the surface). *--error* is thus a target on the interpolation error a sub-cell's
-tests measure beyond noise; the error a runtime sees at a point adds the probes' own noise
-(about 1.6 times their relative noise of L_0: lower it with *--rays* or *--noise-target*). Then the face probes of each brick beside a coarser
+when its worst test exceeds *--error* or, in a coarse cell, when its corners are partly inside
+geometry. (The library can also refine every sub-cell a surface passes through, as Unity's APV
+places bricks by distance to geometry; in the example room that added probes without lowering
+the error, so *probes* does not.) *--error* is thus a target on the interpolation error a
+sub-cell's tests measure beyond noise, at the points they sit; the error a runtime sees at a
+point adds the probes' own noise (about 1.6 times their relative noise of L_0: lower it with
+*--rays* or *--noise-target*) and whatever lies between the tests. Then the face probes of each
+brick beside a coarser
 brick test that brick's face (its own tests lie inside its sub-cells): a coarser sub-cell they
 find off by more than *--error* refines too, round after round until none does. A runtime
 samples the set with one indirection fetch: an

@@ -101,8 +101,8 @@ void FillBlock(std::vector<BakedProbe>& block, int side, const std::map<Key, Bak
 class Placement {
  public:
   Placement(const BakeWorld& world, const ProbeSet& coarse, double error, double minSpacing, const ProbeBakeSettings& settings,
-            const std::function<void(uint64_t)>& onProbeDone)
-      : world_(world), settings_(settings), onProbeDone_(onProbeDone) {
+            const std::function<void(uint64_t)>& onProbeDone, const AdaptiveCriteria& criteria)
+      : world_(world), settings_(settings), onProbeDone_(onProbeDone), criteria_(criteria) {
     out_.min = coarse.min;
     out_.max = coarse.max;
     for (int a = 0; a < 3; ++a) out_.cells[a] = coarse.counts[a] - 1;
@@ -207,7 +207,7 @@ class Placement {
           born.push_back({region.level + 1, subOrigin, {}});
           return;
         }
-        if (SurfaceCrosses(region.level, subOrigin)) {
+        if (criteria_.surfaces && SurfaceCrosses(region.level, subOrigin)) {
           ++out_.refinedGeometry;
           born.push_back({region.level + 1, subOrigin, {}});
           return;
@@ -472,6 +472,7 @@ class Placement {
   const BakeWorld& world_;
   const ProbeBakeSettings& settings_;
   const std::function<void(uint64_t)>& onProbeDone_;
+  const AdaptiveCriteria criteria_;
   AdaptiveProbeSet out_;
   int64_t lattice_ = 2;   // finest-lattice points per coarse cell
   int64_t cellKeys_ = 2;  // finest-lattice points per indirection cell
@@ -509,11 +510,12 @@ Vec3 AdaptiveProbeSet::CellSize() const {
 }
 
 AdaptiveProbeSet BakeAdaptiveProbes(const BakeWorld& world, const ProbeSet& coarse, double error, double minSpacing,
-                                    const ProbeBakeSettings& settings, const std::function<void(uint64_t)>& onProbeDone) {
+                                    const ProbeBakeSettings& settings, const std::function<void(uint64_t)>& onProbeDone,
+                                    const AdaptiveCriteria& criteria) {
   if (coarse.kind != ProbeSet::Kind::Grid || coarse.counts[0] < 2 || coarse.counts[1] < 2 || coarse.counts[2] < 2)
     throw UsageError("adaptive placement needs a grid of at least 2 probes along every axis");
   if (!(error > 0)) throw UsageError("adaptive placement needs a positive error target");
-  return Placement(world, coarse, error, minSpacing, settings, onProbeDone).Run();
+  return Placement(world, coarse, error, minSpacing, settings, onProbeDone, criteria).Run();
 }
 
 ShCoeffs BlendAdaptiveBlock(const BakedProbe* brick, int side, const double t[3]) {

@@ -15,18 +15,18 @@
 // sub-cells (the cubes between its probes) is tested: at its centre and at points of the next
 // level's lattice inside it (a third and two thirds along each axis, which become the next
 // brick's probes when it refines, so those tests are not wasted): all 8 in a level-0 cell, the 2
-// on the sub-cell's diagonal above. A test's error is the RMS
+// on the sub-cell's diagonal above; test probes are baked with kAdaptiveTestRayFactor × the rays,
+// so their own noise weighs less in every comparison. A test's error is the RMS
 // difference, over 14 normals (the 6 axes and the 8 diagonals), between the irradiance
 // (luminance) of the brick's interpolation and of the test probe itself, relative to the test
 // probe's mean irradiance over those normals (the local level), less 3× the noise the two carry
 // (from the probes' own estimates σ of L_0's relative noise, each at least the brick's pooled
-// mean σ²: the interpolation's is Σ w_k² σ_k², and irradiance at a normal carries 1.63 σ), so
+// mean σ² per ray over its own rays: the interpolation's is Σ w_k² σ_k², and irradiance at a normal carries 1.63 σ), so
 // noise alone does not subdivide. A sub-cell whose
-// worst test exceeds the target E, or (at level 0) whose corners are partly inside geometry,
-// becomes a brick of the next level, until the level whose spacing would fall below the minimum.
-// When no brick refines any more, the face probes of each brick beside a coarser brick test that
-// brick's face (which its own tests, inside its sub-cells, do not reach): the coarser sub-cell a
-// face probe finds off by more than E refines too, and the rounds go on until none does.
+// worst test exceeds the target E, or (at level 0) whose corners are partly inside geometry, or
+// (AdaptiveCriteria::surfaces) that a surface passes through, becomes a brick of the next level, until the level whose spacing would fall below the
+// minimum. When no brick refines any more, the face probes of each brick beside a coarser brick test that brick's face (which its own tests, inside
+// its sub-cells, do not reach): the coarser sub-cell a face probe finds off by more than E refines too, and the rounds go on until none does.
 //
 // Seams: a brick's face probes that touch a coarser brick take that brick's interpolation there
 // (coarse bricks first), so the sampled field is continuous across level changes (a trilinear
@@ -89,9 +89,17 @@ struct AdaptiveProbeSet {
   Vec3 CellSize() const;  // of a coarse cell
 };
 
+// What refines a sub-cell besides its tests (and, at level 0, corners partly inside geometry).
+// `surfaces`: a surface through it. Off by default: in the example room it added 612 probes
+// (7,110 against 6,498) for no lower error (tests/bench/adaptive_frontier.cpp, README).
+struct AdaptiveCriteria {
+  bool surfaces = false;
+};
+
 // A target of error E (relative, e.g. 0.05) over `coarse`; `onProbeDone` as for BakeProbes.
 AdaptiveProbeSet BakeAdaptiveProbes(const BakeWorld& world, const ProbeSet& coarse, double error, double minSpacing,
-                                    const ProbeBakeSettings& settings, const std::function<void(uint64_t rays)>& onProbeDone = {});
+                                    const ProbeBakeSettings& settings, const std::function<void(uint64_t rays)>& onProbeDone = {},
+                                    const AdaptiveCriteria& criteria = {});
 
 // The blend of a brick (side × side × side probes, i fastest) at brick-lattice coordinates t
 // (each in [0, side − 1]): trilinear over the 8 probes around t; invalid probes weigh 0 and the

@@ -21,7 +21,7 @@ struct Lit {
   Environment sky{Vec3{1.0, 1.2, 1.5}, {0, 0, 0}};
   std::vector<BakeLight> lights;
 
-  AdaptiveProbeSet Bake(const ProbeSet& coarse, double error, double minSpacing, int rays = 256) const {
+  AdaptiveProbeSet Bake(const ProbeSet& coarse, double error, double minSpacing, int rays = 256, const AdaptiveCriteria& criteria = {}) const {
     const RayTracer tracer(scene);
     BakeWorld w;
     w.tracer = &tracer;
@@ -30,7 +30,7 @@ struct Lit {
     w.epsilon = 1e-5;
     ProbeBakeSettings s;
     s.rays = rays;
-    return BakeAdaptiveProbes(w, coarse, error, minSpacing, s);
+    return BakeAdaptiveProbes(w, coarse, error, minSpacing, s, {}, criteria);
   }
 };
 
@@ -76,7 +76,7 @@ TEST(AdaptivePlacement, ASurfaceThroughACellRefinesItDownToTheSubCellItCrosses) 
   const int grey = AddMaterial(lit.scene, {0.5, 0.5, 0.5}, {0, 0, 0}, true);
   AddQuad(lit.scene, {0.9, 1, 1.1}, {1.1, 1, 1.1}, {1.1, 1, 0.9}, {0.9, 1, 0.9}, grey);
   const ProbeSet coarse = ProbeSet::Grid({-2, 0, -2}, {2, 2, 2}, {3, 2, 3});
-  const AdaptiveProbeSet a = lit.Bake(coarse, 0.5, 0.0);
+  const AdaptiveProbeSet a = lit.Bake(coarse, 0.5, 0.0, 256, AdaptiveCriteria{true});
   ASSERT_EQ(a.maxLevel, 2);
   ASSERT_EQ(a.subdivision, 3);
   EXPECT_EQ(a.refinedGeometry, 2u);

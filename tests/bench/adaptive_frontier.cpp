@@ -72,8 +72,9 @@ struct Scenario {
 // The adaptive bakes: coarse spacing, smallest spacing, error target.
 struct AdaptiveRun {
   double coarse, minSpacing, error;
+  bool surfaces;  // AdaptiveCriteria::surfaces
 };
-const std::vector<AdaptiveRun> kAdaptiveRuns = {{1.2, 0.09, 0.1}, {0.6, 0.05, 0.1}};
+const std::vector<AdaptiveRun> kAdaptiveRuns = {{0.6, 0.15, 0.15, false}, {0.6, 0.15, 0.3, false}};
 
 // Numbers separated by commas or colons, from the environment (to try other grids), or `fallback`.
 std::vector<double> NumbersFrom(const char* variable, std::vector<double> fallback) {
@@ -110,15 +111,15 @@ int main(int argc, char** argv) {
   const double clearance = argc > 5 ? std::atof(argv[5]) : 0.15;
   const std::string only = argc > 6 ? argv[6] : "room,flat";
   // ADAPTIVE_UNIFORM="0.6,0.4": the uniform grids' spacings instead.
-  const std::vector<double> uniform = NumbersFrom("ADAPTIVE_UNIFORM", {1.2, 0.6, 0.4, 0.3});
+  const std::vector<double> uniform = NumbersFrom("ADAPTIVE_UNIFORM", {0.6, 0.4, 0.3, 0.2});
   std::vector<Scenario> scenarios;
   scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, uniform});
   scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, uniform});
-  // ADAPTIVE_RUNS="coarse:min_spacing:error,..." instead of kAdaptiveRuns.
+  // ADAPTIVE_RUNS="coarse:min_spacing:error:surfaces(0 or 1),..." instead of kAdaptiveRuns.
   std::vector<AdaptiveRun> runs = kAdaptiveRuns;
-  if (const auto v = NumbersFrom("ADAPTIVE_RUNS", {}); v.size() >= 3) {
+  if (const auto v = NumbersFrom("ADAPTIVE_RUNS", {}); v.size() >= 4) {
     runs.clear();
-    for (size_t k = 0; k + 2 < v.size(); k += 3) runs.push_back({v[k], v[k + 1], v[k + 2]});
+    for (size_t k = 0; k + 3 < v.size(); k += 4) runs.push_back({v[k], v[k + 1], v[k + 2], v[k + 3] != 0});
   }
   std::printf(
       "scene,placement,target,probes_stored,probes_baked,rays,points,median_error,p95_error,worst_error,clear_points,clear_p95_error,"
@@ -185,10 +186,10 @@ int main(int argc, char** argv) {
       const ProbeSet coarse = ProbeSet::GridWithSpacing(sc.lo, sc.hi, run.coarse);
       const double error = run.error;
       const auto t0 = std::chrono::steady_clock::now();
-      const AdaptiveProbeSet a = BakeAdaptiveProbes(w.world, coarse, error, run.minSpacing, s);
+      const AdaptiveProbeSet a = BakeAdaptiveProbes(w.world, coarse, error, run.minSpacing, s, {}, AdaptiveCriteria{run.surfaces});
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       char name[64];
-      std::snprintf(name, sizeof name, "adaptive %.1f m to %.2f m", run.coarse, run.minSpacing);
+      std::snprintf(name, sizeof name, "adaptive %.1f m to %.2f m%s", run.coarse, run.minSpacing, run.surfaces ? "" : " tests only");
       report(name, error, a, a.baked + a.tests, a.rays, seconds);
       std::fprintf(stderr, "%s, adaptive %g: bricks at levels 0..%d:", sc.name.c_str(), error, a.maxLevel);
       for (int l = 0; l <= a.maxLevel; ++l) std::fprintf(stderr, " %zu", a.bricksAtLevel[l]);
