@@ -94,8 +94,10 @@ TEST(AdaptivePlacement, ASurfaceThroughACellRefinesItDownToTheSubCellItCrosses) 
   // The level-0 cell's tests at its thirds are the level-1 brick's inner probes: baked with the
   // test rays, the faces with the brick's.
   size_t testRays = 0, brickRays = 0;
-  for (const BakedProbe& p : a.probes)
-    (p.rays == 256 * kAdaptiveTestRayFactor ? testRays : brickRays) += p.rays == 256 || p.rays == 256 * kAdaptiveTestRayFactor;
+  for (const BakedProbe& p : a.probes) {
+    testRays += p.rays == 256 * kAdaptiveTestRayFactor;
+    brickRays += p.rays == 256;
+  }
   EXPECT_GT(testRays, 0u);
   EXPECT_GT(brickRays, testRays);
 }
