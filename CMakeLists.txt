@@ -4,6 +4,7 @@ project(probebake VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # build/compile_commands.json, for tests/style/tidy.sh (clang-tidy)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the OpenImageIO plugin is a module that links the library
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

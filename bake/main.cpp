@@ -31,9 +31,11 @@ int FlushStandardOutput(const std::string& command, int code) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// What can still escape is std::bad_alloc while the command tables are built or an error is printed, and
+// CLI11's errors for a badly declared option (a programming error): std::terminate is the answer to both.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using namespace probebake;
-  std::string current = "";
+  std::string current;
   const auto finish = [&current](int code) { return FlushStandardOutput(current, code); };
   InstallTemporaryFileCleanup();
   cli::RememberArguments(argc, argv);

@@ -45,6 +45,7 @@ inline ShCoeffs PlainProbeSum(const BakeWorld& world, const Vec3& at, int rays, 
   Rng dirRng(StreamSeed(seed, probeId, 0x5eedull));
   const ProbeDirectionSet set = ProbeDirections(rays, dirRng);
   std::vector<Rng> rngs;
+  rngs.reserve(rays);
   const StreamSeeds pathSeeds(seed, probeId);
   for (int k = 0; k < rays; ++k) rngs.emplace_back(pathSeeds(uint64_t(k) + 1));
   std::vector<ProbeRayResult> results(rays);
