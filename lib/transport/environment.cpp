@@ -9,6 +9,23 @@
 
 namespace probebake {
 
+namespace {
+
+struct TexelIndex {
+  int face, i, j;
+};
+
+// Texel k = (face · height + j) · width + i of map m, as face, column and row. Only peak texels are
+// decoded so, and a map with peaks is not empty: the static analyzer cannot see that, and takes the
+// path where EnvMap::Width() is 0 for a map without faces.
+TexelIndex PeakTexelIndex(const EnvMap& m, uint32_t k) {
+  const uint32_t w = uint32_t(m.Width()), faceTexels = w * uint32_t(m.Height());
+  const uint32_t rest = k % faceTexels;  // NOLINT(clang-analyzer-core.DivideZero)
+  return {int(k / faceTexels), int(rest % w), int(rest / w)};
+}
+
+}  // namespace
+
 Environment::Environment(EnvMap map, double intensity, double yawDegrees, const Vec3& ambient)
     : map_(std::move(map)),
       intensity_(intensity),
@@ -24,9 +41,9 @@ Environment::Environment(EnvMap map, double intensity, double yawDegrees, const 
   std::optional<EnvMap> rest;
   if (!sampling_ && !peakTexels_.empty()) {
     rest = *map_;
-    const uint32_t faceTexels = uint32_t(map_->Width()) * uint32_t(map_->Height());
     for (uint32_t k : peakTexels_) {
-      float* t = rest->faces[k / faceTexels].Texel(int(k % faceTexels % uint32_t(map_->Width())), int(k % faceTexels / uint32_t(map_->Width())));
+      const auto [face, i, j] = PeakTexelIndex(*map_, k);
+      float* t = rest->faces[face].Texel(i, j);
       t[0] = t[1] = t[2] = 0.0f;
     }
   }
@@ -184,20 +201,20 @@ void Environment::MarkTexelsNearPeaks() {
   const EnvMap& s = *sampling_;
   nearPeak_.assign(size_t(s.FaceCount()) * s.Width() * s.Height(), false);
   const bool same = s.layout == m.layout && s.Width() == m.Width() && s.Height() == m.Height();
-  const uint32_t faceTexels = uint32_t(m.Width()) * uint32_t(m.Height());
   for (uint32_t k : peakTexels_) {
     if (same) {
       nearPeak_[k] = true;
       continue;
     }
-    const int face = int(k / faceTexels), j = int(k % faceTexels / uint32_t(m.Width())), i = int(k % uint32_t(m.Width()));
+    const auto [face, i, j] = PeakTexelIndex(m, k);
     for (const Vec2 at : {Vec2(0.5, 0.5), Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(0.0, 1.0), Vec2(1.0, 1.0)}) {
       const TexelPoint p{face, i + std::clamp(at.x, 1e-6, 1.0 - 1e-6), j + std::clamp(at.y, 1e-6, 1.0 - 1e-6)};
       const TexelPoint q = DirectionToTexelPoint(s.layout, s.Width(), s.Height(), TexelPointToDirection(m.layout, m.Width(), m.Height(), p));
       const int ci = std::clamp(int(q.x), 0, s.Width() - 1), cj = std::clamp(int(q.y), 0, s.Height() - 1);
       for (int dj = -1; dj <= 1; ++dj)
         for (int di = -1; di <= 1; ++di) {
-          const int jj = std::clamp(cj + dj, 0, s.Height() - 1), ii = (ci + di + s.Width()) % s.Width();
+          const int jj = std::clamp(cj + dj, 0, s.Height() - 1),
+                    ii = (ci + di + s.Width()) % s.Width();  // NOLINT(clang-analyzer-core.DivideZero): see PeakTexelIndex
           nearPeak_[(size_t(q.face) * s.Height() + jj) * s.Width() + ii] = true;
         }
     }
@@ -287,7 +304,7 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
   // One 32-bit division for the row (the table has at most 6 · 128 · 64 entries), none for the face
   // of a single-face map: divisions are most of this function's cost otherwise.
   const uint32_t faceTexels = uint32_t(w) * uint32_t(h);
-  const int face = s.FaceCount() == 1 ? 0 : int(uint32_t(k) / faceTexels);
+  const int face = s.FaceCount() == 1 ? 0 : int(uint32_t(k) / faceTexels);  // NOLINT(clang-analyzer-core.DivideZero): the copy is never empty
   const uint32_t rest = uint32_t(k) - uint32_t(face) * faceTexels;
   const int j = int(rest / uint32_t(w)), i = int(rest - uint32_t(j) * uint32_t(w));
   const double u3 = rng.Uniform();
@@ -336,9 +353,8 @@ ShCoeffs Environment::PeakProjection(int coeffs) const {
   if (peakTexels_.empty()) return acc.Sum();
   const EnvMap& m = *map_;
   const int w = m.Width(), h = m.Height();
-  const uint32_t faceTexels = uint32_t(w) * uint32_t(h);
   for (uint32_t k : peakTexels_) {
-    const int face = int(k / faceTexels), j = int(k % faceTexels / uint32_t(w)), i = int(k % uint32_t(w));
+    const auto [face, i, j] = PeakTexelIndex(m, k);
     const float* t = m.faces[face].Texel(i, j);
     const Vec3 d = FromMap(TexelPointToDirection(m.layout, w, h, {face, i + 0.5, j + 0.5}));
     const Vec3 radiance = intensity_ * Vec3(t[0], t[1], t[2]) + constant_;
@@ -387,9 +403,9 @@ EnvMap Environment::MeanOutsidePeaks(int texels) const {
     }
   } else {
     EnvMap rest = *map_;
-    const uint32_t faceTexels = uint32_t(rest.Width()) * uint32_t(rest.Height());
     for (uint32_t k : peakTexels_) {
-      float* t = rest.faces[k / faceTexels].Texel(int(k % faceTexels % uint32_t(rest.Width())), int(k % faceTexels / uint32_t(rest.Width())));
+      const auto [face, i, j] = PeakTexelIndex(rest, k);
+      float* t = rest.faces[face].Texel(i, j);
       t[0] = t[1] = t[2] = 0.0f;
     }
     const int h = std::max(2, int(std::lround(std::sqrt(texels / 2.0))));
@@ -416,8 +432,7 @@ std::optional<Environment::Sample> Environment::PeakTexelSample(size_t at, doubl
                                                                 double* pointJacobian) const {
   const EnvMap& m = *map_;
   const int w = m.Width(), h = m.Height();
-  const uint32_t k = peakTexels_[at], faceTexels = uint32_t(w) * uint32_t(h);
-  const int face = int(k / faceTexels), j = int((k % faceTexels) / uint32_t(w)), i = int(k % uint32_t(w));
+  const auto [face, i, j] = PeakTexelIndex(m, peakTexels_[at]);
   const double u2 = rng.Uniform(), u3 = rng.Uniform();
   const TexelPoint p{face, i + u2, j + u3};
   const double jacobian = TexelJacobian(m.layout, w, h, p);
