@@ -160,7 +160,7 @@ class ContourIntegrator {
       // The row at B, walked from A's (θ is monotone between them): row r holds cot θ_r+1 ≤ g ≤ cot θ_r.
       const double gB = cot(cB, sB);
       int rowB = rowA;
-      while (rowB + 1 < h_ && gB < rowCot_[size_t(rowB + 1)]) ++rowB;
+      while (rowB + 1 < h_ && gB < rowCot_[size_t(rowB) + 1]) ++rowB;
       while (rowB > 0 && gB > rowCot_[size_t(rowB)]) --rowB;
       const int c = column < w_ ? column : column - w_;
       double u = phiA;
@@ -193,7 +193,7 @@ class ContourIntegrator {
     const double rho = std::sqrt(d.x * d.x + d.z * d.z), cosTheta = d.y / glm::length(d);
     int row = near;
     if (row < 0) row = std::clamp(int(std::acos(std::clamp(cosTheta, -1.0, 1.0)) * h_ / kPi), 0, h_ - 1);
-    while (row + 1 < h_ && cosTheta < rowCos_[size_t(row + 1)]) ++row;  // row r: cos θ_r+1 ≤ cos θ ≤ cos θ_r
+    while (row + 1 < h_ && cosTheta < rowCos_[size_t(row) + 1]) ++row;  // row r: cos θ_r+1 ≤ cos θ ≤ cos θ_r
     while (row > 0 && cosTheta > rowCos_[size_t(row)]) --row;
     if (rho == 0.0) return {d, 0.0, 1.0, 0.0, row};  // a pole: only meridians leave it
     return {d, std::atan2(d.z, d.x), d.x / rho, d.z / rho, row};

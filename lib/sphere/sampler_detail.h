@@ -52,8 +52,9 @@ class EnvSampler {
   const float* BorderTexel(int face, int x, int y) const { return &border_[face][BorderIndex(x, y) * 4]; }
   float* BorderTexel(int face, int x, int y) { return &border_[face][BorderIndex(x, y) * 4]; }
   size_t BorderIndex(int x, int y) const {
-    if (y < 0) return size_t(x + 1);                                            // the row above
-    if (y >= height_) return size_t(width_ + 2) + size_t(x + 1);                // the row below
+    const int column = x + 1;                                                   // x ≥ −1
+    if (y < 0) return size_t(column);                                           // the row above
+    if (y >= height_) return size_t(width_ + 2) + size_t(column);               // the row below
     return 2 * size_t(width_ + 2) + (x < 0 ? 0 : size_t(height_)) + size_t(y);  // left, right
   }
   Rgba BilinearNotCube(const Vec3& d) const;

@@ -13,7 +13,7 @@ double Luminance(const ShRgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5))];
+  return v[std::min(v.size() - 1, size_t(std::lround(q * double(v.size() - 1))))];
 }
 
 }  // namespace
