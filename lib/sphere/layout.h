@@ -19,7 +19,7 @@ struct TexelPoint {
   double x = 0, y = 0;
 };
 
-struct LayoutTraits {
+struct LayoutTraits {  // NOLINT(clang-analyzer-optin.performance.Padding): one row a layout, fields in reading order
   Layout layout;
   const char* name;        // "latlong", ...: what flags and messages say
   const char* aliases[2];  // other spellings ParseLayout accepts (nullptr: none)
