@@ -166,7 +166,9 @@ float FloatFar(double tfar) { return tfar > 3e38 ? std::numeric_limits<float>::i
 // RayBatch's packets are RTCRayHit16s: checked here, where RayTracer (its friend) sees both.
 void RayTracer::CheckPacketLayout() {
   using Packet = RayBatch::Packet;
-  static_assert(sizeof(Packet) == sizeof(RTCRayHit16) && alignof(Packet) == alignof(RTCRayHit16));
+  // Two asserts, not one `&&`: misc-redundant-expression reads two constant-true sides as the same.
+  static_assert(sizeof(Packet) == sizeof(RTCRayHit16));
+  static_assert(alignof(Packet) == alignof(RTCRayHit16));
   static_assert(RTC_MAX_INSTANCE_LEVEL_COUNT == 1);
 #define PROBEBAKE_SAME_OFFSET(ours, theirs) static_assert(offsetof(Packet, ours) == offsetof(RTCRayHit16, theirs))
   PROBEBAKE_SAME_OFFSET(orgX, ray.org_x);
