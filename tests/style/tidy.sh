@@ -1,12 +1,13 @@
 #!/bin/sh
-# Runs clang-tidy 14 (the root's .clang-tidy; tests/.clang-tidy under tests/) over every translation
+# Runs clang-tidy 14 (the .clang-tidy nearest each file: the root's) over every translation
 # unit of a build's compile_commands.json, and exits 1 if it reports anything: the tree is clean
 # when this prints "clang-tidy: N translation units, no findings".
 #   sh tests/style/tidy.sh BUILD_DIR [REGEX]      e.g. sh tests/style/tidy.sh build 'lib/sh/'
 # BUILD_DIR is a configured build (the root CMakeLists exports compile_commands.json); REGEX limits
-# the run to the files whose path matches it. Each TU takes 10-30 s to parse, so the whole tree
-# (~190 TUs) takes about 30 minutes of CPU on 2 cores: too slow for ctest, run it by hand before a
-# merge. The fuzz targets and tests/consumer (built outside this compile database) are not covered.
+# the run to the files whose path matches it (Python regex). Each TU is parsed and analysed whole
+# (CLI11, gtest, Embree and tinygltf headers included): 51 TUs took ~70 minutes on two cores shared
+# at a load of ~15 (December 2026): too slow for ctest or CI; run it by hand on what you changed. The fuzz targets and tests/consumer (built outside this compile
+# database) are not covered.
 # Needs clang-tidy-14 (Debian: clang-tidy-14, which provides run-clang-tidy-14). JOBS (default 2)
 # sets the parallelism; it runs under nice -n 10. TIDY_LOG=FILE keeps the whole output.
 set -eu
