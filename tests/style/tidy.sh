@@ -24,7 +24,7 @@ else
   trap 'rm -f "$log"' EXIT
 fi
 count=$(python3 -c 'import json, re, sys
-print(sum(1 for e in json.load(open(sys.argv[1])) if re.search(sys.argv[2], e["file"])))' "$build/compile_commands.json" "$filter")
+print(len({e["file"] for e in json.load(open(sys.argv[1])) if re.search(sys.argv[2], e["file"])}))' "$build/compile_commands.json" "$filter")
 [ "$count" -gt 0 ] || { echo "$0: no translation unit matches '$filter'" >&2; exit 1; }
 # The compile commands are g++'s: clang does not know some of its warning flags.
 status=0
