@@ -420,6 +420,7 @@ class Placement {
       if (!baked_.count(k)) fresh.push_back(k);
     if (fresh.empty()) return;
     std::vector<Vec3> points;
+    points.reserve(fresh.size());
     for (const Key& k : fresh) points.push_back(PositionOf(k));
     ProbeBakeSettings round = settings_;
     if (rays > 0) round.rays = rays;
@@ -545,7 +546,10 @@ ShCoeffs SampleAdaptive(const AdaptiveProbeSet& set, const Vec3& p) {
   const size_t c = set.IndirectionIndex(cell[0], cell[1], cell[2]);
   const int level = set.level[c], side = AdaptiveBrickSide(level), span = set.BrickSpan(level);
   double t[3];
-  for (int a = 0; a < 3; ++a) t[a] = (g[a] - double(cell[a] / span * span)) / span * (side - 1);
+  for (int a = 0; a < 3; ++a) {
+    const int brickOrigin = cell[a] / span * span;  // the cell's brick starts at a multiple of its span
+    t[a] = (g[a] - double(brickOrigin)) / span * (side - 1);
+  }
   return BlendAdaptiveBlock(set.probes.data() + set.first[c], side, t);
 }
 

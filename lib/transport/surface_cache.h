@@ -59,7 +59,7 @@ class SurfaceCache {
   struct Key {
     int32_t level, face;
     int64_t x, y, z;
-    auto operator<=>(const Key&) const = default;
+    auto operator<=>(const Key&) const = default;  // NOLINT(modernize-use-nullptr): clang-tidy 14 misreads a defaulted <=>
   };
   static Key KeyOf(const Vec3& position, const Vec3& facingNormal, double distance);
 
