@@ -134,7 +134,7 @@ class Reader {
     if (j.contains("falloff")) {
       const std::string f = String(j["falloff"], where + ".falloff");
       o.settings.falloff = ParseDistanceFalloff(f);
-      if (!o.settings.falloff) Fail(where + ".falloff", "'" + f + "' is not inverse-square, linear, none or range");
+      if (!o.settings.falloff) Fail(where + ".falloff", "'" + f + "' is not " + DistanceFalloffNames());
     }
     if (j.contains("spot_falloff")) {
       const Json& sf = j["spot_falloff"];

@@ -9,9 +9,7 @@ namespace probebake {
 
 EnvMap CaptureMap(const BakeWorld& given, const Vec3& at, Layout layout, int width, int height, int samples, uint64_t seed) {
   BakeWorld world = given;
-  for (BakeLight& l : world.lights) l.Prepare();
-  std::optional<EmitterSampler> emitters;
-  if (!world.emitters) world.emitters = &emitters.emplace(world.tracer->GetScene());
+  const WorldLights lights(world);
   const int grid = std::max(1, int(std::ceil(std::sqrt(double(samples)))));
   EnvMap out = MakeEnvMap(layout, width, height);
   for (int face = 0; face < out.FaceCount(); ++face)

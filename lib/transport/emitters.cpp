@@ -4,7 +4,7 @@
 
 namespace probebake {
 
-EmitterSampler::EmitterSampler(const Scene& scene) : scene_(scene) {
+EmitterSampler::EmitterSampler(const Scene& scene) : LightSource(LightKind::Surface, true), scene_(scene) {
   size_t slots = scene.TriangleCount();
   for (const MeshInstance& m : scene.instances) {
     instanceSlot_.push_back(slots);
@@ -26,6 +26,7 @@ EmitterSampler::EmitterSampler(const Scene& scene) : scene_(scene) {
     const Vec3 normal = toWorld ? glm::normalize(scene.instances[size_t(instance)].NormalToWorld() * scene.FrontNormal(t)) : scene.FrontNormal(t);
     emitters_.push_back({instance, t, p[0], p[1], p[2], normal, &m, 0.0});
     power.push_back(y * ar * (m.doubleSided ? 2.0 : 1.0));
+    power_ += m.emissive * (kPi * ar * (m.doubleSided ? 2.0 : 1.0));
     area.push_back(ar);
   };
   const std::vector<bool> instanced = scene.InstancedTriangles();
@@ -46,7 +47,7 @@ EmitterSampler::EmitterSampler(const Scene& scene) : scene_(scene) {
   if (!cdf_.empty()) cdf_.back() = 1.0;
 }
 
-EmitterSampler::Sample EmitterSampler::Draw(Rng& rng) const {
+LightSample EmitterSampler::Sample(const LightSampleContext& at, Rng& rng) const {
   // The first entry of the cdf above u: by counting for a few emitters (no branch that goes
   // either way at random), by bisection for many.
   const double pick = rng.Uniform();
@@ -62,9 +63,37 @@ EmitterSampler::Sample EmitterSampler::Draw(Rng& rng) const {
   // Uniform on the triangle: u = 1 − √r1 ... with barycentric (u, v) of p1 and p2.
   const double r1 = std::sqrt(rng.Uniform()), r2 = rng.Uniform();
   const double u = r1 * (1.0 - r2), v = r1 * r2;
-  return {e.instance, e.triangle, u, v, (1.0 - u - v) * e.a + u * e.b + v * e.c, e.normal, e.material, e.pdfArea};
+  const Vec3 position = (1.0 - u - v) * e.a + u * e.b + v * e.c;
+  LightSample s;
+  Vec3 toLight = position - at.position;
+  const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
+  toLight *= 1.0 / dist;
+  const double cosLightSigned = -glm::dot(e.normal, toLight);
+  s.towardLight = toLight;
+  s.distance = dist;
+  s.shadowDistance = dist * (1.0 - 1e-4);
+  s.cosLight = e.material->doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
+  s.pdfAreaD2 = e.pdfArea * dist2;
+  s.lit = s.cosLight > 0.0 && dist > at.minDistance;
+  s.arrival = s.lit && glm::dot(at.normal, toLight) > 0.0 ? scene_.Emission(e.triangle, u, v) : e.material->emissive;
+  return s;
 }
 
-double EmitterSampler::PdfArea(int32_t instance, uint32_t triangle) const { return pdfArea_[Slot(instance, triangle)]; }
+double EmitterSampler::Pdf(const LightSampleContext& at, const Vec3& direction) const {
+  double pdf = 0.0;
+  for (const Emitter& e : emitters_) {
+    // Möller and Trumbore's ray-triangle test.
+    const Vec3 e1 = e.b - e.a, e2 = e.c - e.a, p = glm::cross(direction, e2);
+    const double det = glm::dot(e1, p);
+    if (det == 0.0) continue;
+    const Vec3 s = at.position - e.a, q = glm::cross(s, e1);
+    const double u = glm::dot(s, p) / det, v = glm::dot(direction, q) / det, t = glm::dot(e2, q) / det;
+    if (u < 0.0 || v < 0.0 || u + v > 1.0 || !(t > 0.0)) continue;
+    pdf += e.pdfArea * t * t / std::abs(glm::dot(e.normal, direction));
+  }
+  return pdf;
+}
+
+Vec3 EmitterSampler::Power() const { return power_; }
 
 }  // namespace probebake

@@ -153,43 +153,28 @@ void ShadeHits(const BakeWorld& world, int depth, std::span<ProbeRayResult> resu
   }
 }
 
-// Each vertex's light samples, grouped by light (punctual lights, emissive triangles, the sky),
+// Each vertex's light samples, grouped by light (the light set's, then the sky),
 // queued with their shadow rays. Each vertex's first random number picks its sky sample's table
 // entry: fetched first, read after the lights and emitters (the table misses cache).
 void QueueLightSamples(const BakeWorld& world, std::span<Rng> rngs, WaveScratch& w) {
-  const Scene& scene = world.tracer->GetScene();
   const Environment& env = *world.environment;
   for (Vertex& v : w.vertices) {
     v.skyU = rngs[v.path].Uniform();
     env.Prefetch(v.skyU);
   }
-  w.pending.resize(w.vertices.size() * (world.lights.size() + 2) + 1);  // room for every sample, and one written past
+  static const LightSet kNoLights;  // a world without lights or emitters may come without a set
+  const std::vector<const LightSource*>& lights = (world.lightSet ? *world.lightSet : kNoLights).All();
+  w.pending.resize(w.vertices.size() * (lights.size() + 1) + 1);  // room for every sample, and one written past
   w.pendingCount = 0;
   w.shadowRays.Clear();
-  for (const BakeLight& light : world.lights)
+  for (const LightSource* light : lights) {
+    const LightKind kind = light->Kind();
     for (const Vertex& v : w.vertices) {
-      const LightArrival arrival = ArriveFrom(light, v.position);
-      const double c = glm::dot(v.normal, arrival.towardLight);
-      const bool lit = c > 0.0 && (arrival.illuminance.x > 0 || arrival.illuminance.y > 0 || arrival.illuminance.z > 0);
-      w.Queue(lit, v, false, arrival.towardLight, std::isinf(arrival.distance) ? INFINITY : arrival.distance * (1.0 - 1e-6), arrival.illuminance, c);
+      const LightSample s = light->Sample({v.position, v.normal, world.epsilon}, rngs[v.path]);
+      const double c = glm::dot(v.normal, s.towardLight);
+      w.Queue(c > 0.0 && s.lit, v, false, s.towardLight, s.shadowDistance, s.arrival, NextEventScale(kind, c, s));
     }
-  if (world.emitters && !world.emitters->Empty())
-    for (const Vertex& v : w.vertices) {
-      const EmitterSampler::Sample e = world.emitters->Draw(rngs[v.path]);
-      Vec3 toLight = e.position - v.position;
-      const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
-      toLight *= 1.0 / dist;
-      const double c = glm::dot(v.normal, toLight);
-      const Material& lm = *e.material;
-      const double cosLightSigned = -glm::dot(e.normal, toLight);
-      const double cosLight = lm.doubleSided ? std::abs(cosLightSigned) : cosLightSigned;
-      const bool facing = c > 0.0 && cosLight > 0.0 && dist > world.epsilon;
-      const Vec3 emission = facing ? scene.Emission(e.triangle, e.u, e.v) : lm.emissive;
-      // c / pdf × the power heuristic, pdf = a·d²/cos against the bounce's c/π, as
-      // c·a·d²·cos / ((a·d²)² + (cos·c/π)²): one division.
-      const double light = e.pdfArea * dist2, bsdf = cosLight * c * kInvPi;
-      w.Queue(facing, v, false, toLight, dist * (1.0 - 1e-4), emission, c * light * cosLight / (light * light + bsdf * bsdf));
-    }
+  }
   if (!env.IsBlack())
     for (const Vertex& v : w.vertices) {
       const auto sample = env.Draw(v.skyU, rngs[v.path]);
@@ -257,6 +242,7 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
 void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
                     std::span<ProbeRayResult> results) {
   PROBEBAKE_CHECK(rngs.size() == directions.size() && results.size() == directions.size(), "one random stream and result per path");
+  PROBEBAKE_CHECK(world.lightSet || (world.lights.empty() && !world.emitters), "a world with lights or emitters is traced with its light set");
   thread_local WaveScratch scratch;
   const size_t wave = std::max<size_t>(1, world.wavePaths);
   for (size_t first = 0; first < directions.size(); first += wave) {

@@ -1,10 +1,10 @@
 #pragma once
 // The radiance arriving at a probe along one ray: a path tracer over Lambertian surfaces.
 //   - emission at the probe ray's own hit;
-//   - at each hit that may still reflect, the direct light of every punctual light (a shadow ray,
-//     the light's falloffs), of the emissive surfaces (a point drawn by emitted power,
-//     emitters.h) and of the environment (an importance-sampled shadow ray); the last two are
-//     combined with the bounce ray's hits of the same emitters and sky by the power heuristic;
+//   - at each hit that may still reflect, the direct light of every light source (light_set.h: a
+//     shadow ray each; the punctual lights with their falloffs, the emissive surfaces a point
+//     drawn by emitted power) and of the environment (an importance-sampled shadow ray); the
+//     emitters and the sky are combined with the bounce ray's hits of them by the power heuristic;
 //   - a cosine-weighted diffuse bounce with the base colour, Russian roulette from the second.
 // `bounces` counts diffuse reflections between emitter and probe: 0 gives what the probe sees
 // directly, and a closed furnace of emission Le and albedo ρ gives Le(1 − ρ^(B+1)) / (1 − ρ).
@@ -15,7 +15,7 @@
 
 #include "probebake/transport/emitters.h"
 #include "probebake/transport/environment.h"
-#include "probebake/transport/light_model.h"
+#include "probebake/transport/light_set.h"
 #include "probebake/core/random.h"
 #include "probebake/trace/ray_tracer.h"
 
@@ -26,6 +26,10 @@ struct BakeWorld {
   std::vector<BakeLight> lights;
   const Environment* environment = nullptr;
   const EmitterSampler* emitters = nullptr;  // none: emitters are found by bounce rays only
+  // The light sources the paths sample (light_set.h). None: BakeProbeShard and CaptureMap make
+  // them from `lights` and `emitters` (WorldLights); a caller of TraceProbeRays with lights or
+  // emitters must give them.
+  const LightSet* lightSet = nullptr;
   int bounces = 2;
   double epsilon = 1e-4;  // ray offset, scaled to the scene's size
   // Paths traced together (TraceProbeRays): their state stays in cache between the stages. Any

@@ -236,13 +236,14 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
   }
   // Punctual lights the probe sees, as deltas: L_i += E · Y_i(ω_light).
   ShAccumulator deltas(settings.coeffs);
-  for (const BakeLight& light : world.lights) {
-    if (light.settings.contribution != LightContribution::All) continue;
-    const LightArrival a = ArriveFrom(light, probe.position);
-    if (a.illuminance.x <= 0 && a.illuminance.y <= 0 && a.illuminance.z <= 0) continue;
+  for (const LightSource* light : world.lightSet->All()) {
+    if (light->Kind() != LightKind::Delta || !light->SeenByProbes()) continue;
+    Rng unused(0);  // a delta light draws nothing
+    const LightSample a = light->Sample({probe.position}, unused);
+    if (a.arrival.x <= 0 && a.arrival.y <= 0 && a.arrival.z <= 0) continue;
     ++cast;
-    if (world.tracer->Occluded(probe.position, a.towardLight, 0.0, std::isinf(a.distance) ? INFINITY : a.distance * (1.0 - 1e-6))) continue;
-    deltas.Add(a.towardLight, {a.illuminance.x, a.illuminance.y, a.illuminance.z}, 1.0);
+    if (world.tracer->Occluded(probe.position, a.towardLight, 0.0, a.shadowDistance)) continue;
+    deltas.Add(a.towardLight, {a.arrival.x, a.arrival.y, a.arrival.z}, 1.0);
   }
   for (int i = 0; i < settings.coeffs; ++i)
     for (int c = 0; c < 3; ++c) sh.c[i][c] += deltas.Sum().c[i][c];
@@ -320,9 +321,7 @@ ProbeDirectionSet ProbeDirections(int n, Rng& rng) {
 ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSet>& sets, const ProbeBakeSettings& settings, const Shard& shard,
                                const std::function<void(uint64_t)>& onProbeDone) {
   BakeWorld world = given;
-  for (BakeLight& l : world.lights) l.Prepare();
-  std::optional<EmitterSampler> emitters;
-  if (!world.emitters) world.emitters = &emitters.emplace(world.tracer->GetScene());
+  const WorldLights lights(world);
   SkyView view{world.environment, world.environment->Projection(settings.coeffs), world.environment->PeakProjection(settings.coeffs), {}};
   for (int i = 0; i < settings.coeffs; ++i)
     for (int c = 0; c < 3; ++c) view.rest.c[i][c] -= view.peaks.c[i][c];

@@ -105,7 +105,6 @@ SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& 
   gatherWorld.bounces = world.bounces - 1;
   gatherWorld.fromSurfaceCache = true;
   std::vector<uint64_t> cellCast(gatherAt.size(), 0);
-  const Scene& scene = tracer.GetScene();
   tbb::parallel_for(size_t(0), gatherAt.size(), [&](size_t c) {
     const Landing& l = *gatherAt[c];
     BakeWorld cellWorld = gatherWorld;
@@ -128,17 +127,12 @@ SurfaceCache::SurfaceCache(const BakeWorld& world, const std::vector<ProbeSet>& 
       RayBatch shadows;
       std::vector<uint32_t> of;
       for (size_t g = 0; g < dirs.size(); ++g) {
-        const EmitterSampler::Sample e = world.emitters->Draw(rngs[g]);
-        Vec3 toLight = e.position - l.position;
-        const double dist2 = glm::dot(toLight, toLight), dist = std::sqrt(dist2);
-        toLight *= 1.0 / dist;
-        const double cs = glm::dot(l.normal, toLight), cosSigned = -glm::dot(e.normal, toLight);
-        const double cosLight = e.material->doubleSided ? std::abs(cosSigned) : cosSigned;
-        if (!(cs > 0.0 && cosLight > 0.0 && dist > world.epsilon)) continue;
-        const double light = e.pdfArea * dist2, bsdf = cosLight * cs * kInvPi;
+        const LightSample e = world.emitters->Sample({l.position, l.normal, world.epsilon}, rngs[g]);
+        const double cs = glm::dot(l.normal, e.towardLight);
+        if (!(cs > 0.0 && e.lit)) continue;
         // E's estimate is π × the mean of L; this draw adds cs·Le·cosL/(pdf d²) × its weight to E.
-        emitted[g] = scene.Emission(e.triangle, e.u, e.v) * (cs * light * cosLight / (light * light + bsdf * bsdf) / kPi);
-        shadows.Add(origin, toLight, dist * (1.0 - 1e-4));
+        emitted[g] = e.arrival * (PowerHeuristicOverPdf(cs, e) / kPi);
+        shadows.Add(origin, e.towardLight, e.shadowDistance);
         of.push_back(uint32_t(g));
       }
       tracer.Occluded(shadows);
@@ -214,12 +208,13 @@ void SurfaceCache::TraceProbeRays(const BakeWorld& world, const Vec3& origin, st
     cellWeight[k] = Luminance(reflect);
     const Vec3 offset = s.position + world.epsilon * s.normal;
     Rng& rng = rngs[k];
-    for (const BakeLight& light : world.lights) {
-      const LightArrival a = ArriveFrom(light, s.position);
+    for (const LightSource* light : world.lightSet->All()) {
+      if (light->Kind() == LightKind::Surface) continue;  // the emitters: in the cell's irradiance
+      const LightSample a = light->Sample({s.position, s.normal, world.epsilon}, rng);
       const double c = glm::dot(s.normal, a.towardLight);
-      if (!(c > 0.0) || !(a.illuminance.x > 0 || a.illuminance.y > 0 || a.illuminance.z > 0)) continue;
-      shadows.Add(offset, a.towardLight, std::isinf(a.distance) ? INFINITY : a.distance * (1.0 - 1e-6));
-      pending.push_back({uint32_t(k), reflect * a.illuminance * c});
+      if (!(c > 0.0) || !a.lit) continue;
+      shadows.Add(offset, a.towardLight, a.shadowDistance);
+      pending.push_back({uint32_t(k), reflect * a.arrival * NextEventScale(light->Kind(), c, a)});
     }
     // The peaks: kPeakDraws draws stratified over them (a studio's lamps, a sun partly hidden).
     for (int j = 0; j < kPeakDraws && env.HasPeaks(); ++j) {

@@ -92,7 +92,8 @@ TEST(Integrator, PathsTracedTogetherMatchPathsTracedAlone) {
   point.position = {1.2, 2.5, 1.5};
   point.intensity = 30;
   world.lights.push_back({point, {}, nullptr});
-  for (BakeLight& l : world.lights) l.Prepare();
+  const LightSet lights(world.lights, &emitters, room);
+  world.lightSet = &lights;
   const Vec3 origin{0.3, 1.4, -0.2};
   const int n = 600;
   std::vector<Vec3> dirs;
