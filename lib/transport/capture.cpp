@@ -2,7 +2,6 @@
 
 #include <tbb/parallel_for.h>
 
-#include <optional>
 #include <vector>
 
 namespace probebake {

@@ -1,8 +1,8 @@
 #pragma once
 // How a punctual light's light thins out, as the bake description names it: with distance (every
 // point and spot light) and off a spot's axis. A new falloff is an enumerator and one row of its
-// table in light_falloff.cpp (its name, its function); parsing, the bake description's message
-// and the lights all read the table.
+// table in light_falloff.cpp (its name, its function); the lights, the parsing of distance
+// falloffs and the bake description's message read the table.
 //   distance falloff  inverse-square (default; glTF's `range` window when the light has a range),
 //                     linear (1/d), none, or range: max(min(1 − (d/range)⁴, 1), 0) / d²
 //   spot falloff      glTF's: saturate(cos·s + o)² with s = 1/(cos inner − cos outer),

@@ -4,7 +4,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <optional>
 #include <limits>
 
 #include "probebake/transport/invalid_fill.h"

@@ -102,6 +102,35 @@ for k in 0 1; do run probes examples/room.gltf $bake --grid 0,0.5,0:3,2.5,3:2,2,
 "$pb" merge o/probes_part0.txt o/probes_part1.txt -o o/probes_merged.json 2> /dev/null
 run capture examples/room.gltf $bake --at 0,1.5,0 --size 8 --samples 4 --to octahedral -o o/capture_oct.exr
 run capture examples/room.gltf $bake --at 0,1.5,0 --size 8 --samples 4 --prefilter o/capture_ggx.dds --model phong -o o/capture.ktx2
+# Every kind of light and light setting: the room with a point light of each distance falloff
+# (linear, range from glTF's range, none through "*") and a sun of indirect contribution added,
+# its spot of a cosine-power cone with a cookie.
+python3 - examples/room.gltf in/lights.gltf << 'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))
+lights = g["extensions"]["KHR_lights_punctual"]["lights"]
+added = [({"name": "lamp", "type": "point", "intensity": 20, "color": [1, 0.9, 0.8]}, [0.6, 2.2, -0.8], None),
+         ({"name": "lamp_range", "type": "point", "intensity": 15, "range": 2.5}, [-1.0, 1.8, 1.0], None),
+         ({"name": "lamp_plain", "type": "point", "intensity": 0.5}, [0.0, 2.5, 1.5], None),
+         ({"name": "sun", "type": "directional", "intensity": 4, "color": [1, 0.95, 0.9]}, [0, 5, 0], [-0.5, 0.1, 0, 0.8602325])]
+for light, at, rotation in added:
+    node = {"name": light["name"], "translation": at, "extensions": {"KHR_lights_punctual": {"light": len(lights)}}}
+    if rotation: node["rotation"] = rotation
+    lights.append(light)
+    g["nodes"].append(node)
+    g["scenes"][0]["nodes"].append(len(g["nodes"]) - 1)
+json.dump(g, open(sys.argv[2], "w"))
+PY
+cat > in/lights_bake.json << 'JSON'
+{"environment": {"map": "../examples/courtyard.exr"}, "rays": 64, "bounces": 2, "seed": 3,
+ "lights": {"spot": {"spot_falloff": {"cosine_power": 3}, "cookie": "../examples/courtyard.exr"},
+            "lamp": {"falloff": "linear"}, "sun": {"contribution": "indirect"}, "*": {"falloff": "none"},
+            "lamp_range": {}}}
+JSON
+lights="--bake in/lights_bake.json"
+run probes in/lights.gltf $lights --grid -1.5,0.5,-2:1.5,2.5,2:3,2,3 --rays 64 -o o/probes_lights.json
+run probes in/lights.gltf $lights --points "0,1,0;1,1.5,1" --rays 64 --cache-rays 16 -o o/probes_lights_cache.json
+run capture in/lights.gltf $lights --at 0,1.5,0 --size 8 --samples 4 -o o/capture_lights.exr
 for f in in/sky.exr o/c_cube.ktx2 o/c_ll.png o/c_faces_px.exr o/c_hcross.exr; do
   text "info_$(basename "$f").txt" info "$f"
   text "info_$(basename "$f").json" info "$f" --json
