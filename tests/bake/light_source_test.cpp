@@ -101,7 +101,7 @@ TEST(LightSource, EmittersPdfMatchesTheirDraws) {
   // Pdf gives its direction; a direction past the quad has none; power is π Le A.
   Scene scene;
   const Vec3 le{2, 1, 0.5};
-  AddQuad(scene, {-1, 2, 1}, {1, 2, 1}, {1, 2, -1}, {-1, 2, -1}, AddMaterial(scene, {0, 0, 0}, le));  // facing down
+  AddQuad(scene, {-1, 2, -1}, {1, 2, -1}, {1, 2, 1}, {-1, 2, 1}, AddMaterial(scene, {0, 0, 0}, le));  // facing down
   const EmitterSampler emitters(scene);
   const LightSampleContext at{{0.3, 0, 0.1}, {0, 1, 0}};
   Rng rng(7);
