@@ -1,5 +1,7 @@
 #include "probebake/transport/light_set.h"
 
+#include <algorithm>
+
 #include "probebake/transport/integrator.h"
 #include "probebake/transport/light_directional.h"
 #include "probebake/transport/light_point.h"
@@ -27,7 +29,10 @@ std::unique_ptr<LightSource> MakeLightSource(const BakeLight& light, double scen
 }
 
 LightSet::LightSet(const std::vector<BakeLight>& lights, const EmitterSampler* emitters, const Scene& scene) {
-  const double radius = lights.empty() ? 0.0 : SceneRadius(scene);
+  // Only a directional light needs the scene's size (for its power): a pass over every vertex,
+  // which a dense scene's bake would otherwise pay each time.
+  const bool directional = std::any_of(lights.begin(), lights.end(), [](const BakeLight& l) { return l.light.type == LightType::Directional; });
+  const double radius = directional ? SceneRadius(scene) : 0.0;
   for (const BakeLight& l : lights) Add(MakeLightSource(l, radius));
   if (emitters && !emitters->Empty()) all_.push_back(emitters);
 }
