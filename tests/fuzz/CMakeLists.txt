@@ -36,7 +36,7 @@ add_link_options(${SANITIZE})
 # Only the parts of lib/ the readers reach (the linker takes what is used from the archive).
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/lib/core/*.cpp ${ROOT}/lib/image/*.cpp ${ROOT}/lib/sphere/*.cpp
      ${ROOT}/lib/scene/*.cpp ${ROOT}/lib/sh/*.cpp ${ROOT}/lib/resample/*.cpp)
-list(APPEND LIB_SOURCES ${ROOT}/lib/transport/probe_set.cpp ${ROOT}/lib/transport/light_model.cpp)  # for the bake description
+list(APPEND LIB_SOURCES ${ROOT}/lib/transport/probe_set.cpp ${ROOT}/lib/transport/light_falloff.cpp)  # for the bake description
 set(FORMATS_SOURCES atomic_file bake_description bake_limits byte_io dds env_map_file exr_file file_bytes gltf_compression gltf_files gltf_scene half_float part_file
     image_file input_limits ktx2 oiio_bridge texture texture_file)
 list(TRANSFORM FORMATS_SOURCES PREPEND ${ROOT}/formats/)
