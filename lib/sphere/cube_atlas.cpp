@@ -26,24 +26,11 @@ Cell FaceCell(CubeAtlas kind, int face) {
 }  // namespace
 
 void CubeAtlasCells(CubeAtlas atlas, int& columns, int& rows) {
-  switch (atlas) {
-    case CubeAtlas::HCross:
-      columns = 4;
-      rows = 3;
-      return;
-    case CubeAtlas::VCross:
-      columns = 3;
-      rows = 4;
-      return;
-    case CubeAtlas::HStrip:
-      columns = 6;
-      rows = 1;
-      return;
-    case CubeAtlas::VStrip:
-      columns = 1;
-      rows = 6;
-      return;
-  }
+  // {columns, rows} in CubeAtlas order: HCross, VCross, HStrip, VStrip.
+  static constexpr int kCells[4][2] = {{4, 3}, {3, 4}, {6, 1}, {1, 6}};
+  static_assert(int(CubeAtlas::VStrip) == 3);
+  columns = kCells[int(atlas)][0];
+  rows = kCells[int(atlas)][1];
 }
 
 std::optional<CubeAtlas> RecogniseCubeAtlas(int width, int height) {
