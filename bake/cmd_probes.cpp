@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 
@@ -63,24 +65,9 @@ ProbeSet ParseGrid(const std::string& text, double spacing) {
   return ProbeSet::GridWithSpacing(lo, hi, spacing);
 }
 
-int RunProbes(const ProbesFlags& f) {
-  const auto threadLimit = LimitThreads(f.common.threads);
-  ProbeJobSpec spec;
-  spec.scenePath = f.scene;
-  spec.outputPath = f.output;
-  spec.previewPath = f.preview;
-  spec.ktx2 = f.ktx2;
-  if (!f.shard.empty()) spec.shard = ParseShard(f.shard);
-  spec.descriptionPath = f.lighting.bake;
-  if (!f.store.empty()) {
-    if (f.store != "cube" && f.store != "octahedral") throw UsageError("--store " + f.store + ": must be cube or octahedral");
-    spec.store = *ParseLayout(f.store);
-  }
-  spec.storeSize = f.storeSize;
-  spec.storeSamples = f.storeSamples;
+// Flags add probe sets to the description's and override its settings.
+void ApplyProbeSettingFlags(const ProbesFlags& f, ProbeJobSpec& spec) {
   BakeDescription& b = spec.bake;
-  b = DescriptionWithFlags(f.lighting);
-  // Flags add probe sets and override the description's settings.
   if (!f.points.empty()) b.sets.push_back(ProbeSet::Points(ParsePointList(f.points)));
   if (!f.grid.empty()) b.sets.push_back(ParseGrid(f.grid, f.spacing));
   if (f.rays) b.probe.rays = f.rays;
@@ -98,42 +85,69 @@ int RunProbes(const ProbesFlags& f) {
   if (!f.window.empty()) b.probe.window = WindowFlag(f.window);
   if (!f.convention.empty()) b.convention = ConventionFlag(f.convention);
   if (f.backfaceThreshold >= 0) b.probe.backFaceThreshold = f.backfaceThreshold;
-  if (f.error > 0 && !f.adaptive && !spec.autoCoeffs) throw UsageError("--error is the target of --adaptive and --coeffs auto: give one of them too");
-  if (f.minSpacing > 0 && !f.adaptive) throw UsageError("--min-spacing is a limit of --adaptive: give it too");
-  if (f.adaptive) {
-    // Every grid becomes the coarse level of an adaptive set (the description's keep their own
-    // targets unless these flags are given).
-    bool any = false;
-    for (ProbeSet& set : b.sets) {
-      if (set.kind != ProbeSet::Kind::Grid) continue;
-      if (set.counts[0] < 2 || set.counts[1] < 2 || set.counts[2] < 2)
-        throw UsageError("--adaptive needs grids of at least 2 probes along every axis (their cells are the coarse level)");
-      if (f.error > 0 || set.adaptiveError <= 0) set.adaptiveError = f.error > 0 ? f.error : 0.05;
-      if (f.minSpacing > 0) set.adaptiveMinSpacing = f.minSpacing;
-      any = true;
-    }
-    if (!any) throw UsageError("--adaptive needs a grid: give --grid or a bake description with one");
-  }
   if (f.relocate) b.probe.relocate = true;
+}
 
-  // Progress for a person at a terminal: probes done, rays per second, time left.
-  const bool progress = !f.common.quiet && isatty(STDERR_FILENO);
-  std::mutex printing;
-  const auto start = std::chrono::steady_clock::now();
-  auto last = start;
-  if (progress)
-    spec.progress = [&](size_t done, size_t total, uint64_t rays) {
-      std::lock_guard<std::mutex> lock(printing);
-      const auto now = std::chrono::steady_clock::now();
-      if (done != total && now - last < std::chrono::milliseconds(200)) return;
-      last = now;
-      const double s = std::chrono::duration<double>(now - start).count();
-      std::fprintf(stderr, "\r\033[Kprobebake probes: %zu of %zu probes, %.2f Mrays/s, %.0f s left", done, total, rays / std::max(s, 1e-9) / 1e6,
-                   s / done * (total - done));
-      std::fflush(stderr);
-    };
-  const ProbeJobReport r = RunProbeJob(spec);
-  if (progress) std::fprintf(stderr, "\n");
+// --adaptive turns every grid into the coarse level of an adaptive set (the description's keep
+// their own targets unless --error or --min-spacing is given).
+void ApplyAdaptiveFlags(const ProbesFlags& f, bool autoCoeffs, BakeDescription& b) {
+  if (f.error > 0 && !f.adaptive && !autoCoeffs) throw UsageError("--error is the target of --adaptive and --coeffs auto: give one of them too");
+  if (f.minSpacing > 0 && !f.adaptive) throw UsageError("--min-spacing is a limit of --adaptive: give it too");
+  if (!f.adaptive) return;
+  bool any = false;
+  for (ProbeSet& set : b.sets) {
+    if (set.kind != ProbeSet::Kind::Grid) continue;
+    if (set.counts[0] < 2 || set.counts[1] < 2 || set.counts[2] < 2)
+      throw UsageError("--adaptive needs grids of at least 2 probes along every axis (their cells are the coarse level)");
+    if (f.error > 0 || set.adaptiveError <= 0) set.adaptiveError = f.error > 0 ? f.error : 0.05;
+    if (f.minSpacing > 0) set.adaptiveMinSpacing = f.minSpacing;
+    any = true;
+  }
+  if (!any) throw UsageError("--adaptive needs a grid: give --grid or a bake description with one");
+}
+
+ProbeJobSpec SpecFromFlags(const ProbesFlags& f) {
+  ProbeJobSpec spec;
+  spec.scenePath = f.scene;
+  spec.outputPath = f.output;
+  spec.previewPath = f.preview;
+  spec.ktx2 = f.ktx2;
+  if (!f.shard.empty()) spec.shard = ParseShard(f.shard);
+  spec.descriptionPath = f.lighting.bake;
+  if (!f.store.empty()) {
+    if (f.store != "cube" && f.store != "octahedral") throw UsageError("--store " + f.store + ": must be cube or octahedral");
+    spec.store = *ParseLayout(f.store);
+  }
+  spec.storeSize = f.storeSize;
+  spec.storeSamples = f.storeSamples;
+  spec.bake = DescriptionWithFlags(f.lighting);
+  ApplyProbeSettingFlags(f, spec);
+  ApplyAdaptiveFlags(f, spec.autoCoeffs, spec.bake);
+  return spec;
+}
+
+// Progress for a person at a terminal: probes done, rays per second, time left. The returned
+// callback keeps its own clock and lock.
+std::function<void(size_t, size_t, uint64_t)> TerminalProgress() {
+  struct State {
+    std::mutex printing;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last = start;
+  };
+  auto state = std::make_shared<State>();
+  return [state](size_t done, size_t total, uint64_t rays) {
+    std::lock_guard<std::mutex> lock(state->printing);
+    const auto now = std::chrono::steady_clock::now();
+    if (done != total && now - state->last < std::chrono::milliseconds(200)) return;
+    state->last = now;
+    const double s = std::chrono::duration<double>(now - state->start).count();
+    std::fprintf(stderr, "\r\033[Kprobebake probes: %zu of %zu probes, %.2f Mrays/s, %.0f s left", done, total, rays / std::max(s, 1e-9) / 1e6,
+                 s / done * (total - done));
+    std::fflush(stderr);
+  };
+}
+
+void WarnAboutResult(const ProbesFlags& f, const ProbeJobSpec& spec, const ProbeJobReport& r) {
+  const BakeDescription& b = spec.bake;
   for (const std::string& w : r.warnings) Warn("probes", w, f.common);
   WarnHalfClamps("probes", f.common);
   // A shard's invalid probes are filled by merge, which says so.
@@ -148,6 +162,10 @@ int RunProbes(const ProbesFlags& f) {
                   r.missedNoiseTarget, r.probes, b.probe.noiseTarget, b.probe.maxRays > 0 ? b.probe.maxRays : 16 * b.probe.rays, r.worstNoise);
     Warn("probes", msg, f.common);
   }
+}
+
+// Every automatic choice, with the error it reached (stderr, unless --quiet).
+void PrintAutomaticChoices(const ProbeJobSpec& spec, const ProbeJobReport& r) {
   for (const AdaptiveSummary& a : r.adaptive) {
     std::string levels;
     for (size_t l = 0; l < a.bricksAtLevel.size(); ++l)
@@ -159,9 +177,9 @@ int RunProbes(const ProbesFlags& f) {
                   "%zu indirection cells; %.1f KiB at runtime\n",
                   a.set, a.name.empty() ? "" : (" ('" + a.name + "')").c_str(), a.error, a.worstTestError, levels.c_str(), a.untestedAtMaxLevel,
                   a.baked, a.tests, a.stored, a.stitched, a.indirectionCells, a.runtimeBytes / 1024.0);
-    if (!f.common.quiet) std::fputs(msg, stderr);
+    std::fputs(msg, stderr);
   }
-  if (spec.autoCoeffs && !f.common.quiet) {
+  if (spec.autoCoeffs) {
     std::string sets;
     for (size_t s = 0; s < r.coefficientChoices.size(); ++s) {
       const CoefficientChoice& c = r.coefficientChoices[s];
@@ -172,47 +190,63 @@ int RunProbes(const ProbesFlags& f) {
     }
     std::fprintf(stderr, "probebake probes: --coeffs auto: %d coefficients for error %g: %s\n", r.coeffs, spec.coeffsError, sets.c_str());
   }
+}
+
+// --json: the whole report as one object on stdout.
+nlohmann::json ReportAsJson(const ProbeJobSpec& spec, const ProbeJobReport& r) {
+  nlohmann::json j;
+  j["written"] = r.written;
+  j["coeffs"] = r.coeffs;
+  if (spec.autoCoeffs) {
+    j["coeffs_auto"] = nlohmann::json::array();
+    for (const CoefficientChoice& c : r.coefficientChoices)
+      j["coeffs_auto"].push_back({{"coeffs", c.coeffs}, {"band2_p95", c.band2}, {"band3_p95", c.band3}, {"noise_median", c.noise}});
+  }
+  if (!r.adaptive.empty()) {
+    j["adaptive"] = nlohmann::json::array();
+    for (const AdaptiveSummary& a : r.adaptive)
+      j["adaptive"].push_back({{"set", a.set},
+                               {"name", a.name},
+                               {"error_target", a.error},
+                               {"worst_test_error", a.worstTestError},
+                               {"max_level", a.maxLevel},
+                               {"bricks_at_level", a.bricksAtLevel},
+                               {"untested_at_max_level", a.untestedAtMaxLevel},
+                               {"probes_baked", a.baked},
+                               {"test_probes", a.tests},
+                               {"probes_stored", a.stored},
+                               {"stitched", a.stitched},
+                               {"indirection_cells", a.indirectionCells},
+                               {"runtime_bytes", a.runtimeBytes}});
+  }
+  j["probes"] = r.probes;
+  j["invalid"] = r.invalid;
+  j["relocated"] = r.relocated;
+  j["inside_geometry"] = nlohmann::json::array();  // the meshes most back-face hits of invalid probes are on
+  for (const InsideGeometryCulprit& c : r.culprits)
+    j["inside_geometry"].push_back({{"probes", c.probes},
+                                    {"mesh", c.source.mesh},
+                                    {"mesh_index", c.source.meshIndex},
+                                    {"node", c.source.node},
+                                    {"node_index", c.source.nodeIndex}});
+  j["noise_target_missed"] = r.missedNoiseTarget;
+  j["rays"] = r.rays;
+  j["seconds"] = r.seconds;
+  j["rays_per_second"] = r.rays / std::max(r.seconds, 1e-9);
+  return j;
+}
+
+int RunProbes(const ProbesFlags& f) {
+  const auto threadLimit = LimitThreads(f.common.threads);
+  ProbeJobSpec spec = SpecFromFlags(f);
+  const bool progress = !f.common.quiet && isatty(STDERR_FILENO);
+  if (progress) spec.progress = TerminalProgress();
+  const ProbeJobReport r = RunProbeJob(spec);
+  if (progress) std::fprintf(stderr, "\n");
+  WarnAboutResult(f, spec, r);
+  if (!f.common.quiet) PrintAutomaticChoices(spec, r);
   if (f.common.json) {
-    nlohmann::json j;
-    j["written"] = r.written;
-    j["coeffs"] = r.coeffs;
-    if (spec.autoCoeffs) {
-      j["coeffs_auto"] = nlohmann::json::array();
-      for (const CoefficientChoice& c : r.coefficientChoices)
-        j["coeffs_auto"].push_back({{"coeffs", c.coeffs}, {"band2_p95", c.band2}, {"band3_p95", c.band3}, {"noise_median", c.noise}});
-    }
-    if (!r.adaptive.empty()) {
-      j["adaptive"] = nlohmann::json::array();
-      for (const AdaptiveSummary& a : r.adaptive)
-        j["adaptive"].push_back({{"set", a.set},
-                                 {"name", a.name},
-                                 {"error_target", a.error},
-                                 {"worst_test_error", a.worstTestError},
-                                 {"max_level", a.maxLevel},
-                                 {"bricks_at_level", a.bricksAtLevel},
-                                 {"untested_at_max_level", a.untestedAtMaxLevel},
-                                 {"probes_baked", a.baked},
-                                 {"test_probes", a.tests},
-                                 {"probes_stored", a.stored},
-                                 {"stitched", a.stitched},
-                                 {"indirection_cells", a.indirectionCells},
-                                 {"runtime_bytes", a.runtimeBytes}});
-    }
-    j["probes"] = r.probes;
-    j["invalid"] = r.invalid;
-    j["relocated"] = r.relocated;
-    j["inside_geometry"] = nlohmann::json::array();  // the meshes most back-face hits of invalid probes are on
-    for (const InsideGeometryCulprit& c : r.culprits)
-      j["inside_geometry"].push_back({{"probes", c.probes},
-                                      {"mesh", c.source.mesh},
-                                      {"mesh_index", c.source.meshIndex},
-                                      {"node", c.source.node},
-                                      {"node_index", c.source.nodeIndex}});
-    j["noise_target_missed"] = r.missedNoiseTarget;
-    j["rays"] = r.rays;
-    j["seconds"] = r.seconds;
-    j["rays_per_second"] = r.rays / std::max(r.seconds, 1e-9);
-    std::cout << j.dump() << "\n";
+    std::cout << ReportAsJson(spec, r).dump() << "\n";
   } else if (!f.common.quiet) {
     for (const std::string& file : r.written) std::cout << file << "\n";
     if (f.common.verbose)

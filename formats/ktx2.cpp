@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <map>
 
 #include "probebake/core/error.h"
 #include "probebake/formats/byte_io.h"
@@ -191,12 +192,76 @@ std::string DfdMismatch(const uint8_t* dfd, uint64_t length, PixelFormat format)
   return "";
 }
 
+Error Ktx2Error(const std::string& path, const std::string& why) { return Error("cannot read '" + path + "': " + why); }
+
+// The key/value data: NUL-terminated keys, each value with its trailing NULs dropped.
+std::map<std::string, std::string> ReadKeyValueData(ByteReader& in, const std::vector<uint8_t>& bytes, uint32_t offset, uint32_t length,
+                                                    const std::string& path) {
+  std::map<std::string, std::string> metadata;
+  if (!length) return metadata;
+  in.Seek(offset);
+  in.Require(length, "the KTX2 key/value data");
+  const uint64_t end = uint64_t(offset) + length;
+  while (in.Position() + 4 <= end) {
+    const uint32_t len = in.U32();
+    if (len == 0 || in.Position() + len > end) throw Ktx2Error(path, "broken KTX2 key/value data");
+    const char* p = reinterpret_cast<const char*>(bytes.data() + in.Position());
+    const size_t keyLen = strnlen(p, len);
+    std::string key(p, keyLen);
+    std::string value = keyLen < len ? std::string(p + keyLen + 1, len - keyLen - 1) : std::string();
+    while (!value.empty() && value.back() == '\0') value.pop_back();
+    metadata[key] = value;
+    in.Seek(in.Position() + ((uint64_t(len) + 3) & ~uint64_t(3)));
+  }
+  return metadata;
+}
+
+struct Ktx2Shape {
+  PixelFormat format;
+  uint32_t width, height, faces, levels;
+};
+
+// The level index, all of it checked before any level is decoded: each level where the spec
+// puts it (past the index, aligned to lcm(texel size, 4)), of the size its dimensions give,
+// inside the file, and no two levels sharing bytes. Returns each level's byte offset.
+std::vector<uint64_t> CheckedLevelOffsets(ByteReader& in, size_t fileBytes, const Ktx2Shape& shape, const std::string& path) {
+  const PixelFormatInfo& info = Info(shape.format);
+  const uint64_t indexEnd = kHeaderBytes + uint64_t(kLevelIndexEntryBytes) * shape.levels;
+  const uint64_t align = Lcm(info.texelBytes, 4);
+  struct Range {
+    uint64_t begin, end;
+    uint32_t level;
+  };
+  std::vector<Range> ranges;
+  std::vector<uint64_t> offsets;
+  for (uint32_t l = 0; l < shape.levels; ++l) {
+    in.Seek(kHeaderBytes + kLevelIndexEntryBytes * l);
+    const uint64_t offset = in.U64(), length = in.U64(), uncompressed = in.U64();
+    const std::string level = "level " + std::to_string(l);
+    const uint64_t expected = uint64_t(LevelSize(int(shape.width), int(l))) * LevelSize(int(shape.height), int(l)) * shape.faces * info.texelBytes;
+    if (length != expected) throw Ktx2Error(path, level + " holds " + std::to_string(length) + " bytes, expected " + std::to_string(expected));
+    if (uncompressed != length)
+      throw Ktx2Error(path, level + ": uncompressedByteLength " + std::to_string(uncompressed) + " is not its byteLength " + std::to_string(length) +
+                                " (no supercompression)");
+    if (offset < indexEnd) throw Ktx2Error(path, level + " starts at byte " + std::to_string(offset) + ", inside the header or level index");
+    if (offset % align) throw Ktx2Error(path, level + " starts at byte " + std::to_string(offset) + ", not a multiple of " + std::to_string(align));
+    if (offset > fileBytes || fileBytes - offset < length) throw Ktx2Error(path, "file is truncated (" + level + " ends past the end of the file)");
+    ranges.push_back({offset, offset + length, l});
+    offsets.push_back(offset);
+  }
+  std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.begin < b.begin; });
+  for (size_t k = 1; k < ranges.size(); ++k)
+    if (ranges[k].begin < ranges[k - 1].end)
+      throw Ktx2Error(path, "levels " + std::to_string(ranges[k - 1].level) + " and " + std::to_string(ranges[k].level) + " overlap");
+  return offsets;
+}
+
 }  // namespace
 
 Texture ReadKtx2(const std::string& path) {
   const std::vector<uint8_t> bytes = ReadFileBytes(path);
   ByteReader in(bytes, path);
-  auto fail = [&](const std::string& why) -> Error { return Error("cannot read '" + path + "': " + why); };
+  auto fail = [&](const std::string& why) { return Ktx2Error(path, why); };
   in.Require(kHeaderBytes, "the KTX2 header");
   if (std::memcmp(bytes.data(), kIdentifier, 12) != 0) throw fail("not a KTX2 file");
   in.Seek(12);
@@ -242,55 +307,11 @@ Texture ReadKtx2(const std::string& path) {
   tex.width = int(width);
   tex.height = int(height);
   tex.faceCount = int(faces);
-  if (kvdLength) {
-    in.Seek(kvdOffset);
-    in.Require(kvdLength, "the KTX2 key/value data");
-    const uint64_t end = uint64_t(kvdOffset) + kvdLength;
-    while (in.Position() + 4 <= end) {
-      const uint32_t len = in.U32();
-      if (len == 0 || in.Position() + len > end) throw fail("broken KTX2 key/value data");
-      const char* p = reinterpret_cast<const char*>(bytes.data() + in.Position());
-      const size_t keyLen = strnlen(p, len);
-      std::string key(p, keyLen);
-      std::string value = keyLen < len ? std::string(p + keyLen + 1, len - keyLen - 1) : std::string();
-      while (!value.empty() && value.back() == '\0') value.pop_back();
-      tex.metadata[key] = value;
-      in.Seek(in.Position() + ((uint64_t(len) + 3) & ~uint64_t(3)));
-    }
-  }
-
-  // The level index, all of it checked before any level is decoded: each level where the spec
-  // puts it (past the index, aligned to lcm(texel size, 4)), of the size its dimensions give,
-  // inside the file, and no two levels sharing bytes.
-  const uint64_t align = Lcm(info.texelBytes, 4);
-  struct Range {
-    uint64_t begin, end;
-    uint32_t level;
-  };
-  std::vector<Range> ranges;
-  for (uint32_t l = 0; l < levels; ++l) {
-    in.Seek(kHeaderBytes + kLevelIndexEntryBytes * l);
-    const uint64_t offset = in.U64(), length = in.U64(), uncompressed = in.U64();
-    const std::string level = "level " + std::to_string(l);
-    const uint64_t expected = uint64_t(LevelSize(int(width), int(l))) * LevelSize(int(height), int(l)) * faces * info.texelBytes;
-    if (length != expected) throw fail(level + " holds " + std::to_string(length) + " bytes, expected " + std::to_string(expected));
-    if (uncompressed != length)
-      throw fail(level + ": uncompressedByteLength " + std::to_string(uncompressed) + " is not its byteLength " + std::to_string(length) +
-                 " (no supercompression)");
-    if (offset < indexEnd) throw fail(level + " starts at byte " + std::to_string(offset) + ", inside the header or level index");
-    if (offset % align) throw fail(level + " starts at byte " + std::to_string(offset) + ", not a multiple of " + std::to_string(align));
-    if (offset > bytes.size() || bytes.size() - offset < length) throw fail("file is truncated (" + level + " ends past the end of the file)");
-    ranges.push_back({offset, offset + length, l});
-  }
-  std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.begin < b.begin; });
-  for (size_t k = 1; k < ranges.size(); ++k)
-    if (ranges[k].begin < ranges[k - 1].end)
-      throw fail("levels " + std::to_string(ranges[k - 1].level) + " and " + std::to_string(ranges[k].level) + " overlap");
-
+  tex.metadata = ReadKeyValueData(in, bytes, kvdOffset, kvdLength, path);
+  const std::vector<uint64_t> offsets = CheckedLevelOffsets(in, bytes.size(), {*format, width, height, faces, levels}, path);
   tex.levels.resize(levels);
   for (uint32_t l = 0; l < levels; ++l) {
-    in.Seek(kHeaderBytes + kLevelIndexEntryBytes * l);
-    const uint8_t* p = bytes.data() + in.U64();
+    const uint8_t* p = bytes.data() + offsets[l];
     const int w = LevelSize(int(width), int(l)), h = LevelSize(int(height), int(l));
     for (uint32_t f = 0; f < faces; ++f) {
       Image face(w, h);
