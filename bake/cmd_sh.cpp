@@ -76,7 +76,6 @@ Mat3 ParseRotation(const std::string& text) {
       angle[n] = std::stod(part, &used);
       if (used != part.size() || !std::isfinite(angle[n])) throw std::invalid_argument(part);
     } catch (const std::exception&) {
-      // NOLINTNEXTLINE(performance-inefficient-string-concatenation): built once, then thrown
       throw UsageError("--rotate " + text + ": '" + part + "' is not a number of degrees");
     }
     ++n;

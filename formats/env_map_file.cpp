@@ -16,7 +16,7 @@ namespace {
 
 // The storages' table: how each is named and which layout and atlas it holds. A new layout adds
 // its row here too (and its recognition below if a file's shape can tell it).
-struct StorageTraits {
+struct StorageTraits {  // NOLINT(clang-analyzer-optin.performance.Padding): ten constexpr rows, fields in reading order
   EnvStorage storage;
   const char* name;
   Layout layout;
@@ -116,6 +116,7 @@ bool IsAtlas(EnvStorage storage) { return AtlasOf(storage).has_value(); }
 std::vector<std::string> FaceFileNames(const std::string& path) {
   const fs::path p(path);
   std::vector<std::string> names;
+  names.reserve(6);
   for (int f = 0; f < 6; ++f)
     names.push_back((p.parent_path() / (p.stem().string() + "_" + CubeFaceName(CubeFace(f)) + p.extension().string())).string());
   return names;
@@ -255,8 +256,9 @@ std::vector<std::string> WriteEnvMap(const std::string& path, EnvMap map, const 
   if (options.storage == EnvStorage::Faces) {
     PROBEBAKE_CHECK(map.layout == Layout::Cube, "internal: faces output needs a cube map");
     PROBEBAKE_CHECK(!IsTextureFormat(*format), "cannot write '" + path + "': faces are six image files; use .exr, .hdr or .png");
+    std::vector<std::string> names = FaceFileNames(path);
     std::vector<AtomicFile> files;
-    const std::vector<std::string> names = FaceFileNames(path);
+    files.reserve(names.size());
     for (const std::string& name : names) files.emplace_back(name);
     for (int f = 0; f < 6; ++f) WriteImage(files[f].TempPath(), map.faces[f], imageOptions, format);
     CommitTogether({&files[0], &files[1], &files[2], &files[3], &files[4], &files[5]});

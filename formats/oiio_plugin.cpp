@@ -266,7 +266,7 @@ std::string WriteWholeFile(const std::string& path, const std::vector<unsigned c
     const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const std::string why = n < 0 ? std::strerror(errno) : "nothing written";
+      std::string why = n < 0 ? std::strerror(errno) : "nothing written";
       close(fd);
       return why;
     }

@@ -73,7 +73,10 @@ size_t AdaptiveIndirection::Locate(const Vec3& p, double t[3]) const {
   }
   const size_t c = size_t(cell[0]) + size_t(n[0]) * (size_t(cell[1]) + size_t(n[1]) * size_t(cell[2]));
   const int span = BrickSpan(level[c]), side = BrickSide(level[c]);
-  for (int a = 0; a < 3; ++a) t[a] = (g[a] - double(cell[a] / span * span)) / span * (side - 1);
+  for (int a = 0; a < 3; ++a) {
+    const int brickOrigin = cell[a] / span * span;  // the cell's brick starts at a multiple of its span
+    t[a] = (g[a] - double(brickOrigin)) / span * (side - 1);
+  }
   return c;
 }
 
@@ -143,7 +146,7 @@ ShCoeffs SampleAdaptiveSet(const ProbeFile& file, const ProbeSetInfo& set, const
     size_t ijk[3];
     for (int k = 0; k < 3; ++k) {
       const int up = (corner >> k) & 1;
-      ijk[k] = size_t(lo[k] + up);
+      ijk[k] = size_t(lo[k]) + size_t(up);
       w *= up ? frac[k] : 1.0 - frac[k];
     }
     weight[corner] = w;
