@@ -90,6 +90,7 @@ int RunMerge(const MergeFlags& f) {
 #else
     if (f.output.empty()) throw UsageError("merge of probe parts: give the probe file to write, -o NAME.json");
     std::vector<const PartFile*> shards;
+    shards.reserve(size_t(batch.shards));
     for (int k = 0; k < batch.shards; ++k) shards.push_back(&parts[byShard.at(k)]);
     const ProbeJobReport r = MergeProbeParts(shards, f.output);
     for (const std::string& w : r.warnings) std::cerr << "probebake merge: warning: " << w << "\n";
