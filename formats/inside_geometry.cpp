@@ -11,6 +11,7 @@ std::vector<InsideGeometryCulprit> InsideGeometryCulprits(const ProbeBakeResult&
     for (const BakedProbe& p : set)
       if (!p.valid && p.backFaceSource >= 0) ++probes[p.backFaceSource];
   std::vector<InsideGeometryCulprit> out;
+  out.reserve(probes.size());
   for (const auto& [index, count] : probes) out.push_back({index, size_t(index) < sources.size() ? sources[size_t(index)] : TriangleSource{}, count});
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.probes > b.probes; });
   return out;
