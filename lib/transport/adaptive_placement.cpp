@@ -124,7 +124,7 @@ class Placement {
       while (!refining.empty()) refining = Round(refining, passed);
       // A finer brick's face probes beside a coarser brick test that brick's face, which its own
       // tests (inside its sub-cells) do not see: the coarser sub-cell they miss refines too.
-      refining = Balance();
+      refining = criteria_.balance ? Balance() : std::vector<size_t>{};
     }
     Assemble();
     Stitch();
@@ -157,7 +157,7 @@ class Placement {
   // each probe counts with at least the brick's pooled estimate (the mean σ² of its valid probes
   // per ray, over the probe's own rays: a test probe has more; nearby probes see much the same,
   // and 8 to 64 of them pooled are steady).
-  static double Allowance(const std::vector<BakedProbe>& brick, int side, const double t[3], const BakedProbe& test) {
+  static double PooledNoise(const std::vector<BakedProbe>& brick) {
     double pooled = 0;  // σ² × rays
     size_t valid = 0;
     for (const BakedProbe& p : brick)
@@ -165,8 +165,13 @@ class Placement {
         pooled += p.noise * p.noise * double(std::max(p.rays, 1));
         ++valid;
       }
-    if (valid) pooled /= double(valid);
-    const auto variance = [&](const BakedProbe& p) { return std::max(p.noise * p.noise, pooled / double(std::max(p.rays, 1))); };
+    return valid ? pooled / double(valid) : 0.0;
+  }
+  static double Variance(const BakedProbe& p, double pooled) { return std::max(p.noise * p.noise, pooled / double(std::max(p.rays, 1))); }
+
+  static double Allowance(const std::vector<BakedProbe>& brick, int side, const double t[3], const BakedProbe& test) {
+    const double pooled = PooledNoise(brick);
+    const auto variance = [&](const BakedProbe& p) { return Variance(p, pooled); };
     size_t index[8];
     double weight[8];
     BlockCorners(side, t, index, weight);
@@ -202,8 +207,13 @@ class Placement {
       ForSubCells(regions_[r], [&](const Key& subOrigin, const std::vector<Test>& ts) {
         const Region& region = regions_[r];
         const int side = AdaptiveBrickSide(region.level);
-        if (region.level == 0 && PartlyInside(region, subOrigin)) {
+        if (region.level == 0 && criteria_.partlyInside && PartlyInside(region, subOrigin)) {
           ++out_.refinedInvalid;
+          born.push_back({region.level + 1, subOrigin, {}});
+          return;
+        }
+        if (region.level == 0 && criteria_.curvature && CurvatureError(region) > out_.error) {
+          ++out_.refinedCurvature;
           born.push_back({region.level + 1, subOrigin, {}});
           return;
         }
@@ -362,10 +372,13 @@ class Placement {
             }
             tests.push_back(t);
           };
+          const AdaptiveTestPoints which = criteria_.tests;
           const int64_t centre[3] = {s / 2, s / 2, s / 2};
-          add(centre);
+          if (which == AdaptiveTestPoints::CentreAndThirds || which == AdaptiveTestPoints::Centre) add(centre);
           for (int c = 0; c < 8; ++c) {
-            if (r.level > 0 && c != 0 && c != 7) continue;  // above level 0: the two on the diagonal
+            if (which == AdaptiveTestPoints::Centre || which == AdaptiveTestPoints::None) break;
+            const bool diagonal = c == 0 || c == 7;
+            if (!diagonal && (r.level > 0 || which == AdaptiveTestPoints::Thirds)) continue;
             const int64_t third[3] = {(1 + (c & 1)) * s / 3, (1 + (c >> 1 & 1)) * s / 3, (1 + (c >> 2 & 1)) * s / 3};
             add(third);
           }
@@ -382,6 +395,35 @@ class Placement {
   // Rays per test probe: more than a brick probe's, so that the test's own noise, which every
   // comparison of the round carries, weighs less than the brick's.
   int TestRays() const { return settings_.rays * kAdaptiveTestRayFactor; }
+
+  // The interpolation error a coarse cell's middle would show, from the coarse grid's second
+  // differences at its corners: interpolating a probe from its two neighbours along an axis misses
+  // by h² f''/2 on a smooth field, the middle of a cell of edge h by h² f''/8, a quarter of it
+  // (less the noise, as for a test). The worst over the corners and axes with both neighbours in
+  // the grid and valid.
+  double CurvatureError(const Region& cell) const {
+    const double pooled = PooledNoise(cell.brick);
+    double worst = 0;
+    for (int c = 0; c < 8; ++c) {
+      const Key k{cell.origin[0] + (c & 1) * lattice_, cell.origin[1] + (c >> 1 & 1) * lattice_, cell.origin[2] + (c >> 2 & 1) * lattice_};
+      const BakedProbe& middle = baked_.at(k);
+      if (!middle.valid) continue;
+      for (int a = 0; a < 3; ++a) {
+        if (k[a] < lattice_ || k[a] + lattice_ > int64_t(out_.cells[a]) * lattice_) continue;
+        Key lo = k, hi = k;
+        lo[a] -= lattice_;
+        hi[a] += lattice_;
+        const BakedProbe &p = baked_.at(lo), &q = baked_.at(hi);
+        if (!p.valid || !q.valid) continue;
+        ShCoeffs between = p.sh;
+        for (int i = 0; i < between.count; ++i)
+          for (int ch = 0; ch < 3; ++ch) between.c[i][ch] = 0.5 * (p.sh.c[i][ch] + q.sh.c[i][ch]);
+        const double noise = 3.0 * kIrradianceNoise * std::sqrt(Variance(middle, pooled) + 0.25 * (Variance(p, pooled) + Variance(q, pooled)));
+        worst = std::max(worst, (IrradianceRelativeError(between, middle.sh) - noise) / 4);
+      }
+    }
+    return worst;
+  }
 
   // Whether some of the sub-cell's 8 corners are inside geometry and some not: a surface crosses
   // it, and the blend there leans on the valid side only (the next level's probes lie nearer it).

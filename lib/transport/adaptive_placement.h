@@ -77,8 +77,8 @@ struct AdaptiveProbeSet {
   size_t stitched = 0;            // face probes given a coarser brick's interpolation
   size_t untestedAtMaxLevel = 0;  // bricks at maxLevel (not tested again)
   // Sub-cells refined, by cause: corners partly inside geometry, a surface through it, a test off
-  // by more than the target (balance rounds not counted).
-  size_t refinedInvalid = 0, refinedGeometry = 0, refinedError = 0;
+  // by more than the target, the coarse grid's second differences (balance rounds not counted).
+  size_t refinedInvalid = 0, refinedGeometry = 0, refinedError = 0, refinedCurvature = 0;
   std::array<size_t, kMaxAdaptiveLevel + 1> bricksAtLevel{};
   uint64_t rays = 0;
 
@@ -89,11 +89,28 @@ struct AdaptiveProbeSet {
   Vec3 CellSize() const;  // of a coarse cell
 };
 
-// What refines a sub-cell besides its tests (and, at level 0, corners partly inside geometry).
+// The points that test a sub-cell of a brick above the finest level.
+enum class AdaptiveTestPoints : uint8_t {
+  CentreAndThirds,  // its centre and points of the next level's lattice inside it: all 8 in a coarse cell, the 2 on its diagonal above
+  Thirds,           // the 2 next-level lattice points on its diagonal (the next brick's probes when it refines, so never wasted)
+  Centre,           // its centre only (the point trilinear interpolation misses most on a smooth field; never a brick probe)
+  None,             // no test probe (only the other criteria refine)
+};
+
+// What refines a sub-cell besides its tests.
 // `surfaces`: a surface through it. Off by default: in the example room it added 612 probes
 // (7,110 against 6,498) for no lower error (tests/bench/adaptive_frontier.cpp, README).
+// `partlyInside`: at level 0, corners partly inside geometry.
+// `curvature`: at level 0, the coarse grid's own second differences along each axis at the cell's
+// corners, a free estimate of the interpolation error at a cell's middle (a quarter of the
+// error of interpolating a probe from its two neighbours, for a smooth field).
+// `balance`: the face probes of a finer brick test the coarser brick beside it.
 struct AdaptiveCriteria {
   bool surfaces = false;
+  AdaptiveTestPoints tests = AdaptiveTestPoints::CentreAndThirds;
+  bool partlyInside = true;
+  bool curvature = false;
+  bool balance = true;
 };
 
 // A target of error E (relative, e.g. 0.05) over `coarse`; `onProbeDone` as for BakeProbes.

@@ -104,19 +104,39 @@ TEST(AdaptivePlacement, ASurfaceThroughACellRefinesItDownToTheSubCellItCrosses) 
 
 TEST(AdaptivePlacement, AShadowEdgeIsSubdividedAlongItAndNotElsewhere) {
   const Lit lit = HalfShadowed();
-  // Cells of 1 m along x from −4 to 4, one layer 1.0–1.5 m high; one level of subdivision.
+  // Cells of 1 m along x from −4 to 4, one layer 1.0–1.5 m high; one level of subdivision. Each
+  // choice of test points, and the coarse grid's second differences without any test probe.
   const ProbeSet coarse = ProbeSet::Grid({-4, 1.0, -0.5}, {4, 1.5, 0.5}, {9, 2, 2});
-  const AdaptiveProbeSet a = lit.Bake(coarse, 0.05, 0.15);
-  ASSERT_EQ(a.maxLevel, 1);
-  std::string levels;
-  for (int i = 0; i < 8; ++i) levels += char('0' + a.level[a.IndirectionIndex(i, 0, 0)]);
-  std::printf("[figure] half-shadowed strip, cell levels along x from -4 m: %s (%zu probes baked, %zu tests)\n", levels.c_str(), a.baked, a.tests);
-  // The cell holding the step refines (the corners at x = 0 lie on the sheet's edge: in the sun or
-  // not, the step is in cell [−1, 0] or [0, 1]) ...
-  EXPECT_EQ(std::max(a.level[a.IndirectionIndex(3, 0, 0)], a.level[a.IndirectionIndex(4, 0, 0)]), 1) << levels;
-  // ... and those 2 m or more away from it (under the roof, in the open) do not.
-  for (int i : {0, 1, 6, 7}) EXPECT_EQ(a.level[a.IndirectionIndex(i, 0, 0)], 0) << i << " " << levels;
-  EXPECT_LE(a.worstTestError, 0.05);
+  AdaptiveCriteria curvatureOnly;
+  curvatureOnly.tests = AdaptiveTestPoints::None;
+  curvatureOnly.curvature = true;
+  const std::vector<std::pair<const char*, AdaptiveCriteria>> choices = {{"centre and thirds", {false, AdaptiveTestPoints::CentreAndThirds}},
+                                                                         {"thirds", {false, AdaptiveTestPoints::Thirds}},
+                                                                         {"centre", {false, AdaptiveTestPoints::Centre}},
+                                                                         {"curvature, no tests", curvatureOnly}};
+  for (const auto& [name, criteria] : choices) {
+    const AdaptiveProbeSet a = lit.Bake(coarse, 0.05, 0.15, 256, criteria);
+    ASSERT_EQ(a.maxLevel, 1);
+    std::string levels;
+    for (int i = 0; i < 8; ++i) levels += char('0' + a.level[a.IndirectionIndex(i, 0, 0)]);
+    std::printf("[figure] half-shadowed strip, %s: cell levels along x from -4 m: %s (%zu probes baked, %zu tests)\n", name, levels.c_str(), a.baked,
+                a.tests);
+    // The cell holding the step refines (the corners at x = 0 lie on the sheet's edge: in the sun or
+    // not, the step is in cell [−1, 0] or [0, 1]) ...
+    EXPECT_EQ(std::max(a.level[a.IndirectionIndex(3, 0, 0)], a.level[a.IndirectionIndex(4, 0, 0)]), 1) << name << " " << levels;
+    // ... and those 2 m or more away from it (under the roof, in the open) do not.
+    for (int i : {0, 1, 6, 7}) EXPECT_EQ(a.level[a.IndirectionIndex(i, 0, 0)], 0) << name << " " << i << " " << levels;
+    EXPECT_LE(a.worstTestError, 0.05) << name;
+    if (criteria.curvature) {
+      EXPECT_EQ(a.tests, 0u) << name;
+      EXPECT_GT(a.refinedCurvature, 0u) << name;
+      EXPECT_EQ(a.refinedError, 0u) << name;
+    } else {
+      EXPECT_GT(a.tests, 0u) << name;
+      EXPECT_GT(a.refinedError, 0u) << name;
+      EXPECT_EQ(a.refinedCurvature, 0u) << name;
+    }
+  }
 }
 
 TEST(AdaptivePlacement, OnlyThePartOfACellAtTheEdgeGoesFiner) {

@@ -69,12 +69,58 @@ struct Scenario {
   std::vector<double> uniform;  // the uniform grids' spacings
 };
 
-// The adaptive bakes: coarse spacing, smallest spacing, error target.
+// The adaptive bakes: coarse spacing, smallest spacing, error target, criteria and their words.
 struct AdaptiveRun {
   double coarse, minSpacing, error;
-  bool surfaces;  // AdaptiveCriteria::surfaces
+  AdaptiveCriteria criteria;
+  std::string words;  // the criteria as ADAPTIVE_RUNS spells them ("" for the defaults)
 };
-const std::vector<AdaptiveRun> kAdaptiveRuns = {{0.6, 0.15, 0.15, false}, {0.6, 0.15, 0.3, false}};
+
+// "surfaces", "thirds", "centre", "notests", "noinside", "curvature", "nobalance", joined by '+'
+// ("0" or "-": the defaults; "1": surfaces, as before).
+AdaptiveCriteria CriteriaFrom(const std::string& words) {
+  AdaptiveCriteria c;
+  for (size_t at = 0; at < words.size();) {
+    const size_t end = std::min(words.find('+', at), words.size());
+    const std::string w = words.substr(at, end - at);
+    if (w == "surfaces" || w == "1") c.surfaces = true;
+    else if (w == "thirds") c.tests = AdaptiveTestPoints::Thirds;
+    else if (w == "centre") c.tests = AdaptiveTestPoints::Centre;
+    else if (w == "notests") c.tests = AdaptiveTestPoints::None;
+    else if (w == "noinside") c.partlyInside = false;
+    else if (w == "curvature") c.curvature = true;
+    else if (w == "nobalance") c.balance = false;
+    else if (w != "0" && w != "-") {
+      std::fprintf(stderr, "adaptive_frontier: unknown criterion '%s' in ADAPTIVE_RUNS\n", w.c_str());
+      std::exit(2);
+    }
+    at = end + 1;
+  }
+  return c;
+}
+
+std::vector<AdaptiveRun> DefaultRuns() { return {{0.6, 0.15, 0.15, {}, ""}, {0.6, 0.15, 0.3, {}, ""}}; }
+
+// ADAPTIVE_RUNS="coarse:min_spacing:error[:criteria],...", or the defaults.
+std::vector<AdaptiveRun> RunsFrom(const char* text) {
+  if (!text || !*text) return DefaultRuns();
+  std::vector<AdaptiveRun> runs;
+  std::string all = text;
+  for (size_t at = 0; at < all.size();) {
+    const size_t end = std::min(all.find(',', at), all.size());
+    const std::string run = all.substr(at, end - at);
+    at = end + 1;
+    AdaptiveRun r{};
+    char words[256] = "";
+    if (std::sscanf(run.c_str(), "%lf:%lf:%lf:%255s", &r.coarse, &r.minSpacing, &r.error, words) < 3) continue;  // "none": no runs
+    r.words = words;
+    if (r.words == "0" || r.words == "-") r.words.clear();
+    if (r.words == "1") r.words = "surfaces";
+    r.criteria = CriteriaFrom(r.words);
+    runs.push_back(r);
+  }
+  return runs;
+}
 
 // Numbers separated by commas or colons, from the environment (to try other grids), or `fallback`.
 std::vector<double> NumbersFrom(const char* variable, std::vector<double> fallback) {
@@ -101,6 +147,29 @@ double Clearance(const RayTracer& tracer, const Vec3& p) {
   return nearest;
 }
 
+// Whether a point light's shadow edge passes within `radius` of p: some point of the 26 at that
+// distance (along the axes and diagonals) that p sees directly (no surface between) sees the light
+// when p does not, or the reverse. The field steps there, and any lattice coarser than the
+// distance between p and the edge interpolates across the step: no spacing bounds the error.
+bool AtShadowEdge(const RayTracer& tracer, const std::vector<Light>& lights, const Vec3& p, double radius) {
+  const auto sees = [&](const Vec3& q, const Vec3& light) {
+    const Vec3 d = light - q;
+    const double t = glm::length(d);
+    return !tracer.Occluded(q, d / t, 1e-4, t - 1e-4);
+  };
+  for (const Light& l : lights) {
+    if (l.type == LightType::Directional) continue;
+    const bool here = sees(p, l.position);
+    for (int c = 0; c < 27; ++c) {
+      if (c == 13) continue;
+      const Vec3 step = glm::normalize(Vec3(c % 3 - 1, c / 3 % 3 - 1, c / 9 - 1));
+      if (tracer.Occluded(p, step, 0, radius)) continue;  // behind a surface: another region
+      if (sees(p + radius * step, l.position) != here) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,20 +179,16 @@ int main(int argc, char** argv) {
   const double exclude = argc > 4 ? std::atof(argv[4]) : 0.05;
   const double clearance = argc > 5 ? std::atof(argv[5]) : 0.15;
   const std::string only = argc > 6 ? argv[6] : "room,flat";
+  const double edgeRadius = argc > 7 ? std::atof(argv[7]) : 0.2;
   // ADAPTIVE_UNIFORM="0.6,0.4": the uniform grids' spacings instead.
   const std::vector<double> uniform = NumbersFrom("ADAPTIVE_UNIFORM", {0.6, 0.4, 0.3, 0.2});
   std::vector<Scenario> scenarios;
   scenarios.push_back({"room", testing::ExampleRoom(), {-1.8, 0.2, -2.3}, {1.8, 2.8, 2.3}, uniform});
   scenarios.push_back({"flat", testing::WindowedFlat(), {0.3, 0.2, 0.3}, {6.7, 2.6, 4.7}, uniform});
-  // ADAPTIVE_RUNS="coarse:min_spacing:error:surfaces(0 or 1),..." instead of kAdaptiveRuns.
-  std::vector<AdaptiveRun> runs = kAdaptiveRuns;
-  if (const auto v = NumbersFrom("ADAPTIVE_RUNS", {}); v.size() >= 4) {
-    runs.clear();
-    for (size_t k = 0; k + 3 < v.size(); k += 4) runs.push_back({v[k], v[k + 1], v[k + 2], v[k + 3] != 0});
-  }
+  const std::vector<AdaptiveRun> runs = RunsFrom(std::getenv("ADAPTIVE_RUNS"));
   std::printf(
       "scene,placement,target,probes_stored,probes_baked,rays,points,median_error,p95_error,worst_error,clear_points,clear_p95_error,"
-      "clear_worst_error,median_noise,seconds,runtime_bytes\n");
+      "clear_worst_error,smooth_points,smooth_p95_error,smooth_worst_error,median_noise,seconds,runtime_bytes\n");
   for (Scenario& sc : scenarios) {
     if (only.find(sc.name) == std::string::npos) continue;
     const testing::SkyWorld w(std::move(sc.scene), Environment(Vec3{1.0, 1.1, 1.3}, {0, 0, 0}));
@@ -139,30 +204,34 @@ int main(int argc, char** argv) {
     ref.rays = referenceRays;
     ref.seed = 77;
     const auto reference = BakeProbes(w.world, {ProbeSet::Points(at)}, ref).sets[0];
-    std::vector<char> clear, kept;
+    std::vector<char> clear, kept, smooth;
     std::vector<double> distance;
     for (size_t n = 0; n < at.size(); ++n) {
       const double c = distance.emplace_back(Clearance(w.tracer, at[n]));
       clear.push_back(c >= clearance);
+      smooth.push_back(!AtShadowEdge(w.tracer, w.scene.lights, at[n], edgeRadius));
       kept.push_back(c >= exclude && reference[n].valid && reference[n].backFaceFraction == 0);
     }
     std::vector<double> referenceNoise;
     for (const BakedProbe& p : reference) referenceNoise.push_back(1.63 * p.noise);
-    std::fprintf(stderr, "%s: %zu of %d points kept, reference median irradiance noise %.4f\n", sc.name.c_str(),
-                 size_t(std::count(kept.begin(), kept.end(), 1)), points, Quantile(referenceNoise, 0.5));
+    size_t keptSmooth = 0;
+    for (size_t n = 0; n < at.size(); ++n) keptSmooth += kept[n] && smooth[n];
+    std::fprintf(stderr, "%s: %zu of %d points kept (%zu of them off the lights' shadow edges), reference median irradiance noise %.4f\n",
+                 sc.name.c_str(), size_t(std::count(kept.begin(), kept.end(), 1)), points, keptSmooth, Quantile(referenceNoise, 0.5));
     ProbeBakeSettings s;
     s.rays = rays;
     auto report = [&](const std::string& placement, double target, const AdaptiveProbeSet& a, size_t baked, uint64_t cast, double seconds) {
-      std::vector<double> errors, clearErrors, noise;
+      std::vector<double> errors, clearErrors, smoothErrors, noise;
       for (const BakedProbe& p : a.probes)
         if (p.valid) noise.push_back(1.63 * p.noise);
       for (size_t n = 0; n < at.size(); ++n)
         if (kept[n]) {
           errors.push_back(IrradianceRelativeError(SampleAdaptive(a, at[n]), reference[n].sh));
           if (std::getenv("ADAPTIVE_DUMP"))  // per point, to see where the error is
-            std::fprintf(stderr, "point,%s,%g,%.3f,%.3f,%.3f,%.3f,%.4f\n", placement.c_str(), target, at[n].x, at[n].y, at[n].z, distance[n],
-                         errors.back());
+            std::fprintf(stderr, "point,%s,%g,%.3f,%.3f,%.3f,%.3f,%.4f,%d\n", placement.c_str(), target, at[n].x, at[n].y, at[n].z, distance[n],
+                         errors.back(), int(smooth[n]));
           if (clear[n]) clearErrors.push_back(errors.back());
+          if (smooth[n]) smoothErrors.push_back(errors.back());
         }
       size_t stored = 0;  // distinct positions: what a grid of the same probes would hold
       std::vector<std::array<double, 3>> unique;
@@ -170,9 +239,10 @@ int main(int argc, char** argv) {
       std::sort(unique.begin(), unique.end());
       stored = size_t(std::unique(unique.begin(), unique.end()) - unique.begin());
       const size_t bytes = placement == "uniform" ? stored * size_t(s.coeffs) * 12 : a.probes.size() * size_t(s.coeffs) * 12 + a.level.size() * 8;
-      std::printf("%s,%s,%g,%zu,%zu,%llu,%zu,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target, stored, baked,
-                  (unsigned long long)cast, errors.size(), Quantile(errors, 0.5), Quantile(errors, 0.95), Quantile(errors, 1.0), clearErrors.size(),
-                  Quantile(clearErrors, 0.95), Quantile(clearErrors, 1.0), Quantile(noise, 0.5), seconds, bytes);
+      std::printf("%s,%s,%g,%zu,%zu,%llu,%zu,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%zu,%.4f,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target,
+                  stored, baked, (unsigned long long)cast, errors.size(), Quantile(errors, 0.5), Quantile(errors, 0.95), Quantile(errors, 1.0),
+                  clearErrors.size(), Quantile(clearErrors, 0.95), Quantile(clearErrors, 1.0), smoothErrors.size(), Quantile(smoothErrors, 0.95),
+                  Quantile(smoothErrors, 1.0), Quantile(noise, 0.5), seconds, bytes);
       std::fflush(stdout);
     };
     for (double spacing : sc.uniform) {
@@ -186,17 +256,18 @@ int main(int argc, char** argv) {
       const ProbeSet coarse = ProbeSet::GridWithSpacing(sc.lo, sc.hi, run.coarse);
       const double error = run.error;
       const auto t0 = std::chrono::steady_clock::now();
-      const AdaptiveProbeSet a = BakeAdaptiveProbes(w.world, coarse, error, run.minSpacing, s, {}, AdaptiveCriteria{run.surfaces});
+      const AdaptiveProbeSet a = BakeAdaptiveProbes(w.world, coarse, error, run.minSpacing, s, {}, run.criteria);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      char name[64];
-      std::snprintf(name, sizeof name, "adaptive %.1f m to %.2f m%s", run.coarse, run.minSpacing, run.surfaces ? "" : " tests only");
+      char name[320];
+      std::snprintf(name, sizeof name, "adaptive %.1f m to %.2f m%s%s", run.coarse, run.minSpacing, run.words.empty() ? "" : " ", run.words.c_str());
       report(name, error, a, a.baked + a.tests, a.rays, seconds);
       std::fprintf(stderr, "%s, adaptive %g: bricks at levels 0..%d:", sc.name.c_str(), error, a.maxLevel);
       for (int l = 0; l <= a.maxLevel; ++l) std::fprintf(stderr, " %zu", a.bricksAtLevel[l]);
       std::fprintf(stderr,
                    "; worst test error %.3f; %zu probes in bricks, %zu only tests, %zu stitched, %zu indirection cells; sub-cells refined: %zu "
-                   "partly inside, %zu crossed by a surface, %zu by their tests\n",
-                   a.worstTestError, a.baked, a.tests, a.stitched, a.level.size(), a.refinedInvalid, a.refinedGeometry, a.refinedError);
+                   "partly inside, %zu crossed by a surface, %zu by their tests, %zu by curvature\n",
+                   a.worstTestError, a.baked, a.tests, a.stitched, a.level.size(), a.refinedInvalid, a.refinedGeometry, a.refinedError,
+                   a.refinedCurvature);
     }
   }
   return 0;
