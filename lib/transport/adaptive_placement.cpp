@@ -350,10 +350,10 @@ class Placement {
       for (int j = 0; j < side; ++j)
         for (int i = 0; i < side; ++i) f(Key{r.origin[0] + i * s, r.origin[1] + j * s, r.origin[2] + k * s});
   }
-  // Each sub-cell of r's brick (its lowest corner) with its tests: its centre and points of the
-  // next level's lattice inside it, all 8 at level 0 (the coarse cells: few, and a failing cell's
-  // level-1 brick holds them all), the 2 on its diagonal above (a brick has 27 sub-cells: 9 tests
-  // each would cost 4 times its 64 probes).
+  // Each sub-cell of r's brick (its lowest corner) with its tests (AdaptiveCriteria::tests): its
+  // centre, and/or points of the next level's lattice inside it (a failing sub-cell's brick holds
+  // them): all 8 at level 0 with the centre, else the 2 on its diagonal (a brick has 27 sub-cells:
+  // 9 tests each would cost 4 times its 64 probes).
   template <class F>
   void ForSubCells(const Region& r, F&& f) const {
     const int n = AdaptiveBrickSide(r.level) - 1;

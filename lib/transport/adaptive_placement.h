@@ -12,10 +12,10 @@
 // the cell, and the 8 brick probes around the point are blended trilinearly (BlendAdaptiveBlock).
 //
 // Placement, level by level from 0: every brick still refining is baked, then each of its
-// sub-cells (the cubes between its probes) is tested: at its centre and at points of the next
-// level's lattice inside it (a third and two thirds along each axis, which become the next
-// brick's probes when it refines, so those tests are not wasted): all 8 in a level-0 cell, the 2
-// on the sub-cell's diagonal above; test probes are baked with kAdaptiveTestRayFactor × the rays,
+// sub-cells (the cubes between its probes) is tested, by default at its centre only
+// (AdaptiveCriteria::tests: in the example room the centre alone placed as many bricks for the same
+// error as the centre and the 8 points of the next level's lattice, with a twelfth of the test probes;
+// tests/bench/adaptive_frontier.cpp, README); test probes are baked with kAdaptiveTestRayFactor × the rays,
 // so their own noise weighs less in every comparison. A test's error is the RMS
 // difference, over 14 normals (the 6 axes and the 8 diagonals), between the irradiance
 // (luminance) of the brick's interpolation and of the test probe itself, relative to the test
@@ -91,9 +91,9 @@ struct AdaptiveProbeSet {
 
 // The points that test a sub-cell of a brick above the finest level.
 enum class AdaptiveTestPoints : uint8_t {
+  Centre,           // its centre only (the point trilinear interpolation misses most on a smooth field; never a brick probe)
   CentreAndThirds,  // its centre and points of the next level's lattice inside it: all 8 in a coarse cell, the 2 on its diagonal above
   Thirds,           // the 2 next-level lattice points on its diagonal (the next brick's probes when it refines, so never wasted)
-  Centre,           // its centre only (the point trilinear interpolation misses most on a smooth field; never a brick probe)
   None,             // no test probe (only the other criteria refine)
 };
 
@@ -107,7 +107,7 @@ enum class AdaptiveTestPoints : uint8_t {
 // `balance`: the face probes of a finer brick test the coarser brick beside it.
 struct AdaptiveCriteria {
   bool surfaces = false;
-  AdaptiveTestPoints tests = AdaptiveTestPoints::CentreAndThirds;
+  AdaptiveTestPoints tests = AdaptiveTestPoints::Centre;
   bool partlyInside = true;
   bool curvature = false;
   bool balance = true;

@@ -76,7 +76,7 @@ TEST(AdaptivePlacement, ASurfaceThroughACellRefinesItDownToTheSubCellItCrosses) 
   const int grey = AddMaterial(lit.scene, {0.5, 0.5, 0.5}, {0, 0, 0}, true);
   AddQuad(lit.scene, {0.9, 1, 1.1}, {1.1, 1, 1.1}, {1.1, 1, 0.9}, {0.9, 1, 0.9}, grey);
   const ProbeSet coarse = ProbeSet::Grid({-2, 0, -2}, {2, 2, 2}, {3, 2, 3});
-  const AdaptiveProbeSet a = lit.Bake(coarse, 0.5, 0.0, 256, AdaptiveCriteria{true});
+  const AdaptiveProbeSet a = lit.Bake(coarse, 0.5, 0.0, 256, AdaptiveCriteria{true, AdaptiveTestPoints::CentreAndThirds});
   ASSERT_EQ(a.maxLevel, 2);
   ASSERT_EQ(a.subdivision, 3);
   EXPECT_EQ(a.refinedGeometry, 2u);

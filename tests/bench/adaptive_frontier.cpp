@@ -76,14 +76,15 @@ struct AdaptiveRun {
   std::string words;  // the criteria as ADAPTIVE_RUNS spells them ("" for the defaults)
 };
 
-// "surfaces", "thirds", "centre", "notests", "noinside", "curvature", "nobalance", joined by '+'
-// ("0" or "-": the defaults; "1": surfaces, as before).
+// "surfaces", "centrethirds", "thirds", "centre", "notests", "noinside", "curvature", "nobalance",
+// joined by '+' ("0" or "-": the defaults; "1": surfaces, as before).
 AdaptiveCriteria CriteriaFrom(const std::string& words) {
   AdaptiveCriteria c;
   for (size_t at = 0; at < words.size();) {
     const size_t end = std::min(words.find('+', at), words.size());
     const std::string w = words.substr(at, end - at);
     if (w == "surfaces" || w == "1") c.surfaces = true;
+    else if (w == "centrethirds") c.tests = AdaptiveTestPoints::CentreAndThirds;
     else if (w == "thirds") c.tests = AdaptiveTestPoints::Thirds;
     else if (w == "centre") c.tests = AdaptiveTestPoints::Centre;
     else if (w == "notests") c.tests = AdaptiveTestPoints::None;
@@ -99,7 +100,14 @@ AdaptiveCriteria CriteriaFrom(const std::string& words) {
   return c;
 }
 
-std::vector<AdaptiveRun> DefaultRuns() { return {{0.6, 0.15, 0.15, {}, ""}, {0.6, 0.15, 0.3, {}, ""}}; }
+// The defaults (centre tests) at two targets, the last session's tests (centre and thirds), and the
+// coarse grid's second differences alone.
+std::vector<AdaptiveRun> DefaultRuns() {
+  return {{0.6, 0.15, 0.15, {}, ""},
+          {0.6, 0.15, 0.3, {}, ""},
+          {0.6, 0.15, 0.15, CriteriaFrom("centrethirds"), "centrethirds"},
+          {0.6, 0.15, 0.15, CriteriaFrom("notests+curvature"), "notests+curvature"}};
+}
 
 // ADAPTIVE_RUNS="coarse:min_spacing:error[:criteria],...", or the defaults.
 std::vector<AdaptiveRun> RunsFrom(const char* text) {
@@ -147,29 +155,6 @@ double Clearance(const RayTracer& tracer, const Vec3& p) {
   return nearest;
 }
 
-// Whether a point light's shadow edge passes within `radius` of p: some point of the 26 at that
-// distance (along the axes and diagonals) that p sees directly (no surface between) sees the light
-// when p does not, or the reverse. The field steps there, and any lattice coarser than the
-// distance between p and the edge interpolates across the step: no spacing bounds the error.
-bool AtShadowEdge(const RayTracer& tracer, const std::vector<Light>& lights, const Vec3& p, double radius) {
-  const auto sees = [&](const Vec3& q, const Vec3& light) {
-    const Vec3 d = light - q;
-    const double t = glm::length(d);
-    return !tracer.Occluded(q, d / t, 1e-4, t - 1e-4);
-  };
-  for (const Light& l : lights) {
-    if (l.type == LightType::Directional) continue;
-    const bool here = sees(p, l.position);
-    for (int c = 0; c < 27; ++c) {
-      if (c == 13) continue;
-      const Vec3 step = glm::normalize(Vec3(c % 3 - 1, c / 3 % 3 - 1, c / 9 - 1));
-      if (tracer.Occluded(p, step, 0, radius)) continue;  // behind a surface: another region
-      if (sees(p + radius * step, l.position) != here) return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -179,7 +164,7 @@ int main(int argc, char** argv) {
   const double exclude = argc > 4 ? std::atof(argv[4]) : 0.05;
   const double clearance = argc > 5 ? std::atof(argv[5]) : 0.15;
   const std::string only = argc > 6 ? argv[6] : "room,flat";
-  const double edgeRadius = argc > 7 ? std::atof(argv[7]) : 0.2;
+  const double resolvedError = argc > 7 ? std::atof(argv[7]) : 0.15;
   // ADAPTIVE_UNIFORM="0.6,0.4": the uniform grids' spacings instead.
   const std::vector<double> uniform = NumbersFrom("ADAPTIVE_UNIFORM", {0.6, 0.4, 0.3, 0.2});
   std::vector<Scenario> scenarios;
@@ -188,7 +173,7 @@ int main(int argc, char** argv) {
   const std::vector<AdaptiveRun> runs = RunsFrom(std::getenv("ADAPTIVE_RUNS"));
   std::printf(
       "scene,placement,target,probes_stored,probes_baked,rays,points,median_error,p95_error,worst_error,clear_points,clear_p95_error,"
-      "clear_worst_error,smooth_points,smooth_p95_error,smooth_worst_error,median_noise,seconds,runtime_bytes\n");
+      "clear_worst_error,resolved_points,resolved_p95_error,resolved_worst_error,median_noise,seconds,runtime_bytes\n");
   for (Scenario& sc : scenarios) {
     if (only.find(sc.name) == std::string::npos) continue;
     const testing::SkyWorld w(std::move(sc.scene), Environment(Vec3{1.0, 1.1, 1.3}, {0, 0, 0}));
@@ -204,34 +189,36 @@ int main(int argc, char** argv) {
     ref.rays = referenceRays;
     ref.seed = 77;
     const auto reference = BakeProbes(w.world, {ProbeSet::Points(at)}, ref).sets[0];
-    std::vector<char> clear, kept, smooth;
+    std::vector<char> clear, kept;
     std::vector<double> distance;
     for (size_t n = 0; n < at.size(); ++n) {
       const double c = distance.emplace_back(Clearance(w.tracer, at[n]));
       clear.push_back(c >= clearance);
-      smooth.push_back(!AtShadowEdge(w.tracer, w.scene.lights, at[n], edgeRadius));
       kept.push_back(c >= exclude && reference[n].valid && reference[n].backFaceFraction == 0);
     }
     std::vector<double> referenceNoise;
     for (const BakedProbe& p : reference) referenceNoise.push_back(1.63 * p.noise);
-    size_t keptSmooth = 0;
-    for (size_t n = 0; n < at.size(); ++n) keptSmooth += kept[n] && smooth[n];
-    std::fprintf(stderr, "%s: %zu of %d points kept (%zu of them off the lights' shadow edges), reference median irradiance noise %.4f\n",
-                 sc.name.c_str(), size_t(std::count(kept.begin(), kept.end(), 1)), points, keptSmooth, Quantile(referenceNoise, 0.5));
+    std::fprintf(stderr, "%s: %zu of %d points kept, reference median irradiance noise %.4f\n", sc.name.c_str(),
+                 size_t(std::count(kept.begin(), kept.end(), 1)), points, Quantile(referenceNoise, 0.5));
+    // Per point, whether the densest uniform grid (baked first) resolves it: its error there is
+    // within RESOLVED (the points it misses lie on steps no lattice of that spacing follows).
+    const double densest = sc.uniform.empty() ? 0.0 : *std::min_element(sc.uniform.begin(), sc.uniform.end());
+    std::vector<char> resolved(at.size(), 0);
     ProbeBakeSettings s;
     s.rays = rays;
     auto report = [&](const std::string& placement, double target, const AdaptiveProbeSet& a, size_t baked, uint64_t cast, double seconds) {
-      std::vector<double> errors, clearErrors, smoothErrors, noise;
+      std::vector<double> errors, clearErrors, resolvedErrors, noise;
       for (const BakedProbe& p : a.probes)
         if (p.valid) noise.push_back(1.63 * p.noise);
       for (size_t n = 0; n < at.size(); ++n)
         if (kept[n]) {
           errors.push_back(IrradianceRelativeError(SampleAdaptive(a, at[n]), reference[n].sh));
+          if (placement == "uniform" && target == densest) resolved[n] = errors.back() <= resolvedError;
           if (std::getenv("ADAPTIVE_DUMP"))  // per point, to see where the error is
             std::fprintf(stderr, "point,%s,%g,%.3f,%.3f,%.3f,%.3f,%.4f,%d\n", placement.c_str(), target, at[n].x, at[n].y, at[n].z, distance[n],
-                         errors.back(), int(smooth[n]));
+                         errors.back(), int(resolved[n]));
           if (clear[n]) clearErrors.push_back(errors.back());
-          if (smooth[n]) smoothErrors.push_back(errors.back());
+          if (resolved[n]) resolvedErrors.push_back(errors.back());
         }
       size_t stored = 0;  // distinct positions: what a grid of the same probes would hold
       std::vector<std::array<double, 3>> unique;
@@ -241,10 +228,11 @@ int main(int argc, char** argv) {
       const size_t bytes = placement == "uniform" ? stored * size_t(s.coeffs) * 12 : a.probes.size() * size_t(s.coeffs) * 12 + a.level.size() * 8;
       std::printf("%s,%s,%g,%zu,%zu,%llu,%zu,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%zu,%.4f,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target,
                   stored, baked, (unsigned long long)cast, errors.size(), Quantile(errors, 0.5), Quantile(errors, 0.95), Quantile(errors, 1.0),
-                  clearErrors.size(), Quantile(clearErrors, 0.95), Quantile(clearErrors, 1.0), smoothErrors.size(), Quantile(smoothErrors, 0.95),
-                  Quantile(smoothErrors, 1.0), Quantile(noise, 0.5), seconds, bytes);
+                  clearErrors.size(), Quantile(clearErrors, 0.95), Quantile(clearErrors, 1.0), resolvedErrors.size(), Quantile(resolvedErrors, 0.95),
+                  Quantile(resolvedErrors, 1.0), Quantile(noise, 0.5), seconds, bytes);
       std::fflush(stdout);
     };
+    std::sort(sc.uniform.begin(), sc.uniform.end());  // the densest first: it says which points are resolved
     for (double spacing : sc.uniform) {
       const ProbeSet grid = ProbeSet::GridWithSpacing(sc.lo, sc.hi, spacing);
       const auto t0 = std::chrono::steady_clock::now();
