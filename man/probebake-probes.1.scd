@@ -63,11 +63,10 @@ bricks. A brick at level 0 is a coarse cell's 8 corners; at level L >= 1 it is 4
 (as Unity's Adaptive Probe Volumes store them), spacing cell / 3^L, over a cube of edge
 cell / 3^(L - 1): level 1 covers the coarse cell, level 2 one of its 27 sub-cells, level 3 one of
 theirs. Level by level, every brick still refining is baked, then each of its sub-cells (the cubes
-between its probes) is tested at its centre and at points of the next level's lattice inside it
-(at a third and two thirds along each axis: all 8 in a coarse cell, the 2 on the sub-cell's
-diagonal above; when the sub-cell refines they are its brick's probes, so those tests are not
-wasted). Test probes are baked with twice *--rays*, so their own noise weighs less than the
-brick's. A test's error is the RMS difference, over 14 normals,
+between its probes) is tested by one test probe at its centre (where trilinear interpolation
+misses most; in the example room one test a cell placed as many bricks for the same error as the
+nine the placement used before, and needed half the rays). Test probes are baked with twice
+*--rays*, so their own noise weighs less than the brick's. A test's error is the RMS difference, over 14 normals,
 between the irradiance of the brick's trilinear interpolation and of the test probe, relative to
 the test probe's mean irradiance, less 3 times the noise both carry (the probes' own noise
 estimates, each at least the brick's pooled mean per ray), so noise alone does not subdivide. A
