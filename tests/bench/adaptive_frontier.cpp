@@ -14,13 +14,15 @@
 // invalid probes weighed out). Per bake: probes stored (distinct positions: what a runtime holds
 // at least), probes baked in all (with the adaptive tests) and the rays cast, the median, 95th
 // percentile and worst error over the points, the same over the points at least CLEARANCE from
-// every surface (nearer, any lattice blends probes from both sides of a surface), the median
+// every surface (nearer, any lattice blends probes from both sides of a surface), the 95th
+// percentile and worst over the points the densest uniform grid resolves (its own error there
+// within RESOLVED; the grids are baked densest first), the median
 // irradiance noise of the set's probes (1.63 σ, σ their own estimate of L_0's relative noise, as
 // the placement counts it), the bake's seconds and the runtime's bytes (float32 RGB coefficients as
 // stored, shared face probes repeated, and the indirection grid at 8 bytes a cell).
 // CSV on stdout; tests/bench/adaptive_frontier.sh runs it and draws the chart.
-//   build/tests/bench/adaptive_frontier [POINTS [REFERENCE_RAYS [RAYS [EXCLUDE [CLEARANCE [SCENES]]]]]]
-// SCENES: "room,flat" (the default), or one of them.
+//   build/tests/bench/adaptive_frontier [POINTS [REFERENCE_RAYS [RAYS [EXCLUDE [CLEARANCE [SCENES [RESOLVED]]]]]]]
+// SCENES: "room,flat" (the default), or one of them; RESOLVED 0.15 by default.
 #include <algorithm>
 #include <chrono>
 #include <cmath>

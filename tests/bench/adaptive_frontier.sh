@@ -6,14 +6,15 @@
 # probes a runtime holds, log-log), drawn by plain python3 (no plotting library).
 # The probes at RAYS rays (4,096), the reference at REFERENCE_RAYS (16,384), the points nearer than
 # EXCLUDE (0.05 m) to a surface left out, the "clear" columns for those CLEARANCE (0.15 m) away.
+# the "resolved" columns for those where the densest uniform grid is within RESOLVED (0.15) itself.
 # ADAPTIVE_UNIFORM and ADAPTIVE_RUNS in the environment change the grids (adaptive_frontier.cpp).
-#   tests/bench/adaptive_frontier.sh [BUILD_DIR] [POINTS] [REFERENCE_RAYS] [RAYS] [EXCLUDE] [CLEARANCE]
+#   tests/bench/adaptive_frontier.sh [BUILD_DIR] [POINTS] [REFERENCE_RAYS] [RAYS] [EXCLUDE] [CLEARANCE] [SCENES] [RESOLVED]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
 out="$here/results"
 mkdir -p "$out"
-"$build/tests/bench/adaptive_frontier" "${2:-150}" "${3:-16384}" "${4:-4096}" "${5:-0.05}" "${6:-0.15}" | tee "$out/adaptive_frontier.csv"
+"$build/tests/bench/adaptive_frontier" "${2:-150}" "${3:-16384}" "${4:-4096}" "${5:-0.05}" "${6:-0.15}" "${7:-room,flat}" "${8:-0.15}" | tee "$out/adaptive_frontier.csv"
 python3 - "$out" <<'PY'
 import csv, math, sys
 out = sys.argv[1]
