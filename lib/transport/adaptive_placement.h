@@ -14,7 +14,7 @@
 // Placement, level by level from 0: every brick still refining is baked, then each of its
 // sub-cells (the cubes between its probes) is tested, by default at its centre only
 // (AdaptiveCriteria::tests: in the example room the centre alone placed as many bricks for the same
-// error as the centre and the 8 points of the next level's lattice, with a twelfth of the test probes;
+// error as the centre and the 8 points of the next level's lattice, with a sixth of the test probes;
 // tests/bench/adaptive_frontier.cpp, README); test probes are baked with kAdaptiveTestRayFactor × the rays,
 // so their own noise weighs less in every comparison. A test's error is the RMS
 // difference, over 14 normals (the 6 axes and the 8 diagonals), between the irradiance
