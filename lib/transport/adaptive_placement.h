@@ -12,10 +12,10 @@
 // the cell, and the 8 brick probes around the point are blended trilinearly (BlendAdaptiveBlock).
 //
 // Placement, level by level from 0: every brick still refining is baked, then each of its
-// sub-cells (the cubes between its probes) is tested: at its centre and at points of the next
-// level's lattice inside it (a third and two thirds along each axis, which become the next
-// brick's probes when it refines, so those tests are not wasted): all 8 in a level-0 cell, the 2
-// on the sub-cell's diagonal above; test probes are baked with kAdaptiveTestRayFactor × the rays,
+// sub-cells (the cubes between its probes) is tested, by default at its centre only
+// (AdaptiveCriteria::tests: in the example room the centre alone placed as many bricks for the same
+// error as the centre and the 8 points of the next level's lattice, with a sixth of the test probes;
+// tests/bench/adaptive_frontier.cpp, README); test probes are baked with kAdaptiveTestRayFactor × the rays,
 // so their own noise weighs less in every comparison. A test's error is the RMS
 // difference, over 14 normals (the 6 axes and the 8 diagonals), between the irradiance
 // (luminance) of the brick's interpolation and of the test probe itself, relative to the test
@@ -77,8 +77,8 @@ struct AdaptiveProbeSet {
   size_t stitched = 0;            // face probes given a coarser brick's interpolation
   size_t untestedAtMaxLevel = 0;  // bricks at maxLevel (not tested again)
   // Sub-cells refined, by cause: corners partly inside geometry, a surface through it, a test off
-  // by more than the target (balance rounds not counted).
-  size_t refinedInvalid = 0, refinedGeometry = 0, refinedError = 0;
+  // by more than the target, the coarse grid's second differences (balance rounds not counted).
+  size_t refinedInvalid = 0, refinedGeometry = 0, refinedError = 0, refinedCurvature = 0;
   std::array<size_t, kMaxAdaptiveLevel + 1> bricksAtLevel{};
   uint64_t rays = 0;
 
@@ -89,11 +89,28 @@ struct AdaptiveProbeSet {
   Vec3 CellSize() const;  // of a coarse cell
 };
 
-// What refines a sub-cell besides its tests (and, at level 0, corners partly inside geometry).
+// The points that test a sub-cell of a brick above the finest level.
+enum class AdaptiveTestPoints : uint8_t {
+  Centre,           // its centre only (the point trilinear interpolation misses most on a smooth field; never a brick probe)
+  CentreAndThirds,  // its centre and points of the next level's lattice inside it: all 8 in a coarse cell, the 2 on its diagonal above
+  Thirds,           // the 2 next-level lattice points on its diagonal (the next brick's probes when it refines, so never wasted)
+  None,             // no test probe (only the other criteria refine)
+};
+
+// What refines a sub-cell besides its tests.
 // `surfaces`: a surface through it. Off by default: in the example room it added 612 probes
 // (7,110 against 6,498) for no lower error (tests/bench/adaptive_frontier.cpp, README).
+// `partlyInside`: at level 0, corners partly inside geometry.
+// `curvature`: at level 0, the coarse grid's own second differences along each axis at the cell's
+// corners, a free estimate of the interpolation error at a cell's middle (a quarter of the
+// error of interpolating a probe from its two neighbours, for a smooth field).
+// `balance`: the face probes of a finer brick test the coarser brick beside it.
 struct AdaptiveCriteria {
   bool surfaces = false;
+  AdaptiveTestPoints tests = AdaptiveTestPoints::Centre;
+  bool partlyInside = true;
+  bool curvature = false;
+  bool balance = true;
 };
 
 // A target of error E (relative, e.g. 0.05) over `coarse`; `onProbeDone` as for BakeProbes.
