@@ -11,8 +11,10 @@ probebake capture - render a reflection probe of a glTF scene into a cube
 # DESCRIPTION
 
 Renders the radiance arriving at a point of the scene into a cube with the path tracer of
-*probebake-probes*(1): each texel averages *--samples* rays on a stratified grid over its
-footprint, each ray gathering emission, the direct light of lights, emitters and sky, and diffuse
+*probebake-probes*(1): each texel averages *--samples* rays over its footprint, at
+multi-jittered points (one in each cell of a grid and one in each of *--samples* strata of either
+texel axis, so an edge along a face's axis, a lamp's or a window's, is resolved to one sample),
+each ray gathering emission, the direct light of lights, emitters and sky, and diffuse
 bounces. Punctual lights are invisible to rays, as in engines' reflection probes: they show only
 in what they light. With *--prefilter* the capture's roughness mip chain is written too, as
 *probebake-prefilter*(1) writes it. The output depends only on the inputs and the seed.

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit tests of lib/ and formats/, one binary, each TEST registered on its own.
 file(GLOB_RECURSE PROBEBAKE_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sphere/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/image/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/resample/*_test.cpp

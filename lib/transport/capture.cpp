@@ -4,12 +4,13 @@
 
 #include <vector>
 
+#include "probebake/core/multi_jitter.h"
+
 namespace probebake {
 
 EnvMap CaptureMap(const BakeWorld& given, const Vec3& at, Layout layout, int width, int height, int samples, uint64_t seed) {
   BakeWorld world = given;
   const WorldLights lights(world);
-  const int grid = std::max(1, int(std::ceil(std::sqrt(double(samples)))));
   EnvMap out = MakeEnvMap(layout, width, height);
   for (int face = 0; face < out.FaceCount(); ++face)
     tbb::parallel_for(0, height, [&](int j) {
@@ -21,11 +22,14 @@ EnvMap CaptureMap(const BakeWorld& given, const Vec3& at, Layout layout, int wid
         if (!TexelInDomain(layout, width, height, i, j)) continue;
         texels.push_back(i);
         const uint64_t texel = (uint64_t(face) * height + j) * width + i;
+        // Stratified in s and in t separately, not only on a grid of cells: an outline along a
+        // face's axis (a lamp's, a window's) then crosses one point's stratum, not a column of them.
         Rng jitter(StreamSeed(seed, texel, 0xcab7ull));
+        const MultiJitter pattern(samples, jitter);
         const StreamSeeds pathSeeds(seed ^ 0xcab7ull, texel);
         for (int s = 0; s < samples; ++s) {
-          const double x = i + ((s % grid) + jitter.Uniform()) / grid, y = j + ((s / grid % grid) + jitter.Uniform()) / grid;
-          dirs.push_back(TexelPointToDirection(layout, width, height, {face, x, y}));
+          const Vec2 p = pattern.Point(s, jitter);
+          dirs.push_back(TexelPointToDirection(layout, width, height, {face, i + p.x, j + p.y}));
           rngs.emplace_back(pathSeeds(uint64_t(s)));
         }
       }
