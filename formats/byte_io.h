@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "probebake/core/error.h"
+#include "probebake/core/large_buffer.h"
 
 namespace probebake {
 
@@ -41,7 +42,7 @@ class ByteWriter {
   std::string path_;
   std::FILE* file_ = nullptr;
   uint64_t flushed_ = 0;
-  std::vector<uint8_t> buf_;
+  std::vector<uint8_t, LargeBufferAllocator<uint8_t>> buf_;  // a stream's 1 MiB: one huge page to fault in, not 256 pages
 };
 
 class ByteReader {

@@ -1,13 +1,13 @@
 #include "probebake/formats/dds.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 
 #include "probebake/core/error.h"
 #include "probebake/formats/byte_io.h"
-#include "probebake/formats/file_bytes.h"
 #include "probebake/formats/input_limits.h"
 
 namespace probebake {
@@ -74,8 +74,17 @@ bool LooksLikeDds(const std::string& path) {
   return in.read(reinterpret_cast<char*>(&magic), 4) && magic == kMagic;
 }
 
+// The headers are read first and the texels straight into their images (float texels copied by the
+// read itself): a whole-file buffer of a multi-megabyte texture cost more to fault in and copy than
+// the conversion that reads it.
 Texture ReadDds(const std::string& path) {
-  const std::vector<uint8_t> bytes = ReadFileBytes(path);
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
+  if (!file) throw Error("cannot read '" + path + "': " + std::strerror(errno));
+  const uint64_t fileBytes = uint64_t(std::max<std::streamoff>(0, file.tellg()));
+  std::vector<uint8_t> bytes(size_t(std::min<uint64_t>(fileBytes, 148)));  // the header and the DX10 header, as far as they go
+  file.seekg(0);
+  if (!bytes.empty() && !file.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size())))
+    throw Error("cannot read '" + path + "': read failed");
   ByteReader in(bytes, path);
   in.Require(128, "the DDS header");
   if (in.U32() != kMagic) throw Error("cannot read '" + path + "': not a DDS file");
@@ -144,21 +153,32 @@ Texture ReadDds(const std::string& path) {
                   "the " + std::to_string(width) + "x" + std::to_string(height) + " texture (" + std::to_string(faces) + " faces, " +
                       std::to_string(levels) + " levels)");
   const uint64_t need = texels * texelBytes;
-  if (bytes.size() < dataStart || bytes.size() - dataStart < need)
+  if (fileBytes < dataStart || fileBytes - dataStart < need)
     throw Error("cannot read '" + path + "': file is truncated (needs " + std::to_string(dataStart + need) + " bytes, has " +
-                std::to_string(bytes.size()) + ")");
+                std::to_string(fileBytes) + ")");
   Texture tex;
   tex.format = *format;
   tex.width = int(width);
   tex.height = int(height);
   tex.faceCount = faces;
   tex.levels.assign(levels, std::vector<Image>(faces));
-  const uint8_t* p = bytes.data() + dataStart;
+  file.seekg(std::streamoff(dataStart));
+  auto readInto = [&](void* to, size_t n) {
+    if (!file.read(static_cast<char*>(to), std::streamsize(n))) throw Error("cannot read '" + path + "': read failed");
+  };
+  std::vector<uint8_t> row;
   for (int f = 0; f < faces; ++f)
     for (uint32_t l = 0; l < levels; ++l) {
       Image image(LevelSize(int(width), int(l)), LevelSize(int(height), int(l)));
-      DecodeTexels(*format, p, image.TexelCount(), image.Data());
-      p += image.TexelCount() * texelBytes;
+      if (*format == PixelFormat::Rgba32f) {
+        readInto(image.Data(), image.TexelCount() * texelBytes);  // the stored bytes are the image's floats
+      } else {
+        row.resize(size_t(image.Width()) * texelBytes);
+        for (int y = 0; y < image.Height(); ++y) {
+          readInto(row.data(), row.size());
+          DecodeTexels(*format, row.data(), size_t(image.Width()), image.Texel(0, y));
+        }
+      }
       tex.levels[l][f] = std::move(image);
     }
   return tex;

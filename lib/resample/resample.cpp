@@ -123,8 +123,40 @@ void BilinearTapMean(const EnvSampler& sampler, Layout layout, int width, int he
 // input's, as at the default size, at the same error on the frontier's maps and a quarter of the taps.
 // k is not held to a few: the taps of a whole map stay about as many as its input texels, and a
 // strong reduction with a one-texel sun needs every one of them.)
-// The taps' size ratio as a side count: k = round(√ρ), at least 1, at most 64 (ρ may be ∞: fmin).
-int TapsPerSide(double rho) { return std::max(1, int(std::lround(std::fmin(std::sqrt(rho), 64.0)))); }
+// The taps' size ratio as a side count: k = round(√ρ), at least 1, at most 64 (ρ may be ∞). Written
+// out: std::lround and std::fmin are library calls on the x86-64 baseline, made once per texel.
+int TapsPerSide(double rho) {
+  const double side = std::sqrt(rho), capped = side < 64.0 ? side : 64.0;  // as fmin: ∞ (and NaN) give 64
+  const int down = int(capped);
+  return std::max(1, capped - down >= 0.5 ? down + 1 : down);  // lround of a number ≥ 0: halves away from 0
+}
+
+// BilinearTapMean of cube texel (face, i, j) over a lat-long source for k > 1, the node loop
+// with the layouts' lookups written out (the same nodes, weights and arithmetic: the same bits; a
+// cube node's weight is never 0): where a ±Y face's texel covers many polar rows, its k² nodes
+// took the conversion's time through two dispatched calls and a conversion to Rgba each.
+void CubeTapMeanOverLatLong(const EnvSampler& sampler, int n, int face, int i, int j, int k, float* texel) {
+  constexpr double kInvTwoPi = 1.0 / kTwoPi, kOneOverPi = 1.0 / kPi;  // DirectionToLatLong's
+  const int sw = sampler.Map().Width(), sh = sampler.Map().Height();
+  double sum[3] = {0, 0, 0}, weight = 0.0;
+  for (int b = 0; b < k; ++b) {
+    const double y = j + (b + 0.5) / k;
+    for (int a = 0; a < k; ++a) {
+      const double x = i + (a + 0.5) / k;
+      const double w = CubeJacobian(n, x, y);
+      const Vec3 d = CubeToDirection(CubeFace(face), x / n, y / n);
+      const double u = 0.5 + FastAtan2(d.z, d.x) * kInvTwoPi;
+      const double v = FastAtan2(std::sqrt(d.x * d.x + d.z * d.z), d.y) * kOneOverPi;
+      alignas(16) float t[4];
+      _mm_store_ps(t, sampler.BilinearRgba(TexelPoint{0, u * sw, v * sh}));
+      sum[0] += w * t[0];
+      sum[1] += w * t[1];
+      sum[2] += w * t[2];
+      weight += w;
+    }
+  }
+  for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / weight);
+}
 
 // ResampleByTaps from a lat-long to a cube, the default conversion: the same taps and the same
 // arithmetic as the general loop below (the same bits), without its per-texel layout dispatch, and
@@ -158,7 +190,7 @@ void LatLongToCubeByTaps(const EnvSampler& sampler, EnvMap& out) {
       const double jacobianIn = texelIn * horizontal / glm::length(d);
       const double rho = jacobianIn > 0.0 ? CubeJacobian(n, x, y) / jacobianIn : std::numeric_limits<double>::infinity();
       if (const int k = TapsPerSide(rho); k > 1) {
-        BilinearTapMean(sampler, Layout::Cube, n, n, face, i, j, k, texel);
+        CubeTapMeanOverLatLong(sampler, n, face, i, j, k, texel);
         continue;
       }
       const double u = column.empty() ? 0.5 + FastAtan2(d.z, d.x) * kInvTwoPi : column[size_t(i)].u;

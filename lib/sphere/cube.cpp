@@ -23,13 +23,6 @@ double CubeTexelSolidAngle(int size, int i, int j) {
   return CubeAreaElement(x0, y0) - CubeAreaElement(x0, y1) - CubeAreaElement(x1, y0) + CubeAreaElement(x1, y1);
 }
 
-double CubeJacobian(int size, double x, double y) {
-  const double sc = 2.0 * x / size - 1.0, tc = 2.0 * y / size - 1.0;
-  const double r2 = 1.0 + sc * sc + tc * tc;
-  const double texel = 2.0 / size;
-  return texel * texel / (r2 * std::sqrt(r2));
-}
-
 const char* CubeFaceName(CubeFace face) {
   static const char* kNames[] = {"px", "nx", "py", "ny", "pz", "nz"};
   return kNames[int(face)];

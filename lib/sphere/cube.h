@@ -13,6 +13,7 @@
 //   +X ( 1, −tc, −sc)   −X (−1, −tc,  sc)   +Y (sc,  1,  tc)
 //   −Y (sc, −1, −tc)    +Z (sc, −tc,  1)    −Z (−sc, −tc, −1)
 // The cube frame is the world frame: no mirroring.
+#include <cmath>
 #include <cstdint>
 
 #include "probebake/core/math.h"
@@ -80,7 +81,13 @@ double CubeTexelSolidAngle(int size, int i, int j);
 double CubeAreaElement(double x, double y);  // A(x, y) above
 
 // dω per unit pixel area at pixel coordinates (x, y) of a face of `size`: (2/N)² / (1+sc²+tc²)^1.5.
-double CubeJacobian(int size, double x, double y);
+// Inline: the fast resampler weighs every tap by it (out of line it was 7% of a conversion).
+inline double CubeJacobian(int size, double x, double y) {
+  const double sc = 2.0 * x / size - 1.0, tc = 2.0 * y / size - 1.0;
+  const double r2 = 1.0 + sc * sc + tc * tc;
+  const double texel = 2.0 / size;
+  return texel * texel / (r2 * std::sqrt(r2));
+}
 
 const char* CubeFaceName(CubeFace face);  // "px", "nx", "py", "ny", "pz", "nz"
 
