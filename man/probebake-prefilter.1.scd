@@ -58,7 +58,7 @@ into a JSON sidecar _output_.json for DDS.
 
 *--tolerance* _t_
 	How far a group of texels that counts as one may move a texel of the result, as a fraction
-	of the map's mean radiance (default 0.004; 1e-6 to 0.1). Larger is faster: 0.02 takes about
+	of the map's mean radiance (default 0.004; 1e-6 to 1). Larger is faster: 0.02 takes about
 	two thirds of the default's time, at up to 1.6% relative RMS per level on the test corpus (the
 	default: up to 0.7%).
 

@@ -115,7 +115,7 @@ void CheckPrefilterSpec(const PrefilterSpec& spec) {
   if ((spec.autoSize || spec.autoLevels) && !(spec.autoError > 0 && spec.autoError < 1)) throw UsageError("--error must be above 0 and below 1");
   if (spec.chain.samples < 0 || spec.chain.samples > (1 << 20)) throw UsageError("--samples must be between 1 and 1048576 (0: the convolution)");
   if (!spec.chain.filteredImportance && spec.chain.samples == 0) throw UsageError("--unfiltered applies to --samples N (the importance sampler)");
-  if (!(spec.chain.tolerance >= 1e-6 && spec.chain.tolerance <= 0.1)) throw UsageError("--tolerance must be between 1e-6 and 0.1");
+  if (!(spec.chain.tolerance >= 1e-6 && spec.chain.tolerance <= 1.0)) throw UsageError("--tolerance must be between 1e-6 and 1");
   if (!spec.autoSize && (spec.chain.levels < 0 || spec.chain.levels > 14 || (1 << std::max(0, spec.chain.levels - 1)) > spec.chain.size))
     throw UsageError("--levels " + std::to_string(spec.chain.levels) + " does not fit a " + std::to_string(spec.chain.size) + " face");
   ProtectInput(spec.input);    // no output may replace it (formats/atomic_file.h)

@@ -25,7 +25,8 @@
 #   FRONTIER_CYCLES_RUNS=N  runs per Cycles point (default 1)
 #   FRONTIER_SECTIONS="maps probes capture stability"  the parts to run (default all four): the map
 #                        methods (convert, sh, prefilter, irradiance), probes against Cycles, capture
-#                        against Cycles, stability
+#                        against Cycles, stability; or "prefilter": the GGX chains alone (ours and
+#                        cmgen's) on the maps, a part of "maps"
 #   FRONTIER_MAPS="a b"  lat-long EXRs instead of the default subset (courtyard, sunset, studio,
 #                        forest and sun30k, the courtyard with a one-texel 30,000-nit sun)
 #   OLD_PROBEBAKE=PATH   another build's probebake as a baseline curve (e.g. /work/main/build/probebake)
@@ -99,7 +100,8 @@ prep() {
   "$pb" convert "$work/$1.exr" -o "$work/$1.hdr" -q
 }
 names=
-want maps || maps=
+want_maps() { want maps || want prefilter; }  # the map loop: every map method, or the GGX chains alone
+want_maps || maps=
 for m in $maps; do
   [ -f "$m" ] || { echo "frontier.sh: $m not found, skipped" >&2; continue; }
   n=$(basename "$m" .exr)
@@ -107,12 +109,12 @@ for m in $maps; do
   prep "$n" "$m"
   names="$names $n"
 done
-if want maps && [ "$mode" != tiny ] && [ -z "${FRONTIER_MAPS:-}" ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
+if want_maps && [ "$mode" != tiny ] && [ -z "${FRONTIER_MAPS:-}" ]; then  # sun30k: the corpus's one-texel 30,000-nit sun
   "$fm" with-sun "$here/examples/courtyard.exr" 700 140 30000 "$work/sun30k.src.exr"
   prep sun30k "$work/sun30k.src.exr"
   names="$names sun30k"
 fi
-[ -n "$names" ] || ! want maps || { echo "frontier.sh: no input map found" >&2; exit 1; }
+[ -n "$names" ] || ! want_maps || { echo "frontier.sh: no input map found" >&2; exit 1; }
 
 # --- jobs --------------------------------------------------------------------------------------
 # A job is one line of $work/jobs, fields separated by the unit separator (037): METHOD TOOL SETTING PARAMETERS COMMAND MEASURE [RUNS]. COMMAND is timed
@@ -189,6 +191,7 @@ for n in $names; do
   fi
   [ -n "$gsh" ] && "$fm" raw "$in" "$w.raw"
 
+  if want maps; then
   # convert: lat-long → cube, cube → lat-long, → mirror ball
   job convert-cube probebake rgba32f "" "'$pb' convert '$in' -o '$w.cube32.ktx2' --format rgba32f -q" "'$fm' resample '$w.cube32.ktx2' '$in'"
   job convert-cube probebake rgba16f "" "'$pb' convert '$in' -o '$w.cube16.ktx2' -q" "'$fm' resample '$w.cube16.ktx2' '$in'"
@@ -228,13 +231,17 @@ for n in $names; do
   fi
   run_jobs "$n"
 
-  # prefilter: GGX and Phong chains, the convolution's tolerance and the sampler's samples
+  fi
+
+  # prefilter: GGX and Phong chains, the convolution's tolerance (down to 1, about cmgen's error at
+  # its fewest samples) and the sampler's samples
   if [ "$mode" = tiny ]; then
     settings="default|--samples 32"
   else
-    settings="--tolerance 0.05|--tolerance 0.02|default|--tolerance 0.001|--samples 16|--samples 64|--samples 256"
+    settings="--tolerance 1|--tolerance 0.3|--tolerance 0.1|--tolerance 0.05|--tolerance 0.02|default|--tolerance 0.001|--samples 16|--samples 64|--samples 256"
   fi
-  for model in ggx phong; do
+  models="ggx phong"; want maps || models=ggx
+  for model in $models; do
     # the reference, once per map and lobe: frontier_measure's exact convolution, the same sums as
     # `prefilter --reference` (bit-identical; frontier_check.sh asserts it) on a grid of ~32² texels
     # a face (the exact reference at 128² takes minutes for Phong)
@@ -276,6 +283,7 @@ for n in $names; do
   done
 
   # irradiance E/π: 9 SH coefficients and brute force, against the exact cosine convolution
+  want maps || { rm -rf "$w".*; continue; }
   "$fm" lobe-ref phong 0.816496580927726 "$in" $irr "$w.ref_irr" $irrbase
   for method in sh brute; do
     job irradiance probebake $method "" "'$pb' prefilter '$in' --size $irrbase --levels 1 --format rgba32f -o '$w.irrchain.ktx2' --irradiance '$w.irr_$method.ktx2' --irradiance-size $irr --irradiance-method $method -q" \

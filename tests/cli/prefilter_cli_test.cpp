@@ -149,7 +149,7 @@ TEST(CliPrefilter, BadInput) {
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --gltf " + Quote(dir / "o.glb"), "--gltf writes a .gltf file", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 48 --gltf " + Quote(dir / "o.gltf"),
        "--gltf needs a power-of-two --size", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --tolerance 0", "--tolerance must be between 1e-6 and 0.1", 2},
+      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --tolerance 0", "--tolerance must be between 1e-6 and 1", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --unfiltered", "--unfiltered applies to --samples N", 2},
       {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --samples -3", "--samples must be between 1 and 1048576", 2},
   };
