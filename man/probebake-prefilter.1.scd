@@ -60,7 +60,8 @@ into a JSON sidecar _output_.json for DDS.
 	How far a group of texels that counts as one may move a texel of the result, as a fraction
 	of the map's mean radiance (default 0.004; 1e-6 to 1). Larger is faster: 0.02 takes about
 	two thirds of the default's time, at up to 1.6% relative RMS per level on the test corpus (the
-	default: up to 0.7%).
+	default: up to 0.7%). Beyond 0.1 little time is left to save (level 0's exact conversion is
+	then most of it) while the error keeps growing: 1 gives 5-10% per level on the test maps.
 
 *--samples* _n_
 	Sum _n_ filtered importance samples of the lobe per texel instead of the convolution (the
