@@ -338,7 +338,7 @@ fi
 # --- capture against Cycles: a reflection probe of the example room ------------------------------
 # One reflection probe at the room's centre (0, 1.5, 0) under the same sky as the probes (negatives
 # clamped, float EXR), 2 bounces, the spot light left out of both (as above), a cube of 64² faces.
-# Ours: `capture --samples N` (a stratified grid of N rays over each texel); Cycles (BLENDER,
+# Ours: `capture --samples N` (N rays over each texel at multi-jittered points); Cycles (BLENDER,
 # tests/bench/cycles_capture.py): six 90° perspective renders in CONVENTIONS.md's face orientation
 # at S samples a pixel, a box filter of one pixel (a pixel is a face texel, averaged over the face
 # coordinates as ours is). The reference is our capture at 4096 samples under another seed (the
