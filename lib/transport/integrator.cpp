@@ -27,23 +27,44 @@ namespace {
 
 double PowerHeuristic(double a, double b) { return a == 0.0 && b == 0.0 ? 1.0 : a * a / (a * a + b * b); }
 
+// Malley's method: a point (x, y) uniform in the unit disc (r2 = x² + y²) lifted onto the
+// hemisphere about n has density cos θ / π.
+Vec3 LiftFromDisc(const Vec3& n, double x, double y, double r2) {
+  const double z = std::sqrt(std::max(0.0, 1.0 - r2));
+  // Frisvad / Duff et al. 2017 orthonormal basis about n.
+  const double sign = std::copysign(1.0, n.z), a = -1.0 / (sign + n.z), b = n.x * n.y * a;
+  const Vec3 t{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x};
+  const Vec3 bt{b, sign + n.y * n.y * a, -n.y};
+  return x * t + y * bt + z * n;  // unit already: an orthonormal basis and x² + y² + z² = 1
+}
+
 }  // namespace
 
 Vec3 CosineSampleHemisphere(const Vec3& n, Rng& rng) {
-  // Malley's method: a point uniform in the unit disc (by rejection: no trigonometry, 4/π draws
-  // on average) lifted onto the hemisphere has density cos θ / π.
+  // The point in the disc by rejection: no trigonometry, 4/π draws on average.
   double x, y, r2;
   do {
     x = 2.0 * rng.Uniform() - 1.0;
     y = 2.0 * rng.Uniform() - 1.0;
     r2 = x * x + y * y;
   } while (r2 >= 1.0);
-  const double z = std::sqrt(1.0 - r2);
-  // Frisvad / Duff et al. 2017 orthonormal basis about n.
-  const double sign = std::copysign(1.0, n.z), a = -1.0 / (sign + n.z), b = n.x * n.y * a;
-  const Vec3 t{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x};
-  const Vec3 bt{b, sign + n.y * n.y * a, -n.y};
-  return x * t + y * bt + z * n;  // unit already: an orthonormal basis and x² + y² + z² = 1
+  return LiftFromDisc(n, x, y, r2);
+}
+
+Vec3 CosineHemisphereFromSquare(const Vec3& n, double u0, double u1) {
+  // Shirley and Chiu 1997: the square's concentric squares onto the disc's concentric circles,
+  // area-preserving and continuous, so strata of the square stay compact in the disc.
+  const double a = 2.0 * u0 - 1.0, b = 2.0 * u1 - 1.0;
+  if (a == 0.0 && b == 0.0) return n;
+  double r, phi;
+  if (std::abs(a) > std::abs(b)) {
+    r = a;
+    phi = 0.25 * kPi * (b / a);
+  } else {
+    r = b;
+    phi = 0.5 * kPi - 0.25 * kPi * (a / b);
+  }
+  return LiftFromDisc(n, r * std::cos(phi), r * std::sin(phi), r * r);
 }
 
 namespace {
@@ -156,10 +177,11 @@ void ShadeHits(const BakeWorld& world, int depth, std::span<ProbeRayResult> resu
 // Each vertex's light samples, grouped by light (the light set's, then the sky),
 // queued with their shadow rays. Each vertex's first random number picks its sky sample's table
 // entry: fetched first, read after the lights and emitters (the table misses cache).
-void QueueLightSamples(const BakeWorld& world, std::span<Rng> rngs, WaveScratch& w) {
+void QueueLightSamples(const BakeWorld& world, int depth, std::span<Rng> rngs, std::span<const FirstHitUniforms> firstHit, WaveScratch& w) {
   const Environment& env = *world.environment;
+  const bool given = depth == 0 && !firstHit.empty();
   for (Vertex& v : w.vertices) {
-    v.skyU = rngs[v.path].Uniform();
+    v.skyU = given ? firstHit[v.path].sky : rngs[v.path].Uniform();
     env.Prefetch(v.skyU);
   }
   static const LightSet kNoLights;  // a world without lights or emitters may come without a set
@@ -187,12 +209,14 @@ void QueueLightSamples(const BakeWorld& world, std::span<Rng> rngs, WaveScratch&
 }
 
 // The bounces, with Russian roulette from the second; the paths that go on become w.next.
-void Bounce(int depth, std::span<Rng> rngs, WaveScratch& w) {
+void Bounce(int depth, std::span<Rng> rngs, std::span<const FirstHitUniforms> firstHit, WaveScratch& w) {
   w.next.clear();
+  const bool given = depth == 0 && !firstHit.empty();
   for (const Vertex& v : w.vertices) {
     Path& path = w.paths[v.path];
     Rng& rng = rngs[v.path];
-    path.direction = CosineSampleHemisphere(v.normal, rng);
+    path.direction =
+        given ? CosineHemisphereFromSquare(v.normal, firstHit[v.path].bounce[0], firstHit[v.path].bounce[1]) : CosineSampleHemisphere(v.normal, rng);
     path.bsdfPdf = glm::dot(v.normal, path.direction) * kInvPi;
     path.beta *= v.albedo;  // f cos / pdf
     path.origin = v.offset;
@@ -221,7 +245,7 @@ void AddClearLightSamples(const Environment& env, std::span<ProbeRayResult> resu
 // the light samples come out grouped by light, so each packet of shadow rays heads one way. Each
 // path still draws its random numbers, and adds its terms, in the order it would traced alone.
 void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs, std::span<ProbeRayResult> results,
-               WaveScratch& w) {
+               std::span<const FirstHitUniforms> firstHit, WaveScratch& w) {
   const RayTracer& tracer = *world.tracer;
   StartPaths(world, origin, directions, results, w);
   for (int depth = 0; !w.active.empty(); ++depth) {
@@ -229,8 +253,8 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
     for (uint32_t k : w.active) w.rays.Add(w.paths[k].origin, w.paths[k].direction, INFINITY);
     tracer.Intersect(w.rays);
     ShadeHits(world, depth, results, w);
-    QueueLightSamples(world, rngs, w);
-    Bounce(depth, rngs, w);
+    QueueLightSamples(world, depth, rngs, firstHit, w);
+    Bounce(depth, rngs, firstHit, w);
     tracer.Occluded(w.shadowRays);
     AddClearLightSamples(*world.environment, results, w);
     w.active.swap(w.next);
@@ -240,14 +264,16 @@ void TraceWave(const BakeWorld& world, const Vec3& origin, std::span<const Vec3>
 }  // namespace
 
 void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
-                    std::span<ProbeRayResult> results) {
+                    std::span<ProbeRayResult> results, std::span<const FirstHitUniforms> firstHit) {
   PROBEBAKE_CHECK(rngs.size() == directions.size() && results.size() == directions.size(), "one random stream and result per path");
+  PROBEBAKE_CHECK(firstHit.empty() || firstHit.size() == directions.size(), "first-hit numbers for every path or none");
   PROBEBAKE_CHECK(world.lightSet || (world.lights.empty() && !world.emitters), "a world with lights or emitters is traced with its light set");
   thread_local WaveScratch scratch;
   const size_t wave = std::max<size_t>(1, world.wavePaths);
   for (size_t first = 0; first < directions.size(); first += wave) {
     const size_t n = std::min(wave, directions.size() - first);
-    TraceWave(world, origin, directions.subspan(first, n), rngs.subspan(first, n), results.subspan(first, n), scratch);
+    TraceWave(world, origin, directions.subspan(first, n), rngs.subspan(first, n), results.subspan(first, n),
+              firstHit.empty() ? firstHit : firstHit.subspan(first, n), scratch);
   }
 }
 

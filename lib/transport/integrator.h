@@ -61,12 +61,24 @@ struct ProbeRayResult {
   uint32_t rays = 0;            // rays cast (intersections and shadow rays), for the rays/s figures
 };
 
+// The random numbers of a path's first hit that a caller may choose instead of the path's stream:
+// the table entry of its sky sample and the point of the unit square its bounce is made from
+// (CosineHemisphereFromSquare). Each must be uniform on [0, 1) for the path alone; spread over many
+// paths (the probe bake lays them on a lattice along its directions' curve, probe_bake.cpp) they
+// stratify the first hits' light across the paths instead of leaving each to chance.
+struct FirstHitUniforms {
+  double sky = 0.0;
+  double bounce[2] = {0.0, 0.0};
+};
+
 ProbeRayResult TraceProbeRay(const BakeWorld& world, const Vec3& origin, const Vec3& direction, Rng& rng);
 // Many paths from one point, each with its own stream: results[k] is what TraceProbeRay gives for
 // directions[k] and rngs[k], bit for bit, but the paths advance together, stage by stage, so that
 // Embree gets their rays in packets (RayTracer's batch calls) and each stage's code stays in cache.
+// With `firstHit` (one per path), path k's first hit takes firstHit[k] instead of drawing those
+// numbers from rngs[k].
 void TraceProbeRays(const BakeWorld& world, const Vec3& origin, std::span<const Vec3> directions, std::span<Rng> rngs,
-                    std::span<ProbeRayResult> results);
+                    std::span<ProbeRayResult> results, std::span<const FirstHitUniforms> firstHit = {});
 
 // The backFaceSource of more than half of the results that hit a back face, or −1 when none
 // has such a majority (or none hit one).
@@ -74,5 +86,9 @@ int32_t MajorityBackFaceSource(std::span<const ProbeRayResult> results);
 
 // A direction on the hemisphere about n with density cos θ / π.
 Vec3 CosineSampleHemisphere(const Vec3& n, Rng& rng);
+// The same from a point of the unit square, uniform there (Shirley and Chiu's concentric map onto
+// the disc, lifted): neighbouring points give neighbouring directions, so a stratified set of
+// points gives a stratified set of directions.
+Vec3 CosineHemisphereFromSquare(const Vec3& n, double u0, double u1);
 
 }  // namespace probebake

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "probebake/transport/invalid_fill.h"
@@ -136,7 +137,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
     for (int k = 0; k < n; ++k) rngs.emplace_back(pathSeeds(uint64_t(k) + 1));
     std::vector<ProbeRayResult> results(n);
     if (cache.Empty()) {
-      TraceProbeRays(world, at, dirs, rngs, results);
+      TraceProbeRays(world, at, dirs, rngs, results, FirstHitLattice(n, settings.seed, probeId));
     } else {
       std::vector<int32_t> cellOf;
       std::vector<double> cellWeight;
@@ -314,6 +315,17 @@ ProbeDirectionSet ProbeDirections(int n, Rng& rng) {
   out.directions.resize(n);
   for (int k = 0; k < n; ++k) out.directions[k] = r * found->directions[k];
   out.spiralIndex = found->spiralIndex;
+  return out;
+}
+
+std::vector<FirstHitUniforms> FirstHitLattice(int n, uint64_t seed, uint64_t probeId) {
+  constexpr double g = 1.2207440846057594754;
+  constexpr double a0 = 1.0 / g, a1 = a0 / g, a2 = a1 / g;
+  Rng rng(StreamSeed(seed, probeId, 0x1a77ull));
+  const double s0 = rng.Uniform(), s1 = rng.Uniform(), s2 = rng.Uniform();
+  auto frac = [](double x) { return x - std::floor(x); };
+  std::vector<FirstHitUniforms> out(size_t(std::max(0, n)));
+  for (int k = 0; k < n; ++k) out[size_t(k)] = {frac(s0 + k * a0), {frac(s1 + k * a1), frac(s2 + k * a2)}};
   return out;
 }
 

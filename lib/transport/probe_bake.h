@@ -105,4 +105,14 @@ struct ProbeDirectionSet {
 };
 ProbeDirectionSet ProbeDirections(int n, Rng& rng);
 
+// The numbers of a probe's rays' first hits (their sky draws' table entries and their bounces,
+// integrator.h), ray k of ProbeDirections' list taking entry k: a lattice along the directions'
+// curve, shifted at random for each probe (Cranley and Patterson 1976), frac(s + k α) with
+// α = (1/g, 1/g², 1/g³) and g the real root of x⁴ = x + 1 (Roberts' R3 sequence, whose
+// consecutive points are evenly spread in every projection). Each path's numbers are uniform, so
+// the estimate stays unbiased; but rays next to each other on the sphere, whose first hits lie
+// near each other, no longer draw their sky samples and bounce independently: together they cover
+// the map's table and the hemisphere evenly. The shift comes from the probe's stream 0x1a77.
+std::vector<FirstHitUniforms> FirstHitLattice(int n, uint64_t seed, uint64_t probeId);
+
 }  // namespace probebake

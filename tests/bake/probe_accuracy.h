@@ -40,7 +40,7 @@ inline double RelativeRmsError(const ShCoeffs& got, const ShCoeffs& reference) {
 }
 
 // The estimator before the sky's projection and peak draws: Σ L(d_k) Y(d_k) 4π/N over the probe's
-// rays, the same rays as BakeProbes casts (no punctual deltas: for worlds without lights).
+// rays, the same rays and paths as BakeProbes casts (no punctual deltas: for worlds without lights).
 inline ShCoeffs PlainProbeSum(const BakeWorld& world, const Vec3& at, int rays, uint64_t seed, uint64_t probeId) {
   Rng dirRng(StreamSeed(seed, probeId, 0x5eedull));
   const ProbeDirectionSet set = ProbeDirections(rays, dirRng);
@@ -49,7 +49,7 @@ inline ShCoeffs PlainProbeSum(const BakeWorld& world, const Vec3& at, int rays, 
   const StreamSeeds pathSeeds(seed, probeId);
   for (int k = 0; k < rays; ++k) rngs.emplace_back(pathSeeds(uint64_t(k) + 1));
   std::vector<ProbeRayResult> results(rays);
-  TraceProbeRays(world, at, set.directions, rngs, results);
+  TraceProbeRays(world, at, set.directions, rngs, results, FirstHitLattice(rays, seed, probeId));
   ShAccumulator acc(9);
   for (int k = 0; k < rays; ++k) acc.Add(set.directions[k], {results[k].radiance.x, results[k].radiance.y, results[k].radiance.z}, kFourPi / rays);
   return acc.Sum();

@@ -117,6 +117,51 @@ TEST(Integrator, PathsTracedTogetherMatchPathsTracedAlone) {
     lit += one.radiance.x > 0;
   }
   EXPECT_GT(lit, n / 2);
+  // With the first hits' numbers given (as the probe bake gives them), waves of 256 and waves of
+  // one path still give the same bits, and the numbers are used: the radiance differs.
+  std::vector<FirstHitUniforms> firstHit(n);
+  for (int k = 0; k < n; ++k) firstHit[k] = {d.Uniform(), {d.Uniform(), d.Uniform()}};
+  std::vector<Rng> waved, single;
+  for (int k = 0; k < n; ++k) {
+    waved.emplace_back(StreamSeed(11, k));
+    single.emplace_back(StreamSeed(11, k));
+  }
+  std::vector<ProbeRayResult> given(n), givenSingly(n);
+  TraceProbeRays(world, origin, dirs, waved, given, firstHit);
+  BakeWorld pathByPath = world;
+  pathByPath.wavePaths = 1;
+  TraceProbeRays(pathByPath, origin, dirs, single, givenSingly, firstHit);
+  int differs = 0;
+  for (int k = 0; k < n; ++k) {
+    EXPECT_EQ(std::memcmp(&given[k].radiance, &givenSingly[k].radiance, sizeof(Vec3)), 0) << "path " << k;
+    EXPECT_EQ(given[k].rays, givenSingly[k].rays) << "path " << k;
+    differs += given[k].radiance != results[k].radiance;
+  }
+  EXPECT_GT(differs, n / 4);
+}
+
+TEST(Integrator, CosineDirectionsFromTheSquareHaveDensityCosineOverPi) {
+  // A fine grid of the square mapped onto the hemisphere about a tilted normal: every direction a
+  // unit vector on the normal's side, and the moments of cos θ those of the density cos θ / π
+  // (E[cos] = 2/3, E[cos²] = 1/2, E[sin θ cos φ] = 0 about any tangent).
+  const Vec3 n = glm::normalize(Vec3(0.3, -0.8, 0.52));
+  const int m = 400;
+  double c1 = 0, c2 = 0, tangent = 0;
+  const Vec3 t = glm::normalize(glm::cross(n, Vec3(1, 0, 0)));
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      const Vec3 d = CosineHemisphereFromSquare(n, (i + 0.5) / m, (j + 0.5) / m);
+      ASSERT_NEAR(glm::length(d), 1.0, 1e-12);
+      const double c = glm::dot(d, n);
+      ASSERT_GE(c, 0.0);
+      c1 += c;
+      c2 += c * c;
+      tangent += glm::dot(d, t);
+    }
+  const double count = double(m) * m;
+  EXPECT_NEAR(c1 / count, 2.0 / 3.0, 1e-4);
+  EXPECT_NEAR(c2 / count, 0.5, 1e-4);
+  EXPECT_NEAR(tangent / count, 0.0, 1e-4);
 }
 
 }  // namespace
