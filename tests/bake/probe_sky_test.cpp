@@ -131,7 +131,7 @@ TEST(ProbeSky, DefaultSettingsAreAccurateInTheOpenAndInside) {
       plain = std::sqrt(plain);
       std::printf("[figure] %s, %s at default settings: RMS error %.4f of |L_0| (the plain sum of the same rays: %.4f)\n", name,
                   open ? "city" : "flat", error, plain);
-      EXPECT_LT(error, open ? 0.03 : 0.25);
+      EXPECT_LT(error, open ? 0.025 : 0.2);  // shared-studio 0.0216 and 0.184, sun30k 0.0118 and 0.062
       EXPECT_LT(error, open ? 0.25 * plain : 1.05 * plain);
     }
   }

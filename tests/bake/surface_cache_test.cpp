@@ -107,7 +107,9 @@ TEST(SurfaceCache, NearerThePathTracedReferenceInARoomLitThroughAnOpening) {
     cached = std::sqrt(cached / 12);
     paths = std::sqrt(paths / 12);
     std::printf("[figure] %s, room: RMS error %.4f of |L_0| with the cache, %.4f with paths alone\n", name, cached, paths);
-    EXPECT_LT(cached, 0.6 * paths);
+    // 0.61 and 0.25 of the paths' error (shared-studio, sunrise) since the paths' first hits draw
+    // from a lattice (probe_bake.h, FirstHitLattice); 0.58 and 0.28 before.
+    EXPECT_LT(cached, 0.65 * paths);
   }
   estimated = std::sqrt(estimated / n);
   actual = std::sqrt(actual / n);
