@@ -31,7 +31,10 @@ the flags below, which override it. Then, for every probe, casts rays with Embre
 Fibonacci set turned by a random rotation of the probe's own, follows each into the scene (emission,
 direct light of every light and of the sky by shadow rays, the sky importance-sampled and combined
 with the bounce by multiple importance sampling, Lambertian bounces with Russian roulette), and
-projects the radiance to 9 or 16 SH coefficients. Point, spot and directional lights are invisible
+projects the radiance to 9 or 16 SH coefficients. The sky sample and the bounce at each ray's
+first hit come from a lattice spread along the probe's rays, shifted at random per probe, rather
+than from each path's own random numbers: neighbouring rays, whose first hits lie near each other,
+then cover the sky and the hemisphere together (unbiased, no extra rays). Point, spot and directional lights are invisible
 to rays: the direct light of each one a probe sees is added as a delta in its direction.
 
 The sky a probe sees directly is not point-sampled by its rays: the bake starts from the sky's
@@ -218,8 +221,8 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 	in the cache). Cells are a quarter of their distance from the probe across, so the cache's
 	bias is the irradiance's change within that; its noise is in each probe's noise estimate.
 	The same bytes for any thread count and shard. 0 to 65536 (default 0: no cache). At 64, in
-	a room lit through an opening, the corpus median error at 1024 rays fell from 9.8% to 3.4%
-	(README, "Probe bake"); where many probes see many small cells it costs far more than it
+	a room lit through an opening, the corpus median error at 1024 rays was 3.2% against 8.8%
+	without it (README, "Probe bake"); where many probes see many small cells it costs far more than it
 	saves (the example room: about 4x the time at 16).
 
 *--coeffs* _9|16|auto_

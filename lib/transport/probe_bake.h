@@ -7,7 +7,8 @@
 // (probe_bake.cpp derives it):
 //   L_i = α P_i[S°] + Σ_k (V_k − α) S̄°(d_k) Y_i(d_k) 4π/N + Σ_{k hit} H_k Y_i(d_k) 4π/N
 //       + β P_i[S^peak] + Σ_j (V_j − β) S(e_j) Y_i(e_j) / (M q(e_j)),
-// V_k = 1 where ray k escaped, H_k the radiance the path tracer brings back from its hit (or,
+// V_k = 1 where ray k escaped, H_k the radiance the path tracer brings back from its hit (its
+// sky sample and bounce there from FirstHitLattice, below, shared out along the rays; or,
 // with cacheRays > 0, the hit's emission and direct light plus the shared surface cache's
 // light, surface_cache.h), S̄° the
 // rest of the sky averaged over cells finer than a ray's (Environment::MeanOutsidePeaks), e_j
