@@ -7,7 +7,8 @@
 // (probe_bake.cpp derives it):
 //   L_i = α P_i[S°] + Σ_k (V_k − α) S̄°(d_k) Y_i(d_k) 4π/N + Σ_{k hit} H_k Y_i(d_k) 4π/N
 //       + β P_i[S^peak] + Σ_j (V_j − β) S(e_j) Y_i(e_j) / (M q(e_j)),
-// V_k = 1 where ray k escaped, H_k the radiance the path tracer brings back from its hit (or,
+// V_k = 1 where ray k escaped, H_k the radiance the path tracer brings back from its hit (its
+// sky sample and bounce there from FirstHitLattice, below, shared out along the rays; or,
 // with cacheRays > 0, the hit's emission and direct light plus the shared surface cache's
 // light, surface_cache.h), S̄° the
 // rest of the sky averaged over cells finer than a ray's (Environment::MeanOutsidePeaks), e_j
@@ -104,5 +105,15 @@ struct ProbeDirectionSet {
   std::vector<uint32_t> spiralIndex;
 };
 ProbeDirectionSet ProbeDirections(int n, Rng& rng);
+
+// The numbers of a probe's rays' first hits (their sky draws' table entries and their bounces,
+// integrator.h), ray k of ProbeDirections' list taking entry k: a lattice along the directions'
+// curve, shifted at random for each probe (Cranley and Patterson 1976), frac(s + k α) with
+// α = (1/g, 1/g², 1/g³) and g the real root of x⁴ = x + 1 (Roberts' R3 sequence, whose
+// consecutive points are evenly spread in every projection). Each path's numbers are uniform, so
+// the estimate stays unbiased; but rays next to each other on the sphere, whose first hits lie
+// near each other, no longer draw their sky samples and bounce independently: together they cover
+// the map's table and the hemisphere evenly. The shift comes from the probe's stream 0x1a77.
+std::vector<FirstHitUniforms> FirstHitLattice(int n, uint64_t seed, uint64_t probeId);
 
 }  // namespace probebake
