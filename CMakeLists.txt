@@ -26,8 +26,9 @@ add_compile_definitions(PROBEBAKE_VERSION="${PROJECT_VERSION}")
 
 option(PROBEBAKE_BUILD_TESTS "Build the tests" ON)
 option(PROBEBAKE_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
-# ASan + UBSan over everything the project compiles (tests/sanitize/run.sh builds the suite so).
-# UBSan stops at the first report, so a test cannot pass over undefined behaviour.
+# ASan + UBSan over everything the project compiles (the sanitized tree: cmake/sanitize.cmake,
+# tests/sanitize/run.sh). UBSan stops at the first report, so a test cannot pass over undefined
+# behaviour. With clang this tree also builds the readers' libFuzzer targets (tests/fuzz).
 option(PROBEBAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(PROBEBAKE_SANITIZE)
   set(PROBEBAKE_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -144,12 +145,23 @@ target_link_libraries(probebake_jobs PUBLIC probebake PRIVATE nlohmann_json::nlo
 file(GLOB PROBEBAKE_CLI_SOURCES CONFIGURE_DEPENDS bake/*.cpp)
 # Two executables from the same sources (bake/forward.h): `probebake`, which runs every command
 # but hands `probes` and `capture` to `probebake-bake`, the only one that loads Embree and tinygltf.
+# Only the commands that read PROBEBAKE_FORWARD_BAKE are compiled for each; the rest are compiled
+# once, into an object library both link (CLI11 and nlohmann-json make each of them slow to build).
+set(PROBEBAKE_CLI_FORWARDING_SOURCES cmd_capture cmd_info cmd_merge cmd_probes)
+list(TRANSFORM PROBEBAKE_CLI_FORWARDING_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/bake/)
+list(TRANSFORM PROBEBAKE_CLI_FORWARDING_SOURCES APPEND .cpp)
+list(REMOVE_ITEM PROBEBAKE_CLI_SOURCES ${PROBEBAKE_CLI_FORWARDING_SOURCES})
+add_library(probebake_cli_common OBJECT ${PROBEBAKE_CLI_SOURCES})
+add_executable(probebake_cli ${PROBEBAKE_CLI_FORWARDING_SOURCES})
+add_executable(probebake_bake_cli ${PROBEBAKE_CLI_FORWARDING_SOURCES})
+foreach(target probebake_cli_common probebake_cli probebake_bake_cli)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE probebake_jobs probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
+  target_compile_definitions(${target} PRIVATE PROBEBAKE_LIBEXEC_INSTALL_DIR="${CMAKE_INSTALL_LIBEXECDIR}/probebake")
+endforeach()
 foreach(cli probebake_cli probebake_bake_cli)
-  add_executable(${cli} ${PROBEBAKE_CLI_SOURCES})
+  target_link_libraries(${cli} PRIVATE probebake_cli_common)
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-  target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${cli} PRIVATE probebake_jobs probebake CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb probebake_warnings)
-  target_compile_definitions(${cli} PRIVATE PROBEBAKE_LIBEXEC_INSTALL_DIR="${CMAKE_INSTALL_LIBEXECDIR}/probebake")
   add_dependencies(${cli} ${PROBEBAKE_OIIO_PLUGIN_NAME})
 endforeach()
 set_target_properties(probebake_cli PROPERTIES OUTPUT_NAME probebake)

@@ -67,21 +67,16 @@ else()
   message(STATUS "clang-format-14 not found (Debian: clang-format-14): the code_format test is not registered")
 endif()
 
-# The readers' libFuzzer targets (tests/fuzz), in a clang build of their own so that this g++ build
-# is unchanged: registered only where clang++ and its libFuzzer runtime are installed.
-find_program(PROBEBAKE_CLANGXX NAMES clang++ clang++-14)
-if(PROBEBAKE_CLANGXX)
-  execute_process(COMMAND ${PROBEBAKE_CLANGXX} --print-runtime-dir OUTPUT_VARIABLE clang_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+# The readers' libFuzzer targets (tests/fuzz) and their ctest step fuzz_readers: in the sanitized
+# tree (cmake/sanitize.cmake, clang), where clang's libFuzzer runtime is installed. The g++ tree
+# has no fuzz step: tests/sanitize/run.sh (part of .ci/run) runs it.
+if(PROBEBAKE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} --print-runtime-dir OUTPUT_VARIABLE clang_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
   file(GLOB libfuzzer "${clang_runtime}/libclang_rt.fuzzer-*.a")
   if(libfuzzer)
-    add_test(NAME fuzz_readers
-      COMMAND ${CMAKE_COMMAND}
-        -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
-        -DCLANGXX=${PROBEBAKE_CLANGXX} -DSECONDS=12
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.cmake)
-    set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900)
+    add_subdirectory(fuzz)
   else()
-    message(STATUS "clang++ has no libFuzzer runtime (Debian: libclang-rt-14-dev): the fuzz_readers test is not registered")
+    message(STATUS "clang++ has no libFuzzer runtime (Debian: libclang-rt-14-dev): the fuzz targets are not built")
   endif()
 endif()
 

@@ -8,7 +8,9 @@
 namespace probebake {
 namespace {
 
-double Luminance(const ShRgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+// The Rec. 709 luminance of one RGB coefficient (named apart from adaptive_placement.cpp's, which
+// shares a unity batch with this file in the sanitized build).
+double ShLuminance(const ShRgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -23,12 +25,12 @@ CoefficientChoice ChooseCoefficients(const std::vector<BakedProbe>& probes, doub
   for (const BakedProbe& p : probes) {
     if (!p.valid) continue;
     if (p.sh.count != 16) throw Error("choosing coefficients needs probes baked with 16");
-    const double l0 = std::abs(Luminance(p.sh.c[0]));
+    const double l0 = std::abs(ShLuminance(p.sh.c[0]));
     if (!(l0 > 0)) continue;  // black: nothing to keep
     noise.push_back(p.noise);
     for (int l = 2; l <= 3; ++l) {
       double e2 = 0;
-      for (int i = l * l; i < (l + 1) * (l + 1); ++i) e2 += Luminance(p.sh.c[i]) * Luminance(p.sh.c[i]);
+      for (int i = l * l; i < (l + 1) * (l + 1); ++i) e2 += ShLuminance(p.sh.c[i]) * ShLuminance(p.sh.c[i]);
       excess[l].push_back(std::sqrt(e2) / l0 - 3.0 * p.noise * std::sqrt(2.0 * l + 1.0));
     }
   }

@@ -1,24 +1,8 @@
-# Builds the libFuzzer targets of tests/fuzz with clang (a build of its own, so the main g++ build
-# is unchanged) and runs each for SECONDS on a copy of its seed corpus. Any crash, sanitizer report,
-# timeout, memory blow-up or broken error message fails the test and names the input left in
-# WORK_DIR/findings: copy it to tests/fuzz/regressions/TARGET/ (see tests/fuzz/README.md).
-# Arguments: -DSOURCE_DIR= -DWORK_DIR= -DCLANGXX= -DSECONDS= [-DTARGETS="ktx2;dds;..."]
-if(NOT TARGETS)
-  set(TARGETS ktx2 dds exr hdr png gltf glb bake_description part runtime_probes runtime_ktx2)
-endif()
-find_program(CCACHE ccache)
-set(launcher)
-if(CCACHE)
-  set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${CCACHE})
-endif()
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT result EQUAL 0)
-    message(FATAL_ERROR "failed (${result}): ${ARGN}\n${out}\n${err}")
-  endif()
-endfunction()
-run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/fuzz -B ${WORK_DIR}/build -DCMAKE_CXX_COMPILER=${CLANGXX} ${launcher})
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
+# Runs each libFuzzer target of tests/fuzz, built in the sanitized tree (tests/fuzz/CMakeLists.txt),
+# for SECONDS on a copy of its seed corpus. Any crash, sanitizer report, timeout, memory blow-up or
+# broken error message fails the test and names the input left in WORK_DIR/findings: copy it to
+# tests/fuzz/regressions/TARGET/ (see tests/fuzz/README.md).
+# Arguments: -DSOURCE_DIR= -DFUZZ_DIR= (where fuzz_TARGET is) -DWORK_DIR= -DSECONDS= -DTARGETS="ktx2;dds;..."
 file(REMOVE_RECURSE ${WORK_DIR}/findings)
 file(MAKE_DIRECTORY ${WORK_DIR}/findings)
 set(failed)
@@ -43,7 +27,7 @@ foreach(t ${TARGETS})
   file(COPY ${seeds} ${regressions} DESTINATION ${WORK_DIR}/corpus/${t})
   execute_process(
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 TMPDIR=${WORK_DIR}
-            ${WORK_DIR}/build/fuzz_${t} ${WORK_DIR}/corpus/${t} -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2560
+            ${FUZZ_DIR}/fuzz_${t} ${WORK_DIR}/corpus/${t} -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2560
             -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${WORK_DIR}/findings/${t}-
     RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
   string(REGEX MATCH "stat::number_of_executed_units: *[0-9]+" runs "${err}")
