@@ -19,6 +19,9 @@ add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/example_room.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/real_scenes.cpp)
 target_include_directories(probebake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+# Never in unity batches (cmake/sanitize.cmake turns them on): the test files each keep helpers of
+# the same names in their anonymous namespaces (kExample, FurnaceScene, Write, RandomDirection...).
+set_target_properties(probebake_tests PROPERTIES UNITY_BUILD OFF)
 # draco and meshoptimizer: their encoders build the compressed glTF test assets
 # (bake/gltf_compression_test.cpp); TinyGLTF and stb before Draco (see ../CMakeLists.txt).
 target_link_libraries(probebake_tests PRIVATE probebake_warnings probebake_jobs probebake probebake_runtime GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json
