@@ -27,7 +27,8 @@ done
 # - browser_shaders, browser_viewer: they test the GLSL, the WGSL and the viewer's JavaScript in
 #   Chromium; the C++ they compare with (runtime/) is under the sanitizers in its unit tests;
 # - the three whole-corpus sweeps that repeat, map after map, arithmetic the other prefilter and
-#   resample tests run under the sanitizers on smaller inputs (98 s of the sanitized run's CPU):
+#   resample tests run under the sanitizers on smaller inputs (98 s of test time in an earlier
+#   sanitized run):
 #   PrefilterCorpus.EveryDefaultLevelWithinOnePercentOfTheExactConvolution,
 #   ResampleExactArea.MatchesTheIndependentAreaAverageOnTheWholeCorpus and
 #   ResampleAccuracy.CorpusThroughTheDefaultCube.
