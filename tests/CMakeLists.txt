@@ -21,9 +21,9 @@ add_executable(probebake_tests ${PROBEBAKE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_
 target_include_directories(probebake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 # OpenEXR's C++ reader: formats/exr_read_test.cpp checks ReadExr against it on every kind of file
 target_link_libraries(probebake_tests PRIVATE OpenEXR::OpenEXR)
-# Never in unity batches (cmake/sanitize.cmake turns them on): the test files each keep helpers of
-# the same names in their anonymous namespaces (kExample, FurnaceScene, Write, RandomDirection...).
-set_target_properties(probebake_tests PROPERTIES UNITY_BUILD OFF)
+# In unity batches where CMAKE_UNITY_BUILD is on (.ci/run, cmake/sanitize.cmake): the helpers in the
+# test files' anonymous namespaces need names of their own across files, since a batch of 8 files
+# is one translation unit.
 # draco and meshoptimizer: their encoders build the compressed glTF test assets
 # (bake/gltf_compression_test.cpp); TinyGLTF and stb before Draco (see ../CMakeLists.txt).
 target_link_libraries(probebake_tests PRIVATE probebake_warnings probebake_jobs probebake probebake_runtime GTest::gtest_main TBB::tbb nlohmann_json::nlohmann_json
@@ -87,4 +87,7 @@ endif()
 
 if(PROBEBAKE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+  # Not in unity batches: these two tools open `using namespace probebake;`, which would make the
+  # tests' helpers compiled after them in the same batch see two namespaces named `testing`.
+  set_target_properties(adaptive_frontier probe_accuracy PROPERTIES UNITY_BUILD OFF)
 endif()

@@ -20,7 +20,7 @@ namespace probebake {
 namespace {
 
 using Json = nlohmann::json;
-constexpr int kUint = 5125, kFloat = 5126;
+constexpr int kComponentUint = 5125, kComponentFloat = 5126;
 
 // An n × n grid of unit squares in y = 0 facing +y, x and z from 0 to n.
 struct Grid {
@@ -39,12 +39,12 @@ Grid MakeGrid(int n) {
   return g;
 }
 
-std::string Write(const std::string& path, const Json& j) {
+std::string WriteAsset(const std::string& path, const Json& j) {
   std::ofstream(path) << j.dump(1);
   return path;
 }
 
-std::string LoadError(const std::string& path) {
+std::string CompressedLoadError(const std::string& path) {
   try {
     LoadGltfScene(path);
   } catch (const Error& e) {
@@ -127,13 +127,13 @@ TEST(GltfCompression, MeshoptViewsDecodeWithTheirModesAndFilters) {
   encoded.assign(meshopt_encodeIndexSequenceBound(g.indices.size(), vertices), 0);
   encoded.resize(meshopt_encodeIndexSequence(encoded.data(), encoded.size(), g.indices.data(), g.indices.size()));
   const int sequence = add(encoded, g.indices.size(), 2, "INDICES", "NONE");
-  const Json accessors = {{{"bufferView", plain}, {"componentType", kFloat}, {"count", vertices}, {"type", "VEC3"}},
-                          {{"bufferView", filtered}, {"componentType", kFloat}, {"count", vertices}, {"type", "VEC3"}},
-                          {{"bufferView", triangles}, {"componentType", kUint}, {"count", g.indices.size()}, {"type", "SCALAR"}},
+  const Json accessors = {{{"bufferView", plain}, {"componentType", kComponentFloat}, {"count", vertices}, {"type", "VEC3"}},
+                          {{"bufferView", filtered}, {"componentType", kComponentFloat}, {"count", vertices}, {"type", "VEC3"}},
+                          {{"bufferView", triangles}, {"componentType", kComponentUint}, {"count", g.indices.size()}, {"type", "SCALAR"}},
                           {{"bufferView", sequence}, {"componentType", 5123}, {"count", g.indices.size()}, {"type", "SCALAR"}}};
   for (const auto& [what, position, index] : {std::tuple{"plain, triangles", 0, 2}, {"exponential filter, index sequence", 1, 3}}) {
     const Json prims = {{{"attributes", {{"POSITION", position}}}, {"indices", index}}};
-    const std::string path = Write(dir / "meshopt.gltf", MeshoptAsset(bytes, views, accessors, prims));
+    const std::string path = WriteAsset(dir / "meshopt.gltf", MeshoptAsset(bytes, views, accessors, prims));
     const LoadedScene s = LoadGltfScene(path);
     EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
     ExpectGrid(s.scene, n, what);
@@ -141,8 +141,8 @@ TEST(GltfCompression, MeshoptViewsDecodeWithTheirModesAndFilters) {
   // Corrupt compressed bytes are refused with meshoptimizer's word, naming the view.
   std::vector<unsigned char> broken = bytes;
   broken[0] ^= 0xFF;
-  const std::string e =
-      LoadError(Write(dir / "broken.gltf", MeshoptAsset(broken, views, accessors, {{{"attributes", {{"POSITION", 0}}}, {"indices", 2}}})));
+  const std::string e = CompressedLoadError(
+      WriteAsset(dir / "broken.gltf", MeshoptAsset(broken, views, accessors, {{{"attributes", {{"POSITION", 0}}}, {"indices", 2}}})));
   EXPECT_NE(e.find("buffer view 0, EXT_meshopt_compression: the compressed data is malformed"), std::string::npos) << e;
 }
 
@@ -181,15 +181,15 @@ TEST(GltfCompression, DracoPrimitivesDecodeToTheirTriangles) {
   b.Into(j);
   const int view = j["accessors"][compressed]["bufferView"];
   const size_t points = mesh->num_points();
-  j["accessors"] = {{{"componentType", kFloat}, {"count", points}, {"type", "VEC3"}},
-                    {{"componentType", kFloat}, {"count", points}, {"type", "VEC2"}},
-                    {{"componentType", kUint}, {"count", g.indices.size()}, {"type", "SCALAR"}}};
+  j["accessors"] = {{{"componentType", kComponentFloat}, {"count", points}, {"type", "VEC3"}},
+                    {{"componentType", kComponentFloat}, {"count", points}, {"type", "VEC2"}},
+                    {{"componentType", kComponentUint}, {"count", g.indices.size()}, {"type", "SCALAR"}}};
   const Json draco = {{"bufferView", view},
                       {"attributes", {{"POSITION", mesh->attribute(position)->unique_id()}, {"TEXCOORD_0", mesh->attribute(uv)->unique_id()}}}};
   j["meshes"] = {
       {{"primitives",
         {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"extensions", {{"KHR_draco_mesh_compression", draco}}}}}}}};
-  const LoadedScene s = LoadGltfScene(Write(dir / "draco.gltf", j));
+  const LoadedScene s = LoadGltfScene(WriteAsset(dir / "draco.gltf", j));
   EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
   ExpectGrid(s.scene, n, "draco");
   for (size_t k = 0; k < s.scene.positions.size(); ++k) {  // each vertex kept its own UV
@@ -201,7 +201,7 @@ TEST(GltfCompression, DracoPrimitivesDecodeToTheirTriangles) {
   j["buffers"][0]["byteLength"] = 30;
   j["bufferViews"][view]["byteOffset"] = 0;
   j["bufferViews"][view]["byteLength"] = 30;
-  const std::string e = LoadError(Write(dir / "broken.gltf", j));
+  const std::string e = CompressedLoadError(WriteAsset(dir / "broken.gltf", j));
   EXPECT_NE(e.find("KHR_draco_mesh_compression: Draco cannot decode it"), std::string::npos) << e;
 }
 

@@ -23,7 +23,7 @@ using testing::AddQuad;
 
 using World = testing::PointBake;
 
-double Lum(const ShRgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+double CoefficientLuminance(const ShRgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
 TEST(ProbeBake, FurnaceGivesTheGeometricSeriesOfBounces) {
   // A closed box whose every surface emits Le and reflects albedo ρ: after B diffuse reflections
@@ -306,7 +306,7 @@ TEST(ProbeBake, ShErrorFallsAtLeastAsFastAsOneOverRootN) {
         double e2 = 0;
         for (int i = 0; i < 9; ++i)
           for (int c = 0; c < 3; ++c) e2 += std::pow(got[p].sh.c[i][c] - reference[p].sh.c[i][c], 2);
-        sum += std::sqrt(e2 / 27) / std::abs(Lum(reference[p].sh.c[0]));
+        sum += std::sqrt(e2 / 27) / std::abs(CoefficientLuminance(reference[p].sh.c[0]));
       }
     }
     errors.push_back({n, sum / (seeds * probes.Count())});
@@ -338,7 +338,7 @@ TEST(ProbeBake, NoiseEstimateTracksTheTrueError) {
     const auto got = BakeProbes(lit.w, {probes}, s).sets[0];
     for (size_t p = 0; p < got.size(); ++p, ++n) {
       estimated += got[p].noise;
-      actual += std::pow(Lum(got[p].sh.c[0]) / Lum(reference[p].sh.c[0]) - 1.0, 2);
+      actual += std::pow(CoefficientLuminance(got[p].sh.c[0]) / CoefficientLuminance(reference[p].sh.c[0]) - 1.0, 2);
     }
   }
   estimated /= n;
@@ -393,13 +393,13 @@ TEST(ProbeBake, InstancedMeshesBakeAsTheirFlattenedCopies) {
   const std::vector<Vec3> points = {{0, 0.8, 0}, {1.2, 1.2, -0.2}, {-1, 1, 1}, {0.3, -0.6, 0.9}};
   const auto a = instanced.Bake(points, s), b = flat.Bake(points, s);
   for (size_t k = 0; k < points.size(); ++k) {
-    const double noise = std::hypot(a[k].noise, b[k].noise) * Lum(b[k].sh.c[0]);
+    const double noise = std::hypot(a[k].noise, b[k].noise) * CoefficientLuminance(b[k].sh.c[0]);
     ASSERT_GT(noise, 0.0);
-    EXPECT_LT(noise, 0.03 * Lum(b[k].sh.c[0])) << "too noisy to tell anything apart";
+    EXPECT_LT(noise, 0.03 * CoefficientLuminance(b[k].sh.c[0])) << "too noisy to tell anything apart";
     for (int i = 0; i < 9; ++i)
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[k].sh.c[i][c], b[k].sh.c[i][c], 4 * noise) << k << " " << i << " " << c;
   }
-  EXPECT_GT(Lum(a[0].sh.c[0]), 0.5) << "the lamp above the first probe lights it";
+  EXPECT_GT(CoefficientLuminance(a[0].sh.c[0]), 0.5) << "the lamp above the first probe lights it";
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ using testing::TempDir;
 using testing::WriteConstantExr;
 
 const std::string kBinary = Quote(PROBEBAKE_BINARY);
-const std::string kExample = testing::SourcePath("examples/courtyard.exr");
+const std::string kFaultsExample = testing::SourcePath("examples/courtyard.exr");
 
 void WriteText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
@@ -59,9 +59,9 @@ TEST(CliFaults, AFullDiskFailsAndKeepsThePreviousFile) {
   TempDir dir;
   for (const char* ext : {"png", "exr", "hdr", "ktx2", "dds"}) {
     const std::string out = dir / (std::string("sky.") + ext);
-    ASSERT_EQ(RunProbebake("convert " + Quote(kExample) + " -o " + Quote(out) + " --size 8 -q").exitCode, 0) << ext;
+    ASSERT_EQ(RunProbebake("convert " + Quote(kFaultsExample) + " -o " + Quote(out) + " --size 8 -q").exitCode, 0) << ext;
     const std::string before = testing::FileText(out);
-    const auto r = RunOnFullDisk("convert " + Quote(kExample) + " -o " + Quote(out) + " --size 64 -q");
+    const auto r = RunOnFullDisk("convert " + Quote(kFaultsExample) + " -o " + Quote(out) + " --size 64 -q");
     EXPECT_EQ(r.exitCode, 1) << ext << ": " << r.err;
     EXPECT_NE(r.err.find("'" + out + "'"), std::string::npos) << ext << ": the message names the output: " << r.err;
     EXPECT_EQ(r.err.find(".probebake-"), std::string::npos) << ext << ": not the temporary: " << r.err;
@@ -70,21 +70,21 @@ TEST(CliFaults, AFullDiskFailsAndKeepsThePreviousFile) {
   }
   // A chain of PNG faces (prefilter), the whole set kept.
   const std::string chain = dir / "chain.png";
-  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(chain) + " --size 4 --samples 4 -q").exitCode, 0);
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kFaultsExample) + " -o " + Quote(chain) + " --size 4 --samples 4 -q").exitCode, 0);
   const std::string face = dir / "chain_L0_px.png", before = testing::FileText(face);
-  const auto r = RunOnFullDisk("prefilter " + Quote(kExample) + " -o " + Quote(chain) + " --size 64 --samples 4 -q");
+  const auto r = RunOnFullDisk("prefilter " + Quote(kFaultsExample) + " -o " + Quote(chain) + " --size 64 --samples 4 -q");
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_EQ(testing::FileText(face), before);
   EXPECT_TRUE(Temporaries(dir).empty());
 }
 
 TEST(CliFaults, AFailedWriteToStandardOutputFails) {
-  for (const std::string& args : {"sh " + Quote(kExample), "info --json " + Quote(kExample), "info " + Quote(kExample)}) {
+  for (const std::string& args : {"sh " + Quote(kFaultsExample), "info --json " + Quote(kFaultsExample), "info " + Quote(kFaultsExample)}) {
     const auto r = Shell(kBinary + " " + args + " > /dev/full");
     EXPECT_EQ(r.exitCode, 1) << args;
     EXPECT_NE(r.err.find("cannot write to standard output"), std::string::npos) << args << ": " << r.err;
   }
-  EXPECT_EQ(Shell(kBinary + " sh " + Quote(kExample) + " > /dev/null").exitCode, 0);
+  EXPECT_EQ(Shell(kBinary + " sh " + Quote(kFaultsExample) + " > /dev/null").exitCode, 0);
 }
 
 TEST(CliFaults, SymlinksAreFollowedAndFifosRefused) {
@@ -93,7 +93,7 @@ TEST(CliFaults, SymlinksAreFollowedAndFifosRefused) {
   const std::string target = dir / "real/sky.exr", link = dir / "link.exr";
   WriteText(target, "old");
   fs::create_symlink("real/sky.exr", link);  // relative, as ln -s makes them
-  auto r = RunProbebake("convert " + Quote(kExample) + " -o " + Quote(link) + " --size 8 -q");
+  auto r = RunProbebake("convert " + Quote(kFaultsExample) + " -o " + Quote(link) + " --size 8 -q");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(fs::is_symlink(link)) << "the link itself must stay";
   EXPECT_NE(testing::FileText(target), "old") << "the link's target is replaced";
@@ -102,17 +102,17 @@ TEST(CliFaults, SymlinksAreFollowedAndFifosRefused) {
 
   const std::string dangling = dir / "dangling.exr";
   fs::create_symlink("real/new.exr", dangling);
-  ASSERT_EQ(RunProbebake("convert " + Quote(kExample) + " -o " + Quote(dangling) + " --size 8 -q").exitCode, 0);
+  ASSERT_EQ(RunProbebake("convert " + Quote(kFaultsExample) + " -o " + Quote(dangling) + " --size 8 -q").exitCode, 0);
   EXPECT_TRUE(fs::is_symlink(dangling));
   EXPECT_TRUE(fs::is_regular_file(dir / "real/new.exr")) << "a dangling link's target is created, as cp does";
 
   const std::string fifo = dir / "pipe.exr";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-  r = RunProbebake("convert " + Quote(kExample) + " -o " + Quote(fifo) + " --size 8 -q");
+  r = RunProbebake("convert " + Quote(kFaultsExample) + " -o " + Quote(fifo) + " --size 8 -q");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("device, FIFO or socket"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::is_fifo(fifo));
-  r = RunProbebake("convert " + Quote(kExample) + " -o " + Quote(dir.Path().string()) + " --size 8 -q");
+  r = RunProbebake("convert " + Quote(kFaultsExample) + " -o " + Quote(dir.Path().string()) + " --size 8 -q");
   EXPECT_NE(r.exitCode, 0);
 }
 
@@ -146,7 +146,7 @@ std::string SceneWithExternalBuffer(const TempDir& dir, const std::string& buffe
 TEST(CliFaults, AnOutputThatIsAnInputIsRefused) {
   TempDir dir;
   const std::string map = dir / "map.exr";
-  fs::copy_file(kExample, map);
+  fs::copy_file(kFaultsExample, map);
   const std::string original = testing::FileText(map);
   fs::create_symlink("map.exr", dir / "alias.exr");
   fs::create_hard_link(map, dir / "hard.exr");
@@ -235,7 +235,7 @@ TEST(CliFaults, StaleTemporariesOfAKilledWriterAreRemoved) {
   const std::string out = dir / "results.txt";
   const std::string binary = PROBEBAKE_BINARY;
   std::vector<std::string> args = {binary, "sh", "-q", "-j", "1", "-o", out};
-  for (int k = 0; k < 300; ++k) args.push_back(kExample);
+  for (int k = 0; k < 300; ++k) args.push_back(kFaultsExample);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -259,7 +259,7 @@ TEST(CliFaults, StaleTemporariesOfAKilledWriterAreRemoved) {
   const std::string other = ".others.probebake-" + std::to_string(pid) + "-abcdef.txt";
   WriteText(dir / live, "live");
   WriteText(dir / other, "other");
-  const auto r = RunProbebake("sh " + Quote(kExample) + " -o " + Quote(out));
+  const auto r = RunProbebake("sh " + Quote(kFaultsExample) + " -o " + Quote(out));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir / temps[0])) << "the dead writer's temporary is removed";
   EXPECT_TRUE(fs::exists(dir / live)) << "a live writer's temporary stays";
@@ -296,7 +296,7 @@ TEST(CliFaults, TexelsAboveTheLargestHalfAreClampedWithAWarning) {
   EXPECT_NEAR(ReadExr(exr).image.Data()[0], 1e5f, 1.0f);
 }
 
-std::string FurnaceScene(const TempDir& dir, double lightIntensity = 0) {
+std::string FurnaceSceneWithLamp(const TempDir& dir, double lightIntensity = 0) {
   Scene s;
   testing::AddBox(s, {-1, -1, -1}, {1, 1, 1}, testing::AddMaterial(s, {0.5, 0.5, 0.5}, {1, 1, 1}), true);
   if (lightIntensity > 0) {
@@ -317,7 +317,7 @@ std::string FurnaceScene(const TempDir& dir, double lightIntensity = 0) {
 // say the same range.
 TEST(CliFaults, FlagsAndTheBakeDescriptionShareOneValidation) {
   TempDir dir;
-  const std::string scene = FurnaceScene(dir), out = dir / "p.json";
+  const std::string scene = FurnaceSceneWithLamp(dir), out = dir / "p.json";
   struct Case {
     const char* flag;
     const char* key;
@@ -343,7 +343,7 @@ TEST(CliFaults, FlagsAndTheBakeDescriptionShareOneValidation) {
 
 TEST(CliFaults, ValuesThatWouldBakeInfOrNanAreRejectedUpFront) {
   TempDir dir;
-  const std::string scene = FurnaceScene(dir), out = dir / "p.json";
+  const std::string scene = FurnaceSceneWithLamp(dir), out = dir / "p.json";
   const std::string probes = "probes " + Quote(scene) + " -o " + Quote(out) + " ";
   for (const std::string& args :
        {probes + "--points 0,0,0 --sky-intensity inf", probes + "--points 0,0,0 --sky-intensity nan", probes + "--points 0,0,0 --seed -7",
@@ -352,7 +352,7 @@ TEST(CliFaults, ValuesThatWouldBakeInfOrNanAreRejectedUpFront) {
         probes + "--points 0,0,0 --sky-color 1e308,1,1", probes + "--points 0,0,0 --ambient 1,inf,1",
         "capture " + Quote(scene) + " --at 1e308,1,0 -o " + Quote(dir / "c.exr"),
         "capture " + Quote(scene) + " --at 0,0,0 --prefilter-samples -1 -o " + Quote(dir / "c.exr"),
-        "sh " + Quote(kExample) + " --reconstruct " + Quote(dir / "r.exr") + " --reconstruct-size 1"}) {
+        "sh " + Quote(kFaultsExample) + " --reconstruct " + Quote(dir / "r.exr") + " --reconstruct-size 1"}) {
     const auto r = RunProbebake(args);
     EXPECT_EQ(r.exitCode, 2) << args << ": " << r.err;
     EXPECT_LT(r.err.size(), 400u) << args << ": one clear line: " << r.err;
@@ -380,7 +380,7 @@ TEST(CliFaults, ValuesThatWouldBakeInfOrNanAreRejectedUpFront) {
   EXPECT_FALSE(fs::exists(dir / "c.exr"));
   EXPECT_FALSE(fs::exists(out));
   // A light too bright for 32-bit floats: named, and nothing written.
-  const auto r = RunProbebake("probes " + Quote(FurnaceScene(dir, 1e20)) + " --points 0,0,0 --rays 16 -o " + Quote(out));
+  const auto r = RunProbebake("probes " + Quote(FurnaceSceneWithLamp(dir, 1e20)) + " --points 0,0,0 --rays 16 -o " + Quote(out));
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_NE(r.err.find("lamp"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));

@@ -23,11 +23,11 @@ using testing::Quote;
 using testing::RunProbebake;
 using testing::TempDir;
 
-const std::string kExample = testing::SourcePath("examples/courtyard.exr");
+const std::string kPrefilterExample = testing::SourcePath("examples/courtyard.exr");
 
 TEST(CliPrefilter, KtxAndDdsChainsPassTheIndependentReaders) {
   TempDir dir;
-  const auto r = RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.ktx2") + " --size 64 --samples 32 --json");
+  const auto r = RunProbebake("prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "sky.ktx2") + " --size 64 --samples 32 --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["levels"], 5);
   const auto k = testing::RunTexcheck("ktx2_check.mjs", dir / "sky.ktx2");
@@ -37,7 +37,8 @@ TEST(CliPrefilter, KtxAndDdsChainsPassTheIndependentReaders) {
   EXPECT_EQ(t.LevelCount(), 5);
   EXPECT_EQ(t.faceCount, 6);
   EXPECT_NE(t.metadata.at("probebake.roughness").find("r = k/4"), std::string::npos);
-  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.dds") + " --size 32 --samples 16 --format rgba32f -q").exitCode,
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "sky.dds") + " --size 32 --samples 16 --format rgba32f -q")
+                .exitCode,
             0);
   EXPECT_EQ(testing::RunTexcheck("dds_check.mjs", dir / "sky.dds").exitCode, 0);
   std::ifstream side(dir / "sky.dds.json");
@@ -73,7 +74,7 @@ TEST(CliPrefilter, DirectionMapThroughEveryLevelKeepsItsOrientation) {
 
 TEST(CliPrefilter, ExrFacesIrradianceAndDfgTable) {
   TempDir dir;
-  const auto r = RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.exr") + " --size 16 --samples 16 --irradiance " +
+  const auto r = RunProbebake("prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "sky.exr") + " --size 16 --samples 16 --irradiance " +
                               Quote(dir / "irr.exr") + " --irradiance-size 8 --brdf-lut " + Quote(dir / "lut.exr") + " --brdf-lut-size 16 -q");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (int k = 0; k < 3; ++k)
@@ -109,7 +110,7 @@ TEST(CliCapture, RoomCaptureAndItsChainPassTheReaders) {
 TEST(CliPrefilter, DfgTableAsTwoChannelKtx2) {
   TempDir dir;
   for (const char* format : {"", " --format rgba32f"}) {
-    const auto r = RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "sky.ktx2") + " --size 8 --samples 4 --brdf-lut " +
+    const auto r = RunProbebake("prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "sky.ktx2") + " --size 8 --samples 4 --brdf-lut " +
                                 Quote(dir / "dfg.ktx2") + " --brdf-lut-size 32 -q" + format);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto check = testing::RunTexcheck("ktx2_check.mjs", dir / "dfg.ktx2");
@@ -124,8 +125,8 @@ TEST(CliPrefilter, DfgTableAsTwoChannelKtx2) {
 TEST(CliPrefilter, TheFileSaysWhichConvolutionMadeIt) {
   // The default convolution and the importance sampler name themselves in the KTX2 metadata.
   TempDir dir;
-  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "conv.ktx2") + " --size 16 -q").exitCode, 0);
-  ASSERT_EQ(RunProbebake("prefilter " + Quote(kExample) + " -o " + Quote(dir / "samp.ktx2") + " --size 16 --samples 8 -q").exitCode, 0);
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "conv.ktx2") + " --size 16 -q").exitCode, 0);
+  ASSERT_EQ(RunProbebake("prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "samp.ktx2") + " --size 16 --samples 8 -q").exitCode, 0);
   EXPECT_NE(ReadKtx2(dir / "conv.ktx2").metadata.at("probebake.convolution").find("over a texel hierarchy, tolerance 0.004"), std::string::npos);
   EXPECT_NE(ReadKtx2(dir / "samp.ktx2").metadata.at("probebake.convolution").find("8 samples per texel, filtered importance sampling"),
             std::string::npos);
@@ -139,19 +140,19 @@ TEST(CliPrefilter, BadInput) {
   };
   const Case cases[] = {
       {"prefilter " + Quote(dir / "missing.exr") + " -o " + Quote(dir / "o.ktx2"), "missing.exr': no such file", 1},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.foo"), "o.foo': unknown extension", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "nope/o.ktx2"), "nope/o.ktx2': folder '", 1},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --model cook", "--model cook: unknown", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 2", "--size must be between 4 and 8192", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --levels 12 --size 64", "--levels 12 does not fit a 64 face", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --brdf-lut " + Quote(dir / "lut.png"),
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.foo"), "o.foo': unknown extension", 2},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "nope/o.ktx2"), "nope/o.ktx2': folder '", 1},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --model cook", "--model cook: unknown", 2},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --size 2", "--size must be between 4 and 8192", 2},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --levels 12 --size 64", "--levels 12 does not fit a 64 face", 2},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --brdf-lut " + Quote(dir / "lut.png"),
        "the DFG table is written as .exr or .ktx2", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --gltf " + Quote(dir / "o.glb"), "--gltf writes a .gltf file", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --size 48 --gltf " + Quote(dir / "o.gltf"),
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --gltf " + Quote(dir / "o.glb"), "--gltf writes a .gltf file", 2},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --size 48 --gltf " + Quote(dir / "o.gltf"),
        "--gltf needs a power-of-two --size", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --tolerance 0", "--tolerance must be between 1e-6 and 0.1", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --unfiltered", "--unfiltered applies to --samples N", 2},
-      {"prefilter " + Quote(kExample) + " -o " + Quote(dir / "o.ktx2") + " --samples -3", "--samples must be between 1 and 1048576", 2},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --tolerance 0", "--tolerance must be between 1e-6 and 0.1", 2},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --unfiltered", "--unfiltered applies to --samples N", 2},
+      {"prefilter " + Quote(kPrefilterExample) + " -o " + Quote(dir / "o.ktx2") + " --samples -3", "--samples must be between 1 and 1048576", 2},
   };
   for (const Case& c : cases) {
     const auto r = RunProbebake(c.args);

@@ -25,7 +25,7 @@ using testing::RunProbebake;
 using testing::TempDir;
 using testing::WriteConstantExr;
 
-const std::string kExample = testing::SourcePath("examples/courtyard.exr");
+const std::string kShExample = testing::SourcePath("examples/courtyard.exr");
 
 std::vector<nlohmann::json> JsonLines(const std::string& out) {
   std::vector<nlohmann::json> lines;
@@ -43,17 +43,17 @@ ShCoeffs LibraryProjection(const std::string& file, int coeffs) {
 }
 
 TEST(CliSh, OneFileAsJsonEqualsTheLibrary) {
-  const auto r = RunProbebake("sh " + Quote(kExample) + " --json --coeffs 16");
+  const auto r = RunProbebake("sh " + Quote(kShExample) + " --json --coeffs 16");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto lines = JsonLines(r.out);
   ASSERT_EQ(lines.size(), 1u);
   const nlohmann::json& j = lines[0];
-  EXPECT_EQ(j["file"], kExample);
+  EXPECT_EQ(j["file"], kShExample);
   EXPECT_EQ(j["coeffs"], 16);
   EXPECT_EQ(j["convention"], "raw");
   EXPECT_EQ(j["window"], "none");
   ASSERT_EQ(j["sh"].size(), 16u);
-  const ShCoeffs want = LibraryProjection(kExample, 16);
+  const ShCoeffs want = LibraryProjection(kShExample, 16);
   for (int i = 0; i < 16; ++i)
     for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(j["sh"][i][c].get<double>(), want.c[i][c]) << i;
 }
@@ -76,17 +76,17 @@ TEST(CliSh, BatchWithABrokenFileReportsItAndGoesOn) {
   WriteConstantExr(broken, 64, 32, 1.0f);
   fs::resize_file(broken, fs::file_size(broken) / 2);
   WriteConstantExr(grey, 64, 32, 2.0f);
-  std::ofstream(dir / "list.txt") << "# maps\n" << kExample << "\n\n" << broken << "\n";
+  std::ofstream(dir / "list.txt") << "# maps\n" << kShExample << "\n\n" << broken << "\n";
   const auto r = RunProbebake("sh @" + Quote(dir / "list.txt") + " " + Quote(grey) + " --json -j2");
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("probebake sh: error: cannot read '" + broken + "'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("1 of 3 files failed"), std::string::npos) << r.err;
   const auto lines = JsonLines(r.out);
   ASSERT_EQ(lines.size(), 2u) << r.out;
-  EXPECT_EQ(lines[0]["file"], kExample);  // input order
+  EXPECT_EQ(lines[0]["file"], kShExample);  // input order
   EXPECT_EQ(lines[1]["file"], grey);
   // The same list on stdin.
-  const auto s = testing::Run("printf '%s\\n' " + Quote(kExample) + " " + Quote(grey) + " | " + Quote(PROBEBAKE_BINARY) + " sh - --json");
+  const auto s = testing::Run("printf '%s\\n' " + Quote(kShExample) + " " + Quote(grey) + " | " + Quote(PROBEBAKE_BINARY) + " sh - --json");
   EXPECT_EQ(s.exitCode, 0) << s.err;
   EXPECT_EQ(JsonLines(s.out).size(), 2u);
 }
@@ -95,7 +95,7 @@ TEST(CliSh, SameOutputForAnyThreadCountAndToAFile) {
   TempDir dir;
   const std::string grey = dir / "grey.exr";
   WriteConstantExr(grey, 64, 32, 2.0f);
-  const std::string args = "sh " + Quote(kExample) + " " + Quote(grey) + " " + Quote(kExample) + " --coeffs 16 --window auto --json";
+  const std::string args = "sh " + Quote(kShExample) + " " + Quote(grey) + " " + Quote(kShExample) + " --coeffs 16 --window auto --json";
   const auto a = RunProbebake(args + " -j1"), b = RunProbebake(args + " -j2");
   ASSERT_EQ(a.exitCode, 0) << a.err;
   EXPECT_EQ(a.out, b.out);
@@ -106,9 +106,9 @@ TEST(CliSh, SameOutputForAnyThreadCountAndToAFile) {
 }
 
 TEST(CliSh, PresetsRotationIrradianceAndWindows) {
-  const ShCoeffs raw = LibraryProjection(kExample, 9);
+  const ShCoeffs raw = LibraryProjection(kShExample, 9);
   auto run = [](const std::string& flags) {
-    const auto r = RunProbebake("sh " + Quote(kExample) + " --json " + flags);
+    const auto r = RunProbebake("sh " + Quote(kShExample) + " --json " + flags);
     EXPECT_EQ(r.exitCode, 0) << flags << r.err;
     return JsonLines(r.out).at(0);
   };
@@ -138,7 +138,7 @@ TEST(CliSh, ReconstructionIsWrittenForEachInput) {
   TempDir dir;
   const std::string grey = dir / "grey.exr";
   WriteConstantExr(grey, 64, 32, 2.0f);
-  const auto r = RunProbebake("sh " + Quote(kExample) + " " + Quote(grey) + " -q --reconstruct " + Quote(dir / "{}_sh.exr"));
+  const auto r = RunProbebake("sh " + Quote(kShExample) + " " + Quote(grey) + " -q --reconstruct " + Quote(dir / "{}_sh.exr"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "courtyard_sh.exr"));
   ASSERT_TRUE(fs::exists(dir / "grey_sh.exr"));
@@ -172,18 +172,18 @@ TEST(CliSh, BadInput) {
   const Case cases[] = {
       {"sh " + Quote(dir / "missing.exr"), "missing.exr': no such file", 1},
       {"sh " + Quote(huge), "huge.exr': the 200000x100000 image decodes to 20,000,000,000 texels, more than the limit", 1},
-      {"sh " + Quote(kExample) + " -o /proc/probebake-sh.txt", "cannot write '/proc/probebake-sh.txt'", 1},
+      {"sh " + Quote(kShExample) + " -o /proc/probebake-sh.txt", "cannot write '/proc/probebake-sh.txt'", 1},
       {"sh " + Quote(unknown), "sky.xyz': unknown extension", 1},
       {"sh " + Quote(square), "--from mirrorball|angular|octahedral", 1},
       {"sh " + Quote(tiny), "tiny.exr': a 1x1 image is too small", 1},
       {"sh " + Quote(nan) + " --nan fail", "nan.exr' has 1 NaN and 0 Inf texels (--nan fail)", 1},
       {"sh @" + Quote(dir / "nolist.txt"), "cannot read the list '" + dir / "nolist.txt" + "'", 1},
-      {"sh " + Quote(kExample) + " -o " + Quote(dir / "nope/sh.txt"), "nope/sh.txt': folder '", 1},
-      {"sh " + Quote(kExample) + " " + Quote(kExample) + " --reconstruct " + Quote(dir / "r.exr"), "needs {}", 2},
-      {"sh " + Quote(kExample) + " --coeffs 5", "--coeffs 5: must be 4, 9 or 16", 2},
-      {"sh " + Quote(kExample) + " --window box", "--window box: unknown", 2},
-      {"sh " + Quote(kExample) + " --convention unreal", "--convention unreal: unknown (known: raw, three", 2},
-      {"sh " + Quote(kExample) + " --rotate 1,x", "'x' is not a number of degrees", 2},
+      {"sh " + Quote(kShExample) + " -o " + Quote(dir / "nope/sh.txt"), "nope/sh.txt': folder '", 1},
+      {"sh " + Quote(kShExample) + " " + Quote(kShExample) + " --reconstruct " + Quote(dir / "r.exr"), "needs {}", 2},
+      {"sh " + Quote(kShExample) + " --coeffs 5", "--coeffs 5: must be 4, 9 or 16", 2},
+      {"sh " + Quote(kShExample) + " --window box", "--window box: unknown", 2},
+      {"sh " + Quote(kShExample) + " --convention unreal", "--convention unreal: unknown (known: raw, three", 2},
+      {"sh " + Quote(kShExample) + " --rotate 1,x", "'x' is not a number of degrees", 2},
   };
   for (const Case& c : cases) {
     const auto r = RunProbebake(c.args);

@@ -41,11 +41,14 @@ foreach(t ${PROBEBAKE_FUZZ_TARGETS})
   set_target_properties(fuzz_${t} PROPERTIES UNITY_BUILD OFF)  # the plugin's source must not join the fuzzer's
 endforeach()
 
-# Each target for 12 s from its seeds, its regression files and the hostile files of its reader.
-# One core for 11 × 12 s: the highest COST, so that ctest starts it first and the other tests share
+# Each target for PROBEBAKE_FUZZ_SECONDS from its seeds, its regression files and the hostile files
+# of its reader. In CI this step replays those files under the sanitizers and fuzzes briefly, to
+# catch regressions; the long searches are `tests/fuzz/run.sh TARGET SECONDS` (README "Fuzzing").
+# One core for 11 × 4 s: the highest COST, so that ctest starts it first and the other tests share
 # the second core with it.
+set(PROBEBAKE_FUZZ_SECONDS 4 CACHE STRING "Seconds each libFuzzer target runs in ctest's fuzz_readers")
 add_test(NAME fuzz_readers
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DFUZZ_DIR=${CMAKE_CURRENT_BINARY_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work -DSECONDS=12 "-DTARGETS=${PROBEBAKE_FUZZ_TARGETS}"
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work -DSECONDS=${PROBEBAKE_FUZZ_SECONDS} "-DTARGETS=${PROBEBAKE_FUZZ_TARGETS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.cmake)
 set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900 COST 10000)

@@ -27,8 +27,8 @@ namespace rt = probebake::runtime;
 using testing::Quote;
 using testing::TempDir;
 
-constexpr ShConvention kPresets[] = {ShConvention::Raw,   ShConvention::Three,   ShConvention::Filament, ShConvention::Unity,
-                                     ShConvention::Godot, ShConvention::Babylon, ShConvention::ExtIbl};
+constexpr ShConvention kProbeFilePresets[] = {ShConvention::Raw,   ShConvention::Three,   ShConvention::Filament, ShConvention::Unity,
+                                              ShConvention::Godot, ShConvention::Babylon, ShConvention::ExtIbl};
 
 // 1e-6 of the coefficients' size: float32 storage alone is 6e-8 relative per coefficient.
 double Tolerance(const ShCoeffs& sh) {
@@ -81,16 +81,16 @@ ShCoeffs ReferenceSample(const ProbeSet& set, const std::vector<BakedProbe>& pro
   return sum;
 }
 
-struct Bake {
+struct BakedSets {
   std::vector<ProbeSet> sets;
   ProbeBakeResult result;
 };
 
 // Three sets: a 4×1×3 grid with three invalid probes, a 2×2×2 grid of invalid probes only (filled,
 // as the bake does, by their neighbours' mean: here a constant), and a list of 4 points, one invalid.
-Bake MakeBake(int coeffs, std::mt19937& rng) {
+BakedSets MakeBake(int coeffs, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-2, 2);
-  Bake b;
+  BakedSets b;
   b.sets.push_back(ProbeSet::Grid({-1, 0.5, -2}, {2, 0.5, 1}, {4, 1, 3}));
   b.sets.back().name = "hall";
   b.sets.push_back(ProbeSet::Grid({5, 0, 0}, {6, 1, 2}, {2, 2, 2}));
@@ -122,7 +122,7 @@ std::vector<Vec3> SamplePoints(const ProbeSet& set, std::mt19937& rng) {
   return points;
 }
 
-Vec3 RandomDirection(std::mt19937& rng) {
+Vec3 RandomProbeDirection(std::mt19937& rng) {
   std::normal_distribution<double> n;
   return glm::normalize(Vec3(n(rng), n(rng), n(rng)) + Vec3(1e-9, 0, 0));
 }
@@ -139,8 +139,8 @@ TEST(RuntimeProbeFile, ReadsWhatTheBakerWritesInEveryPresetAndCount) {
   std::mt19937 rng(21);
   TempDir dir;
   for (int coeffs : {4, 9, 16})
-    for (ShConvention preset : kPresets) {
-      const Bake bake = MakeBake(coeffs, rng);
+    for (ShConvention preset : kProbeFilePresets) {
+      const BakedSets bake = MakeBake(coeffs, rng);
       const std::string path = dir / ("p" + std::to_string(coeffs) + ShConventionName(preset) + ".json");
       ProbeFileContents contents;
       contents.sets = bake.sets;
@@ -198,7 +198,7 @@ TEST(RuntimeProbeFile, ReadsWhatTheBakerWritesInEveryPresetAndCount) {
           radiance.count = kept;
           const ShCoeffs irradiance = RadianceToIrradiance(want);
           for (int k = 0; k < 8; ++k) {
-            const Vec3 d = RandomDirection(rng);
+            const Vec3 d = RandomProbeDirection(rng);
             const ShRgb wantL = EvaluateSh(radiance, d), wantE = EvaluateSh(irradiance, d);
             const rt::Rgb gotL = file.Radiance(s, R(q), R(d)), gotE = file.Irradiance(s, R(q), R(d));
             for (int ch = 0; ch < 3; ++ch) {
@@ -214,7 +214,7 @@ TEST(RuntimeProbeFile, ReadsWhatTheBakerWritesInEveryPresetAndCount) {
 TEST(RuntimeProbeFile, InvalidProbesAreWeightedOut) {
   std::mt19937 rng(22);
   TempDir dir;
-  const Bake bake = MakeBake(9, rng);
+  const BakedSets bake = MakeBake(9, rng);
   ProbeFileContents contents;
   contents.sets = bake.sets;
   contents.result = &bake.result;
@@ -290,7 +290,7 @@ TEST(RuntimeProbeFile, CliBakesInEveryPresetGiveTheSameLight) {
     for (const Vec3& q : SamplePoints(grid, rng)) {
       const ShCoeffs want = RadianceToIrradiance(ReferenceSample(grid, probes, q));
       for (int k = 0; k < 8; ++k) {
-        const Vec3 n = RandomDirection(rng);
+        const Vec3 n = RandomProbeDirection(rng);
         const ShRgb e = EvaluateSh(want, n);
         const rt::Rgb got = file.Irradiance(0, R(q), R(n));
         for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(got[ch], e[ch], 1e-6 * (1 + std::abs(e[ch]) + Tolerance(want))) << preset << " at " << q;
@@ -302,7 +302,7 @@ TEST(RuntimeProbeFile, CliBakesInEveryPresetGiveTheSameLight) {
 // Writes a small valid probe file, then `edit` changes its JSON text or binary bytes.
 std::string BrokenFile(const TempDir& dir, const std::string& name, const std::function<void(std::string&, std::string&)>& edit) {
   std::mt19937 rng(24);
-  const Bake bake = MakeBake(9, rng);
+  const BakedSets bake = MakeBake(9, rng);
   ProbeFileContents contents;
   contents.sets = bake.sets;
   contents.result = &bake.result;

@@ -18,7 +18,7 @@ namespace rt = probebake::runtime;
 constexpr ShConvention kPresets[] = {ShConvention::Raw,   ShConvention::Three,   ShConvention::Filament, ShConvention::Unity,
                                      ShConvention::Godot, ShConvention::Babylon, ShConvention::ExtIbl};
 
-Vec3 RandomDirection(std::mt19937& rng) {
+Vec3 RandomShDirection(std::mt19937& rng) {
   std::normal_distribution<double> n;
   for (;;) {
     const Vec3 v(n(rng), n(rng), n(rng));
@@ -45,7 +45,7 @@ rt::ShCoeffs ToRuntime(const ShCoeffs& sh) {
 TEST(RuntimeSh, BasisIsTheBakersBasis) {
   std::mt19937 rng(11);
   for (int k = 0; k < 500; ++k) {
-    const Vec3 d = RandomDirection(rng);
+    const Vec3 d = RandomShDirection(rng);
     double want[kMaxShCoeffs], got[rt::kMaxShCoeffs];
     EvalShBasis(d, 16, want);
     rt::ShBasis({d.x, d.y, d.z}, 16, got);
@@ -74,7 +74,7 @@ TEST(RuntimeSh, EveryPresetUndoneGivesTheBakersRadianceAndIrradiance) {
         for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(back.c[i][ch], i < kept ? raw.c[i][ch] : 0.0, 1e-12) << ShConventionName(preset) << " " << i;
       const ShCoeffs irradiance = RadianceToIrradiance(raw);
       for (int k = 0; k < 50; ++k) {
-        const Vec3 d = RandomDirection(rng);
+        const Vec3 d = RandomShDirection(rng);
         const ShRgb wantL = EvaluateSh(reference, d), wantE = EvaluateSh(irradiance, d);
         const rt::Rgb gotL = rt::EvaluateRadiance(back, {d.x, d.y, d.z}), gotE = rt::EvaluateIrradiance(back, {d.x, d.y, d.z});
         for (int ch = 0; ch < 3; ++ch) {

@@ -2,7 +2,7 @@
 # The test suite under AddressSanitizer and UndefinedBehaviorSanitizer, and the readers' fuzzers:
 # one clang tree of its own (cmake/sanitize.cmake; default folder build-sanitize) builds both. Every
 # unit test, every CLI test (they run the sanitized binaries), the hostile files of tests/hostile and
-# the fuzzers' regression files, and fuzz_readers (12 s per reader). Part of .ci/run, after the g++
+# the fuzzers' regression files, and fuzz_readers (4 s per reader). Part of .ci/run, after the g++
 # build; run `sh .ci/deps` first (the corpus and the npm readers it puts in build/ serve this tree
 # too). Usage: tests/sanitize/run.sh [BUILD_DIR] [ctest arguments...]
 set -eu
@@ -13,8 +13,12 @@ if ! command -v clang++ >/dev/null 2>&1; then
   echo "tests/sanitize/run.sh: clang++ is not installed (sh .ci/deps installs it)" >&2
   exit 1
 fi
+# ccache when it is installed, unless the environment names a launcher (CMake reads
+# CMAKE_CXX_COMPILER_LAUNCHER from it, e.g. to time each compile).
 launcher=""
-command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null 2>&1; then
+  launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+fi
 # shellcheck disable=SC2086
 cmake -C cmake/sanitize.cmake -S . -B "$build" $launcher >/dev/null
 cmake --build "$build" -j2

@@ -23,19 +23,19 @@ double MaxRelativeError(const ShCoeffs& got, const ShCoeffs& want) {
   return err / scale;
 }
 
-struct Shape {
+struct ProjectionShape {
   Layout layout;
   int w, h;
 };
-const Shape kShapes[] = {{Layout::Cube, 256, 256}, {Layout::LatLong, 1024, 512}};
-const Shape kAllShapes[] = {{Layout::Cube, 256, 256},
-                            {Layout::LatLong, 1024, 512},
-                            {Layout::MirrorBall, 512, 512},
-                            {Layout::Angular, 512, 512},
-                            {Layout::Octahedral, 512, 512}};
+const ProjectionShape kProjectionShapes[] = {{Layout::Cube, 256, 256}, {Layout::LatLong, 1024, 512}};
+const ProjectionShape kAllShapes[] = {{Layout::Cube, 256, 256},
+                                      {Layout::LatLong, 1024, 512},
+                                      {Layout::MirrorBall, 512, 512},
+                                      {Layout::Angular, 512, 512},
+                                      {Layout::Octahedral, 512, 512}};
 
 TEST(ShProjection, QuadratureWeightsSumTo4PiAndStayCloseToTheSolidAngles) {
-  for (const Shape& s : kAllShapes) {
+  for (const ProjectionShape& s : kAllShapes) {
     const QuadratureWeights q(s.layout, s.w, s.h);
     const SolidAngleTable omega(s.layout, s.w, s.h);
     double sum = 0, worst = 0;
@@ -57,7 +57,7 @@ TEST(ShProjection, BandLimitedMapGivesItsCoefficients) {
   std::mt19937 rng(3);
   for (int count : {4, 9, 16}) {
     const ShCoeffs want = testing::RandomCoefficients(count, rng);
-    for (const Shape& s : kShapes) {
+    for (const ProjectionShape& s : kProjectionShapes) {
       const EnvMap map = testing::MapOf(s.layout, s.w, s.h, [&](const Vec3& d) { return EvaluateSh(want, d); });
       const ShCoeffs got = ProjectEnvMap(map, count);
       const double e = MaxRelativeError(got, want);
@@ -77,7 +77,7 @@ TEST(ShProjection, ConstantGivesTwoRootPiTimesItself) {
   // L_0 = ∫ c Y_0 dω = 4π c / (2√π) = 2√π c; every other coefficient vanishes. Every layout: the
   // weights sum to 4π. The disc and octahedral layouts use the midpoint rule (quadrature.h), whose
   // O(h²) error is largest at the mirror ball's rim, where a texel spans a wide ring about −Z.
-  for (const Shape& s : kAllShapes) {
+  for (const ProjectionShape& s : kAllShapes) {
     const EnvMap map = testing::MapOf(s.layout, s.w, s.h, [](const Vec3&) { return ShRgb{1.5, 0.25, 3.0}; });
     const ShCoeffs got = ProjectEnvMap(map, 16);
     ShCoeffs want = Zero(16);
@@ -90,7 +90,7 @@ TEST(ShProjection, ConstantGivesTwoRootPiTimesItself) {
 
 TEST(ShProjection, EachBasisFunctionGivesItsOwnCoefficient) {
   double worst[2] = {0, 0};
-  for (const Shape& s : kShapes)
+  for (const ProjectionShape& s : kProjectionShapes)
     for (int i = 0; i < 16; ++i) {
       const EnvMap map = testing::MapOf(s.layout, s.w, s.h, [i](const Vec3& d) {
         double y[kMaxShCoeffs];
@@ -119,7 +119,7 @@ TEST(ShProjection, LinearGradient) {
   want.c[1] = {f * b.y, f * b.y, f * b.y};
   want.c[2] = {f * b.z, f * b.z, f * b.z};
   want.c[3] = {f * b.x, f * b.x, f * b.x};
-  for (const Shape& s : kShapes) {
+  for (const ProjectionShape& s : kProjectionShapes) {
     const EnvMap map = testing::MapOf(s.layout, s.w, s.h, [&](const Vec3& d) {
       const double v = a + glm::dot(b, d);
       return ShRgb{v, v, v};
@@ -158,7 +158,7 @@ TEST(ShProjection, ClampedCosineLobe) {
   EvalShBasis(n, 16, y);
   ShCoeffs want = Zero(16);
   for (int i = 0; i < 16; ++i) want.c[i][0] = want.c[i][1] = want.c[i][2] = CosineLobeBand(ShBandOf(i)) * y[i];
-  for (const Shape& s : kShapes) {
+  for (const ProjectionShape& s : kProjectionShapes) {
     const EnvMap map = FootprintMap(s.layout, s.w, s.h, 4, [&](const Vec3& d) { return std::max(0.0, glm::dot(n, d)); });
     const double e = MaxRelativeError(ProjectEnvMap(map, 16), want);
     std::printf("[figure] clamped cosine lobe from %s: max relative error %.2e\n", LayoutName(s.layout), e);
@@ -180,7 +180,7 @@ TEST(ShProjection, DiscLightOfKnownRadius) {
     const double integral = l == 0 ? 1 - c : (LegendreP(l - 1, c) - LegendreP(l + 1, c)) / (2 * l + 1);
     want.c[i][0] = want.c[i][1] = want.c[i][2] = kTwoPi * y[i] * integral;
   }
-  for (const Shape& s : {Shape{Layout::Cube, 128, 128}, Shape{Layout::LatLong, 512, 256}}) {
+  for (const ProjectionShape& s : {ProjectionShape{Layout::Cube, 128, 128}, ProjectionShape{Layout::LatLong, 512, 256}}) {
     const EnvMap map = FootprintMap(s.layout, s.w, s.h, 8, [&](const Vec3& d) { return glm::dot(n, d) >= c ? 1.0 : 0.0; });
     const double e = MaxRelativeError(ProjectEnvMap(map, 16), want);
     std::printf("[figure] disc light (radius %.2f rad) from %s %dx%d: max relative error %.2e\n", alpha, LayoutName(s.layout), s.w, s.h, e);

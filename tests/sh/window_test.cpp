@@ -30,13 +30,13 @@ TEST(ShExtrema, FindsTheMinimumAndPeakOfAKnownFunction) {
   EXPECT_NEAR(e.peakAt.z, 1.0, 1e-4);
 }
 
-struct Case {
+struct RingingCase {
   std::string name;
   EnvMap map;
 };
 
-std::vector<Case> RingingCases() {
-  std::vector<Case> cases;
+std::vector<RingingCase> RingingCases() {
+  std::vector<RingingCase> cases;
   // A disc of 5° radius, 1000× brighter than a dim uniform background.
   const Vec3 n = glm::normalize(Vec3{0.2, 0.9, 0.3});
   const double c = std::cos(5.0 * kPi / 180.0);
@@ -61,7 +61,7 @@ std::vector<Case> RingingCases() {
 }
 
 TEST(ShWindow, AutoReachesNonNegativeAndKeepsTheMostPeak) {
-  for (const Case& c : RingingCases())
+  for (const RingingCase& c : RingingCases())
     for (int count : {9, 16})
       for (bool irradiance : {false, true}) {
         ShCoeffs sh = ProjectEnvMap(c.map, count);
