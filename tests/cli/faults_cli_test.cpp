@@ -138,7 +138,7 @@ std::string SceneWithExternalBuffer(const TempDir& dir, const std::string& buffe
   const std::string uri = j["buffers"][0]["uri"];
   WriteText(dir / buffer, DecodeBase64(uri.substr(uri.find(',') + 1)));
   j["buffers"][0]["uri"] = buffer;
-  const std::string path = dir / "level.gltf";
+  std::string path = dir / "level.gltf";  // not const: the return moves it
   WriteText(path, j.dump());
   return path;
 }
@@ -237,6 +237,7 @@ TEST(CliFaults, StaleTemporariesOfAKilledWriterAreRemoved) {
   std::vector<std::string> args = {binary, "sh", "-q", "-j", "1", "-o", out};
   for (int k = 0; k < 300; ++k) args.push_back(kFaultsExample);
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
@@ -307,7 +308,7 @@ std::string FurnaceSceneWithLamp(const TempDir& dir, double lightIntensity = 0) 
     l.intensity = lightIntensity;
     s.lights.push_back(l);
   }
-  const std::string path = dir / (lightIntensity > 0 ? "lit.gltf" : "furnace.gltf");
+  std::string path = dir / (lightIntensity > 0 ? "lit.gltf" : "furnace.gltf");  // not const: the return moves it
   testing::WriteGltf(path, s);
   return path;
 }

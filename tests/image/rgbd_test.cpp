@@ -19,7 +19,8 @@ TEST(Rgbd, AlphaIsBabylonsScale) {
 
 TEST(Rgbd, RoundTripHoldsEightBitPrecisionAndClipsAbove255) {
   double worst = 0;
-  for (double v = 0.05; v <= 255.0; v *= 1.07) {
+  for (int step = 0; step < 127; ++step) {  // 0.05 · 1.07^k up to 251, below 255
+    const double v = 0.05 * std::pow(1.07, step);
     const auto packed = EncodeRgbd(float(v), float(0.5 * v), float(0.25 * v));
     const auto back = DecodeRgbd(packed.data());
     // From 0.05 up, the largest channel's gamma-2.2 code is ≥ 65 of 255: under 2% steps.

@@ -15,6 +15,11 @@ set -eu
 src=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(cd "$1" && pwd)
 [ -f "$build/compile_commands.json" ] || { echo "$0: no $build/compile_commands.json (configure with CMake first)" >&2; exit 1; }
+# A unity build's database holds its batches (unity_N_cxx.cxx), not each source's own command.
+if grep -q 'unity_[0-9]*_cxx\.cxx' "$build/compile_commands.json"; then
+  echo "$0: $build is a unity build (CMAKE_UNITY_BUILD=ON, as README command 2 configures it): configure a build without it for clang-tidy" >&2
+  exit 1
+fi
 filter=${2:-"$src/(lib|formats|bake|runtime|python|tests)/"}
 # TIDY_LOG=FILE keeps clang-tidy's whole output.
 if [ -n "${TIDY_LOG:-}" ]; then
