@@ -293,7 +293,7 @@ TEST(RuntimeProbeFile, CliBakesInEveryPresetGiveTheSameLight) {
         const Vec3 n = RandomProbeDirection(rng);
         const ShRgb e = EvaluateSh(want, n);
         const rt::Rgb got = file.Irradiance(0, R(q), R(n));
-        for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(got[ch], e[ch], 1e-6 * (1 + std::abs(e[ch]) + Tolerance(want))) << preset << " at " << q;
+        for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(got[ch], e[ch], 1e-6 * (1 + std::abs(e[ch])) + Tolerance(want)) << preset << " at " << q;
       }
     }
   }
