@@ -382,7 +382,8 @@ TEST(GltfFeatures, QuantizedPositionsAndUvsAreDequantizedByTheirNodes) {
   ASSERT_EQ(s.scene.positions.size(), 12u);
   const std::vector<Vec3> quad = {{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}};
   for (size_t k = 0; k < 12; ++k) {
-    const Vec3 want = quad[k % 4] + Vec3{2.0 * double(k / 4), 0, 0};
+    const size_t quadIndex = k / 4;  // a whole number: quads are 2 m apart
+    const Vec3 want = quad[k % 4] + Vec3{2.0 * double(quadIndex), 0, 0};
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.scene.positions[k][c], want[c], 1e-4) << "vertex " << k << " axis " << c;
   }
   // Within 1% (the UVs are a texel-centre's 0.25 and 0.75 only to 8 bits, and the lookup is bilinear).

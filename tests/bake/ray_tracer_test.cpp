@@ -110,6 +110,7 @@ TEST(Integrator, PathsTracedTogetherMatchPathsTracedAlone) {
   int lit = 0;
   for (int k = 0; k < n; ++k) {
     const ProbeRayResult one = TraceProbeRay(world, origin, dirs[k], alone[k]);
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison): the same bits is the claim
     EXPECT_EQ(std::memcmp(&one.radiance, &results[k].radiance, sizeof(Vec3)), 0) << "path " << k;
     EXPECT_EQ(one.rays, results[k].rays) << "path " << k;
     EXPECT_EQ(one.backFace, results[k].backFace) << "path " << k;
@@ -133,6 +134,7 @@ TEST(Integrator, PathsTracedTogetherMatchPathsTracedAlone) {
   TraceProbeRays(pathByPath, origin, dirs, single, givenSingly, firstHit);
   int differs = 0;
   for (int k = 0; k < n; ++k) {
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison): the same bits is the claim
     EXPECT_EQ(std::memcmp(&given[k].radiance, &givenSingly[k].radiance, sizeof(Vec3)), 0) << "path " << k;
     EXPECT_EQ(given[k].rays, givenSingly[k].rays) << "path " << k;
     differs += given[k].radiance != results[k].radiance;

@@ -47,8 +47,7 @@ const std::string& ProbeFilePath() {
 }
 
 void BM_RuntimeReadProbeFile(benchmark::State& state) {
-  for (auto _ : state)  // NOLINT(clang-analyzer-deadcode.DeadStores): Google Benchmark's loop, `_` unused by design
-    benchmark::DoNotOptimize(rt::ProbeFile::Read(ProbeFilePath()).ProbeCount());
+  for (auto _ : state) benchmark::DoNotOptimize(rt::ProbeFile::Read(ProbeFilePath()).ProbeCount());
   state.SetItemsProcessed(state.iterations() * 32 * 16 * 32);
 }
 BENCHMARK(BM_RuntimeReadProbeFile)->Unit(benchmark::kMillisecond);
@@ -60,8 +59,7 @@ void BM_RuntimeSampleIrradiance(benchmark::State& state) {
   std::vector<rt::Vec3> points(1024);
   for (auto& p : points) p = {u(rng), u(rng) * 0.3 + 2, u(rng)};
   size_t k = 0;
-  for (auto _ : state)  // NOLINT(clang-analyzer-deadcode.DeadStores): Google Benchmark's loop, `_` unused by design
-  {
+  for (auto _ : state) {
     benchmark::DoNotOptimize(file.Irradiance(0, points[k & 1023], {0, 1, 0}));
     ++k;
   }
@@ -83,8 +81,7 @@ void BM_RuntimeChainSample(benchmark::State& state) {
   std::vector<rt::Vec3> dirs(1024);
   for (auto& d : dirs) d = {n(rng), n(rng), n(rng)};
   size_t k = 0;
-  for (auto _ : state)  // NOLINT(clang-analyzer-deadcode.DeadStores): Google Benchmark's loop, `_` unused by design
-  {
+  for (auto _ : state) {
     benchmark::DoNotOptimize(chain.Sample(dirs[k & 1023], double(k & 255) / 255.0));
     ++k;
   }

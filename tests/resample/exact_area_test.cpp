@@ -212,6 +212,7 @@ std::vector<std::pair<uint32_t, std::vector<Vec3>>> OutputPolygons(Layout layout
               for (size_t k = 0; k < p.size(); ++k) area += p[k].x * p[(k + 1) % p.size()].y - p[(k + 1) % p.size()].x * p[k].y;
               if (std::abs(area) < 1e-14) continue;
               std::vector<Vec3> q;
+              q.reserve(p.size());
               for (const Vec2& v : p) q.push_back(OctDecode(v.x, v.y));
               polys.push_back({index, q});
             }

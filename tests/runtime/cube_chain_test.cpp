@@ -23,7 +23,7 @@ using testing::Quote;
 using testing::TempDir;
 
 std::string Chain(const TempDir& dir, const std::string& name, const std::string& args) {
-  const std::string out = dir / name;
+  std::string out = dir / name;  // not const: the return moves it
   const auto r = testing::RunProbebake("prefilter " + Quote(testing::SourcePath("examples/courtyard.exr")) + " -q -o " + Quote(out) + " " + args);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   return out;

@@ -306,7 +306,7 @@ std::string BrokenFile(const TempDir& dir, const std::string& name, const std::f
   ProbeFileContents contents;
   contents.sets = bake.sets;
   contents.result = &bake.result;
-  const std::string path = dir / (name + ".json");
+  std::string path = dir / (name + ".json");  // not const: the return moves it
   WriteProbeFiles(path, contents);
   std::string json = testing::FileText(path), bin = testing::FileText(dir / (name + ".bin"));
   edit(json, bin);

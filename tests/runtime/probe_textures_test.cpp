@@ -25,7 +25,7 @@ using testing::TempDir;
 constexpr double kHalfRelative = 1.0 / 2048;
 
 std::string BakeRoom(const TempDir& dir, const std::string& preset) {
-  const std::string json = dir / (preset + ".json");
+  std::string json = dir / (preset + ".json");  // not const: the return moves it
   const auto r = testing::RunProbebake("probes " + Quote(testing::SourcePath("examples/room.gltf")) +
                                        " --grid -1.7,0.3,-2.2:1.7,2.7,2.2:5,4,6 --sky " + Quote(testing::SourcePath("examples/courtyard.exr")) +
                                        " --rays 32 --ktx2 -q --convention " + preset + " -o " + Quote(json));
