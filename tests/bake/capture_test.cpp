@@ -14,6 +14,14 @@
 namespace probebake {
 namespace {
 
+// The world a capture reads; the tracer and the sky outlive it.
+BakeWorld WorldOf(const RayTracer& tracer, const Environment& sky) {
+  BakeWorld w;
+  w.tracer = &tracer;
+  w.environment = &sky;
+  return w;
+}
+
 TEST(Capture, SkyOverABlackFloorIsTheSkyAboveAndBlackBelow) {
   // Every ray above the horizon sees the sky Ls, every ray below the black floor: texels wholly
   // above are Ls, wholly below 0, exactly.
@@ -21,9 +29,7 @@ TEST(Capture, SkyOverABlackFloorIsTheSkyAboveAndBlackBelow) {
   testing::AddQuad(s, {-1e4, 0, 1e4}, {1e4, 0, 1e4}, {1e4, 0, -1e4}, {-1e4, 0, -1e4}, testing::AddMaterial(s, {0, 0, 0}));
   const RayTracer tracer(s);
   const Environment sky(Vec3{1.5, 1.0, 0.5}, {0, 0, 0});
-  BakeWorld w;
-  w.tracer = &tracer;
-  w.environment = &sky;
+  BakeWorld w = WorldOf(tracer, sky);
   const EnvMap cube = CaptureCube(w, {0, 1, 0}, 16, 4, 1);
   const Image& top = cube.faces[2];     // +Y
   const Image& bottom = cube.faces[3];  // −Y
@@ -42,9 +48,7 @@ TEST(Capture, FurnaceIsUniform) {
   testing::AddBox(s, {-1, -1, -1}, {1, 1, 1}, testing::AddMaterial(s, {0.5, 0.5, 0.5}, {2, 2, 2}), true);
   const RayTracer tracer(s);
   const Environment black;
-  BakeWorld w;
-  w.tracer = &tracer;
-  w.environment = &black;
+  BakeWorld w = WorldOf(tracer, black);
   w.bounces = 1;
   const EnvMap cube = CaptureCube(w, {0.2, 0, -0.1}, 8, 64, 3);
   double sum = 0;
@@ -88,9 +92,7 @@ TEST(Capture, AnOutlineAlongAFaceAxisIsLessNoisyThanOnAJitteredGrid) {
   const Strips strips;
   const RayTracer tracer(strips.scene);
   const Environment sky(Vec3{1, 1, 1}, {0, 0, 0});
-  BakeWorld w;
-  w.tracer = &tracer;
-  w.environment = &sky;
+  BakeWorld w = WorldOf(tracer, sky);
   w.bounces = 0;
   constexpr int kSamples = 16, kGrid = 4, n = Strips::kSize;
   double squared = 0, signedSum = 0, jitteredExpected = 0;
@@ -127,9 +129,7 @@ TEST(Capture, TheSameBitsForAnyThreadCount) {
   const Strips strips;
   const RayTracer tracer(strips.scene);
   const Environment sky(Vec3{1, 0.5, 0.25}, {0, 0, 0});
-  BakeWorld w;
-  w.tracer = &tracer;
-  w.environment = &sky;
+  BakeWorld w = WorldOf(tracer, sky);
   auto capture = [&](int threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
     return CaptureCube(w, {0.1, -0.2, 0.05}, 8, 12, 5);  // 12: a 3 × 4 grid
