@@ -32,7 +32,7 @@ std::string BoxScene(const testing::TempDir& dir) {
   nlohmann::json j = nlohmann::json::parse(testing::GltfText(s));
   j["extensionsUsed"].push_back("KHR_materials_unlit");
   j["extensionsUsed"].push_back("KHR_materials_sheen");
-  const std::string path = dir / "box.gltf";
+  std::string path = dir / "box.gltf";
   std::ofstream(path) << j.dump();
   return path;
 }
@@ -150,7 +150,7 @@ std::string CityScene(const testing::TempDir& dir, bool sky) {
     testing::AddBox(s, {-50, -1, -50}, {50, 50, 50}, testing::AddMaterial(s, {0.8, 0.8, 1.0}), false);
     s.materials.back().name = "Sky";
   }
-  const std::string path = dir / (sky ? "city.gltf" : "open.gltf");
+  std::string path = dir / (sky ? "city.gltf" : "open.gltf");
   testing::WriteGltf(path, s);
   return path;
 }

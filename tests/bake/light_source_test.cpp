@@ -175,6 +175,7 @@ TEST(LightSet, ANewLightIsOneClass) {
   const int n = 4000;
   const std::vector<Vec3> dirs(n, Vec3{0, -1, 0});
   std::vector<Rng> rngs;
+  rngs.reserve(n);
   for (int k = 0; k < n; ++k) rngs.emplace_back(StreamSeed(5, uint64_t(k)));
   std::vector<ProbeRayResult> results(n);
   TraceProbeRays(world, {0, 1, 0}, dirs, rngs, results);

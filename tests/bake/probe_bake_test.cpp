@@ -249,6 +249,7 @@ TEST(ProbeBake, IdenticalBitsForAnyThreadCount) {
   AddBox(w.scene, {-2, 0, -2}, {2, 3, 2}, AddMaterial(w.scene, {0.7, 0.5, 0.3}), true);
   AddQuad(w.scene, {-0.5, 2.99, -0.5}, {0.5, 2.99, -0.5}, {0.5, 2.99, 0.5}, {-0.5, 2.99, 0.5}, AddMaterial(w.scene, {0, 0, 0}, {20, 20, 20}));
   std::vector<Vec3> points;
+  points.reserve(12);
   for (int k = 0; k < 12; ++k) points.push_back({-1.5 + 0.25 * k, 1.0, 0.3});
   ProbeBakeSettings s;
   s.rays = 128;

@@ -518,7 +518,7 @@ int CmftShGrid(const std::string& cPath, int coeffs, const std::string& gridPath
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
-  const size_t open = s.find("=");
+  const size_t open = s.find('=');
   PROBEBAKE_CHECK(open != std::string::npos, "'" + cPath + "' is not cmft's shcoeffs output");
   s = s.substr(open + 1, s.find("};") - open - 1);
   for (size_t c = s.find("/*"); c != std::string::npos; c = s.find("/*")) s.erase(c, s.find("*/", c) + 2 - c);

@@ -84,7 +84,7 @@ std::string WriteSynthetic(const testing::TempDir& dir, const AdaptiveProbeSet& 
   contents.sets = {ProbeSet::Points(positions)};
   contents.result = &result;
   contents.adaptive[0] = &a;
-  const std::string path = dir / "adaptive.json";
+  std::string path = dir / "adaptive.json";
   WriteProbeFiles(path, contents);
   return path;
 }

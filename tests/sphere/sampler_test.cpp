@@ -77,20 +77,25 @@ TEST(Sampler, LatLongSeamAndPolesAreContinuous) {
   const EnvMap map = FillWithSignal(Layout::LatLong, 64, 32);
   const EnvSampler s(map);
   // The seam u = 0 ≡ 1 is the half-plane x < 0, z = 0: step across it in z.
-  for (double y = -0.95; y <= 0.95; y += 0.05) {
+  for (int k = -19; k <= 19; ++k) {
+    const double y = 0.05 * k;
     const Vec3 onSeam = glm::normalize(Vec3{-std::sqrt(1 - y * y), y, 0.0});
     ExpectContinuousAcross(s, onSeam, {0, 0, 1}, "lat-long seam");
   }
   // Through each pole along many great circles.
   for (double pole : {-1.0, 1.0})
-    for (double phi = 0.0; phi < kPi; phi += 0.1) ExpectContinuousAcross(s, {0, pole, 0}, {std::cos(phi), 0, std::sin(phi)}, "lat-long pole");
+    for (int k = 0; 0.1 * k < kPi; ++k) {
+      const double phi = 0.1 * k;
+      ExpectContinuousAcross(s, {0, pole, 0}, {std::cos(phi), 0, std::sin(phi)}, "lat-long pole");
+    }
 }
 
 TEST(Sampler, OctahedralFoldIsContinuous) {
   const EnvMap map = FillWithSignal(Layout::Octahedral, 32, 32);
   const EnvSampler s(map);
   // The square's outer edges are the lower hemisphere's creases x = 0 or y = 0 (z < 0).
-  for (double t = -0.95; t <= 0.95; t += 0.05) {
+  for (int k = -19; k <= 19; ++k) {
+    const double t = 0.05 * k;
     const double z = -std::sqrt(1 - t * t);
     ExpectContinuousAcross(s, {t, 0, z}, {0, 1, 0}, "octahedral crease y=0");
     ExpectContinuousAcross(s, {0, t, z}, {1, 0, 0}, "octahedral crease x=0");
