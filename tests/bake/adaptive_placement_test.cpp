@@ -188,6 +188,7 @@ TEST(AdaptivePlacement, SameBytesForAnyThreadCount) {
   EXPECT_EQ(one.level, two.level);
   EXPECT_EQ(one.first, two.first);
   for (size_t p = 0; p < one.probes.size(); ++p) {
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison): the same bits is the claim
     EXPECT_EQ(std::memcmp(one.probes[p].sh.c.data(), two.probes[p].sh.c.data(), sizeof(one.probes[p].sh.c)), 0) << p;
     EXPECT_EQ(one.probes[p].position, two.probes[p].position) << p;
   }

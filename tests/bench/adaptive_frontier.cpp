@@ -43,7 +43,7 @@ namespace {
 
 double Quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5))];
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, size_t(std::lround(q * double(v.size() - 1))))];
 }
 
 // A uniform grid as an adaptive set all at level 0 (each cell its 8 corners).

@@ -35,7 +35,7 @@ std::vector<float> ReadBin(const std::string& path) {
 std::string FurnaceScene(const TempDir& dir) {
   Scene s;
   testing::AddBox(s, {-1, -1, -1}, {1, 1, 1}, testing::AddMaterial(s, {0.5, 0.5, 0.5}, {2, 2, 2}), true);
-  const std::string path = dir / "furnace.gltf";
+  std::string path = dir / "furnace.gltf";
   testing::WriteGltf(path, s);
   return path;
 }
