@@ -63,7 +63,7 @@ void BlockCorners(int side, const double t[3], size_t index[8], double weight[8]
     double w = 1;
     for (int a = 0; a < 3; ++a) {
       const int up = (corner >> a) & 1;
-      ijk[a] = size_t(lo[a] + up);
+      ijk[a] = size_t(lo[a]) + size_t(up);
       w *= up ? frac[a] : 1.0 - frac[a];
     }
     index[corner] = ijk[0] + size_t(side) * (ijk[1] + size_t(side) * ijk[2]);

@@ -304,6 +304,7 @@ std::optional<Environment::Sample> Environment::Draw(double u1, Rng& rng) const 
   // One 32-bit division for the row (the table has at most 6 · 128 · 64 entries), none for the face
   // of a single-face map: divisions are most of this function's cost otherwise.
   const uint32_t faceTexels = uint32_t(w) * uint32_t(h);
+  // NOLINTNEXTLINE(clang-analyzer-core.DivideZero): the sampling copy is never empty (see PeakTexelIndex)
   const int face = s.FaceCount() == 1 ? 0 : int(uint32_t(k) / faceTexels);
   const uint32_t rest = uint32_t(k) - uint32_t(face) * faceTexels;
   // NOLINTNEXTLINE(clang-analyzer-core.DivideZero): the sampling copy is never empty (see PeakTexelIndex)
