@@ -120,12 +120,14 @@ class Placement {
           regions_.push_back({0, {i * lattice_, j * lattice_, k * lattice_}, {}});
         }
     std::vector<PassedTest> passed;
+    int balanceRounds = 0;
     while (!refining.empty()) {
       while (!refining.empty()) refining = Round(refining, passed);
       // A finer brick's face probes beside a coarser brick test that brick's face, which its own
       // tests (inside its sub-cells) do not see: the coarser sub-cell they miss refines too.
-      refining = criteria_.balance ? Balance() : std::vector<size_t>{};
+      refining = criteria_.balance && balanceRounds++ < criteria_.balanceRounds ? Balance() : std::vector<size_t>{};
     }
+    if (criteria_.transitions) AddTransitions();
     Assemble();
     Stitch();
     for (const PassedTest& t : passed)
@@ -142,6 +144,7 @@ class Placement {
     int level = 0;
     Key origin{};
     std::vector<BakedProbe> brick;
+    bool transition = false;  // a level-1 brick of a coarse cell, interpolated, not baked (AddTransitions)
   };
   struct Test {
     Key key;
@@ -309,6 +312,69 @@ class Placement {
     });
   }
 
+  // Each coarse cell left at level 0 that a finer brick touches (by a face, an edge or a corner)
+  // becomes a level-1 brick that is not baked: its probes on a finer brick take that brick's
+  // baked probes, the others the coarse cell's own interpolation. The field is then continuous
+  // across the seam (the transition's faces on level-0 cells are their bilinear, its faces on the
+  // finer brick are that brick's probes) while the finer brick keeps every probe it baked: a lone
+  // refined cell stitched to its coarse neighbours keeps only its 8 interior probes.
+  void AddTransitions() {
+    if (out_.maxLevel == 0) return;
+    const size_t coarseCells = size_t(out_.cells[0]) * size_t(out_.cells[1]) * size_t(out_.cells[2]);
+    std::vector<char> refined(coarseCells, 0), touched(coarseCells, 0);
+    std::vector<size_t> finer;
+    for (size_t r = coarseCells; r < regions_.size(); ++r)
+      if (regions_[r].level >= 1) finer.push_back(r);
+    const auto cellOf = [&](const Key& origin) {
+      return size_t(origin[0] / lattice_) +
+             size_t(out_.cells[0]) * (size_t(origin[1] / lattice_) + size_t(out_.cells[1]) * size_t(origin[2] / lattice_));
+    };
+    for (size_t r : finer) refined[cellOf(regions_[r].origin)] = 1;
+    // Whether key lies on the closure of a finer region.
+    const auto onFiner = [&](const Key& key) {
+      for (size_t r : finer) {
+        const Region& f = regions_[r];
+        bool inside = true;
+        for (int a = 0; a < 3 && inside; ++a) inside = key[a] >= f.origin[a] && key[a] <= f.origin[a] + Size(f.level);
+        if (inside) return true;
+      }
+      return false;
+    };
+    for (size_t c = 0; c < coarseCells; ++c) {
+      if (refined[c]) continue;
+      const Region& cell = regions_[c];
+      for (size_t r : finer) {
+        const Region& f = regions_[r];
+        bool meets = true;
+        for (int a = 0; a < 3 && meets; ++a) meets = f.origin[a] <= cell.origin[a] + lattice_ && cell.origin[a] <= f.origin[a] + Size(f.level);
+        if (meets) {
+          touched[c] = 1;
+          break;
+        }
+      }
+    }
+    for (size_t c = 0; c < coarseCells; ++c) {
+      if (!touched[c]) continue;
+      Region t{1, regions_[c].origin, {}, true};
+      ForBrick(t, [&](const Key& key) {
+        if (onFiner(key)) {
+          t.brick.push_back(baked_.at(key));
+          return;
+        }
+        double at[3];
+        for (int a = 0; a < 3; ++a) at[a] = double(key[a] - t.origin[a]) / double(lattice_);
+        BakedProbe p;
+        p.position = p.requested = PositionOf(key);
+        p.sh = BlendAdaptiveBlock(regions_[c].brick.data(), 2, at);
+        p.valid = false;
+        for (const BakedProbe& q : regions_[c].brick) p.valid = p.valid || q.valid;
+        p.filled = !p.valid;
+        t.brick.push_back(p);
+      });
+      regions_.push_back(std::move(t));
+    }
+  }
+
   // The sub-cells of coarser regions whose face a finer brick's baked face probes find off by
   // more than the target: each becomes a region of the next level.
   std::vector<size_t> Balance() {
@@ -394,7 +460,7 @@ class Placement {
 
   // Rays per test probe: more than a brick probe's, so that the test's own noise, which every
   // comparison of the round carries, weighs less than the brick's.
-  int TestRays() const { return settings_.rays * kAdaptiveTestRayFactor; }
+  int TestRays() const { return settings_.rays * std::max(criteria_.testRayFactor, 1); }
 
   // The interpolation error a coarse cell's middle would show, from the coarse grid's second
   // differences at its corners: interpolating a probe from its two neighbours along an axis misses
@@ -478,13 +544,14 @@ class Placement {
     std::vector<char> named(regions_.size(), 0);
     for (size_t r : owner_) named[r] = 1;
     firstOf_.assign(regions_.size(), 0);
-    std::set<Key> held;
+    std::set<Key> held, interpolated;
     for (size_t r = 0; r < regions_.size(); ++r) {
       if (!named[r]) continue;
       firstOf_[r] = uint32_t(out_.probes.size());
       out_.probes.insert(out_.probes.end(), regions_[r].brick.begin(), regions_[r].brick.end());
-      ForBrick(regions_[r], [&](const Key& k) { held.insert(k); });
+      ForBrick(regions_[r], [&](const Key& k) { (regions_[r].transition ? interpolated : held).insert(k); });
       ++out_.bricksAtLevel[regions_[r].level];
+      out_.transitions += regions_[r].transition;
       out_.untestedAtMaxLevel += regions_[r].level == out_.maxLevel;
     }
     for (size_t r : owner_) {
@@ -493,6 +560,8 @@ class Placement {
     }
     out_.baked = held.size();
     out_.tests = baked_.size() - held.size();
+    for (const Key& k : held) interpolated.erase(k);
+    out_.interpolated = interpolated.size();
   }
 
   // Face probes touching a coarser brick take its interpolation, coarse bricks first.
@@ -500,7 +569,7 @@ class Placement {
     std::vector<char> named(regions_.size(), 0);
     for (size_t r : owner_) named[r] = 1;
     for (size_t r : ByLevel()) {
-      if (!named[r]) continue;
+      if (!named[r] || regions_[r].transition) continue;  // a transition's faces on level-0 cells are their interpolation already
       BakedProbe* brick = out_.probes.data() + firstOf_[r];
       ForCoarserNeighbours(r, [&](const Key& key, size_t q, size_t o, const std::array<int64_t, 3>&) {
         const Region& c = regions_[o];

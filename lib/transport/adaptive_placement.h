@@ -33,6 +33,12 @@
 // field restricted to a face is bilinear, and bilinear again over any finer aligned lattice), as
 // long as no invalid probe drops out of a blend on either side.
 //
+// Or (AdaptiveCriteria::transitions) each coarse cell left at level 0 that a finer brick touches
+// becomes a transition: a level-1 brick that is not baked, whose probes on a finer brick are that
+// brick's and the others the coarse cell's own interpolation. Also continuous, and the finer
+// bricks keep every probe they baked (stitched, a lone level-1 brick keeps only its 8 inner
+// ones), for the same bake but about twice the probes a runtime holds (tests/bench/adaptive_frontier.cpp, README).
+//
 // Every probe sits on a lattice of spacing cell / (2 · 3^Lmax); a probe shared by bricks is baked
 // once. Each round's new probes are baked as one point list in lattice order with the round's own
 // seed (StreamSeed(seed, round)), so the result is the same for any thread count. Probes inside
@@ -75,6 +81,8 @@ struct AdaptiveProbeSet {
   size_t baked = 0;               // distinct probes the bricks hold
   size_t tests = 0;               // probes baked only as tests (not in any brick)
   size_t stitched = 0;            // face probes given a coarser brick's interpolation
+  size_t transitions = 0;         // level-1 bricks of coarse cells beside finer bricks, interpolated (AdaptiveCriteria::transitions)
+  size_t interpolated = 0;        // distinct probes only transition bricks hold (not baked: cast 0)
   size_t untestedAtMaxLevel = 0;  // bricks at maxLevel (not tested again)
   // Sub-cells refined, by cause: corners partly inside geometry, a surface through it, a test off
   // by more than the target, the coarse grid's second differences (balance rounds not counted).
@@ -104,13 +112,19 @@ enum class AdaptiveTestPoints : uint8_t {
 // `curvature`: at level 0, the coarse grid's own second differences along each axis at the cell's
 // corners, a free estimate of the interpolation error at a cell's middle (a quarter of the
 // error of interpolating a probe from its two neighbours, for a smooth field).
-// `balance`: the face probes of a finer brick test the coarser brick beside it.
+// `balance`: the face probes of a finer brick test the coarser brick beside it, for at most
+// `balanceRounds` rounds.
+// `transitions`: interpolated level-1 bricks beside finer bricks instead of stitching (above).
+// `testRayFactor`: a test probe's rays against a brick probe's.
 struct AdaptiveCriteria {
   bool surfaces = false;
   AdaptiveTestPoints tests = AdaptiveTestPoints::Centre;
   bool partlyInside = true;
   bool curvature = false;
   bool balance = true;
+  bool transitions = false;
+  int balanceRounds = 1 << 20;
+  int testRayFactor = kAdaptiveTestRayFactor;
 };
 
 // A target of error E (relative, e.g. 0.05) over `coarse`; `onProbeDone` as for BakeProbes.

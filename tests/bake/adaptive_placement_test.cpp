@@ -176,6 +176,47 @@ TEST(AdaptivePlacement, OnlyThePartOfACellAtTheEdgeGoesFiner) {
       }
 }
 
+TEST(AdaptivePlacement, TransitionBricksKeepTheRefinedCellsProbesAndTheFieldContinuous) {
+  // The half-shadowed strip of 1 m cells with AdaptiveCriteria::transitions: the cells beside the
+  // refined one become interpolated level-1 bricks (nothing baked for them), nothing is stitched,
+  // every probe of the refined bricks is its own bake, the field is continuous at every cell
+  // boundary, and the cells 2 m or more from the step stay at level 0.
+  const Lit lit = HalfShadowed();
+  const ProbeSet coarse = ProbeSet::Grid({-4, 1.0, -0.5}, {4, 1.5, 0.5}, {9, 2, 2});
+  AdaptiveCriteria criteria;
+  criteria.transitions = true;
+  const AdaptiveProbeSet a = lit.Bake(coarse, 0.05, 0.15, 256, criteria);
+  const AdaptiveProbeSet stitched = lit.Bake(coarse, 0.05, 0.15, 256);
+  ASSERT_EQ(a.maxLevel, 1);
+  EXPECT_EQ(a.stitched, 0u);
+  EXPECT_GT(stitched.stitched, 0u);
+  EXPECT_GT(a.transitions, 0u);
+  EXPECT_EQ(a.baked, stitched.baked);  // the same cells refine: transitions bake nothing
+  EXPECT_EQ(a.rays, stitched.rays);
+  std::string levels;
+  for (int i = 0; i < 8; ++i) levels += char('0' + a.level[a.IndirectionIndex(i, 0, 0)]);
+  for (int i : {0, 1, 6, 7}) EXPECT_EQ(a.level[a.IndirectionIndex(i, 0, 0)], 0) << i << " " << levels;
+  size_t interpolated = 0;
+  for (const BakedProbe& p : a.probes) interpolated += p.cast == 0;
+  EXPECT_GT(interpolated, 0u);
+  EXPECT_GE(interpolated, a.interpolated);  // bricks repeat the probes of the faces they share
+  // The cells the placement refined (those the stitched set has at level 1) hold only baked probes.
+  for (int i = 0; i < 8; ++i) {
+    const size_t c = a.IndirectionIndex(i, 0, 0);
+    if (stitched.level[c] != 1) continue;
+    ASSERT_EQ(a.level[c], 1);
+    for (int q = 0; q < 64; ++q) EXPECT_GT(a.probes[a.first[c] + q].cast, 0u) << i << " " << q;
+  }
+  for (double x = -3; x <= 3; x += 1)
+    for (double y : {1.1, 1.27, 1.43})
+      for (double z : {-0.4, 0.05, 0.33}) {
+        const ShCoeffs left = SampleAdaptive(a, {x - 1e-7, y, z}), right = SampleAdaptive(a, {x + 1e-7, y, z});
+        for (int i = 0; i < left.count; ++i)
+          for (int ch = 0; ch < 3; ++ch)
+            EXPECT_NEAR(left.c[i][ch], right.c[i][ch], 1e-5 * (1 + std::abs(left.c[0][ch]))) << x << " " << y << " " << z;
+      }
+}
+
 TEST(AdaptivePlacement, SameBytesForAnyThreadCount) {
   const Lit lit = HalfShadowed();
   const ProbeSet coarse = ProbeSet::Grid({-2, 1.0, -0.5}, {2, 1.5, 0.5}, {5, 2, 2});

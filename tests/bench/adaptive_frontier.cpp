@@ -19,7 +19,8 @@
 // within RESOLVED; the grids are baked densest first), the median
 // irradiance noise of the set's probes (1.63 σ, σ their own estimate of L_0's relative noise, as
 // the placement counts it), the bake's seconds and the runtime's bytes (float32 RGB coefficients as
-// stored, shared face probes repeated, and the indirection grid at 8 bytes a cell).
+// stored, shared face probes repeated, and the indirection grid at 8 bytes a cell), and the
+// distinct probes held but not baked (the transition bricks' interpolated probes).
 // CSV on stdout; tests/bench/adaptive_frontier.sh runs it and draws the chart.
 //   build/tests/bench/adaptive_frontier [POINTS [REFERENCE_RAYS [RAYS [EXCLUDE [CLEARANCE [SCENES [RESOLVED]]]]]]]
 // SCENES: "room,flat" (the default), or one of them; RESOLVED 0.15 by default.
@@ -79,6 +80,7 @@ struct AdaptiveRun {
 };
 
 // "surfaces", "centrethirds", "thirds", "centre", "notests", "noinside", "curvature", "nobalance",
+// "balanceN" (at most N balance rounds), "transitions", "testraysN" (test probes at N × the rays),
 // joined by '+' ("0" or "-": the defaults; "1": surfaces, as before).
 AdaptiveCriteria CriteriaFrom(const std::string& words) {
   AdaptiveCriteria c;
@@ -93,6 +95,9 @@ AdaptiveCriteria CriteriaFrom(const std::string& words) {
     else if (w == "noinside") c.partlyInside = false;
     else if (w == "curvature") c.curvature = true;
     else if (w == "nobalance") c.balance = false;
+    else if (w == "transitions") c.transitions = true;
+    else if (w.rfind("balance", 0) == 0 && w.size() > 7) c.balanceRounds = std::atoi(w.c_str() + 7);
+    else if (w.rfind("testrays", 0) == 0 && w.size() > 8) c.testRayFactor = std::atoi(w.c_str() + 8);
     else if (w != "0" && w != "-") {
       std::fprintf(stderr, "adaptive_frontier: unknown criterion '%s' in ADAPTIVE_RUNS\n", w.c_str());
       std::exit(2);
@@ -102,12 +107,15 @@ AdaptiveCriteria CriteriaFrom(const std::string& words) {
   return c;
 }
 
-// The defaults (centre tests) at two targets, the last session's tests (centre and thirds), and the
-// coarse grid's second differences alone.
+// The defaults (centre tests) at three targets, with transition bricks instead of stitching, that
+// without the partly-inside rule and with one balance round, and the coarse grid's second
+// differences alone.
 std::vector<AdaptiveRun> DefaultRuns() {
   return {{0.6, 0.15, 0.15, {}, ""},
           {0.6, 0.15, 0.3, {}, ""},
-          {0.6, 0.15, 0.15, CriteriaFrom("centrethirds"), "centrethirds"},
+          {0.6, 0.15, 0.05, {}, ""},
+          {0.6, 0.15, 0.15, CriteriaFrom("transitions"), "transitions"},
+          {0.6, 0.15, 0.15, CriteriaFrom("transitions+noinside+balance1"), "transitions+noinside+balance1"},
           {0.6, 0.15, 0.15, CriteriaFrom("notests+curvature"), "notests+curvature"}};
 }
 
@@ -175,7 +183,7 @@ int main(int argc, char** argv) {
   const std::vector<AdaptiveRun> runs = RunsFrom(std::getenv("ADAPTIVE_RUNS"));
   std::printf(
       "scene,placement,target,probes_stored,probes_baked,rays,points,median_error,p95_error,worst_error,clear_points,clear_p95_error,"
-      "clear_worst_error,resolved_points,resolved_p95_error,resolved_worst_error,median_noise,seconds,runtime_bytes\n");
+      "clear_worst_error,resolved_points,resolved_p95_error,resolved_worst_error,median_noise,seconds,runtime_bytes,probes_interpolated\n");
   for (Scenario& sc : scenarios) {
     if (only.find(sc.name) == std::string::npos) continue;
     const testing::SkyWorld w(std::move(sc.scene), Environment(Vec3{1.0, 1.1, 1.3}, {0, 0, 0}));
@@ -211,14 +219,18 @@ int main(int argc, char** argv) {
     auto report = [&](const std::string& placement, double target, const AdaptiveProbeSet& a, size_t baked, uint64_t cast, double seconds) {
       std::vector<double> errors, clearErrors, resolvedErrors, noise;
       for (const BakedProbe& p : a.probes)
-        if (p.valid) noise.push_back(1.63 * p.noise);
+        if (p.valid && p.cast > 0) noise.push_back(1.63 * p.noise);
       for (size_t n = 0; n < at.size(); ++n)
         if (kept[n]) {
           errors.push_back(IrradianceRelativeError(SampleAdaptive(a, at[n]), reference[n].sh));
           if (placement == "uniform" && target == densest) resolved[n] = errors.back() <= resolvedError;
-          if (std::getenv("ADAPTIVE_DUMP"))  // per point, to see where the error is
-            std::fprintf(stderr, "point,%s,%g,%.3f,%.3f,%.3f,%.3f,%.4f,%d\n", placement.c_str(), target, at[n].x, at[n].y, at[n].z, distance[n],
-                         errors.back(), int(resolved[n]));
+          if (std::getenv("ADAPTIVE_DUMP")) {  // per point, to see where the error is: also the level of its indirection cell
+            const auto cells = a.IndirectionCells();
+            int c[3];
+            for (int k = 0; k < 3; ++k) c[k] = std::clamp(int((at[n][k] - a.min[k]) / (a.max[k] - a.min[k]) * cells[k]), 0, cells[k] - 1);
+            std::fprintf(stderr, "point,%s,%g,%.3f,%.3f,%.3f,%.3f,%.4f,%d,%d\n", placement.c_str(), target, at[n].x, at[n].y, at[n].z, distance[n],
+                         errors.back(), int(resolved[n]), int(a.level[a.IndirectionIndex(c[0], c[1], c[2])]));
+          }
           if (clear[n]) clearErrors.push_back(errors.back());
           if (resolved[n]) resolvedErrors.push_back(errors.back());
         }
@@ -227,11 +239,16 @@ int main(int argc, char** argv) {
       for (const BakedProbe& p : a.probes) unique.push_back({p.requested.x, p.requested.y, p.requested.z});
       std::sort(unique.begin(), unique.end());
       stored = size_t(std::unique(unique.begin(), unique.end()) - unique.begin());
+      std::vector<std::array<double, 3>> interpolated;  // distinct positions not baked (transition bricks)
+      for (const BakedProbe& p : a.probes)
+        if (p.cast == 0) interpolated.push_back({p.requested.x, p.requested.y, p.requested.z});
+      std::sort(interpolated.begin(), interpolated.end());
+      const size_t notBaked = size_t(std::unique(interpolated.begin(), interpolated.end()) - interpolated.begin());
       const size_t bytes = placement == "uniform" ? stored * size_t(s.coeffs) * 12 : a.probes.size() * size_t(s.coeffs) * 12 + a.level.size() * 8;
-      std::printf("%s,%s,%g,%zu,%zu,%llu,%zu,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%zu,%.4f,%.4f,%.4f,%.2f,%zu\n", sc.name.c_str(), placement.c_str(), target,
-                  stored, baked, (unsigned long long)cast, errors.size(), Quantile(errors, 0.5), Quantile(errors, 0.95), Quantile(errors, 1.0),
-                  clearErrors.size(), Quantile(clearErrors, 0.95), Quantile(clearErrors, 1.0), resolvedErrors.size(), Quantile(resolvedErrors, 0.95),
-                  Quantile(resolvedErrors, 1.0), Quantile(noise, 0.5), seconds, bytes);
+      std::printf("%s,%s,%g,%zu,%zu,%llu,%zu,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%zu,%.4f,%.4f,%.4f,%.2f,%zu,%zu\n", sc.name.c_str(), placement.c_str(),
+                  target, stored, baked, (unsigned long long)cast, errors.size(), Quantile(errors, 0.5), Quantile(errors, 0.95),
+                  Quantile(errors, 1.0), clearErrors.size(), Quantile(clearErrors, 0.95), Quantile(clearErrors, 1.0), resolvedErrors.size(),
+                  Quantile(resolvedErrors, 0.95), Quantile(resolvedErrors, 1.0), Quantile(noise, 0.5), seconds, bytes, notBaked);
       std::fflush(stdout);
     };
     std::sort(sc.uniform.begin(), sc.uniform.end());  // the densest first: it says which points are resolved
@@ -255,9 +272,9 @@ int main(int argc, char** argv) {
       for (int l = 0; l <= a.maxLevel; ++l) std::fprintf(stderr, " %zu", a.bricksAtLevel[l]);
       std::fprintf(stderr,
                    "; worst test error %.3f; %zu probes in bricks, %zu only tests, %zu stitched, %zu indirection cells; sub-cells refined: %zu "
-                   "partly inside, %zu crossed by a surface, %zu by their tests, %zu by curvature\n",
+                   "partly inside, %zu crossed by a surface, %zu by their tests, %zu by curvature; %zu transition bricks, %zu probes interpolated\n",
                    a.worstTestError, a.baked, a.tests, a.stitched, a.level.size(), a.refinedInvalid, a.refinedGeometry, a.refinedError,
-                   a.refinedCurvature);
+                   a.refinedCurvature, a.transitions, a.interpolated);
     }
   }
   return 0;

@@ -3,7 +3,7 @@
 # room and the windowed flat (tests/bench/adaptive_frontier.cpp says what is measured). Writes
 # tests/bench/results/adaptive_frontier.csv and one chart per scene,
 # tests/bench/results/adaptive_frontier_SCENE.svg (worst and 95th-percentile error against the
-# probes a runtime holds, log-log), drawn by plain python3 (no plotting library).
+# probes baked, test probes counted, log-log), drawn by plain python3 (no plotting library).
 # The probes at RAYS rays (4,096), the reference at REFERENCE_RAYS (16,384), the points nearer than
 # EXCLUDE (0.05 m) to a surface left out, the "clear" columns for those CLEARANCE (0.15 m) away.
 # the "resolved" columns for those where the densest uniform grid is within RESOLVED (0.15) itself.
@@ -21,8 +21,8 @@ out = sys.argv[1]
 rows = list(csv.DictReader(open(out + "/adaptive_frontier.csv")))
 for scene in sorted({r["scene"] for r in rows}):
     rs = [r for r in rows if r["scene"] == scene]
-    W, H, L, B, T, R = 760, 460, 70, 50, 30, 20
-    xs = [float(r["probes_stored"]) for r in rs]
+    W, H, L, B, T, R = 940, 460, 70, 50, 30, 20
+    xs = [float(r["probes_baked"]) for r in rs]
     ys = [float(r[k]) for r in rs for k in ("worst_error", "p95_error")]
     x0, x1 = math.log10(min(xs)) - 0.1, math.log10(max(xs)) + 0.1
     y0, y1 = math.log10(max(min(ys), 1e-3)) - 0.1, math.log10(max(ys)) + 0.1
@@ -30,9 +30,9 @@ for scene in sorted({r["scene"] for r in rows}):
     py = lambda y: T + (y1 - math.log10(max(y, 1e-3))) / (y1 - y0) * (H - T - B)
     svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" font-family="sans-serif" font-size="12">',
            f'<rect width="{W}" height="{H}" fill="white"/>',
-           f'<text x="{W/2}" y="18" text-anchor="middle">{scene}: irradiance interpolation error against probes held</text>',
+           f'<text x="{W/2}" y="18" text-anchor="middle">{scene}: irradiance interpolation error against probes baked (tests counted)</text>',
            f'<line x1="{L}" y1="{H-B}" x2="{W-R}" y2="{H-B}" stroke="black"/><line x1="{L}" y1="{T}" x2="{L}" y2="{H-B}" stroke="black"/>',
-           f'<text x="{W/2}" y="{H-12}" text-anchor="middle">probes (log)</text>',
+           f'<text x="{W/2}" y="{H-12}" text-anchor="middle">probes baked (log)</text>',
            f'<text x="16" y="{H/2}" transform="rotate(-90 16 {H/2})" text-anchor="middle">relative error (log)</text>']
     for e in range(math.floor(x0), math.ceil(x1) + 1):
         for m in (1, 2, 5):
@@ -50,14 +50,14 @@ for scene in sorted({r["scene"] for r in rows}):
     for i, p in enumerate(placements):
         styles += [(p, "worst_error", palette[i % 5], ""), (p, "p95_error", palette[i % 5], "4 3")]
     for n, (placement, key, colour, dash) in enumerate(styles):
-        pts = sorted((float(r["probes_stored"]), float(r[key])) for r in rs if r["placement"] == placement)
+        pts = sorted((float(r["probes_baked"]), float(r[key])) for r in rs if r["placement"] == placement)
         if not pts:
             continue
         path = " ".join(f"{px(x):.1f},{py(y):.1f}" for x, y in pts)
         svg.append(f'<polyline points="{path}" fill="none" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/>')
         svg += [f'<circle cx="{px(x):.1f}" cy="{py(y):.1f}" r="3" fill="{colour}"/>' for x, y in pts]
         ly = T + 14 + 16 * n
-        svg.append(f'<line x1="{W-290}" y1="{ly}" x2="{W-260}" y2="{ly}" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/><text x="{W-255}" y="{ly+4}">{placement}, {key.replace("_error", "")}</text>')
+        svg.append(f'<line x1="{W-440}" y1="{ly}" x2="{W-410}" y2="{ly}" stroke="{colour}" stroke-width="2" stroke-dasharray="{dash}"/><text x="{W-405}" y="{ly+4}">{placement}, {key.replace("_error", "")}</text>')
     svg.append("</svg>")
     open(f"{out}/adaptive_frontier_{scene}.svg", "w").write("\n".join(svg) + "\n")
 PY
