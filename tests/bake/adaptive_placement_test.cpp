@@ -220,17 +220,21 @@ TEST(AdaptivePlacement, TransitionBricksKeepTheRefinedCellsProbesAndTheFieldCont
 TEST(AdaptivePlacement, SameBytesForAnyThreadCount) {
   const Lit lit = HalfShadowed();
   const ProbeSet coarse = ProbeSet::Grid({-2, 1.0, -0.5}, {2, 1.5, 0.5}, {5, 2, 2});
-  auto bake = [&](int threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    return lit.Bake(coarse, 0.05, 0.15, 64);
-  };
-  const AdaptiveProbeSet one = bake(1), two = bake(2);
-  ASSERT_EQ(one.probes.size(), two.probes.size());
-  EXPECT_EQ(one.level, two.level);
-  EXPECT_EQ(one.first, two.first);
-  for (size_t p = 0; p < one.probes.size(); ++p) {
-    EXPECT_EQ(std::memcmp(one.probes[p].sh.c.data(), two.probes[p].sh.c.data(), sizeof(one.probes[p].sh.c)), 0) << p;
-    EXPECT_EQ(one.probes[p].position, two.probes[p].position) << p;
+  AdaptiveCriteria transitions;
+  transitions.transitions = true;
+  for (const AdaptiveCriteria& criteria : {AdaptiveCriteria{}, transitions}) {
+    auto bake = [&](int threads) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      return lit.Bake(coarse, 0.05, 0.15, 64, criteria);
+    };
+    const AdaptiveProbeSet one = bake(1), two = bake(2);
+    ASSERT_EQ(one.probes.size(), two.probes.size());
+    EXPECT_EQ(one.level, two.level);
+    EXPECT_EQ(one.first, two.first);
+    for (size_t p = 0; p < one.probes.size(); ++p) {
+      EXPECT_EQ(std::memcmp(one.probes[p].sh.c.data(), two.probes[p].sh.c.data(), sizeof(one.probes[p].sh.c)), 0) << p;
+      EXPECT_EQ(one.probes[p].position, two.probes[p].position) << p;
+    }
   }
 }
 
