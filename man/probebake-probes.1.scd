@@ -87,7 +87,10 @@ find off by more than *--error* refines too, round after round until none does. 
 samples the set with one indirection fetch: an
 indirection grid at the finest level used names, per cell, the finest brick over it. Where a brick
 meets a coarser one, its face probes take the coarser brick's interpolation (counted as
-_stitched_), so the lighting is continuous across level changes. Probes inside geometry are not
+_stitched_), so the lighting is continuous across level changes. (The library can instead make
+each coarse cell beside a finer brick an interpolated level-1 brick that is not baked, so the finer
+brick keeps all its baked probes; for the same bake the runtime then holds about twice the
+probes, so *probes* stitches.) Probes inside geometry are not
 relocated: the sampler weighs them out. The placement is deterministic: each round's new probes
 are baked in lattice order with the round's own seed, so the same bytes for any *--threads*. It
 is reported on stderr (and in *--json* as *adaptive*): the bricks at each level, the worst error a

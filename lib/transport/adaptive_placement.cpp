@@ -313,8 +313,8 @@ class Placement {
   }
 
   // Each coarse cell left at level 0 that a finer brick touches (by a face, an edge or a corner)
-  // becomes a level-1 brick that is not baked: its probes on a finer brick take that brick's
-  // baked probes, the others the coarse cell's own interpolation. The field is then continuous
+  // becomes a level-1 brick that is not baked: its probes already baked (on a finer brick, its
+  // corners) are those probes, the others the coarse cell's own interpolation. The field is then continuous
   // across the seam (the transition's faces on level-0 cells are their bilinear, its faces on the
   // finer brick are that brick's probes) while the finer brick keeps every probe it baked: a lone
   // refined cell stitched to its coarse neighbours keeps only its 8 interior probes.
@@ -330,16 +330,6 @@ class Placement {
              size_t(out_.cells[0]) * (size_t(origin[1] / lattice_) + size_t(out_.cells[1]) * size_t(origin[2] / lattice_));
     };
     for (size_t r : finer) refined[cellOf(regions_[r].origin)] = 1;
-    // Whether key lies on the closure of a finer region.
-    const auto onFiner = [&](const Key& key) {
-      for (size_t r : finer) {
-        const Region& f = regions_[r];
-        bool inside = true;
-        for (int a = 0; a < 3 && inside; ++a) inside = key[a] >= f.origin[a] && key[a] <= f.origin[a] + Size(f.level);
-        if (inside) return true;
-      }
-      return false;
-    };
     for (size_t c = 0; c < coarseCells; ++c) {
       if (refined[c]) continue;
       const Region& cell = regions_[c];
@@ -356,9 +346,11 @@ class Placement {
     for (size_t c = 0; c < coarseCells; ++c) {
       if (!touched[c]) continue;
       Region t{1, regions_[c].origin, {}, true};
+      // A baked point is a finer brick's probe (every point on a finer brick is one), a coarse
+      // corner (equal to the coarse blend there) or a test inside the cell: its bake is used.
       ForBrick(t, [&](const Key& key) {
-        if (onFiner(key)) {
-          t.brick.push_back(baked_.at(key));
+        if (const auto b = baked_.find(key); b != baked_.end()) {
+          t.brick.push_back(b->second);
           return;
         }
         double at[3];
@@ -549,7 +541,7 @@ class Placement {
       if (!named[r]) continue;
       firstOf_[r] = uint32_t(out_.probes.size());
       out_.probes.insert(out_.probes.end(), regions_[r].brick.begin(), regions_[r].brick.end());
-      ForBrick(regions_[r], [&](const Key& k) { (regions_[r].transition ? interpolated : held).insert(k); });
+      ForBrick(regions_[r], [&](const Key& k) { (regions_[r].transition && !baked_.count(k) ? interpolated : held).insert(k); });
       ++out_.bricksAtLevel[regions_[r].level];
       out_.transitions += regions_[r].transition;
       out_.untestedAtMaxLevel += regions_[r].level == out_.maxLevel;
@@ -560,7 +552,6 @@ class Placement {
     }
     out_.baked = held.size();
     out_.tests = baked_.size() - held.size();
-    for (const Key& k : held) interpolated.erase(k);
     out_.interpolated = interpolated.size();
   }
 

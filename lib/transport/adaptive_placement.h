@@ -82,7 +82,7 @@ struct AdaptiveProbeSet {
   size_t tests = 0;               // probes baked only as tests (not in any brick)
   size_t stitched = 0;            // face probes given a coarser brick's interpolation
   size_t transitions = 0;         // level-1 bricks of coarse cells beside finer bricks, interpolated (AdaptiveCriteria::transitions)
-  size_t interpolated = 0;        // distinct probes only transition bricks hold (not baked: cast 0)
+  size_t interpolated = 0;        // distinct probes of transition bricks not baked (cast 0)
   size_t untestedAtMaxLevel = 0;  // bricks at maxLevel (not tested again)
   // Sub-cells refined, by cause: corners partly inside geometry, a surface through it, a test off
   // by more than the target, the coarse grid's second differences (balance rounds not counted).
