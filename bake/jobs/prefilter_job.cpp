@@ -186,7 +186,8 @@ ChainShape ChooseChainShape(const PrefilterSpec& spec, const EnvMap& map, Prefil
 std::vector<EnvMap> BuildChain(const EnvMap& map, const PrefilterOptions& options, bool reference) {
   if (!reference) return PrefilterChain(map, options);
   PrefilterOptions base = options;
-  base.levels = 1;  // level 0 only: the reference convolves it
+  base.levels = 1;                              // level 0 only: the reference convolves it
+  base.tolerance = kDefaultPrefilterTolerance;  // and it is exact (a coarse tolerance would make it the fast conversion)
   return PrefilterChainReference(PrefilterChain(map, base)[0], options);
 }
 

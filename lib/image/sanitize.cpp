@@ -66,10 +66,11 @@ NonFiniteCounts SanitizeTexels(std::vector<Image>& images, const std::string& na
         break;
     }
   }
-  for (Image& image : images) {
-    if (negative == NegativePolicy::Zero) ReplaceBadTexels(image);
-    else ReplaceNonFiniteTexels(image);
-  }
+  // (A second pass over every texel only when there is something to replace: most maps are clean.)
+  if (negative == NegativePolicy::Zero && (bad.nan || bad.inf || bad.negative))
+    for (Image& image : images) ReplaceBadTexels(image);
+  else if (negative != NegativePolicy::Zero && (bad.nan || bad.inf))
+    for (Image& image : images) ReplaceNonFiniteTexels(image);
   return bad;
 }
 

@@ -115,7 +115,9 @@ std::vector<EnvMap> SampledChain(EnvMap base, int levels, const PrefilterOptions
 std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions& o) {
   PROBEBAKE_CHECK(o.size >= 1 && o.samples >= 0 && o.tolerance > 0.0, "prefilter: size, samples and tolerance must be positive");
   const int levels = o.levels > 0 ? o.levels : DefaultLevelCount(o.size);
-  EnvMap base = Resample(source, Layout::Cube, o.size, o.size);
+  ResampleOptions baseQuality;
+  if (o.samples == 0 && o.tolerance >= kFastBaseTolerance) baseQuality.quality = ResampleQuality::Fast;
+  EnvMap base = Resample(source, Layout::Cube, o.size, o.size, baseQuality);
   if (o.samples > 0) return SampledChain(std::move(base), levels, o);
   std::vector<EnvMap> chain(1);  // level 0 is the base, moved in once nothing reads it
   {

@@ -22,6 +22,11 @@ namespace probebake {
 // map's mean radiance. This keeps every level of the corpus within 1% relative RMS of the exact
 // convolution (tests/prefilter/prefilter_corpus_test.cpp).
 inline constexpr double kDefaultPrefilterTolerance = 0.004;
+// From this tolerance up, level 0 is the fast conversion (ResampleQuality::Fast: bilinear taps,
+// not the exact footprint mean; 1–14% relative RMS at the default size), so that the coarse
+// settings are fast as a whole: the exact level 0 was nine tenths of such a run's time.
+// Every level above 0 is still the convolution of that level 0.
+inline constexpr double kFastBaseTolerance = 0.1;
 
 struct PrefilterOptions {
   LobeModel model = LobeModel::Ggx;
@@ -36,7 +41,8 @@ struct PrefilterOptions {
 // changes the result no further.
 int DefaultLevelCount(int size);
 
-// The chain, level 0 first; `source` is any layout.
+// The chain, level 0 first; `source` is any layout. Level 0 is the exact footprint mean, or the
+// fast conversion with `samples` = 0 and `tolerance` ≥ kFastBaseTolerance.
 std::vector<EnvMap> PrefilterChain(const EnvMap& source, const PrefilterOptions& options);
 
 // The exact convolution of every level: Σ_T L_T w(n, d_T) Ω_T / Σ_T w Ω_T over every texel of the

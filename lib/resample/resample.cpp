@@ -131,13 +131,131 @@ int TapsPerSide(double rho) {
   return std::max(1, capped - down >= 0.5 ? down + 1 : down);  // lround of a number ≥ 0: halves away from 0
 }
 
-// BilinearTapMean of cube texel (face, i, j) over a lat-long source for k > 1, the node loop
-// with the layouts' lookups written out (the same nodes, weights and arithmetic: the same bits; a
-// cube node's weight is never 0): where a ±Y face's texel covers many polar rows, its k² nodes
-// took the conversion's time through two dispatched calls and a conversion to Rgba each.
-void CubeTapMeanOverLatLong(const EnvSampler& sampler, int n, int face, int i, int j, int k, float* texel) {
+// Box means of a lat-long in longitude only, for the fast conversion's polar texels: level L has
+// W / 2^L columns, each the mean of 2^L adjacent texels of its row (one θ, so every row keeps its
+// energy exactly), level 0 the map itself. Near a pole a lat-long texel is far narrower than tall
+// (its width is sin θ times its height, for W = 2H), so a cube texel there covers a few rows but
+// hundreds of columns: read from a level whose texels are still narrower than the cube texel, it
+// needs a few taps where the map itself needed k² ≈ ρ, two arctangents each (issue 14: those taps
+// were 63% of a conversion's time). A level is kept only for the polar rows whose texels read it,
+// plus the rows their taps reach (two caps of rows per level: a whole level costs more to fault in
+// than the taps it saves). Levels stop at 8 columns, or where a level's width would be odd.
+class PolarLongitudeLevels {
+ public:
+  // A texel reads level L where its lat-long texels, 2^L wide, stay within this fraction of its own
+  // size (or of a row's height, if smaller). A half kept the corpus' error about where the taps on
+  // the map itself had it (ResampleFast.CorpusNearTheExactMean: esplanade 0.082 → 0.093 at 128²,
+  // 0.021 → 0.007 at 16²), and the conversion as fast as cmft's; the whole size took 12% fewer
+  // instructions but blurred suns near the zenith (esplanade 0.14, bridge 0.063 → 0.11).
+  static constexpr double kWidthOfTexel = 0.5;
+
+  PolarLongitudeLevels(const EnvSampler& sampler, int cubeSize) : sampler_(sampler) {
+    const Image& map = sampler.Map().faces[0];
+    const int w = map.Width(), h = map.Height();
+    const double rowHeight = kPi / h, columnWidth = kTwoPi / w;
+    int width = w;
+    while (width % 4 == 0 && width / 2 >= 8) {
+      const int level = int(caps_.size()) + 1;
+      // Texels read this level where sin θ ≤ bound at their centre (LevelFor); their taps reach
+      // ≤ √2/n farther in angle (half a ±Y texel's diagonal), and a bilinear tap one row below.
+      const double bound = kWidthOfTexel * rowHeight / (double(1 << level) * columnWidth);
+      int rows = bound >= 1.0 ? h : int(std::ceil((std::asin(bound) + 1.5 / cubeSize) / rowHeight)) + 2;
+      if (!caps_.empty()) rows = std::min(rows, caps_.back().rows);
+      if (2 * rows >= h) rows = h;  // the caps would meet: one cap, the whole level
+      // The centres whose taps stay inside the caps (by construction those of sin θ ≤ bound, unless a
+      // finer level's caps cut the rows): LevelFor holds texels beyond it to a finer level.
+      const double reach = (rows - 2) * rowHeight - 1.5 / cubeSize;
+      const double sinLimit = rows == h ? 2.0 : reach <= 0.0 ? -1.0 : std::sin(std::min(reach, 0.5 * kPi));
+      Cap cap{width / 2, rows, bound, sinLimit, Image(width / 2, rows), Image(width / 2, rows == h ? 0 : rows)};
+      for (int r = 0; r < rows; ++r) {
+        for (const bool bottom : {false, true}) {
+          if (bottom && rows == h) break;
+          const int j = bottom ? h - rows + r : r;
+          const float* in = caps_.empty() ? map.Texel(0, j) : Row(int(caps_.size()), j);
+          float* out = (bottom ? cap.bottom : cap.top).Texel(0, r);
+          for (int i = 0; i < cap.width; ++i, in += 8, out += 4) {
+            for (int c = 0; c < 3; ++c) out[c] = 0.5f * (in[c] + in[c + 4]);
+            out[3] = 1.0f;
+          }
+        }
+      }
+      caps_.push_back(std::move(cap));
+      width /= 2;
+    }
+  }
+
+  // The level a texel of solid angle `omega` whose centre is at sin θ reads.
+  int LevelFor(double sinTheta, double omega) const {
+    if (caps_.empty() || sinTheta > caps_[0].bound) return 0;  // most texels: far from the poles
+    const Image& map = sampler_.Map().faces[0];
+    const double width0 = (kTwoPi / map.Width()) * sinTheta, target = kWidthOfTexel * std::min(kPi / map.Height(), std::sqrt(omega));
+    int level = 0;
+    for (double width = 2.0 * width0; level < int(caps_.size()) && width <= target && sinTheta <= caps_[size_t(level)].sinLimit; width *= 2.0)
+      ++level;
+    return level;
+  }
+  int Width(int level) const { return level == 0 ? sampler_.Map().Width() : caps_[size_t(level - 1)].width; }
+
+  // The bilinear lookup of a level at lat-long coordinates (u, v) in [0, 1]: level 0 the sampler's
+  // (the same bits as before the levels), the others with columns wrapped and the row across a pole half a turn away, as the sampler's border
+  // has them.
+  __m128 Bilinear(int level, double u, double v) const {
+    if (level > 0) return LevelBilinear(level, u, v);
+    const int w = sampler_.Map().Width(), h = sampler_.Map().Height();
+    const double x = u * w, y = v * h;
+    // Inside the map: no clamps, no border (GCC leaves BilinearRgba out of line here).
+    return x >= 0.5 && x < w - 0.5 && y >= 0.5 && y < h - 0.5 ? sampler_.BilinearRgbaInterior(0, x, y) : sampler_.BilinearRgba(TexelPoint{0, x, y});
+  }
+  // Whether any texel centred at sin θ above this reads a level (the side faces' fast path: none).
+  double LevelsBelowSinTheta() const { return caps_.empty() ? -1.0 : std::min(caps_[0].sinLimit, caps_[0].bound); }
+
+ private:
+  __m128 LevelBilinear(int level, double u, double v) const {
+    const int h = sampler_.Map().Height();
+    const int w = caps_[size_t(level - 1)].width;
+    const double px = std::clamp(u * w - 0.5, -1.0, double(w)), py = std::clamp(v * h - 0.5, -1.0, double(h));
+    const int x0 = int(px + 1.0) - 1, y0 = int(py + 1.0) - 1;  // floor: px, py ≥ −1
+    const float fx = float(px - x0), fy = float(py - y0);
+    const __m128 a = _mm_loadu_ps(Texel(level, x0, y0)), b = _mm_loadu_ps(Texel(level, x0 + 1, y0));
+    const __m128 c = _mm_loadu_ps(Texel(level, x0, y0 + 1)), d = _mm_loadu_ps(Texel(level, x0 + 1, y0 + 1));
+    const __m128 vx = _mm_set1_ps(fx), vy = _mm_set1_ps(fy);
+    const __m128 top = _mm_add_ps(a, _mm_mul_ps(vx, _mm_sub_ps(b, a)));
+    const __m128 bottom = _mm_add_ps(c, _mm_mul_ps(vx, _mm_sub_ps(d, c)));
+    return _mm_add_ps(top, _mm_mul_ps(vy, _mm_sub_ps(bottom, top)));
+  }
+
+  struct Cap {
+    int width, rows;
+    double bound;       // sin θ of the centres whose texels are narrow enough to read this level
+    double sinLimit;    // LevelFor's: the largest sin θ of a texel centre whose taps the caps hold
+    Image top, bottom;  // rows 0 … rows − 1, and H − rows … H − 1 (none when top holds every row)
+  };
+  // Row j of level L ≥ 1 (which the caps hold: the bound above guarantees it).
+  const float* Row(int level, int j) const {
+    const Cap& cap = caps_[size_t(level - 1)];
+    return j < cap.rows ? cap.top.Texel(0, j) : cap.bottom.Texel(0, j - (sampler_.Map().Height() - cap.rows));
+  }
+  // Texel (x, y) of level L ≥ 1 for x in [−1, W_L] and y in [−1, H]: columns wrap; the row above
+  // the top (below the bottom) is the first (last) row half a turn away.
+  const float* Texel(int level, int x, int y) const {
+    const int w = caps_[size_t(level - 1)].width, h = sampler_.Map().Height();
+    if (y < 0 || y >= h) {
+      y = y < 0 ? 0 : h - 1;
+      x += w / 2;
+    }
+    x = x < 0 ? x + w : x >= w ? x - w : x;
+    return Row(level, y) + size_t(x) * 4;
+  }
+
+  const EnvSampler& sampler_;
+  std::vector<Cap> caps_;  // levels 1, 2, …
+};
+
+// BilinearTapMean of cube texel (face, i, j) over a lat-long source for k > 1, read from one level
+// of PolarLongitudeLevels (level 0: the map), the node loop with the layouts' lookups written out
+// (the same nodes, weights and arithmetic: the same bits; a cube node's weight is never 0).
+void CubeTapMeanOverLatLong(const PolarLongitudeLevels& levels, int level, int n, int face, int i, int j, int k, float* texel) {
   constexpr double kInvTwoPi = 1.0 / kTwoPi, kOneOverPi = 1.0 / kPi;  // DirectionToLatLong's
-  const int sw = sampler.Map().Width(), sh = sampler.Map().Height();
   double sum[3] = {0, 0, 0}, weight = 0.0;
   for (int b = 0; b < k; ++b) {
     const double y = j + (b + 0.5) / k;
@@ -148,7 +266,7 @@ void CubeTapMeanOverLatLong(const EnvSampler& sampler, int n, int face, int i, i
       const double u = 0.5 + FastAtan2(d.z, d.x) * kInvTwoPi;
       const double v = FastAtan2(std::sqrt(d.x * d.x + d.z * d.z), d.y) * kOneOverPi;
       alignas(16) float t[4];
-      _mm_store_ps(t, sampler.BilinearRgba(TexelPoint{0, u * sw, v * sh}));
+      _mm_store_ps(t, levels.Bilinear(level, u, v));
       sum[0] += w * t[0];
       sum[1] += w * t[1];
       sum[2] += w * t[2];
@@ -158,8 +276,9 @@ void CubeTapMeanOverLatLong(const EnvSampler& sampler, int n, int face, int i, i
   for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / weight);
 }
 
-// ResampleByTaps from a lat-long to a cube, the default conversion: the same taps and the same
-// arithmetic as the general loop below (the same bits), without its per-texel layout dispatch, and
+// ResampleByTaps from a lat-long to a cube, the default conversion: k × k bilinear taps a texel,
+// k = round(√ρ) against the texels of the level it reads (PolarLongitudeLevels: the map itself but
+// within a few degrees of the poles), without the general loop's per-texel layout dispatch, and
 // with what depends on a side face's column alone (the longitude, the horizontal length of the
 // direction) found once per column, not per texel: a side face's texel then takes one arctangent,
 // not two.
@@ -168,6 +287,7 @@ void LatLongToCubeByTaps(const EnvSampler& sampler, EnvMap& out) {
   const int n = out.Width(), sw = source.Width(), sh = source.Height();
   constexpr double kInvTwoPi = 1.0 / kTwoPi, kOneOverPi = 1.0 / kPi;  // DirectionToLatLong's
   const double texelIn = (kTwoPi / sw) * (kPi / sh);                  // TexelSizeRatio's
+  const PolarLongitudeLevels levels(sampler, n);
   struct Column {
     double u, horizontal;  // lat-long u; √(x² + z²) of the direction
   };
@@ -179,24 +299,45 @@ void LatLongToCubeByTaps(const EnvSampler& sampler, EnvMap& out) {
       columns[size_t(face)].push_back({0.5 + FastAtan2(d.z, d.x) * kInvTwoPi, std::sqrt(d.x * d.x + d.z * d.z)});
     }
   }
+  // Side faces where no texel needs more than one tap nor reads a level, as at the default size:
+  // ρ ≤ (2/n)² / texelIn there (the cube texel's solid angle is at most (2/n)² / (1 + s² + t²)^1.5,
+  // the lat-long's at least texelIn · 1 / √(1 + s² + t²)), and sin θ ≥ 1/√2. Their texels then
+  // take one arctangent and one lookup, the same bits as the loop below.
+  const bool sidesOneTap = (2.0 / n) * (2.0 / n) / texelIn < 2.2 && levels.LevelsBelowSinTheta() < 0.7;
   ForEachMapRow(kCubeFaceCount, n, [&](int face, int j) {
     const std::vector<Column>& column = columns[size_t(face)];
+    if (sidesOneTap && !column.empty()) {
+      const double dy = -(2.0 * ((j + 0.5) / n) - 1.0);  // CubeToDirection's y on a side face
+      for (int i = 0; i < n; ++i) {
+        float* texel = out.faces[size_t(face)].Texel(i, j);
+        const double v = FastAtan2(column[size_t(i)].horizontal, dy) * kOneOverPi;
+        const double x = column[size_t(i)].u * sw, y = v * sh;
+        alignas(16) float t[4];  // inside the map (all but the seam's columns): no clamps, no border
+        _mm_store_ps(t, x >= 0.5 && x < sw - 0.5 && y >= 0.5 && y < sh - 0.5 ? sampler.BilinearRgbaInterior(0, x, y)
+                                                                             : sampler.BilinearRgba(TexelPoint{0, x, y}));
+        texel[0] = t[0], texel[1] = t[1], texel[2] = t[2], texel[3] = 1.0f;
+      }
+      return;
+    }
     for (int i = 0; i < n; ++i) {
       float* texel = out.faces[size_t(face)].Texel(i, j);
       texel[3] = 1.0f;
       const double x = i + 0.5, y = j + 0.5;
       const Vec3 d = CubeToDirection(CubeFace(face), x / n, y / n);
       const double horizontal = column.empty() ? std::sqrt(d.x * d.x + d.z * d.z) : column[size_t(i)].horizontal;
-      const double jacobianIn = texelIn * horizontal / glm::length(d);
-      const double rho = jacobianIn > 0.0 ? CubeJacobian(n, x, y) / jacobianIn : std::numeric_limits<double>::infinity();
-      if (const int k = TapsPerSide(rho); k > 1) {
-        CubeTapMeanOverLatLong(sampler, n, face, i, j, k, texel);
+      const double length = glm::length(d), jacobianOut = CubeJacobian(n, x, y);
+      const int level = levels.LevelFor(horizontal / length, jacobianOut);
+      const double jacobianIn = texelIn * double(1 << level) * horizontal / length;  // level 0: TexelSizeRatio's
+      const double rho = jacobianIn > 0.0 ? jacobianOut / jacobianIn : std::numeric_limits<double>::infinity();
+      if (const int k = rho < 2.25 ? 1 : TapsPerSide(rho); k > 1) {  // √ρ < 1.5 rounds to 1: no square root
+        CubeTapMeanOverLatLong(levels, level, n, face, i, j, k, texel);
         continue;
       }
       const double u = column.empty() ? 0.5 + FastAtan2(d.z, d.x) * kInvTwoPi : column[size_t(i)].u;
       const double v = FastAtan2(horizontal, d.y) * kOneOverPi;
-      const Rgba t = sampler.Bilinear(TexelPoint{0, u * sw, v * sh});
-      texel[0] = t.r, texel[1] = t.g, texel[2] = t.b;
+      alignas(16) float t[4];
+      _mm_store_ps(t, levels.Bilinear(level, u, v));
+      texel[0] = t[0], texel[1] = t[1], texel[2] = t[2];
     }
   });
 }

@@ -196,6 +196,10 @@ for n in $names; do
   job convert-cube probebake rgba32f "" "'$pb' convert '$in' -o '$w.cube32.ktx2' --format rgba32f -q" "'$fm' resample '$w.cube32.ktx2' '$in'"
   job convert-cube probebake rgba16f "" "'$pb' convert '$in' -o '$w.cube16.ktx2' -q" "'$fm' resample '$w.cube16.ktx2' '$in'"
   job convert-cube probebake "fast rgba32f" "" "'$pb' convert '$in' -o '$w.cubefast.ktx2' --format rgba32f --quality fast -q" "'$fm' resample '$w.cubefast.ktx2' '$in'"
+  # the same from an uncompressed float DDS lat-long (what cmft reads costs it far less to decode
+  # than our ZIP float EXR: from the same kind of file the reading costs compare alike)
+  "$pb" convert "$in" --to latlong --format rgba32f -o "$w.ll.dds" -q
+  job convert-cube probebake "fast rgba32f dds" "" "'$pb' convert '$w.ll.dds' -o '$w.cubefastd.ktx2' --format rgba32f --quality fast -q" "'$fm' resample '$w.cubefastd.ktx2' '$in'"
   [ -n "$old" ] && job convert-cube probebake-old rgba32f "" "'$old' convert '$in' -o '$w.cubeold.ktx2' --format rgba32f -q" "'$fm' resample '$w.cubeold.ktx2' '$in'"
   [ -n "$cmgen" ] && job convert-cube cmgen extract "" "'$cmgen' --size=$cube --extract='$w.cmgen_x' -f exr -q '$w.cmgen.exr'" \
     "cd '$w.cmgen_x/$n.cmgen' && for f in px nx py ny pz nz; do ln -sf \$f.exr face_\$f.exr; done && '$fm' resample face_px.exr '$in'"
@@ -203,6 +207,9 @@ for n in $names; do
     "'$fm' resample '$w.cmft_cube.dds' '$in'"
   job convert-latlong probebake float "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format float -o '$w.back.exr' -q" "'$fm' resample '$w.back.exr' '$w.cube32.ktx2'"
   job convert-latlong probebake "fast float" "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format float --quality fast -o '$w.backfast.exr' -q" "'$fm' resample '$w.backfast.exr' '$w.cube32.ktx2'"
+  # the same writing an uncompressed float DDS (our float EXR is ZIP-compressed: deflate is most of
+  # the fast job's time; cmft's .hdr is run-length coded)
+  job convert-latlong probebake "fast rgba32f dds" "" "'$pb' convert '$w.cube32.ktx2' --to latlong --size $size --format rgba32f --quality fast -o '$w.backfast.dds' -q" "'$fm' resample '$w.backfast.dds' '$w.cube32.ktx2'"
   # cmft's cube -> lat-long from the same exact cube (as a DX10 DDS, which it reads), its lat-long
   # (4 faces × 2 faces, cmft's frame) mirrored back into ours; neither peer writes a mirror ball
   if [ -n "$cmft" ]; then

@@ -13,7 +13,8 @@ FRONTIER_MODE=tiny sh "$here/tests/bench/frontier.sh" "$build" "$work/out" > "$w
 csv=$work/out/frontier.csv
 fail() { echo "frontier_check: $*" >&2; cat "$csv" >&2; exit 1; }
 # method setting rows: a chain of 16² has 3 levels (16, 8, 4)
-for want in "convert-cube rgba32f 1" "convert-cube rgba16f 1" "convert-cube fast rgba32f 1" "convert-latlong float 1" "convert-latlong fast float 1" "convert-mirrorball float 1" \
+for want in "convert-cube rgba32f 1" "convert-cube rgba16f 1" "convert-cube fast rgba32f 1" "convert-cube fast rgba32f dds 1" "convert-latlong float 1" "convert-latlong fast float 1" \
+            "convert-latlong fast rgba32f dds 1" "convert-mirrorball float 1" \
             "sh9 default 1" "sh16 default 1" "prefilter-ggx default 3" "prefilter-ggx --samples 32 3" \
             "prefilter-phong default 3" "prefilter-phong --samples 32 3" "irradiance sh 1" "irradiance brute 1" \
             "stability-ringing-puresun 9 coeffs window none 1" "stability-ringing-grazing 16 coeffs window auto 1" \
@@ -37,6 +38,7 @@ bound() {  # method setting bound
 bound convert-cube rgba32f 1e-5
 bound convert-cube rgba16f 1e-3
 bound convert-cube "fast rgba32f" 0.25  # taps, not exact: 1–14% on the frontier's maps
+bound convert-cube "fast rgba32f dds" 0.25
 bound sh9 default 5e-3
 bound sh16 default 5e-3
 bound prefilter-ggx default 0.01

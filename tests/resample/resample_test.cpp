@@ -237,5 +237,39 @@ TEST(ResampleFast, CorpusNearTheExactMean) {
   EXPECT_EQ(std::memcmp(one.faces[0].Data(), two.faces[0].Data(), one.faces[0].TexelCount() * 4 * sizeof(float)), 0);
 }
 
+// Near the poles a cube texel covers one or two lat-long rows but many columns: the fast taps
+// read the longitude-averaged levels there (LongitudeLevels in resample.cpp). Columns alternating
+// between 0 and 2 (every row's mean 1, the exact footprint mean about 1 there) give 1 within
+// rounding in every ±Y texel within ~6° of a pole (sin θ < 0.1, where every texel reads a level);
+// taps on the map itself, k² of them across hundreds of columns, alias such stripes (off by up to
+// 0.59 at 256², 0.05 at 64², measured with the levels turned off). (Farther out a texel is about a source texel's size and one bilinear tap
+// cannot average two columns: any tap filter aliases there.)
+TEST(ResampleFast, PolarColumnsAveragedNotAliased) {
+  EnvMap stripes = MakeEnvMap(Layout::LatLong, 1024, 512);
+  for (int j = 0; j < 512; ++j)
+    for (int i = 0; i < 1024; ++i) {
+      float* t = stripes.faces[0].Texel(i, j);
+      t[0] = t[1] = t[2] = (i % 2 == 0) ? 2.0f : 0.0f;
+    }
+  ResampleOptions fast;
+  fast.quality = ResampleQuality::Fast;
+  for (const int size : {256, 64}) {
+    const EnvMap cube = Resample(stripes, Layout::Cube, size, size, fast);
+    double worst = 0.0;
+    int texels = 0;
+    for (const CubeFace face : {CubeFace::PosY, CubeFace::NegY})
+      for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+          const Vec3 d = glm::normalize(CubeToDirection(face, (i + 0.5) / size, (j + 0.5) / size));
+          if (std::sqrt(d.x * d.x + d.z * d.z) >= 0.1) continue;
+          worst = std::max(worst, std::abs(cube.faces[size_t(face)].Texel(i, j)[0] - 1.0));
+          ++texels;
+        }
+    std::printf("[figure] alternating columns -> fast cube %d: worst |texel - 1| over the %d polar texels %.2e\n", size, texels, worst);
+    EXPECT_GT(texels, 0);
+    EXPECT_LT(worst, 1e-4) << size;
+  }
+}
+
 }  // namespace
 }  // namespace probebake
