@@ -62,6 +62,8 @@ pkg_check_modules(STB REQUIRED stb)
 # /usr/include/opencv4 (../shared/NOTES.md). OpenColorIO likewise: Debian's CMake config is broken.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
+# libdeflate inflates the ZIP chunks of EXR files (formats/exr_file.cpp): about 3x zlib's speed.
+pkg_check_modules(DEFLATE REQUIRED libdeflate)
 
 # ---- lib/ and formats/: two libraries, each with the readers and writers of its own files ------
 # probebake::maths   lib/{core,image,sphere,resample,sh,prefilter}: layouts, resampling, SH,
@@ -107,7 +109,7 @@ list(TRANSFORM PROBEBAKE_BAKER_FORMATS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DI
 list(TRANSFORM PROBEBAKE_BAKER_FORMATS_SOURCES APPEND .cpp)
 list(REMOVE_ITEM PROBEBAKE_FORMATS_SOURCES ${PROBEBAKE_BAKER_FORMATS_SOURCES})
 add_library(probebake_formats STATIC ${PROBEBAKE_FORMATS_SOURCES})
-target_link_libraries(probebake_formats PUBLIC probebake_maths PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore
+target_link_libraries(probebake_formats PUBLIC probebake_maths PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore ${DEFLATE_LINK_LIBRARIES}
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:probebake_warnings>)
 target_compile_definitions(probebake_formats PRIVATE
   PROBEBAKE_OIIO_PLUGIN_FILE="lib${PROBEBAKE_OIIO_PLUGIN_NAME}.so"

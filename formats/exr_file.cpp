@@ -10,6 +10,7 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/openexr.h>
+#include <libdeflate.h>
 
 #include <algorithm>
 #include <array>
@@ -17,8 +18,10 @@
 #include <filesystem>
 #include <optional>
 #include <string_view>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "probebake/core/error.h"
 #include "probebake/formats/input_limits.h"
@@ -205,6 +208,39 @@ std::optional<exr_pixel_type_t> CoreDecodableRgb(exr_const_context_t context, in
   return type;
 }
 
+// The core's decompression of a ZIP / ZIPS chunk, with libdeflate's inflate instead of zlib's
+// (zlib's inflate and its checksum were half of reading a ZIP float EXR, more than cmft's whole
+// conversion; libdeflate takes about a third of its time on these files): the zlib stream into a
+// scratch buffer of the chunk's exact unpacked size, its checksum checked, then the byte
+// predictor undone and the two halves interleaved as OpenEXR's undo_zip does. A chunk stored as is
+// (packed size = unpacked size) never comes here: the core's own routine takes it.
+exr_result_t InflateZipChunk(exr_decode_pipeline_t* decode) {
+  struct Inflater {
+    libdeflate_decompressor* d = libdeflate_alloc_decompressor();
+    std::vector<uint8_t> scratch;
+    ~Inflater() { libdeflate_free_decompressor(d); }
+  };
+  thread_local Inflater inflater;
+  if (!inflater.d) return EXR_ERR_OUT_OF_MEMORY;
+  const size_t size = size_t(decode->chunk.unpacked_size);
+  if (inflater.scratch.size() < size) inflater.scratch.resize(size);
+  uint8_t* const t = inflater.scratch.data();
+  size_t got = 0;
+  if (libdeflate_zlib_decompress(inflater.d, decode->packed_buffer, size_t(decode->chunk.packed_size), t, size, &got) != LIBDEFLATE_SUCCESS ||
+      got != size)
+    return EXR_ERR_CORRUPT_CHUNK;
+  if (size == 0) return EXR_ERR_SUCCESS;
+  // One pass: byte k of the predicted stream is t[0] + Σ (t[m] − 128), modulo 256, and goes to
+  // out[2k] in its first half (the even bytes), to out[2(k − half) + 1] in the second.
+  uint8_t* out = static_cast<uint8_t*>(decode->unpacked_buffer);
+  const size_t half = (size + 1) / 2;
+  uint8_t value = t[0];
+  out[0] = value;
+  for (size_t k = 1; k < half; ++k) out[2 * k] = value = uint8_t(value + t[k] - 128);
+  for (size_t k = half; k < size; ++k) out[2 * (k - half) + 1] = value = uint8_t(value + t[k] - 128);
+  return EXR_ERR_SUCCESS;
+}
+
 // Decodes every scanline chunk of a CoreDecodableRgb file straight into `image` (RGBA float, A = 1)
 // with the core's decoder, the chunks in parallel: no line buffer and no per-value conversion
 // call, which the C++ reader makes for float channels.
@@ -215,6 +251,9 @@ void DecodeRgbaWithCore(const CoreFile& file, const exr_attr_box2i_t& box, Image
   if (exr_get_scanlines_per_chunk(context, 0, &lines) != EXR_ERR_SUCCESS || exr_get_chunk_count(context, 0, &chunks) != EXR_ERR_SUCCESS || lines < 1)
     throw file.Fail("broken OpenEXR header (" + file.Why(EXR_ERR_FILE_BAD_HEADER) + ")");
   chunks = int32_t(std::min<int64_t>(chunks, (int64_t(h) + lines - 1) / lines));
+  exr_compression_t compression = EXR_COMPRESSION_NONE;
+  exr_get_compression(context, 0, &compression);
+  const bool zip = compression == EXR_COMPRESSION_ZIP || compression == EXR_COMPRESSION_ZIPS;
   const size_t lineBytes = size_t(w) * 4 * sizeof(float);
   uint8_t* const base = reinterpret_cast<uint8_t*>(image.Data());
   // (a chunk is a band of scanlines: one "row" of the loop each)
@@ -247,6 +286,8 @@ void DecodeRgbaWithCore(const CoreFile& file, const exr_attr_box2i_t& box, Image
       channel.user_bytes_per_element = sizeof(float);
     }
     exr_result_t r = exr_decoding_choose_default_routines(context, 0, &decoder);
+    if (r == EXR_ERR_SUCCESS && zip && decoder.decompress_fn && info.packed_size > 0 && info.packed_size != info.unpacked_size)
+      decoder.decompress_fn = &InflateZipChunk;
     if (r == EXR_ERR_SUCCESS) r = exr_decoding_run(context, 0, &decoder);
     if (r != EXR_ERR_SUCCESS) throw file.Fail("the chunk of scanline " + std::to_string(y) + " does not decode (" + file.Why(r) + ")");
     for (size_t t = size_t(firstRow) * w; t < size_t(firstRow + info.height) * w; ++t) image.Data()[4 * t + 3] = 1.0f;

@@ -5,22 +5,36 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "probebake/core/error.h"
+#include "probebake/core/large_buffer.h"
 
 namespace probebake {
 namespace {
 
 // W = ∫ w dω = 2π ∫ w(cos θ) sin θ dθ by the midpoint rule: fine enough for the narrowest lobe of
 // an 8192² chain (its half width spans dozens of steps).
-double TotalWeight(LobeModel model, double alpha) {
-  constexpr int kSteps = 1 << 16;
-  const double h = 0.5 * kPi / kSteps;
-  double sum = 0.0;
-  for (int s = 0; s < kSteps; ++s) {
-    const double theta = (s + 0.5) * h;
-    sum += LobeWeightOfCosine(model, alpha, std::cos(theta)) * std::sin(theta);
+// The steps' cosines and sines are the same for every lobe: found once per process (they were a
+// tenth of a coarse chain's time, found again for every level), the same values, so the same sums.
+constexpr int kTotalWeightSteps = 1 << 16;
+struct TotalWeightSteps {
+  std::vector<double, LargeBufferAllocator<double>> cosine, sine;
+  TotalWeightSteps() : cosine(kTotalWeightSteps), sine(kTotalWeightSteps) {
+    const double h = 0.5 * kPi / kTotalWeightSteps;
+    for (int s = 0; s < kTotalWeightSteps; ++s) {
+      const double theta = (s + 0.5) * h;
+      cosine[size_t(s)] = std::cos(theta);
+      sine[size_t(s)] = std::sin(theta);
+    }
   }
+};
+
+double TotalWeight(LobeModel model, double alpha) {
+  static const TotalWeightSteps steps;  // thread-safe initialisation
+  const double h = 0.5 * kPi / kTotalWeightSteps;
+  double sum = 0.0;
+  for (int s = 0; s < kTotalWeightSteps; ++s) sum += LobeWeightOfCosine(model, alpha, steps.cosine[size_t(s)]) * steps.sine[size_t(s)];
   return kTwoPi * sum * h;
 }
 

@@ -254,9 +254,34 @@ class PolarLongitudeLevels {
 // BilinearTapMean of cube texel (face, i, j) over a lat-long source for k > 1, read from one level
 // of PolarLongitudeLevels (level 0: the map), the node loop with the layouts' lookups written out
 // (the same nodes, weights and arithmetic: the same bits; a cube node's weight is never 0).
+// On a side face a node's longitude and horizontal length depend on its column alone: found once
+// per column of nodes (k, not k², arctangents and square roots; the same values).
 void CubeTapMeanOverLatLong(const PolarLongitudeLevels& levels, int level, int n, int face, int i, int j, int k, float* texel) {
   constexpr double kInvTwoPi = 1.0 / kTwoPi, kOneOverPi = 1.0 / kPi;  // DirectionToLatLong's
   double sum[3] = {0, 0, 0}, weight = 0.0;
+  if (CubeFace(face) != CubeFace::PosY && CubeFace(face) != CubeFace::NegY) {
+    double u[64], horizontal[64];  // k ≤ 64 (TapsPerSide)
+    for (int a = 0; a < k; ++a) {
+      const Vec3 d = CubeToDirection(CubeFace(face), (i + (a + 0.5) / k) / n, 0.5);  // x and z depend on the column only
+      u[a] = 0.5 + FastAtan2(d.z, d.x) * kInvTwoPi;
+      horizontal[a] = std::sqrt(d.x * d.x + d.z * d.z);
+    }
+    for (int b = 0; b < k; ++b) {
+      const double y = j + (b + 0.5) / k;
+      const double dy = -(2.0 * (y / n) - 1.0);  // CubeToDirection's y on a side face
+      for (int a = 0; a < k; ++a) {
+        const double w = CubeJacobian(n, i + (a + 0.5) / k, y);
+        alignas(16) float t[4];
+        _mm_store_ps(t, levels.Bilinear(level, u[a], FastAtan2(horizontal[a], dy) * kOneOverPi));
+        sum[0] += w * t[0];
+        sum[1] += w * t[1];
+        sum[2] += w * t[2];
+        weight += w;
+      }
+    }
+    for (int c = 0; c < 3; ++c) texel[c] = float(sum[c] / weight);
+    return;
+  }
   for (int b = 0; b < k; ++b) {
     const double y = j + (b + 0.5) / k;
     for (int a = 0; a < k; ++a) {

@@ -14,9 +14,12 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
+#include "probebake/core/error.h"
 #include "probebake/formats/exr_file.h"
 
 namespace probebake {
@@ -85,6 +88,55 @@ TEST(ExrRead, EveryKindOfFileGivesTheCppReadersTexels) {
         EXPECT_EQ(std::memcmp(got.image.Data(), expected.data(), expected.size() * sizeof(float)), 0) << what;
         std::filesystem::remove(path);
       }
+}
+
+// ZIP chunks are inflated by libdeflate (formats/exr_file.cpp), not by the core's zlib: a chunk whose
+// deflate stream or checksum is damaged must still fail with the file's name and the scanline, not
+// decode to garbage. A byte of the last chunk's data (at the file's end) is flipped at three
+// places in turn: the deflate stream breaks, or its checksum no longer matches.
+TEST(ExrRead, DamagedZipChunkFailsNamingTheFile) {
+  const std::string path = ::testing::TempDir() + "/exr_read_damaged_zip.exr";
+  {
+    // smooth texels, so that every chunk is deflated (the writer stores a chunk that deflate does
+    // not shrink as it is, as WriteTestExr's mostly are)
+    const int w = 64, h = 48;
+    Imf::Header header(w, h);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    std::vector<float> texels(size_t(w) * h * 4);
+    for (size_t t = 0; t < texels.size(); ++t) texels[t] = float(t / 4 / w) * 0.25f;
+    Imf::FrameBuffer fb;
+    const char* names[3] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c) {
+      header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+      fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(texels.data() + c), 4 * sizeof(float), 4 * sizeof(float) * size_t(w)));
+    }
+    Imf::OutputFile file(path.c_str(), header);
+    file.setFrameBuffer(fb);
+    file.writePixels(h);
+  }
+  ASSERT_EQ(ReadExr(path).image.Texel(5, 47)[1], 47 * 0.25f);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  for (const size_t back : {size_t(3), size_t(10), size_t(20)}) {
+    std::string damaged = bytes;
+    damaged[damaged.size() - back] = char(damaged[damaged.size() - back] ^ 0x5a);
+    {
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      out << damaged;
+    }
+    try {
+      ReadExr(path);
+      ADD_FAILURE() << "a damaged chunk read without an error (byte " << back << " from the end)";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("exr_read_damaged_zip.exr"), std::string::npos) << what;
+      EXPECT_NE(what.find("scanline"), std::string::npos) << what;
+    }
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace
