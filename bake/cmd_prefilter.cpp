@@ -112,7 +112,9 @@ Command RegisterPrefilter(CLI::App& app) {
   sub->add_option("--error", f->error, "The target of --size auto and --levels auto, relative RMS (default 0.01)")->check(Between(1e-6, 0.999));
   sub->add_option("--samples", f->samples, "Sum N filtered importance samples per texel instead of the convolution (0: the convolution)")
       ->capture_default_str();
-  sub->add_option("--tolerance", f->tolerance, "Error per texel-group of the convolution, as a fraction of the map's mean radiance (larger: faster)")
+  sub->add_option("--tolerance", f->tolerance,
+                  "Error per texel-group of the convolution, as a fraction of the map's mean radiance (larger: faster; from 0.1 up level 0 is the "
+                  "fast conversion)")
       ->capture_default_str();
   sub->add_flag("--reference", f->reference, "Exact convolution over every texel (slow: small sizes, tests)");
   sub->add_flag("--unfiltered", f->unfiltered, "With --samples: plain importance sampling, without filtered importance sampling (shows fireflies)");

@@ -105,7 +105,9 @@ rgba8srgb; optional mips). An unknown extension fails with the list of known one
 	mean of k × k bilinear taps about one input texel apart, one tap where the output texel is at
 	most 2.25× as large as the input's (the default size): no exact footprints, not energy exact
 	(a one-texel sun spreads over its neighbours), for previews and pipelines that trade accuracy
-	for time. On the frontier's maps at the default size its relative RMS against the exact mean is
+	for time. Near the poles of a lat-long input, where a cube texel covers a few rows but hundreds
+	of narrow columns, the taps read copies of those rows averaged over 2, 4, 8, ... columns
+	(each row's energy kept), so that a few taps cover what hundreds would. On the frontier's maps at the default size its relative RMS against the exact mean is
 	1–14% (cmft's own conversion: 10–94%); see the README's "Speed against accuracy" for times.
 
 *--nan* zero|fail

@@ -194,11 +194,10 @@ class PolarLongitudeLevels {
       ++level;
     return level;
   }
-  int Width(int level) const { return level == 0 ? sampler_.Map().Width() : caps_[size_t(level - 1)].width; }
 
   // The bilinear lookup of a level at lat-long coordinates (u, v) in [0, 1]: level 0 the sampler's
-  // (the same bits as before the levels), the others with columns wrapped and the row across a pole half a turn away, as the sampler's border
-  // has them.
+  // (the same bits as before the levels), the others with columns wrapped and the row across a
+  // pole half a turn away, as the sampler's border has them.
   __m128 Bilinear(int level, double u, double v) const {
     if (level > 0) return LevelBilinear(level, u, v);
     const int w = sampler_.Map().Width(), h = sampler_.Map().Height();
@@ -206,8 +205,8 @@ class PolarLongitudeLevels {
     // Inside the map: no clamps, no border (GCC leaves BilinearRgba out of line here).
     return x >= 0.5 && x < w - 0.5 && y >= 0.5 && y < h - 0.5 ? sampler_.BilinearRgbaInterior(0, x, y) : sampler_.BilinearRgba(TexelPoint{0, x, y});
   }
-  // Whether any texel centred at sin θ above this reads a level (the side faces' fast path: none).
-  double LevelsBelowSinTheta() const { return caps_.empty() ? -1.0 : std::min(caps_[0].sinLimit, caps_[0].bound); }
+  // No texel centred at a larger sin θ reads a level (the side faces' fast path: none does).
+  double MaxSinThetaReadingLevels() const { return caps_.empty() ? -1.0 : std::min(caps_[0].sinLimit, caps_[0].bound); }
 
  private:
   __m128 LevelBilinear(int level, double u, double v) const {
@@ -328,7 +327,7 @@ void LatLongToCubeByTaps(const EnvSampler& sampler, EnvMap& out) {
   // ρ ≤ (2/n)² / texelIn there (the cube texel's solid angle is at most (2/n)² / (1 + s² + t²)^1.5,
   // the lat-long's at least texelIn · 1 / √(1 + s² + t²)), and sin θ ≥ 1/√2. Their texels then
   // take one arctangent and one lookup, the same bits as the loop below.
-  const bool sidesOneTap = (2.0 / n) * (2.0 / n) / texelIn < 2.2 && levels.LevelsBelowSinTheta() < 0.7;
+  const bool sidesOneTap = (2.0 / n) * (2.0 / n) / texelIn < 2.2 && levels.MaxSinThetaReadingLevels() < 0.7;
   ForEachMapRow(kCubeFaceCount, n, [&](int face, int j) {
     const std::vector<Column>& column = columns[size_t(face)];
     if (sidesOneTap && !column.empty()) {
