@@ -302,7 +302,7 @@ void CubeTapMeanOverLatLong(const PolarLongitudeLevels& levels, int level, int n
 
 // ResampleByTaps from a lat-long to a cube, the default conversion: k × k bilinear taps a texel,
 // k = round(√ρ) against the texels of the level it reads (PolarLongitudeLevels: the map itself but
-// within a few degrees of the poles), without the general loop's per-texel layout dispatch, and
+// within ~15° of the poles), without the general loop's per-texel layout dispatch, and
 // with what depends on a side face's column alone (the longitude, the horizontal length of the
 // direction) found once per column, not per texel: a side face's texel then takes one arctangent,
 // not two.

@@ -22,9 +22,10 @@ namespace probebake {
 // Exact: as above. Fast: no exact footprints; each output texel is the solid-angle-weighted mean of
 // k × k bilinear taps, k = round(√ρ) (at most 64) with ρ its size over that of the input texels under
 // its centre (so taps are about one input texel apart, and a reduction still averages what it
-// covers), one tap where the output is at most 2.25× as coarse as the input, or finer; within a few
-// degrees of a lat-long's poles against copies of its rows averaged over 2^L columns. Not energy exact: for previews and build
-// pipelines that trade accuracy for time (README "Speed against accuracy").
+// covers), one tap where the output is at most 2.25× as coarse as the input, or finer; within ~15°
+// of a lat-long's poles (a 2:1 map) against copies of its rows averaged over 2^L columns. Not
+// energy exact: for previews and build pipelines that trade accuracy for time (README "Speed
+// against accuracy").
 enum class ResampleQuality { Exact, Fast };
 
 struct ResampleOptions {

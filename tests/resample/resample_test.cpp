@@ -240,7 +240,7 @@ TEST(ResampleFast, CorpusNearTheExactMean) {
 // Near the poles a cube texel covers one or two lat-long rows but many columns: the fast taps
 // read the longitude-averaged levels there (LongitudeLevels in resample.cpp). Columns alternating
 // between 0 and 2 (every row's mean 1, the exact footprint mean about 1 there) give 1 within
-// rounding in every ±Y texel within ~6° of a pole (sin θ < 0.1, where every texel reads a level);
+// rounding in every ±Y texel within ~6° of a pole (sin θ < 0.1: every texel there reads a level);
 // taps on the map itself, k² of them across hundreds of columns, alias such stripes (off by up to
 // 0.59 at 256², 0.05 at 64², measured with the levels turned off). (Farther out a texel is about a source texel's size and one bilinear tap
 // cannot average two columns: any tap filter aliases there.)
