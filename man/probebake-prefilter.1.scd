@@ -60,11 +60,12 @@ into a JSON sidecar _output_.json for DDS.
 	How far a group of texels that counts as one may move a texel of the result, as a fraction
 	of the map's mean radiance (default 0.004; 1e-6 to 1). Larger is faster: 0.02 takes about
 	two thirds of the default's time, at up to 1.6% relative RMS per level on the test corpus (the
-	default: up to 0.7%). From 0.1 up, level 0 is the fast conversion of *probebake convert
-	--quality fast* (bilinear taps, not the exact footprint mean: 1-19% relative RMS on the test
-	corpus at the default size, 0.9% for the courtyard at 128x128 from 1024x512), since the exact conversion was then most of the time; every
-	rougher level is still the convolution of that level 0. 1 gives 5-10% per level on the test
-	maps. *--reference* always starts from the exact level 0.
+	default: up to 0.7%). From 0.1 up, level 0 is the fast conversion that *convert* makes with
+	*--quality fast* (bilinear taps, not the exact footprint mean: 1-19% relative RMS on the test
+	corpus at the default size, 0.9% for the courtyard at 128x128 from 1024x512), since the exact
+	conversion was then most of the time; every rougher level is still the convolution of that
+	level 0. 1 gives 5-10% per level on the test maps. *--reference* always starts from the exact
+	level 0.
 
 *--samples* _n_
 	Sum _n_ filtered importance samples of the lobe per texel instead of the convolution (the
