@@ -388,12 +388,16 @@ void CubeToLatLongByTaps(const EnvSampler& sampler, EnvMap& out) {
       const TexelPoint p{int(a.face), a.s * n, a.t * n};
       const double jacobianIn = CubeJacobian(n, p.x, p.y);
       const double rho = jacobianIn > 0.0 ? jacobianOut / jacobianIn : std::numeric_limits<double>::infinity();
-      if (const int k = TapsPerSide(rho); k > 1) {
+      if (const int k = rho < 2.25 ? 1 : TapsPerSide(rho); k > 1) {  // √ρ < 1.5 rounds to 1: no square root
         BilinearTapMean(sampler, Layout::LatLong, w, h, 0, i, j, k, texel);
         continue;
       }
-      const Rgba t = sampler.Bilinear(p);
-      texel[0] = t.r, texel[1] = t.g, texel[2] = t.b;
+      // Inside the face (all but its outermost half texel): no clamps, no border, and inline
+      // (GCC leaves BilinearRgba out of line here; the same bits).
+      alignas(16) float t[4];
+      _mm_store_ps(
+          t, p.x >= 0.5 && p.x < n - 0.5 && p.y >= 0.5 && p.y < n - 0.5 ? sampler.BilinearRgbaInterior(p.face, p.x, p.y) : sampler.BilinearRgba(p));
+      texel[0] = t[0], texel[1] = t[1], texel[2] = t[2];
     }
   });
 }
