@@ -207,7 +207,8 @@ TEST(AdaptivePlacement, TransitionBricksKeepTheRefinedCellsProbesAndTheFieldCont
     ASSERT_EQ(a.level[c], 1);
     for (int q = 0; q < 64; ++q) EXPECT_GT(a.probes[a.first[c] + q].cast, 0u) << i << " " << q;
   }
-  for (double x = -3; x <= 3; x += 1)
+  for (int boundary = -3; boundary <= 3; ++boundary) {  // the cell boundaries x = -3 ... 3
+    const double x = boundary;
     for (double y : {1.1, 1.27, 1.43})
       for (double z : {-0.4, 0.05, 0.33}) {
         const ShCoeffs left = SampleAdaptive(a, {x - 1e-7, y, z}), right = SampleAdaptive(a, {x + 1e-7, y, z});
@@ -215,6 +216,7 @@ TEST(AdaptivePlacement, TransitionBricksKeepTheRefinedCellsProbesAndTheFieldCont
           for (int ch = 0; ch < 3; ++ch)
             EXPECT_NEAR(left.c[i][ch], right.c[i][ch], 1e-5 * (1 + std::abs(left.c[0][ch]))) << x << " " << y << " " << z;
       }
+  }
 }
 
 TEST(AdaptivePlacement, SameBytesForAnyThreadCount) {
