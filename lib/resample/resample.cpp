@@ -10,6 +10,7 @@
 #include "probebake/resample/conservative_remap.h"
 #include "probebake/resample/latlong_over_cube.h"
 #include "probebake/resample/latlong_over_latlong.h"
+#include "probebake/resample/polar_longitude_levels_detail.h"
 #include "probebake/sphere/cube.h"
 #include "probebake/sphere/latlong.h"
 #include "probebake/sphere/sampler_detail.h"
@@ -130,125 +131,6 @@ int TapsPerSide(double rho) {
   const int down = int(capped);
   return std::max(1, capped - down >= 0.5 ? down + 1 : down);  // lround of a number ≥ 0: halves away from 0
 }
-
-// Box means of a lat-long in longitude only, for the fast conversion's polar texels: level L has
-// W / 2^L columns, each the mean of 2^L adjacent texels of its row (one θ, so every row keeps its
-// energy exactly), level 0 the map itself. Near a pole a lat-long texel is far narrower than tall
-// (its width is sin θ times its height, for W = 2H), so a cube texel there covers a few rows but
-// hundreds of columns: read from a level whose texels are still narrower than the cube texel, it
-// needs a few taps where the map itself needed k² ≈ ρ, two arctangents each (issue 14: those taps
-// were 63% of a conversion's time). A level is kept only for the polar rows whose texels read it,
-// plus the rows their taps reach (two caps of rows per level: a whole level costs more to fault in
-// than the taps it saves). Levels stop at 8 columns, or where a level's width would be odd.
-class PolarLongitudeLevels {
- public:
-  // A texel reads level L where its lat-long texels, 2^L wide, stay within this fraction of its own
-  // size (or of a row's height, if smaller). A half kept the corpus' error about where the taps on
-  // the map itself had it (ResampleFast.CorpusNearTheExactMean: esplanade 0.082 → 0.093 at 128²,
-  // 0.021 → 0.007 at 16²), and the conversion as fast as cmft's; the whole size took 12% fewer
-  // instructions but blurred suns near the zenith (esplanade 0.14, bridge 0.063 → 0.11).
-  static constexpr double kWidthOfTexel = 0.5;
-
-  PolarLongitudeLevels(const EnvSampler& sampler, int cubeSize) : sampler_(sampler) {
-    const Image& map = sampler.Map().faces[0];
-    const int w = map.Width(), h = map.Height();
-    const double rowHeight = kPi / h, columnWidth = kTwoPi / w;
-    int width = w;
-    while (width % 4 == 0 && width / 2 >= 8) {
-      const int level = int(caps_.size()) + 1;
-      // Texels read this level where sin θ ≤ bound at their centre (LevelFor); their taps reach
-      // ≤ √2/n farther in angle (half a ±Y texel's diagonal), and a bilinear tap one row below.
-      const double bound = kWidthOfTexel * rowHeight / (double(1 << level) * columnWidth);
-      int rows = bound >= 1.0 ? h : int(std::ceil((std::asin(bound) + 1.5 / cubeSize) / rowHeight)) + 2;
-      if (!caps_.empty()) rows = std::min(rows, caps_.back().rows);
-      if (2 * rows >= h) rows = h;  // the caps would meet: one cap, the whole level
-      // The centres whose taps stay inside the caps (by construction those of sin θ ≤ bound, unless a
-      // finer level's caps cut the rows): LevelFor holds texels beyond it to a finer level.
-      const double reach = (rows - 2) * rowHeight - 1.5 / cubeSize;
-      const double sinLimit = rows == h ? 2.0 : reach <= 0.0 ? -1.0 : std::sin(std::min(reach, 0.5 * kPi));
-      Cap cap{width / 2, rows, bound, sinLimit, Image(width / 2, rows), Image(width / 2, rows == h ? 0 : rows)};
-      for (int r = 0; r < rows; ++r) {
-        for (const bool bottom : {false, true}) {
-          if (bottom && rows == h) break;
-          const int j = bottom ? h - rows + r : r;
-          const float* in = caps_.empty() ? map.Texel(0, j) : Row(int(caps_.size()), j);
-          float* out = (bottom ? cap.bottom : cap.top).Texel(0, r);
-          for (int i = 0; i < cap.width; ++i, in += 8, out += 4) {
-            for (int c = 0; c < 3; ++c) out[c] = 0.5f * (in[c] + in[c + 4]);
-            out[3] = 1.0f;
-          }
-        }
-      }
-      caps_.push_back(std::move(cap));
-      width /= 2;
-    }
-  }
-
-  // The level a texel of solid angle `omega` whose centre is at sin θ reads.
-  int LevelFor(double sinTheta, double omega) const {
-    if (caps_.empty() || sinTheta > caps_[0].bound) return 0;  // most texels: far from the poles
-    const Image& map = sampler_.Map().faces[0];
-    const double width0 = (kTwoPi / map.Width()) * sinTheta, target = kWidthOfTexel * std::min(kPi / map.Height(), std::sqrt(omega));
-    int level = 0;
-    for (double width = 2.0 * width0; level < int(caps_.size()) && width <= target && sinTheta <= caps_[size_t(level)].sinLimit; width *= 2.0)
-      ++level;
-    return level;
-  }
-
-  // The bilinear lookup of a level at lat-long coordinates (u, v) in [0, 1]: level 0 the sampler's
-  // (the same bits as before the levels), the others with columns wrapped and the row across a
-  // pole half a turn away, as the sampler's border has them.
-  __m128 Bilinear(int level, double u, double v) const {
-    if (level > 0) return LevelBilinear(level, u, v);
-    const int w = sampler_.Map().Width(), h = sampler_.Map().Height();
-    const double x = u * w, y = v * h;
-    // Inside the map: no clamps, no border (GCC leaves BilinearRgba out of line here).
-    return x >= 0.5 && x < w - 0.5 && y >= 0.5 && y < h - 0.5 ? sampler_.BilinearRgbaInterior(0, x, y) : sampler_.BilinearRgba(TexelPoint{0, x, y});
-  }
-  // No texel centred at a larger sin θ reads a level (the side faces' fast path: none does).
-  double MaxSinThetaReadingLevels() const { return caps_.empty() ? -1.0 : std::min(caps_[0].sinLimit, caps_[0].bound); }
-
- private:
-  __m128 LevelBilinear(int level, double u, double v) const {
-    const int h = sampler_.Map().Height();
-    const int w = caps_[size_t(level - 1)].width;
-    const double px = std::clamp(u * w - 0.5, -1.0, double(w)), py = std::clamp(v * h - 0.5, -1.0, double(h));
-    const int x0 = int(px + 1.0) - 1, y0 = int(py + 1.0) - 1;  // floor: px, py ≥ −1
-    const float fx = float(px - x0), fy = float(py - y0);
-    const __m128 a = _mm_loadu_ps(Texel(level, x0, y0)), b = _mm_loadu_ps(Texel(level, x0 + 1, y0));
-    const __m128 c = _mm_loadu_ps(Texel(level, x0, y0 + 1)), d = _mm_loadu_ps(Texel(level, x0 + 1, y0 + 1));
-    const __m128 vx = _mm_set1_ps(fx), vy = _mm_set1_ps(fy);
-    const __m128 top = _mm_add_ps(a, _mm_mul_ps(vx, _mm_sub_ps(b, a)));
-    const __m128 bottom = _mm_add_ps(c, _mm_mul_ps(vx, _mm_sub_ps(d, c)));
-    return _mm_add_ps(top, _mm_mul_ps(vy, _mm_sub_ps(bottom, top)));
-  }
-
-  struct Cap {
-    int width, rows;
-    double bound;       // sin θ of the centres whose texels are narrow enough to read this level
-    double sinLimit;    // LevelFor's: the largest sin θ of a texel centre whose taps the caps hold
-    Image top, bottom;  // rows 0 … rows − 1, and H − rows … H − 1 (none when top holds every row)
-  };
-  // Row j of level L ≥ 1 (which the caps hold: the bound above guarantees it).
-  const float* Row(int level, int j) const {
-    const Cap& cap = caps_[size_t(level - 1)];
-    return j < cap.rows ? cap.top.Texel(0, j) : cap.bottom.Texel(0, j - (sampler_.Map().Height() - cap.rows));
-  }
-  // Texel (x, y) of level L ≥ 1 for x in [−1, W_L] and y in [−1, H]: columns wrap; the row above
-  // the top (below the bottom) is the first (last) row half a turn away.
-  const float* Texel(int level, int x, int y) const {
-    const int w = caps_[size_t(level - 1)].width, h = sampler_.Map().Height();
-    if (y < 0 || y >= h) {
-      y = y < 0 ? 0 : h - 1;
-      x += w / 2;
-    }
-    x = x < 0 ? x + w : x >= w ? x - w : x;
-    return Row(level, y) + size_t(x) * 4;
-  }
-
-  const EnvSampler& sampler_;
-  std::vector<Cap> caps_;  // levels 1, 2, …
-};
 
 // BilinearTapMean of cube texel (face, i, j) over a lat-long source for k > 1, read from one level
 // of PolarLongitudeLevels (level 0: the map), the node loop with the layouts' lookups written out
