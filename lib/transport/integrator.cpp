@@ -168,6 +168,7 @@ void ShadeHits(const BakeWorld& world, int depth, std::span<ProbeRayResult> resu
         if (cosLight > 0 && light > 0) weight = bsdf * bsdf / (bsdf * bsdf + light * light);
       }
       r.radiance += path.beta * s.emission * weight;
+      if (depth == 0) r.firstEmission = path.beta * s.emission * weight;
     }
     if (depth >= world.bounces) continue;
     w.vertices.push_back({k, s.position, s.normal, s.albedo, s.position + world.epsilon * s.normal, path.beta * (s.albedo * kInvPi), 0.0});

@@ -55,6 +55,7 @@ SurfacePoint Shade(const RayTracer& tracer, const RayHit& hit, const Vec3& origi
 
 struct ProbeRayResult {
   Vec3 radiance{0, 0, 0};
+  Vec3 firstEmission{0, 0, 0};  // the part of `radiance` emitted by the first hit (a function of the direction alone)
   bool backFace = false;
   int32_t backFaceSource = -1;  // that back face's Scene::SourceOf (−1: none, or not known)
   bool escaped = false;         // the first ray left the scene

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "probebake/transport/invalid_fill.h"
 #include "probebake/transport/surface_cache.h"
@@ -109,6 +110,14 @@ struct SkyView {
   }
 };
 
+// The sample variance of four estimates.
+double SpreadOfFour(const double x[4]) {
+  const double mean = (x[0] + x[1] + x[2] + x[3]) / 4.0;
+  double v = 0;
+  for (int g = 0; g < 4; ++g) v += (x[g] - mean) * (x[g] - mean) / 3.0;
+  return v;
+}
+
 BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCache& cache, const ProbeSet& set, size_t index, uint64_t probeId,
                    const ProbeBakeSettings& settings, uint64_t& cast) {
   BakedProbe probe;
@@ -122,12 +131,15 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
   // groups whose spread is the noise estimate.
   int32_t backFaceSource = -1;  // of the last gather: the majority of its back-face hits' sources
   double cacheVariance = 0;     // of the estimate of ∫ L dω's luminance, from the cache's cells
+  double directionalL0[4] = {0, 0, 0, 0};
   auto gather = [&](const Vec3& at, ShCoeffs& sh, double groupL0[4], int& backFaces, double& skyL0) {
     ShAccumulator acc(settings.coeffs);
+    auto lum = [](const Vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; };
     auto add = [&](const Vec3& d, const Vec3& radiance, double w, int group) {
       acc.Add(d, {radiance.x, radiance.y, radiance.z}, w);
-      groupL0[group] += w * (0.2126 * radiance.x + 0.7152 * radiance.y + 0.0722 * radiance.z);
+      groupL0[group] += w * lum(radiance);
     };
+    std::fill(directionalL0, directionalL0 + 4, 0.0);
     Rng dirRng(StreamSeed(settings.seed, probeId, 0x5eedull));
     const ProbeDirectionSet directionSet = ProbeDirections(n, dirRng);
     const std::vector<Vec3>& dirs = directionSet.directions;
@@ -167,8 +179,10 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
       const int group = int(directionSet.spiralIndex[k] % 4);
       if (r.escaped) {
         if (alpha < 1.0) add(dirs[k], (1.0 - alpha) * rest, weight, group);
+        directionalL0[group] += weight * (1.0 - alpha) * lum(rest);
       } else {
         add(dirs[k], r.radiance - alpha * rest, weight, group);
+        directionalL0[group] += weight * lum(r.firstEmission - alpha * rest);
       }
     }
     double beta = 0.0;
@@ -247,13 +261,30 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
   }
   for (int i = 0; i < settings.coeffs; ++i)
     for (int c = 0; c < 3; ++c) sh.c[i][c] += deltas.Sum().c[i][c];
-  // Each group alone estimates L_0 as the projections' part + 4 × its terms; their spread is the standard error
-  // of the whole estimate, their mean the estimate itself (without the punctual deltas).
-  double mean = 0, var = 0;
-  for (double g : groups) mean += (skyL0 + 4.0 * g) / 4.0;
-  for (double g : groups) var += (skyL0 + 4.0 * g - mean) * (skyL0 + 4.0 * g - mean) / 3.0;
+  // Each group alone estimates L_0 as the projections' part + 4 × its terms, and their spread is
+  // the standard error of the whole estimate if the groups are independent. They are not: they
+  // interleave in one Fibonacci set and one lattice, whose union covers the sphere better than
+  // each group alone, so the groups' errors partly cancel in the whole. The part of each group's
+  // estimate that its directions alone fix (the sky's terms of its escaped rays, and the first
+  // hits' emission less the mean sky there: no random number of a path enters it) is a
+  // quasi-Monte Carlo estimate whose error falls faster than 1/√N, and it is counted at a
+  // quarter of its spread, as if its error fell as 1/N from a group's N/4 rays to the probe's N;
+  // the rest (the paths' light and the peaks' draws) at its spread. Measured against true
+  // errors (ProbeBake.NoiseEstimateTracksTheTrueError, tests/bench/probe_accuracy): the plain
+  // spread was 1.55× the true error in the open city and 1.8× in the example room at 4096 rays,
+  // this is 0.9–1.15× in both and in the room lit through an opening (where the paths' part
+  // dominates, the plain spread was already 1.0×). Four independent groups (each its own
+  // rotation, lattice and peak strata) made the plain spread honest (0.9–1.1×) but cost accuracy:
+  // the example room's median error rose by a third at 1024 rays, the city's by 40%.
+  double directional[4], paths[4];
+  for (int g = 0; g < 4; ++g) {
+    directional[g] = 4.0 * directionalL0[g];
+    paths[g] = skyL0 + 4.0 * (groups[g] - directionalL0[g]);
+  }
+  const double mean = (std::accumulate(directional, directional + 4, 0.0) + std::accumulate(paths, paths + 4, 0.0)) / 4.0;
+  const double variance = SpreadOfFour(paths) + 0.25 * SpreadOfFour(directional);
   // The cache's error is shared by all the groups, so their spread misses it: added apart.
-  probe.noise = mean > 0 ? std::sqrt(var / 4.0 + cacheVariance) / mean : 0.0;
+  probe.noise = mean > 0 ? std::sqrt(variance / 4.0 + cacheVariance) / mean : 0.0;
   probe.sh = settings.window == ShWindow::None ? sh : ApplyShWindow(sh, settings.window).sh;
   probe.rays = n;
   probe.backFaceSource = backFaceSource;
@@ -359,9 +390,18 @@ ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSe
     if (settings.noiseTarget > 0.0) {
       const int most = settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays;
       ProbeBakeSettings more = settings;
+      double previous = probe.noise;  // the last bake's own estimate
       while (probe.noise > settings.noiseTarget && more.rays * 2 <= most) {
         more.rays *= 2;
         probe = BakeOne(world, view, cache, sets[task.set], task.index, task.id, more, cast);
+        // Pooled with the last bake's estimate, scaled to these rays by 1/√2: each has only the
+        // four groups' three degrees of freedom, and a probe stops on the first that comes out
+        // under the target, so one estimate alone stops it when it is low by chance (the noise
+        // of the probes that stopped was 0.69× their true error in the room lit through an
+        // opening at --noise-target 0.05).
+        const double own = probe.noise;
+        probe.noise = std::sqrt(0.5 * (own * own + 0.5 * previous * previous));
+        previous = own;
       }
     }
     probe.cast = cast;

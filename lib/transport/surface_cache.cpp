@@ -204,6 +204,7 @@ void SurfaceCache::TraceProbeRays(const BakeWorld& world, const Vec3& origin, st
     }
     const Vec3 reflect = s.albedo * kInvPi;
     r.radiance = s.emission + reflect * cells_[size_t(cell)].irradiance;
+    r.firstEmission = s.emission;
     cellOf[k] = cell;
     cellWeight[k] = Luminance(reflect);
     const Vec3 offset = s.position + world.epsilon * s.normal;

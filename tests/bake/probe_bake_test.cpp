@@ -320,32 +320,36 @@ TEST(ProbeBake, ShErrorFallsAtLeastAsFastAsOneOverRootN) {
 
 TEST(ProbeBake, NoiseEstimateTracksTheTrueError) {
   // The noise a probe reports (the spread of L_0's luminance over four interleaved groups of its
-  // rays, as a relative standard error) is what --noise-target compares. Against the true error
-  // (RMS over 8 seeds and 6 probes of L_0's luminance against a 65,536-ray reference) at 4096 rays
-  // it must be neither optimistic nor far too cautious: it comes out at 1.3× (groups of every
-  // fourth spiral point), and came out at 1.75× when the groups were every fourth point along
-  // the curve the directions are sorted by.
+  // rays, the part its directions alone fix counted at a quarter: probe_bake.cpp) is what
+  // --noise-target compares. Against the true error (RMS over 8 seeds and 6 probes of L_0's
+  // luminance against a 65,536-ray reference) at 1024 and 4096 rays it must be neither optimistic
+  // nor too cautious: within 0.7–1.5×. The groups' plain spread came out at 1.54× at 4096 rays
+  // (1.3× before the first hits' lattice, 1.75× with groups of every fourth point along the curve
+  // the directions are sorted by).
   const LitExampleRoom lit;
   const ProbeSet probes = ProbeSet::Points({{0, 1.5, 0}, {1.5, 1.0, -1.5}, {-1.5, 2.0, 1.8}, {0.8, 0.4, -0.5}, {-1, 1, -2}, {1.5, 2.5, 2}});
   ProbeBakeSettings s;
   s.rays = 65536;
   const auto reference = BakeProbes(lit.w, {probes}, s).sets[0];
-  s.rays = 4096;
-  double estimated = 0, actual = 0;
-  int n = 0;
-  for (int seed = 1; seed <= 8; ++seed) {
-    s.seed = uint64_t(seed);
-    const auto got = BakeProbes(lit.w, {probes}, s).sets[0];
-    for (size_t p = 0; p < got.size(); ++p, ++n) {
-      estimated += got[p].noise;
-      actual += std::pow(CoefficientLuminance(got[p].sh.c[0]) / CoefficientLuminance(reference[p].sh.c[0]) - 1.0, 2);
+  for (int rays : {1024, 4096}) {
+    s.rays = rays;
+    double estimated = 0, actual = 0;
+    int n = 0;
+    for (int seed = 1; seed <= 8; ++seed) {
+      s.seed = uint64_t(seed);
+      const auto got = BakeProbes(lit.w, {probes}, s).sets[0];
+      for (size_t p = 0; p < got.size(); ++p, ++n) {
+        estimated += got[p].noise * got[p].noise;
+        actual += std::pow(CoefficientLuminance(got[p].sh.c[0]) / CoefficientLuminance(reference[p].sh.c[0]) - 1.0, 2);
+      }
     }
+    estimated = std::sqrt(estimated / n);
+    actual = std::sqrt(actual / n);
+    std::printf("[figure] noise estimate %.4f against the true relative error %.4f at %d rays (%.2fx)\n", estimated, actual, rays,
+                estimated / actual);
+    EXPECT_GT(estimated, 0.7 * actual) << rays;
+    EXPECT_LT(estimated, 1.5 * actual) << rays;
   }
-  estimated /= n;
-  actual = std::sqrt(actual / n);
-  std::printf("[figure] noise estimate %.4f against the true relative error %.4f at 4096 rays\n", estimated, actual);
-  EXPECT_GT(estimated, 0.8 * actual);
-  EXPECT_LT(estimated, 1.6 * actual);
 }
 
 TEST(ProbeBake, InstancedMeshesBakeAsTheirFlattenedCopies) {

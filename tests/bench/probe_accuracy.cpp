@@ -12,10 +12,11 @@
 // same 1024 rays (the estimator before the sky's projection); then the corpus-wide median and
 // worst, and the noise estimate against the true error of L_0. About 40 s on 2 busy cores, a few
 // minutes the first time:
-//   [PROBE_ACCURACY_REFERENCES=DIR] build/tests/bench/probe_accuracy [REFERENCE_RAYS [CACHE_RAYS [MAPS]]]
+//   [PROBE_ACCURACY_REFERENCES=DIR] [PROBE_ACCURACY_NOISE_TARGET=E] build/tests/bench/probe_accuracy [REFERENCE_RAYS [CACHE_RAYS [MAPS]]]
 // (MAPS: a comma-separated list of corpus names to restrict the sweep to; DIR: a folder where the
 // references are stored by map, scene and rays on the first run and read back on the next, so
-// that A/B runs of the estimator do not bake them again.)
+// that A/B runs of the estimator do not bake them again; E: bake under --noise-target E, from 1024
+// rays up to the default cap, to check the noise estimate where probes take different counts.)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -69,9 +70,10 @@ int main(int argc, char** argv) {
   const int cacheRays = argc > 2 ? std::atoi(argv[2]) : ProbeBakeSettings{}.cacheRays;
   const std::string only = argc > 3 ? "," + std::string(argv[3]) + "," : "";
   const int seeds = 4;
+  const char* target = std::getenv("PROBE_ACCURACY_NOISE_TARGET");
+  const double noiseTarget = target ? std::atof(target) : 0.0;
   std::vector<double> all[2], plainAll[2];
-  double noise2 = 0, error2 = 0;
-  int noiseCount = 0;
+  double noise2[2] = {0, 0}, error2[2] = {0, 0};
   std::printf("%-28s %-5s %9s %9s %9s %9s\n", "map", "scene", "median", "worst", "plain med", "plain wst");
   for (const testing::CorpusMap& c : testing::CorpusMaps()) {
     if (!only.empty() && only.find("," + c.name + ",") == std::string::npos) continue;
@@ -88,15 +90,15 @@ int main(int argc, char** argv) {
       std::vector<double> errors, plain;
       s.rays = 1024;
       s.cacheRays = cacheRays;
+      s.noiseTarget = noiseTarget;
       for (int seed = 1; seed <= seeds; ++seed) {
         s.seed = uint64_t(seed);
         const auto got = BakeProbes(w.world, {set}, s).sets[0];
         for (size_t p = 0; p < points.size(); ++p) {
           errors.push_back(testing::RelativeRmsError(got[p].sh, reference[p].sh));
           plain.push_back(testing::RelativeRmsError(testing::PlainProbeSum(w.world, points[p], s.rays, s.seed, p), reference[p].sh));
-          noise2 += got[p].noise * got[p].noise;
-          error2 += std::pow(testing::ShLuminance(got[p].sh.c[0]) / testing::ShLuminance(reference[p].sh.c[0]) - 1.0, 2);
-          ++noiseCount;
+          noise2[scene] += got[p].noise * got[p].noise;
+          error2[scene] += std::pow(testing::ShLuminance(got[p].sh.c[0]) / testing::ShLuminance(reference[p].sh.c[0]) - 1.0, 2);
         }
       }
       std::printf("%-28s %-5s %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name.c_str(), scene == 0 ? "city" : "flat", 100 * Median(errors),
@@ -109,7 +111,10 @@ int main(int argc, char** argv) {
   for (int scene = 0; scene < 2; ++scene)
     std::printf("corpus, %s (%zu probe bakes): median %.2f%%, worst %.2f%%; plain sum median %.2f%%, worst %.2f%%\n", scene == 0 ? "city" : "flat",
                 all[scene].size(), 100 * Median(all[scene]), 100 * Worst(all[scene]), 100 * Median(plainAll[scene]), 100 * Worst(plainAll[scene]));
-  std::printf("noise estimate %.4f against the true relative error of L_0 %.4f (RMS over all): %.2fx\n", std::sqrt(noise2 / noiseCount),
-              std::sqrt(error2 / noiseCount), std::sqrt(noise2 / error2));
+  for (int scene = 0; scene < 2; ++scene) {
+    const double count = double(std::max<size_t>(1, all[scene].size()));
+    std::printf("%s: noise estimate %.4f against the true relative error of L_0 %.4f (RMS over its bakes): %.2fx\n", scene == 0 ? "city" : "flat",
+                std::sqrt(noise2[scene] / count), std::sqrt(error2[scene] / count), std::sqrt(noise2[scene] / error2[scene]));
+  }
   return 0;
 }
