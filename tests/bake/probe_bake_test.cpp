@@ -322,17 +322,18 @@ TEST(ProbeBake, NoiseEstimateTracksTheTrueError) {
   // The noise a probe reports (the spread of L_0's luminance over four interleaved groups of its
   // rays, the part its directions alone fix counted at a quarter: probe_bake.cpp) is what
   // --noise-target compares. Against the true error (RMS over 8 seeds and 6 probes of L_0's
-  // luminance against a 65,536-ray reference) at 1024 and 4096 rays it must be neither optimistic
-  // nor too cautious: within 0.7–1.5×. The groups' plain spread came out at 1.54× at 4096 rays
-  // (1.3× before the first hits' lattice, 1.75× with groups of every fourth point along the curve
-  // the directions are sorted by).
+  // luminance against a 65,536-ray reference), at 1024 and 4096 rays and under a noise target
+  // from 256 rays, it must be neither optimistic nor too cautious: within 0.7–1.5×. The groups'
+  // plain spread came out at 1.8× at 4096 rays (1.75× with groups of every fourth point along the
+  // curve the directions are sorted by).
   const LitExampleRoom lit;
   const ProbeSet probes = ProbeSet::Points({{0, 1.5, 0}, {1.5, 1.0, -1.5}, {-1.5, 2.0, 1.8}, {0.8, 0.4, -0.5}, {-1, 1, -2}, {1.5, 2.5, 2}});
   ProbeBakeSettings s;
   s.rays = 65536;
   const auto reference = BakeProbes(lit.w, {probes}, s).sets[0];
-  for (int rays : {1024, 4096}) {
+  for (int rays : {1024, 4096, 256}) {
     s.rays = rays;
+    s.noiseTarget = rays == 256 ? 0.03 : 0.0;  // the probes take 256 to 4096 rays
     double estimated = 0, actual = 0;
     int n = 0;
     for (int seed = 1; seed <= 8; ++seed) {
@@ -345,8 +346,8 @@ TEST(ProbeBake, NoiseEstimateTracksTheTrueError) {
     }
     estimated = std::sqrt(estimated / n);
     actual = std::sqrt(actual / n);
-    std::printf("[figure] noise estimate %.4f against the true relative error %.4f at %d rays (%.2fx)\n", estimated, actual, rays,
-                estimated / actual);
+    std::printf("[figure] noise estimate %.4f against the true relative error %.4f at %d rays%s (%.2fx)\n", estimated, actual, rays,
+                s.noiseTarget > 0 ? " under --noise-target 0.03" : "", estimated / actual);
     EXPECT_GT(estimated, 0.7 * actual) << rays;
     EXPECT_LT(estimated, 1.5 * actual) << rays;
   }
