@@ -267,22 +267,25 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
   // each group alone, so the groups' errors partly cancel in the whole. The part of each group's
   // estimate that its directions alone fix (the sky's terms of its escaped rays, and the first
   // hits' emission less the mean sky there: no random number of a path enters it) is a
-  // quasi-Monte Carlo estimate whose error falls faster than 1/√N, and it is counted at a
-  // quarter of its spread, as if its error fell as 1/N from a group's N/4 rays to the probe's N;
-  // the rest (the paths' light and the peaks' draws) at its spread. Measured against true
-  // errors (ProbeBake.NoiseEstimateTracksTheTrueError, tests/bench/probe_accuracy): the plain
-  // spread was 1.55× the true error in the open city and 1.8× in the example room at 4096 rays,
-  // this is 0.9–1.15× in both and in the room lit through an opening (where the paths' part
-  // dominates, the plain spread was already 1.0×). Four independent groups (each its own
-  // rotation, lattice and peak strata) made the plain spread honest (0.9–1.1×) but cost accuracy:
-  // the example room's median error rose by a third at 1024 rays, the city's by 40%.
+  // quasi-Monte Carlo estimate whose error falls faster than 1/√N once the set resolves the
+  // edges of what the probe sees (a window's, a lamp's, the skyline), so its spread is counted at
+  // 8/√N of itself, between 1/8 and 1 (all of it up to 64 rays, a quarter at 1024, an eighth
+  // from 4096); the rest (the paths' light and the peaks' draws) at its spread. That share is
+  // measured, not derived: the one that makes the estimate the true error in the example room
+  // came out at about 0.8 at 64 rays, 0.3 at 1024 and 0.16 at 4096. Against true errors
+  // (ProbeBake.NoiseEstimateTracksTheTrueError, tests/bench/probe_accuracy) the plain spread was
+  // 1.55× the true error in the open city and 1.7–1.8× in the example room from 1024 rays (1.0×
+  // in the room lit through an opening, where the paths' part dominates); this is 0.9–1.15× in
+  // all three, 1.1–1.35× at 64–128 rays. Four independent groups (each its own rotation, lattice
+  // and peak strata) made the plain spread honest but cost accuracy: the union of four
+  // independent quarter sets covers the sphere worse than one set (the README has the figures).
   double directional[4], paths[4];
   for (int g = 0; g < 4; ++g) {
     directional[g] = 4.0 * directionalL0[g];
     paths[g] = skyL0 + 4.0 * (groups[g] - directionalL0[g]);
   }
   const double mean = (std::accumulate(directional, directional + 4, 0.0) + std::accumulate(paths, paths + 4, 0.0)) / 4.0;
-  const double variance = SpreadOfFour(paths) + 0.25 * SpreadOfFour(directional);
+  const double variance = SpreadOfFour(paths) + std::clamp(8.0 / std::sqrt(double(n)), 0.125, 1.0) * SpreadOfFour(directional);
   // The cache's error is shared by all the groups, so their spread misses it: added apart.
   probe.noise = mean > 0 ? std::sqrt(variance / 4.0 + cacheVariance) / mean : 0.0;
   probe.sh = settings.window == ShWindow::None ? sh : ApplyShWindow(sh, settings.window).sh;

@@ -322,16 +322,17 @@ TEST(ProbeBake, NoiseEstimateTracksTheTrueError) {
   // The noise a probe reports (the spread of L_0's luminance over four interleaved groups of its
   // rays, the part its directions alone fix counted at a quarter: probe_bake.cpp) is what
   // --noise-target compares. Against the true error (RMS over 8 seeds and 6 probes of L_0's
-  // luminance against a 65,536-ray reference), at 1024 and 4096 rays and under a noise target
-  // from 256 rays, it must be neither optimistic nor too cautious: within 0.7–1.5×. The groups'
-  // plain spread came out at 1.8× at 4096 rays (1.75× with groups of every fourth point along the
-  // curve the directions are sorted by).
+  // luminance against a 65,536-ray reference), at 64, 1024 and 4096 rays and under a noise
+  // target from 256 rays, it must be neither optimistic nor too cautious: within 0.7–1.5× (1.09×,
+  // 0.94×, 0.96× and 0.88×). The groups' plain spread came out at 1.7× and 1.8× at 1024 and 4096
+  // rays (1.75× at 4096 with groups of every fourth point along the curve the directions are
+  // sorted by); counting their directions' part at a quarter whatever the rays, 0.64× at 64.
   const LitExampleRoom lit;
   const ProbeSet probes = ProbeSet::Points({{0, 1.5, 0}, {1.5, 1.0, -1.5}, {-1.5, 2.0, 1.8}, {0.8, 0.4, -0.5}, {-1, 1, -2}, {1.5, 2.5, 2}});
   ProbeBakeSettings s;
   s.rays = 65536;
   const auto reference = BakeProbes(lit.w, {probes}, s).sets[0];
-  for (int rays : {1024, 4096, 256}) {
+  for (int rays : {64, 1024, 4096, 256}) {
     s.rays = rays;
     s.noiseTarget = rays == 256 ? 0.03 : 0.0;  // the probes take 256 to 4096 rays
     double estimated = 0, actual = 0;
