@@ -269,14 +269,15 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
   // hits' emission less the mean sky there: no random number of a path enters it) is a
   // quasi-Monte Carlo estimate whose error falls faster than 1/√N once the set resolves the
   // edges of what the probe sees (a window's, a lamp's, the skyline), so its spread is counted at
-  // 8/√N of itself, between 1/8 and 1 (all of it up to 64 rays, a quarter at 1024, an eighth
-  // from 4096); the rest (the paths' light and the peaks' draws) at its spread. That share is
-  // measured, not derived: the one that makes the estimate the true error in the example room
-  // came out at about 0.8 at 64 rays, 0.3 at 1024 and 0.16 at 4096. Against true errors
-  // (ProbeBake.NoiseEstimateTracksTheTrueError, tests/bench/probe_accuracy) the plain spread was
-  // 1.55× the true error in the open city and 1.7–1.8× in the example room from 1024 rays (1.0×
-  // in the room lit through an opening, where the paths' part dominates); this is 0.9–1.15× in
-  // all three, 1.1–1.35× at 64–128 rays. Four independent groups (each its own rotation, lattice
+  // 8/√N of itself, between 1/3 and 1 (all of it up to 64 rays, a third from 576); the rest (the
+  // paths' light and the peaks' draws) at its spread. That share is measured, not derived: the
+  // one that would make the estimate the true error came out at about 0.8 at 64 rays and 0.16–0.42
+  // from 1024 (the example room under a sky colour and under its courtyard map, the city).
+  // Against true errors (ProbeBake.NoiseEstimateTracksTheTrueError, tests/bench/probe_accuracy,
+  // tests/bench/example_room_accuracy.sh) the plain spread was 1.55× the true error in the open
+  // city and 1.5–1.8× in the example room from 1024 rays (1.0× in the room lit through an
+  // opening, where the paths' part dominates); this is 0.9–1.2× in all of them, 1.1–1.35× at
+  // 64–128 rays. Four independent groups (each its own rotation, lattice
   // and peak strata) made the plain spread honest but cost accuracy: the union of four
   // independent quarter sets covers the sphere worse than one set (the README has the figures).
   double directional[4], paths[4];
@@ -285,7 +286,7 @@ BakedProbe BakeOne(const BakeWorld& world, const SkyView& view, const SurfaceCac
     paths[g] = skyL0 + 4.0 * (groups[g] - directionalL0[g]);
   }
   const double mean = (std::accumulate(directional, directional + 4, 0.0) + std::accumulate(paths, paths + 4, 0.0)) / 4.0;
-  const double variance = SpreadOfFour(paths) + std::clamp(8.0 / std::sqrt(double(n)), 0.125, 1.0) * SpreadOfFour(directional);
+  const double variance = SpreadOfFour(paths) + std::clamp(8.0 / std::sqrt(double(n)), 1.0 / 3.0, 1.0) * SpreadOfFour(directional);
   // The cache's error is shared by all the groups, so their spread misses it: added apart.
   probe.noise = mean > 0 ? std::sqrt(variance / 4.0 + cacheVariance) / mean : 0.0;
   probe.sh = settings.window == ShWindow::None ? sh : ApplyShWindow(sh, settings.window).sh;
