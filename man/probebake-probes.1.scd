@@ -204,11 +204,10 @@ rays per second and the time left; Ctrl-C stops with no output left behind.
 *--noise-target* _e_
 	An error target instead of a fixed ray count: a probe whose noise estimate (the relative
 	standard error of L_0's luminance, from the spread of four interleaved groups of its rays,
-	the part the rays' directions alone fix counted at 8/sqrt(N) of it, between 1/3 and 1; after a doubling, pooled with
-	the last bake's estimate) is above _e_ is baked again with twice the rays, up to *--max-rays*.
-	Measured against converged references it is 0.8 to 1.25 times the true error at fixed ray
-	counts; under a target it can come out lower where the errors are heavy-tailed (0.67 times
-	over the example room's grid from 256 rays at 0.03). The rays each probe used are in the file.
+	the part the rays' directions alone fix counted at 8/sqrt(N) of it, between 1/3 and 1; after a
+	doubling, pooled with the estimates of the two bakes before) is above _e_ is baked again with twice the rays, up to *--max-rays*.
+	Measured against converged references it is 0.75 to 1.26 times the true error, at fixed ray
+	counts and under a target. The rays each probe used are in the file.
 	0 to 1000. Probes still above _e_ at *--max-rays* are reported in a warning that names how many missed
 	the target and the worst noise, counted in *--json* output as *noise_target_missed* and in
 	the probe file (*probebake-probes*(5)).

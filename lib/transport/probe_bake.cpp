@@ -394,18 +394,23 @@ ProbeBakeResult BakeProbeShard(const BakeWorld& given, const std::vector<ProbeSe
     if (settings.noiseTarget > 0.0) {
       const int most = settings.maxRays > 0 ? settings.maxRays : 16 * settings.rays;
       ProbeBakeSettings more = settings;
-      double previous = probe.noise;  // the last bake's own estimate
+      // The last three bakes' own estimates, as variances times their rays (constant as 1/√N).
+      double recent[3] = {probe.noise * probe.noise * more.rays, 0.0, 0.0};
+      int bakes = 1;
       while (probe.noise > settings.noiseTarget && more.rays * 2 <= most) {
         more.rays *= 2;
         probe = BakeOne(world, view, cache, sets[task.set], task.index, task.id, more, cast);
-        // Pooled with the last bake's estimate, scaled to these rays by 1/√2: each has only the
+        // Pooled with the two bakes before, each scaled to these rays as 1/√N: each has only the
         // four groups' three degrees of freedom, and a probe stops on the first that comes out
-        // under the target, so one estimate alone stops it when it is low by chance (the noise
-        // of the probes that stopped was 0.69× their true error in the room lit through an
-        // opening at --noise-target 0.05).
-        const double own = probe.noise;
-        probe.noise = std::sqrt(0.5 * (own * own + 0.5 * previous * previous));
-        previous = own;
+        // under the target, so one estimate alone stops it when it is low by chance. With one
+        // estimate, or two pooled, the noise of the probes that stopped was 0.64–0.69× their
+        // true error (over the example room's grid at --rays 256 --noise-target 0.03, in the room
+        // lit through an opening at 0.05); with three 0.75× and 0.84×; with every bake's, 1.6×
+        // where the error falls faster than 1/√N (ProbeBake.NoiseEstimateTracksTheTrueError).
+        recent[bakes % 3] = probe.noise * probe.noise * more.rays;
+        ++bakes;
+        const int pooled = std::min(bakes, 3);
+        probe.noise = std::sqrt((recent[0] + recent[1] + recent[2]) / (pooled * double(more.rays)));
       }
     }
     probe.cast = cast;

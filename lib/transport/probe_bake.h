@@ -64,7 +64,7 @@ struct BakedProbe {
   // Relative standard error of L_0's luminance: the spread of the estimate over 4 interleaved
   // groups of the rays (every fourth point along the spiral) and of the peaks' draws (every
   // fourth stratum), the part the directions alone fix counted at 8/√N of it, at least 1/3 (probe_bake.cpp);
-  // under a noise target, pooled with the estimate of the bake before the last doubling.
+  // under a noise target, pooled with the estimates of the two bakes before the last.
   double noise = 0;
   int rays = 0;       // rays it was baked with (more than the setting under a noise target)
   uint64_t cast = 0;  // rays traced for it, relocation tests and shadow rays included (0: not baked)

@@ -324,7 +324,7 @@ TEST(ProbeBake, NoiseEstimateTracksTheTrueError) {
   // --noise-target compares. Against the true error (RMS over 8 seeds and 6 probes of L_0's
   // luminance against a 65,536-ray reference), at 64, 1024 and 4096 rays and under a noise
   // target from 256 rays, it must be neither optimistic nor too cautious: within 0.7–1.5× (1.09×,
-  // 1.04×, 1.21× and 1.01×). The groups' plain spread came out at 1.7× and 1.8× at 1024 and 4096
+  // 1.04×, 1.21× and 1.26×). The groups' plain spread came out at 1.7× and 1.8× at 1024 and 4096
   // rays (1.75× at 4096 with groups of every fourth point along the curve the directions are
   // sorted by); counting their directions' part at a quarter whatever the rays, 0.64× at 64.
   const LitExampleRoom lit;
