@@ -10,7 +10,7 @@
 // Per map and scene: the median and worst over 6 probes × 4 seeds of the RMS coefficient error
 // relative to |L_0| (9 coefficients), of the bake and of the plain sum Σ L(d_k) Y(d_k) 4π/N of the
 // same 1024 rays (the estimator before the sky's projection); then the corpus-wide median and
-// worst, and the noise estimate against the true error of L_0. About 40 s on 2 busy cores, a few
+// worst, and per scene the noise estimate against the true error of L_0 (RMS over its bakes). About 5-40 s on 2 busy cores, a few
 // minutes the first time:
 //   [PROBE_ACCURACY_REFERENCES=DIR] [PROBE_ACCURACY_NOISE_TARGET=E] build/tests/bench/probe_accuracy [REFERENCE_RAYS [CACHE_RAYS [MAPS]]]
 // (MAPS: a comma-separated list of corpus names to restrict the sweep to; DIR: a folder where the
