@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <cstring>
+#include <vector>
 
 #include "probebake/transport/adaptive_placement.h"
 #include "probebake/core/error.h"
@@ -50,6 +51,19 @@ Lit HalfShadowed() {
   sun.light.direction = {0, -1, 0};
   lit.lights.push_back(sun);
   return lit;
+}
+
+// The sampled field has no step across each plane x = const of `planes` (where bricks of
+// different levels, or a brick and a coarse cell, meet), at a few points of the strip on it.
+void ExpectAdaptiveFieldContinuousAcrossX(const AdaptiveProbeSet& a, const std::vector<double>& planes) {
+  for (double x : planes)
+    for (double y : {1.1, 1.27, 1.43})
+      for (double z : {-0.4, 0.05, 0.33}) {
+        const ShCoeffs left = SampleAdaptive(a, {x - 1e-7, y, z}), right = SampleAdaptive(a, {x + 1e-7, y, z});
+        for (int i = 0; i < left.count; ++i)
+          for (int ch = 0; ch < 3; ++ch)
+            EXPECT_NEAR(left.c[i][ch], right.c[i][ch], 1e-5 * (1 + std::abs(left.c[0][ch]))) << x << " " << y << " " << z;
+      }
 }
 
 TEST(AdaptivePlacement, ConstantLightingNeedsOnlyTheCoarseGrid) {
@@ -166,14 +180,7 @@ TEST(AdaptivePlacement, OnlyThePartOfACellAtTheEdgeGoesFiner) {
   EXPECT_LE(a.worstTestError, 0.05 + 1e-9);
   // The field is continuous where a level-2 brick meets the level-1 brick (x = ±0.5) and where
   // the level-1 brick meets a level-0 cell (x = ±1.5).
-  for (double x : {-1.5, -0.5, 0.5, 1.5})
-    for (double y : {1.1, 1.27, 1.43})
-      for (double z : {-0.4, 0.05, 0.33}) {
-        const ShCoeffs left = SampleAdaptive(a, {x - 1e-7, y, z}), right = SampleAdaptive(a, {x + 1e-7, y, z});
-        for (int i = 0; i < left.count; ++i)
-          for (int ch = 0; ch < 3; ++ch)
-            EXPECT_NEAR(left.c[i][ch], right.c[i][ch], 1e-5 * (1 + std::abs(left.c[0][ch]))) << x << " " << y << " " << z;
-      }
+  ExpectAdaptiveFieldContinuousAcrossX(a, {-1.5, -0.5, 0.5, 1.5});
 }
 
 TEST(AdaptivePlacement, TransitionBricksKeepTheRefinedCellsProbesAndTheFieldContinuous) {
@@ -207,16 +214,7 @@ TEST(AdaptivePlacement, TransitionBricksKeepTheRefinedCellsProbesAndTheFieldCont
     ASSERT_EQ(a.level[c], 1);
     for (int q = 0; q < 64; ++q) EXPECT_GT(a.probes[a.first[c] + q].cast, 0u) << i << " " << q;
   }
-  for (int boundary = -3; boundary <= 3; ++boundary) {  // the cell boundaries x = -3 ... 3
-    const double x = boundary;
-    for (double y : {1.1, 1.27, 1.43})
-      for (double z : {-0.4, 0.05, 0.33}) {
-        const ShCoeffs left = SampleAdaptive(a, {x - 1e-7, y, z}), right = SampleAdaptive(a, {x + 1e-7, y, z});
-        for (int i = 0; i < left.count; ++i)
-          for (int ch = 0; ch < 3; ++ch)
-            EXPECT_NEAR(left.c[i][ch], right.c[i][ch], 1e-5 * (1 + std::abs(left.c[0][ch]))) << x << " " << y << " " << z;
-      }
-  }
+  ExpectAdaptiveFieldContinuousAcrossX(a, {-3, -2, -1, 0, 1, 2, 3});  // every cell boundary
 }
 
 TEST(AdaptivePlacement, SameBytesForAnyThreadCount) {
