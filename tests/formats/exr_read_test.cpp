@@ -103,7 +103,10 @@ TEST(ExrRead, DamagedZipChunkFailsNamingTheFile) {
     Imf::Header header(w, h);
     header.compression() = Imf::ZIP_COMPRESSION;
     std::vector<float> texels(size_t(w) * h * 4);
-    for (size_t t = 0; t < texels.size(); ++t) texels[t] = float(t / 4 / w) * 0.25f;
+    for (size_t t = 0; t < texels.size(); ++t) {
+      const size_t row = t / 4 / size_t(w);  // each row one value
+      texels[t] = float(row) * 0.25f;
+    }
     Imf::FrameBuffer fb;
     const char* names[3] = {"R", "G", "B"};
     for (int c = 0; c < 3; ++c) {
