@@ -44,6 +44,7 @@ constexpr const char* kExtension = ".part";
 #error "define one PROBEBAKE_FUZZ_<READER>"
 #endif
 
+#if defined(PROBEBAKE_FUZZ_KTX2) || defined(PROBEBAKE_FUZZ_DDS)
 // Samples a decoded cube or 2-D map the way the commands do, so that a texture the reader let
 // through but the sampler cannot take (non-square cube faces) is found too.
 void Sample(const probebake::Texture& tex) {
@@ -53,6 +54,7 @@ void Sample(const probebake::Texture& tex) {
   const probebake::EnvSampler sampler(map);
   for (const probebake::Vec3& d : {probebake::Vec3(1, 0, 0), probebake::Vec3(0, -1, 0), probebake::Vec3(0.3, 0.4, -0.8)}) (void)sampler.Bilinear(d);
 }
+#endif
 
 void Read(const std::string& path) {
 #if defined(PROBEBAKE_FUZZ_KTX2)
