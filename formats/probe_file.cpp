@@ -19,9 +19,10 @@ std::string ProbeBinaryPath(const std::string& jsonPath) {
 
 namespace {
 
+using Json = nlohmann::json;
+
 // An adaptive set's entry (probebake-probes(5)): the indirection grid and what the placement did.
-nlohmann::json AdaptiveSetJson(const AdaptiveProbeSet& a) {
-  using Json = nlohmann::json;
+Json AdaptiveSetJson(const AdaptiveProbeSet& a) {
   auto vec = [](const Vec3& v) { return Json::array({v.x, v.y, v.z}); };
   Json j;
   j["kind"] = "adaptive";
@@ -58,8 +59,6 @@ nlohmann::json AdaptiveSetJson(const AdaptiveProbeSet& a) {
 }  // namespace
 
 namespace {
-
-using Json = nlohmann::json;
 
 Json Vec3Json(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 

@@ -149,8 +149,7 @@ Vec2 ProjectToCubeFace(int face, const Vec3& v) {
 class Remapper {
  public:
   Remapper(const EnvMap& source, Layout layout, int width, int height, const std::vector<OutputNeed>& need, double tolerance)
-      : source_(source),
-        in_(source.layout),
+      : in_(source.layout),
         sw_(source.Width()),
         sh_(source.Height()),
         out_(layout),
@@ -852,7 +851,6 @@ class Remapper {
     return true;
   }
 
-  const EnvMap& source_;
   Layout in_;
   int sw_, sh_;
   Layout out_;

@@ -191,9 +191,9 @@ EnvMap LobeReference(const EnvMap& base, int size, int stride, LobeModel model, 
       const Vec3 n = TexelPointToDirection(Layout::Cube, size, size, {f, i + 0.5, j + 0.5});
       double sum[3] = {0, 0, 0}, weight = 0;
       for (const Texel& t : texels) {
-        const double c = glm::dot(n, t.d);
-        if (c < cMin) continue;
-        const double w = LobeWeightOfCosine(model, alpha, c) * t.omega;
+        const double cosine = glm::dot(n, t.d);
+        if (cosine < cMin) continue;
+        const double w = LobeWeightOfCosine(model, alpha, cosine) * t.omega;
         if (w == 0) continue;
         weight += w;
         for (int c = 0; c < 3; ++c) sum[c] += w * t.rgb[c];

@@ -26,7 +26,9 @@ TEST(MultiJitter, EveryCountIsStratifiedInXInYAndOnItsGrid) {
         // x in one of m · n strata, y in one of count, and where count = m · n each cell once
         EXPECT_TRUE(xStrata.insert(int(p.x * m * n)).second) << "count " << count << " seed " << seed;
         EXPECT_TRUE(yStrata.insert(int(p.y * count)).second) << "count " << count << " seed " << seed;
-        if (count == m * n) EXPECT_TRUE(cells.insert({int(p.x * m), int(p.y * n)}).second) << "count " << count << " seed " << seed;
+        if (count == m * n) {
+          EXPECT_TRUE(cells.insert({int(p.x * m), int(p.y * n)}).second) << "count " << count << " seed " << seed;
+        }
       }
     }
   }

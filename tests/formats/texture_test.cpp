@@ -161,7 +161,7 @@ TEST_P(TextureFormatTest, DdsCubeRoundTripAndIndependentReader) {
 INSTANTIATE_TEST_SUITE_P(Formats, TextureFormatTest,
                          ::testing::Values(PixelFormat::Rgba16f, PixelFormat::Rgba32f, PixelFormat::B10g11r11, PixelFormat::E5b9g9r9,
                                            PixelFormat::Rgba8Srgb),
-                         [](const auto& info) { return std::string(Info(info.param).name); });
+                         [](const auto& test) { return std::string(Info(test.param).name); });
 
 TEST(Ktx2, CrossCheckWithKtxParseRuns) {
   // The install step (.ci/deps) puts ktx-parse and parse-dds under the build tree, and the

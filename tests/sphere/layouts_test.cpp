@@ -114,9 +114,9 @@ INSTANTIATE_TEST_SUITE_P(Layouts, LayoutTest,
                                            LayoutCase{Layout::MirrorBall, 33, 33}, LayoutCase{Layout::Angular, 64, 64},
                                            LayoutCase{Layout::Angular, 33, 33}, LayoutCase{Layout::Octahedral, 32, 32},
                                            LayoutCase{Layout::Octahedral, 17, 17}),
-                         [](const auto& info) {
-                           return std::string(LayoutName(info.param.layout)) + "_" + std::to_string(info.param.width) + "x" +
-                                  std::to_string(info.param.height);
+                         [](const auto& test) {
+                           return std::string(LayoutName(test.param.layout)) + "_" + std::to_string(test.param.width) + "x" +
+                                  std::to_string(test.param.height);
                          });
 
 // ---- The fixed points CONVENTIONS.md names -------------------------------------------------
