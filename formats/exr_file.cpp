@@ -262,7 +262,7 @@ void DecodeRgbaWithCore(const CoreFile& file, const exr_attr_box2i_t& box, Image
     exr_chunk_info_t info;
     if (const exr_result_t r = exr_read_scanline_chunk_info(context, 0, y, &info); r != EXR_ERR_SUCCESS)
       throw file.Fail("the chunk of scanline " + std::to_string(y) + " is unreadable (" + file.Why(r) + ")");
-    exr_decode_pipeline_t decoder = EXR_DECODE_PIPELINE_INITIALIZER;
+    exr_decode_pipeline_t decoder{};  // all zero, as EXR_DECODE_PIPELINE_INITIALIZER ({0}, which clang warns names one field)
     struct Destroy {
       exr_const_context_t context;
       exr_decode_pipeline_t* decoder;
