@@ -37,10 +37,7 @@ class PolarLongitudeLevels {
   // pole half a turn away, as the sampler's border has them.
   __m128 Bilinear(int level, double u, double v) const {
     if (level > 0) return LevelBilinear(level, u, v);
-    const int w = sampler_.Map().Width(), h = sampler_.Map().Height();
-    const double x = u * w, y = v * h;
-    // Inside the map: no clamps, no border (GCC leaves BilinearRgba out of line here).
-    return x >= 0.5 && x < w - 0.5 && y >= 0.5 && y < h - 0.5 ? sampler_.BilinearRgbaInterior(0, x, y) : sampler_.BilinearRgba(TexelPoint{0, x, y});
+    return sampler_.BilinearRgbaInlined(TexelPoint{0, u * sampler_.Map().Width(), v * sampler_.Map().Height()});
   }
   // No texel centred at a larger sin θ reads a level (the side faces' fast path: none does).
   double MaxSinThetaReadingLevels() const { return caps_.empty() ? -1.0 : std::min(caps_[0].sinLimit, caps_[0].bound); }

@@ -217,10 +217,8 @@ void LatLongToCubeByTaps(const EnvSampler& sampler, EnvMap& out) {
       for (int i = 0; i < n; ++i) {
         float* texel = out.faces[size_t(face)].Texel(i, j);
         const double v = FastAtan2(column[size_t(i)].horizontal, dy) * kOneOverPi;
-        const double x = column[size_t(i)].u * sw, y = v * sh;
-        alignas(16) float t[4];  // inside the map (all but the seam's columns): no clamps, no border
-        _mm_store_ps(t, x >= 0.5 && x < sw - 0.5 && y >= 0.5 && y < sh - 0.5 ? sampler.BilinearRgbaInterior(0, x, y)
-                                                                             : sampler.BilinearRgba(TexelPoint{0, x, y}));
+        alignas(16) float t[4];
+        _mm_store_ps(t, sampler.BilinearRgbaInlined(TexelPoint{0, column[size_t(i)].u * sw, v * sh}));
         texel[0] = t[0], texel[1] = t[1], texel[2] = t[2], texel[3] = 1.0f;
       }
       return;
@@ -274,11 +272,8 @@ void CubeToLatLongByTaps(const EnvSampler& sampler, EnvMap& out) {
         BilinearTapMean(sampler, Layout::LatLong, w, h, 0, i, j, k, texel);
         continue;
       }
-      // Inside the face (all but its outermost half texel): no clamps, no border, and inline
-      // (GCC leaves BilinearRgba out of line here; the same bits).
       alignas(16) float t[4];
-      _mm_store_ps(
-          t, p.x >= 0.5 && p.x < n - 0.5 && p.y >= 0.5 && p.y < n - 0.5 ? sampler.BilinearRgbaInterior(p.face, p.x, p.y) : sampler.BilinearRgba(p));
+      _mm_store_ps(t, sampler.BilinearRgbaInlined(p));
       texel[0] = t[0], texel[1] = t[1], texel[2] = t[2];
     }
   });

@@ -40,6 +40,11 @@ class EnvSampler {
   // The same where the caller knows 0.5 ≤ x < W − 0.5 and 0.5 ≤ y < H − 0.5: four texels of the
   // face itself, no clamping and no border.
   __m128 BilinearRgbaInterior(int face, double x, double y) const;
+  // BilinearRgba with the interior's lookup inline, for per-tap loops (GCC leaves BilinearRgba
+  // out of line there): the same bits, the border only within half a texel of a face's edge.
+  __m128 BilinearRgbaInlined(const TexelPoint& p) const {
+    return p.x >= 0.5 && p.x < width_ - 0.5 && p.y >= 0.5 && p.y < height_ - 0.5 ? BilinearRgbaInterior(p.face, p.x, p.y) : BilinearRgba(p);
+  }
   const EnvMap& Map() const { return map_; }
 
  private:
